@@ -1,0 +1,32 @@
+# Two commands for a newcomer: `make demo` and `make test`. Both build .venv themselves.
+PYTHON ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.installed
+
+.PHONY: demo test venv clean references verify bench
+
+$(STAMP): pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/pip install --quiet --upgrade pip
+	$(BIN)/pip install --quiet -e '.[test,bench]'
+	touch $(STAMP)
+
+venv: $(STAMP)
+
+demo: $(STAMP)
+	$(BIN)/grader check examples/reference_solution ; \
+	$(BIN)/grader check examples/typical_mistakes ; \
+	echo "(exit status 1 above is expected: examples/typical_mistakes holds wrong shaders)"
+
+test: $(STAMP)
+	$(BIN)/python -m pytest
+
+references: $(STAMP)
+	$(BIN)/grader reference build
+
+verify: $(STAMP)
+	$(BIN)/grader reference verify
+
+clean:
+	rm -rf $(VENV) build *.egg-info

@@ -1,0 +1,70 @@
+# Cel (toon) shading: the lecture's "discretisation of diffuse shading".
+assignment: cel
+title: Cel shading
+lighting_model: cel
+summary: >
+  Quantise the diffuse term into cel_levels bands, floor(max(l·n, 0)·cel_levels) / cel_levels, and turn the
+  specular lobe into a hard-edged spot, step(0.5, max(n·h, 0)^shininess). Ambient is Ka·Ia as in Blinn-Phong.
+
+defaults:
+  resolution: [256, 256]
+  points: 1
+  camera: {eye: [0.0, 0.0, 3.6], target: [0.0, 0.0, 0.0], up: [0.0, 1.0, 0.0], fov_y: 40, near: 0.5, far: 20}
+  thresholds: {tolerance: 3, shift_radius: 1, max_failing_fraction: 0.01, min_ssim: 0.90}
+  partial_credit: {max_failing_fraction: 0.04, fraction: 0.5}
+
+scenes:
+  - name: four_bands_rotated_camera
+    tests: "Four diffuse bands on a fine sphere seen from off the z axis: shows the band formula and whether the light is in eye space."
+    points: 2
+    mesh: {kind: uv_sphere, stacks: 48, slices: 96}
+    camera: {eye: [2.4, 1.6, 2.2]}
+    light: {position: [1.2, 1.8, -0.4, 0.0], Ia: [0.3, 0.3, 0.3], Id: [0.9, 0.9, 0.85], Is: [1.0, 1.0, 1.0]}
+    material: {Ka: [0.1, 0.2, 0.45], Kd: [0.8, 0.4, 0.2], Ks: [0.4, 0.6, 0.4], shininess: 24, cel_levels: 4}
+
+  - name: three_bands_point_light
+    tests: "Three bands under a close point light: shows floor() against round() or ceil(), and l computed per fragment."
+    points: 2
+    mesh: {kind: uv_sphere, stacks: 48, slices: 96}
+    model: {rotate: [{axis: [0, 1, 0], degrees: 20}]}
+    camera: {eye: [0.4, 0.9, 3.3]}
+    light: {position: [1.0, 1.1, 1.5, 1.0], Ia: [0.2, 0.2, 0.2], Id: [0.8, 0.8, 0.8], Is: [0.9, 0.9, 0.9]}
+    material: {Ka: [0.3, 0.3, 0.3], Kd: [0.2, 0.55, 0.8], Ks: [0.9, 0.7, 0.3], shininess: 10, cel_levels: 3}
+
+  - name: seven_bands_scaled_torus
+    tests: "Seven bands on a non-uniformly scaled torus: shows the normal matrix and the exact band count."
+    points: 2
+    mesh: {kind: torus, major_radius: 1.0, minor_radius: 0.42}
+    model:
+      rotate: [{axis: [1, 0, 0], degrees: 55}, {axis: [0, 0, 1], degrees: 25}]
+      scale: [1.35, 0.45, 0.9]
+    camera: {eye: [0.7, 1.7, 4.9]}
+    light: {position: [-1.0, 1.5, 2.0, 0.0], Ia: [0.25, 0.25, 0.25], Id: [0.85, 0.85, 0.85], Is: [0.8, 0.8, 0.8]}
+    material: {Ka: [0.3, 0.15, 0.1], Kd: [0.3, 0.7, 0.35], Ks: [0.7, 0.7, 0.9], shininess: 40, cel_levels: 7}
+
+  - name: coarse_sphere_two_bands
+    tests: "Two bands on a very coarse sphere: band edges only follow the reference if the normal is re-normalised per fragment."
+    points: 1
+    mesh: {kind: uv_sphere, stacks: 6, slices: 8}
+    model: {rotate: [{axis: [0, 1, 0], degrees: 20}]}
+    camera: {eye: [0.4, 0.9, 3.3]}
+    light: {position: [0.9, 0.8, 1.6, 1.0], Ia: [0.2, 0.2, 0.2], Id: [0.8, 0.8, 0.8], Is: [0.9, 0.9, 0.9]}
+    material: {Ka: [0.35, 0.3, 0.3], Kd: [0.7, 0.5, 0.25], Ks: [0.5, 0.6, 0.9], shininess: 16, cel_levels: 2}
+
+  - name: trefoil_five_bands
+    tests: "Five bands on a non-convex OBJ model under a point light: the model as a whole."
+    points: 1
+    mesh: {kind: obj, file: models/trefoil.obj}
+    model: {rotate: [{axis: [0, 1, 0], degrees: -30}], scale: [1.05, 1.05, 1.05]}
+    camera: {eye: [-0.8, 1.4, 3.6]}
+    light: {position: [1.5, 2.5, 2.0, 1.0], Ia: [0.2, 0.2, 0.25], Id: [0.8, 0.75, 0.7], Is: [0.8, 0.8, 0.8]}
+    material: {Ka: [0.4, 0.2, 0.4], Kd: [0.8, 0.6, 0.2], Ks: [0.6, 0.6, 0.6], shininess: 30, cel_levels: 5}
+
+  - name: smooth_cube_wide_view
+    tests: "A cube with shared corner normals seen close up with a wide field of view: shows normalisation and the view vector in the hard highlight."
+    points: 2
+    mesh: {kind: cube, size: 1.5}
+    model: {rotate: [{axis: [0, 1, 0], degrees: 35}, {axis: [1, 0, 0], degrees: 25}]}
+    camera: {eye: [0.35, 0.45, 2.6], fov_y: 70}
+    light: {position: [0.6, 0.9, 1.0, 0.0], Ia: [0.2, 0.2, 0.2], Id: [0.7, 0.7, 0.7], Is: [0.6, 0.6, 0.6]}
+    material: {Ka: [0.35, 0.35, 0.2], Kd: [0.7, 0.25, 0.5], Ks: [0.5, 0.9, 0.9], shininess: 6, cel_levels: 4}

@@ -1,0 +1,89 @@
+# Several lights: the lecture's "upload multiple lights and use a loop in the fragment shader".
+assignment: multi_light
+title: Several lights
+lighting_model: multi_light
+summary: >
+  Sum the Blinn-Phong model over the first num_lights entries of the light arrays (#define MAX_LIGHTS 8). Lights
+  may be of either kind (w = 0 directional, w = 1 point) and each contributes its own ambient term Ka·Ia[i].
+
+defaults:
+  resolution: [256, 256]
+  points: 1
+  camera: {eye: [0.0, 0.0, 3.6], target: [0.0, 0.0, 0.0], up: [0.0, 1.0, 0.0], fov_y: 40, near: 0.5, far: 20}
+  thresholds: {tolerance: 3, shift_radius: 1, max_failing_fraction: 0.01, min_ssim: 0.90}
+  partial_credit: {max_failing_fraction: 0.04, fraction: 0.5}
+
+scenes:
+  - name: one_point_light
+    tests: "A single point light: the loop must work for num_lights = 1 (no hard-coded count) and the light must be in eye space."
+    points: 1
+    mesh: {kind: uv_sphere, stacks: 48, slices: 96}
+    camera: {eye: [2.2, 1.5, 2.5]}
+    lights:
+      - {position: [1.8, 1.4, 1.0, 1.0], Ia: [0.25, 0.2, 0.2], Id: [0.85, 0.8, 0.75], Is: [0.9, 0.9, 0.9]}
+    material: {Ka: [0.3, 0.3, 0.5], Kd: [0.7, 0.4, 0.3], Ks: [0.6, 0.8, 0.6], shininess: 32}
+
+  - name: two_lights_mixed
+    tests: "A directional and a point light of different colours: shows both light kinds in one loop and the sum of both."
+    points: 2
+    mesh: {kind: uv_sphere, stacks: 48, slices: 96}
+    camera: {eye: [-1.6, 1.2, 3.0]}
+    lights:
+      - {position: [-1.0, 0.6, 0.8, 0.0], Ia: [0.1, 0.05, 0.05], Id: [0.7, 0.3, 0.2], Is: [0.8, 0.5, 0.4]}
+      - {position: [1.2, 1.4, 1.8, 1.0], Ia: [0.05, 0.05, 0.12], Id: [0.2, 0.3, 0.7], Is: [0.4, 0.5, 0.9]}
+    material: {Ka: [0.6, 0.6, 0.6], Kd: [0.8, 0.8, 0.8], Ks: [0.7, 0.7, 0.7], shininess: 40}
+
+  - name: three_lights_per_light_ambient
+    tests: "Three lights with distinct ambient colours: shows that every light adds its own Ka·Ia[i], not only the first."
+    points: 2
+    mesh: {kind: torus, major_radius: 1.0, minor_radius: 0.42}
+    model:
+      rotate: [{axis: [1, 0, 0], degrees: 60}, {axis: [0, 0, 1], degrees: -20}]
+      scale: [1.3, 0.5, 0.95]
+    camera: {eye: [0.5, 1.6, 4.2]}
+    lights:
+      - {position: [0.0, 1.0, 1.0, 0.0], Ia: [0.2, 0.0, 0.0], Id: [0.5, 0.2, 0.2], Is: [0.5, 0.3, 0.3]}
+      - {position: [-2.0, 0.5, 1.0, 1.0], Ia: [0.0, 0.2, 0.0], Id: [0.2, 0.5, 0.2], Is: [0.3, 0.5, 0.3]}
+      - {position: [1.5, -1.0, 2.0, 1.0], Ia: [0.0, 0.0, 0.25], Id: [0.2, 0.2, 0.5], Is: [0.3, 0.3, 0.6]}
+    material: {Ka: [0.8, 0.8, 0.8], Kd: [0.7, 0.7, 0.7], Ks: [0.6, 0.6, 0.6], shininess: 64}
+
+  - name: five_lights_trefoil
+    tests: "Five lights of both kinds around a non-convex OBJ model: the loop bound, array indexing and accumulation."
+    points: 2
+    mesh: {kind: obj, file: models/trefoil.obj}
+    model: {rotate: [{axis: [0, 1, 0], degrees: -30}], scale: [1.05, 1.05, 1.05]}
+    camera: {eye: [-0.8, 1.4, 3.6]}
+    lights:
+      - {position: [1.5, 2.5, 2.0, 1.0], Ia: [0.05, 0.05, 0.05], Id: [0.4, 0.35, 0.3], Is: [0.4, 0.4, 0.4]}
+      - {position: [-1.0, 0.2, 0.5, 0.0], Ia: [0.03, 0.0, 0.03], Id: [0.3, 0.1, 0.3], Is: [0.3, 0.2, 0.3]}
+      - {position: [0.0, -2.0, 1.5, 1.0], Ia: [0.0, 0.04, 0.0], Id: [0.1, 0.35, 0.1], Is: [0.2, 0.4, 0.2]}
+      - {position: [2.0, 0.0, -1.0, 0.0], Ia: [0.0, 0.0, 0.05], Id: [0.1, 0.1, 0.4], Is: [0.2, 0.2, 0.5]}
+      - {position: [-0.5, 1.5, 2.5, 1.0], Ia: [0.04, 0.03, 0.0], Id: [0.3, 0.25, 0.05], Is: [0.3, 0.3, 0.1]}
+    material: {Ka: [0.8, 0.7, 0.9], Kd: [0.9, 0.8, 0.7], Ks: [0.7, 0.7, 0.7], shininess: 20}
+
+  - name: coarse_sphere_close_lights
+    tests: "Two point lights close to a very coarse sphere: shows normal re-normalisation and per-fragment l for every light."
+    points: 2
+    mesh: {kind: uv_sphere, stacks: 6, slices: 8}
+    model: {rotate: [{axis: [0, 1, 0], degrees: 20}]}
+    camera: {eye: [0.4, 0.9, 3.3]}
+    lights:
+      - {position: [0.9, 0.8, 1.6, 1.0], Ia: [0.1, 0.1, 0.1], Id: [0.6, 0.5, 0.4], Is: [0.7, 0.6, 0.5]}
+      - {position: [-1.2, -0.3, 1.4, 1.0], Ia: [0.05, 0.05, 0.1], Id: [0.3, 0.4, 0.6], Is: [0.4, 0.5, 0.7]}
+    material: {Ka: [0.5, 0.5, 0.5], Kd: [0.8, 0.8, 0.8], Ks: [0.8, 0.8, 0.8], shininess: 12}
+
+  - name: eight_lights_cube
+    tests: "All eight lights on a cube with shared corner normals: shows the full array is used and nothing overflows it."
+    points: 1
+    mesh: {kind: cube, size: 1.5}
+    model: {rotate: [{axis: [0, 1, 0], degrees: 35}, {axis: [1, 0, 0], degrees: 25}]}
+    lights:
+      - {position: [1.0, 1.0, 1.0, 0.0], Ia: [0.02, 0.02, 0.02], Id: [0.15, 0.1, 0.1], Is: [0.2, 0.2, 0.2]}
+      - {position: [-1.0, 1.0, 1.0, 0.0], Ia: [0.02, 0.02, 0.02], Id: [0.1, 0.15, 0.1], Is: [0.2, 0.2, 0.2]}
+      - {position: [1.0, -1.0, 1.0, 0.0], Ia: [0.02, 0.02, 0.02], Id: [0.1, 0.1, 0.15], Is: [0.2, 0.2, 0.2]}
+      - {position: [-1.0, -1.0, 1.0, 0.0], Ia: [0.02, 0.02, 0.02], Id: [0.15, 0.15, 0.1], Is: [0.2, 0.2, 0.2]}
+      - {position: [2.0, 0.0, 2.0, 1.0], Ia: [0.02, 0.02, 0.02], Id: [0.1, 0.15, 0.15], Is: [0.2, 0.2, 0.2]}
+      - {position: [-2.0, 0.0, 2.0, 1.0], Ia: [0.02, 0.02, 0.02], Id: [0.15, 0.1, 0.15], Is: [0.2, 0.2, 0.2]}
+      - {position: [0.0, 2.0, 2.0, 1.0], Ia: [0.02, 0.02, 0.02], Id: [0.12, 0.12, 0.12], Is: [0.2, 0.2, 0.2]}
+      - {position: [0.0, -2.0, 2.0, 1.0], Ia: [0.03, 0.0, 0.03], Id: [0.12, 0.05, 0.12], Is: [0.2, 0.1, 0.2]}
+    material: {Ka: [0.9, 0.9, 0.9], Kd: [0.9, 0.8, 0.8], Ks: [0.6, 0.6, 0.6], shininess: 16}

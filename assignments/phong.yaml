@@ -1,0 +1,73 @@
+# Phong shading: the lecture's exercise 'change n·h to r·v'.
+# Every scene is designed to make one family of mistakes visible (docs/accuracy.md has the
+# mistake corpus and the margins each threshold was chosen from).
+assignment: phong
+title: Phong shading
+lighting_model: phong
+summary: >
+  Shade each fragment with the Phong model: as Blinn-Phong, but the specular lobe is centred on the mirror
+  direction r = reflect(-l, n): Ks·Is·max(r·v, 0)^shininess. Same uniforms, same scenes' kinds.
+
+defaults:
+  resolution: [256, 256]
+  points: 1
+  camera: {eye: [0.0, 0.0, 3.6], target: [0.0, 0.0, 0.0], up: [0.0, 1.0, 0.0], fov_y: 40, near: 0.5, far: 20}
+  # The pass rule (docs/accuracy.md): a pixel passes if each channel lies within the
+  # reference's range over its 3x3 neighbourhood +- tolerance/255, both ways; a scene
+  # passes if at most max_failing_fraction of the object's pixels fail and SSIM >= min_ssim.
+  thresholds: {tolerance: 3, shift_radius: 1, max_failing_fraction: 0.01, min_ssim: 0.90}
+  partial_credit: {max_failing_fraction: 0.04, fraction: 0.5}
+
+scenes:
+  - name: rotated_camera
+    tests: "A camera far off the z axis with a directional light: shows whether the light was moved to eye space with the view matrix."
+    points: 2
+    mesh: {kind: uv_sphere, stacks: 48, slices: 96}
+    camera: {eye: [2.6, 1.9, 1.8]}
+    light: {position: [1.0, 2.0, -0.6, 0.0], Ia: [0.3, 0.3, 0.3], Id: [0.9, 0.9, 0.85], Is: [1.0, 1.0, 1.0]}
+    material: {Ka: [0.15, 0.25, 0.6], Kd: [0.75, 0.35, 0.2], Ks: [0.5, 0.8, 0.5], shininess: 32}
+
+  - name: coarse_sphere_point_light
+    tests: "A very coarse sphere lit by a point light close by: shows whether the interpolated normal is re-normalised and l is computed per fragment."
+    points: 2
+    mesh: {kind: uv_sphere, stacks: 6, slices: 8}
+    model: {rotate: [{axis: [0, 1, 0], degrees: 20}]}
+    camera: {eye: [0.4, 0.9, 3.3]}
+    light: {position: [0.9, 0.8, 1.6, 1.0], Ia: [0.2, 0.2, 0.2], Id: [0.8, 0.8, 0.8], Is: [0.9, 0.9, 0.9]}
+    material: {Ka: [0.3, 0.3, 0.3], Kd: [0.2, 0.5, 0.8], Ks: [0.9, 0.7, 0.3], shininess: 12}
+
+  - name: scaled_torus
+    tests: "A torus squashed non-uniformly: shows whether normals are transformed by the inverse transpose of the model-view matrix."
+    points: 2
+    mesh: {kind: torus, major_radius: 1.0, minor_radius: 0.42}
+    model:
+      rotate: [{axis: [1, 0, 0], degrees: 55}, {axis: [0, 0, 1], degrees: 25}]
+      scale: [1.35, 0.45, 0.9]
+    camera: {eye: [0.7, 1.7, 4.9]}
+    light: {position: [-1.0, 1.5, 2.0, 0.0], Ia: [0.25, 0.25, 0.25], Id: [0.85, 0.85, 0.85], Is: [0.8, 0.8, 0.8]}
+    material: {Ka: [0.3, 0.15, 0.1], Kd: [0.3, 0.7, 0.35], Ks: [0.7, 0.7, 0.9], shininess: 90}
+
+  - name: trefoil_point_light
+    tests: "A non-convex model loaded from an OBJ file under a point light: shows the model as a whole, with normals in every direction."
+    points: 1
+    mesh: {kind: obj, file: models/trefoil.obj}
+    model: {rotate: [{axis: [0, 1, 0], degrees: -30}], scale: [1.05, 1.05, 1.05]}
+    camera: {eye: [-0.8, 1.4, 3.6]}
+    light: {position: [1.5, 2.5, 2.0, 1.0], Ia: [0.2, 0.2, 0.25], Id: [0.8, 0.75, 0.7], Is: [0.8, 0.8, 0.8]}
+    material: {Ka: [0.4, 0.2, 0.4], Kd: [0.8, 0.6, 0.2], Ks: [0.6, 0.6, 0.6], shininess: 24}
+
+  - name: smooth_cube
+    tests: "A cube whose corner normals are shared: the interpolated normal is far from unit length, so skipping normalize() shows on every face."
+    points: 1
+    mesh: {kind: cube, size: 1.5}
+    model: {rotate: [{axis: [0, 1, 0], degrees: 35}, {axis: [1, 0, 0], degrees: 25}]}
+    light: {position: [0.6, 0.9, 1.0, 0.0], Ia: [0.2, 0.2, 0.2], Id: [0.7, 0.7, 0.7], Is: [0.6, 0.6, 0.6]}
+    material: {Ka: [0.35, 0.35, 0.2], Kd: [0.7, 0.25, 0.5], Ks: [0.5, 0.9, 0.9], shininess: 8}
+
+  - name: moved_point_light_wide_view
+    tests: "A point light moved below and to the side, seen with a wide field of view close up: shows whether v points from the fragment to the eye."
+    points: 2
+    mesh: {kind: uv_sphere, stacks: 48, slices: 96}
+    camera: {eye: [-0.95, -0.35, 1.65], fov_y: 75}
+    light: {position: [-2.2, -1.8, 0.9, 1.0], Ia: [0.15, 0.15, 0.15], Id: [0.75, 0.8, 0.9], Is: [1.0, 1.0, 1.0]}
+    material: {Ka: [0.5, 0.3, 0.3], Kd: [0.6, 0.6, 0.3], Ks: [0.5, 0.5, 0.9], shininess: 48}

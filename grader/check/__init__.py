@@ -1,0 +1,25 @@
+"""``grader check PATH``: a student's (or CI's) verdict on one submission folder."""
+
+HELP = "grade one submission folder and print a verdict per scene"
+DESCRIPTION = """\
+Grade one submission: PATH holds one folder per assignment (blinn_phong/, phong/, cel/,
+multi_light/), each with shader.vert and shader.frag; absent assignments are skipped.
+With --assignment NAME, PATH may hold shader.vert and shader.frag itself.
+
+exit status: 0 every graded assignment passed, 1 at least one did not (wrong images,
+compile errors, missing files, crashes, timeouts), 2 nothing could be graded (no such
+folder, unknown assignment, no OpenGL context)."""
+
+
+def configure(p):
+    p.add_argument("path", metavar="PATH", help="submission folder")
+    p.add_argument("--assignment", metavar="NAME", help="grade only this assignment")
+    p.add_argument("--json", metavar="FILE", help="write the result document to FILE ('-': stdout)")
+    p.add_argument("--timeout", type=float, default=None, metavar="S",
+                   help="wall-clock limit per assignment in seconds (default 30)")
+
+
+def run(args):
+    from .command import run as _run
+
+    return _run(args)

@@ -1,0 +1,50 @@
+"""The ``grader`` command line: one thin verb module per user workflow (grader/<verb>/).
+
+Only argparse is imported here; each verb imports what it needs when it runs, so
+``grader --help`` and a student's ``grader check`` start fast.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+from . import __version__
+
+# verb -> module with configure(parser) and run(args) -> exit status
+VERBS = {
+    "check": "grader.check",
+    "reference": "grader.reference",
+}
+
+EXIT_USAGE = 2
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="grader",
+        description="Grade GLSL lighting shaders (Blinn-Phong, Phong, cel, several lights) against reference renders.",
+    )
+    parser.add_argument("--version", action="version", version=f"grader {__version__}")
+    sub = parser.add_subparsers(dest="verb", metavar="VERB")
+    for verb, module in VERBS.items():
+        mod = importlib.import_module(module)
+        p = sub.add_parser(verb, help=mod.HELP, description=mod.DESCRIPTION,
+                           formatter_class=argparse.RawDescriptionHelpFormatter)
+        mod.configure(p)
+        p.set_defaults(_module=module)
+    return parser
+
+
+def main(argv=None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not getattr(args, "_module", None):
+        parser.print_help(sys.stderr)
+        return EXIT_USAGE
+    try:
+        return int(importlib.import_module(args._module).run(args) or 0)
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        return 130

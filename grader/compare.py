@@ -1,0 +1,166 @@
+"""Comparing a student's render with the reference: SSIM, the tolerance gate, the verdict.
+
+Images are float arrays of shape (h, w, 3) in [0, 1], already quantised to 8 bits (what a
+screen shows); coverage masks are (h, w) bool. Only the object's region is compared: the
+union of both coverages, dilated, never the empty background that would inflate SSIM.
+
+SSIM is the score a student sees, but a threshold on it cannot decide pass/fail: a
+half-pixel raster shift of a correct shader scores 0.980 while a 25 % shininess mistake
+scores 0.992 (../shared/NOTES.md). The decision is the shift-tolerant tolerance gate
+(Filament imagediff's maxAbsDiff + shiftRadius + maxFailingPixelsFraction, dEQP's
+threshold-with-position-deviation compare), with an SSIM floor beside it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy import ndimage
+
+from .scene import Thresholds
+
+SSIM_SIGMA = 1.5
+SSIM_TRUNCATE = 3.5  # scikit-image's: an 11x11 Gaussian window at sigma 1.5
+SSIM_K1, SSIM_K2 = 0.01, 0.03
+REGION_MARGIN = 2  # pixels of background kept around the object
+_SSIM_PAD = int(SSIM_TRUNCATE * SSIM_SIGMA + 0.5)
+
+
+def _check_image(name: str, a: np.ndarray) -> np.ndarray:
+    a = np.asarray(a)
+    if a.ndim != 3 or a.shape[2] != 3:
+        raise ValueError(f"{name} must have shape (h, w, 3), got {a.shape}")
+    if not np.issubdtype(a.dtype, np.floating):
+        raise ValueError(f"{name} must be a float image in [0, 1] (got {a.dtype}); divide integer images first")
+    return a
+
+
+def quantize(color: np.ndarray) -> np.ndarray:
+    """What a screen shows: clamp to [0, 1], round to 8 bits. NaN becomes 0 (counted elsewhere)."""
+    c = np.nan_to_num(np.asarray(color, dtype=np.float32), nan=0.0, posinf=1.0, neginf=0.0)
+    return np.round(np.clip(c, 0.0, 1.0) * 255.0) / np.float32(255.0)
+
+
+def object_region(coverage_a: np.ndarray, coverage_b: np.ndarray, margin: int = REGION_MARGIN) -> np.ndarray:
+    """The union of two coverages, dilated by ``margin`` pixels (a square neighbourhood)."""
+    if coverage_a.shape != coverage_b.shape:
+        raise ValueError(f"coverage shapes differ: {coverage_a.shape} vs {coverage_b.shape}")
+    union = np.logical_or(coverage_a, coverage_b)
+    if margin <= 0 or not union.any():
+        return union
+    return ndimage.binary_dilation(union, structure=np.ones((3, 3), bool), iterations=margin)
+
+
+def _bbox(mask: np.ndarray, pad: int):
+    rows, cols = np.nonzero(mask.any(axis=1))[0], np.nonzero(mask.any(axis=0))[0]
+    r0, r1 = max(rows[0] - pad, 0), min(rows[-1] + pad + 1, mask.shape[0])
+    c0, c1 = max(cols[0] - pad, 0), min(cols[-1] + pad + 1, mask.shape[1])
+    return slice(r0, r1), slice(c0, c1)
+
+
+def ssim_map(image: np.ndarray, reference: np.ndarray, *, data_range: float) -> np.ndarray:
+    """Per-pixel SSIM averaged over channels (Wang et al. 2004), shape (h, w).
+
+    Gaussian window sigma 1.5 truncated at 3.5 sigma, population covariance, K1 = 0.01,
+    K2 = 0.03, reflect padding: numerically scikit-image's
+    ``structural_similarity(gaussian_weights=True, sigma=1.5, use_sample_covariance=False,
+    channel_axis=-1, full=True)`` map, computed for all channels at once in float32.
+
+    References
+    ----------
+    Z. Wang, A. C. Bovik, H. R. Sheikh, E. P. Simoncelli, "Image quality assessment: from
+    error visibility to structural similarity", IEEE Trans. Image Process. 13(4), 2004.
+    """
+    x = _check_image("image", image).astype(np.float32, copy=False)
+    y = _check_image("reference", reference).astype(np.float32, copy=False)
+    if x.shape != y.shape:
+        raise ValueError(f"image shapes differ: {x.shape} vs {y.shape}")
+    if not data_range or data_range <= 0:
+        raise ValueError("data_range must be given and positive")
+
+    def blur(a):
+        return ndimage.gaussian_filter(a, sigma=(SSIM_SIGMA, SSIM_SIGMA, 0), truncate=SSIM_TRUNCATE, mode="reflect")
+
+    mx, my = blur(x), blur(y)
+    vx = blur(x * x) - mx * mx
+    vy = blur(y * y) - my * my
+    cxy = blur(x * y) - mx * my
+    c1, c2 = (SSIM_K1 * data_range) ** 2, (SSIM_K2 * data_range) ** 2
+    s = ((2 * mx * my + c1) * (2 * cxy + c2)) / ((mx * mx + my * my + c1) * (vx + vy + c2))
+    return s.mean(axis=2)
+
+
+def structural_similarity(image: np.ndarray, reference: np.ndarray, region: np.ndarray | None = None, *,
+                          data_range: float = 1.0) -> float:
+    """Mean SSIM over ``region`` (all pixels when None); 1.0 for an empty region.
+
+    Only the region's bounding box, padded by the window radius, is filtered: the
+    result equals the full-image map averaged over the region.
+    """
+    if region is None:
+        region = np.ones(image.shape[:2], bool)
+    if not region.any():
+        return 1.0
+    rows, cols = _bbox(region, _SSIM_PAD)
+    s = ssim_map(image[rows, cols], reference[rows, cols], data_range=data_range)
+    return float(np.clip(s[region[rows, cols]].mean(), -1.0, 1.0))
+
+
+def failing_pixels(image: np.ndarray, reference: np.ndarray, *, shift_radius: int, tolerance: float) -> np.ndarray:
+    """The shift-tolerant tolerance gate, both ways; True where a pixel fails.
+
+    A pixel passes if every channel lies within the other image's min-max over its
+    (2r+1)^2 neighbourhood, widened by ``tolerance`` (same units as the images). Checked
+    in both directions, so a thin feature missing from either image is caught and the
+    result is symmetric in its arguments.
+    """
+    a = _check_image("image", image)
+    b = _check_image("reference", reference)
+    size = (2 * shift_radius + 1, 2 * shift_radius + 1, 1)
+
+    def outside(x, y):
+        lo = ndimage.minimum_filter(y, size=size, mode="nearest") - tolerance
+        hi = ndimage.maximum_filter(y, size=size, mode="nearest") + tolerance
+        return ((x < lo) | (x > hi)).any(axis=2)
+
+    return outside(a, b) | outside(b, a)
+
+
+@dataclass(frozen=True)
+class Comparison:
+    ssim: float
+    failing_fraction: float
+    failing_count: int
+    region_pixels: int
+    passed: bool
+    reason: str  # empty when passed
+    failing: np.ndarray  # (h, w) bool, inside the region
+    region: np.ndarray  # (h, w) bool
+
+
+def compare(image: np.ndarray, coverage: np.ndarray, reference: np.ndarray, reference_coverage: np.ndarray,
+            thresholds: Thresholds) -> Comparison:
+    """Score one render against its reference and decide pass/fail by the scene's rule."""
+    region = object_region(coverage, reference_coverage)
+    n = int(region.sum())
+    if n == 0:
+        # neither image shows the object: nothing to compare, identical by definition
+        empty = np.zeros_like(region)
+        return Comparison(1.0, 0.0, 0, 0, True, "", empty, region)
+    rows, cols = _bbox(region, max(_SSIM_PAD, thresholds.shift_radius))
+    a, b, r = image[rows, cols], reference[rows, cols], region[rows, cols]
+    fail = np.zeros_like(region)
+    fail[rows, cols] = failing_pixels(a, b, shift_radius=thresholds.shift_radius,
+                                      tolerance=thresholds.tolerance / 255.0) & r
+    count = int(fail.sum())
+    fraction = count / n
+    s = ssim_map(a, b, data_range=1.0)
+    score = float(np.clip(s[r].mean(), -1.0, 1.0))
+    reasons = []
+    if fraction > thresholds.max_failing_fraction:
+        reasons.append(f"{100 * fraction:.1f} % of the object's pixels differ from the reference "
+                       f"(allowed {100 * thresholds.max_failing_fraction:.1f} %)")
+    if score < thresholds.min_ssim:
+        reasons.append(f"SSIM {score:.3f} is below {thresholds.min_ssim:.3f}")
+    return Comparison(score, fraction, count, n, not reasons, "; ".join(reasons), fail, region)

@@ -1,0 +1,234 @@
+"""Every OpenGL call the grader makes lives in this module.
+
+A :class:`Renderer` owns one headless EGL context (Mesa llvmpipe on a CPU machine, the
+GPU where EGL offers one) and the resources shared across submissions: mesh buffers
+uploaded once, framebuffers pooled by size. It compiles a student's program once per
+assignment and renders every scene of it into a float RGBA target, so NaN, Inf and
+values above 1 survive until the grader looks at them.
+
+Create renderers only in worker processes started with ``spawn``: a fork() after a
+context exists hangs the child at its own context creation (moderngl#414).
+"""
+
+from __future__ import annotations
+
+import os
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .meshes import Mesh
+
+# GL type enums of the fixed GLSL interface (GL 4.5 core, table 7.3)
+GL_FLOAT, GL_INT = 0x1406, 0x1404
+GL_FLOAT_VEC4, GL_FLOAT_MAT4 = 0x8B52, 0x8B5C
+GL_TYPE_NAMES = {
+    0x1406: "float", 0x8B50: "vec2", 0x8B51: "vec3", 0x8B52: "vec4", 0x1404: "int", 0x8B53: "ivec2",
+    0x8B54: "ivec3", 0x8B55: "ivec4", 0x1405: "uint", 0x8B56: "bool", 0x8B5A: "mat2", 0x8B5B: "mat3",
+    0x8B5C: "mat4", 0x8B5E: "sampler2D", 0x140A: "double",
+}
+
+# Which GL type each uniform of the fixed interface must have.
+EXPECTED_UNIFORM_TYPES = {
+    "model_matrix": GL_FLOAT_MAT4, "view_matrix": GL_FLOAT_MAT4, "projection_matrix": GL_FLOAT_MAT4,
+    "light_position": GL_FLOAT_VEC4, "Ia": GL_FLOAT_VEC4, "Id": GL_FLOAT_VEC4, "Is": GL_FLOAT_VEC4,
+    "Ka": GL_FLOAT_VEC4, "Kd": GL_FLOAT_VEC4, "Ks": GL_FLOAT_VEC4, "shininess": GL_FLOAT,
+    "cel_levels": GL_INT, "num_lights": GL_INT,
+}
+
+MISSING_EGL_HELP = (
+    "cannot open a headless OpenGL context through EGL. Install Mesa's EGL and OpenGL drivers "
+    "(Debian/Ubuntu: sudo apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri; Fedora: mesa-libEGL "
+    "mesa-dri-drivers) or, on a machine with a GPU, its vendor's EGL driver."
+)
+
+
+class GLUnavailable(RuntimeError):
+    """No EGL context could be created; the message says what to install."""
+
+
+class BuildError(Exception):
+    """The driver refused the program; ``stage`` is vertex, fragment or link, ``log`` the driver's text."""
+
+    def __init__(self, stage: str, log: str):
+        super().__init__(log)
+        self.stage = stage
+        self.log = log
+
+
+@dataclass
+class Frame:
+    """One rendered scene, read back from the GPU (rows top to bottom)."""
+
+    color: np.ndarray  # (h, w, 3) float32, unclamped
+    coverage: np.ndarray  # (h, w) bool: a fragment of the mesh landed here
+    timings: dict = field(default_factory=dict)  # seconds: draw, readback
+
+
+@dataclass
+class Program:
+    """A linked student program plus what its compiler kept."""
+
+    gl_program: object
+    uniforms: dict  # name -> (gl_type, array_length)
+    attributes: set
+    build_seconds: float
+    drawn: bool = False  # llvmpipe JITs on the first draw; the bench separates that cost
+
+
+def _open_context(device_index):
+    import moderngl
+
+    try:
+        if device_index is None:
+            return moderngl.create_standalone_context(backend="egl", require=330)
+        return moderngl.create_standalone_context(backend="egl", require=330, device_index=device_index)
+    except Exception as exc:  # glcontext raises plain Exceptions with driver text
+        raise GLUnavailable(f"{MISSING_EGL_HELP} (driver said: {str(exc).strip()[:200]})") from None
+
+
+class Renderer:
+    """A headless GL context and the resources shared across every program it renders."""
+
+    def __init__(self, device_index: int | None = None):
+        if device_index is None and os.environ.get("GRADER_EGL_DEVICE"):
+            device_index = int(os.environ["GRADER_EGL_DEVICE"])
+        self.ctx = _open_context(device_index)
+        info = self.ctx.info
+        self.renderer = f"{info['GL_RENDERER']} / OpenGL {info['GL_VERSION']}"
+        self.max_samples = int(self.ctx.max_samples)
+        self._meshes: dict[str, tuple] = {}  # mesh key -> (buffers, index buffer, count)
+        self._framebuffers: dict[tuple, tuple] = {}  # (w, h, samples) -> fbo(s)
+        self._vaos: dict[tuple, object] = {}
+
+    # -- programs ---------------------------------------------------------------------
+    def build(self, vertex_source: str, fragment_source: str) -> Program:
+        import moderngl
+
+        t0 = time.perf_counter()
+        try:
+            prog = self.ctx.program(vertex_shader=vertex_source, fragment_shader=fragment_source)
+        except moderngl.Error as exc:
+            raise BuildError(*_split_build_log(str(exc))) from None
+        uniforms, attributes = {}, set()
+        for name in prog:
+            member = prog[name]
+            kind = type(member).__name__
+            if kind == "Uniform":
+                uniforms[name] = (member.gl_type, member.array_length)
+            elif kind == "Attribute":
+                attributes.add(name)
+        return Program(prog, uniforms, attributes, time.perf_counter() - t0)
+
+    def release(self, program: Program) -> None:
+        for key in [k for k in self._vaos if k[0] == id(program.gl_program)]:
+            self._vaos.pop(key).release()
+        program.gl_program.release()
+
+    # -- resources --------------------------------------------------------------------
+    def _mesh_buffers(self, key: str, mesh: Mesh):
+        if key not in self._meshes:
+            ctx = self.ctx
+            buffers = {"position": ctx.buffer(mesh.positions.tobytes()), "normal": ctx.buffer(mesh.normals.tobytes())}
+            if mesh.texcoords is not None:
+                buffers["texcoord"] = ctx.buffer(mesh.texcoords.tobytes())
+            self._meshes[key] = (buffers, ctx.buffer(mesh.indices.tobytes()), mesh.indices.size)
+        return self._meshes[key]
+
+    def _framebuffer(self, width: int, height: int, samples: int):
+        key = (width, height, samples)
+        if key not in self._framebuffers:
+            ctx = self.ctx
+            size = (width, height)
+            single = ctx.framebuffer(color_attachments=[ctx.renderbuffer(size, 4, dtype="f4")],
+                                     depth_attachment=ctx.depth_renderbuffer(size))
+            multi = None
+            if samples:
+                s = min(samples, self.max_samples)
+                multi = ctx.framebuffer(color_attachments=[ctx.renderbuffer(size, 4, samples=s, dtype="f4")],
+                                        depth_attachment=ctx.depth_renderbuffer(size, samples=s))
+            self._framebuffers[key] = (single, multi)
+        return self._framebuffers[key]
+
+    # -- drawing ----------------------------------------------------------------------
+    def set_uniforms(self, program: Program, values: dict) -> None:
+        """Upload the scene's uniforms, skipping what the compiler removed.
+
+        Arrays the compiler shrank (``vec4 c[8]`` using c[0..2] has length 3) get their
+        first elements only; writing all eight would raise ``invalid uniform size``.
+        """
+        prog = program.gl_program
+        for name, value in values.items():
+            if name not in program.uniforms:
+                continue
+            gl_type, length = program.uniforms[name]
+            if gl_type != EXPECTED_UNIFORM_TYPES.get(name, gl_type):
+                continue  # reported at build time; never upload a mismatched type
+            a = np.asarray(value)
+            if gl_type == GL_FLOAT_MAT4:
+                data = np.ascontiguousarray(a.T, dtype="f4")  # GL is column-major
+            elif gl_type == GL_INT:
+                data = np.asarray(a, dtype="i4")
+            else:
+                data = np.asarray(a, dtype="f4")
+            if data.ndim == 2 and gl_type != GL_FLOAT_MAT4:
+                data = data[:length]
+            prog[name].write(data.tobytes())
+
+    def render(self, program: Program, mesh_key: str, mesh: Mesh, uniforms: dict, resolution, msaa: int = 0,
+               background=(0.0, 0.0, 0.0)) -> Frame:
+        ctx = self.ctx
+        width, height = resolution
+        single, multi = self._framebuffer(width, height, msaa)
+        target = multi or single
+        buffers, index_buffer, count = self._mesh_buffers(mesh_key, mesh)
+        vao_key = (id(program.gl_program), mesh_key)
+        if vao_key not in self._vaos:
+            content = [(buf, "3f" if n != "texcoord" else "2f", n) for n, buf in buffers.items()
+                       if n in program.attributes]
+            self._vaos[vao_key] = ctx.vertex_array(program.gl_program, content, index_buffer,
+                                                   index_element_size=4, skip_errors=True)
+        vao = self._vaos[vao_key]
+        self.set_uniforms(program, uniforms)
+
+        t0 = time.perf_counter()
+        target.use()
+        ctx.viewport = (0, 0, width, height)
+        ctx.enable(ctx.DEPTH_TEST)
+        ctx.disable(ctx.CULL_FACE)
+        ctx.disable(ctx.BLEND)
+        target.clear(*background, 0.0, depth=1.0)
+        vao.render(vertices=count)
+        if multi is not None:
+            ctx.copy_framebuffer(single, multi)
+        ctx.finish()
+        t1 = time.perf_counter()
+        color = np.frombuffer(single.read(components=4, dtype="f4"), dtype=np.float32)
+        color = color.reshape(height, width, 4)[::-1, :, :3].copy()
+        if multi is not None:
+            # the depth resolve is implementation-defined; cover from a single-sample pass
+            single.use()
+            single.clear(*background, 0.0, depth=1.0)
+            vao.render(vertices=count)
+        depth = np.frombuffer(single.read(components=1, attachment=-1, dtype="f4"), dtype=np.float32)
+        coverage = depth.reshape(height, width)[::-1] < 1.0
+        t2 = time.perf_counter()
+        first = not program.drawn
+        program.drawn = True
+        return Frame(color, coverage, {"draw": t1 - t0, "readback": t2 - t1, "first_draw": first})
+
+
+def _split_build_log(text: str) -> tuple[str, str]:
+    """moderngl prefixes the driver's log with a stage banner; keep the stage and the log."""
+    stage = "link"
+    for banner, name in (("vertex_shader\n", "vertex"), ("fragment_shader\n", "fragment")):
+        if banner in text:
+            stage = name
+            text = text.split(banner, 1)[1]
+            break
+    else:
+        if "Program\n" in text:
+            text = text.split("Program\n", 1)[1]
+    lines = [ln for ln in text.splitlines() if not set(ln.strip()) <= {"="}]
+    return stage, "\n".join(lines).strip()

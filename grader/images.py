@@ -1,0 +1,43 @@
+"""PNG files in and out (Pillow). Images are float (h, w, 3) in [0, 1]; masks are bool (h, w).
+
+Reference images are 8-bit RGBA PNGs: RGB is the quantised render, alpha is the coverage
+mask (255 where the mesh covers the pixel). Lossless, viewable in any browser and handout.
+"""
+
+from __future__ import annotations
+
+import io
+from pathlib import Path
+
+import numpy as np
+
+
+def to_rgba8(image: np.ndarray, coverage: np.ndarray | None = None) -> np.ndarray:
+    rgb = np.round(np.clip(np.nan_to_num(image, nan=0.0), 0.0, 1.0) * 255.0).astype(np.uint8)
+    alpha = np.full(rgb.shape[:2], 255, np.uint8) if coverage is None else np.where(coverage, 255, 0).astype(np.uint8)
+    return np.dstack([rgb, alpha])
+
+
+def png_bytes(rgba_or_rgb: np.ndarray) -> bytes:
+    from PIL import Image
+
+    buf = io.BytesIO()
+    Image.fromarray(np.ascontiguousarray(rgba_or_rgb)).save(buf, format="PNG", optimize=False, compress_level=6)
+    return buf.getvalue()
+
+
+def write_png(path: Path, array_u8: np.ndarray) -> None:
+    from .atomic import write_bytes
+
+    write_bytes(Path(path), png_bytes(array_u8))
+
+
+def read_reference_png(path: Path) -> tuple[np.ndarray, np.ndarray]:
+    """(image float32 (h, w, 3) in [0, 1], coverage bool (h, w)) from an RGBA reference PNG."""
+    from PIL import Image
+
+    with Image.open(path) as im:
+        if im.mode != "RGBA":
+            raise ValueError(f"{path}: reference images are RGBA PNGs (found mode {im.mode})")
+        a = np.asarray(im)
+    return a[..., :3].astype(np.float32) / np.float32(255.0), a[..., 3] >= 128

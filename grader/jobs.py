@@ -1,0 +1,63 @@
+"""Job functions that run inside a sandbox worker (see grader.sandbox): the worker's side of the core."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from . import compare as cmp
+from .grading import Outcome, Sources, grade_assignment, mesh_for
+from .gl import BuildError
+from .paths import ASSIGNMENTS_DIR, IMAGES_DIR, SOLUTIONS_DIR
+from .refstore import ReferenceStore
+from .scene import Scene, load_assignment
+
+
+def assignment_for(state, name: str, assignments_dir=ASSIGNMENTS_DIR):
+    key = ("assignment", name, str(assignments_dir))
+    if key not in state.cache:
+        state.cache[key] = load_assignment(name, Path(assignments_dir))
+    return state.cache[key]
+
+
+def render_with_solution(renderer, scene: Scene, solutions_dir=SOLUTIONS_DIR):
+    """Render a scene with the reference solution: (quantised image, coverage, raw frame)."""
+    folder = Path(solutions_dir) / scene.assignment
+    try:
+        program = renderer.build((folder / "shader.vert").read_text(), (folder / "shader.frag").read_text())
+    except BuildError as exc:
+        raise RuntimeError(f"the reference solution for {scene.assignment} does not build: {exc.log}") from None
+    try:
+        frame = renderer.render(program, scene.mesh.key(), mesh_for(scene), scene.uniforms(), scene.resolution,
+                                scene.msaa, scene.background)
+    finally:
+        renderer.release(program)
+    return cmp.quantize(frame.color), frame.coverage, frame
+
+
+def store_for(state, images_dir=IMAGES_DIR, solutions_dir=SOLUTIONS_DIR) -> ReferenceStore:
+    key = ("store", str(images_dir), str(solutions_dir))
+    if key not in state.cache:
+        def render(scene):
+            image, coverage, _ = render_with_solution(state.renderer, scene, solutions_dir)
+            return image, coverage
+
+        state.cache[key] = ReferenceStore(Path(images_dir), Path(solutions_dir), render)
+    return state.cache[key]
+
+
+def grade(state, progress, assignment: str, sources: Sources, keep_images: bool = False,
+          assignments_dir=ASSIGNMENTS_DIR, images_dir=IMAGES_DIR, solutions_dir=SOLUTIONS_DIR) -> dict:
+    a = assignment_for(state, assignment, assignments_dir)
+    store = store_for(state, images_dir, solutions_dir)
+    before = len(store.rendered)
+    outcome: Outcome = grade_assignment(state.renderer, a, sources, store, keep_images=keep_images, progress=progress)
+    fresh = store.rendered[before:]
+    if fresh:
+        outcome.doc["warnings"].append(
+            f"reference images of {', '.join(fresh)} were stale and were rendered afresh from the solution "
+            f"(run 'grader reference build')")
+    return {"doc": outcome.doc, "images": outcome.images, "renderer": state.renderer.renderer}
+
+
+def renderer_info(state, progress) -> str:
+    return state.renderer.renderer

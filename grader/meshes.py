@@ -1,0 +1,251 @@
+"""Meshes the scenes draw: procedural shapes and a Wavefront OBJ loader.
+
+Every mesh is a :class:`Mesh` of float32 positions and unit normals (optionally texture
+coordinates) with uint32 triangle indices. Nothing here touches OpenGL, so the NumPy
+oracle rasteriser and the GL renderer read exactly the same geometry.
+
+The OBJ loader is our own (about 80 lines) rather than trimesh or pywavefront: we need
+only ``v``/``vt``/``vn``/``f`` with polygon fans and negative indices, we must keep the
+file's vertex normals exactly (trimesh merges and may re-derive them), pywavefront has
+had no release since 2020, and a parser of our own gives file:line errors for a bad
+model instead of a library's traceback.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+
+class MeshError(ValueError):
+    """A mesh declaration or file that cannot be turned into triangles."""
+
+
+@dataclass(frozen=True)
+class Mesh:
+    positions: np.ndarray  # (n, 3) float32
+    normals: np.ndarray  # (n, 3) float32, unit length
+    indices: np.ndarray  # (m, 3) uint32
+    texcoords: np.ndarray | None = None  # (n, 2) float32
+    name: str = ""
+    digest: str = field(default="", compare=False)
+
+    @property
+    def triangle_count(self) -> int:
+        return int(self.indices.shape[0])
+
+    def content_hash(self) -> str:
+        h = hashlib.sha256()
+        for a in (self.positions, self.normals, self.indices, self.texcoords):
+            if a is not None:
+                h.update(np.ascontiguousarray(a).tobytes())
+        return h.hexdigest()
+
+
+def _finish(name, positions, normals, indices, texcoords=None) -> Mesh:
+    positions = np.ascontiguousarray(positions, dtype=np.float32)
+    normals = np.asarray(normals, dtype=np.float64)
+    length = np.linalg.norm(normals, axis=1, keepdims=True)
+    normals = np.ascontiguousarray(normals / np.where(length > 0, length, 1.0), dtype=np.float32)
+    indices = np.ascontiguousarray(indices, dtype=np.uint32).reshape(-1, 3)
+    if texcoords is not None:
+        texcoords = np.ascontiguousarray(texcoords, dtype=np.float32)
+    return Mesh(positions, normals, indices, texcoords, name)
+
+
+def uv_sphere(stacks: int = 32, slices: int = 64, radius: float = 1.0) -> Mesh:
+    """A latitude/longitude sphere; the seam column is duplicated so texcoords wrap."""
+    if stacks < 2 or slices < 3:
+        raise MeshError("uv_sphere needs stacks >= 2 and slices >= 3")
+    theta = np.linspace(0.0, math.pi, stacks + 1)  # from the north pole
+    phi = np.linspace(0.0, 2.0 * math.pi, slices + 1)
+    t, p = np.meshgrid(theta, phi, indexing="ij")
+    n = np.stack([np.sin(t) * np.sin(p), np.cos(t), np.sin(t) * np.cos(p)], axis=-1).reshape(-1, 3)
+    uv = np.stack([p / (2 * math.pi), 1.0 - t / math.pi], axis=-1).reshape(-1, 2)
+    idx = []
+    row = slices + 1
+    for i in range(stacks):
+        for j in range(slices):
+            a, b = i * row + j, i * row + j + 1
+            c, d = (i + 1) * row + j, (i + 1) * row + j + 1
+            if i != 0:
+                idx.append((a, c, b))
+            if i != stacks - 1:
+                idx.append((b, c, d))
+    return _finish(f"uv_sphere_{stacks}x{slices}", n * radius, n, idx, uv)
+
+
+def torus(major_radius: float = 1.0, minor_radius: float = 0.4, major_segments: int = 64,
+          minor_segments: int = 32) -> Mesh:
+    """A torus around the y axis."""
+    if major_segments < 3 or minor_segments < 3:
+        raise MeshError("torus needs at least 3 segments each way")
+    u = np.linspace(0.0, 2 * math.pi, major_segments + 1)
+    v = np.linspace(0.0, 2 * math.pi, minor_segments + 1)
+    uu, vv = np.meshgrid(u, v, indexing="ij")
+    centre = np.stack([np.cos(uu), np.zeros_like(uu), np.sin(uu)], axis=-1) * major_radius
+    normal = np.stack([np.cos(vv) * np.cos(uu), np.sin(vv), np.cos(vv) * np.sin(uu)], axis=-1)
+    pos = centre + minor_radius * normal
+    uv = np.stack([uu / (2 * math.pi), vv / (2 * math.pi)], axis=-1)
+    row = minor_segments + 1
+    idx = []
+    for i in range(major_segments):
+        for j in range(minor_segments):
+            a, b = i * row + j, i * row + j + 1
+            c, d = (i + 1) * row + j, (i + 1) * row + j + 1
+            idx += [(a, b, c), (b, d, c)]
+    return _finish(f"torus_{major_segments}x{minor_segments}", pos.reshape(-1, 3), normal.reshape(-1, 3),
+                   idx, uv.reshape(-1, 2))
+
+
+def smooth_cube(size: float = 1.0) -> Mesh:
+    """Eight shared corners whose normals point out of the corners.
+
+    Across a face the interpolated normal swings by 70 degrees and shrinks to 58 % of
+    unit length at the centre, so a shader that does not re-normalise it shows at once.
+    """
+    corners = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], dtype=np.float64)
+    faces = [  # quads, counter-clockwise seen from outside
+        (0, 1, 3, 2), (4, 6, 7, 5),  # -x, +x
+        (0, 4, 5, 1), (2, 3, 7, 6),  # -y, +y
+        (0, 2, 6, 4), (1, 5, 7, 3),  # -z, +z
+    ]
+    idx = []
+    for a, b, c, d in faces:
+        idx += [(a, b, c), (a, c, d)]
+    return _finish("smooth_cube", corners * (size / 2.0), corners, idx)
+
+
+def load_obj(path: Path) -> Mesh:
+    """Load a Wavefront OBJ: ``v``, ``vt``, ``vn`` and polygon ``f`` records.
+
+    Faces are fanned into triangles. A face corner without a normal gets the area-weighted
+    average of its position's face normals. Other records (``o``, ``g``, ``s``, ``usemtl``,
+    ``mtllib``) are ignored. Errors name the file and line.
+    """
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8", errors="replace")
+    except OSError as exc:
+        raise MeshError(f"{path}: cannot read model ({exc.strerror})") from None
+    v, vt, vn = [], [], []
+    corners: list[tuple[int, int, int]] = []  # (v, vt, vn), -1 where absent
+    tris: list[tuple[int, int, int]] = []
+    corner_index: dict[tuple[int, int, int], int] = {}
+
+    def resolve(token: str, count: int, lineno: int, what: str) -> int:
+        try:
+            i = int(token)
+        except ValueError:
+            raise MeshError(f"{path}:{lineno}: bad {what} index {token!r}") from None
+        i = i - 1 if i > 0 else count + i
+        if not 0 <= i < count:
+            raise MeshError(f"{path}:{lineno}: {what} index {token} out of range (have {count})")
+        return i
+
+    for lineno, raw in enumerate(text.splitlines(), 1):
+        parts = raw.split("#", 1)[0].split()
+        if not parts:
+            continue
+        tag, args = parts[0], parts[1:]
+        try:
+            if tag == "v":
+                v.append([float(a) for a in args[:3]])
+            elif tag == "vt":
+                vt.append([float(a) for a in args[:2]])
+            elif tag == "vn":
+                vn.append([float(a) for a in args[:3]])
+        except ValueError:
+            raise MeshError(f"{path}:{lineno}: bad number in {raw.strip()!r}") from None
+        if tag in ("v", "vn") and len(args) < 3 or tag == "vt" and len(args) < 2:
+            raise MeshError(f"{path}:{lineno}: '{tag}' needs more coordinates")
+        if tag != "f":
+            continue
+        if len(args) < 3:
+            raise MeshError(f"{path}:{lineno}: a face needs at least 3 corners")
+        face = []
+        for a in args:
+            fields = a.split("/")
+            key = (
+                resolve(fields[0], len(v), lineno, "vertex"),
+                resolve(fields[1], len(vt), lineno, "texcoord") if len(fields) > 1 and fields[1] else -1,
+                resolve(fields[2], len(vn), lineno, "normal") if len(fields) > 2 and fields[2] else -1,
+            )
+            if key not in corner_index:
+                corner_index[key] = len(corners)
+                corners.append(key)
+            face.append(corner_index[key])
+        tris += [(face[0], face[k], face[k + 1]) for k in range(1, len(face) - 1)]
+    if not tris:
+        raise MeshError(f"{path}: no faces")
+    vp = np.asarray(v, dtype=np.float64)
+    c = np.asarray(corners)
+    idx = np.asarray(tris)
+    positions = vp[c[:, 0]]
+    normals = np.zeros_like(positions)
+    have_n = c[:, 2] >= 0
+    if have_n.any():
+        normals[have_n] = np.asarray(vn, dtype=np.float64)[c[have_n, 2]]
+    if not have_n.all():
+        tri_p = vp[c[idx, 0]]  # (m, 3, 3)
+        face_n = np.cross(tri_p[:, 1] - tri_p[:, 0], tri_p[:, 2] - tri_p[:, 0])
+        acc = np.zeros_like(vp)
+        for k in range(3):
+            np.add.at(acc, c[idx[:, k], 0], face_n)
+        normals[~have_n] = acc[c[~have_n, 0]]
+    texcoords = None
+    if vt and (c[:, 1] >= 0).all():
+        texcoords = np.asarray(vt, dtype=np.float64)[c[:, 1]]
+    return _finish(path.stem, positions, normals, idx, texcoords)
+
+
+def trefoil_knot(segments: int = 192, sides: int = 16, tube_radius: float = 0.32) -> Mesh:
+    """A tube around a trefoil knot: non-convex, self-shadowing-free, every normal direction.
+
+    Used once to write ``assignments/models/trefoil.obj`` (see ``write_obj``); the
+    grader itself only ever loads the OBJ file.
+    """
+    t = np.linspace(0.0, 2 * math.pi, segments + 1)[:-1]
+    curve = np.stack([np.sin(t) + 2 * np.sin(2 * t), np.cos(t) - 2 * np.cos(2 * t), -np.sin(3 * t)], -1) / 3.0
+    tangent = np.roll(curve, -1, 0) - np.roll(curve, 1, 0)
+    tangent /= np.linalg.norm(tangent, axis=1, keepdims=True)
+    # parallel-transport frame, then spread the accumulated twist evenly so the tube closes
+    ref = np.cross(tangent[0], [0.0, 0.0, 1.0])
+    ref /= np.linalg.norm(ref)
+    frames = []
+    for k in range(segments):
+        ref = ref - tangent[k] * np.dot(ref, tangent[k])
+        ref /= np.linalg.norm(ref)
+        frames.append(ref.copy())
+    frames = np.asarray(frames)
+    end = frames[-1] - tangent[0] * np.dot(frames[-1], tangent[0])
+    twist = math.atan2(np.dot(np.cross(end, frames[0]), tangent[0]), np.dot(end, frames[0]))
+    pos, nrm = [], []
+    for k in range(segments):
+        b1 = frames[k]
+        b2 = np.cross(tangent[k], b1)
+        for s in range(sides):
+            a = 2 * math.pi * s / sides + twist * k / segments
+            n = math.cos(a) * b1 + math.sin(a) * b2
+            pos.append(curve[k] + tube_radius * n)
+            nrm.append(n)
+    idx = []
+    for k in range(segments):
+        k2 = (k + 1) % segments
+        for s in range(sides):
+            s2 = (s + 1) % sides
+            a, b, c, d = k * sides + s, k * sides + s2, k2 * sides + s, k2 * sides + s2
+            idx += [(a, c, b), (b, c, d)]
+    return _finish("trefoil", pos, nrm, idx)
+
+
+def write_obj(mesh: Mesh, path: Path, header: str = "") -> None:
+    lines = [f"# {line}" for line in header.splitlines()]
+    lines += [f"v {x:.6f} {y:.6f} {z:.6f}" for x, y, z in mesh.positions]
+    lines += [f"vn {x:.6f} {y:.6f} {z:.6f}" for x, y, z in mesh.normals]
+    lines += [f"f {a + 1}//{a + 1} {b + 1}//{b + 1} {c + 1}//{c + 1}" for a, b, c in mesh.indices]
+    Path(path).write_text("\n".join(lines) + "\n")

@@ -1,0 +1,113 @@
+"""Build and verify reference images through an isolated worker."""
+
+from __future__ import annotations
+
+import json
+import sys
+from importlib import metadata
+
+import numpy as np
+
+from ..atomic import write_text
+from ..handout import write_handout
+from ..images import to_rgba8, write_png, read_reference_png
+from ..paths import IMAGES_DIR, SOLUTIONS_DIR
+from ..refstore import MANIFEST, load_manifest, reference_key, solution_hash
+from ..sandbox import Worker
+from ..scene import SceneError, assignment_names, load_assignment
+
+PACKAGES = ("moderngl", "glcontext", "numpy", "scipy", "scikit-image", "pyyaml", "pillow")
+
+
+def package_versions() -> dict:
+    out = {}
+    for name in PACKAGES:
+        try:
+            out[name] = metadata.version(name)
+        except metadata.PackageNotFoundError:
+            out[name] = None
+    return out
+
+
+def run(args) -> int:
+    try:
+        names = [args.assignment] if args.assignment else assignment_names()
+        assignments = [load_assignment(n) for n in names]
+    except SceneError as exc:
+        print(f"grader: {exc}", file=sys.stderr)
+        return 2
+    with Worker() as worker:
+        return build(worker, assignments, not args.no_handouts) if args.action == "build" \
+            else verify(worker, assignments)
+
+
+def _render_all(worker, assignment):
+    result = worker.call("grader.reference.jobs.render_assignment", timeout=300, assignment=assignment.name)
+    if result.status != "ok":
+        raise SystemExit(f"grader: rendering the {assignment.name} references failed: {result.status} "
+                         f"{result.detail}")
+    return result.value
+
+
+def build(worker, assignments, handouts: bool) -> int:
+    manifest = load_manifest()
+    renders = {}
+    for a in assignments:
+        value = _render_all(worker, a)
+        manifest["renderer"] = value["renderer"]
+        sol = solution_hash(SOLUTIONS_DIR, a.name)
+        for scene in a.scenes:
+            frame = value["scenes"][scene.name]
+            if frame["nonfinite"]:
+                print(f"grader: {a.name}/{scene.name}: the reference solution gives {frame['nonfinite']} "
+                      f"NaN/Inf pixels; fix the solution or the scene", file=sys.stderr)
+                return 1
+            rel = f"{a.name}/{scene.name}.png"
+            write_png(IMAGES_DIR / rel, to_rgba8(frame["image"], frame["coverage"]))
+            manifest.setdefault("images", {})[f"{a.name}/{scene.name}"] = {
+                "file": rel, "key": reference_key(scene, sol), "scene_hash": scene.render_hash,
+                "solution_hash": sol, "covered_pixels": int(frame["coverage"].sum()),
+            }
+            print(f"wrote reference/images/{rel} ({int(frame['coverage'].sum())} covered pixels)")
+        renders[a.name] = value
+        # drop entries of scenes that no longer exist
+        live = {f"{a.name}/{s.name}" for s in a.scenes}
+        for key in [k for k in manifest["images"] if k.startswith(a.name + "/") and k not in live]:
+            (IMAGES_DIR / manifest["images"].pop(key)["file"]).unlink(missing_ok=True)
+    manifest["packages"] = package_versions()
+    manifest["images"] = dict(sorted(manifest["images"].items()))
+    write_text(IMAGES_DIR / MANIFEST, json.dumps(manifest, indent=2) + "\n")
+    if handouts:
+        for a in assignments:
+            path = write_handout(a)
+            print(f"wrote {path.relative_to(path.parent.parent)}")
+    return 0
+
+
+def verify(worker, assignments) -> int:
+    from ..compare import compare
+
+    manifest = load_manifest()
+    bad = 0
+    print(f"stored by: {manifest.get('renderer', '?')}")
+    for a in assignments:
+        value = _render_all(worker, a)
+        sol = solution_hash(SOLUTIONS_DIR, a.name)
+        for scene in a.scenes:
+            label = f"{a.name}/{scene.name}"
+            entry = manifest.get("images", {}).get(label)
+            if not entry or entry["key"] != reference_key(scene, sol):
+                print(f"STALE  {label}: the scene or the solution changed since the image was built")
+                bad += 1
+                continue
+            stored, stored_cov = read_reference_png(IMAGES_DIR / entry["file"])
+            fresh = value["scenes"][scene.name]
+            result = compare(fresh["image"], fresh["coverage"], stored, stored_cov, scene.thresholds)
+            diff = np.abs(fresh["image"] - stored).max() * 255
+            exact = diff == 0 and np.array_equal(fresh["coverage"], stored_cov)
+            verdict = "OK" if result.passed else "DIFFERS"
+            bad += not result.passed
+            print(f"{verdict:6} {label}: {'bit-exact' if exact else f'max diff {diff:.0f}/255'}, "
+                  f"SSIM {result.ssim:.5f}, {100 * result.failing_fraction:.3f} % outside tolerance")
+    print(f"fresh render by: {value['renderer'] if assignments else '?'}")
+    return 1 if bad else 0

@@ -1,0 +1,17 @@
+"""Worker-side job: render every scene of an assignment with its reference solution."""
+
+import numpy as np
+
+from ..jobs import assignment_for, render_with_solution
+
+
+def render_assignment(state, progress, assignment: str) -> dict:
+    a = assignment_for(state, assignment)
+    scenes = {}
+    for scene in a.scenes:
+        progress(f"rendering reference {assignment}/{scene.name}")
+        image, coverage, frame = render_with_solution(state.renderer, scene)
+        scenes[scene.name] = {"image": image, "coverage": coverage,
+                              "nonfinite": int((~np.isfinite(frame.color).all(axis=2) & coverage).sum()),
+                              "color": frame.color}
+    return {"renderer": state.renderer.renderer, "scenes": scenes}

@@ -1,0 +1,77 @@
+"""Reference images: stored lossless PNGs with a manifest, or rendered from the solution on demand.
+
+``reference/images/manifest.json`` records, for every scene, the hash of what decides its
+image (the scene's uniforms, mesh, resolution and the reference solution's source) and
+the renderer that made it. At grading time a stored image whose hash matches is used as
+is; one that is stale (the YAML or the solution changed since ``grader reference build``)
+is rendered afresh from the solution, with a warning, and kept in memory for the rest of
+the process. A reference is never rendered when a stored one matches.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from pathlib import Path
+
+from .images import read_reference_png
+from .paths import IMAGES_DIR, SOLUTIONS_DIR
+from .scene import Scene
+
+MANIFEST = "manifest.json"
+
+
+def solution_hash(solutions_dir: Path, assignment: str) -> str:
+    h = hashlib.sha256()
+    for name in ("shader.vert", "shader.frag"):
+        h.update((Path(solutions_dir) / assignment / name).read_bytes())
+    return h.hexdigest()
+
+
+def reference_key(scene: Scene, sol_hash: str) -> str:
+    return hashlib.sha256(f"{scene.render_hash}:{sol_hash}".encode()).hexdigest()
+
+
+def load_manifest(images_dir: Path = IMAGES_DIR) -> dict:
+    path = Path(images_dir) / MANIFEST
+    if not path.is_file():
+        return {"images": {}}
+    return json.loads(path.read_text())
+
+
+class ReferenceStore:
+    """``get(scene)`` -> (image, coverage) for the reference of a scene."""
+
+    def __init__(self, images_dir: Path = IMAGES_DIR, solutions_dir: Path = SOLUTIONS_DIR, render_solution=None):
+        self.images_dir = Path(images_dir)
+        self.solutions_dir = Path(solutions_dir)
+        self.manifest = load_manifest(self.images_dir)
+        self.render_solution = render_solution  # callable(scene) -> (image, coverage), for stale entries
+        self._cache: dict = {}
+        self._solution_hashes: dict = {}
+        self.rendered: list[str] = []  # scenes rendered here because their stored image was stale
+
+    def solution_hash(self, assignment: str) -> str:
+        if assignment not in self._solution_hashes:
+            self._solution_hashes[assignment] = solution_hash(self.solutions_dir, assignment)
+        return self._solution_hashes[assignment]
+
+    def stored_entry(self, scene: Scene) -> dict | None:
+        entry = self.manifest.get("images", {}).get(f"{scene.assignment}/{scene.name}")
+        if entry and entry.get("key") == reference_key(scene, self.solution_hash(scene.assignment)):
+            return entry
+        return None
+
+    def get(self, scene: Scene):
+        key = (scene.assignment, scene.name)
+        if key not in self._cache:
+            entry = self.stored_entry(scene)
+            if entry is not None and (self.images_dir / entry["file"]).is_file():
+                self._cache[key] = read_reference_png(self.images_dir / entry["file"])
+            elif self.render_solution is not None:
+                self._cache[key] = self.render_solution(scene)
+                self.rendered.append(f"{scene.assignment}/{scene.name}")
+            else:
+                raise LookupError(f"no up-to-date reference image for {scene.assignment}/{scene.name}; "
+                                  f"run 'grader reference build'")
+        return self._cache[key]

@@ -1,0 +1,240 @@
+"""Isolation: every student program is built and rendered in a child process we can kill.
+
+Measured (../shared/NOTES.md): a 40-level macro bomb hangs Mesa's preprocessor for over a
+minute, a 100,000-term expression segfaults the process, and glcontext creates no robust
+context, so a hang or crash cannot be caught inside the process. A :class:`Worker` is a
+child started with ``spawn`` (fork after a GL context exists hangs, moderngl#414) that
+holds one GL context across jobs, under an address-space limit, and is killed from
+outside when a job overruns its wall-clock timeout. Its parent never creates a context.
+
+A job is a function ``f(state, progress, **kwargs)`` named by its import path, run in
+the worker; ``state`` carries the worker's renderer and caches, ``progress(text)`` says
+what the job is doing (so a crash can be reported as "the shader compiler crashed" or
+"crashed while rendering scene X").
+"""
+
+from __future__ import annotations
+
+import importlib
+import multiprocessing
+import os
+import signal
+import time
+import traceback
+from dataclasses import dataclass
+
+DEFAULT_TIMEOUT_S = 30.0  # per assignment; PrairieLearn's default for a whole job is 30 s
+DEFAULT_MEMORY_LIMIT_MB = 4096  # address space; llvmpipe needs ~1.2 GB of mappings (docs/security.md)
+DEFAULT_RECYCLE_AFTER = 40  # jobs per worker: contexts and JIT caches leak a little
+STARTUP_TIMEOUT_S = 120.0
+
+
+@dataclass
+class JobResult:
+    status: str  # ok | crashed | timed_out | error | unavailable
+    value: object = None
+    detail: str = ""
+    stage: str = ""  # the last progress note before the end
+    seconds: float = 0.0
+
+
+class WorkerState:
+    """What a worker keeps between jobs: one renderer (created on first use) and caches."""
+
+    def __init__(self):
+        self._renderer = None
+        self.cache: dict = {}
+
+    @property
+    def renderer(self):
+        if self._renderer is None:
+            from .gl import Renderer
+
+            self._renderer = Renderer()
+        return self._renderer
+
+
+def _limit_resources(memory_limit_mb: int) -> None:
+    try:
+        import resource
+
+        if memory_limit_mb:
+            limit = memory_limit_mb * 1024 * 1024
+            resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+        resource.setrlimit(resource.RLIMIT_CORE, (0, 0))  # no core files from a crashing driver
+    except (ImportError, ValueError, OSError):
+        pass
+    try:  # die with the parent, even after kill -9 of the parent (Linux)
+        import ctypes
+
+        ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGKILL)  # PR_SET_PDEATHSIG
+    except Exception:
+        pass
+
+
+def _worker_main(conn, memory_limit_mb: int, quiet: bool) -> None:
+    _limit_resources(memory_limit_mb)
+    if quiet:  # drivers print to fd 2 (Mesa warnings); keep the student's terminal clean
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, 1)
+        os.dup2(devnull, 2)
+    state = WorkerState()
+    conn.send(("ready", os.getpid()))
+
+    def progress(text: str) -> None:
+        conn.send(("stage", text))
+
+    while True:
+        try:
+            job = conn.recv()
+        except (EOFError, OSError):
+            return
+        if job is None:
+            return
+        target, kwargs = job
+        try:
+            module, _, name = target.rpartition(".")
+            func = getattr(importlib.import_module(module), name)
+            conn.send(("ok", func(state, progress, **kwargs)))
+        except Exception as exc:
+            from .gl import GLUnavailable
+
+            if isinstance(exc, GLUnavailable):
+                conn.send(("unavailable", str(exc)))
+            else:
+                conn.send(("error", "".join(traceback.format_exception_only(type(exc), exc)).strip()
+                           + "\n" + "".join(traceback.format_tb(exc.__traceback__)[-3:])))
+
+
+def describe_signal(exitcode: int | None) -> str:
+    if exitcode is None:
+        return "no exit code"
+    if exitcode < 0:
+        try:
+            return f"signal {signal.Signals(-exitcode).name}"
+        except ValueError:
+            return f"signal {-exitcode}"
+    return f"exit status {exitcode}"
+
+
+class Worker:
+    """One isolated worker process; ``call`` runs a job in it with a wall-clock timeout."""
+
+    def __init__(self, memory_limit_mb: int = DEFAULT_MEMORY_LIMIT_MB, recycle_after: int = DEFAULT_RECYCLE_AFTER,
+                 quiet: bool | None = None):
+        self.memory_limit_mb = memory_limit_mb
+        self.recycle_after = recycle_after
+        self.quiet = (not os.environ.get("GRADER_DEBUG")) if quiet is None else quiet
+        self._process = None
+        self._conn = None
+        self._jobs = 0
+        self.pid = None
+
+    def start(self) -> None:
+        ctx = multiprocessing.get_context("spawn")
+        parent, child = ctx.Pipe(duplex=True)
+        self._process = ctx.Process(target=_worker_main, args=(child, self.memory_limit_mb, self.quiet),
+                                    name="grader-worker", daemon=True)
+        self._process.start()
+        child.close()
+        self._conn = parent
+        self._jobs = 0
+        if not parent.poll(STARTUP_TIMEOUT_S):
+            self.kill()
+            raise RuntimeError("the grading worker did not start")
+        try:
+            kind, self.pid = parent.recv()
+        except (EOFError, OSError):
+            code = self._process.exitcode
+            self.kill()
+            raise RuntimeError(f"the grading worker died at start ({describe_signal(code)})") from None
+
+    def alive(self) -> bool:
+        return self._process is not None and self._process.is_alive()
+
+    def kill(self) -> None:
+        p = self._process
+        if p is not None:
+            if p.is_alive():
+                p.kill()
+            p.join(5)
+            try:
+                p.close()
+            except ValueError:
+                pass
+        if self._conn is not None:
+            self._conn.close()
+        self._process = self._conn = None
+
+    def close(self) -> None:
+        if self.alive():
+            try:
+                self._conn.send(None)
+                self._process.join(2)
+            except (OSError, BrokenPipeError):
+                pass
+        self.kill()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def call(self, target: str, timeout: float = DEFAULT_TIMEOUT_S, **kwargs) -> JobResult:
+        if not self.alive() or self._jobs >= self.recycle_after:
+            self.kill()
+            self.start()
+        self._jobs += 1
+        start = time.monotonic()
+        stage = "starting"
+        try:
+            self._conn.send((target, kwargs))
+        except (OSError, BrokenPipeError):
+            self.kill()
+            return JobResult("crashed", detail="the worker was gone", stage=stage)
+        deadline = start + timeout
+        while True:
+            left = deadline - time.monotonic()
+            if left <= 0:
+                self.kill()
+                return JobResult("timed_out", detail=f"timed out after {timeout:g} s", stage=stage,
+                                 seconds=time.monotonic() - start)
+            try:
+                ready = self._conn.poll(min(left, 0.5))
+            except (OSError, EOFError):
+                ready = False
+            if not ready:
+                if not self._process.is_alive():
+                    return self._crashed(stage, start)
+                continue
+            try:
+                kind, payload = self._conn.recv()
+            except (EOFError, OSError):
+                return self._crashed(stage, start)
+            if kind == "stage":
+                stage = payload
+                continue
+            seconds = time.monotonic() - start
+            if kind == "ok":
+                return JobResult("ok", payload, stage=stage, seconds=seconds)
+            if kind == "unavailable":
+                return JobResult("unavailable", detail=payload, stage=stage, seconds=seconds)
+            return JobResult("error", detail=payload, stage=stage, seconds=seconds)
+
+    def _crashed(self, stage: str, start: float) -> JobResult:
+        self._process.join(5)
+        code = self._process.exitcode
+        self.kill()
+        return JobResult("crashed", detail=describe_signal(code), stage=stage, seconds=time.monotonic() - start)
+
+
+def run_inline(target: str, **kwargs):
+    """Run a job function in this process (tests and tools that need no isolation)."""
+    module, _, name = target.rpartition(".")
+    func = getattr(importlib.import_module(module), name)
+    state = _INLINE_STATE
+    return func(state, lambda text: None, **kwargs)
+
+
+_INLINE_STATE = WorkerState()

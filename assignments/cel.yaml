@@ -68,3 +68,13 @@ scenes:
     camera: {eye: [0.35, 0.45, 2.6], fov_y: 70}
     light: {position: [0.6, 0.9, 1.0, 0.0], Ia: [0.2, 0.2, 0.2], Id: [0.7, 0.7, 0.7], Is: [0.6, 0.6, 0.6]}
     material: {Ka: [0.35, 0.35, 0.2], Kd: [0.7, 0.25, 0.5], Ks: [0.5, 0.9, 0.9], shininess: 6, cel_levels: 4}
+
+  - name: hidden_moved_light
+    tests: "Hidden until the deadline: the light moved to another place, to check nothing was tuned to the visible scenes."
+    points: 1
+    hidden: true
+    mesh: {kind: uv_sphere, stacks: 48, slices: 96}
+    model: {scale: [1.0, 0.8, 1.0]}
+    camera: {eye: [-2.0, 1.0, 2.8]}
+    light: {position: [-0.5, -1.5, 2.5, 1.0], Ia: [0.2, 0.2, 0.2], Id: [0.8, 0.7, 0.6], Is: [0.9, 0.9, 0.9]}
+    material: {Ka: [0.2, 0.4, 0.3], Kd: [0.5, 0.3, 0.7], Ks: [0.8, 0.8, 0.5], shininess: 20, cel_levels: 3}

@@ -87,3 +87,17 @@ scenes:
       - {position: [0.0, 2.0, 2.0, 1.0], Ia: [0.02, 0.02, 0.02], Id: [0.12, 0.12, 0.12], Is: [0.2, 0.2, 0.2]}
       - {position: [0.0, -2.0, 2.0, 1.0], Ia: [0.03, 0.0, 0.03], Id: [0.12, 0.05, 0.12], Is: [0.2, 0.1, 0.2]}
     material: {Ka: [0.9, 0.9, 0.9], Kd: [0.9, 0.8, 0.8], Ks: [0.6, 0.6, 0.6], shininess: 16}
+
+  - name: hidden_four_lights
+    tests: "Hidden until the deadline: four lights in other places, to check nothing was tuned to the visible scenes."
+    points: 1
+    hidden: true
+    mesh: {kind: uv_sphere, stacks: 48, slices: 96}
+    model: {scale: [1.0, 0.8, 1.0]}
+    camera: {eye: [-2.0, 1.0, 2.8]}
+    lights:
+      - {position: [-0.5, -1.5, 2.5, 1.0], Ia: [0.05, 0.05, 0.05], Id: [0.4, 0.3, 0.2], Is: [0.5, 0.5, 0.5]}
+      - {position: [1.0, 1.0, 0.0, 0.0], Ia: [0.05, 0.0, 0.0], Id: [0.3, 0.2, 0.2], Is: [0.3, 0.3, 0.3]}
+      - {position: [-2.0, 2.0, 1.0, 1.0], Ia: [0.0, 0.05, 0.0], Id: [0.2, 0.3, 0.2], Is: [0.3, 0.3, 0.3]}
+      - {position: [0.0, 0.0, 3.0, 1.0], Ia: [0.0, 0.0, 0.05], Id: [0.2, 0.2, 0.3], Is: [0.3, 0.3, 0.3]}
+    material: {Ka: [0.6, 0.8, 0.7], Kd: [0.8, 0.6, 0.9], Ks: [0.8, 0.8, 0.5], shininess: 20}

@@ -1,0 +1,76 @@
+"""Shared fixtures: real renders through the same isolated worker the CLI uses.
+
+``worker`` is one spawn'd worker for the whole session (a GL context is created once);
+``grade_folder`` grades a submission folder through it and returns the result document.
+``write_submission`` lays out shader files in a temporary submission folder.
+"""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+SOLUTIONS = ROOT / "reference" / "solutions"
+ASSIGNMENTS = ("blinn_phong", "phong", "cel", "multi_light")
+
+
+@pytest.fixture(scope="session")
+def worker():
+    from grader.sandbox import Worker
+
+    w = Worker()
+    w.start()
+    yield w
+    w.close()
+
+
+@pytest.fixture(scope="session")
+def grade_folder(worker):
+    from grader import runner
+
+    def grade(path, assignment=None, **options):
+        return runner.grade_folder(Path(path), assignment, runner.Options(**options), worker=worker).document
+
+    return grade
+
+
+@pytest.fixture
+def write_submission(tmp_path):
+    """write_submission({"blinn_phong": (vert_text, frag_text)}) -> submission folder."""
+
+    def write(files: dict, root: Path | None = None) -> Path:
+        root = root or tmp_path / "submission"
+        for assignment, (vert, frag) in files.items():
+            folder = root / assignment
+            folder.mkdir(parents=True, exist_ok=True)
+            for name, text in (("shader.vert", vert), ("shader.frag", frag)):
+                if text is None:
+                    continue
+                data = text if isinstance(text, bytes) else text.encode()
+                (folder / name).write_bytes(data)
+        return root
+
+    return write
+
+
+def solution(assignment: str) -> tuple[str, str]:
+    folder = SOLUTIONS / assignment
+    return (folder / "shader.vert").read_text(), (folder / "shader.frag").read_text()
+
+
+def run_cli(*args, cwd=None, timeout=300, env=None):
+    """Run the real console entry point (python -m grader) and return the CompletedProcess."""
+    return subprocess.run([sys.executable, "-m", "grader", *map(str, args)], cwd=cwd or ROOT, capture_output=True,
+                          text=True, timeout=timeout, env=env)
+
+
+def copy_solution(assignment: str, dest: Path) -> Path:
+    dest.mkdir(parents=True, exist_ok=True)
+    for name in ("shader.vert", "shader.frag"):
+        shutil.copy(SOLUTIONS / assignment / name, dest / name)
+    return dest

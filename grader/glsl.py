@@ -130,8 +130,27 @@ def _check_version(text: str, filename: str) -> Diagnostic | None:
     return Diagnostic(filename, None, "error", "file holds only comments")
 
 
-def driver_messages(log: str, filename: str, line_offset: int = 0, source_lines: int | None = None) -> list[Diagnostic]:
-    """Map a driver's compile log onto the student's file; unknown formats are kept verbatim."""
+def _missing_semicolon_hint(message: str, line: int, source: str | None) -> str:
+    """Parsers report a missing ';' on the line after it; point at the line that lacks it."""
+    if not source or "expecting" not in message or "';'" not in message:
+        return ""
+    lines = source.split("\n")
+    k = line - 2  # 0-based index of the line before
+    while k >= 0 and not re.sub(r"//.*", "", lines[k]).strip():
+        k -= 1
+    if k >= 0:
+        prev = re.sub(r"//.*", "", lines[k]).rstrip()
+        if prev and not prev.endswith((";", "{", "}", ",", "(")) and not prev.lstrip().startswith("#"):
+            return f" (is a ';' missing at the end of line {k + 1}?)"
+    return ""
+
+
+def driver_messages(log: str, filename: str, line_offset: int = 0, source_lines: int | None = None,
+                    source: str | None = None) -> list[Diagnostic]:
+    """Map a driver's compile log onto the student's file; unknown formats are kept verbatim.
+
+    ``source`` (the text the student wrote) lets a parser error name the line that lacks a ';'.
+    """
     out: list[Diagnostic] = []
     for raw in log.splitlines():
         raw = raw.rstrip()
@@ -153,7 +172,10 @@ def driver_messages(log: str, filename: str, line_offset: int = 0, source_lines:
         if line < 1 or (source_lines and line > source_lines + 1):
             line = None
         severity = "warning" if sev == "warning" else "error"
-        out.append(Diagnostic(filename, line, severity, msg.strip()[:300], col))
+        msg = msg.strip()[:300]
+        if line is not None and severity == "error":
+            msg += _missing_semicolon_hint(msg, line, source)
+        out.append(Diagnostic(filename, line, severity, msg, col))
     return out
 
 

@@ -99,10 +99,6 @@ def check_interface(program: Program, lighting_model: str) -> tuple[list, list]:
                 errors.append(glsl.Diagnostic("program", None, "error",
                                               f"uniform '{name}' is declared as {GL_TYPE_NAMES.get(gl_type, hex(gl_type))}"
                                               f"; the grader sets it as {GL_TYPE_NAMES[want]}"))
-            elif lighting_model == "multi_light" and name in ("light_position", "Ia", "Id", "Is") and length == 1:
-                warnings.append(glsl.Diagnostic("program", None, "warning",
-                                                f"uniform '{name}' is used as a single value; multi_light sets an "
-                                                f"array {name}[MAX_LIGHTS]"))
         elif not name.startswith("gl_"):
             warnings.append(glsl.Diagnostic("program", None, "warning",
                                             f"uniform '{name}' is not part of the assignment's interface: the "
@@ -133,7 +129,7 @@ def build_program(renderer: Renderer, assignment: Assignment, sources: Sources):
         else:
             name = sources.vertex_name if exc.stage == "vertex" else sources.fragment_name
             lines = texts[exc.stage].count("\n") + 1
-            diagnostics = glsl.driver_messages(exc.log, name, source_lines=lines)
+            diagnostics = glsl.driver_messages(exc.log, name, source_lines=lines, source=texts[exc.stage])
         errors = [d for d in diagnostics if d.severity == "error"] or diagnostics
         return None, failed_before_rendering(assignment, "compile_error", errors, warnings, diagnostics)
     errors, more = check_interface(program, assignment.lighting_model)
@@ -183,6 +179,13 @@ def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Source
     timings = {"build": program.build_seconds, "render": 0.0, "compare": 0.0}
     try:
         for scene in assignment.scenes:
+            try:
+                references.get(scene)
+            except LookupError as exc:  # a student bundle ships no hidden references and no solutions
+                stub = _scene_stub(scene, str(exc).strip("'\""))
+                stub["graded"] = False
+                scenes.append(stub)
+                continue
             note(f"rendering scene {scene.name}")
             frame = renderer.render(program, scene.mesh.key(), mesh_for(scene), scene.uniforms(), scene.resolution,
                                     scene.msaa, scene.background)
@@ -201,7 +204,8 @@ def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Source
                 frames[scene.name] = frame
     finally:
         renderer.release(program)
-    status = "passed" if all(s["passed"] for s in scenes) else "failed"
+    graded = [s for s in scenes if s.get("graded", True)]
+    status = "passed" if graded and all(s["passed"] for s in graded) else "failed"
     doc = _assignment_doc(assignment, status, [], warnings, scenes)
     timings["total"] = time.perf_counter() - t0
     doc["timings"] = {k: round(v, 6) for k, v in timings.items()}

@@ -76,7 +76,8 @@ def render_handout(a: Assignment) -> str:
            "- Output: one `vec4` at location 0 (e.g. `out vec4 fragColor;`).",
            ]
     if m == "multi_light":
-        out.append(f"- `#define MAX_LIGHTS {MAX_LIGHTS}`; loop over `i < num_lights`.")
+        out.append(f"- `#define MAX_LIGHTS {MAX_LIGHTS}`; loop over `i < num_lights`: the array entries past "
+                   "`num_lights` hold decoy values that must not light the model.")
     out += ["- Models may be scaled non-uniformly: transform normals by the inverse transpose of the "
             "model-view matrix.", "", "| uniform | declaration | meaning |", "|---|---|---|"]
     for name in expected_uniforms(m):

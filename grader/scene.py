@@ -187,6 +187,9 @@ class Light:
         return self.position[3] == 0.0
 
 
+DECOY_LIGHT = Light((0.3, -1.0, 0.6, 0.0), (0.25, 0.0, 0.25, 1.0), (0.6, 0.0, 0.6, 1.0), (0.6, 0.6, 0.0, 1.0))
+
+
 @dataclass(frozen=True)
 class Material:
     Ka: tuple
@@ -316,7 +319,8 @@ class Scene:
             "shininess": np.array(m.shininess),
         }
         if self.lighting_model == "multi_light":
-            pad = [Light((0.0, 0.0, 1.0, 0.0), (0.0,) * 4, (0.0,) * 4, (0.0,) * 4)] * (MAX_LIGHTS - len(self.lights))
+            # Slots past num_lights hold a bright decoy, not zeros: a loop to MAX_LIGHTS must show.
+            pad = [DECOY_LIGHT] * (MAX_LIGHTS - len(self.lights))
             lights = list(self.lights) + pad
             u["num_lights"] = np.array(len(self.lights))
             for name, attr in (("light_position", "position"), ("Ia", "Ia"), ("Id", "Id"), ("Is", "Is")):
@@ -567,7 +571,9 @@ def parse_assignment(path: Path) -> Assignment:
 
 
 def assignment_names(directory: Path = ASSIGNMENTS_DIR) -> list[str]:
-    return sorted(p.stem for p in Path(directory).glob("*.yaml"))
+    """Assignment names in the lecture's order (blinn_phong, phong, cel, multi_light), then any others."""
+    names = {p.stem for p in Path(directory).glob("*.yaml")}
+    return [n for n in LIGHTING_MODELS if n in names] + sorted(names - set(LIGHTING_MODELS))
 
 
 def load_assignment(name: str, directory: Path = ASSIGNMENTS_DIR) -> Assignment:

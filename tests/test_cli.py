@@ -1,0 +1,127 @@
+"""`grader check` as a student runs it: exit statuses, the JSON document, the flat layout (issue 2)."""
+
+from __future__ import annotations
+
+import json
+import os
+
+from conftest import ROOT, copy_solution, run_cli
+
+DOC_KEYS = {"grader_version": str, "renderer": str, "assignments": list}
+ASSIGNMENT_KEYS = {"name": str, "passed": bool, "score": (int, float), "max_score": (int, float), "errors": list,
+                   "warnings": list, "scenes": list}
+SCENE_KEYS = {"name": str, "passed": bool, "points": (int, float), "max_points": (int, float), "resolution": list,
+              "message": str}
+
+
+def _check_document(doc: dict) -> None:
+    for key, kind in DOC_KEYS.items():
+        assert isinstance(doc[key], kind), key
+    for a in doc["assignments"]:
+        for key, kind in ASSIGNMENT_KEYS.items():
+            assert isinstance(a[key], kind), key
+        for s in a["scenes"]:
+            for key, kind in SCENE_KEYS.items():
+                assert isinstance(s[key], kind), key
+            assert s["ssim"] is None or isinstance(s["ssim"], float)
+            assert len(s["resolution"]) == 2
+
+
+def test_exit_0_and_json_for_a_correct_submission(tmp_path):
+    sub = tmp_path / "sub"
+    copy_solution("cel", sub / "cel")
+    out = tmp_path / "result.json"
+    p = run_cli("check", sub, "--json", out)
+    assert p.returncode == 0, p.stdout + p.stderr
+    doc = json.loads(out.read_text())
+    _check_document(doc)
+    assert [a["name"] for a in doc["assignments"]] == ["cel"]  # absent assignments are skipped
+    assert "llvmpipe" in doc["renderer"] or doc["renderer"]
+    assert "cel" in p.stdout and "PASSED" in p.stdout and "Traceback" not in p.stderr
+
+
+def test_exit_1_for_a_mistake_and_json_on_stdout(tmp_path):
+    sub = copy_solution("blinn_phong", tmp_path / "flat")
+    frag = sub / "shader.frag"
+    frag.write_text(frag.read_text().replace("vec3 n = normalize(enorm);", "vec3 n = enorm;"))
+    p = run_cli("check", sub, "--assignment", "blinn_phong", "--json", "-")
+    assert p.returncode == 1
+    doc = json.loads(p.stdout)  # stdout holds only the document; the table went to stderr
+    _check_document(doc)
+    assert doc["assignments"][0]["passed"] is False
+    assert "blinn_phong" in p.stderr and "fail" in p.stderr
+
+
+def test_exit_1_for_a_compile_error(tmp_path):
+    sub = copy_solution("phong", tmp_path / "s" / "phong")
+    (sub / "shader.frag").write_text("#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1) }\n")
+    out = tmp_path / "r.json"
+    p = run_cli("check", tmp_path / "s", "--json", out)
+    assert p.returncode == 1
+    doc = json.loads(out.read_text())
+    assert doc["assignments"][0]["status"] == "compile_error"
+    assert any(e.startswith("phong/shader.frag:3:") for e in doc["assignments"][0]["errors"])
+    assert "phong/shader.frag:3:" in p.stdout
+
+
+def test_exit_2_for_a_missing_folder(tmp_path):
+    p = run_cli("check", tmp_path / "nope", "--json", tmp_path / "r.json")
+    assert p.returncode == 2
+    assert "no such folder" in p.stderr and "Traceback" not in p.stderr
+    assert not (tmp_path / "r.json").exists()  # PATH does not exist: no document
+
+
+def test_exit_2_for_an_unknown_assignment_still_writes_the_document(tmp_path):
+    out = tmp_path / "r.json"
+    p = run_cli("check", tmp_path, "--assignment", "gouraud", "--json", out)
+    assert p.returncode == 2
+    assert "unknown assignment 'gouraud'" in p.stderr
+    doc = json.loads(out.read_text())
+    assert doc["assignments"] == [] and doc["errors"]
+
+
+def test_exit_2_for_a_folder_without_assignments(tmp_path):
+    (tmp_path / "notes.txt").write_text("hello")
+    p = run_cli("check", tmp_path)
+    assert p.returncode == 2
+    assert "no assignment folders found" in p.stderr
+
+
+def test_flat_folder_needs_the_assignment_flag(tmp_path):
+    copy_solution("phong", tmp_path)
+    p = run_cli("check", tmp_path)
+    assert p.returncode == 2 and "--assignment" in p.stderr
+    assert run_cli("check", tmp_path, "--assignment", "phong").returncode == 0
+
+
+def test_no_egl_gives_one_clear_message(tmp_path):
+    copy_solution("blinn_phong", tmp_path / "blinn_phong")
+    env = dict(os.environ, __EGL_VENDOR_LIBRARY_FILENAMES=str(tmp_path / "none.json"))
+    p = run_cli("check", tmp_path, "--json", tmp_path / "r.json", env=env)
+    assert p.returncode == 2
+    assert "libegl1 libegl-mesa0 libgl1-mesa-dri" in p.stderr
+    assert "Traceback" not in p.stderr + p.stdout
+    doc = json.loads((tmp_path / "r.json").read_text())
+    assert doc["errors"] and doc["assignments"][0]["passed"] is False
+
+
+def test_python_dash_m_and_help():
+    p = run_cli("--help")
+    assert p.returncode == 0 and "check" in p.stdout
+    p = run_cli("check", "--help")
+    assert p.returncode == 0 and "--assignment" in p.stdout and "exit status" in p.stdout
+
+
+def test_reference_images_match_a_fresh_render():
+    p = run_cli("reference", "verify", timeout=600)
+    assert p.returncode == 0, p.stdout + p.stderr
+    assert "STALE" not in p.stdout and "DIFFERS" not in p.stdout
+    assert p.stdout.count("OK ") >= 20
+
+
+def test_demo_examples_exist_and_grade_as_documented():
+    p = run_cli("check", ROOT / "examples" / "reference_solution")
+    assert p.returncode == 0, p.stdout
+    p = run_cli("check", ROOT / "examples" / "typical_mistakes")
+    assert p.returncode == 1
+    assert "phong/shader.frag:" in p.stdout  # the compile error example, on the student's file

@@ -21,6 +21,10 @@ from .scene import Scene
 MANIFEST = "manifest.json"
 
 
+class MissingReference(LookupError):
+    """No usable reference image for a scene and no solution to render one (a student bundle)."""
+
+
 def solution_hash(solutions_dir: Path, assignment: str) -> str:
     h = hashlib.sha256()
     for name in ("shader.vert", "shader.frag"):
@@ -51,14 +55,23 @@ class ReferenceStore:
         self._solution_hashes: dict = {}
         self.rendered: list[str] = []  # scenes rendered here because their stored image was stale
 
-    def solution_hash(self, assignment: str) -> str:
+    def solution_hash(self, assignment: str) -> str | None:
+        """The solution's hash, or None where the solutions are not shipped (a student bundle)."""
         if assignment not in self._solution_hashes:
-            self._solution_hashes[assignment] = solution_hash(self.solutions_dir, assignment)
+            try:
+                self._solution_hashes[assignment] = solution_hash(self.solutions_dir, assignment)
+            except OSError:
+                self._solution_hashes[assignment] = None
         return self._solution_hashes[assignment]
 
     def stored_entry(self, scene: Scene) -> dict | None:
         entry = self.manifest.get("images", {}).get(f"{scene.assignment}/{scene.name}")
-        if entry and entry.get("key") == reference_key(scene, self.solution_hash(scene.assignment)):
+        if not entry:
+            return None
+        sol = self.solution_hash(scene.assignment)
+        if sol is None:  # no solution to hash: the scene itself must be unchanged since the build
+            sol = entry.get("solution_hash") if entry.get("scene_hash") == scene.render_hash else None
+        if sol is not None and entry.get("key") == reference_key(scene, sol):
             return entry
         return None
 
@@ -68,10 +81,13 @@ class ReferenceStore:
             entry = self.stored_entry(scene)
             if entry is not None and (self.images_dir / entry["file"]).is_file():
                 self._cache[key] = read_reference_png(self.images_dir / entry["file"])
-            elif self.render_solution is not None:
+            elif self.render_solution is not None and self.solution_hash(scene.assignment) is not None:
                 self._cache[key] = self.render_solution(scene)
                 self.rendered.append(f"{scene.assignment}/{scene.name}")
+            elif scene.hidden:
+                raise MissingReference("graded by your instructor (a hidden scene: its reference is not shipped)")
             else:
-                raise LookupError(f"no up-to-date reference image for {scene.assignment}/{scene.name}; "
-                                  f"run 'grader reference build'")
+                raise MissingReference(f"no up-to-date reference image for {scene.assignment}/{scene.name} and no "
+                                       f"solution to render one: ask your instructor for an updated bundle "
+                                       f"('grader reference build', then 'grader export student')")
         return self._cache[key]

@@ -1,0 +1,53 @@
+"""Gradescope's results.json from a check document.
+
+Format (Gradescope autograder specification, ../shared/NOTES.md "Platforms"): top-level
+``score``, ``output``, ``visibility``, ``stdout_visibility``, ``tests``; per test ``name``,
+``score``, ``max_score``, ``status`` ("passed"/"failed"), ``output``, ``visibility``. One test
+per scene, named ``assignment / scene``. Hidden scenes keep their details but are
+``after_due_date``: Gradescope shows them to the student once the deadline has passed. The
+top-level output is the student view (no hidden details). Written even when nothing could
+be graded: Gradescope shows a submission without results.json as an autograder failure.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from ..atomic import write_text
+from . import is_ungraded, student_view, summary_text
+
+
+def test_output(assignment: dict, scene: dict) -> str:
+    parts = [scene.get("message") or ""]  # the message already names SSIM and the gate's fraction
+    if not scene["passed"] and scene.get("ssim") is None:
+        parts += assignment.get("errors", [])[:5]
+    return "\n".join(p for p in parts if p)
+
+
+def results(document: dict) -> dict:
+    tests = []
+    for a in document.get("assignments", []):
+        for s in a["scenes"]:
+            if is_ungraded(s):
+                continue
+            tests.append({
+                "name": f"{a['name']} / {s['name']}",
+                "score": float(s["points"]),
+                "max_score": float(s["max_points"]),
+                "status": "passed" if s["passed"] else "failed",
+                "output": test_output(a, s),
+                "visibility": "after_due_date" if s.get("hidden") else "visible",
+            })
+    score = sum(a["score"] for a in document.get("assignments", []))
+    return {
+        "score": round(float(score), 6),
+        "output": summary_text(student_view(document)),
+        "visibility": "visible",
+        "stdout_visibility": "hidden",
+        "tests": tests,
+    }
+
+
+def write(document: dict, path: Path) -> None:
+    write_text(Path(path), json.dumps(results(document), indent=2) + "\n")

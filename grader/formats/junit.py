@@ -1,0 +1,78 @@
+"""JUnit XML for CI (GitHub Actions, GitLab and Jenkins all show it): one testsuite per
+assignment, one testcase per scene.
+
+A scene that rendered but does not match is a ``<failure>``; one that could not be rendered
+(compile error, missing file, crash, timeout) is an ``<error>`` carrying the assignment's
+errors; a scene this run could not grade (a hidden scene's reference is not in a student
+bundle) is ``<skipped>``. The document given is written as is: pass the student view for a
+student's CI.
+"""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+from ..atomic import write_bytes
+from . import is_ungraded
+
+
+def _clean(text: str) -> str:
+    """XML 1.0 cannot hold most control characters; a driver log may contain them."""
+    return "".join(c if c in "\t\n\r" or ord(c) >= 0x20 else "?" for c in str(text))
+
+
+def tree(document: dict) -> ET.Element:
+    root = ET.Element("testsuites", name="grader")
+    totals = {"tests": 0, "failures": 0, "errors": 0, "skipped": 0}
+    seconds_all = 0.0
+    if document.get("errors") and not document.get("assignments"):
+        suite = ET.SubElement(root, "testsuite", name="submission", tests="1", failures="0", errors="1",
+                              skipped="0", time="0")
+        case = ET.SubElement(suite, "testcase", classname="submission", name="submission", time="0")
+        message = "; ".join(document["errors"])
+        ET.SubElement(case, "error", message=_clean(message), type="unusable").text = _clean(message)
+        totals["tests"] += 1
+        totals["errors"] += 1
+    for a in document.get("assignments", []):
+        counts = {"tests": 0, "failures": 0, "errors": 0, "skipped": 0}
+        seconds = float(a.get("seconds") or 0.0)
+        seconds_all += seconds
+        suite = ET.SubElement(root, "testsuite", name=a["name"])
+        per_scene = seconds / max(len(a["scenes"]), 1)
+        for s in a["scenes"]:
+            counts["tests"] += 1
+            case = ET.SubElement(suite, "testcase", classname=a["name"], name=s["name"], time=f"{per_scene:.3f}")
+            message = _clean(s.get("message") or "")
+            if is_ungraded(s):
+                ET.SubElement(case, "skipped", message=message)
+                counts["skipped"] += 1
+            elif s["passed"]:
+                pass
+            elif s.get("ssim") is None and not s.get("hidden"):
+                details = "\n".join(_clean(e) for e in a.get("errors", [])) or message
+                ET.SubElement(case, "error", message=message, type=a.get("status", "error")).text = details
+                counts["errors"] += 1
+            else:
+                ET.SubElement(case, "failure", message=message,
+                              type="partial" if s["points"] > 0 else "mismatch").text = (
+                    f"{message}\npoints {s['points']:g}/{s['max_points']:g}")
+                counts["failures"] += 1
+            if s.get("hidden"):
+                ET.SubElement(ET.SubElement(case, "properties"), "property", name="hidden", value="true")
+        for k, v in counts.items():
+            suite.set(k, str(v))
+            totals[k] += v
+        suite.set("time", f"{seconds:.3f}")
+        if a.get("warnings"):
+            ET.SubElement(suite, "system-out").text = _clean("\n".join(a["warnings"]))
+    for k, v in totals.items():
+        root.set(k, str(v))
+    root.set("time", f"{seconds_all:.3f}")
+    return root
+
+
+def write(document: dict, path: Path) -> None:
+    root = tree(document)
+    ET.indent(root)
+    write_bytes(Path(path), ET.tostring(root, encoding="utf-8", xml_declaration=True) + b"\n")

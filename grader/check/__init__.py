@@ -17,6 +17,12 @@ def configure(p):
     p.add_argument("--json", metavar="FILE", help="write the result document to FILE ('-': stdout)")
     p.add_argument("--timeout", type=float, default=None, metavar="S",
                    help="wall-clock limit per assignment in seconds (default 30)")
+    p.add_argument("--gradescope", metavar="FILE", help="also write Gradescope's results.json to FILE")
+    p.add_argument("--prairielearn", metavar="FILE", help="also write PrairieLearn's results.json (with images)")
+    p.add_argument("--junit", metavar="FILE", help="also write JUnit XML (one testsuite per assignment) for CI")
+    p.add_argument("--view", choices=["student", "instructor"], default=None,
+                   help="student: hidden scenes show only name and outcome (the default in a student bundle); "
+                        "instructor: everything (the default in the course repository)")
 
 
 def run(args):

@@ -30,9 +30,38 @@ def exit_status(document: dict) -> int:
     return EXIT_PASSED if all(a["passed"] for a in document["assignments"]) else EXIT_FAILED
 
 
+def write_platform_files(args, document: dict, images: dict | None = None) -> None:
+    """--gradescope / --prairielearn / --junit: written whatever happened, so a platform always has a result."""
+    from ..formats import gradescope, junit, prairielearn
+
+    student = view_of(args) == "student"
+    for target, writer in ((getattr(args, "gradescope", None), lambda p: gradescope.write(document, p)),
+                           (getattr(args, "prairielearn", None), lambda p: prairielearn.write(document, p, images)),
+                           (getattr(args, "junit", None),
+                            lambda p: junit.write(student_view(document) if student else document, p))):
+        if target:
+            try:
+                writer(Path(target))
+            except OSError as exc:
+                print(f"grader: cannot write {target}: {exc.strerror}", file=sys.stderr)
+
+
+def view_of(args) -> str:
+    from ..formats import default_view
+
+    return getattr(args, "view", None) or default_view()
+
+
+def student_view(document: dict) -> dict:
+    from ..formats import student_view as view
+
+    return view(document)
+
+
 def run(args) -> int:
     out = sys.stderr if args.json == "-" else sys.stdout
     options = Options()
+    options.keep_images = bool(getattr(args, "prairielearn", None))
     if args.timeout:
         options.timeout = args.timeout
     path = Path(args.path)
@@ -44,10 +73,15 @@ def run(args) -> int:
         document["errors"] = [str(exc)]
         if args.json and path.exists():
             write_json(document, args.json)
+        write_platform_files(args, document)
         return EXIT_UNUSABLE
     document = graded.document
     if graded.unavailable:
         document["errors"] = [graded.unavailable]
+    write_platform_files(args, document, graded.images)
+    if view_of(args) == "student":
+        document = student_view(document)
+    if graded.unavailable:
         print(f"grader: {graded.unavailable}", file=sys.stderr)
     else:
         print_table(document, out)

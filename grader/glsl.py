@@ -94,6 +94,8 @@ def prepare_source(data: bytes, filename: str) -> tuple[str, list[Diagnostic]]:
         raise SourceError([Diagnostic(filename, None, "error", "file is empty")])
     if b"\x00" in data:
         raise SourceError([Diagnostic(filename, None, "error", "file holds NUL bytes: it is not a text file")])
+    if data.startswith(b"\xef\xbb\xbf"):  # a UTF-8 byte-order mark from a Windows editor
+        data = data[3:]
     text = data.decode("utf-8", errors="replace")
     if text.count("\ufffd") > max(16, len(text) // 20):
         raise SourceError([Diagnostic(filename, None, "error", "file is not UTF-8 or ASCII text")])
@@ -111,7 +113,11 @@ def prepare_source(data: bytes, filename: str) -> tuple[str, list[Diagnostic]]:
 
 
 def _check_version(text: str, filename: str) -> Diagnostic | None:
-    """The first directive must be ``#version 330`` (core): the handout's fixed interface."""
+    """The first directive must be ``#version 330`` (core): the handout's fixed interface.
+
+    Comments may precede it (GLSL allows that); block comments are blanked line by line.
+    """
+    text = re.sub(r"/\*.*?\*/", lambda m: "\n" * m.group(0).count("\n"), text, flags=re.S)
     for lineno, raw in enumerate(text.split("\n"), 1):
         stripped = re.sub(r"//.*", "", raw).strip()
         if not stripped:

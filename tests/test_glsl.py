@@ -33,7 +33,8 @@ def test_unknown_format_is_kept_verbatim():
 
 @pytest.mark.parametrize("header,ok", [
     ("#version 330 core", True), ("#version 330", True), ("  #  version   330   core  ", True),
-    ("// a comment first\n#version 330 core", True),
+    ("// a comment first\n#version 330 core", True), ("/* a block\n comment */ #version 330 core", True),
+    ("\ufeff#version 330 core", True),
     ("#version 460 core", False), ("#version 330 compatibility", False), ("#version 300 es", False),
     ("void main() {}", False),
 ])

@@ -1,0 +1,406 @@
+"""An independent float64 reference: the scenes rasterised and lit in NumPy, no GLSL, no GL.
+
+The GL reference images are renders of the reference solutions by one driver. If that
+solution or that driver is wrong, every student is graded against a wrong picture. This
+module renders the same scenes from the same data (:meth:`grader.scene.Scene.uniforms`
+and the mesh) by a different route — the fixed-function pipeline written out in float64
+and the lecture's four lighting models evaluated per pixel — so CI can check that the two
+agree (tests/test_oracle.py; figures in docs/accuracy.md, "Reference oracle"). dEQP builds
+the references of its shader-render tests the same way (a software evaluation of the
+expected shader result at each fragment).
+
+Pipeline, following the OpenGL 4.5 core specification:
+
+* vertex stage: eye-space position ``V·M·p``, eye-space normal ``(V·M)^-T n`` (3×3),
+  clip position ``P·eye`` (§11.1 is the student's job; this is what the solution does);
+* primitive clipping against the near plane (§13.5, Sutherland–Hodgman; attributes are
+  linear in clip space), the far plane per fragment (equivalent for w > 0);
+* perspective division and the viewport transform (§13.8.1), depth range [0, 1];
+* rasterisation (§14.6.1): a pixel is covered when its centre (x + ½, y + ½) lies inside
+  the triangle; centres exactly on an edge follow the top-left rule so shared edges are
+  drawn once (the exact tie rule is driver-defined; the check treats edges shift-tolerantly);
+* perspective-correct interpolation of the outputs (§14.6.1, eq. 14.9) and
+  screen-linear interpolation of depth (eq. 14.10);
+* the depth test ``GL_LESS`` against a 24-bit depth buffer cleared to 1, in draw order.
+
+Triangles are rasterised all at once: every triangle's bounding-box pixels are expanded
+into one array of candidate fragments (in chunks), tested with edge functions and
+resolved by a sort on (pixel, depth, draw order). The 28 scenes render in a few seconds.
+
+References
+----------
+M. Segal, K. Akeley, "The OpenGL Graphics System: A Specification (Version 4.5, Core
+Profile)", §13.5, §13.8, §14.6, 2016.
+J. Pineda, "A parallel algorithm for polygon rasterization", SIGGRAPH 1988 (edge functions).
+I. Sutherland, G. Hodgman, "Reentrant polygon clipping", CACM 17(1), 1974.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy import ndimage
+
+from .scene import Scene
+
+DEPTH_BITS = 24  # moderngl's depth_renderbuffer is GL_DEPTH_COMPONENT24
+MAX_CANDIDATES = 2_000_000  # candidate fragments per chunk (memory ~ 100 B each)
+_EIGHT = np.ones((3, 3), bool)
+
+
+@dataclass
+class OracleFrame:
+    """The oracle's render of one scene (rows top to bottom, like :class:`grader.gl.Frame`)."""
+
+    color: np.ndarray  # (h, w, 3) float64, unclamped
+    coverage: np.ndarray  # (h, w) bool
+    depth: np.ndarray  # (h, w) float64 window depth in [0, 1]; 1 where uncovered
+    triangle: np.ndarray  # (h, w) int: index of the mesh triangle seen there, -1 where uncovered
+    edges: np.ndarray  # (h, w) bool: next to a jump a sub-pixel shift can move (see discontinuities)
+
+
+# --------------------------------------------------------------------------- vertex stage
+
+def vertex_stage(uniforms: dict, positions: np.ndarray, normals: np.ndarray):
+    """(clip (n, 4), eye position (n, 3), eye normal (n, 3)), all float64."""
+    mv = np.asarray(uniforms["view_matrix"], np.float64) @ np.asarray(uniforms["model_matrix"], np.float64)
+    p = np.asarray(positions, np.float64)
+    eye = p @ mv[:3, :3].T + mv[:3, 3]
+    normal_matrix = np.linalg.inv(mv[:3, :3]).T  # inverse transpose: normals stay perpendicular
+    enorm = np.asarray(normals, np.float64) @ normal_matrix.T
+    clip = np.c_[eye, np.ones(len(eye))] @ np.asarray(uniforms["projection_matrix"], np.float64).T
+    return clip, eye, enorm
+
+
+def clip_near(clip: np.ndarray, attrs: np.ndarray, order: np.ndarray):
+    """Clip triangles against the near plane z_clip >= -w_clip.
+
+    ``clip`` (t, 3, 4), ``attrs`` (t, 3, k), ``order`` (t,) draw order; triangles wholly
+    inside pass through untouched, those straddling the plane become one or two
+    triangles (a fan of the clipped polygon) with the original draw order.
+    """
+    d = clip[..., 2] + clip[..., 3]  # signed distance to the near plane, >= 0 inside
+    inside = d >= 0
+    keep = inside.all(axis=1)
+    partial = np.nonzero(inside.any(axis=1) & ~keep)[0]
+    out_c, out_a, out_o = [clip[keep]], [attrs[keep]], [order[keep]]
+    for t in partial:  # rare (only triangles reaching behind the camera): a plain loop is clear
+        poly_c, poly_a = [], []
+        for i in range(3):
+            j = (i + 1) % 3
+            ci, cj, ai, aj, di, dj = clip[t, i], clip[t, j], attrs[t, i], attrs[t, j], d[t, i], d[t, j]
+            if di >= 0:
+                poly_c.append(ci)
+                poly_a.append(ai)
+            if (di >= 0) != (dj >= 0):
+                s = di / (di - dj)
+                poly_c.append(ci + s * (cj - ci))
+                poly_a.append(ai + s * (aj - ai))
+        for k in range(1, len(poly_c) - 1):
+            out_c.append(np.array([[poly_c[0], poly_c[k], poly_c[k + 1]]]))
+            out_a.append(np.array([[poly_a[0], poly_a[k], poly_a[k + 1]]]))
+            out_o.append(np.array([order[t]]))
+    return np.concatenate(out_c), np.concatenate(out_a), np.concatenate(out_o)
+
+
+# --------------------------------------------------------------------------- rasteriser
+
+def rasterize(clip: np.ndarray, width: int, height: int, order: np.ndarray | None = None):
+    """Depth-tested coverage of triangles given in clip space (already near-clipped).
+
+    Parameters
+    ----------
+    clip : (t, 3, 4) float64 clip-space vertices, w > 0.
+    width, height : viewport size in pixels.
+    order : (t,) draw order used to break depth ties (first drawn wins, ``GL_LESS``).
+
+    Returns
+    -------
+    winner : (height, width) int, index into ``clip`` of the visible triangle, -1 if none,
+        rows bottom to top (GL window coordinates).
+    bary : (height, width, 3) float64 screen-space barycentrics of the pixel centre.
+    depth : (height, width) float64 window depth, 1 where uncovered.
+    """
+    t_count = clip.shape[0]
+    order = np.arange(t_count) if order is None else order
+    w = clip[..., 3]
+    ndc = clip[..., :3] / w[..., None]
+    sx = (ndc[..., 0] + 1.0) * 0.5 * width  # viewport transform, §13.8.1
+    sy = (ndc[..., 1] + 1.0) * 0.5 * height
+    sz = (ndc[..., 2] + 1.0) * 0.5
+
+    # orient every triangle counter-clockwise (no face culling: both windings are drawn)
+    area2 = (sx[:, 1] - sx[:, 0]) * (sy[:, 2] - sy[:, 0]) - (sx[:, 2] - sx[:, 0]) * (sy[:, 1] - sy[:, 0])
+    flip = area2 < 0
+    perm = np.where(flip[:, None], [0, 2, 1], [0, 1, 2])
+    rows = np.arange(t_count)[:, None]
+    sx, sy, sz = sx[rows, perm], sy[rows, perm], sz[rows, perm]
+    area2 = np.abs(area2)
+
+    # pixels whose centre lies in the bounding box
+    x0 = np.clip(np.ceil(sx.min(axis=1) - 0.5), 0, width).astype(np.int64)
+    x1 = np.clip(np.floor(sx.max(axis=1) - 0.5), -1, width - 1).astype(np.int64)
+    y0 = np.clip(np.ceil(sy.min(axis=1) - 0.5), 0, height).astype(np.int64)
+    y1 = np.clip(np.floor(sy.max(axis=1) - 0.5), -1, height - 1).astype(np.int64)
+    nx, ny = np.maximum(x1 - x0 + 1, 0), np.maximum(y1 - y0 + 1, 0)
+    valid = (area2 > 0) & (nx > 0) & (ny > 0) & np.isfinite(area2)
+    counts = np.where(valid, nx * ny, 0)
+
+    # top-left rule per edge i (from vertex i+1 to i+2, the edge opposite vertex i)
+    ea, eb = [1, 2, 0], [2, 0, 1]
+    dx = sx[:, eb] - sx[:, ea]
+    dy = sy[:, eb] - sy[:, ea]
+    top_left = (dy < 0) | ((dy == 0) & (dx < 0))
+
+    n_pix = width * height
+    best_key = np.full(n_pix, np.iinfo(np.int64).max)
+    best_tri = np.full(n_pix, -1, np.int64)
+    best_bary = np.zeros((n_pix, 3))
+    best_z = np.ones(n_pix)
+    depth_scale = float(2 ** DEPTH_BITS - 1)
+
+    cum = np.cumsum(counts)
+    start = 0
+    while start < t_count:
+        base = cum[start - 1] if start else 0
+        stop = int(np.searchsorted(cum, base + MAX_CANDIDATES, side="right"))
+        stop = max(stop, start + 1)
+        tris = np.arange(start, stop)
+        n = counts[tris]
+        total = int(n.sum())
+        start = stop
+        if total == 0:
+            continue
+        t = np.repeat(tris, n)
+        offsets = np.repeat(np.cumsum(n) - n, n)
+        local = np.arange(total) - offsets
+        px = x0[t] + local % nx[t]
+        py = y0[t] + local // nx[t]
+        cx, cy = px + 0.5, py + 0.5
+        e = np.empty((total, 3))
+        for i in range(3):  # edge function of the edge opposite vertex i
+            a, b = ea[i], eb[i]
+            e[:, i] = (sx[t, b] - sx[t, a]) * (cy - sy[t, a]) - (sy[t, b] - sy[t, a]) * (cx - sx[t, a])
+        inside = ((e > 0) | ((e == 0) & top_left[t])).all(axis=1)
+        t, px, py, e = t[inside], px[inside], py[inside], e[inside]
+        bary = e / area2[t, None]
+        z = (bary * sz[t]).sum(axis=1)
+        keep = (z >= 0.0) & (z <= 1.0)  # far (and near, for rounding) clipping per fragment
+        t, px, py, bary, z = t[keep], px[keep], py[keep], bary[keep], z[keep]
+        pix = py * width + px
+        zq = np.round(z * depth_scale).astype(np.int64)
+        # key: quantised depth, then draw order; smaller wins (GL_LESS, earlier draw first)
+        key = zq * (t_count + 1) + order[t]
+        srt = np.lexsort((key, pix))
+        pix_s = pix[srt]
+        first = np.ones(len(srt), bool)
+        first[1:] = pix_s[1:] != pix_s[:-1]
+        sel = srt[first]
+        p = pix[sel]
+        # a later chunk wins only on strictly smaller depth (equal depth: the earlier draw stays)
+        better = zq[sel] * (t_count + 1) < (best_key[p] // (t_count + 1)) * (t_count + 1)
+        better |= best_tri[p] < 0
+        p, sel = p[better], sel[better]
+        best_key[p] = key[sel]
+        best_tri[p] = t[sel]
+        best_bary[p] = bary[sel]
+        best_z[p] = z[sel]
+
+    bary_full = np.zeros((n_pix, 3))
+    ok = best_tri >= 0
+    # undo the orientation swap so barycentrics refer to the caller's vertex order
+    tri_perm = perm[best_tri[ok]]
+    bary_full[np.nonzero(ok)[0][:, None], tri_perm] = best_bary[ok]
+    return (best_tri.reshape(height, width), bary_full.reshape(height, width, 3), best_z.reshape(height, width))
+
+
+# --------------------------------------------------------------------------- lighting
+
+def _normalize(v: np.ndarray) -> np.ndarray:
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return v / np.linalg.norm(v, axis=-1, keepdims=True)
+
+
+def _dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    return np.einsum("...i,...i->...", a, b)
+
+
+def _lights(uniforms: dict, lighting_model: str):
+    if lighting_model == "multi_light":
+        count = int(uniforms["num_lights"])
+        return [tuple(np.asarray(uniforms[k][i], np.float64) for k in ("light_position", "Ia", "Id", "Is"))
+                for i in range(count)]
+    return [tuple(np.asarray(uniforms[k], np.float64) for k in ("light_position", "Ia", "Id", "Is"))]
+
+
+def shade(lighting_model: str, uniforms: dict, epos: np.ndarray, enorm: np.ndarray):
+    """The lecture's models per fragment, in eye space (the handouts' formulas).
+
+    Returns (colour (n, 3), label (n,) int): ``label`` numbers the pieces of the
+    piecewise-constant factors (cel bands and the highlight step; 0 for the smooth
+    models) so that jumps between them can be found.
+
+    Blinn-Phong: ``Ka·Ia + max(Kd·(l·n)·Id, 0) + Ks·Is·max(n·h, 0)^s``, h = norm(l + v);
+    Phong: the specular term ``max(r·v, 0)^s`` with r = reflect(-l, n) = 2(n·l)n - l;
+    cel: ``Ka·Ia + Kd·Id·floor(max(l·n, 0)·L)/L + Ks·Is·step(0.5, max(n·h, 0)^s)``;
+    multi_light: the Blinn-Phong sum over i < num_lights, each with its own Ka·Ia[i].
+    The light position is given in world space and moved to eye space by the view matrix.
+    """
+    view = np.asarray(uniforms["view_matrix"], np.float64)
+    ka, kd, ks = (np.asarray(uniforms[k], np.float64)[:3] for k in ("Ka", "Kd", "Ks"))
+    s = float(uniforms["shininess"])
+    n = _normalize(enorm)
+    v = _normalize(-epos)
+    color = np.zeros(epos.shape)
+    label = np.zeros(epos.shape[0], np.int64)
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        for pos, ia, id_, is_ in _lights(uniforms, lighting_model):
+            lpos = view @ pos
+            l = np.broadcast_to(_normalize(lpos[:3]), epos.shape) if pos[3] == 0.0 else _normalize(lpos[:3] - epos)
+            ln = _dot(l, n)
+            if lighting_model == "phong":
+                r = 2.0 * ln[:, None] * n - l
+                lobe = np.power(np.maximum(_dot(r, v), 0.0), s)
+            else:
+                h = _normalize(l + v)
+                lobe = np.power(np.maximum(_dot(n, h), 0.0), s)
+            ambient = ka * ia[:3]
+            if lighting_model == "cel":
+                levels = int(uniforms["cel_levels"])
+                band = np.floor(np.maximum(ln, 0.0) * levels)
+                highlight = (lobe >= 0.5).astype(np.float64)  # step(0.5, x) = x < 0.5 ? 0 : 1
+                color += ambient + (kd * id_[:3]) * (band / levels)[:, None] + (ks * is_[:3]) * highlight[:, None]
+                label = np.nan_to_num(band, nan=-1).astype(np.int64) * 2 + highlight.astype(np.int64)
+            else:
+                diffuse = np.maximum((kd * id_[:3]) * ln[:, None], 0.0)  # max() per channel, as the solution
+                color += ambient + diffuse + (ks * is_[:3]) * lobe[:, None]
+    return color, label
+
+
+# --------------------------------------------------------------------------- edges
+
+def _weld(mesh) -> np.ndarray:
+    """(t, 3) vertex ids where vertices with the same position and normal are one."""
+    key = np.c_[np.round(np.asarray(mesh.positions, np.float64), 5), np.round(np.asarray(mesh.normals, np.float64), 4)]
+    _, inverse = np.unique(key, axis=0, return_inverse=True)
+    return inverse.reshape(-1)[mesh.indices.astype(np.int64)]
+
+
+def discontinuities(triangle: np.ndarray, label: np.ndarray, welded: np.ndarray) -> np.ndarray:
+    """Covered pixels next to a jump that a sub-pixel change of the raster can move.
+
+    A pixel is marked when one of its 8 neighbours is uncovered, shows a triangle that
+    shares no (welded) vertex with its own (an occlusion contour or a crease), or has a
+    different ``label`` (a cel band or highlight boundary). Both sides are marked.
+    """
+    h, w = triangle.shape
+    covered = triangle >= 0
+    verts = np.where(covered[..., None], welded[np.maximum(triangle, 0)], -1)
+    marked = np.zeros((h, w), bool)
+    pad_t = np.pad(triangle, 1, constant_values=-1)
+    pad_v = np.pad(verts, ((1, 1), (1, 1), (0, 0)), constant_values=-2)
+    pad_l = np.pad(label, 1, constant_values=-1)
+    for dy in (-1, 0, 1):
+        for dx in (-1, 0, 1):
+            if dy == 0 and dx == 0:
+                continue
+            nt = pad_t[1 + dy:1 + dy + h, 1 + dx:1 + dx + w]
+            nv = pad_v[1 + dy:1 + dy + h, 1 + dx:1 + dx + w]
+            nl = pad_l[1 + dy:1 + dy + h, 1 + dx:1 + dx + w]
+            shares = (verts[..., :, None] == nv[..., None, :]).any(axis=(2, 3))
+            jump = (nt < 0) | ((nt != triangle) & ~shares) | (nl != label)
+            marked |= jump
+    return marked & covered
+
+
+# --------------------------------------------------------------------------- the entry points
+
+def render(scene: Scene, mesh=None, uniforms: dict | None = None) -> OracleFrame:
+    """Render one scene in float64: colour (h, w, 3) and coverage (h, w), rows top to bottom.
+
+    ``uniforms`` overrides :meth:`Scene.uniforms` (e.g. a jittered projection matrix);
+    ``mesh`` defaults to the scene's mesh.
+    """
+    if mesh is None:
+        from .grading import mesh_for
+
+        mesh = mesh_for(scene)
+    u = scene.uniforms() if uniforms is None else uniforms
+    width, height = scene.resolution
+    clip, eye, enorm = vertex_stage(u, mesh.positions, mesh.normals)
+    idx = mesh.indices.astype(np.int64)
+    attrs = np.concatenate([eye, enorm], axis=1)[idx]  # (t, 3, 6)
+    tri_clip, tri_attrs, order = clip_near(clip[idx], attrs, np.arange(len(idx)))
+    winner, bary, depth = rasterize(tri_clip, width, height, order)
+
+    covered = winner >= 0
+    t = winner[covered]
+    b = bary[covered]
+    inv_w = 1.0 / tri_clip[t, :, 3]
+    pc = b * inv_w
+    pc /= pc.sum(axis=1, keepdims=True)  # perspective-correct weights, eq. 14.9
+    a = (pc[..., None] * tri_attrs[t]).sum(axis=1)
+    rgb, lab = shade(scene.lighting_model, u, a[:, :3], a[:, 3:])
+
+    color = np.empty((height, width, 3))
+    color[:] = np.asarray(scene.background, np.float64)
+    color[covered] = rgb
+    label = np.full((height, width), -1, np.int64)
+    label[covered] = lab
+    triangle = np.full((height, width), -1, np.int64)
+    triangle[covered] = order[t]
+    # GL window rows run bottom to top; images here run top to bottom
+    color, covered, depth, triangle, label = (x[::-1].copy() for x in (color, covered, depth, triangle, label))
+    edges = discontinuities(triangle, label, _weld(mesh))
+    return OracleFrame(color, covered, depth, triangle, edges)
+
+
+@dataclass(frozen=True)
+class Agreement:
+    """How a GL image agrees with the oracle's render of the same scene (units: 1/255)."""
+
+    interior_pixels: int
+    interior_max_diff: float  # worst channel difference over covered interior pixels
+    interior_over: int  # interior pixels beyond the interior tolerance
+    edge_pixels: int
+    edge_failing: int  # edge pixels the shift-tolerant gate rejects
+    coverage_mismatch: int  # pixels covered in one image only
+
+    def passed(self, max_edge_failing_fraction: float = 0.0) -> bool:
+        return self.interior_over == 0 and self.edge_failing <= max_edge_failing_fraction * max(self.edge_pixels, 1)
+
+
+INTERIOR_TOLERANCE = 2.0  # /255: the reference is 8-bit, the oracle exact; rounding alone is 0.5
+EDGE_TOLERANCE = 2.0  # /255, with a 1-pixel shift radius
+
+
+def agreement(image: np.ndarray, coverage: np.ndarray, frame: OracleFrame,
+              interior_tolerance: float = INTERIOR_TOLERANCE, edge_tolerance: float = EDGE_TOLERANCE,
+              shift_radius: int = 1) -> Agreement:
+    """Compare an 8-bit GL image (float in [0, 1]) and its coverage with the oracle's frame.
+
+    Interior pixels (covered in both, coverage eroded by one pixel in both, and not next
+    to a jump the oracle found) must be within ``interior_tolerance``; all other pixels
+    of the object region are judged by :func:`grader.compare.failing_pixels` with
+    ``shift_radius`` (a pixel passes if it lies within the other image's neighbourhood
+    range, widened by ``edge_tolerance``), both ways.
+    """
+    from .compare import failing_pixels, object_region
+
+    oracle = np.clip(np.nan_to_num(frame.color, nan=0.0), 0.0, 1.0)
+    interior = (ndimage.binary_erosion(coverage, _EIGHT) & ndimage.binary_erosion(frame.coverage, _EIGHT)
+                & ~frame.edges)
+    diff = np.abs(np.asarray(image, np.float64) - oracle).max(axis=2) * 255.0
+    region = object_region(coverage, frame.coverage)
+    edge = region & ~interior
+    fail = failing_pixels(np.asarray(image, np.float64), oracle, shift_radius=shift_radius,
+                          tolerance=edge_tolerance / 255.0 + 1e-9) & edge
+    return Agreement(
+        interior_pixels=int(interior.sum()),
+        interior_max_diff=float(diff[interior].max()) if interior.any() else 0.0,
+        interior_over=int((diff[interior] > interior_tolerance + 1e-6).sum()),
+        edge_pixels=int(edge.sum()),
+        edge_failing=int(fail.sum()),
+        coverage_mismatch=int((coverage != frame.coverage).sum()),
+    )

@@ -1,4 +1,11 @@
-"""The terminal view of a result document: a compact table, coloured on a terminal only."""
+"""The terminal view of a result document: a compact table, coloured on a terminal only.
+
+One row per scene (assignment, scene, SSIM, gate, points, verdict) and a total per
+assignment; then the errors as ``error: file:line:column: message`` (file:line:column is the
+form editors and IDEs jump to), the diagnosis of each failed scene, the grand total, and the report's path
+when one was written. Colour only when the stream is a terminal, NO_COLOR is unset
+(https://no-color.org) and TERM is not "dumb". Hidden scenes show only name and outcome.
+"""
 
 from __future__ import annotations
 
@@ -8,62 +15,92 @@ import sys
 _COLOURS = {"pass": "32", "fail": "31", "partial": "33", "dim": "2", "bold": "1"}
 
 
-def _use_colour(stream) -> bool:
-    return hasattr(stream, "isatty") and stream.isatty() and not os.environ.get("NO_COLOR") \
-        and os.environ.get("TERM") != "dumb"
+def use_colour(stream) -> bool:
+    return bool(hasattr(stream, "isatty") and stream.isatty() and not os.environ.get("NO_COLOR")
+                and os.environ.get("TERM") != "dumb")
 
 
-def print_table(document: dict, stream=None) -> None:
+def scene_verdict(scene: dict) -> str:
+    if scene.get("graded", True) is False:
+        return "not graded"
+    if scene["passed"]:
+        return "pass"
+    return "partial" if (scene.get("points") or 0) > 0 else "fail"
+
+
+def _where(d: dict) -> str:
+    parts = [d.get("file") or "?"]
+    if d.get("line"):
+        parts.append(str(d["line"]))
+        if d.get("column"):
+            parts.append(str(d["column"]))
+    return ":".join(parts)
+
+
+def error_lines(assignment: dict) -> list[tuple[str, str]]:
+    """(kind, text) per error and warning, located ones as file:line:column: message."""
+    located = {}
+    for d in assignment.get("diagnostics") or []:
+        plain = f"{d['file']}:{d['line']}" if d.get("line") else d.get("file", "")
+        tag = "" if d.get("severity") == "error" else "warning: "
+        located[f"{plain}: {tag}{d.get('message', '')}"] = d
+    out = []
+    for kind, texts in (("error", assignment.get("errors") or []), ("warning", assignment.get("warnings") or [])):
+        for text in texts:
+            d = located.get(text)
+            if d is not None:
+                out.append((kind, f"{_where(d)}: {d.get('message', '')}"))
+            else:
+                out.append((kind, f"{text}" if text.startswith(assignment["name"]) else f"{assignment['name']}: {text}"))
+    return out
+
+
+def print_table(document: dict, stream=None, report=None) -> None:
     stream = stream or sys.stdout
-    colour = _use_colour(stream)
+    colour = use_colour(stream)
 
     def paint(text, what):
-        return f"\033[{_COLOURS[what]}m{text}\033[0m" if colour else text
+        code = _COLOURS.get(what)
+        return f"\033[{code}m{text}\033[0m" if colour and code else text
 
     rows = [("assignment", "scene", "SSIM", "gate", "points", "verdict")]
     kinds = [None]
-    notes = []
+    errors, notes = [], []  # errors first: a compile error explains every scene below it
     for a in document["assignments"]:
         for s in a["scenes"]:
-            ssim = "-" if s["ssim"] is None else f"{s['ssim']:.4f}"
+            verdict = scene_verdict(s)
+            if s.get("hidden"):  # name and outcome only
+                rows.append((a["name"], s["name"], "", "", "", f"{verdict} (hidden)"))
+                kinds.append(verdict)
+                continue
+            ssim = "-" if s.get("ssim") is None else f"{s['ssim']:.4f}"
             gate = "-" if s.get("failing_fraction") is None else f"{100 * s['failing_fraction']:.2f}%"
-            if s["passed"]:
-                verdict = "pass"
-            elif s["points"] > 0:
-                verdict = "partial"
-            else:
-                verdict = "fail"
             rows.append((a["name"], s["name"], ssim, gate, f"{s['points']:g}/{s['max_points']:g}", verdict))
             kinds.append(verdict)
+            if verdict in ("fail", "partial") and s.get("ssim") is not None and s.get("message"):
+                notes.append((f"{a['name']}/{s['name']}:", "partial", s["message"]))
         rows.append((a["name"], "(total)", "", "", f"{a['score']:g}/{a['max_score']:g}",
                      "PASSED" if a["passed"] else a.get("status", "failed").upper().replace("_", " ")))
         kinds.append("pass" if a["passed"] else "fail")
-        for e in a["errors"]:
-            notes.append((a["name"], "error", e))
-        for w in a["warnings"]:
-            notes.append((a["name"], "warning", w))
-        for s in a["scenes"]:
-            if not s["passed"] and s["ssim"] is not None:
-                notes.append((a["name"], s["name"], s["message"]))
+        errors += [(f"{kind}:", "fail" if kind == "error" else "dim", text) for kind, text in error_lines(a)]
+    notes = errors + notes
     widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]))]
     for row, kind in zip(rows, kinds):
         cells = [c.ljust(w) for c, w in zip(row, widths)]
-        line = "  ".join(cells).rstrip()
         if kind is None:
-            line = paint(line, "bold")
-        elif row[1] == "(total)":
-            line = "  ".join(cells[:-1]) + "  " + paint(cells[-1].rstrip(), kind)
+            line = paint("  ".join(cells).rstrip(), "bold")
         else:
             line = "  ".join(cells[:-1]) + "  " + paint(cells[-1].rstrip(), kind)
         print(line, file=stream)
     if notes:
         print(file=stream)
-    for name, what, text in notes:
-        label = paint(f"{name} {what}:", "fail" if what == "error" else "dim" if what == "warning" else "partial")
-        print(f"{label} {text}", file=stream)
+    for label, what, text in notes:
+        print(f"{paint(label, what)} {text}", file=stream)
     score = sum(a["score"] for a in document["assignments"])
     top = sum(a["max_score"] for a in document["assignments"])
     passed = sum(a["passed"] for a in document["assignments"])
     print(file=stream)
     print(f"total {score:g}/{top:g} points; {passed} of {len(document['assignments'])} assignment(s) passed "
           f"({document.get('renderer') or 'renderer unknown'})", file=stream)
+    if report:
+        print(f"report: {paint(str(report), 'bold')}", file=stream)

@@ -20,6 +20,8 @@ def configure(p):
     p.add_argument("--gradescope", metavar="FILE", help="also write Gradescope's results.json to FILE")
     p.add_argument("--prairielearn", metavar="FILE", help="also write PrairieLearn's results.json (with images)")
     p.add_argument("--junit", metavar="FILE", help="also write JUnit XML (one testsuite per assignment) for CI")
+    p.add_argument("--report", metavar="DIR", help="also write an HTML report: DIR/index.html and the images it "
+                   "shows (your render, the reference, where they differ); open it in any browser")
     p.add_argument("--view", choices=["student", "instructor"], default=None,
                    help="student: hidden scenes show only name and outcome (the default in a student bundle); "
                         "instructor: everything (the default in the course repository)")

@@ -46,6 +46,19 @@ def write_platform_files(args, document: dict, images: dict | None = None) -> No
                 print(f"grader: cannot write {target}: {exc.strerror}", file=sys.stderr)
 
 
+def write_html_report(args, document: dict, images: dict | None = None):
+    """--report DIR: the HTML report (hidden scenes: name and outcome only); its path, or None."""
+    if not getattr(args, "report", None):
+        return None
+    from ..report import ReportError, write_report
+
+    try:
+        return write_report(Path(args.report), document, images, submission=Path(args.path))
+    except ReportError as exc:
+        print(f"grader: {exc}", file=sys.stderr)
+        return None
+
+
 def view_of(args) -> str:
     from ..formats import default_view
 
@@ -61,7 +74,7 @@ def student_view(document: dict) -> dict:
 def run(args) -> int:
     out = sys.stderr if args.json == "-" else sys.stdout
     options = Options()
-    options.keep_images = bool(getattr(args, "prairielearn", None))
+    options.keep_images = bool(getattr(args, "prairielearn", None) or getattr(args, "report", None))
     if args.timeout:
         options.timeout = args.timeout
     path = Path(args.path)
@@ -74,17 +87,24 @@ def run(args) -> int:
         if args.json and path.exists():
             write_json(document, args.json)
         write_platform_files(args, document)
+        if path.exists():
+            report = write_html_report(args, document)
+            if report:
+                print(f"report: {report}", file=sys.stderr)
         return EXIT_UNUSABLE
     document = graded.document
     if graded.unavailable:
         document["errors"] = [graded.unavailable]
     write_platform_files(args, document, graded.images)
+    report = write_html_report(args, document, graded.images)
     if view_of(args) == "student":
         document = student_view(document)
     if graded.unavailable:
         print(f"grader: {graded.unavailable}", file=sys.stderr)
+        if report:
+            print(f"report: {report}", file=sys.stderr)
     else:
-        print_table(document, out)
+        print_table(document, out, report=report)
     if args.json:
         write_json(document, args.json)
     return exit_status(document)

@@ -1,0 +1,330 @@
+"""The report's HTML, built from the result document (pure: no I/O, no GL).
+
+Plain HTML with inline CSS: it opens from disk in any browser, offline, and needs no
+JavaScript. Everything that can come from a student (source lines, messages, file names)
+goes through :func:`esc`; so does everything else, so nothing is trusted by accident.
+"""
+
+from __future__ import annotations
+
+import html
+
+from .panels import BACKGROUND, FAILING, HEAT_STOPS, HEAT_TICKS, NONFINITE, css_rgb
+
+STATUS_WORDS = {"passed": "passed", "failed": "failed", "compile_error": "compile error", "missing": "missing files",
+                "crashed": "crashed", "timed_out": "timed out", "error": "not graded"}
+
+CSS = """
+:root { --pass: #1a7f37; --fail: #cf222e; --part: #9a6700; --muted: #57606a; --line: #d0d7de; }
+* { box-sizing: border-box; }
+body { font: 15px/1.45 system-ui, -apple-system, "Segoe UI", Roboto, Helvetica, Arial, sans-serif;
+       margin: 0 auto; padding: 16px 24px 48px; max-width: 1180px; color: #1f2328; background: #fff; }
+h1 { font-size: 22px; margin: 4px 0; } h2 { font-size: 19px; margin: 0 0 8px; } h3 { font-size: 16px; margin: 0; }
+.meta, .muted { color: var(--muted); font-size: 13px; }
+.badge { display: inline-block; padding: 1px 8px; border-radius: 10px; color: #fff; font-size: 12px;
+         font-weight: 600; text-transform: uppercase; letter-spacing: .03em; vertical-align: 2px; }
+.b-pass { background: var(--pass); } .b-fail { background: var(--fail); } .b-part { background: var(--part); }
+.b-hidden { background: #6e7781; }
+table.summary { border-collapse: collapse; margin: 12px 0 20px; }
+table.summary td, table.summary th { border-bottom: 1px solid var(--line); padding: 5px 10px; text-align: left;
+                                     vertical-align: top; }
+.chip { display: inline-block; margin: 2px 3px 2px 0; padding: 1px 7px; border-radius: 4px; font-size: 13px;
+        text-decoration: none; border: 1px solid; white-space: nowrap; }
+.c-pass { color: var(--pass); border-color: #8dd3a0; background: #f0fbf3; }
+.c-fail { color: #fff; border-color: var(--fail); background: var(--fail); font-weight: 600; }
+.c-part { color: #fff; border-color: var(--part); background: var(--part); }
+section.assignment { border-top: 3px solid var(--line); padding-top: 14px; margin-top: 26px; }
+.errors { border-left: 4px solid var(--fail); background: #fff5f5; padding: 8px 12px; margin: 10px 0; }
+.errors ul, .warnings ul { margin: 4px 0; padding-left: 20px; }
+.warnings { border-left: 4px solid var(--part); background: #fffbeb; padding: 8px 12px; margin: 10px 0; }
+.source { margin: 10px 0 16px; border: 1px solid var(--line); border-radius: 6px; overflow-x: auto; }
+.source .file { background: #f6f8fa; padding: 4px 10px; font-weight: 600; border-bottom: 1px solid var(--line); }
+table.code { border-collapse: collapse; font: 13px/1.4 ui-monospace, "SF Mono", Menlo, Consolas, monospace;
+             width: 100%; }
+table.code td { padding: 0 10px; white-space: pre; }
+table.code td.ln { color: var(--muted); text-align: right; user-select: none; width: 1%; border-right: 1px solid
+                   var(--line); }
+table.code tr.hl td { background: #ffe3e3; } table.code tr.hl td.ln { color: var(--fail); font-weight: 700; }
+table.code tr.note td { color: var(--fail); background: #fff5f5; font-weight: 600; }
+table.code tr.gap td { color: var(--muted); background: #f6f8fa; }
+details.scene { border: 1px solid var(--line); border-radius: 6px; margin: 10px 0; }
+details.scene[open] { padding-bottom: 10px; }
+details.scene.fail { border: 2px solid var(--fail); } details.scene.part { border: 2px solid var(--part); }
+details.scene > summary { cursor: pointer; padding: 8px 12px; list-style-position: inside; }
+details.scene > summary h3 { display: inline; margin-right: 8px; }
+.scene-body { padding: 0 12px; }
+.hidden-scene { border: 1px dashed var(--line); border-radius: 6px; margin: 10px 0; padding: 8px 12px; }
+.diagnosis { font-weight: 600; margin: 6px 0; }
+table.metrics { border-collapse: collapse; margin: 6px 0 10px; font-size: 14px; }
+table.metrics td, table.metrics th { padding: 2px 12px 2px 0; text-align: left; }
+.ok { color: var(--pass); font-weight: 600; } .bad { color: var(--fail); font-weight: 600; }
+.panels { display: flex; flex-wrap: wrap; gap: 10px; }
+figure { margin: 0; } figcaption { font-size: 13px; color: var(--muted); margin-top: 2px; }
+figure img { display: block; max-width: 100%; height: auto; image-rendering: pixelated;
+             border: 1px solid var(--line); background: #888; }
+.legend { display: flex; flex-wrap: wrap; gap: 8px 28px; align-items: flex-start; font-size: 13px; margin-top: 8px; }
+.scale { width: 300px; }
+.scale .bar { height: 12px; border: 1px solid #999; }
+.scale .ticks { display: flex; justify-content: space-between; font-size: 11px; color: var(--muted); }
+.sw { display: inline-block; width: 12px; height: 12px; border: 1px solid #666; vertical-align: -1px;
+      margin-right: 4px; }
+.doc-errors { border: 2px solid var(--fail); background: #fff5f5; padding: 10px 14px; margin: 12px 0; }
+"""
+
+
+def esc(value) -> str:
+    return html.escape("" if value is None else str(value), quote=True)
+
+
+def scene_verdict(scene: dict) -> str:
+    if scene.get("passed"):
+        return "pass"
+    return "part" if (scene.get("points") or 0) > 0 else "fail"
+
+
+def _badge(kind: str, text: str) -> str:
+    return f'<span class="badge b-{kind}">{esc(text)}</span>'
+
+
+def _points(x, y) -> str:
+    return f"{x:g}/{y:g}"
+
+
+def anchor(assignment: str, scene: str | None = None) -> str:
+    # ids are only compared, never parsed: keep them to characters every browser takes in a fragment
+    raw = assignment if scene is None else f"{assignment}--{scene}"
+    return "r-" + "".join(c if c.isalnum() or c in "-_" else "_" for c in raw)
+
+
+def diagnosis(scene: dict) -> str:
+    """The scene's message without the "This scene tests" sentence the report shows on its own."""
+    message = scene.get("message") or ""
+    tests = scene.get("tests") or ""
+    for tail in (f". This scene tests: {tests}", f" This scene tests: {tests}"):
+        if tests and message.endswith(tail):
+            return message[: -len(tail)] + "."
+    return message
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# compile errors with the student's own lines
+
+def excerpt_ranges(lines_wanted, total: int, context: int = 2):
+    """Merged 1-based inclusive ranges of ``context`` lines around each wanted line."""
+    ranges = []
+    for n in sorted(set(lines_wanted)):
+        lo, hi = max(1, n - context), min(total, n + context)
+        if ranges and lo <= ranges[-1][1] + 1:
+            ranges[-1][1] = max(ranges[-1][1], hi)
+        else:
+            ranges.append([lo, hi])
+    return ranges
+
+
+def _caret(line: str, column) -> str:
+    if not column or column < 1 or column > len(line) + 1:
+        return ""
+    # tabs kept, so the caret lines up under the student's own indentation
+    return "".join(c if c == "\t" else " " for c in line[: column - 1]) + "^"
+
+
+def source_block(file: str, source, diagnostics: list, assignment: str) -> str:
+    """One file's excerpt: numbered lines, the diagnosed lines highlighted with their messages."""
+    out = [f'<div class="source"><div class="file">{esc(file)}</div>']
+    if isinstance(source, str) or source is None:  # could not read it again: say why, show the messages
+        why = source or "the file could not be read again"
+        out.append(f'<p class="muted" style="padding:0 10px">{esc(why)}</p></div>')
+        return "".join(out)
+    by_line: dict = {}
+    for d in diagnostics:
+        if d.get("line") and 1 <= d["line"] <= len(source):
+            by_line.setdefault(d["line"], []).append(d)
+    out.append('<table class="code">')
+    hi = len(source)
+    for lo, hi in excerpt_ranges(by_line, len(source)):
+        if lo > 1:
+            out.append(f'<tr class="gap"><td class="ln">&#8942;</td><td></td></tr>')
+        for n in range(lo, hi + 1):
+            text = source[n - 1]
+            if n in by_line:
+                out.append(f'<tr class="hl" id="{anchor(assignment, f"{file}:{n}")}"><td class="ln">{n}</td>'
+                           f'<td><code>{esc(text)}</code></td></tr>')
+                for d in by_line[n]:
+                    caret = _caret(text, d.get("column"))
+                    if caret:
+                        out.append(f'<tr class="note"><td class="ln"></td><td><code>{esc(caret)}</code></td></tr>')
+                    out.append(f'<tr class="note"><td class="ln"></td><td>{esc(d.get("severity", "error"))}: '
+                               f'{esc(d.get("message"))}</td></tr>')
+            else:
+                out.append(f'<tr><td class="ln">{n}</td><td><code>{esc(text)}</code></td></tr>')
+    if hi < len(source):
+        out.append('<tr class="gap"><td class="ln">&#8942;</td><td></td></tr>')
+    out.append("</table></div>")
+    return "".join(out)
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# scenes
+
+def heat_legend() -> str:
+    stops = ", ".join(f"{css_rgb(c)} {100 * k / 8:g}%" for k, c in enumerate(HEAT_STOPS))
+    ticks = "".join(f"<span>{t}</span>" for t in HEAT_TICKS)
+    return (f'<div class="scale"><div>difference at the same pixel, largest channel, in 1/255 (log scale)</div>'
+            f'<div class="bar" style="background: linear-gradient(to right, {stops})"></div>'
+            f'<div class="ticks">{ticks}</div></div>')
+
+
+def marks_legend(thresholds) -> str:
+    tol = ""
+    if thresholds is not None:
+        size = 2 * thresholds.shift_radius + 1
+        tol = (f" (a pixel fails when it lies more than {thresholds.tolerance:g}/255 outside the reference's "
+               f"range over its {size}&times;{size} neighbourhood, so a thin glowing edge in the heat map need not fail)")
+    return (f'<div><span class="sw" style="background:{css_rgb(FAILING)}"></span>rejected by the tolerance gate{tol}'
+            f'<br><span class="sw" style="background:{css_rgb(NONFINITE)}"></span>NaN or Inf in your shader\'s output'
+            f'<br><span class="sw" style="background:{css_rgb(BACKGROUND)}"></span>background (outside both objects)'
+            f'</div>')
+
+
+def _check(ok: bool) -> str:
+    return '<span class="ok">&#10003;</span>' if ok else '<span class="bad">&#10007;</span>'
+
+
+def metrics_table(scene: dict, thresholds, partial, largest) -> str:
+    rows = []
+    ssim, frac, nonfinite = scene.get("ssim"), scene.get("failing_fraction"), scene.get("nonfinite_pixels")
+    if ssim is not None:
+        need = "" if thresholds is None else f"at least {thresholds.min_ssim:g}"
+        ok = thresholds is None or ssim >= thresholds.min_ssim
+        rows.append(("SSIM", f"{ssim:.4f}", need, _check(ok)))
+    if frac is not None:
+        need = ""
+        ok = True
+        if thresholds is not None:
+            need = f"at most {100 * thresholds.max_failing_fraction:.2f} %"
+            ok = frac <= thresholds.max_failing_fraction
+            if partial is not None:
+                need += (f"; up to {100 * partial.max_failing_fraction:.2f} % earns {partial.fraction:.0%} "
+                         f"of the points")
+        rows.append(("pixels rejected by the gate", f"{100 * frac:.2f} %", need, _check(ok)))
+    if nonfinite is not None:
+        rows.append(("NaN/Inf pixels", f"{nonfinite:,}", "none", _check(nonfinite == 0)))
+    if largest is not None:
+        rows.append(("largest difference", f"{largest}/255", "", ""))
+    body = "".join(f"<tr><th>{esc(a)}</th><td>{esc(b)}</td><td class=\"muted\">{esc(c)}</td><td>{d}</td></tr>"
+                   for a, b, c, d in rows)
+    return f'<table class="metrics">{body}</table>' if rows else ""
+
+
+PANEL_CAPTIONS = (("student", "your render"), ("reference", "reference"),
+                  ("difference", "difference (heat map)"), ("gate", "rejected pixels (magenta) on your render"))
+
+
+def scene_block(assignment: str, scene: dict, info: dict) -> str:
+    kind = scene_verdict(scene)
+    verdict = {"pass": "passed", "part": "partial credit", "fail": "failed"}[kind]
+    ident = anchor(assignment, scene["name"])
+    if scene.get("hidden"):  # name and outcome only: no picture, number or sentence that gives it away
+        return (f'<div class="hidden-scene" id="{ident}"><h3 style="display:inline">{esc(scene["name"])}</h3> '
+                f'{_badge(kind, verdict)} <span class="muted">hidden scene: only its outcome is shown</span></div>')
+    files = info.get("files") or {}
+    ssim, frac = scene.get("ssim"), scene.get("failing_fraction")
+    brief = [f"{_points(scene.get('points', 0), scene.get('max_points', 0))} points"]
+    if ssim is not None:
+        brief.append(f"SSIM {ssim:.4f}")
+    if frac is not None:
+        brief.append(f"{100 * frac:.2f} % rejected")
+    if scene.get("nonfinite_pixels"):
+        brief.append(f"{scene['nonfinite_pixels']:,} NaN/Inf")
+    out = [f'<details class="scene {kind}" id="{ident}"{"" if kind == "pass" else " open"}>',
+           f'<summary><h3>{esc(scene["name"])}</h3>{_badge(kind, verdict)} '
+           f'<span class="muted">{esc(" · ".join(brief))}</span></summary><div class="scene-body">']
+    if scene.get("tests"):
+        out.append(f'<p><b>What it tests:</b> {esc(scene["tests"])}</p>')
+    if not scene.get("passed") and diagnosis(scene):
+        out.append(f'<p class="diagnosis">{esc(diagnosis(scene))}</p>')
+    out.append(metrics_table(scene, info.get("thresholds"), info.get("partial"), info.get("largest")))
+    if files:
+        out.append('<div class="panels">')
+        for key, caption in PANEL_CAPTIONS:
+            if key in files:
+                w, h = info["size"]
+                name = esc(files[key])
+                out.append(f'<figure><a href="{name}"><img src="{name}" width="{w}" height="{h}" '
+                           f'alt="{esc(caption)}"></a><figcaption>{esc(caption)}</figcaption></figure>')
+        out.append("</div>")
+        out.append(f'<div class="legend">{heat_legend()}{marks_legend(info.get("thresholds"))}</div>')
+    out.append("</div></details>")
+    return "".join(out)
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# the page
+
+def assignment_block(a: dict, scene_info: dict, sources: dict) -> str:
+    kind = "pass" if a.get("passed") else "fail"
+    status = STATUS_WORDS.get(a.get("status", ""), a.get("status") or ("passed" if a.get("passed") else "failed"))
+    out = [f'<section class="assignment" id="{anchor(a["name"])}"><h2>{esc(a["name"])} {_badge(kind, status)} '
+           f'<span class="muted">{_points(a.get("score", 0), a.get("max_score", 0))} points</span></h2>']
+    errors = a.get("errors") or []
+    if errors:
+        items = "".join(f"<li><code>{esc(e)}</code></li>" for e in errors)
+        out.append(f'<div class="errors"><b>{"Error" if len(errors) == 1 else "Errors"}</b><ul>{items}</ul></div>')
+    located: dict = {}
+    for d in a.get("diagnostics") or []:
+        if d.get("line"):
+            located.setdefault(d["file"], []).append(d)
+    for file, diags in located.items():
+        out.append(source_block(file, sources.get(file), diags, a["name"]))
+    warnings = a.get("warnings") or []
+    if warnings:
+        items = "".join(f"<li><code>{esc(w)}</code></li>" for w in warnings)
+        out.append(f'<div class="warnings"><b>Warnings</b><ul>{items}</ul></div>')
+    for s in a.get("scenes") or []:
+        out.append(scene_block(a["name"], s, scene_info.get((a["name"], s["name"]), {})))
+    out.append("</section>")
+    return "".join(out)
+
+
+def summary_table(document: dict) -> str:
+    rows = []
+    for a in document["assignments"]:
+        kind = "pass" if a.get("passed") else "fail"
+        status = STATUS_WORDS.get(a.get("status", ""), "passed" if a.get("passed") else "failed")
+        chips = "".join(f'<a class="chip c-{scene_verdict(s)}" href="#{anchor(a["name"], s["name"])}">'
+                        f'{"&#10003;" if s.get("passed") else "&#10007;"} {esc(s["name"])}</a>'
+                        for s in a.get("scenes") or [])
+        rows.append(f'<tr><td><a href="#{anchor(a["name"])}">{esc(a["name"])}</a></td><td>{_badge(kind, status)}</td>'
+                    f'<td>{_points(a.get("score", 0), a.get("max_score", 0))}</td><td>{chips}</td></tr>')
+    if not rows:
+        return ""
+    return ('<table class="summary"><tr><th>assignment</th><th>result</th><th>points</th><th>scenes</th></tr>'
+            + "".join(rows) + "</table>")
+
+
+def build_page(document: dict, scene_info: dict, sources: dict, submission: str = "") -> str:
+    """The whole index.html. ``scene_info[(assignment, scene)]``: files, size, thresholds, partial, largest;
+    ``sources[file]``: the file's lines, or a sentence saying why it could not be read."""
+    assignments = document.get("assignments") or []
+    passed = sum(bool(a.get("passed")) for a in assignments)
+    score = sum(a.get("score", 0) for a in assignments)
+    top = sum(a.get("max_score", 0) for a in assignments)
+    headline = (f"{passed} of {len(assignments)} assignment{'s' if len(assignments) != 1 else ''} passed · "
+                f"{score:g}/{top:g} points") if assignments else "nothing was graded"
+    meta = [f"submission: {submission}"] if submission else []
+    meta.append(f"grader {document.get('grader_version', '?')}")
+    if document.get("renderer"):
+        meta.append(f"renderer: {document['renderer']}")
+    parts = ['<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8">',
+             '<meta name="viewport" content="width=device-width, initial-scale=1">',
+             f"<title>Shader report: {esc(headline)}</title><style>{CSS}</style></head><body>",
+             f'<header><h1>Shader report</h1><p class="headline">{esc(headline)}</p>'
+             f'<p class="meta">{esc(" · ".join(meta))}</p></header>']
+    if document.get("errors"):
+        items = "".join(f"<li>{esc(e)}</li>" for e in document["errors"])
+        parts.append(f'<div class="doc-errors"><b>Nothing could be graded</b><ul>{items}</ul></div>')
+    parts.append(summary_table(document))
+    for a in assignments:
+        parts.append(assignment_block(a, scene_info, sources))
+    parts.append("</body></html>\n")
+    return "".join(parts)

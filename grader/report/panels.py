@@ -1,0 +1,72 @@
+"""The report's pictures, computed from a scene's :class:`grader.grading.SceneImages` (pure numpy).
+
+Four panels of the same size per scene: the student's render and the reference as the
+grader compared them (8-bit), the difference as a heat map, and the gate's verdict per
+pixel. The heat map's scale is logarithmic in 1/255 units: its nine colour stops sit at
+0, 1, 3, 7, 15, 31, 63, 127 and 255 (d = 2^k - 1), so a 1-LSB rounding difference is
+already visibly distinct from 0 while a wrong highlight (tens of LSBs) stands out. The
+colours are matplotlib's "inferno" at those stops (perceptually uniform, readable in
+greyscale and by most colour-blind readers; van der Walt & Smith 2015).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+# inferno(k / 8), k = 0..8, sampled from matplotlib 3.x and rounded to 8 bits
+HEAT_STOPS = np.array([[0, 0, 4], [33, 12, 74], [87, 16, 110], [138, 34, 106], [188, 55, 84],
+                       [228, 90, 49], [249, 142, 9], [249, 203, 53], [252, 255, 164]], np.float64)
+HEAT_TICKS = (0, 1, 3, 7, 15, 31, 63, 127, 255)  # difference in 1/255 at each stop
+BACKGROUND = (112, 112, 112)  # outside both objects: neutral grey, not a colour of the scale
+FAILING = (255, 0, 255)  # magenta: the tolerance gate rejected the pixel
+NONFINITE = (0, 230, 64)  # green: NaN or Inf in the student's float output (no heat-map colour is green)
+
+
+def to_u8(image: np.ndarray) -> np.ndarray:
+    """A float image in [0, 1] (already quantised by the grader) as uint8 RGB."""
+    return np.round(np.clip(np.nan_to_num(np.asarray(image, np.float64), nan=0.0), 0.0, 1.0) * 255.0).astype(np.uint8)
+
+
+def difference_units(image: np.ndarray, reference: np.ndarray) -> np.ndarray:
+    """Per pixel, the largest channel difference at the same pixel, in 1/255 units (int, 0..255)."""
+    return np.abs(to_u8(image).astype(np.int16) - to_u8(reference).astype(np.int16)).max(axis=2)
+
+
+def heat_colour(units: np.ndarray) -> np.ndarray:
+    """Map differences in 1/255 units to RGB uint8: linear between the stops at 2^k - 1."""
+    t = np.log2(1.0 + np.clip(np.asarray(units, np.float64), 0, 255))  # 0..8, the stop index
+    k = np.minimum(np.floor(t).astype(int), 7)
+    f = (t - k)[..., None]
+    return np.round(HEAT_STOPS[k] * (1.0 - f) + HEAT_STOPS[k + 1] * f).astype(np.uint8)
+
+
+def heat_map(image, reference, coverage, reference_coverage, nonfinite) -> tuple[np.ndarray, int]:
+    """(RGB uint8 heat map, largest difference in 1/255 over the objects)."""
+    units = difference_units(image, reference)
+    objects = np.logical_or(coverage, reference_coverage)
+    out = heat_colour(units)
+    out[~objects] = BACKGROUND
+    out[nonfinite] = NONFINITE
+    return out, int(units[objects].max()) if objects.any() else 0
+
+
+def gate_panel(image, failing, nonfinite) -> np.ndarray:
+    """The student's render dimmed to grey, rejected pixels magenta, NaN/Inf green on top."""
+    grey = to_u8(image).astype(np.float64) @ np.array([0.299, 0.587, 0.114])  # Rec. 601 luma
+    base = np.round(40.0 + 0.45 * grey).astype(np.uint8)  # dim: marks must outshine any render
+    out = np.repeat(base[..., None], 3, axis=2)
+    out[failing] = FAILING
+    out[nonfinite] = NONFINITE
+    return out
+
+
+def scene_panels(images) -> dict:
+    """name -> RGB uint8 array for one scene's SceneImages, plus the largest difference."""
+    heat, largest = heat_map(images.image, images.reference, images.coverage, images.reference_coverage,
+                             images.nonfinite)
+    return {"student": to_u8(images.image), "reference": to_u8(images.reference), "difference": heat,
+            "gate": gate_panel(images.image, images.failing, images.nonfinite), "largest": largest}
+
+
+def css_rgb(c) -> str:
+    return "rgb({},{},{})".format(*(int(x) for x in c))

@@ -1,0 +1,113 @@
+"""The report's edge: read what the page needs (thresholds, the student's files again), write the folder.
+
+Every file is written atomically (:mod:`grader.atomic`) and ``index.html`` last, so a
+browser, or a rerun after a kill, sees either the old page or the new one with all its
+images in place. PNGs of an earlier report that the new page no longer shows (a scene
+that became hidden, an assignment no longer submitted) are removed afterwards.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+from pathlib import Path, PurePosixPath
+
+from ..atomic import write_text
+from ..images import write_png
+from ..paths import ASSIGNMENTS_DIR
+from ..submission import SHADER_FILES, read_shader
+from .page import build_page
+from .panels import scene_panels
+
+INDEX = "index.html"
+KINDS = ("student", "reference", "difference", "gate")
+_OURS = re.compile(r"^[A-Za-z0-9_-]+\.[A-Za-z0-9_-]+\.(?:%s)\.png$" % "|".join(KINDS))
+
+
+class ReportError(Exception):
+    """The report folder cannot be written (the message names the folder and why)."""
+
+
+def _safe(name: str) -> str:
+    return re.sub(r"[^A-Za-z0-9_-]", "_", name) or "_"
+
+
+def _readable(path: Path) -> None:
+    # atomic writes go through mkstemp (mode 0600); a report is meant to be opened, shared, served
+    mask = os.umask(0)
+    os.umask(mask)
+    os.chmod(path, 0o666 & ~mask)
+
+
+def _scene_rules(name: str, assignments_dir: Path) -> dict:
+    """scene name -> (Thresholds, PartialCredit | None); empty when the YAML cannot be loaded."""
+    from ..scene import load_assignment
+
+    try:
+        assignment = load_assignment(name, Path(assignments_dir))
+    except Exception:  # an unknown or broken assignment still gets its report, without thresholds
+        return {}
+    return {s.name: (s.thresholds, s.partial) for s in assignment.scenes}
+
+
+def read_student_lines(root: Path, file: str):
+    """The lines of a student's shader named as the diagnostics name it (relative to the submission),
+    read again without following links; or a sentence saying why not."""
+    rel = PurePosixPath(file)
+    if rel.is_absolute() or ".." in rel.parts or rel.name not in SHADER_FILES:
+        return f"{file}: not a submission file"
+    label = "".join(f"{p}/" for p in rel.parts[:-1])
+    data, problem = read_shader(Path(root).joinpath(*rel.parts[:-1]), rel.name, label)
+    if data is None:
+        return problem
+    # the same normalisation as grader.glsl.prepare_source, so the line numbers are the diagnostics'
+    text = data.decode("utf-8", errors="replace").replace("\r\n", "\n").replace("\r", "\n")
+    return text.split("\n")
+
+
+def write_report(directory, document: dict, images: dict | None = None, submission=None,
+                 assignments_dir: Path = ASSIGNMENTS_DIR) -> Path:
+    """Write ``directory/index.html`` and its PNGs; return the index's path. Raises ReportError."""
+    directory = Path(directory)
+    images = images or {}
+    try:
+        if directory.exists() and not directory.is_dir():
+            raise ReportError(f"{directory}: exists and is not a folder")
+        directory.mkdir(parents=True, exist_ok=True)
+        scene_info, written = {}, set()
+        for a in document.get("assignments") or []:
+            rules = _scene_rules(a["name"], assignments_dir)
+            for s in a.get("scenes") or []:
+                info = {}
+                if s["name"] in rules:
+                    info["thresholds"], info["partial"] = rules[s["name"]]
+                kept = images.get(a["name"], {}).get(s["name"])
+                if kept is not None and not s.get("hidden"):  # a hidden scene's pictures never leave the grader
+                    panels = scene_panels(kept)
+                    info["largest"] = panels.pop("largest")
+                    info["files"] = {}
+                    for kind in KINDS:
+                        name = f"{_safe(a['name'])}.{_safe(s['name'])}.{kind}.png"
+                        write_png(directory / name, panels[kind])
+                        _readable(directory / name)
+                        info["files"][kind] = name
+                        written.add(name)
+                    h, w = panels["student"].shape[:2]
+                    info["size"] = (w, h)
+                scene_info[(a["name"], s["name"])] = info
+        sources = {}
+        if submission is not None:
+            for a in document.get("assignments") or []:
+                for d in a.get("diagnostics") or []:
+                    if d.get("line") and d.get("file") not in sources:
+                        sources[d["file"]] = read_student_lines(Path(submission), d["file"])
+        page = build_page(document, scene_info, sources, "" if submission is None else str(submission))
+        index = directory / INDEX
+        write_text(index, page)
+        _readable(index)
+        for old in directory.iterdir():
+            if _OURS.match(old.name) and old.name not in written and old.is_file():
+                old.unlink()
+        return index
+    except OSError as exc:
+        raise ReportError(f"cannot write the report in {directory}: {exc.strerror or exc}") from None

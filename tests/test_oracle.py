@@ -1,0 +1,113 @@
+"""The stored GL reference images agree with the independent float64 oracle (grader/oracle.py).
+
+Covered interior pixels must be within 2/255 (8-bit rounding alone is 0.5/255); pixels at
+silhouettes, occlusion contours and cel band edges are judged shift-tolerantly (radius 1,
+2/255). A wrong reference solution, a wrong scene upload or a driver bug fails here before
+it fails a whole class. Figures: docs/accuracy.md, "Reference oracle".
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from grader import oracle
+from grader.images import read_reference_png
+from grader.paths import IMAGES_DIR
+from grader.refstore import ReferenceStore
+from grader.scene import assignment_names, load_assignment
+
+SCENES = [(name, scene.name) for name in assignment_names() for scene in load_assignment(name).scenes]
+_FIGURES: dict = {}
+
+
+def _stored_reference(scene):
+    entry = ReferenceStore().stored_entry(scene)
+    assert entry is not None, (f"{scene.assignment}/{scene.name}: the stored reference is stale (the YAML or the "
+                               f"solution changed); run 'grader reference build'")
+    return read_reference_png(IMAGES_DIR / entry["file"])
+
+
+@pytest.mark.parametrize("assignment,scene_name", SCENES, ids=[f"{a}/{s}" for a, s in SCENES])
+def test_reference_image_agrees_with_the_oracle(assignment, scene_name, record_property):
+    scene = load_assignment(assignment).scene(scene_name)
+    image, coverage = _stored_reference(scene)
+    frame = oracle.render(scene)
+    ag = oracle.agreement(image, coverage, frame)
+    _FIGURES[f"{assignment}/{scene_name}"] = ag
+    record_property("interior_max_diff_255", ag.interior_max_diff)
+    record_property("edge_failing", ag.edge_failing)
+    summary = (f"{assignment}/{scene_name}: interior {ag.interior_pixels} px, worst {ag.interior_max_diff:.2f}/255, "
+               f"{ag.interior_over} over 2/255; edge {ag.edge_pixels} px, {ag.edge_failing} failing; "
+               f"coverage differs at {ag.coverage_mismatch} px")
+    print(summary)
+    # the check means something only if most of the object is judged strictly
+    assert ag.interior_pixels > 2 * ag.edge_pixels, summary
+    assert ag.interior_over == 0, summary
+    assert ag.edge_failing == 0, summary
+    assert ag.coverage_mismatch <= 0.002 * coverage.sum(), summary
+
+
+def test_worst_figures_over_all_scenes():
+    """Printed (pytest -s) so the figures in docs/accuracy.md can be re-measured in one run."""
+    if len(_FIGURES) < len(SCENES):
+        pytest.skip("run with the per-scene tests")
+    worst = max(_FIGURES.items(), key=lambda kv: kv[1].interior_max_diff)
+    most_cov = max(_FIGURES.items(), key=lambda kv: kv[1].coverage_mismatch)
+    print(f"oracle vs GL over {len(_FIGURES)} scenes: worst interior difference {worst[1].interior_max_diff:.2f}/255 "
+          f"({worst[0]}), edge pixels failing {sum(a.edge_failing for a in _FIGURES.values())}, "
+          f"most coverage differences {most_cov[1].coverage_mismatch} px ({most_cov[0]})")
+    assert worst[1].interior_max_diff <= oracle.INTERIOR_TOLERANCE
+
+
+@pytest.mark.parametrize("change", ["shininess", "Kd", "light"])
+def test_the_oracle_check_fails_for_a_wrong_scene(change):
+    """A wrong material or light in what the reference shows must not pass unnoticed."""
+    scene = load_assignment("blinn_phong").scene("rotated_camera")
+    image, coverage = _stored_reference(scene)
+    m = scene.material
+    if change == "shininess":  # 25 % off: SSIM alone scores this 0.992 (NOTES.md)
+        wrong = replace(scene, material=replace(m, shininess=m.shininess * 0.75))
+    elif change == "Kd":
+        wrong = replace(scene, material=replace(m, Kd=tuple(np.array(m.Kd) * [1.0, 0.97, 1.0, 1.0])))
+    else:  # the light left in world space is the same as this light moved
+        li = scene.lights[0]
+        wrong = replace(scene, lights=(replace(li, position=(*np.array(li.position[:3]) + [0.1, 0, 0], 1.0)),))
+    ag = oracle.agreement(image, coverage, oracle.render(wrong))
+    assert ag.interior_over > 100, ag
+    assert not ag.passed()
+
+
+def test_the_oracle_check_fails_for_a_shifted_raster():
+    """One whole pixel of raster shift is not a sub-pixel driver difference: the edges fail."""
+    scene = load_assignment("blinn_phong").scene("smooth_cube")
+    image, coverage = _stored_reference(scene)
+    u = scene.uniforms()
+    p = u["projection_matrix"].copy()
+    p[0, 2] -= 2 * 2.0 / scene.resolution[0]  # two pixels to the right, in NDC
+    u["projection_matrix"] = p
+    ag = oracle.agreement(image, coverage, oracle.render(scene, uniforms=u))
+    assert ag.edge_failing > 50 and not ag.passed(), ag
+
+
+def test_rasterizer_conventions_on_a_known_triangle():
+    """Pixel centres at +0.5, shared edges drawn once, depth test keeps the nearer triangle."""
+    # two triangles sharing the diagonal of a 4x4 square exactly covering pixels 0..3
+    w = 1.0
+    quad = np.array([[[-1, -1, 0, w], [1, -1, 0, w], [1, 1, 0, w]],
+                     [[-1, -1, 0, w], [1, 1, 0, w], [-1, 1, 0, w]]], float)
+    winner, bary, depth = oracle.rasterize(quad, 4, 4)
+    assert (winner >= 0).all()  # every pixel centre is inside exactly one of them
+    counts = np.bincount(winner.ravel(), minlength=2)
+    assert counts.sum() == 16 and counts.min() >= 4
+    assert np.allclose(bary.sum(axis=2), 1.0)
+    # a nearer triangle drawn later wins, a farther one drawn later loses
+    near = quad[:1].copy()
+    near[..., 2] = -0.5
+    far = quad[:1].copy()
+    far[..., 2] = 0.5
+    winner, _, depth = oracle.rasterize(np.concatenate([quad[:1], near, far]), 4, 4)
+    assert set(np.unique(winner)) <= {-1, 1}
+    assert np.isclose(depth[winner == 1], 0.25).all()

@@ -1,0 +1,79 @@
+"""The stress verb's work: read the submission at the edge, run the job in a worker, print findings."""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+from ..atomic import write_text
+from ..paths import ASSIGNMENTS_DIR
+from ..runner import explain_failure
+from ..sandbox import Worker
+from ..scene import SceneError, assignment_names
+from ..submission import SubmissionError, locate, read_sources
+
+EXIT_CLEAN, EXIT_FINDINGS, EXIT_UNUSABLE = 0, 1, 2
+DEFAULT_TIMEOUT_S = 120.0  # six scenes x ~40 renders; about 5 s measured (docs/security.md)
+
+
+def stress_folder(path: Path, assignment: str, timeout: float = DEFAULT_TIMEOUT_S, worker: Worker | None = None,
+                  assignments_dir: Path = ASSIGNMENTS_DIR) -> dict:
+    """The findings document for one assignment of a submission; ``errors`` set when nothing ran."""
+    doc = {"assignment": assignment, "findings": [], "errors": [], "warnings": [], "scenes": [], "renderer": ""}
+    try:
+        entries = locate(Path(path), assignment_names(assignments_dir), assignment)
+    except (SubmissionError, SceneError) as exc:
+        doc["errors"].append(str(exc))
+        return doc
+    sources = read_sources(entries[0])
+    if sources.problems:
+        doc["errors"] += sources.problems
+        return doc
+    own = worker is None
+    worker = worker or Worker()
+    try:
+        result = worker.call("grader.stress.jobs.stress", timeout=timeout, assignment=assignment, sources=sources,
+                             assignments_dir=assignments_dir)
+    finally:
+        if own:
+            worker.close()
+    if result.status == "ok":
+        doc.update(result.value)
+        doc["seconds"] = round(result.seconds, 3)
+    elif result.status == "unavailable":
+        doc["errors"].append(result.detail)
+    else:
+        doc["errors"].append(explain_failure(result, assignment)[1])
+    return doc
+
+
+def exit_status(doc: dict) -> int:
+    if not doc["scenes"]:
+        return EXIT_UNUSABLE
+    return EXIT_FINDINGS if doc["findings"] else EXIT_CLEAN
+
+
+def print_findings(doc: dict, out) -> None:
+    for f in doc["findings"]:
+        print(f"{f['scene']}: {f['kind']}: {f['message']}", file=out)
+    for e in doc["errors"]:
+        print(f"error: {e}", file=out)
+    n = len(doc["findings"])
+    if doc["scenes"]:
+        print(f"{n} finding{'s' if n != 1 else ''} in {len(doc['scenes'])} adversarial scenes "
+              f"({doc['renderer']})", file=out)
+
+
+def run(args) -> int:
+    out = sys.stderr if args.json == "-" else sys.stdout
+    doc = stress_folder(Path(args.path), args.assignment, args.timeout or DEFAULT_TIMEOUT_S)
+    print_findings(doc, out)
+    if args.json:
+        text = json.dumps(doc, indent=2) + "\n"
+        if args.json == "-":
+            sys.stdout.write(text)
+            sys.stdout.flush()
+        else:
+            write_text(Path(args.json), text)
+    return exit_status(doc)

@@ -99,7 +99,7 @@ class Renderer:
         self.renderer = f"{info['GL_RENDERER']} / OpenGL {info['GL_VERSION']}"
         self.max_samples = int(self.ctx.max_samples)
         self._meshes: dict[str, tuple] = {}  # mesh key -> (buffers, index buffer, count)
-        self._framebuffers: dict[tuple, tuple] = {}  # (w, h, samples) -> fbo(s)
+        self._framebuffers: dict[tuple, tuple] = {}  # (w, h, samples, colour dtype) -> fbo(s)
         self._vaos: dict[tuple, object] = {}
 
     # -- programs ---------------------------------------------------------------------
@@ -136,17 +136,17 @@ class Renderer:
             self._meshes[key] = (buffers, ctx.buffer(mesh.indices.tobytes()), mesh.indices.size)
         return self._meshes[key]
 
-    def _framebuffer(self, width: int, height: int, samples: int):
-        key = (width, height, samples)
+    def _framebuffer(self, width: int, height: int, samples: int, color_dtype: str = "f4"):
+        key = (width, height, samples, color_dtype)
         if key not in self._framebuffers:
             ctx = self.ctx
             size = (width, height)
-            single = ctx.framebuffer(color_attachments=[ctx.renderbuffer(size, 4, dtype="f4")],
+            single = ctx.framebuffer(color_attachments=[ctx.renderbuffer(size, 4, dtype=color_dtype)],
                                      depth_attachment=ctx.depth_renderbuffer(size))
             multi = None
             if samples:
                 s = min(samples, self.max_samples)
-                multi = ctx.framebuffer(color_attachments=[ctx.renderbuffer(size, 4, samples=s, dtype="f4")],
+                multi = ctx.framebuffer(color_attachments=[ctx.renderbuffer(size, 4, samples=s, dtype=color_dtype)],
                                         depth_attachment=ctx.depth_renderbuffer(size, samples=s))
             self._framebuffers[key] = (single, multi)
         return self._framebuffers[key]
@@ -177,10 +177,12 @@ class Renderer:
             prog[name].write(data.tobytes())
 
     def render(self, program: Program, mesh_key: str, mesh: Mesh, uniforms: dict, resolution, msaa: int = 0,
-               background=(0.0, 0.0, 0.0)) -> Frame:
+               background=(0.0, 0.0, 0.0), color_dtype: str = "f4") -> Frame:
+        """Draw one scene; ``color_dtype`` "f2" renders into a half-float target (what some
+        drivers give), read back as float32 either way (grader/robustness.py)."""
         ctx = self.ctx
         width, height = resolution
-        single, multi = self._framebuffer(width, height, msaa)
+        single, multi = self._framebuffer(width, height, msaa, color_dtype)
         target = multi or single
         buffers, index_buffer, count = self._mesh_buffers(mesh_key, mesh)
         vao_key = (id(program.gl_program), mesh_key)

@@ -16,6 +16,7 @@ from . import __version__
 VERBS = {
     "check": "grader.check",
     "reference": "grader.reference",
+    "stress": "grader.stress",
 }
 
 EXIT_USAGE = 2

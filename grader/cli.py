@@ -16,6 +16,8 @@ from . import __version__
 VERBS = {
     "check": "grader.check",
     "reference": "grader.reference",
+    "grade": "grader.grade",
+    "export": "grader.export",
     "stress": "grader.stress",
 }
 

@@ -1,0 +1,459 @@
+"""The grade verb's work: list the class, skip what is unchanged, grade the rest in workers, write the gradebook.
+
+Crash safety comes from the layout, not from bookkeeping: each student's result is one file
+(DIR/<id>/result.json) written atomically (grader/atomic.py) after that student is graded,
+and grades.csv is regenerated from those files (atomically) at the end of every run. A run
+killed at any moment leaves each result either absent or complete, so a rerun grades the
+absent ones and rewrites the gradebook: no row can be lost or doubled. Whether a stored
+result is current is decided by ``content_hash``, a hash of the student's files, the
+assignments' data and the options, stored in the result itself.
+
+The parent creates no GL context: each of the ``--jobs`` threads drives its own
+:class:`grader.sandbox.Worker` (a spawn'd child), reused across students and recycled after
+``DEFAULT_RECYCLE_AFTER`` jobs.
+"""
+
+from __future__ import annotations
+
+import csv
+import hashlib
+import io
+import json
+import os
+import queue
+import re
+import shutil
+import stat
+import sys
+import threading
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+from .. import __version__
+from ..archive import ArchiveError, extract, is_archive
+from ..atomic import write_text
+from ..runner import Options, grade_folder, new_document
+from ..scene import SceneError, assignment_names, load_assignment
+from ..submission import SubmissionError
+
+EXIT_COMPLETE, EXIT_INCOMPLETE, EXIT_UNUSABLE = 0, 1, 2
+RESULT = "result.json"
+GRADEBOOK = "grades.csv"
+UNPACKED = ".submissions"  # archives are unpacked here, one folder per archive content hash
+HASH_FILE_LIMIT = 1 << 20  # files larger than this are hashed by size and mtime (never a real shader)
+HASH_ENTRY_LIMIT = 5000  # entries per student folder that take part in the hash
+# the student's status in grades.csv: the first of these any assignment has, else passed
+SEVERITY = ("crashed", "timed_out", "error", "compile_error", "missing", "failed")
+SUMMARY = (("passed", "passed"), ("failed", "failed"), ("compile_error", "compile error"), ("crashed", "crashed"),
+           ("timed_out", "timed out"), ("missing", "missing files"), ("error", "grader error"),
+           ("unusable", "unusable folder"), ("not_graded", "not graded"))
+
+
+class BatchError(Exception):
+    """Nothing can be graded (exit status 2)."""
+
+
+# --- naming and hashing -----------------------------------------------------------------------------------
+
+_UNSAFE = re.compile(r"[^A-Za-z0-9._@+-]")
+
+
+def display_id(raw: str) -> str:
+    """The folder name as text (an undecodable byte becomes U+FFFD)."""
+    return raw.encode("utf-8", "surrogateescape").decode("utf-8", "replace")
+
+
+def safe_id(raw: str) -> str:
+    """A file name for a student id: [A-Za-z0-9._@+-] only, no leading dot or dash, at most 100 characters.
+    An id that had to change gets a short hash of the original, so two ids never share a folder."""
+    safe = _UNSAFE.sub("_", raw).lstrip(".-")[:100]
+    if safe != raw or not safe:
+        digest = hashlib.sha256(raw.encode("utf-8", "surrogateescape")).hexdigest()[:8]
+        safe = f"{safe or 'student'}-{digest}"
+    return safe
+
+
+def _hash_file(h, path: Path, st: os.stat_result) -> None:
+    if st.st_size > HASH_FILE_LIMIT:
+        h.update(f"big:{st.st_size}:{st.st_mtime_ns}".encode())
+        return
+    flags = os.O_RDONLY | getattr(os, "O_NOFOLLOW", 0) | getattr(os, "O_NONBLOCK", 0)
+    try:
+        fd = os.open(path, flags)
+    except OSError as exc:
+        h.update(f"unreadable:{exc.errno}".encode())
+        return
+    with os.fdopen(fd, "rb") as f:
+        h.update(f.read(HASH_FILE_LIMIT + 1))
+
+
+def student_hash(path: Path) -> str:
+    """A hash of what a student submitted: names, kinds and contents, never following a link."""
+    h = hashlib.sha256()
+    entries = 0
+
+    def visit(p: Path, rel: str) -> None:
+        nonlocal entries
+        entries += 1
+        if entries > HASH_ENTRY_LIMIT:
+            return
+        try:
+            st = os.lstat(p)
+        except OSError as exc:
+            h.update(f"{rel}\0gone:{exc.errno}\0".encode("utf-8", "surrogateescape"))
+            return
+        kind = stat.S_IFMT(st.st_mode)
+        h.update(f"{rel}\0{kind}\0".encode("utf-8", "surrogateescape"))
+        if stat.S_ISLNK(st.st_mode):
+            h.update(os.readlink(p).encode("utf-8", "surrogateescape"))
+        elif stat.S_ISREG(st.st_mode):
+            _hash_file(h, p, st)
+        elif stat.S_ISDIR(st.st_mode):
+            try:
+                names = sorted(os.listdir(p))
+            except OSError:
+                names = []
+            for name in names:
+                visit(p / name, f"{rel}/{name}")
+        h.update(b"\1")
+
+    visit(path, ".")
+    return h.hexdigest()
+
+
+def data_hash(options: Options, only: str | None) -> str:
+    """What else decides a grade: the grader version, the assignments (YAML, models), the reference
+    images and manifest, the solutions, and the options (timeout, --assignment)."""
+    h = hashlib.sha256(f"{__version__}\0{options.timeout!r}\0{only or ''}\0".encode())
+    for root in (options.assignments_dir, options.images_dir, options.solutions_dir):
+        root = Path(root)
+        if not root.is_dir():
+            h.update(f"absent:{root.name}".encode())
+            continue
+        for path in sorted(p for p in root.rglob("*") if p.is_file()):
+            if path.suffix == ".md":  # handouts are generated from the YAML; they decide nothing
+                continue
+            h.update(str(path.relative_to(root)).encode() + b"\0")
+            h.update(path.read_bytes())
+    return h.hexdigest()
+
+
+# --- the class --------------------------------------------------------------------------------------------
+
+@dataclass
+class Student:
+    raw: str  # the folder name as found
+    id: str  # display form (grades.csv, result.json)
+    safe: str  # folder name under --out
+    path: Path
+    content_hash: str = ""
+
+
+def _unpack(archive: Path, out: Path) -> Path:
+    """Unpack (once per archive content) into DIR/.submissions/<hash>/ and return the class folder in it."""
+    digest = hashlib.sha256()
+    with open(archive, "rb") as f:
+        for chunk in iter(lambda: f.read(1 << 20), b""):
+            digest.update(chunk)
+    base = out / UNPACKED
+    base.mkdir(parents=True, exist_ok=True)
+    for stale in base.glob(".tmp-*"):  # a run killed while unpacking
+        shutil.rmtree(stale, ignore_errors=True)
+    final = base / digest.hexdigest()[:20]
+    if not final.is_dir():
+        tmp = base / f".tmp-{os.getpid()}"
+        extract(archive, tmp)
+        os.replace(tmp, final)
+    return class_root(final)
+
+
+def class_root(folder: Path) -> Path:
+    """A zip of the class folder holds that folder (or __MACOSX beside it): descend into it, unless its
+    own children are assignment folders (then it is a class of one student)."""
+    known = set(assignment_names())
+    children = [c for c in folder.iterdir() if not c.name.startswith(".") and c.name != "__MACOSX"]
+    if len(children) == 1 and children[0].is_dir() and not children[0].is_symlink():
+        inner = children[0]
+        if not any(c.name in known for c in inner.iterdir()):
+            return inner
+    return folder
+
+
+def list_students(root: Path, out: Path) -> list[Student]:
+    """Every entry of the class folder is a student (names starting with '.' are skipped), a file or a
+    link included: those become graded failure rows."""
+    students, seen = [], set()
+    out_resolved = out.resolve()
+    for entry in sorted(os.listdir(root)):
+        path = root / entry
+        if entry.startswith(".") or entry == "__MACOSX":
+            continue
+        if not path.is_symlink() and path.resolve() == out_resolved:
+            continue
+        safe = safe_id(entry)
+        if safe.lower() in seen:  # case-insensitive file systems
+            safe = f"{safe}-{hashlib.sha256(entry.encode('utf-8', 'surrogateescape')).hexdigest()[:8]}"
+        seen.add(safe.lower())
+        students.append(Student(entry, display_id(entry), safe, path))
+    return students
+
+
+def read_result(out: Path, student: Student) -> dict | None:
+    try:
+        doc = json.loads((out / student.safe / RESULT).read_text())
+    except (OSError, ValueError):
+        return None
+    return doc if isinstance(doc, dict) and isinstance(doc.get("assignments"), list) else None
+
+
+def student_status(doc: dict | None) -> str:
+    if doc is None:
+        return "not_graded"
+    if not doc["assignments"]:
+        return "unusable"
+    statuses = {a.get("status") or ("passed" if a.get("passed") else "failed") for a in doc["assignments"]}
+    for status in SEVERITY:
+        if status in statuses:
+            return status
+    return "passed"
+
+
+# --- the gradebook ----------------------------------------------------------------------------------------
+
+def _cell(text: str) -> str:
+    """A spreadsheet runs a cell starting with = + - @ as a formula (CSV injection): quote it."""
+    return "'" + text if text[:1] in ("=", "+", "-", "@", "\t", "\r") else text
+
+
+def _number(x: float) -> str:
+    return f"{round(float(x), 6):g}"
+
+
+def gradebook(students: list[Student], results: dict, columns: list[str]) -> str:
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(["student", *columns, "total", "status"])
+    for st in students:
+        doc = results.get(st.safe)
+        scores = {a["name"]: a["score"] for a in (doc or {}).get("assignments", [])}
+        w.writerow([_cell(st.id), *[_number(scores[c]) if c in scores else "" for c in columns],
+                    _number(sum(scores.values())), student_status(doc)])
+    return buf.getvalue()
+
+
+# --- progress ---------------------------------------------------------------------------------------------
+
+def _duration(seconds: float) -> str:
+    seconds = int(round(seconds))
+    if seconds >= 3600:
+        return f"{seconds // 3600}h{seconds % 3600 // 60:02d}m"
+    return f"{seconds // 60}m{seconds % 60:02d}s" if seconds >= 60 else f"{seconds}s"
+
+
+class Progress:
+    """A bar with counts and ETA on a terminal; one plain line per student otherwise (logs, CI)."""
+
+    def __init__(self, total: int, kept: int, stream=None):
+        self.stream = stream or sys.stderr
+        self.tty = hasattr(self.stream, "isatty") and self.stream.isatty() and os.environ.get("TERM") != "dumb"
+        self.total, self.kept, self.done = total, kept, 0
+        self.start = time.monotonic()
+        self.lock = threading.Lock()
+
+    def line(self, last: str = "") -> str:
+        elapsed = time.monotonic() - self.start
+        left = self.total - self.done
+        eta = f"ETA {_duration(elapsed / self.done * left)}" if self.done else "ETA -"
+        rate = f"{elapsed / self.done:.1f} s/student" if self.done else ""
+        width = 24
+        filled = int(width * self.done / self.total) if self.total else width
+        bar = "#" * filled + "-" * (width - filled)
+        kept = f", {self.kept} unchanged" if self.kept else ""
+        return f"[{bar}] {self.done}/{self.total} graded{kept}  {rate}  {eta}  {last}".rstrip()
+
+    def step(self, student: Student, status: str, seconds: float) -> None:
+        with self.lock:
+            self.done += 1
+            if self.tty:
+                text = self.line(f"{student.id[:30]}: {status}")
+                self.stream.write("\r\033[K" + text[: shutil.get_terminal_size((100, 20)).columns - 1])
+            else:
+                self.stream.write(f"grade: {self.done}/{self.total} {student.id}: {status} ({seconds:.1f} s)\n")
+            self.stream.flush()
+
+    def finish(self) -> None:
+        if self.tty and self.total:
+            self.stream.write("\n")
+            self.stream.flush()
+
+
+# --- grading ----------------------------------------------------------------------------------------------
+
+class _Abort(Exception):
+    pass
+
+
+def grade_one(student: Student, only: str | None, options: Options, worker) -> tuple[dict | None, str]:
+    """(document, problem): the document to store, or None with why the student could not be graded now."""
+    try:
+        graded = grade_folder(student.path, only, options, worker=worker)
+    except SubmissionError as exc:
+        document = new_document()
+        document["errors"] = [str(exc).replace(str(student.path), student.id)]
+        return document, ""
+    except RuntimeError as exc:  # the worker did not start: retry on the next run
+        return None, str(exc)
+    if graded.unavailable:
+        raise _Abort(graded.unavailable)
+    return graded.document, ""
+
+
+def run(args) -> int:
+    try:
+        return _run(args)
+    except BatchError as exc:
+        print(f"grader: {exc}", file=sys.stderr)
+        return EXIT_UNUSABLE
+
+
+def _lock(out: Path):
+    """One run per --out at a time: two would grade the same students twice (harmless, but slow)."""
+    import fcntl
+
+    f = open(out / ".lock", "w")
+    try:
+        fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except OSError:
+        f.close()
+        raise BatchError(f"{out}: another 'grader grade' is writing there") from None
+    return f
+
+
+def _run(args) -> int:
+    options = Options()
+    if args.timeout:
+        options.timeout = args.timeout
+    jobs = max(1, int(args.jobs or 1))
+    known = assignment_names(options.assignments_dir)
+    if args.assignment and args.assignment not in known:
+        raise BatchError(f"unknown assignment {args.assignment!r} (one of: {', '.join(known)})")
+    columns = [args.assignment] if args.assignment else known
+    try:
+        for name in columns:  # a broken YAML stops the batch before anything is graded
+            load_assignment(name, options.assignments_dir)
+    except SceneError as exc:
+        raise BatchError(str(exc)) from None
+    source, out = Path(args.submissions), Path(args.out)
+    if not source.exists():
+        raise BatchError(f"{source}: no such folder or archive")
+    if out.exists() and not out.is_dir():
+        raise BatchError(f"{out}: exists and is not a folder")
+    out.mkdir(parents=True, exist_ok=True)
+    lock = _lock(out)
+    try:
+        if source.is_file():
+            if not is_archive(source):
+                raise BatchError(f"{source}: not a folder or a .zip / .tar.gz archive")
+            try:
+                root = _unpack(source, out)
+            except ArchiveError as exc:
+                raise BatchError(str(exc)) from None
+        elif source.is_dir():
+            root = source
+        else:
+            raise BatchError(f"{source}: not a folder or an archive")
+        return _grade_class(root, out, args.assignment, columns, options, jobs, args.force)
+    finally:
+        lock.close()
+
+
+def _grade_class(root: Path, out: Path, only, columns, options: Options, jobs: int, force: bool) -> int:
+    started = time.monotonic()
+    students = list_students(root, out)
+    shared = data_hash(options, only)
+    results, todo = {}, []
+    for st in students:
+        st.content_hash = hashlib.sha256(f"{shared}:{student_hash(st.path)}".encode()).hexdigest()
+        doc = None if force else read_result(out, st)
+        if doc is not None and doc.get("content_hash") == st.content_hash and doc.get("student") == st.id:
+            results[st.safe] = doc
+        else:
+            todo.append(st)
+    progress = Progress(len(todo), len(students) - len(todo))
+    problems: dict[str, str] = {}
+    abort: list[str] = []
+    work: queue.Queue = queue.Queue()
+    for st in todo:
+        work.put(st)
+    lock = threading.Lock()
+
+    def drive() -> None:
+        from ..sandbox import Worker
+
+        worker = Worker()
+        try:
+            while not abort:
+                try:
+                    st = work.get_nowait()
+                except queue.Empty:
+                    return
+                t0 = time.monotonic()
+                try:
+                    doc, problem = grade_one(st, only, options, worker)
+                except _Abort as exc:
+                    abort.append(str(exc))
+                    return
+                except Exception as exc:  # a grader bug must not stop the class: record, retry next run
+                    doc, problem = None, f"internal grader error: {type(exc).__name__}: {exc}"
+                if doc is not None:
+                    doc["student"] = st.id
+                    doc["content_hash"] = st.content_hash
+                    write_text(out / st.safe / RESULT, json.dumps(doc, indent=2) + "\n")
+                with lock:
+                    if doc is not None:
+                        results[st.safe] = doc
+                    else:
+                        problems[st.id] = problem
+                progress.step(st, student_status(doc), time.monotonic() - t0)
+        finally:
+            worker.close()
+
+    threads = [threading.Thread(target=drive, name=f"grade-{i}", daemon=True) for i in range(min(jobs, len(todo)))]
+    interrupted = False
+    try:
+        for t in threads:
+            t.start()
+        for t in threads:
+            while t.is_alive():
+                t.join(0.2)
+    except KeyboardInterrupt:  # workers die with us (PR_SET_PDEATHSIG); results so far are kept
+        interrupted = True
+        abort.append("interrupted")
+    progress.finish()
+    write_text(out / GRADEBOOK, gradebook(students, results, columns))
+    if interrupted:
+        print(f"interrupted: {len(results)} of {len(students)} results kept; run the same command again to finish",
+              file=sys.stderr)
+        return 130
+    if abort:
+        print(f"grader: {abort[0]}", file=sys.stderr)
+        return EXIT_UNUSABLE
+    print(summary(students, results, len(todo), time.monotonic() - started, jobs))
+    for sid, problem in sorted(problems.items()):
+        print(f"  not graded: {sid}: {problem} (run again to retry)")
+    print(f"gradebook: {out / GRADEBOOK}")
+    return EXIT_INCOMPLETE if problems else EXIT_COMPLETE
+
+
+def summary(students, results: dict, graded: int, seconds: float, jobs: int) -> str:
+    counts: dict[str, int] = {}
+    for st in students:
+        status = student_status(results.get(st.safe))
+        counts[status] = counts.get(status, 0) + 1
+    parts = [f"{counts.get(k, 0)} {label}" for k, label in SUMMARY
+             if counts.get(k, 0) or k in ("passed", "failed", "compile_error", "crashed", "timed_out")]
+    kept = len(students) - graded
+    rate = f", {seconds / graded:.2f} s per student with --jobs {jobs}" if graded else ""
+    return (f"{len(students)} students: {', '.join(parts)}\n"
+            f"graded {graded}, kept {kept} unchanged, in {seconds:.1f} s{rate}")

@@ -49,7 +49,32 @@ def object_region(coverage_a: np.ndarray, coverage_b: np.ndarray, margin: int = 
     union = np.logical_or(coverage_a, coverage_b)
     if margin <= 0 or not union.any():
         return union
-    return ndimage.binary_dilation(union, structure=np.ones((3, 3), bool), iterations=margin)
+    # margin 3x3 dilations equal one (2m+1)^2 box dilation (outside counts as False): done
+    # on the padded bounding box only, with shifted maxima (10x faster than binary_dilation)
+    rows, cols = _bbox(union, margin)
+    out = np.zeros_like(union)
+    out[rows, cols] = _box_filter(union[rows, cols], margin, np.maximum)
+    return out
+
+
+def _box_filter(a: np.ndarray, radius: int, op) -> np.ndarray:
+    """Running min or max (``op``) over a (2r+1)^2 window of the first two axes.
+
+    Separable and exact. The window is clipped at the image border, which for min/max
+    equals ndimage's ``mode="nearest"`` (a replicated edge value is already in the
+    window) and, for max over booleans, padding with False. Shifted element-wise extrema
+    over whole arrays cost a few passes over memory, where ndimage.minimum_filter walks
+    each line in C through a double buffer (measured 2.6 ms against 0.3 ms at 212x212x3).
+    """
+    out = a.copy()
+    for axis in (0, 1):
+        src = out.copy() if radius else out
+        lo, hi = [slice(None)] * a.ndim, [slice(None)] * a.ndim
+        for k in range(1, radius + 1):
+            lo[axis], hi[axis] = slice(k, None), slice(None, -k)
+            op(out[tuple(lo)], src[tuple(hi)], out=out[tuple(lo)])  # neighbour k before
+            op(out[tuple(hi)], src[tuple(lo)], out=out[tuple(hi)])  # neighbour k after
+    return out
 
 
 def _bbox(mask: np.ndarray, pad: int):
@@ -79,16 +104,42 @@ def ssim_map(image: np.ndarray, reference: np.ndarray, *, data_range: float) -> 
     if not data_range or data_range <= 0:
         raise ValueError("data_range must be given and positive")
 
-    def blur(a):
-        return ndimage.gaussian_filter(a, sigma=(SSIM_SIGMA, SSIM_SIGMA, 0), truncate=SSIM_TRUNCATE, mode="reflect")
+    # one filter call over the five moment images stacked: all channels at once, float32
+    mx, my, xx, yy, xy = _blur(np.stack([x, y, x * x, y * y, x * y]))
+    return _ssim_from_moments(mx, my, xx - mx * mx, yy - my * my, xy - mx * my, data_range)
 
-    mx, my = blur(x), blur(y)
-    vx = blur(x * x) - mx * mx
-    vy = blur(y * y) - my * my
-    cxy = blur(x * y) - mx * my
+
+def _blur(a: np.ndarray) -> np.ndarray:
+    """scikit-image's SSIM window over the two image axes of a (..., h, w, c) stack."""
+    sigma = (0,) * (a.ndim - 3) + (SSIM_SIGMA, SSIM_SIGMA, 0)
+    return ndimage.gaussian_filter(a, sigma=sigma, truncate=SSIM_TRUNCATE, mode="reflect")
+
+
+def _ssim_from_moments(mx, my, vx, vy, cxy, data_range: float) -> np.ndarray:
     c1, c2 = (SSIM_K1 * data_range) ** 2, (SSIM_K2 * data_range) ** 2
     s = ((2 * mx * my + c1) * (2 * cxy + c2)) / ((mx * mx + my * my + c1) * (vx + vy + c2))
-    return s.mean(axis=2)
+    return (s[..., 0] + s[..., 1] + s[..., 2]) / np.float32(3.0)
+
+
+@dataclass(frozen=True)
+class ReferenceStats:
+    """A reference image's windowed mean and mean square, computed once over the full frame.
+
+    A grading worker compares many renders with the same reference: keeping two of the
+    five filtered moments saves 2 of 5 filter passes per comparison. At
+    every pixel of a compared region the window lies inside the padded bounding box (or
+    reflects at the image border exactly as the full-frame filter does), so the cropped
+    full-frame values equal the ones filtered on the crop.
+    """
+
+    mean: np.ndarray  # (h, w, 3) float32
+    mean_square: np.ndarray
+
+
+def reference_stats(reference: np.ndarray) -> ReferenceStats:
+    y = _check_image("reference", reference).astype(np.float32, copy=False)
+    my, yy = _blur(np.stack([y, y * y]))
+    return ReferenceStats(my, yy)
 
 
 def structural_similarity(image: np.ndarray, reference: np.ndarray, region: np.ndarray | None = None, *,
@@ -117,12 +168,12 @@ def failing_pixels(image: np.ndarray, reference: np.ndarray, *, shift_radius: in
     """
     a = _check_image("image", image)
     b = _check_image("reference", reference)
-    size = (2 * shift_radius + 1, 2 * shift_radius + 1, 1)
 
     def outside(x, y):
-        lo = ndimage.minimum_filter(y, size=size, mode="nearest") - tolerance
-        hi = ndimage.maximum_filter(y, size=size, mode="nearest") + tolerance
-        return ((x < lo) | (x > hi)).any(axis=2)
+        lo = _box_filter(y, shift_radius, np.minimum) - tolerance
+        hi = _box_filter(y, shift_radius, np.maximum) + tolerance
+        out = (x < lo) | (x > hi)
+        return out[..., 0] | out[..., 1] | out[..., 2]  # 4x faster than .any(axis=2) on bools
 
     return outside(a, b) | outside(b, a)
 
@@ -140,22 +191,38 @@ class Comparison:
 
 
 def compare(image: np.ndarray, coverage: np.ndarray, reference: np.ndarray, reference_coverage: np.ndarray,
-            thresholds: Thresholds) -> Comparison:
-    """Score one render against its reference and decide pass/fail by the scene's rule."""
+            thresholds: Thresholds, stats: ReferenceStats | None = None) -> Comparison:
+    """Score one render against its reference and decide pass/fail by the scene's rule.
+
+    ``stats`` (from :func:`reference_stats` of the same reference) skips refiltering the
+    reference; the result is the same to float32 rounding.
+    """
     region = object_region(coverage, reference_coverage)
-    n = int(region.sum())
+    n = int(np.count_nonzero(region))
     if n == 0:
         # neither image shows the object: nothing to compare, identical by definition
         empty = np.zeros_like(region)
         return Comparison(1.0, 0.0, 0, 0, True, "", empty, region)
     rows, cols = _bbox(region, max(_SSIM_PAD, thresholds.shift_radius))
     a, b, r = image[rows, cols], reference[rows, cols], region[rows, cols]
+    if np.array_equal(a, b):
+        # identical crops: every window is identical, so SSIM is exactly 1 and no pixel
+        # fails (what the filters would compute, bit for bit); a re-graded solution or a
+        # student whose render matches exactly skips the filters
+        empty = np.zeros_like(region)
+        return Comparison(1.0, 0.0, 0, n, True, "", empty, region)
     fail = np.zeros_like(region)
     fail[rows, cols] = failing_pixels(a, b, shift_radius=thresholds.shift_radius,
                                       tolerance=thresholds.tolerance / 255.0) & r
-    count = int(fail.sum())
+    count = int(np.count_nonzero(fail))
     fraction = count / n
-    s = ssim_map(a, b, data_range=1.0)
+    if stats is None:
+        s = ssim_map(a, b, data_range=1.0)
+    else:
+        x, y = a.astype(np.float32, copy=False), b.astype(np.float32, copy=False)
+        mx, xx, xy = _blur(np.stack([x, x * x, x * y]))
+        my, yy = stats.mean[rows, cols], stats.mean_square[rows, cols]
+        s = _ssim_from_moments(mx, my, xx - mx * mx, yy - my * my, xy - mx * my, 1.0)
     score = float(np.clip(s[r].mean(), -1.0, 1.0))
     reasons = []
     if fraction > thresholds.max_failing_fraction:

@@ -236,7 +236,7 @@ def scene_block(assignment: str, scene: dict, info: dict) -> str:
         brief.append(f"{100 * frac:.2f} % rejected")
     if scene.get("nonfinite_pixels"):
         brief.append(f"{scene['nonfinite_pixels']:,} NaN/Inf")
-    out = [f'<details class="scene {kind}" id="{ident}"{"" if kind == "pass" else " open"}>',
+    out = [f'<details class="scene {kind}" id="{ident}"{" open" if kind != "pass" and ssim is not None else ""}>',
            f'<summary><h3>{esc(scene["name"])}</h3>{_badge(kind, verdict)} '
            f'<span class="muted">{esc(" · ".join(brief))}</span></summary><div class="scene-body">']
     if scene.get("tests"):

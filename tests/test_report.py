@@ -1,0 +1,244 @@
+"""The HTML report (grader check --report DIR) and the terminal view, on real renders.
+
+Every submission is graded through the session's one worker (tests/conftest.py) with
+``keep_images=True``, exactly as ``grader check --report`` does; the report is then
+written and read back: files, pixels, escaping, the highlighted compile-error line.
+"""
+
+from __future__ import annotations
+
+import io
+import re
+from html.parser import HTMLParser
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from conftest import run_cli, solution
+
+from grader import runner
+from grader.report import INDEX, ReportError, write_report
+from grader.report.panels import FAILING, HEAT_STOPS, NONFINITE, heat_colour
+from grader.terminal import print_table
+
+HOSTILE = "</pre><script>alert('owned')</script><img src=x onerror=alert(1)>&amp;"
+
+
+class _Page(HTMLParser):
+    """Collects what the checks look at: img sources, script tags, highlighted rows."""
+
+    def __init__(self):
+        super().__init__()
+        self.images, self.scripts, self.rows, self._row = [], 0, [], None
+
+    def handle_starttag(self, tag, attrs):
+        a = dict(attrs)
+        if tag == "img":
+            self.images.append(a.get("src"))
+        if tag == "script":
+            self.scripts += 1
+        if tag == "tr":
+            self._row = {"class": a.get("class") or "", "cells": []}
+            self.rows.append(self._row)
+        if tag == "td" and self._row is not None:
+            self._row["cells"].append("")
+
+    def handle_data(self, data):
+        if self._row is not None and self._row["cells"]:
+            self._row["cells"][-1] += data
+
+
+def parse(index: Path) -> _Page:
+    p = _Page()
+    p.feed(index.read_text(encoding="utf-8"))
+    return p
+
+
+def graded(worker, path: Path, only=None):
+    return runner.grade_folder(path, only, runner.Options(keep_images=True), worker=worker)
+
+
+def report(tmp_path, worker, submission, only=None):
+    g = graded(worker, submission, only)
+    index = write_report(tmp_path / "report", g.document, g.images, submission=submission)
+    return g, index
+
+
+def assert_images_exist(index: Path):
+    page = parse(index)
+    assert page.images, "the report shows no image"
+    sizes = set()
+    for src in page.images:
+        assert "/" not in src and not src.startswith(("http", "data:")), src  # beside index.html, offline
+        with Image.open(index.parent / src) as im:
+            im.load()
+            sizes.add(im.size)
+    return page, sizes
+
+
+def test_passing_submission_report(tmp_path, worker, write_submission):
+    sub = write_submission({"blinn_phong": solution("blinn_phong")})
+    g, index = report(tmp_path, worker, sub)
+    doc = g.document["assignments"][0]
+    assert doc["passed"]
+    page, sizes = assert_images_exist(index)
+    assert sizes == {(256, 256)}  # the three panels (and the gate's) at the same size
+    html = index.read_text()
+    assert page.scripts == 0
+    shown = [s for s in doc["scenes"] if not s["hidden"]]
+    assert len(page.images) == 4 * len(shown)
+    assert "1 of 1 assignment passed" in html
+
+
+def test_failing_submission_marks_the_rejected_pixels(tmp_path, worker, write_submission):
+    vert, frag = solution("blinn_phong")
+    frag = frag.replace("vec4 lpos = view_matrix * light_position;", "vec4 lpos = light_position;")
+    sub = write_submission({"blinn_phong": (vert, frag)})
+    g, index = report(tmp_path, worker, sub)
+    scene = next(s for s in g.document["assignments"][0]["scenes"] if s["name"] == "rotated_camera")
+    assert not scene["passed"] and scene["failing_fraction"] > 0.05
+    kept = g.images["blinn_phong"]["rotated_camera"]
+    gate = np.asarray(Image.open(index.parent / "blinn_phong.rotated_camera.gate.png").convert("RGB"))
+    magenta = (gate == FAILING).all(axis=2)
+    assert magenta.sum() == kept.failing.sum() > 0  # exactly the gate's pixels, in their own colour
+    assert not magenta[~kept.failing].any()
+    # the heat map: the same pixel's largest channel difference, on the legend's scale
+    heat = np.asarray(Image.open(index.parent / "blinn_phong.rotated_camera.difference.png").convert("RGB"))
+    units = np.abs(np.round(kept.image * 255).astype(int) - np.round(kept.reference * 255).astype(int)).max(axis=2)
+    objects = kept.coverage | kept.reference_coverage
+    assert np.array_equal(heat[objects], heat_colour(units)[objects])
+    html = index.read_text()
+    assert 'id="r-blinn_phong--rotated_camera" open' in html  # a failed scene is unfolded
+    assert f"{scene['ssim']:.4f}" in html and "at least 0.9" in html  # value and threshold
+    assert f"{100 * scene['failing_fraction']:.2f} %" in html and "at most 1.00 %" in html
+    assert scene["tests"] in html
+    assert "0 1 3 7 15 31 63 127 255".replace(" ", "</span><span>") in html  # the legend's ticks in 1/255
+
+
+def test_hidden_scenes_leak_nothing(tmp_path, worker, write_submission):
+    vert, frag = solution("blinn_phong")
+    frag = frag.replace("normalize(enorm)", "enorm")
+    sub = write_submission({"blinn_phong": (vert, frag)})
+    # a stale image of the hidden scene from an earlier, careless run must disappear too
+    (tmp_path / "report").mkdir()
+    stale = tmp_path / "report" / "blinn_phong.hidden_second_light_position.student.png"
+    stale.write_bytes(b"old")
+    g, index = report(tmp_path, worker, sub)
+    hidden = [s for s in g.document["assignments"][0]["scenes"] if s["hidden"]]
+    assert hidden
+    html = index.read_text()
+    for s in hidden:
+        assert s["name"] in html
+        assert s["tests"] not in html
+        assert not any(s["name"] in p.name for p in index.parent.iterdir())
+        block = html[html.index(f'id="r-blinn_phong--{s["name"]}"'):]
+        block = block[: block.index("</div>")]
+        assert "SSIM" not in block and "<img" not in block
+        assert ("passed" if s["passed"] else "failed") in block
+    assert not stale.exists()
+
+
+def test_compile_error_shows_the_line_and_escapes_the_source(tmp_path, worker, write_submission):
+    vert, frag = solution("phong")
+    lines = frag.split("\n")
+    at = next(i for i, line in enumerate(lines) if line.startswith("void main"))
+    lines[at:at] = [f"// {HOSTILE}", "float broken() { return undefined_thing; }"]
+    sub = write_submission({"phong": (vert, "\n".join(lines))})
+    g, index = report(tmp_path, worker, sub)
+    doc = g.document["assignments"][0]
+    assert doc["status"] == "compile_error"
+    want = at + 2  # 1-based line of broken()
+    assert any(d["line"] == want for d in doc["diagnostics"])
+    html = index.read_text()
+    page = parse(index)
+    assert page.scripts == 0 and page.images == []  # nothing the student wrote became markup
+    assert "<script>" not in html and "onerror=alert" not in html.replace("onerror=alert(1)&gt;", "")
+    assert "&lt;/pre&gt;&lt;script&gt;" in html and "&amp;amp;" in html
+    hl = [r for r in page.rows if "hl" in r["class"].split()]
+    assert [r["cells"][0] for r in hl] == [str(want)]  # the student's own line number
+    assert hl[0]["cells"][1] == "float broken() { return undefined_thing; }"
+    assert [str(want - 1), f"// {HOSTILE}"] in [r["cells"] for r in page.rows]  # shown as text, verbatim
+    assert "undeclared" in html
+
+
+def test_crashed_submission_still_gets_a_report(tmp_path, worker, write_submission):
+    vert, frag = solution("blinn_phong")
+    # a 100,000-term expression segfaults Mesa's compiler (../shared/NOTES.md)
+    frag = frag.replace("void main()", "float big(float x) { return " + "+".join(["x"] * 100_000) + "; }\nvoid main()")
+    sub = write_submission({"blinn_phong": (vert, frag)})
+    g, index = report(tmp_path, worker, sub)
+    doc = g.document["assignments"][0]
+    assert doc["status"] == "crashed"
+    html = index.read_text()
+    assert "crashed" in html and "SIGSEGV" in html
+    assert parse(index).images == []
+
+
+def test_report_folder_that_is_a_file(tmp_path):
+    target = tmp_path / "taken"
+    target.write_text("x")
+    with pytest.raises(ReportError, match="not a folder"):
+        write_report(target, runner.new_document())
+
+
+def test_cli_report_for_unusable_and_failing_submissions(tmp_path, write_submission):
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    r = run_cli("check", empty, "--report", tmp_path / "r1")
+    assert r.returncode == 2
+    assert "no assignment folders found" in (tmp_path / "r1" / INDEX).read_text()
+    assert f"report: {tmp_path / 'r1' / INDEX}" in r.stderr
+    r = run_cli("check", tmp_path / "nowhere", "--report", tmp_path / "r2")
+    assert r.returncode == 2 and not (tmp_path / "r2").exists()  # no PATH, no report
+
+    vert, frag = solution("cel")
+    sub = write_submission({"cel": (vert, frag.replace("normalize(enorm)", "enorm"))})
+    r = run_cli("check", sub, "--report", tmp_path / "r3", env={"NO_COLOR": "1", "PATH": "/usr/bin:/bin"})
+    assert r.returncode == 1, r.stderr
+    assert r.stdout.rstrip().splitlines()[-1] == f"report: {tmp_path / 'r3' / INDEX}"
+    assert "\033[" not in r.stdout
+    assert_images_exist(tmp_path / "r3" / INDEX)
+
+
+class _Tty(io.StringIO):
+    def isatty(self):
+        return True
+
+
+def _doc():
+    scene = {"name": "s", "passed": False, "ssim": 0.5, "points": 0.0, "max_points": 1.0, "message": "too dark",
+             "failing_fraction": 0.2, "hidden": False}
+    hidden = dict(scene, name="secret", ssim=0.123456, message="secret message", hidden=True)
+    return {"renderer": "r", "assignments": [{
+        "name": "phong", "passed": False, "status": "compile_error", "score": 0.0, "max_score": 2.0,
+        "errors": ["phong/shader.frag:7: `x' undeclared"], "warnings": [],
+        "diagnostics": [{"file": "phong/shader.frag", "line": 7, "column": 3, "severity": "error",
+                         "message": "`x' undeclared"}], "scenes": [scene, hidden]}]}
+
+
+def test_terminal_view(monkeypatch):
+    monkeypatch.delenv("NO_COLOR", raising=False)
+    monkeypatch.setenv("TERM", "xterm")
+    out = _Tty()
+    print_table(_doc(), out, report=Path("/x/index.html"))
+    text = out.getvalue()
+    assert "\033[31m" in text  # colour on a terminal
+    assert "phong/shader.frag:7:3: `x' undeclared" in text  # file:line:column
+    assert "0.1235" not in text and "secret message" not in text  # hidden: name and outcome only
+    assert re.search(r"secret\s+fail \(hidden\)", re.sub(r"\033\[\d+m", "", text))
+    assert text.rstrip().endswith("/x/index.html\033[0m")
+    monkeypatch.setenv("NO_COLOR", "1")
+    out = _Tty()
+    print_table(_doc(), out)
+    assert "\033[" not in out.getvalue() and "report:" not in out.getvalue()
+    plain = io.StringIO()
+    monkeypatch.delenv("NO_COLOR")
+    print_table(_doc(), plain)
+    assert "\033[" not in plain.getvalue()  # not a terminal: plain text
+
+
+def test_heat_scale_hits_its_stops():
+    assert np.array_equal(heat_colour(np.array([0, 1, 3, 255])), HEAT_STOPS[[0, 1, 2, 8]].astype(np.uint8))
+    assert tuple(NONFINITE) not in {tuple(c) for c in heat_colour(np.arange(256))}

@@ -19,6 +19,7 @@ VERBS = {
     "grade": "grader.grade",
     "export": "grader.export",
     "stress": "grader.stress",
+    "calibrate": "grader.calibrate",
 }
 
 EXIT_USAGE = 2

@@ -1,0 +1,30 @@
+"""``grader calibrate``: render the mistake corpus and show the margin each threshold sits in."""
+
+HELP = "render the mistake corpus and print, per scene, the margin between correct variants and mistakes"
+DESCRIPTION = """\
+Grade every case of tests/corpus/<assignment>/ (correct variants and known mistakes)
+against the reference images and print, per scene and per metric (SSIM and the
+tolerance gate's failing-pixel fraction), the worst correct variant against the
+best-scoring mistake: the margin each threshold must sit inside.
+
+Flags a scene that catches no mistake another scene does not already catch, and a
+mistake no scene catches (the fix is a scene that shows it, not a looser threshold).
+With --write-mistakes, stores the renders of the hinted mistakes under
+reference/mistakes/ for the diagnosis the grader adds to a failing scene's message.
+
+exit status: 0 every correct variant passes every scene and every mistake is caught,
+1 otherwise, 2 the corpus or an assignment could not be read."""
+
+
+def configure(p):
+    p.add_argument("--assignment", metavar="NAME", help="only this assignment")
+    p.add_argument("--json", metavar="FILE", help="write the measurements and margins to FILE ('-': stdout)")
+    p.add_argument("--corpus", metavar="DIR", default=None, help="the corpus folder (default tests/corpus)")
+    p.add_argument("--write-mistakes", action="store_true",
+                   help="store the hinted mistakes' renders under reference/mistakes/ (for the diagnosis)")
+
+
+def run(args):
+    from .command import run as _run
+
+    return _run(args)

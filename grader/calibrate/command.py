@@ -1,0 +1,133 @@
+"""The calibrate verb's work: grade the corpus through a worker, print the margins, store mistake renders."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import shutil
+import sys
+from pathlib import Path
+
+from ..atomic import write_text
+from ..grading import Sources
+from ..images import write_png
+from ..paths import REFERENCE_DIR
+from ..sandbox import Worker
+from ..scene import SceneError, assignment_names, load_assignment
+from .corpus import CORPUS_DIR, CorpusError, load_corpus
+from .margins import analyse
+
+MISTAKES_DIR = REFERENCE_DIR / "mistakes"
+MANIFEST = "manifest.json"
+
+
+def _pct(x):
+    return "   -  " if x is None else f"{100 * x:5.2f}%"
+
+
+def _ssim(x):
+    return "  -   " if x is None else f"{x:.4f}"
+
+
+def print_report(r: dict, out=sys.stdout) -> None:
+    m = r["margin"]
+    print(f"\n{r['assignment']}: {len(r['mistakes'])} mistakes, {len(r['correct_variants'])} correct variants",
+          file=out)
+    print(f"  {'scene':34} {'limit':>6} | {'worst correct':>21} | {'closest caught mistake':>38} | "
+          f"{'best-scoring mistake':>38} | caught unique", file=out)
+    for s in r["scenes"]:
+        cw, cc, mb = s["correct_worst"], s["closest_caught"], s["mistake_best"]
+        name = s["name"] + (" (hidden)" if s["hidden"] else "")
+        print(f"  {name:34} {_pct(s['thresholds']['max_failing_fraction'])} | "
+              f"{_pct(cw['failing_fraction'][0])} SSIM {_ssim(cw['ssim'][0])} | "
+              f"{_pct(cc['failing_fraction'][0])} {str(cc['failing_fraction'][1] or '-'):31.31} | "
+              f"{_pct(mb['failing_fraction'][0])} {str(mb['failing_fraction'][1] or '-'):31.31} | "
+              f"{len(s['caught']):6} {len(s['unique']):6}", file=out)
+    ff, ss = m["failing_fraction"], m["ssim"]
+    print(f"  margin, failing fraction: worst correct {_pct(ff['worst_correct'])} <= limit {_pct(ff['threshold'])}"
+          f" < weakest mistake at its strongest scene {_pct(ff['weakest_mistake'])} "
+          f"({ff['weakest_mistake_case']} in {ff['weakest_mistake_scene']})", file=out)
+    print(f"  margin, SSIM: worst correct {_ssim(ss['worst_correct'])} >= floor {_ssim(ss['threshold'])}; "
+          f"best mistake's lowest SSIM {_ssim(ss['best_mistake'])} ({ss['best_mistake_case']})", file=out)
+    for s in r["scenes"]:
+        if s["redundant"]:
+            print(f"  REDUNDANT scene {s['name']}: catches no mistake another scene does not already catch"
+                  + (" (hidden: a repeat by design)" if s["hidden"] else ""), file=out)
+    for name in r["uncaught"]:
+        print(f"  UNCAUGHT mistake {name}: passes every scene; add or change a scene that shows it", file=out)
+    for name, scene in r["correct_failures"]:
+        print(f"  CORRECT VARIANT FAILS {name} in {scene}", file=out)
+    for name in r["not_graded"]:
+        print(f"  NOT GRADED {name}: did not build or crashed", file=out)
+
+
+def write_mistakes(assignment, cases, results: dict, renderer: str, root: Path = MISTAKES_DIR) -> int:
+    """Store the renders of the hinted mistakes in the scenes they fail, with a manifest entry each."""
+    manifest_path = root / MANIFEST
+    manifest = json.loads(manifest_path.read_text()) if manifest_path.is_file() else {"assignments": {}}
+    shutil.rmtree(root / assignment.name, ignore_errors=True)
+    entries, count = {}, 0
+    for case in cases:
+        if case.correct or not case.hint:
+            continue
+        res = results[case.name]
+        scenes = {}
+        for scene in assignment.scenes:
+            if res["scenes"][scene.name]["passed"]:
+                continue  # looks like the reference there: it could never be the clearly best match
+            rel = f"{assignment.name}/{case.name}/{scene.name}.png"
+            write_png(root / rel, res["images"][scene.name])
+            scenes[scene.name] = {"file": rel, "scene_hash": scene.render_hash}
+            count += 1
+        entries[case.name] = {"hint": case.hint, "family": case.family, "description": case.description,
+                              "shader_hash": hashlib.sha256(case.vertex + case.fragment).hexdigest(),
+                              "scenes": scenes}
+    manifest["renderer"] = renderer
+    manifest.setdefault("assignments", {})[assignment.name] = entries
+    manifest["assignments"] = dict(sorted(manifest["assignments"].items()))
+    write_text(manifest_path, json.dumps(manifest, indent=2) + "\n")
+    return count
+
+
+def run(args) -> int:
+    corpus_dir = Path(args.corpus) if args.corpus else CORPUS_DIR
+    try:
+        names = [args.assignment] if args.assignment else assignment_names()
+        assignments = [load_assignment(n) for n in names]
+        corpora = {a.name: load_corpus(a.name, corpus_dir) for a in assignments}
+    except (SceneError, CorpusError) as exc:
+        print(f"grader: {exc}", file=sys.stderr)
+        return 2
+    out = sys.stderr if args.json == "-" else sys.stdout
+    reports, renderer = [], ""
+    with Worker() as worker:
+        for a in assignments:
+            cases = corpora[a.name]
+            keep = [c.name for c in cases if args.write_mistakes and not c.correct and c.hint]
+            jobs = [(c.name, Sources(c.vertex, c.fragment)) for c in cases]
+            result = worker.call("grader.calibrate.jobs.score_cases", timeout=600, assignment=a.name,
+                                 cases=jobs, keep_images=keep)
+            if result.status != "ok":
+                print(f"grader: calibrating {a.name} failed: {result.status} {result.detail}", file=sys.stderr)
+                return 2
+            value = result.value
+            renderer = value["renderer"]
+            if value["stale"]:
+                print(f"grader: note: stale reference images rendered afresh: {', '.join(value['stale'])}",
+                      file=out)
+            report = analyse(a, cases, value["cases"])
+            report["renderer"] = renderer
+            report["cases"] = {n: {k: v for k, v in c.items() if k != "images"} for n, c in value["cases"].items()}
+            print_report(report, out)
+            if args.write_mistakes:
+                n = write_mistakes(a, cases, value["cases"], renderer)
+                print(f"  wrote {n} mistake renders under reference/mistakes/{a.name}/", file=out)
+            reports.append(report)
+    print(f"\nrenderer: {renderer}", file=out)
+    if args.json:
+        text = json.dumps({"renderer": renderer, "assignments": reports}, indent=2) + "\n"
+        if args.json == "-":
+            sys.stdout.write(text)
+        else:
+            write_text(Path(args.json), text)
+    return 0 if all(r["ok"] for r in reports) else 1

@@ -1,0 +1,88 @@
+"""The mistake corpus on disk: tests/corpus/<assignment>/<case>/{shader.vert, shader.frag, case.yaml}.
+
+``case.yaml`` holds ``description`` (one line), ``expect`` (pass | fail) and, for a mistake,
+``family`` (model | space | normalisation | light_kind | material | quantisation |
+accumulation) and optionally ``hint``: the sentence the diagnosis may add to a failing
+scene's message when a student's render matches this mistake (grader/diagnosis.py).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from ..paths import HOME
+from ..scene import SceneError, _Checker, load_yaml, text
+
+CORPUS_DIR = HOME / "tests" / "corpus"
+FAMILIES = ("model", "space", "normalisation", "light_kind", "material", "quantisation", "accumulation")
+EXPECT = ("pass", "fail")
+
+
+class CorpusError(ValueError):
+    """A corpus case that cannot be read; the message names the file (and line)."""
+
+
+@dataclass(frozen=True)
+class Case:
+    assignment: str
+    name: str
+    description: str
+    expect: str  # pass | fail
+    family: str | None
+    hint: str | None
+    vertex: bytes
+    fragment: bytes
+    path: Path
+
+    @property
+    def correct(self) -> bool:
+        return self.expect == "pass"
+
+
+def _choice(options):
+    def read(c, v, where, line):
+        if v not in options:
+            c.fail(where, line, f"expected one of {', '.join(options)}, got {v!r}")
+        return v
+    return read
+
+
+def load_case(folder: Path, assignment: str) -> Case:
+    meta = folder / "case.yaml"
+    if not meta.is_file():
+        raise CorpusError(f"{meta}: missing (every case needs description and expect)")
+    try:
+        doc = load_yaml(meta)
+        c = _Checker(meta)
+        if not isinstance(doc, dict):
+            raise SceneError(f"{meta}:1: expected a mapping")
+        c.no_unknown(doc, {"description", "expect", "family", "hint"}, "")
+        description = c.get(doc, "description", "", text)
+        expect = c.get(doc, "expect", "", _choice(EXPECT))
+        family = c.get(doc, "family", "", _choice(FAMILIES), None)
+        hint = c.get(doc, "hint", "", text, None)
+        if expect == "fail" and family is None:
+            c.fail("family", doc.line, "a mistake (expect: fail) names its family")
+        if expect == "pass" and (family or hint):
+            c.fail("family", doc.line, "a correct variant (expect: pass) has no family or hint")
+    except SceneError as exc:
+        raise CorpusError(str(exc)) from None
+    sources = []
+    for name in ("shader.vert", "shader.frag"):
+        try:
+            sources.append((folder / name).read_bytes())
+        except OSError as exc:
+            raise CorpusError(f"{folder / name}: cannot read ({exc.strerror or exc})") from None
+    return Case(assignment, folder.name, description, expect, family, hint, sources[0], sources[1], folder)
+
+
+def load_corpus(assignment: str, root: Path = CORPUS_DIR) -> list[Case]:
+    """Every case of one assignment, sorted by name; CorpusError when the folder is absent or a case is bad."""
+    folder = Path(root) / assignment
+    if not folder.is_dir():
+        raise CorpusError(f"{folder}: no corpus for assignment {assignment!r}")
+    cases = [load_case(d, assignment) for d in sorted(folder.iterdir()) if d.is_dir()]
+    if not cases:
+        raise CorpusError(f"{folder}: no cases")
+    return cases

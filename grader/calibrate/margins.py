@@ -1,0 +1,92 @@
+"""The margins, from the per-scene numbers of every corpus case (pure: no GL, no files).
+
+A scene *catches* a mistake when the mistake fails that scene's rule (gate or SSIM floor).
+Per scene and metric the margin is the worst correct variant against the best-scoring
+mistake; per assignment, a threshold sits inside the margin when every correct variant
+passes every scene and every mistake fails at least one.
+"""
+
+from __future__ import annotations
+
+
+def _pick(items, key, best):
+    """(value, case) of the min/max of key over items [(case, metrics)], or (None, None)."""
+    items = [(m[key], c) for c, m in items if m.get(key) is not None]
+    if not items:
+        return None, None
+    return (min if best == "min" else max)(items)
+
+
+def analyse(assignment, cases, results: dict) -> dict:
+    """``cases``: corpus Cases; ``results``: score_cases()'s ``cases`` value. Returns a JSON-able report."""
+    correct = [c for c in cases if c.correct]
+    mistakes = [c for c in cases if not c.correct]
+    scenes_out, caught_by = [], {c.name: [] for c in mistakes}
+    broken = [c.name for c in cases if results[c.name]["status"] not in ("passed", "failed")]
+    for scene in assignment.scenes:
+        def metrics(group):
+            return [(c.name, results[c.name]["scenes"][scene.name]) for c in group
+                    if results[c.name]["status"] in ("passed", "failed")]
+
+        cm, mm = metrics(correct), metrics(mistakes)
+        caught = [name for name, m in mm if not m["passed"]]
+        for name in caught:
+            caught_by[name].append(scene.name)
+        closest = [(n, m) for n, m in mm if not m["passed"]]
+        t = scene.thresholds
+        scenes_out.append({
+            "name": scene.name, "hidden": scene.hidden,
+            "thresholds": {"max_failing_fraction": t.max_failing_fraction, "min_ssim": t.min_ssim,
+                           "tolerance": t.tolerance, "shift_radius": t.shift_radius},
+            "correct_worst": {"failing_fraction": _pick(cm, "failing_fraction", "max"),
+                              "ssim": _pick(cm, "ssim", "min")},
+            "mistake_best": {"failing_fraction": _pick(mm, "failing_fraction", "min"),
+                             "ssim": _pick(mm, "ssim", "max")},
+            "closest_caught": {"failing_fraction": _pick(closest, "failing_fraction", "min"),
+                               "ssim": _pick(closest, "ssim", "max")},
+            "correct_failures": [n for n, m in cm if not m["passed"]],
+            "caught": caught,
+        })
+    for s in scenes_out:
+        others = set().union(*[set(o["caught"]) for o in scenes_out if o is not s])
+        s["unique"] = sorted(set(s["caught"]) - others)
+        s["redundant"] = not s["unique"]
+    mistakes_out = []
+    for c in mistakes:
+        per = results[c.name]["scenes"]
+        strongest = max(per, key=lambda n: per[n]["failing_fraction"] or 0.0) if per else None
+        mistakes_out.append({"name": c.name, "family": c.family, "description": c.description,
+                             "caught_by": caught_by[c.name], "status": results[c.name]["status"],
+                             "strongest_scene": strongest,
+                             "failing_fraction": per[strongest]["failing_fraction"] if strongest else None,
+                             "min_ssim": min((m["ssim"] for m in per.values() if m["ssim"] is not None),
+                                             default=None)})
+    graded = [m for m in mistakes_out if m["status"] in ("passed", "failed")]
+    worst_ff = max(((s["correct_worst"]["failing_fraction"][0] or 0.0) for s in scenes_out), default=0.0)
+    worst_ssim = min(((s["correct_worst"]["ssim"][0] if s["correct_worst"]["ssim"][0] is not None else 1.0)
+                      for s in scenes_out), default=1.0)
+    weakest = min(graded, key=lambda m: m["failing_fraction"], default=None)
+    best_ssim = max(graded, key=lambda m: m["min_ssim"], default=None)
+    thr_ff = min(s["thresholds"]["max_failing_fraction"] for s in scenes_out)
+    thr_ssim = max(s["thresholds"]["min_ssim"] for s in scenes_out)
+    correct_failures = [(n, s["name"]) for s in scenes_out for n in s["correct_failures"]]
+    uncaught = [m["name"] for m in mistakes_out if not m["caught_by"] and m["status"] in ("passed", "failed")]
+    return {
+        "assignment": assignment.name,
+        "correct_variants": [c.name for c in correct],
+        "scenes": scenes_out,
+        "mistakes": mistakes_out,
+        "uncaught": uncaught,
+        "correct_failures": correct_failures,
+        "not_graded": broken,  # compile errors, crashes: a correct variant here is a corpus bug
+        "margin": {
+            "failing_fraction": {"worst_correct": worst_ff, "threshold": thr_ff,
+                                 "weakest_mistake": weakest["failing_fraction"] if weakest else None,
+                                 "weakest_mistake_case": weakest["name"] if weakest else None,
+                                 "weakest_mistake_scene": weakest["strongest_scene"] if weakest else None},
+            "ssim": {"worst_correct": worst_ssim, "threshold": thr_ssim,
+                     "best_mistake": best_ssim["min_ssim"] if best_ssim else None,
+                     "best_mistake_case": best_ssim["name"] if best_ssim else None},
+        },
+        "ok": not uncaught and not correct_failures and not broken,
+    }

@@ -1,0 +1,2 @@
+description: "helper functions, inversesqrt() and clamp() for max()"
+expect: pass

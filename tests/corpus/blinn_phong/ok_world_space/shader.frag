@@ -1,0 +1,25 @@
+#version 330 core
+// Shading in world space: the light stays where the YAML puts it and the eye position is
+// recovered from the view matrix (the translation column of its inverse).
+
+in vec3 wpos;
+in vec3 wnorm;
+
+out vec4 fragColor;
+
+uniform mat4 view_matrix;
+uniform vec4 light_position, Ia, Id, Is;
+uniform vec4 Ka, Kd, Ks;
+uniform float shininess;
+
+void main()
+{
+    vec3 eye = inverse(view_matrix)[3].xyz;
+    vec3 n = normalize(wnorm);
+    vec3 l = light_position.w == 0.0 ? normalize(light_position.xyz) : normalize(light_position.xyz - wpos);
+    vec3 v = normalize(eye - wpos);
+    vec3 h = normalize(l + v);
+    float s = max(dot(n, h), 0.0);
+    vec3 c = (Ka * Ia).rgb + max(dot(l, n), 0.0) * (Kd * Id).rgb + pow(s, shininess) * (Ks * Is).rgb;
+    fragColor = vec4(c, 1.0);
+}

@@ -1,0 +1,2 @@
+description: "helper functions, inversesqrt(), clamp() and x - fract(x) for floor(x)"
+expect: pass

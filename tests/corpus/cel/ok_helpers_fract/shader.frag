@@ -1,0 +1,32 @@
+#version 330 core
+// Helpers; floor written as x - fract(x); clamp() in place of max().
+
+in vec3 epos;
+in vec3 enorm;
+
+out vec4 fragColor;
+
+uniform mat4 view_matrix;
+uniform vec4 light_position, Ia, Id, Is;
+uniform vec4 Ka, Kd, Ks;
+uniform float shininess;
+uniform int cel_levels;
+
+vec3 unit(vec3 x) { return x * inversesqrt(dot(x, x)); }
+
+float bands(float d, int count)
+{
+    float x = clamp(d, 0.0, 1.0) * float(count);
+    return (x - fract(x)) / float(count);
+}
+
+void main()
+{
+    vec4 lpos = view_matrix * light_position;
+    vec3 n = unit(enorm);
+    vec3 l = lpos.w == 0.0 ? unit(lpos.xyz) : unit(lpos.xyz - epos);
+    vec3 h = unit(l + unit(-epos));
+    float spot = step(0.5, pow(clamp(dot(n, h), 0.0, 1.0), shininess));
+    vec3 c = Ka.rgb * Ia.rgb + Kd.rgb * Id.rgb * bands(dot(n, l), cel_levels) + Ks.rgb * Is.rgb * spot;
+    fragColor = vec4(c, 1.0);
+}

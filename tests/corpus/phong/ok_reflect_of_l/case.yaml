@@ -1,0 +1,2 @@
+description: "r' = reflect(l, n) = -r compared with -v"
+expect: pass

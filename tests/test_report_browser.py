@@ -1,0 +1,202 @@
+"""The report in a real browser: headless Chromium opens index.html from disk.
+
+Chromium is driven through its DevTools protocol over ``--remote-debugging-pipe`` (file
+descriptors 3 and 4, NUL-separated JSON; no websocket library, no network port). The
+page must load every image (naturalWidth > 0), log no console error (a missing file shows
+up as "Failed to load resource"), and its screenshot must not be blank. A second check
+deletes one PNG and expects the same probe to notice, so the probe itself can fail.
+
+Set REPORT_SCREENSHOT_DIR to keep the screenshots for a look.
+"""
+
+from __future__ import annotations
+
+import base64
+import fcntl
+import io
+import json
+import os
+import select
+import shutil
+import subprocess
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from conftest import solution
+
+from grader import runner
+from grader.report import write_report
+
+CHROMIUM = next((shutil.which(n) for n in ("chromium", "chromium-browser", "google-chrome") if shutil.which(n)), None)
+pytestmark = pytest.mark.skipif(CHROMIUM is None, reason="no Chromium on PATH (Debian: apt-get install chromium; "
+                                                          ".ci/run installs it)")
+FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+         "--disable-background-networking", "--disable-component-update", "--disable-sync",
+         "--disable-extensions", "--mute-audio", "--remote-debugging-pipe"]
+WIDTH, HEIGHT = 1280, 1000
+PROBE = """JSON.stringify(Array.from(document.images).map(i => ({src: i.getAttribute('src'), complete: i.complete,
+            width: i.naturalWidth})))"""
+
+
+class Chromium:
+    """A headless Chromium and one page, spoken to over the DevTools pipe."""
+
+    def __init__(self, timeout: float = 60.0):
+        self.deadline = time.monotonic() + timeout
+        self.profile = tempfile.mkdtemp(prefix="grader-chromium-")
+        to_child, self._w = os.pipe()
+        self._r, from_child = os.pipe()
+        # the child reads commands on fd 3 and writes answers on fd 4: move both ends out of the way first
+        hi_in, hi_out = fcntl.fcntl(to_child, fcntl.F_DUPFD, 10), fcntl.fcntl(from_child, fcntl.F_DUPFD, 10)
+        os.close(to_child)
+        os.close(from_child)
+
+        def wire():
+            os.dup2(hi_in, 3)
+            os.dup2(hi_out, 4)
+
+        self.proc = subprocess.Popen([CHROMIUM, *FLAGS, f"--user-data-dir={self.profile}", "about:blank"],
+                                     stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                                     pass_fds=(3, 4), preexec_fn=wire)
+        os.close(hi_in)
+        os.close(hi_out)
+        self._buf, self._id, self.events = b"", 0, []
+        target = self.call("Target.createTarget", url="about:blank")["targetId"]
+        self.session = self.call("Target.attachToTarget", targetId=target, flatten=True)["sessionId"]
+        for domain in ("Page", "Runtime", "Log"):
+            self.call(f"{domain}.enable", session=True)
+        self.call("Emulation.setDeviceMetricsOverride", session=True, width=WIDTH, height=HEIGHT,
+                  deviceScaleFactor=1, mobile=False)
+
+    def _read(self) -> dict:
+        while b"\0" not in self._buf:
+            left = self.deadline - time.monotonic()
+            if left <= 0 or not select.select([self._r], [], [], left)[0]:
+                raise TimeoutError("Chromium did not answer in time")
+            chunk = os.read(self._r, 1 << 20)
+            if not chunk:
+                raise RuntimeError(f"Chromium exited (status {self.proc.poll()})")
+            self._buf += chunk
+        raw, self._buf = self._buf.split(b"\0", 1)
+        return json.loads(raw)
+
+    def call(self, method: str, session: bool = False, **params):
+        self._id += 1
+        msg = {"id": self._id, "method": method, "params": params}
+        if session:
+            msg["sessionId"] = self.session
+        os.write(self._w, json.dumps(msg).encode() + b"\0")
+        while True:
+            m = self._read()
+            if m.get("id") == self._id:
+                if "error" in m:
+                    raise RuntimeError(f"{method}: {m['error']}")
+                return m.get("result", {})
+            self.events.append(m)
+
+    def wait_for(self, method: str):
+        while True:
+            for i, m in enumerate(self.events):
+                if m.get("method") == method:
+                    return self.events.pop(i)
+            self.events.append(self._read())
+
+    def console_errors(self) -> list[str]:
+        out = []
+        for m in self.events:
+            p = m.get("params", {})
+            if m.get("method") == "Runtime.exceptionThrown":
+                out.append(p["exceptionDetails"].get("text", "exception"))
+            elif m.get("method") == "Runtime.consoleAPICalled" and p.get("type") in ("error", "assert"):
+                out.append(" ".join(str(a.get("value", a.get("description", ""))) for a in p.get("args", [])))
+            elif m.get("method") == "Log.entryAdded" and p["entry"].get("level") == "error":
+                out.append(f"{p['entry'].get('text')} {p['entry'].get('url', '')}")
+        return out
+
+    def open(self, path: Path) -> dict:
+        """Load a file, wait for its load event (images included), return what the probe saw."""
+        self.call("Page.navigate", session=True, url=path.resolve().as_uri())
+        self.wait_for("Page.loadEventFired")
+        images = json.loads(self.call("Runtime.evaluate", session=True, expression=PROBE,
+                                      returnByValue=True)["result"]["value"])
+        shot = base64.b64decode(self.call("Page.captureScreenshot", session=True, format="png")["data"])
+        return {"images": images, "errors": self.console_errors(), "screenshot": shot}
+
+    def close(self):
+        try:
+            self.call("Browser.close")
+        except Exception:
+            pass
+        try:
+            self.proc.wait(10)
+        except subprocess.TimeoutExpired:
+            self.proc.kill()
+            self.proc.wait()
+        os.close(self._r)
+        os.close(self._w)
+        shutil.rmtree(self.profile, ignore_errors=True)
+
+
+@pytest.fixture(scope="module")
+def failing_report(worker, tmp_path_factory):
+    """A submission that fails in three ways: NaN pixels, a wrong exponent, a compile error; one assignment passes."""
+    root = tmp_path_factory.mktemp("browser") / "submission"
+    vert, frag = solution("blinn_phong")
+    # no clamp on the pow() base: undefined for n.h < 0, NaN on llvmpipe (../shared/NOTES.md)
+    frag = frag.replace("pow(max(dot(n, h), 0.0), shininess)", "pow(dot(n, h), shininess)")
+    files = {"blinn_phong": (vert, frag)}
+    vert, frag = solution("phong")
+    files["phong"] = (vert, frag.replace("void main()", "// </pre><script>alert(1)</script>\nfloat f() { return y; }\n"
+                                                        "void main()"))
+    files["cel"] = solution("cel")
+    for name, (v, f) in files.items():
+        (root / name).mkdir(parents=True)
+        (root / name / "shader.vert").write_text(v)
+        (root / name / "shader.frag").write_text(f)
+    g = runner.grade_folder(root, None, runner.Options(keep_images=True), worker=worker)
+    statuses = {a["name"]: a["status"] for a in g.document["assignments"]}
+    assert statuses == {"blinn_phong": "failed", "phong": "compile_error", "cel": "passed"}
+    assert any(s["nonfinite_pixels"] for s in g.document["assignments"][0]["scenes"])
+    return write_report(root.parent / "report", g.document, g.images, submission=root)
+
+
+@pytest.fixture(scope="module")
+def browser():
+    b = Chromium()
+    yield b
+    b.close()
+
+
+def _keep(name: str, png: bytes):
+    keep = os.environ.get("REPORT_SCREENSHOT_DIR")
+    if keep:
+        Path(keep).mkdir(parents=True, exist_ok=True)
+        (Path(keep) / name).write_bytes(png)
+
+
+def test_report_loads_in_chromium(browser, failing_report):
+    seen = browser.open(failing_report)
+    _keep("report.png", seen["screenshot"])
+    assert seen["images"], "the page shows no image"
+    assert [i for i in seen["images"] if not (i["complete"] and i["width"] > 0)] == []
+    assert seen["errors"] == []
+    shot = np.asarray(Image.open(io.BytesIO(seen["screenshot"])).convert("RGB"))
+    assert shot.shape[:2] == (HEIGHT, WIDTH)
+    assert shot.std() > 10 and len(np.unique(shot.reshape(-1, 3), axis=0)) > 100, "the screenshot is blank"
+
+
+def test_the_probe_notices_a_missing_image(browser, failing_report, tmp_path):
+    broken = tmp_path / "broken"
+    shutil.copytree(failing_report.parent, broken)
+    victim = sorted(broken.glob("*.gate.png"))[0]
+    victim.unlink()
+    browser.events.clear()
+    seen = browser.open(broken / failing_report.name)
+    bad = [i["src"] for i in seen["images"] if i["width"] == 0]
+    assert bad == [victim.name]
+    assert any("Failed to load resource" in e for e in seen["errors"]), seen["errors"]

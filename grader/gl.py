@@ -75,6 +75,7 @@ class Program:
     attributes: set
     build_seconds: float
     drawn: bool = False  # llvmpipe JITs on the first draw; the bench separates that cost
+    uploaded: dict = field(default_factory=dict)  # uniform name -> bytes last written (skip re-writes)
 
 
 def _open_context(device_index):
@@ -101,6 +102,9 @@ class Renderer:
         self._meshes: dict[str, tuple] = {}  # mesh key -> (buffers, index buffer, count)
         self._framebuffers: dict[tuple, tuple] = {}  # (w, h, samples, colour dtype) -> fbo(s)
         self._vaos: dict[tuple, object] = {}
+        # what was allocated or uploaded, and what a plan or cache let us skip (the bench reads it)
+        self.stats = {"mesh_uploads": 0, "stream_uploads": 0, "vertex_arrays": 0, "framebuffers": 0,
+                      "uniform_writes": 0, "uniform_writes_skipped": 0}
 
     # -- programs ---------------------------------------------------------------------
     def build(self, vertex_source: str, fragment_source: str) -> Program:
@@ -127,14 +131,29 @@ class Renderer:
         program.gl_program.release()
 
     # -- resources --------------------------------------------------------------------
-    def _mesh_buffers(self, key: str, mesh: Mesh):
+    def _mesh_buffers(self, key: str, mesh: Mesh, streams=("position", "normal", "texcoord")):
+        """Index buffer plus the vertex streams asked for, each uploaded once per context."""
+        ctx = self.ctx
         if key not in self._meshes:
-            ctx = self.ctx
-            buffers = {"position": ctx.buffer(mesh.positions.tobytes()), "normal": ctx.buffer(mesh.normals.tobytes())}
-            if mesh.texcoords is not None:
-                buffers["texcoord"] = ctx.buffer(mesh.texcoords.tobytes())
-            self._meshes[key] = (buffers, ctx.buffer(mesh.indices.tobytes()), mesh.indices.size)
+            self._meshes[key] = ({}, ctx.buffer(mesh.indices.tobytes()), mesh.indices.size)
+            self.stats["mesh_uploads"] += 1
+        buffers = self._meshes[key][0]
+        arrays = {"position": mesh.positions, "normal": mesh.normals, "texcoord": mesh.texcoords}
+        for name in streams:
+            if name not in buffers and arrays.get(name) is not None:
+                buffers[name] = ctx.buffer(arrays[name].tobytes())
+                self.stats["stream_uploads"] += 1
         return self._meshes[key]
+
+    def drop_mesh(self, key: str) -> None:
+        """Free a mesh's buffers and the vertex arrays bound to them (the bench's naive loop)."""
+        for vkey in [k for k in self._vaos if k[1] == key]:
+            self._vaos.pop(vkey).release()
+        if key in self._meshes:
+            buffers, index_buffer, _ = self._meshes.pop(key)
+            for buf in buffers.values():
+                buf.release()
+            index_buffer.release()
 
     def _framebuffer(self, width: int, height: int, samples: int, color_dtype: str = "f4"):
         key = (width, height, samples, color_dtype)
@@ -149,6 +168,7 @@ class Renderer:
                 multi = ctx.framebuffer(color_attachments=[ctx.renderbuffer(size, 4, samples=s, dtype=color_dtype)],
                                         depth_attachment=ctx.depth_renderbuffer(size, samples=s))
             self._framebuffers[key] = (single, multi)
+            self.stats["framebuffers"] += 1
         return self._framebuffers[key]
 
     # -- drawing ----------------------------------------------------------------------
@@ -174,23 +194,41 @@ class Renderer:
                 data = np.asarray(a, dtype="f4")
             if data.ndim == 2 and gl_type != GL_FLOAT_MAT4:
                 data = data[:length]
-            prog[name].write(data.tobytes())
+            raw = data.tobytes()
+            if program.uploaded.get(name) == raw:
+                self.stats["uniform_writes_skipped"] += 1
+                continue  # the program keeps its uniform values between draws
+            prog[name].write(raw)
+            program.uploaded[name] = raw
+            self.stats["uniform_writes"] += 1
 
     def render(self, program: Program, mesh_key: str, mesh: Mesh, uniforms: dict, resolution, msaa: int = 0,
-               background=(0.0, 0.0, 0.0), color_dtype: str = "f4") -> Frame:
+               background=(0.0, 0.0, 0.0), color_dtype: str = "f4", plan=None) -> Frame:
         """Draw one scene; ``color_dtype`` "f2" renders into a half-float target (what some
-        drivers give), read back as float32 either way (grader/robustness.py)."""
+        drivers give), read back as float32 either way (grader/robustness.py).
+
+        ``plan`` (a :class:`grader.planner.Plan`) limits what is allocated and uploaded:
+        only its vertex streams and uniforms; an RGBA8 target where it needs no float one.
+        Without a plan, every stream the program reads and every uniform it kept.
+        """
         ctx = self.ctx
         width, height = resolution
+        if plan is not None:
+            if color_dtype == "f4" and not plan.float_target:
+                color_dtype = "f1"
+            streams = plan.attributes
+            uniforms = {n: uniforms[n] for n in plan.uniforms}
+        else:
+            streams = tuple(n for n in ("position", "normal", "texcoord") if n in program.attributes)
         single, multi = self._framebuffer(width, height, msaa, color_dtype)
         target = multi or single
-        buffers, index_buffer, count = self._mesh_buffers(mesh_key, mesh)
+        buffers, index_buffer, count = self._mesh_buffers(mesh_key, mesh, streams)
         vao_key = (id(program.gl_program), mesh_key)
         if vao_key not in self._vaos:
-            content = [(buf, "3f" if n != "texcoord" else "2f", n) for n, buf in buffers.items()
-                       if n in program.attributes]
+            content = [(buffers[n], "3f" if n != "texcoord" else "2f", n) for n in streams if n in buffers]
             self._vaos[vao_key] = ctx.vertex_array(program.gl_program, content, index_buffer,
                                                    index_element_size=4, skip_errors=True)
+            self.stats["vertex_arrays"] += 1
         vao = self._vaos[vao_key]
         self.set_uniforms(program, uniforms)
 

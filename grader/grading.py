@@ -17,6 +17,7 @@ import numpy as np
 from . import compare as cmp
 from . import glsl
 from .gl import EXPECTED_UNIFORM_TYPES, GL_TYPE_NAMES, BuildError, Program, Renderer
+from .planner import plan_scene
 from .scene import Assignment, Scene
 
 # The uniforms each lighting model's scenes set (the handout lists the same table).
@@ -187,14 +188,19 @@ def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Source
                 scenes.append(stub)
                 continue
             note(f"rendering scene {scene.name}")
-            frame = renderer.render(program, scene.mesh.key(), mesh_for(scene), scene.uniforms(), scene.resolution,
-                                    scene.msaa, scene.background)
+            mesh, uniforms = mesh_for(scene), scene.uniforms()
+            plan = plan_scene(scene, mesh, program.uniforms, program.attributes, max_samples=renderer.max_samples,
+                              uniforms=uniforms)
+            frame = renderer.render(program, scene.mesh.key(), mesh, uniforms, scene.resolution, scene.msaa,
+                                    scene.background, plan=plan)
             timings["render"] += frame.timings["draw"] + frame.timings["readback"]
             t1 = time.perf_counter()
             nonfinite_mask = ~np.isfinite(frame.color).all(axis=2) & frame.coverage
             image = cmp.quantize(frame.color)
             ref_image, ref_coverage = references.get(scene)
-            result = cmp.compare(image, frame.coverage, ref_image, ref_coverage, scene.thresholds)
+            # the reference's filtered moments are computed once per worker, not per submission
+            stats = (lambda: references.stats(scene)) if hasattr(references, "stats") else None
+            result = cmp.compare(image, frame.coverage, ref_image, ref_coverage, scene.thresholds, stats=stats)
             scenes.append(score_scene(scene, result, int(nonfinite_mask.sum())))
             timings["compare"] += time.perf_counter() - t1
             if keep_images:

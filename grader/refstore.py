@@ -52,6 +52,7 @@ class ReferenceStore:
         self.manifest = load_manifest(self.images_dir)
         self.render_solution = render_solution  # callable(scene) -> (image, coverage), for stale entries
         self._cache: dict = {}
+        self._stats: dict = {}
         self._solution_hashes: dict = {}
         self.rendered: list[str] = []  # scenes rendered here because their stored image was stale
 
@@ -91,3 +92,12 @@ class ReferenceStore:
                                        f"solution to render one: ask your instructor for an updated bundle "
                                        f"('grader reference build', then 'grader export student')")
         return self._cache[key]
+
+    def stats(self, scene: Scene):
+        """The reference's filtered SSIM moments, computed once per process (see compare.reference_stats)."""
+        key = (scene.assignment, scene.name)
+        if key not in self._stats:
+            from .compare import reference_stats
+
+            self._stats[key] = reference_stats(self.get(scene)[0])
+        return self._stats[key]

@@ -191,11 +191,12 @@ class Comparison:
 
 
 def compare(image: np.ndarray, coverage: np.ndarray, reference: np.ndarray, reference_coverage: np.ndarray,
-            thresholds: Thresholds, stats: ReferenceStats | None = None) -> Comparison:
+            thresholds: Thresholds, stats=None) -> Comparison:
     """Score one render against its reference and decide pass/fail by the scene's rule.
 
-    ``stats`` (from :func:`reference_stats` of the same reference) skips refiltering the
-    reference; the result is the same to float32 rounding.
+    ``stats`` (:func:`reference_stats` of the same reference, or a callable returning
+    them on demand) skips refiltering the reference; the result is the same to float32
+    rounding.
     """
     region = object_region(coverage, reference_coverage)
     n = int(np.count_nonzero(region))
@@ -219,6 +220,8 @@ def compare(image: np.ndarray, coverage: np.ndarray, reference: np.ndarray, refe
     if stats is None:
         s = ssim_map(a, b, data_range=1.0)
     else:
+        if callable(stats):  # computed only when the crops differ
+            stats = stats()
         x, y = a.astype(np.float32, copy=False), b.astype(np.float32, copy=False)
         mx, xx, xy = _blur(np.stack([x, x * x, x * y]))
         my, yy = stats.mean[rows, cols], stats.mean_square[rows, cols]

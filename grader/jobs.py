@@ -8,6 +8,7 @@ from . import compare as cmp
 from .grading import Outcome, Sources, grade_assignment, mesh_for
 from .gl import BuildError
 from .paths import ASSIGNMENTS_DIR, IMAGES_DIR, SOLUTIONS_DIR
+from .cache import DocCache, enabled as cache_enabled, grading_key
 from .refstore import ReferenceStore
 from .scene import Scene, load_assignment
 
@@ -49,6 +50,13 @@ def grade(state, progress, assignment: str, sources: Sources, keep_images: bool 
           assignments_dir=ASSIGNMENTS_DIR, images_dir=IMAGES_DIR, solutions_dir=SOLUTIONS_DIR) -> dict:
     a = assignment_for(state, assignment, assignments_dir)
     store = store_for(state, images_dir, solutions_dir)
+    cache, key = None, None
+    if not keep_images and cache_enabled():  # a rerun of unchanged work is free (grader/cache.py)
+        cache = state.cache.setdefault("doc_cache", DocCache())
+        key = grading_key(a, sources, store, state.renderer.renderer)
+        doc = cache.get(key)
+        if doc is not None:
+            return {"doc": doc, "images": {}, "renderer": state.renderer.renderer, "cached": True}
     before = len(store.rendered)
     outcome: Outcome = grade_assignment(state.renderer, a, sources, store, keep_images=keep_images, progress=progress)
     fresh = store.rendered[before:]
@@ -56,6 +64,8 @@ def grade(state, progress, assignment: str, sources: Sources, keep_images: bool 
         outcome.doc["warnings"].append(
             f"reference images of {', '.join(fresh)} were stale and were rendered afresh from the solution "
             f"(run 'grader reference build')")
+    if cache is not None:
+        cache.put(key, outcome.doc)
     return {"doc": outcome.doc, "images": outcome.images, "renderer": state.renderer.renderer}
 
 

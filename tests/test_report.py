@@ -140,12 +140,13 @@ def test_hidden_scenes_leak_nothing(tmp_path, worker, write_submission):
     assert not stale.exists()
 
 
-def test_compile_error_shows_the_line_and_escapes_the_source(tmp_path, worker, write_submission):
+@pytest.mark.parametrize("newline", ["\n", "\r\n"])
+def test_compile_error_shows_the_line_and_escapes_the_source(tmp_path, worker, write_submission, newline):
     vert, frag = solution("phong")
     lines = frag.split("\n")
     at = next(i for i, line in enumerate(lines) if line.startswith("void main"))
     lines[at:at] = [f"// {HOSTILE}", "float broken() { return undefined_thing; }"]
-    sub = write_submission({"phong": (vert, "\n".join(lines))})
+    sub = write_submission({"phong": (vert, newline.join(lines))})
     g, index = report(tmp_path, worker, sub)
     doc = g.document["assignments"][0]
     assert doc["status"] == "compile_error"
@@ -237,6 +238,15 @@ def test_terminal_view(monkeypatch):
     monkeypatch.delenv("NO_COLOR")
     print_table(_doc(), plain)
     assert "\033[" not in plain.getvalue()  # not a terminal: plain text
+
+
+def test_ungraded_and_partial_scenes_on_the_page(tmp_path):
+    doc = _doc()
+    doc["assignments"][0]["scenes"][1].update(graded=False, passed=False)
+    doc["assignments"][0]["scenes"][0].update(points=0.5)
+    html = write_report(tmp_path / "r", doc).read_text()
+    assert "not graded" in html and "partial credit" in html
+    assert "secret message" not in html and "0.1235" not in html
 
 
 def test_heat_scale_hits_its_stops():

@@ -24,7 +24,7 @@ h1 { font-size: 22px; margin: 4px 0; } h2 { font-size: 19px; margin: 0 0 8px; } 
 .badge { display: inline-block; padding: 1px 8px; border-radius: 10px; color: #fff; font-size: 12px;
          font-weight: 600; text-transform: uppercase; letter-spacing: .03em; vertical-align: 2px; }
 .b-pass { background: var(--pass); } .b-fail { background: var(--fail); } .b-part { background: var(--part); }
-.b-hidden { background: #6e7781; }
+.b-skip { background: #6e7781; }
 table.summary { border-collapse: collapse; margin: 12px 0 20px; }
 table.summary td, table.summary th { border-bottom: 1px solid var(--line); padding: 5px 10px; text-align: left;
                                      vertical-align: top; }
@@ -33,6 +33,7 @@ table.summary td, table.summary th { border-bottom: 1px solid var(--line); paddi
 .c-pass { color: var(--pass); border-color: #8dd3a0; background: #f0fbf3; }
 .c-fail { color: #fff; border-color: var(--fail); background: var(--fail); font-weight: 600; }
 .c-part { color: #fff; border-color: var(--part); background: var(--part); }
+.c-skip { color: var(--muted); border-color: var(--line); background: #f6f8fa; }
 section.assignment { border-top: 3px solid var(--line); padding-top: 14px; margin-top: 26px; }
 .errors { border-left: 4px solid var(--fail); background: #fff5f5; padding: 8px 12px; margin: 10px 0; }
 .errors ul, .warnings ul { margin: 4px 0; padding-left: 20px; }
@@ -77,6 +78,8 @@ def esc(value) -> str:
 
 
 def scene_verdict(scene: dict) -> str:
+    if scene.get("graded", True) is False:  # e.g. a hidden scene whose reference a student bundle lacks
+        return "skip"
     if scene.get("passed"):
         return "pass"
     return "part" if (scene.get("points") or 0) > 0 else "fail"
@@ -109,6 +112,9 @@ def diagnosis(scene: dict) -> str:
 # ---------------------------------------------------------------------------------------------------------------
 # compile errors with the student's own lines
 
+MAX_EXCERPT_LINES = 20  # diagnosed lines shown per file; the error list above still names every one
+
+
 def excerpt_ranges(lines_wanted, total: int, context: int = 2):
     """Merged 1-based inclusive ranges of ``context`` lines around each wanted line."""
     ranges = []
@@ -138,7 +144,8 @@ def source_block(file: str, source, diagnostics: list, assignment: str) -> str:
     by_line: dict = {}
     for d in diagnostics:
         if d.get("line") and 1 <= d["line"] <= len(source):
-            by_line.setdefault(d["line"], []).append(d)
+            if d["line"] in by_line or len(by_line) < MAX_EXCERPT_LINES:
+                by_line.setdefault(d["line"], []).append(d)
     out.append('<table class="code">')
     hi = len(source)
     for lo, hi in excerpt_ranges(by_line, len(source)):
@@ -222,7 +229,7 @@ PANEL_CAPTIONS = (("student", "your render"), ("reference", "reference"),
 
 def scene_block(assignment: str, scene: dict, info: dict) -> str:
     kind = scene_verdict(scene)
-    verdict = {"pass": "passed", "part": "partial credit", "fail": "failed"}[kind]
+    verdict = {"pass": "passed", "part": "partial credit", "fail": "failed", "skip": "not graded"}[kind]
     ident = anchor(assignment, scene["name"])
     if scene.get("hidden"):  # name and outcome only: no picture, number or sentence that gives it away
         return (f'<div class="hidden-scene" id="{ident}"><h3 style="display:inline">{esc(scene["name"])}</h3> '
@@ -286,13 +293,16 @@ def assignment_block(a: dict, scene_info: dict, sources: dict) -> str:
     return "".join(out)
 
 
+_MARKS = {"pass": "&#10003;", "part": "&#189;", "fail": "&#10007;", "skip": "&#8211;"}
+
+
 def summary_table(document: dict) -> str:
     rows = []
     for a in document["assignments"]:
         kind = "pass" if a.get("passed") else "fail"
         status = STATUS_WORDS.get(a.get("status", ""), "passed" if a.get("passed") else "failed")
         chips = "".join(f'<a class="chip c-{scene_verdict(s)}" href="#{anchor(a["name"], s["name"])}">'
-                        f'{"&#10003;" if s.get("passed") else "&#10007;"} {esc(s["name"])}</a>'
+                        f'{_MARKS[scene_verdict(s)]} {esc(s["name"])}</a>'
                         for s in a.get("scenes") or [])
         rows.append(f'<tr><td><a href="#{anchor(a["name"])}">{esc(a["name"])}</a></td><td>{_badge(kind, status)}</td>'
                     f'<td>{_points(a.get("score", 0), a.get("max_score", 0))}</td><td>{chips}</td></tr>')

@@ -71,3 +71,20 @@ def grade(state, progress, assignment: str, sources: Sources, keep_images: bool 
 
 def renderer_info(state, progress) -> str:
     return state.renderer.renderer
+
+
+def warm(state, progress, assignments, assignments_dir=ASSIGNMENTS_DIR, images_dir=IMAGES_DIR,
+         solutions_dir=SOLUTIONS_DIR) -> str:
+    """Open the context, build the meshes and load the references before the first student, so a
+    student's wall-clock budget is not spent on the worker's cold start (grader grade)."""
+    renderer = state.renderer.renderer
+    store = store_for(state, images_dir, solutions_dir)
+    for name in assignments:
+        for scene in assignment_for(state, name, assignments_dir).scenes:
+            progress(f"preparing scene {name}/{scene.name}")
+            mesh_for(scene)
+            try:
+                store.get(scene)
+            except LookupError:
+                pass  # graded as "no reference" per scene, as in a check
+    return renderer

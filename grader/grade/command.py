@@ -368,8 +368,31 @@ def _run(args) -> int:
         lock.close()
 
 
+def _umask() -> int:
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
+def _publish(path: Path, text: str, mode: int) -> None:
+    """Atomic write, then the usual permissions (mkstemp makes 0600; a TA's gradebook is shared)."""
+    write_text(path, text)
+    os.chmod(path, mode)
+
+
+def _remove_leftovers(out: Path) -> None:
+    """Temporary files of a run killed while writing (atomic.write_bytes' .NAME.*.tmp): never a result."""
+    for tmp in [*out.glob(".*.tmp"), *out.glob(f"*/.{RESULT}.*.tmp")]:
+        try:
+            tmp.unlink()
+        except OSError:
+            pass
+
+
 def _grade_class(root: Path, out: Path, only, columns, options: Options, jobs: int, force: bool) -> int:
     started = time.monotonic()
+    mode = 0o666 & ~_umask()
+    _remove_leftovers(out)
     students = list_students(root, out)
     shared = data_hash(options, only)
     results, todo = {}, []
@@ -389,9 +412,27 @@ def _grade_class(root: Path, out: Path, only, columns, options: Options, jobs: i
     lock = threading.Lock()
 
     def drive() -> None:
-        from ..sandbox import Worker
+        from ..sandbox import DEFAULT_RECYCLE_AFTER, STARTUP_TIMEOUT_S, Worker
 
-        worker = Worker()
+        # recycled here rather than inside Worker.call, so a fresh worker is warmed before a student uses it
+        worker = Worker(recycle_after=1 << 30)
+        jobs_done = 0
+
+        def ready() -> None:
+            nonlocal jobs_done
+            if worker.alive() and jobs_done < DEFAULT_RECYCLE_AFTER:
+                return
+            worker.close()
+            worker.start()
+            jobs_done = 0
+            result = worker.call("grader.jobs.warm", timeout=STARTUP_TIMEOUT_S, assignments=columns,
+                                 assignments_dir=options.assignments_dir, images_dir=options.images_dir,
+                                 solutions_dir=options.solutions_dir)
+            if result.status == "unavailable":
+                raise _Abort(result.detail)
+            if result.status != "ok":
+                raise RuntimeError(f"the grading worker could not be prepared ({result.status}: {result.detail})")
+
         try:
             while not abort:
                 try:
@@ -400,7 +441,14 @@ def _grade_class(root: Path, out: Path, only, columns, options: Options, jobs: i
                     return
                 t0 = time.monotonic()
                 try:
+                    ready()
                     doc, problem = grade_one(st, only, options, worker)
+                    if doc is not None and student_status(doc) == "timed_out":
+                        # once more on a warm worker: a loaded machine must not fail a correct shader;
+                        # a real hang costs a second timeout (docs/batch-grading.md)
+                        ready()
+                        doc, problem = grade_one(st, only, options, worker)
+                    jobs_done += len(doc["assignments"]) if doc else 0
                 except _Abort as exc:
                     abort.append(str(exc))
                     return
@@ -409,7 +457,7 @@ def _grade_class(root: Path, out: Path, only, columns, options: Options, jobs: i
                 if doc is not None:
                     doc["student"] = st.id
                     doc["content_hash"] = st.content_hash
-                    write_text(out / st.safe / RESULT, json.dumps(doc, indent=2) + "\n")
+                    _publish(out / st.safe / RESULT, json.dumps(doc, indent=2) + "\n", mode)
                 with lock:
                     if doc is not None:
                         results[st.safe] = doc
@@ -431,7 +479,7 @@ def _grade_class(root: Path, out: Path, only, columns, options: Options, jobs: i
         interrupted = True
         abort.append("interrupted")
     progress.finish()
-    write_text(out / GRADEBOOK, gradebook(students, results, columns))
+    _publish(out / GRADEBOOK, gradebook(students, results, columns), mode)
     if interrupted:
         print(f"interrupted: {len(results)} of {len(students)} results kept; run the same command again to finish",
               file=sys.stderr)

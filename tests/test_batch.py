@@ -1,0 +1,225 @@
+"""`grader grade`: a class of mixed submissions grades to a complete gradebook; kill -9 resumes; reruns are lazy.
+
+Real runs of the console entry point with real workers: a correct submission, a wrong one, a
+compile error, a shader that segfaults Mesa's compiler (100,000-term expression), one that
+hangs its preprocessor (40-level macro bomb, stopped by --timeout), a file, a link and an
+empty folder instead of a submission.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+import zipfile
+from pathlib import Path
+
+import pytest
+
+from conftest import ROOT, run_cli, solution
+
+TIMEOUT = "3"  # seconds per assignment: the hanging student costs twice this (one retry)
+EXPECTED = {  # student -> (blinn_phong score, phong score, status)
+    "alice": ("11", "11", "passed"),
+    "bob": ("4", "", "failed"),
+    "carol": ("0", "", "compile_error"),
+    "dave": ("0", "", "crashed"),
+    "erin": ("0", "", "timed_out"),
+    "frank": ("", "", "unusable"),
+    "gina": ("", "", "unusable"),
+    "hugo": ("", "", "unusable"),
+}
+
+
+def _put(folder: Path, vert: str, frag: str) -> None:
+    folder.mkdir(parents=True, exist_ok=True)
+    (folder / "shader.vert").write_text(vert)
+    (folder / "shader.frag").write_text(frag)
+
+
+def crashing(frag: str) -> str:
+    """A 100,000-term sum (200 KB, under the size limit) segfaults Mesa's compiler (../shared/NOTES.md)."""
+    expr = "+".join(["q"] * 100_000)
+    return frag.replace("fragColor = vec4(", f"float q = n.x;\n    float boom = {expr};\n    fragColor = boom * vec4(")
+
+
+def hanging(frag: str) -> str:
+    """A 40-level macro bomb: 2^40 expansions hang the preprocessor for over a minute."""
+    bomb = "#define A0 1.0\n" + "".join(f"#define A{i} (A{i - 1}+A{i - 1})\n" for i in range(1, 41))
+    return frag.replace("out vec4 fragColor;", bomb + "out vec4 fragColor;").replace(
+        "fragColor = vec4(", "fragColor = A40 * vec4(")
+
+
+def make_class(root: Path, unusable: bool = True) -> Path:
+    vert, frag = solution("blinn_phong")
+    _put(root / "alice" / "blinn_phong", vert, frag)
+    _put(root / "alice" / "phong", *solution("phong"))
+    _put(root / "bob" / "blinn_phong", vert, frag.replace("normalize(enorm)", "enorm"))
+    _put(root / "carol" / "blinn_phong", vert, frag.replace("vec3 h = normalize(l + v);", "vec3 h = normalize(l + v)"))
+    _put(root / "dave" / "blinn_phong", vert, crashing(frag))
+    _put(root / "erin" / "blinn_phong", vert, hanging(frag))
+    if unusable:
+        (root / "frank").write_text("a file where a folder belongs")
+        os.symlink(root / "alice", root / "gina")
+        (root / "hugo").mkdir()
+    return root
+
+
+def rows(out: Path) -> list[dict]:
+    with open(out / "grades.csv", newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def assert_gradebook(out: Path, expected=EXPECTED) -> None:
+    book = rows(out)
+    assert [r["student"] for r in book] == sorted(expected)  # every student once, no row lost or doubled
+    assert list(book[0]) == ["student", "blinn_phong", "phong", "cel", "multi_light", "total", "status"]
+    for r in book:
+        bp, ph, status = expected[r["student"]]
+        assert (r["blinn_phong"], r["phong"], r["status"]) == (bp, ph, status), r
+        assert float(r["total"]) == sum(float(x) for x in (bp, ph) if x)
+        doc = json.loads((out / r["student"] / "result.json").read_text())
+        assert doc["student"] == r["student"] and len(doc["content_hash"]) == 64
+        assert {"grader_version", "renderer", "assignments"} <= set(doc)
+
+
+@pytest.fixture(scope="module")
+def graded_class(tmp_path_factory):
+    """One full run over the mixed class with two workers; shared by the tests that only read it."""
+    base = tmp_path_factory.mktemp("batch")
+    subs, out = make_class(base / "class"), base / "out"
+    t0 = time.monotonic()
+    result = run_cli("grade", subs, "--out", out, "--timeout", TIMEOUT, "--jobs", "2", timeout=120)
+    return subs, out, result, time.monotonic() - t0
+
+
+def test_mixed_class_grades_to_a_complete_gradebook_in_bounded_time(graded_class):
+    subs, out, result, seconds = graded_class
+    assert result.returncode == 0, result.stderr
+    assert "Traceback" not in result.stderr + result.stdout
+    assert_gradebook(out)
+    assert seconds < 60  # the hang is stopped at --timeout, the crash does not take the batch down
+    erin = json.loads((out / "erin" / "result.json").read_text())["assignments"][0]
+    assert erin["status"] == "timed_out" and "timed out after 3 s" in erin["errors"][0]
+    dave = json.loads((out / "dave" / "result.json").read_text())["assignments"][0]
+    assert "the shader compiler crashed" in dave["errors"][0]
+    frank = json.loads((out / "frank" / "result.json").read_text())
+    assert frank["assignments"] == [] and "not a folder" in frank["errors"][0]
+    assert str(subs) not in frank["errors"][0]  # the TA's paths do not leak into a student's result
+    summary = result.stdout
+    for words in ("1 passed", "1 failed", "1 compile error", "1 crashed", "1 timed out", "3 unusable folder"):
+        assert words in summary, summary
+    assert "grade: 8/8" in result.stderr  # not a terminal: one plain progress line per student
+
+
+def test_unchanged_rerun_grades_nothing_and_changing_one_student_regrades_only_them(graded_class, tmp_path):
+    subs, out, _, _ = graded_class
+    before = {p.parent.name: p.stat().st_mtime_ns for p in out.glob("*/result.json")}
+    again = run_cli("grade", subs, "--out", out, "--timeout", TIMEOUT)
+    assert again.returncode == 0, again.stderr
+    assert "graded 0, kept 8 unchanged" in again.stdout
+    assert {p.parent.name: p.stat().st_mtime_ns for p in out.glob("*/result.json")} == before
+    assert_gradebook(out)
+
+    vert, frag = solution("blinn_phong")  # bob fixes his shader
+    (subs / "bob" / "blinn_phong" / "shader.frag").write_text(frag)
+    fixed = run_cli("grade", subs, "--out", out, "--timeout", TIMEOUT)
+    assert fixed.returncode == 0, fixed.stderr
+    assert "graded 1, kept 7 unchanged" in fixed.stdout
+    after = {p.parent.name: p.stat().st_mtime_ns for p in out.glob("*/result.json")}
+    assert [s for s in after if after[s] != before[s]] == ["bob"]
+    assert_gradebook(out, {**EXPECTED, "bob": ("11", "", "passed")})
+    (subs / "bob" / "blinn_phong" / "shader.frag").write_text(frag.replace("normalize(enorm)", "enorm"))
+
+
+def test_a_run_killed_with_sigkill_resumes_to_the_same_gradebook(tmp_path):
+    subs, out = make_class(tmp_path / "class"), tmp_path / "out"
+    proc = subprocess.Popen([sys.executable, "-m", "grader", "grade", str(subs), "--out", str(out), "--timeout",
+                             TIMEOUT], cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        deadline = time.monotonic() + 60
+        while not (out / "dave" / "result.json").exists():  # erin's hang is being graded now
+            assert time.monotonic() < deadline and proc.poll() is None
+            time.sleep(0.05)
+        time.sleep(0.3)
+        proc.send_signal(signal.SIGKILL)
+    finally:
+        proc.wait(10)
+    assert not (out / "erin" / "result.json").exists()
+    done_before = {p.parent.name for p in out.glob("*/result.json")}
+    assert {"alice", "bob", "carol", "dave"} <= done_before
+    resumed = run_cli("grade", subs, "--out", out, "--timeout", TIMEOUT)
+    assert resumed.returncode == 0, resumed.stderr
+    assert f"kept {len(done_before)} unchanged" in resumed.stdout
+    assert_gradebook(out)  # the table an uninterrupted run gives (EXPECTED, as in the first test)
+    assert not list(out.glob("**/*.tmp"))
+
+
+def test_a_zip_of_the_class_folder_grades_like_the_folder(tmp_path):
+    subs = make_class(tmp_path / "class", unusable=False)
+    archive = tmp_path / "class.zip"
+    with zipfile.ZipFile(archive, "w") as zf:
+        for path in sorted(subs.rglob("*")):
+            if path.is_file() and path.parent.parent.name in ("alice", "bob", "carol"):
+                zf.write(path, f"submissions/{path.relative_to(subs)}")
+    out = tmp_path / "out"
+    result = run_cli("grade", archive, "--out", out, "--assignment", "blinn_phong")
+    assert result.returncode == 0, result.stderr
+    book = rows(out)
+    assert list(book[0]) == ["student", "blinn_phong", "total", "status"]
+    assert [(r["student"], r["blinn_phong"], r["status"]) for r in book] == [
+        ("alice", "11", "passed"), ("bob", "4", "failed"), ("carol", "0", "compile_error")]
+
+
+def test_hostile_archive_and_missing_folder_are_clear_messages(tmp_path):
+    bad = tmp_path / "class.zip"
+    with zipfile.ZipFile(bad, "w") as zf:
+        zf.writestr("../escape/shader.frag", "x")
+    result = run_cli("grade", bad, "--out", tmp_path / "out")
+    assert result.returncode == 2
+    assert "class.zip: refused" in result.stderr and "Traceback" not in result.stderr
+    assert not list(tmp_path.rglob("escape")) and not list((tmp_path / "out").rglob("shader.frag"))
+    missing = run_cli("grade", tmp_path / "nope", "--out", tmp_path / "out2")
+    assert missing.returncode == 2 and "no such folder" in missing.stderr
+
+
+def test_student_ids_are_sanitised_and_unique():
+    from grader.grade.command import safe_id
+
+    assert safe_id("alice") == "alice"
+    hostile = ["../../etc", "a/b", ".hidden", "-rf", "Zoë", "a b", "x" * 300, ""]
+    names = [safe_id(n) for n in hostile]
+    assert len(set(names)) == len(names)
+    for n in names:
+        assert n and "/" not in n and not n.startswith((".", "-")) and len(n) <= 109
+        assert all(c.isascii() and (c.isalnum() or c in "._@+-") for c in n)
+    assert safe_id("a b") != safe_id("a_b")  # two ids never share a folder
+
+
+def test_gradebook_cells_cannot_become_spreadsheet_formulas():
+    from grader.grade.command import Student, gradebook
+
+    st = Student("=HYPERLINK(1)", "=HYPERLINK(1)", "x", Path("."))
+    doc = {"assignments": [{"name": "phong", "score": 2.5, "status": "failed", "passed": False}]}
+    book = list(csv.reader(io.StringIO(gradebook([st], {"x": doc}, ["blinn_phong", "phong"]))))
+    assert book[1] == ["'=HYPERLINK(1)", "", "2.5", "2.5", "failed"]
+
+
+def test_progress_bar_on_a_terminal_shows_counts_and_eta():
+    from grader.grade.command import Progress, Student
+
+    class Tty(io.StringIO):
+        def isatty(self):
+            return True
+
+    stream = Tty()
+    p = Progress(total=4, kept=2, stream=stream)
+    p.step(Student("a", "a", "a", Path(".")), "passed", 0.1)
+    p.finish()
+    text = stream.getvalue()
+    assert "\r" in text and "1/4 graded, 2 unchanged" in text and "ETA" in text and "#" * 6 in text

@@ -131,7 +131,7 @@ def stress(state, progress, assignment: str, sources: Sources, assignments_dir=A
                 findings += pixel_findings(name, v.scene, frame)
                 if v.kind == "base":
                     base_frame = frame
-                if v.kind in ("base", "light", "shininess"):
+                if v.kind in ("base", "light"):
                     for what, other in sc.perturbed(v.scene):
                         findings += continuity_findings(name, what, frame, _render(renderer, program, other))
                 elif v.kind == "scale":
@@ -144,3 +144,13 @@ def stress(state, progress, assignment: str, sources: Sources, assignments_dir=A
             renderer.release(probed)
     return {"findings": findings, "scenes": names, "errors": errors, "renderer": renderer.renderer,
             "warnings": [str(w) for w in doc_or_warnings]}
+
+
+def probe_build_messages(state, progress, vertex: str, fragment: str) -> list[dict]:
+    """Build the probed twin of a program; the driver's messages on the student's lines ([] if it built)."""
+    try:
+        program = state.renderer.build(vertex, ubprobe.instrument(fragment))
+    except BuildError as exc:
+        return [d.to_json() for d in glsl.driver_messages(exc.log, "shader.frag")]
+    state.renderer.release(program)
+    return []

@@ -102,7 +102,11 @@ def _tar_members(tf: tarfile.TarFile):
         yield _Member(info.name, info.isdir(), info.size, None, lambda info=info: tf.extractfile(info))
 
 
-def _write_member(src, dest: Path, limit: int, name: str) -> int:
+class _TooLarge(Exception):
+    pass
+
+
+def _write_member(src, dest: Path, limit: int) -> int:
     flags = os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_NOFOLLOW", 0)
     fd = os.open(dest, flags, 0o644)
     written = 0
@@ -112,8 +116,8 @@ def _write_member(src, dest: Path, limit: int, name: str) -> int:
             if not chunk:
                 break
             written += len(chunk)
-            if written > limit:
-                raise ArchiveError(f"{name}: unpacks to more than {limit:,} bytes")
+            if written > limit:  # the header's size may lie: count what is really written
+                raise _TooLarge()
             out.write(chunk)
     return written
 
@@ -181,12 +185,18 @@ def _extract_members(members, target: Path, limits: Limits, archive_bytes: int) 
             parent.mkdir(exist_ok=True)
         if m.is_dir:
             continue
+        if total + m.size > limits.max_total_bytes:
+            raise ArchiveError(f"unpacks to more than {limits.max_total_bytes:,} bytes in all")
         left = min(limits.max_member_bytes, limits.max_total_bytes - total)
         with m.open() as src:
             try:
-                total += _write_member(src, dest, left, m.name)
+                total += _write_member(src, dest, left)
             except FileExistsError:
                 raise ArchiveError(f"{m.name}: appears twice") from None
+            except _TooLarge:
+                if left < limits.max_member_bytes:
+                    raise ArchiveError(f"unpacks to more than {limits.max_total_bytes:,} bytes in all") from None
+                raise ArchiveError(f"{m.name}: unpacks to more than {limits.max_member_bytes:,} bytes") from None
         if total > limits.ratio_floor_bytes and total > limits.max_ratio * max(archive_bytes, 1):
             raise ArchiveError(f"the archive unpacks to over {limits.max_ratio:g} times its size (a zip bomb?)")
         if total > limits.max_total_bytes:

@@ -167,8 +167,13 @@ def score_scene(scene: Scene, result: cmp.Comparison, nonfinite: int) -> dict:
 
 
 def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Sources, references,
-                     keep_images: bool = False, keep_frames: bool = False, progress=None) -> Outcome:
-    """Grade one assignment of one submission. ``references.get(scene)`` -> (image, coverage)."""
+                     keep_images: bool = False, keep_frames: bool = False, progress=None,
+                     diagnose=None) -> Outcome:
+    """Grade one assignment of one submission. ``references.get(scene)`` -> (image, coverage).
+
+    ``diagnose(scene, image, coverage, failing_fraction)`` -> sentence or None is asked about
+    each failing scene (grader.diagnosis: which known mistake the render looks like).
+    """
     t0 = time.perf_counter()
     note = progress or (lambda stage: None)
     note("compiling")
@@ -202,6 +207,10 @@ def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Source
             stats = (lambda: references.stats(scene)) if hasattr(references, "stats") else None
             result = cmp.compare(image, frame.coverage, ref_image, ref_coverage, scene.thresholds, stats=stats)
             scenes.append(score_scene(scene, result, int(nonfinite_mask.sum())))
+            if diagnose is not None and not scenes[-1]["passed"]:
+                hint = diagnose(scene, image, frame.coverage, result.failing_fraction)
+                if hint:
+                    scenes[-1]["message"] += " " + hint
             timings["compare"] += time.perf_counter() - t1
             if keep_images:
                 images[scene.name] = SceneImages(image, ref_image, frame.coverage, ref_coverage, result.failing,

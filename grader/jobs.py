@@ -46,6 +46,24 @@ def store_for(state, images_dir=IMAGES_DIR, solutions_dir=SOLUTIONS_DIR) -> Refe
     return state.cache[key]
 
 
+def diagnosis_for(state):
+    """The known-mistake hint for a failing scene; the store is loaded once per worker."""
+    from .diagnosis import MistakeStore, hint_text
+
+    if "mistakes" not in state.cache:
+        state.cache["mistakes"] = MistakeStore()
+    store = state.cache["mistakes"]
+
+    def diagnose(scene, image, coverage, failing_fraction):
+        try:
+            match = store.match(scene, image, coverage, failing_fraction)
+        except Exception:  # a hint is a courtesy: it must never cost the student the verdict
+            return None
+        return hint_text(match) if match else None
+
+    return diagnose
+
+
 def grade(state, progress, assignment: str, sources: Sources, keep_images: bool = False,
           assignments_dir=ASSIGNMENTS_DIR, images_dir=IMAGES_DIR, solutions_dir=SOLUTIONS_DIR) -> dict:
     a = assignment_for(state, assignment, assignments_dir)
@@ -58,7 +76,8 @@ def grade(state, progress, assignment: str, sources: Sources, keep_images: bool 
         if doc is not None:
             return {"doc": doc, "images": {}, "renderer": state.renderer.renderer, "cached": True}
     before = len(store.rendered)
-    outcome: Outcome = grade_assignment(state.renderer, a, sources, store, keep_images=keep_images, progress=progress)
+    outcome: Outcome = grade_assignment(state.renderer, a, sources, store, keep_images=keep_images, progress=progress,
+                                        diagnose=diagnosis_for(state))
     fresh = store.rendered[before:]
     if fresh:
         outcome.doc["warnings"].append(

@@ -1,4 +1,4 @@
 description: "r = reflect(l, n): the mirror of the wrong vector"
 expect: fail
 family: space
-hint: "looks like r = reflect(l, n): reflect() expects the incident direction, r = reflect(-l, n)"
+hint: "looks like the specular lobe is mirrored: r = reflect(-l, n) (reflect takes the incident direction) and v = normalize(-epos) must both point away from the surface"

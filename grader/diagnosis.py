@@ -1,0 +1,131 @@
+"""Tell the student which known mistake a failing render looks like, when one clearly matches.
+
+``grader calibrate --write-mistakes`` stores, for every mistake of the corpus that has a
+hint, its render in each scene it fails (``reference/mistakes/<assignment>/<case>/<scene>.png``,
+RGBA like the references) and a manifest with the hint and the scene's render hash. The
+grader never reads tests/: a worker loads this store once and keeps it.
+
+The rule (docs/accuracy.md, "Diagnosis"): with f(x) the tolerance gate's failing fraction
+of the student's render against image x under the scene's own thresholds, and e the
+scene's ``max_failing_fraction``, the best-matching mistake m1 is named only if
+
+    3 * (f(m1) + e) <= f(m2) + e      (m2: the next best mistake)   and
+    3 * (f(m1) + e) <= f(ref) + e
+
+i.e. it matches at least three times better than any other candidate, counting a
+failing fraction within the pass limit as no better than the limit itself. So two
+mistakes that look alike in a scene are never told apart by noise, and a render that
+is simply different from everything (several mistakes at once, something new) gets no
+hint. Mistakes that share a hint count as one candidate. A stale entry (the scene changed since the store was built) is never used.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from . import compare as cmp
+from .paths import REFERENCE_DIR
+
+MISTAKES_DIR = REFERENCE_DIR / "mistakes"
+MANIFEST = "manifest.json"
+FACTOR = 3.0  # how much better the named mistake must match than every other candidate
+
+
+@dataclass(frozen=True)
+class Match:
+    case: str
+    hint: str
+    fraction: float  # failing fraction against the mistake's render
+    runner_up: float  # the next best candidate's (another mistake or the reference)
+
+
+def gate_fraction(image, coverage, other, other_coverage, thresholds) -> float:
+    """The tolerance gate's failing fraction of ``image`` against ``other``, as compare() computes it."""
+    region = cmp.object_region(coverage, other_coverage)
+    n = int(region.sum())
+    if n == 0:
+        return 0.0
+    rows, cols = cmp._bbox(region, thresholds.shift_radius)
+    fail = cmp.failing_pixels(image[rows, cols], other[rows, cols], shift_radius=thresholds.shift_radius,
+                              tolerance=thresholds.tolerance / 255.0) & region[rows, cols]
+    return int(fail.sum()) / n
+
+
+def choose(fractions: dict, reference_fraction: float, limit: float) -> tuple[str, float] | None:
+    """The rule above on {candidate: fraction}: (candidate, runner-up fraction) of the clearly best, or None."""
+    if not fractions:
+        return None
+    ranked = sorted(fractions.items(), key=lambda kv: kv[1])
+    best, f1 = ranked[0]
+    runner_up = min([reference_fraction] + [f for _, f in ranked[1:]])
+    if FACTOR * (f1 + limit) <= runner_up + limit:
+        return best, runner_up
+    return None
+
+
+class MistakeStore:
+    """The stored mistake renders; ``match(scene, image, coverage, ref_fraction)`` -> Match or None."""
+
+    def __init__(self, root: Path = MISTAKES_DIR):
+        self.root = Path(root)
+        self._manifest = None
+        self._scenes: dict = {}  # (assignment, scene) -> [(case, hint, image, coverage)]
+
+    @property
+    def manifest(self) -> dict:
+        if self._manifest is None:
+            try:
+                self._manifest = json.loads((self.root / MANIFEST).read_text())
+            except (OSError, ValueError):
+                self._manifest = {}  # no store (or a broken one): no hints, grading goes on
+        return self._manifest
+
+    def candidates(self, scene) -> list:
+        key = (scene.assignment, scene.name)
+        if key not in self._scenes:
+            from .images import read_reference_png
+
+            found = []
+            cases = self.manifest.get("assignments", {}).get(scene.assignment, {})
+            for case, entry in sorted(cases.items()):
+                where = entry.get("scenes", {}).get(scene.name)
+                if not where or where.get("scene_hash") != scene.render_hash:
+                    continue
+                try:
+                    image, coverage = read_reference_png(self.root / where["file"])
+                except (OSError, ValueError, KeyError):
+                    continue
+                if image.shape[:2] != (scene.resolution[1], scene.resolution[0]):
+                    continue
+                found.append((case, entry.get("hint", ""), image, coverage))
+            self._scenes[key] = found
+        return self._scenes[key]
+
+    def match(self, scene, image: np.ndarray, coverage: np.ndarray, reference_fraction: float) -> Match | None:
+        cands = self.candidates(scene)
+        if not cands:
+            return None
+        # mistakes that share a hint are one candidate (e.g. r = reflect(l, n) and v = normalize(epos)
+        # give the same image in Phong): the closest of them speaks for the group
+        by_hint: dict = {}
+        for case, hint, im, cov in cands:
+            f = gate_fraction(image, coverage, im, cov, scene.thresholds)
+            if hint not in by_hint or f < by_hint[hint][1]:
+                by_hint[hint] = (case, f)
+        chosen = choose({h: f for h, (_, f) in by_hint.items()}, reference_fraction,
+                        scene.thresholds.max_failing_fraction)
+        if chosen is None:
+            return None
+        hint, runner_up = chosen
+        case, fraction = by_hint[hint]
+        return Match(case, hint, fraction, runner_up)
+
+
+def hint_text(match: Match) -> str:
+    """The sentence added to the scene's message."""
+    return (f"Hint: the render {match.hint} ({100 * match.fraction:.1f} % of its pixels differ from that known "
+            f"mistake's render, at least {100 * match.runner_up:.1f} % from the reference and every other one).")

@@ -60,13 +60,18 @@ def student_view(document: dict) -> dict:
     return doc
 
 
+def not_rendered(assignment: dict) -> bool:
+    """The assignment's scenes were never rendered (compile error, missing file, crash, timeout)."""
+    return assignment.get("status") not in (None, "passed", "failed")
+
+
 def scene_status(assignment: dict, scene: dict) -> str:
     """passed | partial | failed | not_graded | <assignment status> (compile_error, crashed, ...)."""
     if is_ungraded(scene):
         return "not_graded"
     if scene["passed"]:
         return "passed"
-    if scene.get("ssim") is None and not scene.get("hidden") and assignment.get("status") not in (None, "failed"):
+    if not_rendered(assignment):
         return assignment["status"]
     return "partial" if scene["points"] > 0 else "failed"
 

@@ -15,12 +15,12 @@ import json
 from pathlib import Path
 
 from ..atomic import write_text
-from . import is_ungraded, student_view, summary_text
+from . import is_ungraded, not_rendered, student_view, summary_text
 
 
 def test_output(assignment: dict, scene: dict) -> str:
     parts = [scene.get("message") or ""]  # the message already names SSIM and the gate's fraction
-    if not scene["passed"] and scene.get("ssim") is None:
+    if not_rendered(assignment) and not scene.get("hidden"):
         parts += assignment.get("errors", [])[:5]
     return "\n".join(p for p in parts if p)
 

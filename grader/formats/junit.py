@@ -14,7 +14,7 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 from ..atomic import write_bytes
-from . import is_ungraded
+from . import is_ungraded, not_rendered
 
 
 def _clean(text: str) -> str:
@@ -49,7 +49,7 @@ def tree(document: dict) -> ET.Element:
                 counts["skipped"] += 1
             elif s["passed"]:
                 pass
-            elif s.get("ssim") is None and not s.get("hidden"):
+            elif not_rendered(a):
                 details = "\n".join(_clean(e) for e in a.get("errors", [])) or message
                 ET.SubElement(case, "error", message=message, type=a.get("status", "error")).text = details
                 counts["errors"] += 1

@@ -87,7 +87,7 @@ def results(document: dict, images: dict | None = None) -> dict:
                "nothing could be compiled or graded: this attempt does not count (see the output)")
     if skipped_images:
         message += f"; images of {skipped_images} scene(s) left out to keep the results under 1 MB"
-    out = {"gradable": bool(gradable), "score": round(score / top, 6) if top and gradable else 0.0,
+    out = {"gradable": bool(gradable), "score": score / top if top and gradable else 0.0,
            "message": message, "output": summary_text(student_view(document))[:100_000], "images": [],
            "tests": tests}
     while len(json.dumps(out)) > MAX_RESULTS_BYTES:  # long driver logs: drop images, then text

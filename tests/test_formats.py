@@ -1,0 +1,155 @@
+"""Gradescope / PrairieLearn / JUnit writers and the student view of hidden scenes, on real grades."""
+
+from __future__ import annotations
+
+import base64
+import io
+import json
+import xml.etree.ElementTree as ET
+
+import pytest
+
+from conftest import run_cli, solution
+
+
+@pytest.fixture(scope="module")
+def graded(worker, tmp_path_factory):
+    """blinn_phong correct, phong wrong (no re-normalisation), cel a compile error; images kept."""
+    from grader import runner
+
+    root = tmp_path_factory.mktemp("formats") / "sub"
+    files = {"blinn_phong": solution("blinn_phong"),
+             "phong": (solution("phong")[0], solution("phong")[1].replace("normalize(enorm)", "enorm")),
+             "cel": (solution("cel")[0], solution("cel")[1].replace("void main", "void main("))}
+    for name, (vert, frag) in files.items():
+        (root / name).mkdir(parents=True)
+        (root / name / "shader.vert").write_text(vert)
+        (root / name / "shader.frag").write_text(frag)
+    g = runner.grade_folder(root, None, runner.Options(keep_images=True), worker=worker)
+    statuses = {a["name"]: a["status"] for a in g.document["assignments"]}
+    assert statuses == {"blinn_phong": "passed", "phong": "failed", "cel": "compile_error"}
+    return root, g.document, g.images
+
+
+def _hidden(document):
+    return {(a["name"], s["name"]) for a in document["assignments"] for s in a["scenes"] if s["hidden"]}
+
+
+def test_gradescope_results(graded):
+    from grader.formats import gradescope
+
+    _, doc, _ = graded
+    r = gradescope.results(doc)
+    json.dumps(r)
+    assert set(r) >= {"score", "output", "visibility", "stdout_visibility", "tests"}
+    assert r["score"] == pytest.approx(sum(a["score"] for a in doc["assignments"]))
+    assert len(r["tests"]) == sum(len(a["scenes"]) for a in doc["assignments"])
+    hidden = {f"{a} / {s}" for a, s in _hidden(doc)}
+    assert len(hidden) == 3
+    for t in r["tests"]:
+        assert set(t) >= {"name", "score", "max_score", "status", "output", "visibility"}
+        assert t["status"] in ("passed", "failed") and 0 <= t["score"] <= t["max_score"]
+        assert t["visibility"] == ("after_due_date" if t["name"] in hidden else "visible")
+    compile_test = next(t for t in r["tests"] if t["name"].startswith("cel /"))
+    assert compile_test["status"] == "failed" and "cel/shader.frag:" in compile_test["output"]
+    # the top-level output is the student view: no hidden scene's values or message
+    phong_hidden = next(s for a in doc["assignments"] if a["name"] == "phong" for s in a["scenes"] if s["hidden"])
+    assert phong_hidden["message"] not in r["output"]
+
+
+def test_prairielearn_results(graded):
+    from grader.formats import prairielearn
+    from PIL import Image
+
+    _, doc, images = graded
+    r = prairielearn.results(doc, images)
+    text = json.dumps(r)
+    assert len(text) <= 1_000_000
+    assert r["gradable"] is True
+    total = sum(a["max_score"] for a in doc["assignments"])
+    assert r["score"] == pytest.approx(sum(a["score"] for a in doc["assignments"]) / total)
+    hidden = {f"{a} / {s}" for a, s in _hidden(doc)}
+    with_images = 0
+    for t in r["tests"]:
+        assert set(t) >= {"name", "description", "points", "max_points", "message", "output", "images"}
+        if t["name"] in hidden:
+            assert t["images"] == [] and t["output"] == "" and t["description"] == ""
+            assert t["message"].startswith("hidden scene:")
+            assert "SSIM" not in json.dumps(t)
+        for picture in t["images"]:
+            head, data = picture["url"].split(",", 1)
+            assert head == "data:image/png;base64"
+            with Image.open(io.BytesIO(base64.b64decode(data))) as im:
+                assert im.size == (256, 256)
+            with_images += 1
+    assert with_images >= 3  # phong's failing visible scenes show render, reference and failing pixels
+
+
+def test_prairielearn_is_not_gradable_when_nothing_compiled(graded):
+    from grader.formats import prairielearn
+
+    _, doc, _ = graded
+    only_cel = dict(doc, assignments=[a for a in doc["assignments"] if a["name"] == "cel"])
+    r = prairielearn.results(only_cel)
+    assert r["gradable"] is False and r["score"] == 0.0
+    assert r["tests"][0]["status"] == "compile_error"
+
+
+def test_junit_xml(graded):
+    from grader.formats import junit
+
+    _, doc, _ = graded
+    root = junit.tree(doc)
+    ET.fromstring(ET.tostring(root))  # well-formed
+    suites = {s.get("name"): s for s in root.findall("testsuite")}
+    assert set(suites) == {"blinn_phong", "phong", "cel"}
+    assert suites["blinn_phong"].get("failures") == "0" and suites["blinn_phong"].get("errors") == "0"
+    assert int(suites["phong"].get("failures")) >= 1
+    assert suites["cel"].get("errors") == str(len(suites["cel"].findall("testcase")))
+    error = suites["cel"].find("testcase/error")
+    assert error.get("type") == "compile_error" and "cel/shader.frag:" in error.text
+    assert int(root.get("tests")) == sum(len(a["scenes"]) for a in doc["assignments"])
+
+
+def test_student_view_keeps_only_name_and_outcome_of_hidden_scenes(graded):
+    from grader.formats import student_view
+
+    _, doc, _ = graded
+    view = student_view(doc)
+    for a, b in zip(doc["assignments"], view["assignments"]):
+        for s, t in zip(a["scenes"], b["scenes"]):
+            if s["hidden"]:
+                assert (t["name"], t["passed"], t["points"]) == (s["name"], s["passed"], s["points"])
+                assert t["ssim"] is None and t["failing_fraction"] is None and t["tests"] is None
+                assert t["message"].startswith("hidden scene:")
+            else:
+                assert t == s
+    assert doc["assignments"][0]["scenes"][-1]["ssim"] is not None  # the original is untouched
+
+
+def test_check_writes_every_platform_file_even_when_nothing_can_be_graded(tmp_path):
+    gs, pl, ju = tmp_path / "gs.json", tmp_path / "pl.json", tmp_path / "junit.xml"
+    result = run_cli("check", tmp_path / "no-such-folder", "--gradescope", gs, "--prairielearn", pl, "--junit", ju)
+    assert result.returncode == 2
+    g = json.loads(gs.read_text())
+    assert g["score"] == 0 and "no such folder" in g["output"] and g["tests"] == []
+    p = json.loads(pl.read_text())
+    assert p["gradable"] is False and "no such folder" in p["output"]
+    error = ET.parse(ju).getroot().find("testsuite/testcase/error")
+    assert "no such folder" in error.get("message")
+
+
+def test_check_views_student_and_instructor(graded, tmp_path):
+    root, _, _ = graded
+    student = run_cli("check", root, "--assignment", "blinn_phong", "--view", "student", "--json", "-",
+                      "--junit", tmp_path / "j.xml", "--gradescope", tmp_path / "g.json")
+    doc = json.loads(student.stdout)
+    hidden = [s for s in doc["assignments"][0]["scenes"] if s["hidden"]]
+    assert hidden and all(s["ssim"] is None and s["message"].startswith("hidden scene:") for s in hidden)
+    assert doc["view"] == "student"
+    g = json.loads((tmp_path / "g.json").read_text())  # Gradescope keeps details, after the due date
+    hidden_test = next(t for t in g["tests"] if t["visibility"] == "after_due_date")
+    assert "SSIM" in hidden_test["output"]
+    instructor = run_cli("check", root, "--assignment", "blinn_phong", "--view", "instructor", "--json", "-")
+    doc = json.loads(instructor.stdout)
+    assert all(s["ssim"] is not None for s in doc["assignments"][0]["scenes"])

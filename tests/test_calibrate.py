@@ -1,0 +1,67 @@
+"""grader calibrate: the margins from real renders, the flags, and clear errors for a bad corpus."""
+
+from __future__ import annotations
+
+import json
+from types import SimpleNamespace
+
+from conftest import run_cli
+from grader.calibrate.corpus import Case
+from grader.calibrate.margins import analyse
+from grader.scene import load_assignment
+
+
+def _case(name, expect):
+    return Case("cel", name, name, expect, None if expect == "pass" else "model", None, b"", b"", None)
+
+
+def test_flags_uncaught_mistake_and_redundant_scene():
+    a = load_assignment("cel")
+    s0, s1 = a.scenes[0].name, a.scenes[1].name
+    cases = [_case("ok", "pass"), _case("caught", "fail"), _case("sneaky", "fail")]
+
+    def row(ff):
+        return {"ssim": 1.0 - ff, "failing_fraction": ff, "passed": ff <= 0.01, "nonfinite_pixels": 0}
+
+    results = {
+        "ok": {"status": "passed", "scenes": {s.name: row(0.002) for s in a.scenes}},
+        "caught": {"status": "failed", "scenes": {s.name: row(0.2 if s.name == s0 else 0.0) for s in a.scenes}},
+        "sneaky": {"status": "passed", "scenes": {s.name: row(0.005) for s in a.scenes}},
+    }
+    r = analyse(a, cases, results)
+    assert r["uncaught"] == ["sneaky"] and not r["ok"]
+    by_name = {s["name"]: s for s in r["scenes"]}
+    assert by_name[s0]["unique"] == ["caught"] and not by_name[s0]["redundant"]
+    assert by_name[s1]["redundant"]
+    assert r["margin"]["failing_fraction"]["worst_correct"] == 0.002
+    assert tuple(by_name[s0]["mistake_best"]["failing_fraction"]) == (0.0, "caught") or \
+        tuple(by_name[s0]["mistake_best"]["failing_fraction"]) == (0.005, "sneaky")
+
+
+def test_calibrate_cel_has_a_positive_margin(tmp_path):
+    out = tmp_path / "cal.json"
+    p = run_cli("calibrate", "--assignment", "cel", "--json", out)
+    assert p.returncode == 0, p.stdout + p.stderr
+    assert "margin, failing fraction" in p.stdout and "Traceback" not in p.stderr
+    doc = json.loads(out.read_text())
+    (r,) = doc["assignments"]
+    ff = r["margin"]["failing_fraction"]
+    assert ff["worst_correct"] <= ff["threshold"] < ff["weakest_mistake"]
+    assert r["ok"] and not r["uncaught"] and not r["correct_failures"]
+    assert len(r["scenes"]) >= 5 and any(s["hidden"] for s in r["scenes"])
+
+
+def test_bad_corpus_is_reported_with_file_and_line(tmp_path):
+    case = tmp_path / "cel" / "broken"
+    case.mkdir(parents=True)
+    (case / "shader.vert").write_text("x")
+    (case / "shader.frag").write_text("x")
+    (case / "case.yaml").write_text("description: a case\nexpect: maybe\n")
+    p = run_cli("calibrate", "--assignment", "cel", "--corpus", tmp_path)
+    assert p.returncode == 2
+    assert f"{case / 'case.yaml'}:2" in p.stderr and "Traceback" not in p.stderr
+    (case / "case.yaml").write_text("description: a case\nexpect: fail\n")
+    p = run_cli("calibrate", "--assignment", "cel", "--corpus", tmp_path)
+    assert p.returncode == 2 and "names its family" in p.stderr
+    p = run_cli("calibrate", "--assignment", "cel", "--corpus", tmp_path / "nowhere")
+    assert p.returncode == 2 and "no corpus" in p.stderr

@@ -1,0 +1,109 @@
+"""The diagnosis hint: named only when one known mistake clearly matches the render."""
+
+from __future__ import annotations
+
+import json
+import shutil
+
+import numpy as np
+import pytest
+
+from conftest import ROOT, solution
+from grader.diagnosis import MISTAKES_DIR, MistakeStore, choose
+from grader.images import read_reference_png
+from grader.scene import load_assignment
+
+PHONG_HINT = "Phong's r·v lobe instead of Blinn-Phong's n·h"
+
+
+def hints(doc):
+    return [s["message"].split("Hint: ", 1)[1] for s in doc["assignments"][0]["scenes"] if "Hint: " in s["message"]]
+
+
+def test_rule_names_only_a_clear_winner():
+    limit = 0.01
+    assert choose({"a": 0.0, "b": 0.30}, 0.40, limit) == ("a", 0.30)
+    assert choose({"a": 0.0, "b": 0.015}, 0.40, limit) is None  # b looks almost as alike
+    assert choose({"a": 0.0, "b": 0.30}, 0.015, limit) is None  # so does the reference
+    assert choose({"a": 0.05, "b": 0.16}, 0.40, limit) is None  # 3 * 0.06 > 0.17
+    assert choose({"a": 0.05, "b": 0.17}, 0.40, limit) == ("a", 0.17)
+    assert choose({}, 0.5, limit) is None
+
+
+def test_phong_lobe_written_differently_gets_the_phong_hint(grade_folder, write_submission):
+    # not the corpus file: world space, the reflection written out, other names
+    vert = (ROOT / "tests/corpus/blinn_phong/ok_world_space/shader.vert").read_text()
+    frag = """#version 330 core
+in vec3 wpos;
+in vec3 wnorm;
+out vec4 fragColor;
+uniform mat4 view_matrix;
+uniform vec4 light_position, Ia, Id, Is;
+uniform vec4 Ka, Kd, Ks;
+uniform float shininess;
+void main()
+{
+    vec3 N = normalize(wnorm);
+    vec3 E = normalize(inverse(view_matrix)[3].xyz - wpos);
+    vec3 L = normalize(light_position.xyz - light_position.w * wpos);
+    vec3 R = 2.0 * dot(N, L) * N - L;
+    float spec = pow(max(dot(R, E), 0.0), shininess);
+    fragColor = vec4((Ka * Ia + Kd * Id * max(dot(N, L), 0.0) + Ks * Is * spec).rgb, 1.0);
+}
+"""
+    doc = grade_folder(write_submission({"blinn_phong": (vert, frag)}), "blinn_phong")
+    found = hints(doc)
+    assert len(found) >= 4, [s["message"] for s in doc["assignments"][0]["scenes"]]
+    assert all(PHONG_HINT in h for h in found), found
+
+
+def test_correct_and_unrelated_renders_get_no_hint(grade_folder, write_submission):
+    vert, frag = solution("blinn_phong")
+    flat = frag.replace("fragColor = vec4((ambient + diffuse + specular).rgb, 1.0);",
+                        "fragColor = vec4(0.5 * n + 0.5, 1.0); // normals as colours")
+    assert flat != frag
+    root = write_submission({"blinn_phong": (vert, frag)})
+    doc = grade_folder(root, "blinn_phong")
+    assert doc["assignments"][0]["passed"] and not hints(doc)
+    root = write_submission({"blinn_phong": (vert, flat)}, root.parent / "other")
+    doc = grade_folder(root, "blinn_phong")
+    assert not doc["assignments"][0]["passed"] and not hints(doc)
+
+
+def test_reference_image_matches_no_mistake():
+    a = load_assignment("blinn_phong")
+    store = MistakeStore()
+    for scene in a.scenes:
+        assert store.candidates(scene), f"no stored mistakes for {scene.name}: run grader calibrate --write-mistakes"
+        image, coverage = read_reference_png(ROOT / "reference/images/blinn_phong" / f"{scene.name}.png")
+        assert store.match(scene, image, coverage, 0.0) is None
+
+
+def test_stale_and_missing_stores_give_no_hint(tmp_path):
+    a = load_assignment("blinn_phong")
+    scene = a.scenes[0]
+    assert MistakeStore(tmp_path / "nothing").candidates(scene) == []
+    root = tmp_path / "mistakes"
+    shutil.copytree(MISTAKES_DIR / "blinn_phong", root / "blinn_phong")
+    manifest = json.loads((MISTAKES_DIR / "manifest.json").read_text())
+    for entry in manifest["assignments"]["blinn_phong"].values():
+        for where in entry["scenes"].values():
+            where["scene_hash"] = "0" * 64  # as if the scene changed after the store was built
+    (root / "manifest.json").write_text(json.dumps(manifest))
+    assert MistakeStore(root).candidates(scene) == []
+    (root / "manifest.json").write_text("{ not json")
+    assert MistakeStore(root).candidates(scene) == []
+
+
+@pytest.mark.parametrize("assignment", ["blinn_phong", "phong", "cel", "multi_light"])
+def test_store_is_current(assignment):
+    """Every stored mistake render belongs to the scene as it is now (else: grader calibrate --write-mistakes)."""
+    a = load_assignment(assignment)
+    manifest = json.loads((MISTAKES_DIR / "manifest.json").read_text())
+    entries = manifest["assignments"][assignment]
+    hashes = {s.name: s.render_hash for s in a.scenes}
+    for case, entry in entries.items():
+        for name, where in entry["scenes"].items():
+            assert hashes.get(name) == where["scene_hash"], f"{case}/{name} is stale"
+            assert (MISTAKES_DIR / where["file"]).is_file()
+    assert np.mean([len(e["scenes"]) for e in entries.values()]) >= 3

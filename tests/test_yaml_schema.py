@@ -1,0 +1,171 @@
+"""TA-written assignment YAML: loaded safely, validated, every mistake reported as file:line.
+
+A minimal valid file is mutated one mistake at a time; each message must start with the
+file's path and the line of the mistake, and name the key. No YAML tag may run code.
+"""
+
+from __future__ import annotations
+
+import textwrap
+from pathlib import Path
+
+import pytest
+
+from grader.scene import SceneError, load_assignment, parse_assignment
+
+VALID = textwrap.dedent("""\
+    assignment: blinn_phong
+    title: Blinn-Phong shading
+    lighting_model: blinn_phong
+    defaults:
+      resolution: [64, 64]
+      camera: {eye: [0.0, 0.0, 3.6]}
+      thresholds: {tolerance: 3, shift_radius: 1, max_failing_fraction: 0.01, min_ssim: 0.9}
+    scenes:
+      - name: first
+        tests: "One sphere."
+        mesh: {kind: uv_sphere, stacks: 8, slices: 16}
+        light: {position: [1.0, 2.0, 3.0, 0.0], Ia: [0.2, 0.2, 0.2], Id: [0.8, 0.8, 0.8], Is: [1, 1, 1]}
+        material: {Ka: [0.1, 0.1, 0.1], Kd: [0.5, 0.5, 0.5], Ks: [0.5, 0.5, 0.5], shininess: 32}
+      - name: second
+        tests: "Another sphere."
+        mesh: {kind: uv_sphere}
+        light: {position: [-1.0, 2.0, 3.0, 1.0], Ia: [0.2, 0.2, 0.2], Id: [0.8, 0.8, 0.8], Is: [1, 1, 1]}
+        material: {Ka: [0.1, 0.1, 0.1], Kd: [0.5, 0.5, 0.5], Ks: [0.5, 0.5, 0.5], shininess: 8}
+    """)
+
+
+def _write(tmp_path: Path, text: str, name: str = "blinn_phong") -> Path:
+    path = tmp_path / f"{name}.yaml"
+    path.write_text(text)
+    return path
+
+
+def _line_of(text: str, needle: str, nth: int = 1) -> int:
+    hits = [i for i, line in enumerate(text.split("\n"), 1) if needle in line]
+    return hits[nth - 1]
+
+
+def _error(tmp_path, text) -> str:
+    path = _write(tmp_path, text)
+    with pytest.raises(SceneError) as exc:
+        parse_assignment(path)
+    message = str(exc.value)
+    assert message.startswith(f"{path}:"), message
+    assert "Traceback" not in message
+    return message
+
+
+def test_valid_file_parses(tmp_path):
+    a = parse_assignment(_write(tmp_path, VALID))
+    assert [s.name for s in a.scenes] == ["first", "second"]
+    assert a.scenes[0].resolution == (64, 64) and a.scenes[1].lights[0].position[3] == 1.0
+
+
+def test_unknown_key(tmp_path):
+    text = VALID.replace("    tests: \"One sphere.\"", "    tests: \"One sphere.\"\n    colour: red")
+    m = _error(tmp_path, text)
+    assert m.startswith(f"{tmp_path / 'blinn_phong.yaml'}:{_line_of(text, 'colour')}:")
+    assert "unknown key 'colour'" in m and "allowed:" in m
+
+
+def test_unknown_key_in_a_nested_mapping(tmp_path):
+    text = VALID.replace("shininess: 32}", "shininess: 32, roughness: 2}")
+    m = _error(tmp_path, text)
+    assert f":{_line_of(text, 'roughness')}:" in m and "material" in m and "'roughness'" in m
+
+
+def test_wrong_type(tmp_path):
+    text = VALID.replace("shininess: 32", "shininess: shiny")
+    m = _error(tmp_path, text)
+    assert f":{_line_of(text, 'shiny')}:" in m and "shininess" in m and "expected a number" in m
+
+
+def test_wrong_length_vector(tmp_path):
+    text = VALID.replace("Kd: [0.5, 0.5, 0.5], Ks: [0.5, 0.5, 0.5], shininess: 32",
+                         "Kd: [0.5, 0.5], Ks: [0.5, 0.5, 0.5], shininess: 32")
+    m = _error(tmp_path, text)
+    assert f":{_line_of(text, 'Kd: [0.5, 0.5]')}:" in m and "Kd" in m and "3 or 4" in m
+
+
+def test_missing_key(tmp_path):
+    text = VALID.replace("    tests: \"Another sphere.\"\n", "")
+    m = _error(tmp_path, text)
+    assert "scenes[second]: missing required key 'tests'" in m
+    assert f":{_line_of(text, 'name: second')}:" in m
+
+
+def test_missing_top_level_key(tmp_path):
+    text = VALID.replace("lighting_model: blinn_phong\n", "")
+    m = _error(tmp_path, text)
+    assert "missing required key 'lighting_model'" in m
+
+
+@pytest.mark.parametrize("w", ["0.5", "2.0", "-1.0"])
+def test_bad_light_w(tmp_path, w):
+    text = VALID.replace("position: [1.0, 2.0, 3.0, 0.0]", f"position: [1.0, 2.0, 3.0, {w}]")
+    m = _error(tmp_path, text)
+    assert f":{_line_of(text, f'3.0, {w}]')}:" in m and "w must be 0 (directional) or 1 (point)" in m
+
+
+def test_directional_light_needs_a_direction(tmp_path):
+    text = VALID.replace("position: [1.0, 2.0, 3.0, 0.0]", "position: [0.0, 0.0, 0.0, 0.0]")
+    assert "non-zero direction" in _error(tmp_path, text)
+
+
+def test_duplicate_scene(tmp_path):
+    text = VALID.replace("name: second", "name: first")
+    m = _error(tmp_path, text)
+    assert f":{_line_of(text, 'name: first', 2)}:" in m and "duplicate scene name 'first'" in m
+
+
+def test_duplicate_key(tmp_path):
+    text = VALID.replace("title: Blinn-Phong shading", "title: Blinn-Phong shading\ntitle: again")
+    m = _error(tmp_path, text)
+    assert f":{_line_of(text, 'title: again')}:" in m and "given twice" in m
+
+
+def test_out_of_range_number(tmp_path):
+    text = VALID.replace("shininess: 8", "shininess: -8")
+    m = _error(tmp_path, text)
+    assert f":{_line_of(text, 'shininess: -8')}:" in m and "outside" in m
+
+
+def test_unknown_lighting_model_and_mesh_kind(tmp_path):
+    assert "one of blinn_phong" in _error(tmp_path, VALID.replace("lighting_model: blinn_phong",
+                                                                  "lighting_model: pbr"))
+    text = VALID.replace("mesh: {kind: uv_sphere}", "mesh: {kind: teapot}")
+    m = _error(tmp_path, text)
+    assert f":{_line_of(text, 'teapot')}:" in m and "unknown mesh kind 'teapot'" in m
+
+
+def test_syntax_error_names_the_line(tmp_path):
+    text = VALID.replace("    scenes:\n", "").replace("scenes:\n", "scenes:\n  - [unclosed\n", 1)
+    m = _error(tmp_path, text)
+    assert "YAML syntax error" in m
+
+
+def test_python_tags_never_run(tmp_path):
+    marker = tmp_path / "pwned"
+    for tag in (f"!!python/object/apply:os.system ['touch {marker}']",
+                f"!!python/object/new:subprocess.check_call [['touch', '{marker}']]",
+                "!!python/name:os.system"):
+        text = VALID.replace("title: Blinn-Phong shading", f"title: {tag}")
+        m = _error(tmp_path, text)
+        assert f":{_line_of(text, 'title:')}:" in m or "YAML syntax error" in m
+        assert not marker.exists()
+
+
+def test_file_name_must_match_the_assignment(tmp_path):
+    _write(tmp_path, VALID, name="phong")
+    with pytest.raises(SceneError) as exc:
+        load_assignment("phong", tmp_path)
+    assert str(exc.value).startswith(f"{tmp_path / 'phong.yaml'}:1:")
+
+
+def test_unreadable_file(tmp_path):
+    path = tmp_path / "blinn_phong.yaml"
+    path.write_bytes(b"assignment: \xff\xfe\n")
+    with pytest.raises(SceneError) as exc:
+        parse_assignment(path)
+    assert str(exc.value).startswith(f"{path}:")

@@ -137,7 +137,7 @@ def test_run_autograder_grades_a_submission_end_to_end(gradescope_bundle):
     hidden = [t for t in r["tests"] if "hidden_" in t["name"]]
     assert len(hidden) == 2 and all(t["visibility"] == "after_due_date" for t in hidden)
     assert r["score"] == pytest.approx(sum(t["score"] for t in r["tests"]))
-    assert "total 15/22 points" in proc.stdout or "total" in proc.stdout  # its table went to the (hidden) log
+    assert "1 of 2 assignment(s) passed" in proc.stdout  # its table went to the (hidden) log
 
 
 def test_run_autograder_always_leaves_results(gradescope_bundle, tmp_path):

@@ -34,8 +34,8 @@ def test_flags_uncaught_mistake_and_redundant_scene():
     assert by_name[s0]["unique"] == ["caught"] and not by_name[s0]["redundant"]
     assert by_name[s1]["redundant"]
     assert r["margin"]["failing_fraction"]["worst_correct"] == 0.002
-    assert tuple(by_name[s0]["mistake_best"]["failing_fraction"]) == (0.0, "caught") or \
-        tuple(by_name[s0]["mistake_best"]["failing_fraction"]) == (0.005, "sneaky")
+    assert tuple(by_name[s0]["mistake_best"]["failing_fraction"]) == (0.005, "sneaky")
+    assert tuple(by_name[s0]["closest_caught"]["failing_fraction"]) == (0.2, "caught")
 
 
 def test_calibrate_cel_has_a_positive_margin(tmp_path):

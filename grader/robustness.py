@@ -274,7 +274,7 @@ def summarise(results: list) -> list[dict]:
                                                   "worst_correct_failing": 0.0, "worst_correct_ssim": 1.0,
                                                   "worst_correct_where": "", "mistake_renders": 0,
                                                   "best_mistake_failing": None, "best_mistake_ssim": None,
-                                                  "best_mistake_where": ""})
+                                                  "best_mistake_where": "", "mistakes": 0, "mistakes_caught": 0})
         where = f"{r['variant']} @ {r['scene']}"
         if r["expect"] == "pass":
             row["correct_renders"] += 1
@@ -288,15 +288,18 @@ def summarise(results: list) -> list[dict]:
             row["mistake_renders"] += 1
     # best-scoring mistake: per mistake, the largest failing fraction over scenes (what catches it);
     # then the mistake whose largest is smallest (the hardest to catch)
-    per_mistake = {}
+    per_mistake, caught = {}, {}
     for r in results:
         if r["expect"] == "fail":
             k = (r["perturbation"], r["variant"])
             cur = per_mistake.get(k)
             if cur is None or r["failing_fraction"] > cur["failing_fraction"]:
                 per_mistake[k] = r
+            caught[k] = caught.get(k, False) or not r["passed"]
     for (pert, variant), r in per_mistake.items():
         row = rows[pert]
+        row["mistakes"] += 1
+        row["mistakes_caught"] += caught[(pert, variant)]
         if row["best_mistake_failing"] is None or r["failing_fraction"] < row["best_mistake_failing"]:
             row["best_mistake_failing"] = r["failing_fraction"]
             row["best_mistake_ssim"] = r["ssim"]
@@ -307,13 +310,13 @@ def summarise(results: list) -> list[dict]:
 def format_table(assignment: str, rows: list) -> str:
     lines = [f"{assignment}:",
              f"  {'perturbation':34} {'correct':>7} {'failed':>6} {'<margin':>7} {'worst fail%':>11} "
-             f"{'worst SSIM':>10}  {'hardest mistake: max fail%':>26} {'SSIM':>6}"]
+             f"{'worst SSIM':>10}  {'mistakes caught':>15} {'hardest mistake: max fail%':>26} {'SSIM':>6}"]
     for r in rows:
         mf = "-" if r["best_mistake_failing"] is None else f"{100 * r['best_mistake_failing']:.2f}"
         ms = "-" if r["best_mistake_ssim"] is None else f"{r['best_mistake_ssim']:.4f}"
         lines.append(f"  {r['perturbation']:34} {r['correct_renders']:7d} {r['correct_failed']:6d} "
                      f"{r['correct_without_margin']:7d} {100 * r['worst_correct_failing']:11.3f} "
-                     f"{r['worst_correct_ssim']:10.4f}  {mf:>26} {ms:>6}")
+                     f"{r['worst_correct_ssim']:10.4f}  {str(r['mistakes_caught']) + '/' + str(r['mistakes']):>15} {mf:>26} {ms:>6}")
     return "\n".join(lines)
 
 

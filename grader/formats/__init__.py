@@ -28,6 +28,16 @@ HIDDEN_FAILED = "hidden scene: not passed (details after the deadline)"
 WITHHELD_KEYS = ("ssim", "failing_fraction", "nonfinite_pixels", "tests", "resolution")
 
 
+def publish(path, data: bytes) -> None:
+    """Atomic write with the usual permissions (mkstemp makes 0600; a platform may read as another user)."""
+    from ..atomic import write_bytes
+
+    write_bytes(path, data)
+    mask = os.umask(0o022)
+    os.umask(mask)
+    os.chmod(path, 0o666 & ~mask)
+
+
 def default_view() -> str:
     """'student' in a student bundle (no solutions shipped), 'instructor' in the course repository."""
     forced = os.environ.get("GRADER_VIEW")

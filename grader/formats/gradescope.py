@@ -14,8 +14,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from ..atomic import write_text
-from . import is_ungraded, not_rendered, student_view, summary_text
+from . import publish, is_ungraded, not_rendered, student_view, summary_text
 
 
 def test_output(assignment: dict, scene: dict) -> str:
@@ -50,4 +49,4 @@ def results(document: dict) -> dict:
 
 
 def write(document: dict, path: Path) -> None:
-    write_text(Path(path), json.dumps(results(document), indent=2) + "\n")
+    publish(Path(path), (json.dumps(results(document), indent=2) + "\n").encode())

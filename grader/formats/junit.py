@@ -13,8 +13,7 @@ from __future__ import annotations
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
-from ..atomic import write_bytes
-from . import is_ungraded, not_rendered
+from . import publish, is_ungraded, not_rendered
 
 
 def _clean(text: str) -> str:
@@ -75,4 +74,4 @@ def tree(document: dict) -> ET.Element:
 def write(document: dict, path: Path) -> None:
     root = tree(document)
     ET.indent(root)
-    write_bytes(Path(path), ET.tostring(root, encoding="utf-8", xml_declaration=True) + b"\n")
+    publish(Path(path), ET.tostring(root, encoding="utf-8", xml_declaration=True) + b"\n")

@@ -21,8 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..atomic import write_text
-from . import is_ungraded, redact_scene, scene_status, student_view, summary_text
+from . import publish, is_ungraded, redact_scene, scene_status, student_view, summary_text
 
 MAX_RESULTS_BYTES = 1_000_000  # PrairieLearn rejects larger results
 IMAGE_BUDGET_BYTES = 700_000  # leaves room for the text
@@ -103,4 +102,4 @@ def results(document: dict, images: dict | None = None) -> dict:
 
 
 def write(document: dict, path: Path, images: dict | None = None) -> None:
-    write_text(Path(path), json.dumps(results(document, images)) + "\n")
+    publish(Path(path), (json.dumps(results(document, images)) + "\n").encode())

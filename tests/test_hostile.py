@@ -88,13 +88,15 @@ def test_six_megabyte_file_is_refused_unread(grade_folder, write_submission):
     assert f"{MAX_SOURCE_BYTES:,} bytes" in a["errors"][0] and "shader.frag" in a["errors"][0]
 
 
-def test_random_bytes(grade_folder, write_submission):
+@pytest.mark.parametrize("lowest", [0, 1])  # with NUL bytes, and without
+def test_random_bytes(grade_folder, write_submission, lowest):
     import random
 
-    data = bytes(random.Random(4).randrange(256) for _ in range(3000))
+    rng = random.Random(4)
+    data = bytes(rng.randrange(lowest, 256) for _ in range(3000))
     a = _only(grade_folder(write_submission({"blinn_phong": (VERT, data)}), "blinn_phong"))
     _assert_clean_failure(a, "compile_error")
-    assert any("shader.frag" in e for e in a["errors"])
+    assert any("shader.frag" in e and ("not a text file" in e or "not UTF-8" in e) for e in a["errors"]), a["errors"]
 
 
 def test_empty_files(grade_folder, write_submission):

@@ -24,7 +24,9 @@ import traceback
 from dataclasses import dataclass
 
 DEFAULT_TIMEOUT_S = 30.0  # per assignment; PrairieLearn's default for a whole job is 30 s
-DEFAULT_MEMORY_LIMIT_MB = 4096  # address space; llvmpipe needs ~1.2 GB of mappings (docs/security.md)
+# address space, not resident memory: a worker peaks at 0.96 GB of mappings with 2 llvmpipe threads
+# and 2.1 GB with 32 (Mesa's maximum); 4 GB leaves room for large framebuffers (docs/security.md)
+DEFAULT_MEMORY_LIMIT_MB = 4096
 DEFAULT_RECYCLE_AFTER = 40  # jobs per worker: contexts and JIT caches leak a little
 STARTUP_TIMEOUT_S = 120.0
 

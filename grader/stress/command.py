@@ -14,7 +14,7 @@ from ..scene import SceneError, assignment_names
 from ..submission import SubmissionError, locate, read_sources
 
 EXIT_CLEAN, EXIT_FINDINGS, EXIT_UNUSABLE = 0, 1, 2
-DEFAULT_TIMEOUT_S = 120.0  # six scenes x ~40 renders; about 5 s measured (docs/security.md)
+DEFAULT_TIMEOUT_S = 120.0  # six scenes x ~40 renders: 1.2-1.9 s measured (docs/security.md)
 
 
 def stress_folder(path: Path, assignment: str, timeout: float = DEFAULT_TIMEOUT_S, worker: Worker | None = None,

@@ -252,3 +252,13 @@ def test_ungraded_and_partial_scenes_on_the_page(tmp_path):
 def test_heat_scale_hits_its_stops():
     assert np.array_equal(heat_colour(np.array([0, 1, 3, 255])), HEAT_STOPS[[0, 1, 2, 8]].astype(np.uint8))
     assert tuple(NONFINITE) not in {tuple(c) for c in heat_colour(np.arange(256))}
+
+
+def test_diagnosis_keeps_the_hint_and_drops_the_repeated_sentence():
+    from grader.report.page import diagnosis
+
+    t = "A point light: shows v."
+    msg = f"2.4 % differ (allowed 1.0 %). This scene tests: {t} Hint: the render looks like pow() of a negative base."
+    assert diagnosis({"message": msg, "tests": t}) == ("2.4 % differ (allowed 1.0 %). Hint: the render looks like "
+                                                       "pow() of a negative base.")
+    assert diagnosis({"message": "matches", "tests": t}) == "matches"

@@ -8,6 +8,7 @@ goes through :func:`esc`; so does everything else, so nothing is trusted by acci
 from __future__ import annotations
 
 import html
+import re
 
 from .panels import BACKGROUND, FAILING, HEAT_STOPS, HEAT_TICKS, NONFINITE, css_rgb
 
@@ -103,10 +104,11 @@ def diagnosis(scene: dict) -> str:
     """The scene's message without the "This scene tests" sentence the report shows on its own."""
     message = scene.get("message") or ""
     tests = scene.get("tests") or ""
-    for tail in (f". This scene tests: {tests}", f" This scene tests: {tests}"):
-        if tests and message.endswith(tail):
-            return message[: -len(tail)] + "."
-    return message
+    if not tests or f"This scene tests: {tests}" not in message:
+        return message
+    # it may sit in the middle ("...; This scene tests: T Hint: ..."): cut it, keep the sentences around it
+    rest = message.replace(f"This scene tests: {tests}", " ")
+    return re.sub(r"\.\s*\.", ".", re.sub(r"\s+", " ", rest)).strip()
 
 
 # ---------------------------------------------------------------------------------------------------------------

@@ -166,3 +166,17 @@ def test_nothing_runs_for_a_program_that_does_not_build(worker, tmp_path):
     from grader.stress.command import exit_status
 
     assert exit_status(doc) == 2
+
+
+def test_probe_sees_every_operation(worker, tmp_path):
+    """normalize(0), and NaN swallowed by min() and clamp(): each reported by name, with pixels."""
+    folder = _mutant(tmp_path, "ops", ("vec4 ambient", "float bad = sqrt(dot(l, n));  // NaN on the dark side\n"
+                                                       "    vec3 zero = normalize(l - l);\n"
+                                                       "    float extra = min(bad, 1.0) + clamp(bad, 0.0, 1.0);\n"
+                                                       "    vec4 ambient"),
+                     ("fragColor = vec4(", "fragColor = vec4(0.0 * (zero.x + extra) + "))
+    doc = stress_folder(folder, "blinn_phong", worker=worker)
+    ops = {f["operation"] for f in doc["findings"] if f["kind"] == "undefined_behaviour"}
+    assert {"normalize", "min", "clamp"} <= ops, ops
+    zero = [f for f in doc["findings"] if f.get("operation") == "normalize" and f["scene"] == "rotated_camera"]
+    assert zero and zero[0]["pixels"] > 1000  # every pixel of the object

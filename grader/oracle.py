@@ -234,7 +234,30 @@ def _lights(uniforms: dict, lighting_model: str):
     return [tuple(np.asarray(uniforms[k], np.float64) for k in ("light_position", "Ia", "Id", "Is"))]
 
 
-def shade(lighting_model: str, uniforms: dict, epos: np.ndarray, enorm: np.ndarray):
+def spec_pow(x: np.ndarray, y: float, error: int = 0) -> np.ndarray:
+    """``pow(x, y)`` exactly (``error`` 0) or at the edge of what GLSL allows a driver (±1).
+
+    GLSL 4.60 §4.7.1: pow is inherited from exp2(y·log2(x)); log2 has an absolute error
+    below 2^-21 on [0.5, 2] and 3 ULP elsewhere, exp2 (3 + 2|t|) ULP. ``error`` +1 / -1
+    pushes both the same way (the largest / smallest result a conforming driver may give).
+
+    References
+    ----------
+    J. Kessenich, D. Baldwin, R. Rost, "The OpenGL Shading Language 4.60", §4.7.1, 2019.
+    """
+    exact = np.power(x, y)
+    if not error:
+        return exact
+    ulp = 2.0 ** -23
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        lg = np.log2(x)
+        lg_err = np.where((x >= 0.5) & (x <= 2.0), 2.0 ** -21, 3 * ulp * np.abs(lg))
+        t = y * (lg + error * np.sign(y) * lg_err)
+        out = np.exp2(t) * (1.0 + error * (3 + 2 * np.abs(t)) * ulp)
+    return np.where(x > 0, out, exact)  # pow(0, y): the exact value, as llvmpipe gives
+
+
+def shade(lighting_model: str, uniforms: dict, epos: np.ndarray, enorm: np.ndarray, pow_error: int = 0):
     """The lecture's models per fragment, in eye space (the handouts' formulas).
 
     Returns (colour (n, 3), label (n,) int): ``label`` numbers the pieces of the
@@ -261,10 +284,10 @@ def shade(lighting_model: str, uniforms: dict, epos: np.ndarray, enorm: np.ndarr
             ln = _dot(l, n)
             if lighting_model == "phong":
                 r = 2.0 * ln[:, None] * n - l
-                lobe = np.power(np.maximum(_dot(r, v), 0.0), s)
+                lobe = spec_pow(np.maximum(_dot(r, v), 0.0), s, pow_error)
             else:
                 h = _normalize(l + v)
-                lobe = np.power(np.maximum(_dot(n, h), 0.0), s)
+                lobe = spec_pow(np.maximum(_dot(n, h), 0.0), s, pow_error)
             ambient = ka * ia[:3]
             if lighting_model == "cel":
                 levels = int(uniforms["cel_levels"])
@@ -316,11 +339,12 @@ def discontinuities(triangle: np.ndarray, label: np.ndarray, welded: np.ndarray)
 
 # --------------------------------------------------------------------------- the entry points
 
-def render(scene: Scene, mesh=None, uniforms: dict | None = None) -> OracleFrame:
+def render(scene: Scene, mesh=None, uniforms: dict | None = None, pow_error: int = 0) -> OracleFrame:
     """Render one scene in float64: colour (h, w, 3) and coverage (h, w), rows top to bottom.
 
     ``uniforms`` overrides :meth:`Scene.uniforms` (e.g. a jittered projection matrix);
-    ``mesh`` defaults to the scene's mesh.
+    ``mesh`` defaults to the scene's mesh; ``pow_error`` ±1 evaluates pow() at the edge of
+    the precision GLSL allows (:func:`spec_pow`).
     """
     if mesh is None:
         from .grading import mesh_for
@@ -341,7 +365,7 @@ def render(scene: Scene, mesh=None, uniforms: dict | None = None) -> OracleFrame
     pc = b * inv_w
     pc /= pc.sum(axis=1, keepdims=True)  # perspective-correct weights, eq. 14.9
     a = (pc[..., None] * tri_attrs[t]).sum(axis=1)
-    rgb, lab = shade(scene.lighting_model, u, a[:, :3], a[:, 3:])
+    rgb, lab = shade(scene.lighting_model, u, a[:, :3], a[:, 3:], pow_error)
 
     color = np.empty((height, width, 3))
     color[:] = np.asarray(scene.background, np.float64)

@@ -11,7 +11,8 @@ stored references with the scenes' own thresholds:
 ``msaa``       multisampling toggled (4 samples when the scene has none, off otherwise);
 ``fp16``       a half-float colour target instead of float32;
 ``oracle``     references from another implementation altogether: grader/oracle.py's
-               float64 NumPy render (quantised to 8 bits) instead of the GL image;
+               float64 NumPy render (quantised to 8 bits) instead of the GL image, also
+               with pow() at the worst precision GLSL 4.60 §4.7.1 allows a driver;
 ``mesa``       (:func:`cross_mesa`) the same grading in a worker that loads a second Mesa
                (e.g. 25.0.7 from bookworm-backports next to Debian 12's 22.3.6).
 
@@ -46,6 +47,7 @@ class Perturbation:
     msaa_toggle: bool = False
     color_dtype: str = "f4"
     oracle_reference: bool = False
+    pow_error: int = 0  # with oracle_reference: pow() at the edge of GLSL's precision (oracle.spec_pow)
 
 
 PERTURBATIONS = (
@@ -60,6 +62,7 @@ PERTURBATIONS = (
     Perturbation("fp16 target", color_dtype="f2"),
     Perturbation("jitter+msaa+fp16", jitter=(0.5, -0.5), msaa_toggle=True, color_dtype="f2"),
     Perturbation("oracle references", oracle_reference=True),
+    Perturbation("oracle refs, pow at GLSL limit", oracle_reference=True, pow_error=1),
 )
 BY_NAME = {p.name: p for p in PERTURBATIONS}
 
@@ -117,13 +120,13 @@ def corpus_sources(assignment: str, corpus_dir: Path = CORPUS_DIR) -> dict:
 
 # --------------------------------------------------------------------------- worker side
 
-def _oracle_reference(state, scene):
-    key = ("oracle-ref", scene.assignment, scene.name, scene.render_hash)
+def _oracle_reference(state, scene, pow_error: int = 0):
+    key = ("oracle-ref", scene.assignment, scene.name, scene.render_hash, pow_error)
     if key not in state.cache:
         from . import oracle
         from .compare import quantize
 
-        frame = oracle.render(scene)
+        frame = oracle.render(scene, pow_error=pow_error)
         state.cache[key] = (quantize(frame.color.astype(np.float32)), frame.coverage)
     return state.cache[key]
 
@@ -166,7 +169,7 @@ def simulate(state, progress, assignment: str, sources: dict, perturbations=None
                     frame = renderer.render(program, scene.mesh.key(), mesh, u, scene.resolution, msaa,
                                             scene.background, color_dtype=p.color_dtype)
                     if p.oracle_reference:
-                        ref, ref_cov = _oracle_reference(state, scene)
+                        ref, ref_cov = _oracle_reference(state, scene, p.pow_error)
                     elif references is not None:
                         ref, ref_cov = references[scene.name]
                     else:

@@ -111,3 +111,17 @@ def test_rasterizer_conventions_on_a_known_triangle():
     winner, _, depth = oracle.rasterize(np.concatenate([quad[:1], near, far]), 4, 4)
     assert set(np.unique(winner)) <= {-1, 1}
     assert np.isclose(depth[winner == 1], 0.25).all()
+
+
+def test_spec_pow_brackets_the_exact_value_by_glsl_precision():
+    """pow() at GLSL 4.60's precision limit: exp2(y·log2 x), log2 within 2^-21 on [0.5, 2]."""
+    x = np.linspace(0.5, 1.0, 11)
+    exact = oracle.spec_pow(x, 64.0)
+    hi, lo = oracle.spec_pow(x, 64.0, +1), oracle.spec_pow(x, 64.0, -1)
+    assert (lo < exact).all() and (exact < hi).all()
+    # 64 · 2^-21 in the exponent (2.1e-5 relative) plus exp2's (3 + 2|t|) ULP: far below one 8-bit step
+    rel = hi / exact - 1
+    t = 64 * np.abs(np.log2(x))
+    assert np.allclose(rel, (1 + 64 * 2.0 ** -21 * np.log(2)) * (1 + (3 + 2 * t) * 2.0 ** -23) - 1, rtol=0.01)
+    assert rel.max() < 4e-5
+    assert oracle.spec_pow(np.array([0.0]), 8.0, 1)[0] == 0.0

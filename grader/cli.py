@@ -20,6 +20,7 @@ VERBS = {
     "export": "grader.export",
     "stress": "grader.stress",
     "calibrate": "grader.calibrate",
+    "bench": "grader.bench",
 }
 
 EXIT_USAGE = 2

@@ -244,8 +244,12 @@ class Renderer:
             ctx.copy_framebuffer(single, multi)
         ctx.finish()
         t1 = time.perf_counter()
-        color = np.frombuffer(single.read(components=4, dtype="f4"), dtype=np.float32)
-        color = color.reshape(height, width, 4)[::-1, :, :3].copy()
+        if color_dtype == "f1":  # read the bytes: Mesa's byte-to-float conversion on read is slower (bench)
+            color = np.frombuffer(single.read(components=4, dtype="f1"), dtype=np.uint8)
+            color = color.reshape(height, width, 4)[::-1, :, :3].astype(np.float32) / np.float32(255.0)
+        else:
+            color = np.frombuffer(single.read(components=4, dtype="f4"), dtype=np.float32)
+            color = color.reshape(height, width, 4)[::-1, :, :3].copy()
         if multi is not None:
             # the depth resolve is implementation-defined; cover from a single-sample pass
             single.use()

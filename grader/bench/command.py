@@ -1,0 +1,464 @@
+"""The bench verb's work: drive the worker jobs (grader/bench/jobs.py), aggregate, write the files.
+
+The parent creates no GL context: every render happens in a :class:`grader.sandbox.Worker`
+(or in the workers of ``grader grade`` for the --jobs curve).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import platform
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+from ..paths import ASSIGNMENTS_DIR, SOLUTIONS_DIR
+from .report import write_outputs
+
+EXIT_OK, EXIT_UNUSABLE = 0, 2
+ASSIGNMENTS = ("blinn_phong", "phong", "cel", "multi_light")
+DEFAULT = "default_256_msaa0_ours_region"
+CORPUS_DIR = Path(__file__).resolve().parents[2] / "tests" / "corpus"
+
+
+class BenchError(Exception):
+    """The bench cannot go on (no GL, a worker job failed); the message says why."""
+
+
+def config(name, resolution, msaa=0, impl="ours", region=True, window="gauss11", heavy=False) -> dict:
+    """``heavy``: in --quick, run on the timing cases only (the row's ``cases`` says how many)."""
+    return {"name": name, "resolution": resolution, "msaa": msaa, "impl": impl, "region": region, "window": window,
+            "heavy": heavy}
+
+
+def sweep_configs(profile: str) -> list:
+    if profile == "smoke":
+        return [config("ours_64", 64), config("ours_128", 128), config("skimage_full_128", 128, impl="skimage",
+                                                                         region=False)]
+    sizes = (64, 128, 256, 512, 1024)
+    out = []
+    for s in sizes:
+        out.append(config(DEFAULT if s == 256 else f"ours_{s}_msaa0", s, heavy=profile == "quick" and s >= 1024))
+    for s in ((256,) if profile == "quick" else (128, 256, 512)):
+        out.append(config(f"ours_{s}_msaa4", s, msaa=4))
+    out += [config("ours_full_frame_256", 256, region=False),
+            config("skimage_region_256", 256, impl="skimage"),
+            config("skimage_full_256", 256, impl="skimage", region=False),
+            config("skimage_uniform7_region_256", 256, impl="skimage", window="uniform7")]
+    if profile == "full":
+        out.append(config("skimage_full_512", 512, impl="skimage", region=False))
+    return out
+
+
+@dataclass
+class Profile:
+    name: str
+    assignments: tuple
+    cases_per_assignment: tuple  # (mistakes, correct); None = all
+    repeats: int
+    timing_cases: int  # cases per assignment whose timings are repeated
+    truth_factor: int
+    max_scenes: int | None
+    triangles: tuple
+    sizes: tuple
+    scene_counts: tuple
+    submissions: tuple
+    ratio_repeats: int
+
+
+PROFILES = {
+    "smoke": Profile("smoke", ("blinn_phong",), (1, 1), 1, 1, 2, 2, (1_000, 4_000), (64, 128), (1, 2), (2,), 1),
+    "quick": Profile("quick", ASSIGNMENTS, (2, 1), 3, 1, 4, None, (1_000, 10_000, 100_000, 1_000_000),
+                     (64, 128, 256, 512, 1024), (1, 2, 4, 8, 16), (2, 4, 6), 3),
+    "full": Profile("full", ASSIGNMENTS, (None, None), 5, 2, 4, None,
+                    (1_000, 4_000, 16_000, 64_000, 256_000, 1_000_000), (64, 128, 256, 512, 1024),
+                    (1, 2, 4, 8, 16, 32), (2, 4, 8, 16), 5),
+}
+
+
+# --- inputs ---------------------------------------------------------------------------------------
+
+@dataclass
+class Case:
+    assignment: str
+    name: str
+    correct: bool
+    vertex: str
+    fragment: str
+
+
+def load_cases(corpus: Path, assignment: str) -> list[Case]:
+    """The corpus cases of one assignment (case.yaml with expect: pass | fail); [] when absent.
+
+    A case that cannot be read is skipped with a message naming its file: the corpus is
+    another engineer's work in progress, the bench uses whatever exists.
+    """
+    import yaml
+
+    folder = Path(corpus) / assignment
+    cases = []
+    if not folder.is_dir():
+        return cases
+    for d in sorted(p for p in folder.iterdir() if p.is_dir()):
+        meta = d / "case.yaml"
+        try:
+            doc = yaml.safe_load(meta.read_text(encoding="utf-8"))
+            expect = doc.get("expect") if isinstance(doc, dict) else None
+            if expect not in ("pass", "fail"):
+                raise ValueError("expect must be pass or fail")
+            cases.append(Case(assignment, d.name, expect == "pass", (d / "shader.vert").read_text(encoding="utf-8"),
+                              (d / "shader.frag").read_text(encoding="utf-8")))
+        except (OSError, ValueError, yaml.YAMLError) as exc:
+            print(f"grader bench: skipping {meta}: {str(exc).splitlines()[0]}", file=sys.stderr)
+    return cases
+
+
+def pick(cases: list[Case], counts: tuple) -> list[Case]:
+    mistakes = [c for c in cases if not c.correct]
+    correct = [c for c in cases if c.correct]
+    n_m, n_c = counts
+
+    def spread(xs, n):
+        if n is None or len(xs) <= n:
+            return xs
+        step = len(xs) / n
+        return [xs[int(i * step)] for i in range(n)]
+
+    return spread(mistakes, n_m) + spread(correct, n_c)
+
+
+def solution_sources(assignment: str):
+    from ..grading import Sources
+
+    folder = SOLUTIONS_DIR / assignment
+    return Sources((folder / "shader.vert").read_bytes(), (folder / "shader.frag").read_bytes())
+
+
+# --- worker calls -----------------------------------------------------------------------------------
+
+class Runner:
+    def __init__(self):
+        from ..sandbox import Worker
+
+        self.worker = Worker(recycle_after=10 ** 6)
+
+    def __call__(self, target: str, timeout: float = 900.0, **kwargs):
+        result = self.worker.call(f"grader.bench.jobs.{target}" if "." not in target else target,
+                                  timeout=timeout, **kwargs)
+        if result.status != "ok":
+            raise BenchError(f"bench job {target} {result.status}: {result.detail.strip()[:400]}")
+        return result.value
+
+    def close(self):
+        self.worker.close()
+
+
+def _med(xs):
+    xs = [x for x in xs if x is not None]
+    return float(statistics.median(xs)) if xs else float("nan")
+
+
+def loglog_slope(xs, ys) -> float:
+    pts = [(math.log(x), math.log(y)) for x, y in zip(xs, ys) if x > 0 and y > 0]
+    if len(pts) < 2:
+        return float("nan")
+    mx = sum(p[0] for p in pts) / len(pts)
+    my = sum(p[1] for p in pts) / len(pts)
+    sxx = sum((p[0] - mx) ** 2 for p in pts)
+    return sum((p[0] - mx) * (p[1] - my) for p in pts) / sxx if sxx else float("nan")
+
+
+# --- the parts --------------------------------------------------------------------------------------
+
+def run_sweep(call, profile: Profile, corpus: Path, log) -> tuple[list, dict]:
+    configs = sweep_configs(profile.name)
+    per_config = {c["name"]: {"compile": [], "first_draw": [], "draw": [], "readback": [], "compare": [],
+                              "mistakes_passed": 0, "correct_failed": 0, "cases": 0, "ssim_dev": []}
+                  for c in configs}
+    info = {"cases": 0, "corpus": str(corpus), "corpus_found": False}
+    first = True  # --quick runs its heavy configurations on the first case only
+    for assignment in profile.assignments:
+        cases = pick(load_cases(corpus, assignment), profile.cases_per_assignment)
+        if cases:
+            info["corpus_found"] = True
+        else:
+            # no corpus: the reference solution alone still gives timings and the SSIM error
+            src = solution_sources(assignment)
+            cases = [Case(assignment, "reference_solution", True, src.vertex.decode(), src.fragment.decode())]
+        for i, case in enumerate(cases):
+            log(f"sweep {assignment}/{case.name} ({i + 1}/{len(cases)})")
+            timing = i < profile.timing_cases
+            res = call("sweep_case", assignment=assignment, vertex=case.vertex, fragment=case.fragment,
+                       configs=[c for c in configs if first or not c["heavy"]],
+                       repeats=profile.repeats if timing else 1,
+                       truth_factor=profile.truth_factor, max_scenes=profile.max_scenes)
+            first = False
+            if "build_error" in res:
+                print(f"grader bench: {assignment}/{case.name} does not build; left out", file=sys.stderr)
+                continue
+            info["cases"] += 1
+            for c in configs:
+                rows = res["configs"].get(c["name"])
+                if rows is None:
+                    continue
+                agg = per_config[c["name"]]
+                n = len(rows)
+                agg["compile"].append(res["compile"] / n)  # one build per assignment, shared by its scenes
+                agg["first_draw"].append(res["first_draw"] / n)
+                for scene, row in rows.items():
+                    agg["draw"].append(row["draw"])
+                    agg["readback"].append(row["readback"])
+                    agg["compare"].append(row["compare"])
+                    truth = res["truth"].get(scene)
+                    if truth is not None:
+                        agg["ssim_dev"].append(abs(row["ssim"] - truth["ssim"]))
+                passed = all(row["passed"] for row in rows.values())
+                agg["cases"] += 1
+                if case.correct and not passed:
+                    agg["correct_failed"] += 1
+                if not case.correct and passed:
+                    agg["mistakes_passed"] += 1
+    rows = []
+    for c in configs:
+        agg = per_config[c["name"]]
+        parts = {k: _med(agg[k]) for k in ("compile", "first_draw", "draw", "readback", "compare")}
+        errors = agg["mistakes_passed"] + agg["correct_failed"]
+        rows.append({
+            "config": c["name"], "resolution": c["resolution"], "msaa": c["msaa"], "impl": c["impl"],
+            "region": "object" if c["region"] else "full_frame", "window": c["window"],
+            "time_per_scene_s": sum(parts.values()),
+            "compile_s": parts["compile"], "first_draw_s": parts["first_draw"], "render_s": parts["draw"],
+            "readback_s": parts["readback"], "compare_s": parts["compare"],
+            "error": (errors / agg["cases"]) if info["corpus_found"] and agg["cases"] else _med(agg["ssim_dev"]),
+            "verdict_errors": errors if info["corpus_found"] else "", "cases": agg["cases"],
+            "mistakes_passed": agg["mistakes_passed"] if info["corpus_found"] else "",
+            "correct_failed": agg["correct_failed"] if info["corpus_found"] else "",
+            "ssim_error": _med(agg["ssim_dev"]),
+            "ssim_error_p90": (sorted(agg["ssim_dev"])[int(0.9 * (len(agg["ssim_dev"]) - 1))]
+                               if agg["ssim_dev"] else float("nan")),
+        })
+    info["error_kind"] = "verdict error rate on the corpus" if info["corpus_found"] else "median |SSIM - truth|"
+    return rows, info
+
+
+def run_ratio(call, profile: Profile, log) -> dict:
+    """The shipped path against the straightforward loop, full reference submission, alternating."""
+    fast, naive, parts = [], [], {}
+    scenes = 0
+    flags = {"naive": {}, "naive_but_compile_once": {"compile_per_scene": False},
+             "naive_but_mesh_once": {"upload_per_scene": False},
+             "naive_but_region": {"full_frame": False}, "naive_but_our_ssim": {"use_skimage": False}}
+    times = {k: [] for k in flags}
+    log("reference submission: warm-up pass (references loaded, meshes built, shaders in Mesa's cache)")
+    for assignment in profile.assignments:
+        src = solution_sources(assignment)
+        call("fast_grade", assignment=assignment, sources=src)
+        call("naive_grade", assignment=assignment, sources=src)
+    for rep in range(profile.ratio_repeats):
+        log(f"reference submission: shipped path against the straightforward loop ({rep + 1}/{profile.ratio_repeats})")
+        f_total, variant_totals = 0.0, {k: 0.0 for k in flags}
+        for assignment in profile.assignments:
+            src = solution_sources(assignment)
+            res = call("fast_grade", assignment=assignment, sources=src)
+            f_total += res["seconds"]
+            if rep == 0:
+                scenes += len(res["verdicts"])
+            for name, kw in flags.items():
+                if name != "naive" and rep > 0 and profile.name == "smoke":
+                    continue
+                r = call("naive_grade", assignment=assignment, sources=src, **kw)
+                variant_totals[name] += r["seconds"]
+                if name == "naive":
+                    for k, v in r["phases"].items():
+                        parts[k] = parts.get(k, 0.0) + v / profile.ratio_repeats
+        fast.append(f_total)
+        for k, v in variant_totals.items():
+            if v:
+                times[k].append(v)
+    out = {"fast_s": _med(fast), "naive_s": _med(times["naive"]), "scenes": scenes, "naive_phases": parts,
+           "variants": {k: _med(v) for k, v in times.items() if v}}
+    out["ratio"] = out["fast_s"] / out["naive_s"] if out["naive_s"] else float("nan")
+    return out
+
+
+def _write_students(root: Path, n: int, corpus: Path, assignments) -> Path:
+    """n student folders, each holding every assignment (correct corpus variants, else the solution)."""
+    variants = {}
+    for a in assignments:
+        ok = [c for c in load_cases(corpus, a) if c.correct]
+        if not ok:
+            src = solution_sources(a)
+            ok = [Case(a, "solution", True, src.vertex.decode(), src.fragment.decode())]
+        variants[a] = ok
+    for i in range(n):
+        for a in assignments:
+            case = variants[a][i % len(variants[a])]
+            d = root / f"student{i:03d}" / a
+            d.mkdir(parents=True, exist_ok=True)
+            (d / "shader.vert").write_text(case.vertex)
+            (d / "shader.frag").write_text(case.fragment)
+    return root
+
+
+def _children_cpu() -> float:
+    """CPU seconds (user + system) of finished child processes and their waited-for children."""
+    import resource
+
+    ru = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return ru.ru_utime + ru.ru_stime
+
+
+def run_jobs_curve(profile: Profile, corpus: Path, work: Path, log) -> list:
+    """Wall time of `grader grade` on N submissions with --jobs 1 and 2 (document cache off)."""
+    rows = []
+    env = dict(os.environ, GRADER_NO_CACHE="1")
+    for n in profile.submissions:
+        subs = _write_students(work / f"subs{n}", n, corpus, profile.assignments)
+        for jobs in (1, 2):
+            log(f"grader grade: {n} submissions, --jobs {jobs}")
+            out = work / f"grades{n}_{jobs}"
+            load = os.getloadavg()[0]
+            cpu0 = _children_cpu()
+            t0 = time.perf_counter()
+            proc = subprocess.run([sys.executable, "-m", "grader", "grade", str(subs), "--out", str(out),
+                                   "--jobs", str(jobs), "--force"], capture_output=True, text=True, env=env,
+                                  timeout=1800)
+            seconds = time.perf_counter() - t0
+            if proc.returncode not in (0, 1) or not (out / "grades.csv").is_file():
+                raise BenchError(f"grader grade failed (exit {proc.returncode}): {proc.stderr.strip()[-300:]}")
+            rows.append({"curve": "submissions", "x": n, "jobs": jobs, "seconds": seconds,
+                         "cpu_s": _children_cpu() - cpu0, "load": load})
+            shutil.rmtree(out, ignore_errors=True)
+    return rows
+
+
+def run_cache_savings(work: Path, log) -> list:
+    """`grader check` of the reference submission: document cache warm against off (same process costs)."""
+    import json
+
+    env = dict(os.environ, GRADER_CACHE_DIR=str(work / "doccache"))
+    submission = Path(__file__).resolve().parents[2] / "examples" / "reference_solution"
+    if not submission.is_dir():
+        return []
+
+    def check(extra_env, tag):
+        target = work / f"check_{tag}.json"
+        t0 = time.perf_counter()
+        subprocess.run([sys.executable, "-m", "grader", "check", str(submission), "--json", str(target)],
+                       capture_output=True, text=True, env={**env, **extra_env}, timeout=600)
+        wall = time.perf_counter() - t0
+        doc = json.loads(target.read_text())
+        return wall, sum(a.get("seconds", 0.0) for a in doc["assignments"])
+
+    log("grader check twice: document cache cold, then warm; and with GRADER_NO_CACHE=1")
+    check({}, "cold")
+    warm_wall, warm_jobs = check({}, "warm")
+    off_wall, off_jobs = check({"GRADER_NO_CACHE": "1"}, "off")
+    return [("document cache: unchanged rerun (grading jobs, 4 assignments)", warm_jobs, off_jobs, "per submission"),
+            ("document cache: unchanged rerun (whole `grader check` process)", warm_wall, off_wall,
+             "per submission")]
+
+
+def run_worker_skips(call, runner, profile: Profile, corpus: Path, log) -> list:
+    from ..grading import Sources
+
+    assignment = profile.assignments[0]
+    ok = [c for c in load_cases(corpus, assignment) if c.correct]
+    student = (Sources(ok[0].vertex.encode(), ok[0].fragment.encode()) if ok else solution_sources(assignment))
+    log("skips: planner, uniforms, comparison shortcuts, stored references")
+    rows = [tuple(r) for r in call("skip_savings", assignment=assignment, student=student,
+                                   repeats=3 if profile.name == "smoke" else 7)]
+    # a program that does not build: nothing is rendered
+    broken = Sources(student.vertex, student.fragment + b"\nthis is not glsl;\n")
+    t_broken = _med([call("compile_error_grade", assignment=assignment, sources=broken)["seconds"]
+                     for _ in range(3)])
+    t_ok = _med([call("fast_grade", assignment=assignment, sources=student)["seconds"] for _ in range(3)])
+    rows.append(("compile error: scenes not rendered", t_broken, t_ok, "per assignment"))
+    # an absent assignment: no worker job at all, against the round trip that reports it missing
+    missing = Sources(None, None, problems=["shader.vert: missing", "shader.frag: missing"])
+    t0 = time.perf_counter()
+    for _ in range(5):
+        runner.worker.call("grader.jobs.grade", timeout=60, assignment=assignment, sources=missing)
+    rows.append(("absent assignment: no job sent", 0.0, (time.perf_counter() - t0) / 5, "per assignment"))
+    return rows
+
+
+def run(args) -> int:
+    profile = PROFILES["smoke" if args.smoke else "quick" if args.quick else "full"]
+    out = Path(args.out)
+    corpus = Path(args.corpus) if args.corpus else CORPUS_DIR
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        probe = out / ".bench-write-test"
+        probe.write_text("")
+        probe.unlink()
+    except OSError as exc:
+        print(f"grader bench: cannot write to {out}: {exc.strerror or exc}", file=sys.stderr)
+        return EXIT_UNUSABLE
+    started = time.perf_counter()
+    load_start = os.getloadavg()[0]
+
+    def log(text):
+        print(f"[{time.perf_counter() - started:6.1f} s] {text}", file=sys.stderr, flush=True)
+
+    work = Path(tempfile.mkdtemp(prefix="grader-bench-"))
+    try:
+        measured = _measure(profile, corpus, work, log)
+    except (BenchError, subprocess.TimeoutExpired, OSError) as exc:
+        print(f"grader bench: {exc}", file=sys.stderr)
+        return EXIT_UNUSABLE
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+    renderer, rows, info, ratio, scaling, skips = measured
+    meta = {"renderer": renderer, "profile": profile.name, "python": platform.python_version(),
+            "cpus": os.cpu_count(), "machine": platform.machine(), "seconds": time.perf_counter() - started,
+            "default": DEFAULT, "load_start": load_start, "load_end": os.getloadavg()[0], **info}
+    slopes = {}
+    for curve in sorted({r["curve"] for r in scaling}):
+        for jobs in (1, 2):
+            pts = sorted((r["x"], r["seconds"]) for r in scaling if r["curve"] == curve and r["jobs"] == jobs)
+            if len(pts) >= 2:
+                slopes[(curve, jobs)] = loglog_slope([p[0] for p in pts], [p[1] for p in pts])
+    write_outputs(out, rows, ratio, scaling, slopes, skips, meta)
+    log(f"wrote {out / 'bench.csv'}, {out / 'bench.png'}, {out / 'summary.md'}")
+    return EXIT_OK
+
+
+def _measure(profile: Profile, corpus: Path, work: Path, log):
+    runner = Runner()
+    try:
+        renderer = runner("grader.jobs.renderer_info")
+        log(f"renderer: {renderer}; profile {profile.name}; corpus {corpus}")
+        rows, info = run_sweep(runner, profile, corpus, log)
+        ratio = run_ratio(runner, profile, log)
+        log("scaling: triangles, resolution, scenes")
+        scaling = [{"curve": "triangles", "x": r["triangles"], "jobs": 1, "seconds": r["render_s"] + r["readback_s"]}
+                   for r in runner("triangles_scaling", assignment=profile.assignments[0],
+                                   counts=list(profile.triangles), repeats=profile.repeats)]
+        src = solution_sources(profile.assignments[0])
+        ok = [c for c in load_cases(corpus, profile.assignments[0]) if c.correct]
+        vert, frag = (ok[0].vertex, ok[0].fragment) if ok else (src.vertex.decode(), src.fragment.decode())
+        res_rows = runner("resolution_scaling", assignment=profile.assignments[0], vertex=vert, fragment=frag,
+                          sizes=list(profile.sizes), repeats=profile.repeats)
+        for r in res_rows:
+            scaling.append({"curve": "resolution_render_readback", "x": r["pixels"], "jobs": 1,
+                            "seconds": r["render_s"] + r["readback_s"]})
+            scaling.append({"curve": "resolution_compare", "x": r["pixels"], "jobs": 1, "seconds": r["compare_s"]})
+        from ..grading import Sources
+
+        student = Sources(vert.encode(), frag.encode())
+        for r in runner("scenes_scaling", assignment=profile.assignments[0], sources=student,
+                        counts=list(profile.scene_counts), repeats=profile.repeats):
+            scaling.append({"curve": "scenes", "x": r["scenes"], "jobs": 1, "seconds": r["seconds"]})
+        skips = run_worker_skips(runner, runner, profile, corpus, log)
+    finally:
+        runner.close()
+    scaling += run_jobs_curve(profile, corpus, work, log)
+    skips += run_cache_savings(work, log)
+    return renderer, rows, info, ratio, scaling, skips

@@ -1,0 +1,419 @@
+"""Worker-side bench jobs (run inside a grader.sandbox.Worker: every GL call happens here).
+
+Each job returns plain data (seconds, scores, verdicts); the parent turns them into
+bench.csv, the plot and summary.md. Times are ``time.perf_counter`` medians over
+``repeats`` runs of the same work in the same worker.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import statistics
+import time
+from pathlib import Path
+
+import numpy as np
+
+from .. import compare as cmp
+from ..gl import BuildError
+from .. import grading
+from ..grading import Sources, build_program, grade_assignment, mesh_for
+from ..jobs import assignment_for, store_for
+from ..paths import SOLUTIONS_DIR
+from ..planner import plan_scene
+from ..refstore import ReferenceStore
+from ..scene import Assignment, MeshSpec
+
+SKIMAGE_GAUSS = dict(gaussian_weights=True, sigma=1.5, use_sample_covariance=False, data_range=1.0)
+SKIMAGE_UNIFORM7 = dict(win_size=7, data_range=1.0)  # scikit-image's defaults: 7x7 uniform, sample covariance
+
+
+def _median(xs):
+    return float(statistics.median(xs)) if xs else 0.0
+
+
+def at_resolution(scene, size: int | None, msaa: int | None = None):
+    """The scene drawn at size x size (same camera; square scenes keep their aspect) and MSAA."""
+    changes = {}
+    if size is not None and tuple(scene.resolution) != (size, size):
+        changes["resolution"] = (int(size), int(size))
+    if msaa is not None and msaa != scene.msaa:
+        changes["msaa"] = int(msaa)
+    return dataclasses.replace(scene, **changes) if changes else scene
+
+
+def _draw(renderer, program, scene, float_target: bool = True):
+    mesh, uniforms = mesh_for(scene), scene.uniforms()
+    plan = plan_scene(scene, mesh, program.uniforms, program.attributes, max_samples=renderer.max_samples,
+                      detect_nonfinite=float_target, uniforms=uniforms)
+    return renderer.render(program, scene.mesh.key(), mesh, uniforms, scene.resolution, scene.msaa,
+                           scene.background, plan=plan)
+
+
+def _solution_program(state, assignment: str):
+    key = ("bench_solution", assignment)
+    if key not in state.cache:
+        folder = Path(SOLUTIONS_DIR) / assignment
+        state.cache[key] = state.renderer.build((folder / "shader.vert").read_text(),
+                                                (folder / "shader.frag").read_text())
+    return state.cache[key]
+
+
+def _reference(state, scene, factor: int = 1):
+    """The solution's render of ``scene`` (at ``factor`` x its resolution, box-downsampled), cached."""
+    key = ("bench_ref", scene.assignment, scene.name, tuple(scene.resolution), scene.msaa, factor)
+    if key not in state.cache:
+        prog = _solution_program(state, scene.assignment)
+        image, coverage = _render_downsampled(state.renderer, prog, scene, factor)
+        state.cache[key] = (image, coverage, cmp.reference_stats(image))
+    return state.cache[key]
+
+
+def box_downsample(color: np.ndarray, coverage: np.ndarray, factor: int):
+    """Mean over factor x factor blocks (a box filter): the supersampled "truth" image."""
+    h, w = coverage.shape
+    c = np.nan_to_num(color, nan=0.0, posinf=1.0, neginf=0.0).clip(0, 1)
+    c = c.reshape(h // factor, factor, w // factor, factor, 3).mean(axis=(1, 3))
+    cov = coverage.reshape(h // factor, factor, w // factor, factor).mean(axis=(1, 3)) >= 0.5
+    return c.astype(np.float32), cov
+
+
+def _render_downsampled(renderer, program, scene, factor: int):
+    if factor == 1:
+        frame = _draw(renderer, program, scene)
+        return cmp.quantize(frame.color), frame.coverage
+    w, h = scene.resolution
+    big = dataclasses.replace(scene, resolution=(w * factor, h * factor), msaa=0)
+    frame = _draw(renderer, program, big)
+    color, coverage = box_downsample(frame.color, frame.coverage, factor)
+    return cmp.quantize(color), coverage
+
+
+def compare_config(config: dict, image, coverage, ref, ref_cov, thresholds, stats=None):
+    """(ssim, failing_fraction, passed) under a bench configuration's comparison.
+
+    ``impl`` ours | skimage; ``region`` True (object region) | False (full frame);
+    ``window`` gauss11 (sigma 1.5, what we ship) | uniform7 (scikit-image's default).
+    The tolerance gate is the same in every configuration; over the full frame its
+    failing fraction is taken over all pixels, as a naive grader would.
+    """
+    if config["impl"] == "ours" and config["region"] and config["window"] == "gauss11":
+        r = cmp.compare(image, coverage, ref, ref_cov, thresholds, stats=stats)
+        return r.ssim, r.failing_fraction, r.passed
+    if config["region"]:
+        region = cmp.object_region(coverage, ref_cov)
+    else:
+        region = np.ones(coverage.shape, bool)
+    n = int(np.count_nonzero(region))
+    if n == 0:
+        return 1.0, 0.0, True
+    rows, cols = cmp._bbox(region, max(5, thresholds.shift_radius))
+    a, b, rr = image[rows, cols], ref[rows, cols], region[rows, cols]
+    failing = cmp.failing_pixels(a, b, shift_radius=thresholds.shift_radius, tolerance=thresholds.tolerance / 255.0)
+    fraction = int(np.count_nonzero(failing & rr)) / n
+    if config["impl"] == "ours":
+        ssim = cmp.structural_similarity(image, ref, region)
+    else:
+        from skimage.metrics import structural_similarity as sk
+
+        kw = SKIMAGE_GAUSS if config["window"] == "gauss11" else SKIMAGE_UNIFORM7
+        if config["region"]:
+            _, smap = sk(a, b, channel_axis=-1, full=True, **kw)
+            ssim = float(smap.mean(axis=2)[rr].mean())
+        else:
+            ssim = float(sk(image, ref, channel_axis=-1, **kw))
+    passed = fraction <= thresholds.max_failing_fraction and ssim >= thresholds.min_ssim
+    return ssim, fraction, passed
+
+
+def sweep_case(state, progress, assignment: str, vertex: str, fragment: str, configs: list, repeats: int = 1,
+               truth_factor: int = 0, max_scenes: int | None = None) -> dict:
+    """One submission (a corpus case) under every configuration: scores, verdicts and timings.
+
+    The program is compiled once; ``compile`` and ``first_draw`` (llvmpipe's JIT on the
+    first draw: first render minus a repeat of it) are per program. With
+    ``truth_factor`` the scenes are also rendered at that multiple of their resolution
+    and box-downsampled: the "truth" score the configurations' scores deviate from.
+    """
+    r = state.renderer
+    a = assignment_for(state, assignment)
+    scenes = a.scenes[:max_scenes] if max_scenes else a.scenes
+    progress(f"compiling {assignment}")
+    t0 = time.perf_counter()
+    try:
+        program = r.build(vertex, fragment)
+    except BuildError as exc:
+        return {"build_error": exc.log[:300]}
+    compile_s = time.perf_counter() - t0
+    out = {"compile": compile_s, "configs": {}, "truth": {}}
+    try:
+        first = scenes[0]
+        t0 = time.perf_counter()
+        _draw(r, program, first)
+        t_first = time.perf_counter() - t0
+        t0 = time.perf_counter()
+        _draw(r, program, first)
+        out["first_draw"] = max(t_first - (time.perf_counter() - t0), 0.0)
+        for scene in scenes:
+            if truth_factor:
+                progress(f"truth render {scene.name}")
+                ref, ref_cov, _ = _reference(state, scene, truth_factor)
+                img, cov = _render_downsampled(r, program, scene, truth_factor)
+                res = cmp.compare(img, cov, ref, ref_cov, scene.thresholds)
+                out["truth"][scene.name] = {"ssim": res.ssim, "passed": res.passed}
+        for config in configs:
+            rows = {}
+            for scene in scenes:
+                progress(f"{config['name']} {scene.name}")
+                sc = at_resolution(scene, config["resolution"], config["msaa"])
+                ref, ref_cov, stats = _reference(state, sc)
+                draws, reads, compares = [], [], []
+                for _ in range(max(1, repeats)):
+                    frame = _draw(r, program, sc)
+                    draws.append(frame.timings["draw"])
+                    reads.append(frame.timings["readback"])
+                    t0 = time.perf_counter()
+                    image = cmp.quantize(frame.color)
+                    ssim, fraction, passed = compare_config(config, image, frame.coverage, ref, ref_cov,
+                                                            sc.thresholds, stats)
+                    nonfinite = int(np.count_nonzero(~np.isfinite(frame.color).all(axis=2) & frame.coverage))
+                    compares.append(time.perf_counter() - t0)
+                rows[scene.name] = {"ssim": ssim, "failing_fraction": fraction, "passed": passed and not nonfinite,
+                                    "draw": _median(draws), "readback": _median(reads), "compare": _median(compares)}
+            out["configs"][config["name"]] = rows
+    finally:
+        r.release(program)
+    return out
+
+
+def naive_grade(state, progress, assignment: str, sources: Sources, compile_per_scene: bool = True,
+                upload_per_scene: bool = True, full_frame: bool = True, use_skimage: bool = True) -> dict:
+    """The straightforward loop a first grader would write, for the target ratio.
+
+    Per scene: compile and link the program, upload the mesh (new buffers and vertex
+    array), draw, read back, compare the full frame with scikit-image's SSIM (Gaussian
+    window, the same settings as ours) beside the same tolerance gate. References come
+    from the same stored PNGs (loaded once: both sides share that). Each flag turns one
+    of those choices off, so the bench can say what each optimisation saves.
+    """
+    r = state.renderer
+    a = assignment_for(state, assignment)
+    store = store_for(state)
+    config = {"impl": "skimage" if use_skimage else "ours", "region": not full_frame, "window": "gauss11"}
+    t_start = time.perf_counter()
+    phases = {"compile": 0.0, "render": 0.0, "compare": 0.0, "upload": 0.0}
+    verdicts = {}
+    program = None
+    try:
+        for scene in a.scenes:
+            t0 = time.perf_counter()
+            if program is None or compile_per_scene:
+                if program is not None:
+                    r.release(program)
+                program, _ = build_program(r, a, sources)
+                if program is None:
+                    return {"seconds": time.perf_counter() - t_start, "phases": phases, "verdicts": {}}
+            phases["compile"] += time.perf_counter() - t0
+            if upload_per_scene:
+                t0 = time.perf_counter()
+                r.drop_mesh(scene.mesh.key())
+                phases["upload"] += time.perf_counter() - t0
+            frame = _draw(r, program, scene)
+            phases["render"] += frame.timings["draw"] + frame.timings["readback"]
+            t0 = time.perf_counter()
+            image = cmp.quantize(frame.color)
+            ref, ref_cov = store.get(scene)
+            ssim, fraction, passed = compare_config(config, image, frame.coverage, ref, ref_cov, scene.thresholds)
+            verdicts[scene.name] = passed
+            phases["compare"] += time.perf_counter() - t0
+    finally:
+        if program is not None:
+            r.release(program)
+    return {"seconds": time.perf_counter() - t_start, "phases": phases, "verdicts": verdicts}
+
+
+def fast_grade(state, progress, assignment: str, sources: Sources) -> dict:
+    """The shipped path (grading.grade_assignment, no document cache), timed the same way."""
+    a = assignment_for(state, assignment)
+    store = store_for(state)
+    t0 = time.perf_counter()
+    outcome = grade_assignment(state.renderer, a, sources, store)
+    seconds = time.perf_counter() - t0
+    return {"seconds": seconds, "phases": outcome.doc.get("timings", {}),
+            "verdicts": {s["name"]: s["passed"] for s in outcome.doc["scenes"]}}
+
+
+class _Replicated:
+    """References for a scene list built by replicating scenes (scene name -> base scene)."""
+
+    def __init__(self, store, base: dict):
+        self.store, self.base = store, base
+
+    def get(self, scene):
+        return self.store.get(self.base[scene.name])
+
+    def stats(self, scene):
+        return self.store.stats(self.base[scene.name])
+
+
+def scenes_scaling(state, progress, assignment: str, sources: Sources, counts: list, repeats: int = 3) -> list:
+    """Grading time of one submission against the number of scenes (the assignment's scenes, repeated)."""
+    a = assignment_for(state, assignment)
+    store = store_for(state)
+    rows = []
+    for n in counts:
+        scenes, base = [], {}
+        for i in range(n):
+            s = a.scenes[i % len(a.scenes)]
+            copy = dataclasses.replace(s, name=f"{s.name}_{i}")
+            scenes.append(copy)
+            base[copy.name] = s
+        replicated = Assignment(a.name, a.title, a.lighting_model, a.summary, tuple(scenes), a.path)
+        refs = _Replicated(store, base)
+        times = []
+        for _ in range(repeats):
+            progress(f"{n} scenes")
+            t0 = time.perf_counter()
+            grade_assignment(state.renderer, replicated, sources, refs)
+            times.append(time.perf_counter() - t0)
+        rows.append({"scenes": n, "seconds": _median(times)})
+    return rows
+
+
+def triangles_scaling(state, progress, assignment: str, counts: list, size: int = 256, repeats: int = 3) -> list:
+    """Render + readback time of the solution on a UV sphere of growing triangle count."""
+    a = assignment_for(state, assignment)
+    base = a.scenes[0]
+    prog = _solution_program(state, assignment)
+    rows = []
+    for target in counts:
+        # a UV sphere of s stacks and 2s slices has 2 * s * 2s triangles (poles included)
+        stacks = max(2, int(round((target / 4) ** 0.5)))
+        spec = MeshSpec("uv_sphere", (("slices", 2 * stacks), ("stacks", stacks)))
+        scene = dataclasses.replace(base, mesh=spec, resolution=(size, size), msaa=0)
+        progress(f"{target} triangles")
+        _draw(state.renderer, prog, scene)  # upload once, JIT, warm
+        draws, reads = [], []
+        for _ in range(repeats):
+            f = _draw(state.renderer, prog, scene)
+            draws.append(f.timings["draw"])
+            reads.append(f.timings["readback"])
+        tris = int(mesh_for(scene).indices.size // 3)
+        state.renderer.drop_mesh(spec.key())
+        grading._MESHES.pop(spec.key(), None)  # a million-triangle mesh is not kept for later jobs
+        rows.append({"triangles": tris, "render_s": _median(draws), "readback_s": _median(reads)})
+    return rows
+
+
+def resolution_scaling(state, progress, assignment: str, vertex: str, fragment: str, sizes: list,
+                       repeats: int = 3) -> list:
+    """Render, readback and compare time of one scene against the render resolution."""
+    a = assignment_for(state, assignment)
+    program = state.renderer.build(vertex, fragment)
+    rows = []
+    try:
+        for size in sizes:
+            scene = at_resolution(a.scenes[0], size, 0)
+            ref, ref_cov, stats = _reference(state, scene)
+            _draw(state.renderer, program, scene)
+            draws, reads, compares = [], [], []
+            for _ in range(repeats):
+                progress(f"{size}x{size}")
+                f = _draw(state.renderer, program, scene)
+                draws.append(f.timings["draw"])
+                reads.append(f.timings["readback"])
+                t0 = time.perf_counter()
+                cmp.compare(cmp.quantize(f.color), f.coverage, ref, ref_cov, scene.thresholds, stats=stats)
+                compares.append(time.perf_counter() - t0)
+            rows.append({"pixels": size * size, "size": size, "render_s": _median(draws),
+                         "readback_s": _median(reads), "compare_s": _median(compares)})
+    finally:
+        state.renderer.release(program)
+    return rows
+
+
+def skip_savings(state, progress, assignment: str, student: Sources, repeats: int = 5) -> list:
+    """What each in-worker skip saves: (name, seconds with the skip, seconds without, unit)."""
+    r = state.renderer
+    a = assignment_for(state, assignment)
+    store = store_for(state)
+    rows = []
+    program, _ = build_program(r, a, student)
+    if program is None:
+        raise RuntimeError("the bench's student program does not build")
+    try:
+        scene = a.scenes[0]
+
+        def timed(f):
+            f()
+            ts = []
+            for _ in range(repeats):
+                t0 = time.perf_counter()
+                f()
+                ts.append(time.perf_counter() - t0)
+            return _median(ts)
+
+        # planner: RGBA8 target where no NaN/Inf detection is needed, against float RGBA32F
+        for size in (256, 1024):
+            sc = at_resolution(scene, size, 0)
+            with_skip = timed(lambda: _draw(r, program, sc, float_target=False))
+            without = timed(lambda: _draw(r, program, sc, float_target=True))
+            rows.append((f"planner: RGBA8 target instead of float, {size}x{size} render+readback", with_skip,
+                         without, "per scene"))
+
+        # planner + program state: unchanged uniforms are not rewritten
+        uniforms = scene.uniforms()
+
+        def upload(clear: bool):
+            if clear:
+                program.uploaded.clear()
+            r.set_uniforms(program, uniforms)
+
+        rows.append(("uniform upload: unchanged values not rewritten", timed(lambda: upload(False)),
+                     timed(lambda: upload(True)), "per scene"))
+
+        # comparison: reference moments kept per worker; identical crops skip the filters
+        ref, ref_cov = store.get(scene)
+        frame = _draw(r, program, scene)
+        # shifted by a pixel: a render that differs everywhere a little, as a student's does
+        image, coverage = np.roll(cmp.quantize(frame.color), 1, axis=1), np.roll(frame.coverage, 1, axis=1)
+        stats = store.stats(scene)
+        rows.append(("compare: reference SSIM moments reused", timed(
+            lambda: cmp.compare(image, coverage, ref, ref_cov, scene.thresholds, stats=stats)), timed(
+            lambda: cmp.compare(image, coverage, ref, ref_cov, scene.thresholds)), "per scene"))
+        region = cmp.object_region(ref_cov, ref_cov)
+
+        def filters_on_identical():
+            cmp.failing_pixels(ref, ref, shift_radius=1, tolerance=3 / 255)
+            cmp.structural_similarity(ref, ref, region)
+
+        rows.append(("compare: identical crops skip the filters (a matching render)", timed(
+            lambda: cmp.compare(ref, ref_cov, ref, ref_cov, scene.thresholds)), timed(filters_on_identical),
+            "per scene"))
+        rows.append(("compare: object region only, against the full frame (skimage)", timed(
+            lambda: compare_config({"impl": "skimage", "region": True, "window": "gauss11"}, image,
+                                   coverage, ref, ref_cov, scene.thresholds)), timed(
+            lambda: compare_config({"impl": "skimage", "region": False, "window": "gauss11"}, image,
+                                   coverage, ref, ref_cov, scene.thresholds)), "per scene"))
+    finally:
+        r.release(program)
+
+    # stored references against rendering them from the solution at grading time
+    def load_all(render: bool):
+        if render:  # a store with no stored images: every reference is rendered from the solution
+            s = ReferenceStore(Path(SOLUTIONS_DIR) / "__no_stored_images__", SOLUTIONS_DIR,
+                               lambda sc: _render_downsampled(r, _solution_program(state, sc.assignment), sc, 1))
+        else:
+            s = ReferenceStore()
+        for sc in a.scenes:
+            s.get(sc)
+
+    rows.append((f"references: stored PNGs instead of rendering ({len(a.scenes)} scenes)",
+                 timed(lambda: load_all(False)), timed(lambda: load_all(True)), "per assignment"))
+    return rows
+
+
+def compile_error_grade(state, progress, assignment: str, sources: Sources) -> dict:
+    t0 = time.perf_counter()
+    outcome = grade_assignment(state.renderer, assignment_for(state, assignment), sources, store_for(state))
+    return {"seconds": time.perf_counter() - t0, "status": outcome.doc["status"]}

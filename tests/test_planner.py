@@ -1,0 +1,134 @@
+"""The planner: what a scene needs, derived from its declaration and the compiled program; and
+that the renderer allocates and uploads only that (real renders, in the shared worker)."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from conftest import ASSIGNMENTS, ROOT
+from grader.planner import plan_scene
+from grader.scene import load_assignment
+
+SPHERE_PROGRAM = {"model_matrix": (0x8B5C, 1), "view_matrix": (0x8B5C, 1), "projection_matrix": (0x8B5C, 1),
+                  "light_position": (0x8B52, 1), "Kd": (0x8B52, 1)}
+
+
+def _scene(assignment="blinn_phong", index=0):
+    return load_assignment(assignment).scenes[index]
+
+
+def test_plan_follows_the_declaration_and_the_program():
+    scene = _scene()
+    mesh = scene.mesh.build()
+    plan = plan_scene(scene, mesh, SPHERE_PROGRAM, {"position", "normal"})
+    assert plan.resolution == tuple(scene.resolution)
+    assert plan.samples == 0 and not plan.coverage_pass  # no MSAA declared: no multisample target
+    assert plan.depth and plan.float_target
+    assert plan.attributes == ("position", "normal")  # the UV sphere has texcoords; the program reads none
+    assert plan.textures == ()
+    assert set(plan.uniforms) == set(SPHERE_PROGRAM)
+    # everything else the scene sets was removed by the compiler: not uploaded
+    assert set(plan.skipped_uniforms) == set(scene.uniforms()) - set(SPHERE_PROGRAM)
+    assert "Ks" in plan.skipped_uniforms
+
+
+def test_plan_msaa_is_capped_and_needs_a_coverage_pass():
+    scene = dataclasses.replace(_scene(), msaa=4)
+    mesh = scene.mesh.build()
+    plan = plan_scene(scene, mesh, SPHERE_PROGRAM, {"position", "normal", "texcoord"}, max_samples=2)
+    assert plan.samples == 2 and plan.coverage_pass
+    assert plan.attributes == ("position", "normal", "texcoord")
+    assert plan.framebuffer_key == (256, 256, 2, True, True)
+    preview = plan_scene(scene, mesh, SPHERE_PROGRAM, set(), detect_nonfinite=False)
+    assert not preview.float_target and preview.attributes == ()
+
+
+def test_cel_and_multi_light_uniforms():
+    cel = _scene("cel")
+    plan = plan_scene(cel, cel.mesh.build(), {"cel_levels": (0x1404, 1)}, {"position"})
+    assert plan.uniforms == ("cel_levels",)
+    multi = _scene("multi_light")
+    names = set(plan_scene(multi, multi.mesh.build(), {}, set()).skipped_uniforms)
+    assert {"num_lights", "light_position", "Ia"} <= names
+
+
+def plan_probe(state, progress, assignment: str, vertex: str, fragment: str) -> dict:
+    """Worker job: grade-like draws of every scene, reporting what the renderer allocated and uploaded."""
+    from grader.grading import mesh_for
+    from grader.jobs import assignment_for
+
+    r = state.renderer
+    a = assignment_for(state, assignment)
+    program = r.build(vertex, fragment)
+    before = dict(r.stats)
+    buffers = {}
+    try:
+        images = []
+        for scene in a.scenes[:3]:
+            mesh = mesh_for(scene)
+            plan = plan_scene(scene, mesh, program.uniforms, program.attributes, max_samples=r.max_samples)
+            frame = r.render(program, scene.mesh.key(), mesh, scene.uniforms(), scene.resolution, scene.msaa,
+                             scene.background, plan=plan)
+            full = r.render(program, scene.mesh.key(), mesh, scene.uniforms(), scene.resolution, scene.msaa,
+                            scene.background)
+            images.append(bool(np.array_equal(frame.color, full.color)))
+            buffers[scene.name] = sorted(r._meshes[scene.mesh.key()][0])
+        # an 8-bit preview equals the quantised float render
+        scene = a.scenes[0]
+        mesh = mesh_for(scene)
+        plan8 = plan_scene(scene, mesh, program.uniforms, program.attributes, detect_nonfinite=False)
+        f8 = r.render(program, scene.mesh.key(), mesh, scene.uniforms(), scene.resolution, plan=plan8)
+        f32 = r.render(program, scene.mesh.key(), mesh, scene.uniforms(), scene.resolution)
+        from grader.compare import quantize
+
+        same8 = bool(np.array_equal(f8.color, quantize(f32.color)))
+    finally:
+        r.release(program)
+    after = r.stats
+    return {"same": images, "buffers": buffers, "same8": same8, "attributes": sorted(program.attributes),
+            "delta": {k: after[k] - before.get(k, 0) for k in after}}
+
+
+@pytest.fixture(scope="module")
+def probe(worker):
+    vert = (ROOT / "reference" / "solutions" / "blinn_phong" / "shader.vert").read_text()
+    frag = (ROOT / "reference" / "solutions" / "blinn_phong" / "shader.frag").read_text()
+    res = worker.call("test_planner.plan_probe", timeout=120, assignment="blinn_phong", vertex=vert, fragment=frag)
+    if res.status != "ok" and "No module named 'test_planner'" in res.detail:
+        pytest.skip("the worker cannot import test modules")
+    assert res.status == "ok", res.detail
+    return res.value
+
+
+def test_planned_draws_equal_unplanned_ones(probe):
+    assert probe["same"] == [True, True, True]
+    assert probe["same8"]
+
+
+def test_only_needed_streams_uploaded(probe):
+    assert "texcoord" not in probe["attributes"]
+    for streams in probe["buffers"].values():
+        assert "texcoord" not in streams  # the UV sphere has texcoords; the solution reads none
+        assert {"position", "normal"} <= set(streams)
+
+
+def test_unchanged_uniforms_not_rewritten(probe):
+    d = probe["delta"]
+    assert d["uniform_writes_skipped"] > 0  # the second (unplanned) draw of each scene changed nothing
+    assert d["uniform_writes"] > 0
+
+
+def test_grading_a_submission_passes_with_plans(grade_folder):
+    doc = grade_folder(ROOT / "examples" / "reference_solution", "blinn_phong")
+    assert doc["assignments"][0]["status"] == "passed"
+    assert all(s["passed"] for s in doc["assignments"][0]["scenes"])
+
+
+@pytest.mark.parametrize("assignment", ASSIGNMENTS)
+def test_every_scene_has_a_plan(assignment):
+    for scene in load_assignment(assignment).scenes:
+        plan = plan_scene(scene, scene.mesh.build(), {}, set())
+        assert plan.describe()

@@ -75,10 +75,11 @@ def grade(state, progress, assignment: str, sources: Sources, keep_images: bool 
         doc = cache.get(key)
         if doc is not None:
             return {"doc": doc, "images": {}, "renderer": state.renderer.renderer, "cached": True}
-    before = len(store.rendered)
     outcome: Outcome = grade_assignment(state.renderer, a, sources, store, keep_images=keep_images, progress=progress,
                                         diagnose=diagnosis_for(state))
-    fresh = store.rendered[before:]
+    # every stale scene of this assignment, not only those this job rendered: the same
+    # submission gets the same document whatever the worker graded before (test_determinism)
+    fresh = [f"{a.name}/{s.name}" for s in a.scenes if f"{a.name}/{s.name}" in store.rendered]
     if fresh:
         outcome.doc["warnings"].append(
             f"reference images of {', '.join(fresh)} were stale and were rendered afresh from the solution "

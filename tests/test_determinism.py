@@ -83,3 +83,14 @@ def test_stress_findings_are_deterministic(worker):
     a = stress_folder(lecture, "blinn_phong", worker=worker)
     b = stress_folder(lecture, "blinn_phong", worker=worker)
     assert a["findings"] and strip_timings(a) == strip_timings(b)
+
+
+def test_stale_references_warn_every_time(worker, submission, tmp_path):
+    """With no stored references every scene is rendered from the solution: the warning must
+    not depend on whether this worker rendered them already (it once did)."""
+    options = runner.Options(keep_images=True, images_dir=tmp_path / "no-images")
+    first = runner.grade_folder(submission, "blinn_phong", options, worker=worker).document
+    second = runner.grade_folder(submission, "blinn_phong", options, worker=worker).document
+    assert any("stale" in w for w in first["assignments"][0]["warnings"])
+    assert first["assignments"][0]["passed"]
+    assert strip_timings(second) == strip_timings(first)

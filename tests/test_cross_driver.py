@@ -54,12 +54,16 @@ def test_solution_passes_the_tolerance_gate_with_margin(simulated, assignment):
     assert not bad, _describe(bad)
 
 
+# measured: a diagonal half-pixel jitter drops the cel solution's SSIM to 0.8755 (trefoil_five_bands): band edges
+# move. A floor above 0.8755 - SSIM_MARGIN fails it (cel had 0.90 until this was measured; docs/accuracy.md).
+_CEL_FLOOR_TOO_HIGH = min(s.thresholds.min_ssim for s in load_assignment("cel").scenes) > 0.8755 - robustness.SSIM_MARGIN
+
+
 @pytest.mark.parametrize("assignment", [
     "blinn_phong", "phong", "multi_light",
-    pytest.param("cel", marks=pytest.mark.xfail(strict=True, reason=(
-        "measured: cel's SSIM floor (min_ssim 0.90) fails the solution itself at a diagonal half-pixel jitter "
-        "(trefoil_five_bands 0.876): band edges move; the floor must be lowered by the owner of "
-        "assignments/cel.yaml (docs/accuracy.md, Cross-driver robustness)"))),
+    pytest.param("cel", marks=pytest.mark.xfail(_CEL_FLOOR_TOO_HIGH, strict=True, reason=(
+        "cel's min_ssim is above the solution's SSIM under a diagonal half-pixel jitter (0.8755) minus the "
+        "margin: lower it in assignments/cel.yaml (docs/accuracy.md, Cross-driver robustness)"))),
 ])
 def test_solution_stays_above_the_ssim_floor_with_margin(simulated, assignment):
     a = load_assignment(assignment)

@@ -165,6 +165,7 @@ def wrappers() -> str:
 
 
 _VERSION_LINE_RE = re.compile(r"^[ \t]*#[ \t]*version\b[^\n]*$", re.M)
+_EXTENSION_LINE_RE = re.compile(r"^[ \t]*#[ \t]*extension\b[^\n]*$", re.M)
 
 
 def instrument(fragment_source: str) -> str:
@@ -173,7 +174,13 @@ def instrument(fragment_source: str) -> str:
     if not m:
         raise ProbeError("the fragment shader has no #version line")
     out_type, out_name = fragment_output(fragment_source)
-    head, rest = fragment_source[:m.end()], fragment_source[m.end():]
+    end = m.end()
+    # #extension directives must come before any code: keep them above the wrappers
+    for ext in _EXTENSION_LINE_RE.finditer(fragment_source, end):
+        if fragment_source[end:ext.start()].strip():
+            break
+        end = ext.end()
+    head, rest = fragment_source[:end], fragment_source[end:]
     next_line = head.count("\n") + 2  # the student's number of the line after #version
     body = rewrite_calls(rest)
     sentinel = f"{SENTINEL:.1f}, float(_ub_flags), {SENTINEL:.1f}"

@@ -180,3 +180,14 @@ def test_probe_sees_every_operation(worker, tmp_path):
     assert {"normalize", "min", "clamp"} <= ops, ops
     zero = [f for f in doc["findings"] if f.get("operation") == "normalize" and f["scene"] == "rotated_camera"]
     assert zero and zero[0]["pixels"] > 1000  # every pixel of the object
+
+
+def test_probe_keeps_extension_directives_first(worker):
+    frag = FRAG.replace("#version 330 core\n", "#version 330 core\n#extension GL_ARB_shading_language_420pack : enable\n")
+    probed = ubprobe.instrument(frag)
+    assert probed.index("#extension") < probed.index("_ub_flags")
+    frag = frag.replace("vec3 v = normalize(-epos);", "vec3 v = normalize(-epos)")
+    line = next(i for i, t in enumerate(frag.split("\n"), 1) if "normalize(-epos)" in t)
+    result = worker.call("grader.stress.jobs.probe_build_messages", vertex=VERT, fragment=frag)
+    lines = {d["line"] for d in result.value if d["severity"] == "error"}
+    assert lines and lines <= {line, line + 1}, result.value

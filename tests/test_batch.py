@@ -88,13 +88,38 @@ def assert_gradebook(out: Path, expected=EXPECTED) -> None:
         assert {"grader_version", "renderer", "assignments"} <= set(doc)
 
 
+_ENV: dict = {}
+
+
+@pytest.fixture(scope="module", autouse=True)
+def frozen_data(tmp_path_factory):
+    """A snapshot of the assignments, references and solutions (GRADER_HOME): the batch rightly regrades
+    everyone when they change, and in a shared working tree someone may be editing them meanwhile."""
+    import shutil
+
+    home = tmp_path_factory.mktemp("home")
+    shutil.copytree(ROOT / "assignments", home / "assignments")
+    for name in ("images", "solutions"):
+        shutil.copytree(ROOT / "reference" / name, home / "reference" / name)
+    if (ROOT / "reference" / "mistakes").is_dir():
+        os.symlink(ROOT / "reference" / "mistakes", home / "reference" / "mistakes")
+    _ENV.update({k: v for k, v in os.environ.items() if k != "GRADER_VIEW"}, GRADER_HOME=str(home),
+                GRADER_NO_CACHE="1")
+    yield home
+    _ENV.clear()
+
+
+def cli(*args, timeout=300):
+    return run_cli(*args, env=_ENV, timeout=timeout)
+
+
 @pytest.fixture(scope="module")
-def graded_class(tmp_path_factory):
+def graded_class(tmp_path_factory, frozen_data):
     """One full run over the mixed class with two workers; shared by the tests that only read it."""
     base = tmp_path_factory.mktemp("batch")
     subs, out = make_class(base / "class"), base / "out"
     t0 = time.monotonic()
-    result = run_cli("grade", subs, "--out", out, "--timeout", TIMEOUT, "--jobs", "2", timeout=120)
+    result = cli("grade", subs, "--out", out, "--timeout", TIMEOUT, "--jobs", "2", timeout=120)
     return subs, out, result, time.monotonic() - t0
 
 
@@ -120,7 +145,7 @@ def test_mixed_class_grades_to_a_complete_gradebook_in_bounded_time(graded_class
 def test_unchanged_rerun_grades_nothing_and_changing_one_student_regrades_only_them(graded_class, tmp_path):
     subs, out, _, _ = graded_class
     before = {p.parent.name: p.stat().st_mtime_ns for p in out.glob("*/result.json")}
-    again = run_cli("grade", subs, "--out", out, "--timeout", TIMEOUT)
+    again = cli("grade", subs, "--out", out, "--timeout", TIMEOUT)
     assert again.returncode == 0, again.stderr
     assert "graded 0, kept 8 unchanged" in again.stdout
     assert {p.parent.name: p.stat().st_mtime_ns for p in out.glob("*/result.json")} == before
@@ -128,7 +153,7 @@ def test_unchanged_rerun_grades_nothing_and_changing_one_student_regrades_only_t
 
     vert, frag = solution("blinn_phong")  # bob fixes his shader
     (subs / "bob" / "blinn_phong" / "shader.frag").write_text(frag)
-    fixed = run_cli("grade", subs, "--out", out, "--timeout", TIMEOUT)
+    fixed = cli("grade", subs, "--out", out, "--timeout", TIMEOUT)
     assert fixed.returncode == 0, fixed.stderr
     assert "graded 1, kept 7 unchanged" in fixed.stdout
     after = {p.parent.name: p.stat().st_mtime_ns for p in out.glob("*/result.json")}
@@ -140,7 +165,7 @@ def test_unchanged_rerun_grades_nothing_and_changing_one_student_regrades_only_t
 def test_a_run_killed_with_sigkill_resumes_to_the_same_gradebook(tmp_path):
     subs, out = make_class(tmp_path / "class"), tmp_path / "out"
     proc = subprocess.Popen([sys.executable, "-m", "grader", "grade", str(subs), "--out", str(out), "--timeout",
-                             TIMEOUT], cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+                             TIMEOUT], cwd=ROOT, env=_ENV, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     try:
         deadline = time.monotonic() + 60
         while not (out / "dave" / "result.json").exists():  # erin's hang is being graded now
@@ -153,7 +178,7 @@ def test_a_run_killed_with_sigkill_resumes_to_the_same_gradebook(tmp_path):
     assert not (out / "erin" / "result.json").exists()
     done_before = {p.parent.name for p in out.glob("*/result.json")}
     assert {"alice", "bob", "carol", "dave"} <= done_before
-    resumed = run_cli("grade", subs, "--out", out, "--timeout", TIMEOUT)
+    resumed = cli("grade", subs, "--out", out, "--timeout", TIMEOUT)
     assert resumed.returncode == 0, resumed.stderr
     assert f"kept {len(done_before)} unchanged" in resumed.stdout
     assert_gradebook(out)  # the table an uninterrupted run gives (EXPECTED, as in the first test)
@@ -168,7 +193,7 @@ def test_a_zip_of_the_class_folder_grades_like_the_folder(tmp_path):
             if path.is_file() and path.parent.parent.name in ("alice", "bob", "carol"):
                 zf.write(path, f"submissions/{path.relative_to(subs)}")
     out = tmp_path / "out"
-    result = run_cli("grade", archive, "--out", out, "--assignment", "blinn_phong")
+    result = cli("grade", archive, "--out", out, "--assignment", "blinn_phong")
     assert result.returncode == 0, result.stderr
     book = rows(out)
     assert list(book[0]) == ["student", "blinn_phong", "total", "status"]
@@ -180,11 +205,11 @@ def test_hostile_archive_and_missing_folder_are_clear_messages(tmp_path):
     bad = tmp_path / "class.zip"
     with zipfile.ZipFile(bad, "w") as zf:
         zf.writestr("../escape/shader.frag", "x")
-    result = run_cli("grade", bad, "--out", tmp_path / "out")
+    result = cli("grade", bad, "--out", tmp_path / "out")
     assert result.returncode == 2
     assert "class.zip: refused" in result.stderr and "Traceback" not in result.stderr
     assert not list(tmp_path.rglob("escape")) and not list((tmp_path / "out").rglob("shader.frag"))
-    missing = run_cli("grade", tmp_path / "nope", "--out", tmp_path / "out2")
+    missing = cli("grade", tmp_path / "nope", "--out", tmp_path / "out2")
     assert missing.returncode == 2 and "no such folder" in missing.stderr
 
 

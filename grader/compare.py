@@ -16,7 +16,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import ndimage
 
 from .scene import Thresholds
 
@@ -111,6 +110,8 @@ def ssim_map(image: np.ndarray, reference: np.ndarray, *, data_range: float) -> 
 
 def _blur(a: np.ndarray) -> np.ndarray:
     """scikit-image's SSIM window over the two image axes of a (..., h, w, c) stack."""
+    from scipy import ndimage  # here, not at import: the CLI's parent never compares (1.1 s of start-up)
+
     sigma = (0,) * (a.ndim - 3) + (SSIM_SIGMA, SSIM_SIGMA, 0)
     return ndimage.gaussian_filter(a, sigma=sigma, truncate=SSIM_TRUNCATE, mode="reflect")
 

@@ -16,7 +16,7 @@ import zipfile
 from pathlib import Path
 
 from .. import __version__
-from ..paths import ASSIGNMENTS_DIR, HOME, IMAGES_DIR, SOLUTIONS_DIR, TEMPLATE_DIR
+from ..paths import ASSIGNMENTS_DIR, HOME, IMAGES_DIR, REFERENCE_DIR, SOLUTIONS_DIR, TEMPLATE_DIR
 from ..refstore import MANIFEST, ReferenceStore, load_manifest
 from ..scene import SceneError, assignment_names, load_assignment
 
@@ -31,11 +31,17 @@ class ExportError(Exception):
     pass
 
 
-def package_files() -> list[tuple[str, bytes, bool]]:
+# never in a student bundle: the lighting models written out in NumPy are an answer key
+INSTRUCTOR_ONLY = {"grader/oracle.py"}
+
+
+def package_files(student: bool = False) -> list[tuple[str, bytes, bool]]:
     """The grader package's Python sources (no caches, no compiled files)."""
     files = []
     for path in sorted(PACKAGE_DIR.rglob("*.py")):
         if "__pycache__" in path.parts:
+            continue
+        if student and f"grader/{path.relative_to(PACKAGE_DIR).as_posix()}" in INSTRUCTOR_ONLY:
             continue
         files.append((f"grader/{path.relative_to(PACKAGE_DIR).as_posix()}", path.read_bytes(), False))
     return files
@@ -82,8 +88,34 @@ def reference_files(assignments: list[str], with_hidden: bool, allow_stale: bool
     return files
 
 
-def common_files(assignments: list[str]) -> list[tuple[str, bytes, bool]]:
-    files = package_files()
+def mistake_files(assignments: list[str], with_hidden: bool) -> list[tuple[str, bytes, bool]]:
+    """The known-mistake renders behind the grader's hints (grader/diagnosis.py), hidden scenes' only
+    for the instructor's side: a wrong render of a hidden scene would show that scene."""
+    root = REFERENCE_DIR / "mistakes"
+    try:
+        manifest = json.loads((root / MANIFEST).read_text())
+    except (OSError, ValueError):
+        return []  # no store: no hints, grading is unaffected
+    hidden = {(name, sc.name) for name in assignments for sc in load_assignment(name, ASSIGNMENTS_DIR).scenes
+              if sc.hidden}
+    files, kept = [], {}
+    for name, cases in manifest.get("assignments", {}).items():
+        if name not in assignments:
+            continue
+        for case, entry in cases.items():
+            scenes = {sc: e for sc, e in entry.get("scenes", {}).items()
+                      if (with_hidden or (name, sc) not in hidden) and (root / e["file"]).is_file()}
+            for e in scenes.values():
+                files.append((f"reference/mistakes/{e['file']}", (root / e["file"]).read_bytes(), False))
+            kept.setdefault(name, {})[case] = dict(entry, scenes=scenes)
+    out = dict(manifest, assignments=kept)
+    files.append((f"reference/mistakes/{MANIFEST}", (json.dumps(out, indent=2) + "\n").encode(), False))
+    return files
+
+
+def common_files(assignments: list[str], student: bool = False) -> list[tuple[str, bytes, bool]]:
+    files = package_files(student)
+    files += mistake_files(assignments, with_hidden=not student)
     for name in ("pyproject.toml", "README.md"):
         if (HOME / name).is_file():
             files.append((name, (HOME / name).read_bytes(), False))
@@ -95,7 +127,7 @@ def common_files(assignments: list[str]) -> list[tuple[str, bytes, bool]]:
 
 
 def student_bundle(assignments: list[str]) -> list[tuple[str, bytes, bool]]:
-    files = common_files(assignments)
+    files = common_files(assignments, student=True)
     files += reference_files(assignments, with_hidden=False, allow_stale=False)
     files += tree_files(TEMPLATE_DIR, "student_template")
     files.append((MARKER, _marker("student", None), False))

@@ -165,6 +165,9 @@ def _unpack(archive: Path, out: Path) -> Path:
         tmp = base / f".tmp-{os.getpid()}"
         extract(archive, tmp)
         os.replace(tmp, final)
+    for older in base.iterdir():  # an earlier download of the class: its results are kept, its files not
+        if older != final and not older.name.startswith("."):
+            shutil.rmtree(older, ignore_errors=True)
     return class_root(final)
 
 

@@ -10,7 +10,12 @@ defaults:
   resolution: [256, 256]
   points: 1
   camera: {eye: [0.0, 0.0, 3.6], target: [0.0, 0.0, 0.0], up: [0.0, 1.0, 0.0], fov_y: 40, near: 0.5, far: 20}
-  thresholds: {tolerance: 3, shift_radius: 1, max_failing_fraction: 0.01, min_ssim: 0.90}
+  # Calibrated (grader calibrate; docs/accuracy.md, "Calibration"): the corpus's correct variants fail 0.00 %
+  # of pixels (SSIM 1.0000); the weakest of its 18 mistakes fails 6.85 % at its strongest scene, so 1 % sits
+  # 6.8x below it. min_ssim is 0.85, not 0.90: a diagonal half-pixel jitter moves the band edges and drops the
+  # solution's SSIM to 0.876 (trefoil_five_bands, python -m grader.robustness) while its failing fraction stays
+  # <= 0.06 %; 0.85 keeps a 0.02 SSIM margin. The gate catches every mistake without the SSIM floor.
+  thresholds: {tolerance: 3, shift_radius: 1, max_failing_fraction: 0.01, min_ssim: 0.85}
   partial_credit: {max_failing_fraction: 0.04, fraction: 0.5}
 
 scenes:

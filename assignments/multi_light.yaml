@@ -10,6 +10,10 @@ defaults:
   resolution: [256, 256]
   points: 1
   camera: {eye: [0.0, 0.0, 3.6], target: [0.0, 0.0, 0.0], up: [0.0, 1.0, 0.0], fov_y: 40, near: 0.5, far: 20}
+  # Calibrated (grader calibrate; docs/accuracy.md, "Calibration"): the corpus's correct variants fail 0.00 %
+  # of pixels (SSIM 1.0000); the weakest of its 17 mistakes fails 35.37 % at its strongest scene. Simulated
+  # driver differences (python -m grader.robustness) push correct shaders to 0.42 % failing (jitter + MSAA +
+  # fp16 at once) and SSIM 0.945: 1 % keeps a 2.4x margin there; the gate catches every mistake.
   thresholds: {tolerance: 3, shift_radius: 1, max_failing_fraction: 0.01, min_ssim: 0.90}
   partial_credit: {max_failing_fraction: 0.04, fraction: 0.5}
 

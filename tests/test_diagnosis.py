@@ -107,3 +107,18 @@ def test_store_is_current(assignment):
             assert hashes.get(name) == where["scene_hash"], f"{case}/{name} is stale"
             assert (MISTAKES_DIR / where["file"]).is_file()
     assert np.mean([len(e["scenes"]) for e in entries.values()]) >= 3
+
+
+def test_reference_build_notes_a_stale_store(tmp_path, capsys):
+    from grader.reference.command import _note_stale_mistakes
+
+    a = load_assignment("cel")
+    _note_stale_mistakes([a])
+    assert "stale" not in capsys.readouterr().out
+    manifest = json.loads((MISTAKES_DIR / "manifest.json").read_text())
+    entry = next(e for e in manifest["assignments"]["cel"].values() if a.scenes[0].name in e["scenes"])
+    entry["scenes"][a.scenes[0].name]["scene_hash"] = "0" * 64
+    (tmp_path / "manifest.json").write_text(json.dumps(manifest))
+    _note_stale_mistakes([a], root=tmp_path)
+    out = capsys.readouterr().out
+    assert a.scenes[0].name in out and "grader calibrate --assignment cel --write-mistakes" in out

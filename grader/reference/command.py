@@ -81,7 +81,26 @@ def build(worker, assignments, handouts: bool) -> int:
         for a in assignments:
             path = write_handout(a)
             print(f"wrote {path.relative_to(path.parent.parent)}")
+    _note_stale_mistakes(assignments)
     return 0
+
+
+def _note_stale_mistakes(assignments, root=None) -> None:
+    """The diagnosis ignores mistake renders of scenes that changed; say how to rebuild them."""
+    from ..diagnosis import MISTAKES_DIR, MistakeStore
+
+    store = MistakeStore(root or MISTAKES_DIR)
+    cases = store.manifest.get("assignments", {})
+    for a in assignments:
+        hashes = {s.name: s.render_hash for s in a.scenes}
+        stale = sorted({scene for entry in cases.get(a.name, {}).values()
+                        for scene, where in entry.get("scenes", {}).items()
+                        if hashes.get(scene) != where.get("scene_hash")})
+        stale += [n for n in hashes if not any(n in e.get("scenes", {}) for e in cases.get(a.name, {}).values())]
+        if stale or a.name not in cases:
+            print(f"note: the known-mistake renders of {a.name} are missing or stale"
+                  f"{' (' + ', '.join(stale) + ')' if stale else ''}: run 'grader calibrate --assignment "
+                  f"{a.name} --write-mistakes' so failing scenes keep their hints")
 
 
 def verify(worker, assignments) -> int:

@@ -16,7 +16,8 @@ timeout, memory limit); a crash or a hang is that student's graded failure.
 
 exit status: 0 the gradebook is complete, 1 some students could not be graded (the worker
 could not start; rerun to retry them), 2 nothing could be graded (no such folder, refused
-archive, unknown assignment, no OpenGL context, DIR in use by another run)."""
+archive, unknown assignment, no OpenGL context, DIR in use by another run), 130 interrupted
+(Ctrl-C: the results so far are kept and grades.csv lists them; rerun to finish)."""
 
 
 def configure(p):

@@ -31,7 +31,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-SENTINEL = -4096.0
+SENTINEL = -4096.0  # red of a probed pixel that did undefined maths
+# green = flags + 64 * (line * 8 + bit) of its last undefined operation (exact in float32 below 2^24)
+SITE_BASE = -8192.0  # blue = SITE_BASE - (line * 64 + bit) of its first undefined operation
 
 # flag bit -> (operation, what is undefined); the order is the report's order
 OPERATIONS = {
@@ -86,19 +88,27 @@ def _prev_code(toks, i):
     return j
 
 
-def rewrite_calls(text: str) -> str:
-    """Rename calls of the checked built-ins and the identifier ``main``; keep everything else."""
+def rewrite_calls(text: str, first_line: int = 1) -> str:
+    """Rename calls of the checked built-ins and the identifier ``main``; keep everything else.
+
+    ``pow(x, y)`` on line L becomes ``_ub_pow(L, x, y)``: the wrapper learns its call site,
+    so a finding can name the student's line (``first_line`` is the number of text's first line).
+    """
     toks = tokens(text)
-    out = []
+    out, line, site_at = [], first_line, {}
     for i, (kind, tok) in enumerate(toks):
         if kind == "ident":
             if tok in REWRITTEN:
                 j, p = _next_code(toks, i), _prev_code(toks, i)
                 if j < len(toks) and toks[j][1] == "(" and not (p >= 0 and toks[p][1] == "."):
                     tok = f"_ub_{tok}"
+                    site_at[j] = line
             elif tok == "main":
                 tok = "_ub_student_main"
+        elif i in site_at:
+            tok = f"({site_at.pop(i)}, "
         out.append(tok)
+        line += tok.count("\n")
     return "".join(out)
 
 
@@ -130,7 +140,11 @@ def _each(n: int, expr: str) -> str:
 
 
 def wrappers() -> str:
-    lines = ["int _ub_flags = 0;"]
+    # _ub_first = site * 64 + bit of the first undefined operation in this fragment
+    # and _ub_last = site * 8 + bit of the last one (the NaN that max() swallowed comes after its cause)
+    lines = ["int _ub_flags = 0;", "int _ub_first = 0;", "int _ub_last = 0;",
+             "void _ub_mark(int flag, int bit, int site) { if (_ub_flags == 0) _ub_first = site * 64 + bit; "
+             "_ub_last = min(site, 32767) * 8 + bit; _ub_flags |= flag; }"]
     for t, n in _FLOAT_TYPES:
         neg = _each(n, "x{i} < 0.0")
         zero = _each(n, "x{i} == 0.0 && y{i} <= 0.0")
@@ -138,29 +152,32 @@ def wrappers() -> str:
         nanb = "any(isnan(b))" if n > 1 else "isnan(b)"
         nanc = "any(isnan(c))" if n > 1 else "isnan(c)"
         lines += [
-            f"{t} _ub_pow({t} x, {t} y) {{ if ({neg}) _ub_flags |= 1; if ({zero}) _ub_flags |= 2; return pow(x, y); }}",
-            f"{t} _ub_normalize({t} x) {{ if (dot(x, x) == 0.0) _ub_flags |= 4; return normalize(x); }}",
-            f"{t} _ub_max({t} a, {t} b) {{ if ({nan1} || {nanb}) _ub_flags |= 8; return max(a, b); }}",
-            f"{t} _ub_min({t} a, {t} b) {{ if ({nan1} || {nanb}) _ub_flags |= 16; return min(a, b); }}",
-            f"{t} _ub_clamp({t} a, {t} b, {t} c) {{ if ({nan1} || {nanb} || {nanc}) _ub_flags |= 32; "
+            f"{t} _ub_pow(int s, {t} x, {t} y) {{ if ({neg}) _ub_mark(1, 0, s); if ({zero}) _ub_mark(2, 1, s); "
+            f"return pow(x, y); }}",
+            f"{t} _ub_normalize(int s, {t} x) {{ if (dot(x, x) == 0.0) _ub_mark(4, 2, s); return normalize(x); }}",
+            f"{t} _ub_max(int s, {t} a, {t} b) {{ if ({nan1} || {nanb}) _ub_mark(8, 3, s); return max(a, b); }}",
+            f"{t} _ub_min(int s, {t} a, {t} b) {{ if ({nan1} || {nanb}) _ub_mark(16, 4, s); return min(a, b); }}",
+            f"{t} _ub_clamp(int s, {t} a, {t} b, {t} c) {{ if ({nan1} || {nanb} || {nanc}) _ub_mark(32, 5, s); "
             f"return clamp(a, b, c); }}",
         ]
         if n > 1:
             lines += [
-                f"{t} _ub_max({t} a, float b) {{ if ({nan1} || isnan(b)) _ub_flags |= 8; return max(a, b); }}",
-                f"{t} _ub_min({t} a, float b) {{ if ({nan1} || isnan(b)) _ub_flags |= 16; return min(a, b); }}",
-                f"{t} _ub_clamp({t} a, float b, float c) {{ if ({nan1} || isnan(b) || isnan(c)) _ub_flags |= 32; "
-                f"return clamp(a, b, c); }}",
+                f"{t} _ub_max(int s, {t} a, float b) {{ if ({nan1} || isnan(b)) _ub_mark(8, 3, s); "
+                f"return max(a, b); }}",
+                f"{t} _ub_min(int s, {t} a, float b) {{ if ({nan1} || isnan(b)) _ub_mark(16, 4, s); "
+                f"return min(a, b); }}",
+                f"{t} _ub_clamp(int s, {t} a, float b, float c) {{ if ({nan1} || isnan(b) || isnan(c)) "
+                f"_ub_mark(32, 5, s); return clamp(a, b, c); }}",
             ]
     for scalar, _, prefix in _INT_TYPES:  # integers have no NaN: pass through, so the program still builds
         for t in (scalar, f"{prefix}2", f"{prefix}3", f"{prefix}4"):
             for fn in ("max", "min"):
-                lines.append(f"{t} _ub_{fn}({t} a, {t} b) {{ return {fn}(a, b); }}")
+                lines.append(f"{t} _ub_{fn}(int s, {t} a, {t} b) {{ return {fn}(a, b); }}")
                 if t != scalar:
-                    lines.append(f"{t} _ub_{fn}({t} a, {scalar} b) {{ return {fn}(a, b); }}")
-            lines.append(f"{t} _ub_clamp({t} a, {t} b, {t} c) {{ return clamp(a, b, c); }}")
+                    lines.append(f"{t} _ub_{fn}(int s, {t} a, {scalar} b) {{ return {fn}(a, b); }}")
+            lines.append(f"{t} _ub_clamp(int s, {t} a, {t} b, {t} c) {{ return clamp(a, b, c); }}")
             if t != scalar:
-                lines.append(f"{t} _ub_clamp({t} a, {scalar} b, {scalar} c) {{ return clamp(a, b, c); }}")
+                lines.append(f"{t} _ub_clamp(int s, {t} a, {scalar} b, {scalar} c) {{ return clamp(a, b, c); }}")
     return "\n".join(lines)
 
 
@@ -182,10 +199,10 @@ def instrument(fragment_source: str) -> str:
         end = ext.end()
     head, rest = fragment_source[:end], fragment_source[end:]
     next_line = head.count("\n") + 2  # the student's number of the line after #version
-    body = rewrite_calls(rest)
-    sentinel = f"{SENTINEL:.1f}, float(_ub_flags), {SENTINEL:.1f}"
+    body = rewrite_calls(rest, next_line - 1)  # rest starts with the newline that ends the #version line
+    sentinel = f"{SENTINEL:.1f}, float(_ub_flags + 64 * _ub_last), {SITE_BASE:.1f} - float(_ub_first)"
     value = f"vec4({sentinel}, 1.0)" if out_type == "vec4" else f"vec3({sentinel})"
-    tail = (f"\nvoid main() {{ _ub_flags = 0; _ub_student_main(); if (_ub_flags != 0) {out_name} = {value}; }}\n")
+    tail = (f"\nvoid main() {{ _ub_flags = 0; _ub_first = 0; _ub_last = 0; _ub_student_main(); if (_ub_flags != 0) {out_name} = {value}; }}\n")
     return f"{head}\n{wrappers()}\n#line {next_line}{body}{tail}"
 
 
@@ -197,16 +214,27 @@ class ProbeHit:
     operation: str
     description: str
     pixels: int
+    lines: tuple = ()  # ((student's line, pixels), ...) where this was a pixel's first or last undefined operation
 
 
 def decode(color: np.ndarray, coverage: np.ndarray) -> list[ProbeHit]:
     """Pixels per undefined operation from a probed render (float colour, no MSAA)."""
     c = np.asarray(color)
-    marked = coverage & (c[..., 0] == SENTINEL) & (c[..., 2] == SENTINEL)
-    flags = np.where(marked, np.nan_to_num(c[..., 1], nan=0.0), 0.0).astype(np.int64)
+    marked = coverage & (c[..., 0] == SENTINEL) & (c[..., 2] <= SITE_BASE)
+    green = np.where(marked, np.nan_to_num(c[..., 1], nan=0.0), 0.0).astype(np.int64)
+    flags, last = green % 64, green // 64
+    first = np.where(marked, SITE_BASE - np.nan_to_num(c[..., 2], nan=SITE_BASE), 0.0).astype(np.int64)
+    first_line, first_bit = first // 64, first % 64
+    last_line, last_bit = last // 8, last % 8
     hits = []
-    for bit, (operation, description) in OPERATIONS.items():
+    for bit_index, (bit, (operation, description)) in enumerate(OPERATIONS.items()):
         count = int(((flags & bit) != 0).sum())
         if count:
-            hits.append(ProbeHit(bit, operation, description, count))
+            at_first = marked & (first_bit == bit_index)
+            at_last = marked & (last_bit == bit_index) & ~(at_first & (last_line == first_line))
+            sites = np.concatenate([first_line[at_first], last_line[at_last]])
+            lines, counts = np.unique(sites, return_counts=True)
+            order = np.argsort(-counts, kind="stable")
+            hits.append(ProbeHit(bit, operation, description, count,
+                                 tuple((int(lines[k]), int(counts[k])) for k in order)))
     return hits

@@ -38,6 +38,9 @@ def test_lecture_shader_is_flagged(lecture_doc):
     pows = [f for f in ub if f["operation"] == "pow"]
     assert pows and all(f["pixels"] > 0 for f in pows)
     assert any("x < 0" in f["message"] for f in pows)
+    # ... on the lecture's specular line, named in the student's numbering
+    line = next(i for i, t in enumerate((LECTURE / "shader.frag").read_text().split("\n"), 1) if "Irs = max(" in t)
+    assert all(f["line"] == line and f"shader.frag:{line}" in f["message"] for f in ub)
     # the NaN it makes is swallowed by max(): the same pixels, reported as such
     assert any(f["operation"] == "max" for f in ub)
     # the assignment's own scenes already show it, not only the adversarial ones
@@ -113,7 +116,7 @@ def test_rewriter_keeps_comments_strings_and_members():
            'void main() { float a = pow(2.0, 3.0); S s; s.max = max (a, 1.0); }\n')
     out = ubprobe.rewrite_calls(src)
     assert "// pow(x, 2) in a comment" in out and "/* normalize(v) */" in out
-    assert "_ub_pow(2.0, 3.0)" in out and "_ub_max (a, 1.0)" in out
+    assert "_ub_pow(5, 2.0, 3.0)" in out and "_ub_max (5, a, 1.0)" in out  # with the call site's line
     assert "s.max =" in out and "float max;" in out
     assert "void _ub_student_main()" in out
     assert ubprobe.tokens(src) and "".join(t for _, t in ubprobe.tokens(src)) == src
@@ -137,12 +140,15 @@ def test_probe_keeps_the_students_line_numbers(worker):
 
 
 def test_decode_counts_each_operation():
+    S, B = ubprobe.SENTINEL, ubprobe.SITE_BASE
     color = np.zeros((4, 4, 3), np.float32)
-    color[0, :2] = (ubprobe.SENTINEL, 1 | 8, ubprobe.SENTINEL)
-    color[1, 0] = (ubprobe.SENTINEL, 4, ubprobe.SENTINEL)
-    color[2, 0] = (ubprobe.SENTINEL, 4, 0.0)  # not the sentinel
-    hits = {h.flag: h.pixels for h in ubprobe.decode(color, np.ones((4, 4), bool))}
-    assert hits == {1: 2, 8: 2, 4: 1}
+    # pow(x < 0) first on line 5, then max() swallowing its NaN on line 6
+    color[0, :2] = (S, (1 | 8) + 64 * (6 * 8 + 3), B - (5 * 64 + 0))
+    color[1, 0] = (S, 4 + 64 * (9 * 8 + 2), B - (9 * 64 + 2))  # normalize(0) on line 9 only
+    color[2, 0] = (S, 4, 0.0)  # not the sentinel
+    hits = {h.flag: h for h in ubprobe.decode(color, np.ones((4, 4), bool))}
+    assert {f: h.pixels for f, h in hits.items()} == {1: 2, 8: 2, 4: 1}
+    assert hits[1].lines == ((5, 2),) and hits[8].lines == ((6, 2),) and hits[4].lines == ((9, 1),)
 
 
 # --------------------------------------------------------------------------- the verb
@@ -180,6 +186,8 @@ def test_probe_sees_every_operation(worker, tmp_path):
     assert {"normalize", "min", "clamp"} <= ops, ops
     zero = [f for f in doc["findings"] if f.get("operation") == "normalize" and f["scene"] == "rotated_camera"]
     assert zero and zero[0]["pixels"] > 1000  # every pixel of the object
+    frag = (folder / "shader.frag").read_text().split("\n")
+    assert zero[0]["line"] == next(i for i, t in enumerate(frag, 1) if "normalize(l - l)" in t)
 
 
 def test_probe_keeps_extension_directives_first(worker):

@@ -55,8 +55,14 @@ def exit_status(doc: dict) -> int:
 
 
 def print_findings(doc: dict, out) -> None:
+    """One line per kind of finding (the first scene that shows it); --json has every one."""
+    groups: dict = {}
     for f in doc["findings"]:
-        print(f"{f['scene']}: {f['kind']}: {f['message']}", file=out)
+        groups.setdefault((f["kind"], f.get("operation", "")), []).append(f)
+    for (kind, _), found in groups.items():
+        first = found[0]
+        more = f" (and {len(found) - 1} more scene{'s' if len(found) > 2 else ''})" if len(found) > 1 else ""
+        print(f"{first['scene']}: {kind}: {first['message']}{more}", file=out)
     for e in doc["errors"]:
         print(f"error: {e}", file=out)
     n = len(doc["findings"])

@@ -89,11 +89,18 @@ def scale_findings(name: str, base_scene, base_frame, frame) -> list[dict]:
                      pixels=result.failing_count)]
 
 
-def probe_findings(name: str, frame) -> list[dict]:
-    return [_finding(name, "undefined_behaviour",
-                     f"{hit.description}: {hit.pixels} pixel{'s' if hit.pixels != 1 else ''}; Mesa hides it, "
-                     f"other drivers may show NaN or black", operation=hit.operation, pixels=hit.pixels)
-            for hit in ubprobe.decode(frame.color, frame.coverage)]
+def probe_findings(name: str, frame, filename: str = "shader.frag") -> list[dict]:
+    out = []
+    for hit in ubprobe.decode(frame.color, frame.coverage):
+        where = ""
+        if hit.lines:
+            where = " at " + ", ".join(f"{filename}:{line}" for line, _ in hit.lines[:3])
+        out.append(_finding(name, "undefined_behaviour",
+                            f"{hit.description}{where}: {hit.pixels} pixel{'s' if hit.pixels != 1 else ''}; "
+                            f"this driver hides it, others may show NaN or black", operation=hit.operation,
+                            pixels=hit.pixels, line=hit.lines[0][0] if hit.lines else None,
+                            lines=[list(x) for x in hit.lines]))
+    return out
 
 
 def stress(state, progress, assignment: str, sources: Sources, assignments_dir=ASSIGNMENTS_DIR) -> dict:
@@ -137,7 +144,8 @@ def stress(state, progress, assignment: str, sources: Sources, assignments_dir=A
                 elif v.kind == "scale":
                     findings += scale_findings(name, v.base, base_frame, frame)
                 if probed is not None and v.probe:
-                    findings += probe_findings(name, _render(renderer, probed, v.scene, v.mesh_key or None, v.mesh))
+                    findings += probe_findings(name, _render(renderer, probed, v.scene, v.mesh_key or None, v.mesh),
+                                               sources.fragment_name)
     finally:
         renderer.release(program)
         if probed is not None:

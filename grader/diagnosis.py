@@ -21,6 +21,7 @@ hint. Mistakes that share a hint count as one candidate. A stale entry (the scen
 
 from __future__ import annotations
 
+import hashlib
 import json
 from dataclasses import dataclass
 from pathlib import Path
@@ -67,24 +68,86 @@ def choose(fractions: dict, reference_fraction: float, limit: float) -> tuple[st
     return None
 
 
+@dataclass
+class _Prepared:
+    """An 8-bit render with its gate bounds precomputed: the neighbourhood min - tolerance and
+    max + tolerance (clipped to 0..255) and its coverage dilated like compare.object_region's."""
+
+    image: np.ndarray  # uint8 (h, w, 3)
+    lo: np.ndarray
+    hi: np.ndarray
+    region: np.ndarray  # bool (h, w)
+
+
+def _square_filter(a: np.ndarray, radius: int, op, pad_mode: str) -> np.ndarray:
+    """op (np.minimum / np.maximum) over each (2r+1)^2 square of the first two axes, separably.
+
+    Equals scipy.ndimage.minimum_filter / maximum_filter (mode "nearest" for pad_mode "edge",
+    "constant" 0 for "constant") and is 3-4x faster on uint8 and bool images.
+    """
+    if radius <= 0:
+        return a.copy()
+    pad = [(radius, radius), (radius, radius)] + [(0, 0)] * (a.ndim - 2)
+    p = np.pad(a, pad, mode=pad_mode)
+    h, w = a.shape[:2]
+    rows = p[0:h]
+    for k in range(1, 2 * radius + 1):
+        rows = op(rows, p[k:k + h])
+    out = rows[:, 0:w]
+    for k in range(1, 2 * radius + 1):
+        out = op(out, rows[:, k:k + w])
+    return out
+
+
+def prepare(image: np.ndarray, coverage: np.ndarray, thresholds) -> _Prepared:
+    u8 = np.round(np.clip(image, 0.0, 1.0) * 255.0).astype(np.uint8)
+    r, tol = thresholds.shift_radius, int(round(thresholds.tolerance))
+    lo = _square_filter(u8, r, np.minimum, "edge").astype(np.int16) - tol
+    hi = _square_filter(u8, r, np.maximum, "edge").astype(np.int16) + tol
+    # REGION_MARGIN iterations of a 3x3 dilation = one square of side 2 * margin + 1
+    region = _square_filter(np.asarray(coverage, bool), cmp.REGION_MARGIN, np.maximum, "constant")
+    return _Prepared(u8, np.clip(lo, 0, 255).astype(np.uint8), np.clip(hi, 0, 255).astype(np.uint8), region)
+
+
+def prepared_fraction(a: _Prepared, b: _Prepared) -> float:
+    """gate_fraction() of two prepared renders, in exact 8-bit integers (the float gate can round a pixel
+    exactly at the tolerance either way: the two differ by < 0.1 % of pixels; tests check)."""
+    region = a.region | b.region
+    n = int(np.count_nonzero(region))
+    if n == 0:
+        return 0.0
+    rows, cols = cmp._bbox(region, 0)
+    x, y = a.image[rows, cols], b.image[rows, cols]
+    f = x < b.lo[rows, cols]
+    f |= x > b.hi[rows, cols]
+    f |= y < a.lo[rows, cols]
+    f |= y > a.hi[rows, cols]
+    fail = f[..., 0] | f[..., 1] | f[..., 2]  # 3.5x faster than .any(axis=2) here
+    return int(np.count_nonzero(fail & region[rows, cols])) / n
+
+
 class MistakeStore:
     """The stored mistake renders; ``match(scene, image, coverage, ref_fraction)`` -> Match or None."""
 
     def __init__(self, root: Path = MISTAKES_DIR):
         self.root = Path(root)
         self._manifest = None
-        self._scenes: dict = {}  # (assignment, scene) -> [(case, hint, image, coverage)]
+        self._scenes: dict = {}  # (assignment, scene) -> [(case, hint, _Prepared)]
+        self.digest = ""  # of the manifest: a cached grade with other hints is not reused
 
     @property
     def manifest(self) -> dict:
         if self._manifest is None:
             try:
-                self._manifest = json.loads((self.root / MANIFEST).read_text())
+                raw = (self.root / MANIFEST).read_bytes()
+                self.digest = hashlib.sha256(raw).hexdigest()
+                self._manifest = json.loads(raw)
             except (OSError, ValueError):
                 self._manifest = {}  # no store (or a broken one): no hints, grading goes on
         return self._manifest
 
     def candidates(self, scene) -> list:
+        """The usable mistake renders of a scene, loaded and prepared once (stale entries left out)."""
         key = (scene.assignment, scene.name)
         if key not in self._scenes:
             from .images import read_reference_png
@@ -101,7 +164,7 @@ class MistakeStore:
                     continue
                 if image.shape[:2] != (scene.resolution[1], scene.resolution[0]):
                     continue
-                found.append((case, entry.get("hint", ""), image, coverage))
+                found.append((case, entry.get("hint", ""), prepare(image, coverage, scene.thresholds)))
             self._scenes[key] = found
         return self._scenes[key]
 
@@ -109,11 +172,12 @@ class MistakeStore:
         cands = self.candidates(scene)
         if not cands:
             return None
+        student = prepare(image, coverage, scene.thresholds)
         # mistakes that share a hint are one candidate (e.g. r = reflect(l, n) and v = normalize(epos)
         # give the same image in Phong): the closest of them speaks for the group
         by_hint: dict = {}
-        for case, hint, im, cov in cands:
-            f = gate_fraction(image, coverage, im, cov, scene.thresholds)
+        for case, hint, prepared in cands:
+            f = prepared_fraction(student, prepared)
             if hint not in by_hint or f < by_hint[hint][1]:
                 by_hint[hint] = (case, f)
         chosen = choose({h: f for h, (_, f) in by_hint.items()}, reference_fraction,

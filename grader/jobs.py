@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import hashlib
 from pathlib import Path
 
 from . import compare as cmp
@@ -46,13 +47,19 @@ def store_for(state, images_dir=IMAGES_DIR, solutions_dir=SOLUTIONS_DIR) -> Refe
     return state.cache[key]
 
 
-def diagnosis_for(state):
-    """The known-mistake hint for a failing scene; the store is loaded once per worker."""
-    from .diagnosis import MistakeStore, hint_text
+def mistake_store(state):
+    from .diagnosis import MistakeStore
 
     if "mistakes" not in state.cache:
         state.cache["mistakes"] = MistakeStore()
-    store = state.cache["mistakes"]
+    return state.cache["mistakes"]
+
+
+def diagnosis_for(state):
+    """The known-mistake hint for a failing scene; the store is loaded once per worker."""
+    from .diagnosis import hint_text
+
+    store = mistake_store(state)
 
     def diagnose(scene, image, coverage, failing_fraction):
         try:
@@ -72,6 +79,9 @@ def grade(state, progress, assignment: str, sources: Sources, keep_images: bool 
     if not keep_images and cache_enabled():  # a rerun of unchanged work is free (grader/cache.py)
         cache = state.cache.setdefault("doc_cache", DocCache())
         key = grading_key(a, sources, store, state.renderer.renderer)
+        mistakes = mistake_store(state)
+        if mistakes.manifest and mistakes.digest:  # the hints depend on the known-mistake store too
+            key = hashlib.sha256(f"{key}:{mistakes.digest}".encode()).hexdigest()
         doc = cache.get(key)
         if doc is not None:
             return {"doc": doc, "images": {}, "renderer": state.renderer.renderer, "cached": True}

@@ -15,6 +15,14 @@ It writes to $OUT:
   robustness.txt        the same as a table (worst correct variant vs hardest mistake)
   summary.json          exit statuses, seconds, renderer strings
 docs/accuracy.md ("NVIDIA") says where the figures go. Exit status 0 when every step ran.
+
+The .venv (≈ 430 MB) is too big to carry (64 MiB in all). Measured recipe for the dependencies, ≈ 33 MB:
+pip-download the pinned wheels (cp311), ``pip install --target sp`` them, delete scipy's tests and the
+subpackages the grader never imports (signal interpolate integrate spatial io stats optimize fft odr
+cluster datasets differentiate misc fftpack constants; keep sparse and linalg: ndimage needs them), then
+``tar -cJf .devpy/site.tar.xz sp`` in the repository, ``echo /.devpy/ >> .git/info/exclude`` and carry
+``.devpy``. With no importable numpy/scipy/moderngl, this script unpacks that archive to /tmp/devpy and
+re-runs itself with it on PYTHONPATH (the machine's python3 must be 3.11 for those wheels).
 """
 
 from __future__ import annotations
@@ -72,7 +80,29 @@ def run(cmd, out_file: Path | None, env, timeout):
     return {"cmd": " ".join(map(str, cmd[1:])), "rc": rc, "seconds": round(time.monotonic() - t0, 1)}
 
 
+def _bootstrap() -> None:
+    """Re-run with the carried site-packages when the dependencies are not importable here."""
+    try:
+        import moderngl, numpy, PIL, scipy.ndimage, yaml  # noqa: F401
+        return
+    except ImportError as exc:
+        archive = ROOT / ".devpy" / "site.tar.xz"
+        if os.environ.get("DEVICE_CHECK_BOOTSTRAPPED") or not archive.is_file():
+            sys.exit(f"device_check: cannot import the grader's dependencies ({exc}) and no {archive} to unpack; "
+                     f"see this script's docstring")
+    import tarfile
+
+    dest = Path("/tmp/devpy")
+    with tarfile.open(archive) as tar:
+        tar.extractall(dest)
+    site = next(p.parent for p in dest.rglob("numpy/__init__.py"))
+    env = {**os.environ, "DEVICE_CHECK_BOOTSTRAPPED": "1",
+           "PYTHONPATH": f"{site}:{ROOT}:{os.environ.get('PYTHONPATH', '')}".rstrip(":")}
+    os.execve(sys.executable, [sys.executable, *sys.argv], env)
+
+
 def main() -> int:
+    _bootstrap()
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--quick", action="store_true", help="perturbations 'none' and one diagonal jitter only")
     ap.add_argument("--timeout", type=int, default=420, help="seconds for the corpus run")
@@ -103,7 +133,8 @@ def main() -> int:
         (out / "summary.json").write_text(json.dumps(summary, indent=1))
         print(summary["error"])
         return 1
-    env = {**os.environ, "GRADER_EGL_DEVICE": str(gpu[0]["index"]), "PYTHONPATH": str(ROOT)}
+    env = {**os.environ, "GRADER_EGL_DEVICE": str(gpu[0]["index"]),
+           "PYTHONPATH": f"{ROOT}:{os.environ.get('PYTHONPATH', '')}".rstrip(":")}
     summary["gpu"] = gpu[0]
 
     steps = summary["steps"]

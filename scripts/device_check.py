@@ -87,7 +87,10 @@ def _bootstrap() -> None:
         return
     except ImportError as exc:
         archive = ROOT / ".devpy" / "site.tar.xz"
-        if os.environ.get("DEVICE_CHECK_BOOTSTRAPPED") or not archive.is_file():
+        if os.environ.get("DEVICE_CHECK_BOOTSTRAPPED"):
+            sys.exit(f"device_check: {archive} was unpacked but the dependencies still do not import ({exc}); "
+                     f"is this python {sys.version_info.major}.{sys.version_info.minor} the wheels' version?")
+        if not archive.is_file():
             sys.exit(f"device_check: cannot import the grader's dependencies ({exc}) and no {archive} to unpack; "
                      f"see this script's docstring")
     import tarfile
@@ -95,7 +98,7 @@ def _bootstrap() -> None:
     dest = Path("/tmp/devpy")
     with tarfile.open(archive) as tar:
         tar.extractall(dest)
-    site = next(p.parent for p in dest.rglob("numpy/__init__.py"))
+    site = next(p.parent.parent for p in dest.rglob("numpy/__init__.py"))
     env = {**os.environ, "DEVICE_CHECK_BOOTSTRAPPED": "1",
            "PYTHONPATH": f"{site}:{ROOT}:{os.environ.get('PYTHONPATH', '')}".rstrip(":")}
     os.execve(sys.executable, [sys.executable, *sys.argv], env)

@@ -40,7 +40,7 @@ CORPUS_DIR = HOME / "tests" / "corpus"
 
 @dataclass(frozen=True)
 class Perturbation:
-    """One simulated driver difference; ``jitter`` in pixels (x right, y up), ``msaa`` None keeps the scene's."""
+    """One simulated driver difference; ``jitter`` in pixels (x right, y up); ``msaa_toggle`` flips the scene's MSAA."""
 
     name: str
     jitter: tuple = (0.0, 0.0)

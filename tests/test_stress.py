@@ -199,3 +199,13 @@ def test_probe_keeps_extension_directives_first(worker):
     result = worker.call("grader.stress.jobs.probe_build_messages", vertex=VERT, fragment=frag)
     lines = {d["line"] for d in result.value if d["severity"] == "error"}
     assert lines and lines <= {line, line + 1}, result.value
+
+
+def test_light_opposite_the_viewer_gives_h_of_zero(worker, tmp_path):
+    """With v taken as (0, 0, 1) (a corpus mistake), the opposite light makes l + v exactly 0."""
+    folder = _mutant(tmp_path, "v_constant", ("vec3 v = normalize(-epos);", "vec3 v = vec3(0.0, 0.0, 1.0);"))
+    doc = stress_folder(folder, "blinn_phong", worker=worker)
+    zero = [f for f in doc["findings"] if f.get("operation") == "normalize"]
+    assert zero and all(f["scene"].endswith("/light_opposite_viewer") for f in zero)
+    line = next(i for i, t in enumerate((folder / "shader.frag").read_text().split("\n"), 1) if "normalize(l + v)" in t)
+    assert zero[0]["line"] == line

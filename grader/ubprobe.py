@@ -198,11 +198,12 @@ def instrument(fragment_source: str) -> str:
             break
         end = ext.end()
     head, rest = fragment_source[:end], fragment_source[end:]
-    next_line = head.count("\n") + 2  # the student's number of the line after #version
-    body = rewrite_calls(rest, next_line - 1)  # rest starts with the newline that ends the #version line
+    next_line = head.count("\n") + 2  # the student's number of the line after the directives
+    body = rewrite_calls(rest, next_line - 1)  # rest starts with the newline ending the last directive
     sentinel = f"{SENTINEL:.1f}, float(_ub_flags + 64 * _ub_last), {SITE_BASE:.1f} - float(_ub_first)"
     value = f"vec4({sentinel}, 1.0)" if out_type == "vec4" else f"vec3({sentinel})"
-    tail = (f"\nvoid main() {{ _ub_flags = 0; _ub_first = 0; _ub_last = 0; _ub_student_main(); if (_ub_flags != 0) {out_name} = {value}; }}\n")
+    tail = (f"\nvoid main() {{ _ub_flags = 0; _ub_first = 0; _ub_last = 0; _ub_student_main(); "
+            f"if (_ub_flags != 0) {out_name} = {value}; }}\n")
     return f"{head}\n{wrappers()}\n#line {next_line}{body}{tail}"
 
 

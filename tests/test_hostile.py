@@ -71,7 +71,8 @@ def test_huge_expression_crashes_the_compiler_not_the_grader(grade_folder, write
 
 
 def test_runaway_loop_is_bounded(grade_folder, write_submission):
-    frag = FRAG.replace("fragColor = vec4(", "float x = 0.0;\n    while (x >= 0.0) x += 1.0;\n    fragColor = vec4(x + ")
+    frag = FRAG.replace("fragColor = vec4(",
+                        "float x = 0.0;\n    while (x >= 0.0) x += 1.0;\n    fragColor = vec4(x + ")
     t0 = time.monotonic()
     a = _only(grade_folder(write_submission({"blinn_phong": (VERT, frag)}), "blinn_phong", timeout=4))
     # llvmpipe ends the loop after 65,535 iterations (wrong, white image) or the grader stops it

@@ -191,7 +191,8 @@ def test_probe_sees_every_operation(worker, tmp_path):
 
 
 def test_probe_keeps_extension_directives_first(worker):
-    frag = FRAG.replace("#version 330 core\n", "#version 330 core\n#extension GL_ARB_shading_language_420pack : enable\n")
+    extension = "#extension GL_ARB_shading_language_420pack : enable\n"
+    frag = FRAG.replace("#version 330 core\n", "#version 330 core\n" + extension)
     probed = ubprobe.instrument(frag)
     assert probed.index("#extension") < probed.index("_ub_flags")
     frag = frag.replace("vec3 v = normalize(-epos);", "vec3 v = normalize(-epos)")

@@ -149,7 +149,7 @@ def test_python_tags_never_run(tmp_path):
     marker = tmp_path / "pwned"
     for tag in (f"!!python/object/apply:os.system ['touch {marker}']",
                 f"!!python/object/new:subprocess.check_call [['touch', '{marker}']]",
-                "!!python/name:os.system"):
+                "!!python/name:os.system", "!!python/object:collections.OrderedDict {}"):
         text = VALID.replace("title: Blinn-Phong shading", f"title: {tag}")
         m = _error(tmp_path, text)
         assert f":{_line_of(text, 'title:')}:" in m or "YAML syntax error" in m

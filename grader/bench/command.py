@@ -31,10 +31,12 @@ class BenchError(Exception):
     """The bench cannot go on (no GL, a worker job failed); the message says why."""
 
 
-def config(name, resolution, msaa=0, impl="ours", region=True, window="gauss11", heavy=False) -> dict:
-    """``heavy``: in --quick, run on the timing cases only (the row's ``cases`` says how many)."""
+def config(name, resolution, msaa=0, impl="ours", region=True, window="gauss11", heavy=False,
+           repeats=None) -> dict:
+    """``heavy``: measured on the timing cases only (--quick: once, on the first case); the row's
+    ``cases`` says on how many."""
     return {"name": name, "resolution": resolution, "msaa": msaa, "impl": impl, "region": region, "window": window,
-            "heavy": heavy}
+            "heavy": heavy, "repeats": repeats}
 
 
 def sweep_configs(profile: str) -> list:
@@ -43,16 +45,19 @@ def sweep_configs(profile: str) -> list:
                                                                          region=False)]
     sizes = (64, 128, 256, 512, 1024)
     out = []
+    quick = profile == "quick"
     for s in sizes:
-        out.append(config(DEFAULT if s == 256 else f"ours_{s}_msaa0", s, heavy=profile == "quick" and s >= 1024))
-    for s in ((256,) if profile == "quick" else (128, 256, 512)):
+        heavy = s >= 1024 or (quick and s >= 512)
+        out.append(config(DEFAULT if s == 256 else f"ours_{s}_msaa0", s, heavy=heavy,
+                          repeats=1 if heavy and quick else None))
+    for s in ((256,) if quick else (128, 256)):
         out.append(config(f"ours_{s}_msaa4", s, msaa=4))
     out += [config("ours_full_frame_256", 256, region=False),
             config("skimage_region_256", 256, impl="skimage"),
             config("skimage_full_256", 256, impl="skimage", region=False),
             config("skimage_uniform7_region_256", 256, impl="skimage", window="uniform7")]
     if profile == "full":
-        out.append(config("skimage_full_512", 512, impl="skimage", region=False))
+        out.append(config("skimage_full_512", 512, impl="skimage", region=False, heavy=True))
     return out
 
 
@@ -75,10 +80,10 @@ class Profile:
 PROFILES = {
     "smoke": Profile("smoke", ("blinn_phong",), (1, 1), 1, 1, 2, 2, (1_000, 4_000), (64, 128), (1, 2), (2,), 1),
     "quick": Profile("quick", ASSIGNMENTS, (2, 1), 3, 1, 4, None, (1_000, 10_000, 100_000, 1_000_000),
-                     (64, 128, 256, 512, 1024), (1, 2, 4, 8, 16), (2, 4, 6), 3),
+                     (64, 128, 256, 512, 1024), (1, 2, 4, 8, 16), (2, 4), 2),
     "full": Profile("full", ASSIGNMENTS, (None, None), 5, 2, 4, None,
                     (1_000, 4_000, 16_000, 64_000, 256_000, 1_000_000), (64, 128, 256, 512, 1024),
-                    (1, 2, 4, 8, 16, 32), (2, 4, 8, 16), 5),
+                    (1, 2, 4, 8, 16, 32), (2, 4, 8, 16), 3),
 }
 
 
@@ -195,7 +200,7 @@ def run_sweep(call, profile: Profile, corpus: Path, log) -> tuple[list, dict]:
             log(f"sweep {assignment}/{case.name} ({i + 1}/{len(cases)})")
             timing = i < profile.timing_cases
             res = call("sweep_case", assignment=assignment, vertex=case.vertex, fragment=case.fragment,
-                       configs=[c for c in configs if first or not c["heavy"]],
+                       configs=[c for c in configs if not c["heavy"] or (first if profile.name == "quick" else timing)],
                        repeats=profile.repeats if timing else 1,
                        truth_factor=profile.truth_factor, max_scenes=profile.max_scenes)
             first = False
@@ -215,9 +220,8 @@ def run_sweep(call, profile: Profile, corpus: Path, log) -> tuple[list, dict]:
                     agg["draw"].append(row["draw"])
                     agg["readback"].append(row["readback"])
                     agg["compare"].append(row["compare"])
-                    truth = res["truth"].get(scene)
-                    if truth is not None:
-                        agg["ssim_dev"].append(abs(row["ssim"] - truth["ssim"]))
+                    if row.get("truth_ssim") is not None:
+                        agg["ssim_dev"].append(abs(row["ssim"] - row["truth_ssim"]))
                 passed = all(row["passed"] for row in rows.values())
                 agg["cases"] += 1
                 if case.correct and not passed:

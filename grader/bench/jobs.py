@@ -24,6 +24,7 @@ from ..planner import plan_scene
 from ..refstore import ReferenceStore
 from ..scene import Assignment, MeshSpec
 
+TRUTH_MAX_SIZE = 2048  # the largest supersampled render (a 2048^2 float readback is 64 MB)
 SKIMAGE_GAUSS = dict(gaussian_weights=True, sigma=1.5, use_sample_covariance=False, data_range=1.0)
 SKIMAGE_UNIFORM7 = dict(win_size=7, data_range=1.0)  # scikit-image's defaults: 7x7 uniform, sample covariance
 
@@ -132,8 +133,10 @@ def sweep_case(state, progress, assignment: str, vertex: str, fragment: str, con
 
     The program is compiled once; ``compile`` and ``first_draw`` (llvmpipe's JIT on the
     first draw: first render minus a repeat of it) are per program. With
-    ``truth_factor`` the scenes are also rendered at that multiple of their resolution
-    and box-downsampled: the "truth" score the configurations' scores deviate from.
+    ``truth_factor`` every scene is also rendered at that multiple of each configuration's
+    resolution (capped at TRUTH_MAX_SIZE) and box-downsampled, for student and reference:
+    the "truth" score (our SSIM on the object region) the configuration's score deviates
+    from, at the configuration's own resolution.
     """
     r = state.renderer
     a = assignment_for(state, assignment)
@@ -154,21 +157,30 @@ def sweep_case(state, progress, assignment: str, vertex: str, fragment: str, con
         t0 = time.perf_counter()
         _draw(r, program, first)
         out["first_draw"] = max(t_first - (time.perf_counter() - t0), 0.0)
-        for scene in scenes:
-            if truth_factor:
-                progress(f"truth render {scene.name}")
-                ref, ref_cov, _ = _reference(state, scene, truth_factor)
-                img, cov = _render_downsampled(r, program, scene, truth_factor)
-                res = cmp.compare(img, cov, ref, ref_cov, scene.thresholds)
-                out["truth"][scene.name] = {"ssim": res.ssim, "passed": res.passed}
+        def truth_at(size: int) -> dict:
+            """Scores of 4x supersampled renders (2x above 512: at most 2048 x 2048) at this resolution."""
+            key = str(size)
+            if key not in out["truth"]:
+                factor = max(1, min(truth_factor, TRUTH_MAX_SIZE // size))
+                out["truth"][key] = {}
+                for scene in scenes:
+                    progress(f"truth render {scene.name} at {size}x{size}")
+                    sc = at_resolution(scene, size, 0)
+                    ref, ref_cov, _ = _reference(state, sc, factor)
+                    img, cov = _render_downsampled(r, program, sc, factor)
+                    res = cmp.compare(img, cov, ref, ref_cov, sc.thresholds)
+                    out["truth"][key][scene.name] = {"ssim": res.ssim, "passed": res.passed, "factor": factor}
+            return out["truth"][key]
+
         for config in configs:
             rows = {}
+            truth = truth_at(config["resolution"]) if truth_factor else {}
             for scene in scenes:
                 progress(f"{config['name']} {scene.name}")
                 sc = at_resolution(scene, config["resolution"], config["msaa"])
                 ref, ref_cov, stats = _reference(state, sc)
                 draws, reads, compares = [], [], []
-                for _ in range(max(1, repeats)):
+                for _ in range(max(1, config.get("repeats") or repeats)):
                     frame = _draw(r, program, sc)
                     draws.append(frame.timings["draw"])
                     reads.append(frame.timings["readback"])
@@ -179,7 +191,8 @@ def sweep_case(state, progress, assignment: str, vertex: str, fragment: str, con
                     nonfinite = int(np.count_nonzero(~np.isfinite(frame.color).all(axis=2) & frame.coverage))
                     compares.append(time.perf_counter() - t0)
                 rows[scene.name] = {"ssim": ssim, "failing_fraction": fraction, "passed": passed and not nonfinite,
-                                    "draw": _median(draws), "readback": _median(reads), "compare": _median(compares)}
+                                    "draw": _median(draws), "readback": _median(reads), "compare": _median(compares),
+                                    "truth_ssim": truth[scene.name]["ssim"] if scene.name in truth else None}
             out["configs"][config["name"]] = rows
     finally:
         r.release(program)

@@ -90,6 +90,17 @@ def plot(rows: list, scaling: list, path: Path, default: str, error_kind: str) -
     write_bytes(path, buf.getvalue())
 
 
+def marginal_seconds(rows: list, jobs: int) -> float | None:
+    """Slope b of seconds = a + b * submissions (least squares): the cost of one more submission."""
+    pts = [(r["x"], r["seconds"]) for r in rows if r["jobs"] == jobs]
+    if len(pts) < 2:
+        return None
+    mx = sum(p[0] for p in pts) / len(pts)
+    my = sum(p[1] for p in pts) / len(pts)
+    sxx = sum((p[0] - mx) ** 2 for p in pts)
+    return sum((p[0] - mx) * (p[1] - my) for p in pts) / sxx if sxx else None
+
+
 def _ms(x) -> str:
     return "" if x is None or (isinstance(x, float) and math.isnan(x)) else f"{1e3 * x:.2f}"
 
@@ -125,6 +136,13 @@ def summary(rows, ratio, scaling, slopes, skips, meta) -> tuple[str, dict]:
         targets["jobs"] = t1 / t2 >= 1.7
         r1 = next(x for x in subs if x["x"] == n and x["jobs"] == 1)
         r2 = next(x for x in subs if x["x"] == n and x["jobs"] == 2)
+        b1, b2 = marginal_seconds(subs, 1), marginal_seconds(subs, 2)
+        if b1 and b2 and b1 > 0 and b2 > 0:
+            targets["jobs_marginal"] = b1 / b2 >= 1.7
+            lines.append(f"- steady-state throughput (slope of a linear fit of seconds against submissions, so the "
+                         f"workers' start-up is left out): {b1:.3f} s per submission with --jobs 1, {b2:.3f} s with "
+                         f"--jobs 2: x{b1 / b2:.2f} (target >= 1.7): "
+                         f"{'holds' if targets['jobs_marginal'] else 'MISSED'}")
         lines.append(f"- `grader grade` of {n} submissions: --jobs 1 {t1:.1f} s, --jobs 2 {t2:.1f} s: throughput "
                      f"x{t1 / t2:.2f} (target >= 1.7): {'holds' if targets['jobs'] else 'MISSED'}; CPU time "
                      f"{r1.get('cpu_s', float('nan')):.1f} s and {r2.get('cpu_s', float('nan')):.1f} s; 1-minute "
@@ -140,8 +158,10 @@ def summary(rows, ratio, scaling, slopes, skips, meta) -> tuple[str, dict]:
                      f"{_ms(x['first_draw_s'])} | {_ms(x['render_s'])} | {_ms(x['readback_s'])} | "
                      f"{_ms(x['compare_s'])} | {_fmt(x['error'])} | {x['mistakes_passed']} | {x['correct_failed']} | "
                      f"{_fmt(x['ssim_error'])} | {x['pareto']} |")
-    lines += ["", f"Error: {meta['error_kind']}; SSIM error: |score - the score of 4x supersampled, box-downsampled "
-              "renders of both images at the scene's own resolution|.", "",
+    lines += ["", f"Error: {meta['error_kind']}. SSIM error: |score - the score of supersampled (4x; 2x at "
+              "1024), box-downsampled renders of both images at the configuration's own resolution, compared by "
+              "our SSIM on the object region| (so a different window or the full frame also counts as error). "
+              "`cases`: corpus cases a row was measured on (heavy rows: the timing cases only; --quick: 512 and 1024 once, on the first case).", "",
               "## The straightforward loop, one change at a time (full reference submission, seconds)", "",
               "| variant | seconds |", "|---|---|", f"| shipped path | {ratio['fast_s']:.3f} |"]
     for k, v in ratio.get("variants", {}).items():
@@ -172,4 +192,9 @@ def write_outputs(out: Path, rows, ratio, scaling, slopes, skips, meta) -> dict:
     plot(rows, scaling, out / "bench.png", meta["default"], meta["error_kind"])
     text, targets = summary(rows, ratio, scaling, slopes, skips, meta)
     write_text(out / "summary.md", text)
+    import json
+
+    raw = {"rows": rows, "ratio": ratio, "scaling": scaling, "skips": skips, "meta": meta,
+           "slopes": [[c, j, v] for (c, j), v in slopes.items()], "targets": targets}
+    write_text(out / "bench.json", json.dumps(raw, indent=1, default=str))
     return targets

@@ -28,5 +28,8 @@ references: $(STAMP)
 verify: $(STAMP)
 	$(BIN)/grader reference verify
 
+bench: $(STAMP)
+	$(BIN)/grader bench --quick --out build/bench
+
 clean:
 	rm -rf $(VENV) build *.egg-info

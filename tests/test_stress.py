@@ -210,3 +210,16 @@ def test_light_opposite_the_viewer_gives_h_of_zero(worker, tmp_path):
     assert zero and all(f["scene"].endswith("/light_opposite_viewer") for f in zero)
     line = next(i for i, t in enumerate((folder / "shader.frag").read_text().split("\n"), 1) if "normalize(l + v)" in t)
     assert zero[0]["line"] == line
+
+
+def test_hostile_submission_is_stopped(worker, tmp_path):
+    """stress runs the student's program in the same sandbox: a preprocessor hang is a timeout, exit 2."""
+    from test_hostile import macro_bomb
+
+    from grader.stress.command import exit_status
+
+    folder = _mutant(tmp_path, "bomb")
+    (folder / "shader.frag").write_text(macro_bomb())
+    doc = stress_folder(folder, "blinn_phong", timeout=3, worker=worker)
+    assert exit_status(doc) == 2 and not doc["findings"]
+    assert "timed out after 3 s" in doc["errors"][0] and "Traceback" not in json.dumps(doc)

@@ -176,3 +176,20 @@ def test_cli_macro_bomb_is_a_graded_failure(tmp_path):
     assert time.monotonic() - t0 < 30
     doc = json.loads(out.read_text())
     assert doc["assignments"][0]["status"] == "timed_out"
+
+
+def test_worker_limits_are_applied_and_fit(worker, grade_folder, write_submission):
+    """The worker runs under the documented address-space limit, without core files, and a
+    whole assignment stays well inside it (docs/security.md: 0.96 GB measured on 2 threads)."""
+    from grader.sandbox import DEFAULT_MEMORY_LIMIT_MB
+
+    assert _only(grade_folder(write_submission({"blinn_phong": (VERT, FRAG)}), "blinn_phong"))["passed"]
+    proc = f"/proc/{worker.pid}"
+    if not os.path.exists(proc):
+        pytest.skip("no /proc on this system")
+    limits = {line[:26].strip(): line[26:].split() for line in open(f"{proc}/limits").read().splitlines()[1:]}
+    assert int(limits["Max address space"][0]) == DEFAULT_MEMORY_LIMIT_MB * 1024 * 1024
+    assert limits["Max core file size"][0] == "0"
+    status = dict(line.split(":", 1) for line in open(f"{proc}/status").read().splitlines() if ":" in line)
+    peak_mb = int(status["VmPeak"].split()[0]) / 1024
+    assert peak_mb < 0.75 * DEFAULT_MEMORY_LIMIT_MB, peak_mb

@@ -7,12 +7,18 @@
 
 from __future__ import annotations
 
+import os
 import shutil
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
+
+# Every test renders for real: the graded-document cache (grader/cache.py) would answer a
+# repeated grading from disk. Workers and CLI subprocesses inherit this; the cache's own
+# tests turn it back on explicitly.
+os.environ.setdefault("GRADER_NO_CACHE", "1")
 
 ROOT = Path(__file__).resolve().parent.parent
 SOLUTIONS = ROOT / "reference" / "solutions"

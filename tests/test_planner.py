@@ -132,3 +132,82 @@ def test_every_scene_has_a_plan(assignment):
     for scene in load_assignment(assignment).scenes:
         plan = plan_scene(scene, scene.mesh.build(), {}, set())
         assert plan.describe()
+
+
+# --- the graded-document cache (grader/cache.py): a rerun of unchanged work is answered from disk
+
+def _sources(frag_extra: bytes = b""):
+    from grader.grading import Sources
+
+    return Sources((ROOT / "reference/solutions/blinn_phong/shader.vert").read_bytes(),
+                   (ROOT / "reference/solutions/blinn_phong/shader.frag").read_bytes() + frag_extra)
+
+
+def test_cache_key_changes_with_what_decides_the_result(tmp_path):
+    import shutil
+
+    from grader import cache
+    from grader.refstore import ReferenceStore
+
+    a = load_assignment("blinn_phong")
+    store = ReferenceStore()
+    key = cache.grading_key(a, _sources(), store, "llvmpipe")
+    assert key == cache.grading_key(a, _sources(), store, "llvmpipe")
+    assert key != cache.grading_key(a, _sources(b"\n// changed\n"), store, "llvmpipe")
+    assert key != cache.grading_key(a, _sources(), store, "another renderer")
+    # a threshold edit in the YAML (no render hash changes) is a different key too
+    d = tmp_path / "assignments"
+    shutil.copytree(ROOT / "assignments", d)
+    y = d / "blinn_phong.yaml"
+    y.write_text(y.read_text().replace("max_failing_fraction: 0.01", "max_failing_fraction: 0.02", 1))
+    edited = load_assignment("blinn_phong", d)
+    assert cache.grading_key(edited, _sources(), store, "llvmpipe") != key
+
+
+def test_cache_roundtrip_and_corrupt_entries(tmp_path, monkeypatch):
+    from grader import cache
+
+    c = cache.DocCache(tmp_path)
+    assert c.get("ab" * 32) is None
+    c.put("ab" * 32, {"name": "x", "scenes": []})
+    assert c.get("ab" * 32) == {"name": "x", "scenes": []}
+    path = next(tmp_path.rglob("*.json"))
+    path.write_text("{not json")
+    assert c.get("ab" * 32) is None  # a corrupt entry is a miss, never an error
+    monkeypatch.setenv("GRADER_NO_CACHE", "1")
+    assert not cache.enabled()
+    monkeypatch.setenv("GRADER_NO_CACHE", "0")
+    assert cache.enabled()
+    monkeypatch.setenv("GRADER_CACHE_DIR", str(tmp_path / "elsewhere"))
+    assert cache.cache_dir() == tmp_path / "elsewhere"
+
+
+def test_rerun_of_unchanged_work_comes_from_the_cache(tmp_path, write_submission):
+    import json
+    import os
+
+    from conftest import run_cli, solution
+
+    vert, frag = solution("blinn_phong")
+    sub = write_submission({"blinn_phong": (vert, frag)})
+    env = dict(os.environ, GRADER_CACHE_DIR=str(tmp_path / "cache"))
+    env.pop("GRADER_NO_CACHE", None)
+    docs = []
+    for i in range(2):
+        proc = run_cli("check", sub, "--json", tmp_path / f"r{i}.json", env=env)
+        assert proc.returncode == 0, proc.stderr
+        docs.append(json.loads((tmp_path / f"r{i}.json").read_text())["assignments"][0])
+    entries = list((tmp_path / "cache").rglob("*.json"))
+    assert len(entries) == 1
+    # the cached document is the graded one, its own timings included (nothing was re-measured)
+    assert docs[1]["timings"] == docs[0]["timings"]
+    docs[0].pop("seconds"), docs[1].pop("seconds")
+    assert docs[0] == docs[1]
+    # a changed shader is graded afresh
+    (sub / "blinn_phong" / "shader.frag").write_text(frag + "\n// edited\n")
+    proc = run_cli("check", sub, "--json", tmp_path / "r2.json", env=env)
+    assert proc.returncode == 0, proc.stderr
+    assert len(list((tmp_path / "cache").rglob("*.json"))) == 2
+    # and with GRADER_NO_CACHE=1 nothing is read or written
+    proc = run_cli("check", sub, "--json", tmp_path / "r3.json", env=dict(env, GRADER_NO_CACHE="1"))
+    assert len(list((tmp_path / "cache").rglob("*.json"))) == 2

@@ -347,6 +347,7 @@ def run_cache_savings(work: Path, log) -> list:
     import json
 
     env = dict(os.environ, GRADER_CACHE_DIR=str(work / "doccache"))
+    env.pop("GRADER_NO_CACHE", None)  # on for the cold and warm runs, off for the third
     submission = Path(__file__).resolve().parents[2] / "examples" / "reference_solution"
     if not submission.is_dir():
         return []

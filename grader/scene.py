@@ -80,6 +80,10 @@ def load_yaml(path: Path):
         mark = getattr(exc, "problem_mark", None)
         where = f"{path}:{mark.line + 1}" if mark else str(path)
         problem = getattr(exc, "problem", None) or str(exc)
+        if isinstance(exc, yaml.constructor.ConstructorError) and "constructor for the tag" in problem:
+            tag = problem.split("tag", 1)[1].strip(" '").replace("tag:yaml.org,2002:", "!!")
+            raise SceneError(f"{where}: the YAML tag {tag} is not allowed: assignment files hold plain data "
+                             f"(they are read with the safe loader, so a tag never runs code)") from None
         raise SceneError(f"{where}: YAML syntax error: {problem}") from None
 
 

@@ -152,7 +152,7 @@ def test_python_tags_never_run(tmp_path):
                 "!!python/name:os.system", "!!python/object:collections.OrderedDict {}"):
         text = VALID.replace("title: Blinn-Phong shading", f"title: {tag}")
         m = _error(tmp_path, text)
-        assert f":{_line_of(text, 'title:')}:" in m or "YAML syntax error" in m
+        assert f":{_line_of(text, 'title:')}:" in m and "is not allowed" in m and "!!python/" in m
         assert not marker.exists()
 
 

@@ -77,6 +77,7 @@ def grade_entries(worker: Worker, entries, options: Options, document: dict) -> 
         else:
             status, message = explain_failure(result, entry.assignment)
             doc = _failure_doc(assignment, status, message)
+            doc["stage"] = result.stage or "starting"  # where it crashed or hung (grade retries a slow render)
         doc["seconds"] = round(result.seconds, 3)
         document["assignments"].append(doc)
         if graded.unavailable:

@@ -23,13 +23,15 @@ import pytest
 
 from conftest import ROOT, run_cli, solution
 
-TIMEOUT = "3"  # seconds per assignment: the hanging student costs twice this (one retry)
+TIMEOUT = "10"  # seconds per assignment: the hanging student costs this; a wrong one takes ~1.5 s idle
 EXPECTED = {  # student -> (blinn_phong score, phong score, status)
     "alice": ("11", "11", "passed"),
     "bob": ("4", "", "failed"),
     "carol": ("0", "", "compile_error"),
     "dave": ("0", "", "crashed"),
-    "erin": ("0", "", "timed_out"),
+    # the macro bomb hangs the preprocessor while its memory grows: stopped by the timeout, or (measured:
+    # after 7.5 s on a loaded machine) by the 4 GB address-space limit, as a crash; either is isolation
+    "erin": ("0", "", ("timed_out", "crashed")),
     "frank": ("", "", "unusable"),
     "gina": ("", "", "unusable"),
     "hugo": ("", "", "unusable"),
@@ -81,7 +83,8 @@ def assert_gradebook(out: Path, expected=EXPECTED) -> None:
     assert list(book[0]) == ["student", "blinn_phong", "phong", "cel", "multi_light", "total", "status"]
     for r in book:
         bp, ph, status = expected[r["student"]]
-        assert (r["blinn_phong"], r["phong"], r["status"]) == (bp, ph, status), r
+        assert (r["blinn_phong"], r["phong"]) == (bp, ph) and r["status"] in (status if isinstance(status, tuple)
+                                                                              else (status,)), r
         assert float(r["total"]) == sum(float(x) for x in (bp, ph) if x)
         doc = json.loads((out / r["student"] / "result.json").read_text())
         assert doc["student"] == r["student"] and len(doc["content_hash"]) == 64
@@ -130,15 +133,18 @@ def test_mixed_class_grades_to_a_complete_gradebook_in_bounded_time(graded_class
     assert_gradebook(out)
     assert seconds < 60  # the hang is stopped at --timeout, the crash does not take the batch down
     erin = json.loads((out / "erin" / "result.json").read_text())["assignments"][0]
-    assert erin["status"] == "timed_out" and "timed out after 3 s" in erin["errors"][0]
+    assert erin["stage"] == "compiling" and erin["seconds"] < 12  # a hung compiler is not retried
+    assert ("timed out after 10 s while compiling" in erin["errors"][0] if erin["status"] == "timed_out"
+            else "the shader compiler crashed" in erin["errors"][0])
     dave = json.loads((out / "dave" / "result.json").read_text())["assignments"][0]
     assert "the shader compiler crashed" in dave["errors"][0]
     frank = json.loads((out / "frank" / "result.json").read_text())
     assert frank["assignments"] == [] and "not a folder" in frank["errors"][0]
     assert str(subs) not in frank["errors"][0]  # the TA's paths do not leak into a student's result
     summary = result.stdout
-    for words in ("1 passed", "1 failed", "1 compile error", "1 crashed", "1 timed out", "3 unusable folder"):
+    for words in ("1 passed", "1 failed", "1 compile error", "3 unusable folder"):
         assert words in summary, summary
+    assert ("1 crashed, 1 timed out" in summary) or ("2 crashed, 0 timed out" in summary), summary
     assert "grade: 8/8" in result.stderr  # not a terminal: one plain progress line per student
 
 
@@ -248,3 +254,14 @@ def test_progress_bar_on_a_terminal_shows_counts_and_eta():
     p.finish()
     text = stream.getvalue()
     assert "\r" in text and "1/4 graded, 2 unchanged" in text and "ETA" in text and "#" * 6 in text
+
+
+def test_only_a_slow_render_is_retried_not_a_hung_compiler():
+    from grader.grade.command import slow_not_hung
+
+    def doc(status, stage):
+        return {"assignments": [{"status": "passed"}, {"status": status, "stage": stage}]}
+
+    assert slow_not_hung(doc("timed_out", "rendering scene rotated_camera"))
+    assert not slow_not_hung(doc("timed_out", "compiling"))
+    assert not slow_not_hung(doc("crashed", "rendering scene rotated_camera"))

@@ -222,6 +222,12 @@ def student_status(doc: dict | None) -> str:
     return "passed"
 
 
+def slow_not_hung(doc: dict) -> bool:
+    """A timeout after the program was built: rendering and comparing were slow (a loaded machine), which
+    a retry can fix; a timeout while compiling is the compiler hanging (a macro bomb), which it cannot."""
+    return any(a.get("status") == "timed_out" and a.get("stage") != "compiling" for a in doc["assignments"])
+
+
 # --- the gradebook ----------------------------------------------------------------------------------------
 
 def _cell(text: str) -> str:
@@ -446,9 +452,9 @@ def _grade_class(root: Path, out: Path, only, columns, options: Options, jobs: i
                 try:
                     ready()
                     doc, problem = grade_one(st, only, options, worker)
-                    if doc is not None and student_status(doc) == "timed_out":
-                        # once more on a warm worker: a loaded machine must not fail a correct shader;
-                        # a real hang costs a second timeout (docs/batch-grading.md)
+                    if doc is not None and slow_not_hung(doc):
+                        # once more on a warm worker: a loaded machine must not fail a correct shader
+                        # (docs/batch-grading.md); a compiler that hangs is not retried
                         ready()
                         doc, problem = grade_one(st, only, options, worker)
                     jobs_done += len(doc["assignments"]) if doc else 0

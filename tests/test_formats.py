@@ -153,3 +153,27 @@ def test_check_views_student_and_instructor(graded, tmp_path):
     instructor = run_cli("check", root, "--assignment", "blinn_phong", "--view", "instructor", "--json", "-")
     doc = json.loads(instructor.stdout)
     assert all(s["ssim"] is not None for s in doc["assignments"][0]["scenes"])
+
+
+def test_prairielearn_stays_under_one_megabyte_with_incompressible_images():
+    import numpy as np
+
+    from grader.formats import prairielearn
+    from grader.grading import SceneImages
+
+    rng = np.random.default_rng(0)
+    scenes, images = [], {}
+    for i in range(12):  # noise does not compress: ~260 KB of PNG per image, 3 images per scene
+        name = f"s{i}"
+        scenes.append({"name": name, "passed": False, "ssim": 0.5, "points": 0.0, "max_points": 1.0,
+                       "resolution": [256, 256], "message": "x" * 5000, "failing_fraction": 0.5,
+                       "nonfinite_pixels": 0, "tests": "t", "hidden": False})
+        noise = rng.random((256, 256, 3), dtype=np.float32)
+        mask = rng.random((256, 256)) > 0.5
+        images[name] = SceneImages(noise, noise[::-1].copy(), mask, mask, mask, np.zeros_like(mask))
+    doc = {"assignments": [{"name": "phong", "status": "failed", "passed": False, "score": 0.0, "max_score": 12.0,
+                            "errors": [], "warnings": [], "scenes": scenes}]}
+    r = prairielearn.results(doc, {"phong": images})
+    assert len(json.dumps(r)) <= prairielearn.MAX_RESULTS_BYTES
+    shown = sum(1 for t in r["tests"] if t["images"])
+    assert 0 < shown < 12 and f"images of {12 - shown} scene(s) left out" in r["message"]

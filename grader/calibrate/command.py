@@ -33,15 +33,19 @@ def print_report(r: dict, out=sys.stdout) -> None:
     m = r["margin"]
     print(f"\n{r['assignment']}: {len(r['mistakes'])} mistakes, {len(r['correct_variants'])} correct variants",
           file=out)
-    print(f"  {'scene':34} {'limit':>6} | {'worst correct':>21} | {'closest caught mistake':>38} | "
-          f"{'best-scoring mistake':>38} | caught unique", file=out)
+    print(f"  {'scene':40} {'limits':>13} | {'worst correct':>13} | {'best-scoring mistake, per metric':^58} | "
+          f"{'closest caught mistake':^30} | caught unique", file=out)
+    print(f"  {'':40} {'fail%  SSIM':>13} | {'fail%  SSIM':>13} | {'fail% (case)':^28} {'SSIM (case)':^29} | "
+          f"{'fail% (case)':^30} |", file=out)
     for s in r["scenes"]:
         cw, cc, mb = s["correct_worst"], s["closest_caught"], s["mistake_best"]
+        t = s["thresholds"]
         name = s["name"] + (" (hidden)" if s["hidden"] else "")
-        print(f"  {name:34} {_pct(s['thresholds']['max_failing_fraction'])} | "
-              f"{_pct(cw['failing_fraction'][0])} SSIM {_ssim(cw['ssim'][0])} | "
-              f"{_pct(cc['failing_fraction'][0])} {str(cc['failing_fraction'][1] or '-'):31.31} | "
-              f"{_pct(mb['failing_fraction'][0])} {str(mb['failing_fraction'][1] or '-'):31.31} | "
+        print(f"  {name:40} {_pct(t['max_failing_fraction'])} {_ssim(t['min_ssim'])} | "
+              f"{_pct(cw['failing_fraction'][0])} {_ssim(cw['ssim'][0])} | "
+              f"{_pct(mb['failing_fraction'][0])} {str(mb['failing_fraction'][1] or '-'):21.21} "
+              f"{_ssim(mb['ssim'][0])} {str(mb['ssim'][1] or '-'):22.22} | "
+              f"{_pct(cc['failing_fraction'][0])} {str(cc['failing_fraction'][1] or '-'):23.23} | "
               f"{len(s['caught']):6} {len(s['unique']):6}", file=out)
     ff, ss = m["failing_fraction"], m["ssim"]
     print(f"  margin, failing fraction: worst correct {_pct(ff['worst_correct'])} <= limit {_pct(ff['threshold'])}"
@@ -49,10 +53,14 @@ def print_report(r: dict, out=sys.stdout) -> None:
           f"({ff['weakest_mistake_case']} in {ff['weakest_mistake_scene']})", file=out)
     print(f"  margin, SSIM: worst correct {_ssim(ss['worst_correct'])} >= floor {_ssim(ss['threshold'])}; "
           f"best mistake's lowest SSIM {_ssim(ss['best_mistake'])} ({ss['best_mistake_case']})", file=out)
-    for s in r["scenes"]:
-        if s["redundant"]:
-            print(f"  REDUNDANT scene {s['name']}: catches no mistake another scene does not already catch"
-                  + (" (hidden: a repeat by design)" if s["hidden"] else ""), file=out)
+    fewest = min(r["mistakes"], key=lambda x: len(x["caught_by"]), default=None)
+    if fewest is not None and fewest["caught_by"]:
+        print(f"  fewest scenes catching one mistake: {len(fewest['caught_by'])} ({fewest['name']}: "
+              f"{', '.join(fewest['caught_by'])})", file=out)
+    redundant = [s["name"] for s in r["scenes"] if s["redundant"]]
+    if redundant:
+        print(f"  REDUNDANT scenes (catch no mistake another scene does not already catch): {', '.join(redundant)}",
+              file=out)
     for name in r["uncaught"]:
         print(f"  UNCAUGHT mistake {name}: passes every scene; add or change a scene that shows it", file=out)
     for name, scene in r["correct_failures"]:

@@ -89,7 +89,9 @@ def test_ssim_map_is_symmetric_and_bounded(pair):
     s = cmp.ssim_map(a, b, data_range=1.0)
     assert np.array_equal(s, cmp.ssim_map(b, a, data_range=1.0))
     assert np.isfinite(s).all()
-    assert (s >= -1.0 - 1e-5).all() and (s <= 1.0 + 1e-5).all()
+    # the map is computed from float32 moments (E[x^2] - E[x]^2 cancels): hypothesis found a
+    # constant 0.8 image at 1.0000101, so the map is bounded to 1e-4; scores are clipped exactly
+    assert (s >= -1.0 - 1e-4).all() and (s <= 1.0 + 1e-4).all()
 
 
 @given(st.tuples(st.integers(11, 32), st.integers(11, 32)).flatmap(lambda s: st.tuples(

@@ -187,16 +187,17 @@ def simulate(state, progress, assignment: str, sources: dict, perturbations=None
     return {"renderer": renderer.renderer, "results": results, "build_errors": build_errors}
 
 
-def render_references(state, progress, assignment: str, assignments_dir=ASSIGNMENTS_DIR,
+def render_references(state, progress, assignment: str, raw: bool = False, assignments_dir=ASSIGNMENTS_DIR,
                       solutions_dir=SOLUTIONS_DIR) -> dict:
-    """Worker job: scene name -> (quantised image, coverage) of the reference solution on this driver."""
+    """Worker job: scene name -> (quantised image, coverage) of the reference solution on this driver;
+    with ``raw`` the unquantised float32 colour instead of the 8-bit image."""
     from .jobs import assignment_for, render_with_solution
 
     a = assignment_for(state, assignment, assignments_dir)
     out = {}
     for scene in a.scenes:
-        image, coverage, _ = render_with_solution(state.renderer, scene, solutions_dir)
-        out[scene.name] = (image, coverage)
+        image, coverage, frame = render_with_solution(state.renderer, scene, solutions_dir)
+        out[scene.name] = (frame.color if raw else image, coverage)
     return {"renderer": state.renderer.renderer, "references": out}
 
 

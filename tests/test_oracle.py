@@ -125,3 +125,29 @@ def test_spec_pow_brackets_the_exact_value_by_glsl_precision():
     assert np.allclose(rel, (1 + 64 * 2.0 ** -21 * np.log(2)) * (1 + (3 + 2 * t) * 2.0 ** -23) - 1, rtol=0.01)
     assert rel.max() < 4e-5
     assert oracle.spec_pow(np.array([0.0]), 8.0, 1)[0] == 0.0
+
+
+FLOAT_TOLERANCE = 0.05  # /255; measured worst 0.0095/255 (phong/scaled_torus), float32 against float64
+
+
+def test_float_renders_agree_with_the_oracle_far_below_one_8_bit_step(worker):
+    """Before quantisation: a fresh float32 GL render of each solution against the float64 oracle.
+
+    The 8-bit check above cannot see an error under half a step; this one sees 1/5000 of a step.
+    """
+    from scipy import ndimage
+
+    worst = (0.0, "")
+    for name in assignment_names():
+        result = worker.call("grader.robustness.render_references", timeout=120, assignment=name, raw=True)
+        assert result.status == "ok", result.detail
+        for scene in load_assignment(name).scenes:
+            color, coverage = result.value["references"][scene.name]
+            frame = oracle.render(scene)
+            eight = np.ones((3, 3), bool)
+            interior = (ndimage.binary_erosion(coverage, eight) & ndimage.binary_erosion(frame.coverage, eight)
+                        & ~frame.edges)
+            diff = np.abs(color.astype(np.float64) - frame.color).max(axis=2)[interior].max() * 255
+            worst = max(worst, (diff, f"{name}/{scene.name}"))
+    print(f"float GL vs oracle, interior: worst {worst[0]:.4f}/255 ({worst[1]})")
+    assert worst[0] < FLOAT_TOLERANCE, worst

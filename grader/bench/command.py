@@ -18,7 +18,7 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-from ..paths import ASSIGNMENTS_DIR, SOLUTIONS_DIR
+from ..paths import SOLUTIONS_DIR
 from .report import write_outputs
 
 EXIT_OK, EXIT_UNUSABLE = 0, 2
@@ -47,7 +47,7 @@ def sweep_configs(profile: str) -> list:
     out = []
     quick = profile == "quick"
     for s in sizes:
-        heavy = s >= 1024 or (quick and s >= 512)
+        heavy = s >= 512  # 512 and 1024 (and their 2048^2 truth renders) on the timing cases only
         out.append(config(DEFAULT if s == 256 else f"ours_{s}_msaa0", s, heavy=heavy,
                           repeats=1 if heavy and quick else None))
     for s in ((256,) if quick else (128, 256)):
@@ -81,7 +81,7 @@ PROFILES = {
     "smoke": Profile("smoke", ("blinn_phong",), (1, 1), 1, 1, 2, 2, (1_000, 4_000), (64, 128), (1, 2), (2,), 1),
     "quick": Profile("quick", ASSIGNMENTS, (2, 1), 3, 1, 4, None, (1_000, 10_000, 100_000, 1_000_000),
                      (64, 128, 256, 512, 1024), (1, 2, 4, 8, 16), (2, 4), 2),
-    "full": Profile("full", ASSIGNMENTS, (None, None), 5, 2, 4, None,
+    "full": Profile("full", ASSIGNMENTS, (None, None), 3, 1, 4, None,
                     (1_000, 4_000, 16_000, 64_000, 256_000, 1_000_000), (64, 128, 256, 512, 1024),
                     (1, 2, 4, 8, 16, 32), (2, 4, 8, 16), 3),
 }

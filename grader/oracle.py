@@ -45,7 +45,7 @@ from scipy import ndimage
 from .scene import Scene
 
 DEPTH_BITS = 24  # moderngl's depth_renderbuffer is GL_DEPTH_COMPONENT24
-MAX_CANDIDATES = 2_000_000  # candidate fragments per chunk (memory ~ 100 B each)
+MAX_CANDIDATES = 1_000_000  # candidate fragments per chunk: ~150 MB peak at ~150 B each
 _EIGHT = np.ones((3, 3), bool)
 
 

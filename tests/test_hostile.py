@@ -14,7 +14,7 @@ import time
 
 import pytest
 
-from conftest import SOLUTIONS, copy_solution, run_cli, solution
+from conftest import copy_solution, run_cli, solution
 from grader.glsl import MAX_SOURCE_BYTES
 
 VERT, FRAG = solution("blinn_phong")

@@ -9,7 +9,6 @@ reference solution show that each kind of finding can fire.
 from __future__ import annotations
 
 import json
-from pathlib import Path
 
 import numpy as np
 import pytest

@@ -29,13 +29,10 @@ WITHHELD_KEYS = ("ssim", "failing_fraction", "nonfinite_pixels", "tests", "resol
 
 
 def publish(path, data: bytes) -> None:
-    """Atomic write with the usual permissions (mkstemp makes 0600; a platform may read as another user)."""
+    """Atomic write (grader.atomic gives the usual permissions: a platform may read as another user)."""
     from ..atomic import write_bytes
 
     write_bytes(path, data)
-    mask = os.umask(0o022)
-    os.umask(mask)
-    os.chmod(path, 0o666 & ~mask)
 
 
 def default_view() -> str:

@@ -377,16 +377,6 @@ def _run(args) -> int:
         lock.close()
 
 
-def _umask() -> int:
-    mask = os.umask(0o022)
-    os.umask(mask)
-    return mask
-
-
-def _publish(path: Path, text: str, mode: int) -> None:
-    """Atomic write, then the usual permissions (mkstemp makes 0600; a TA's gradebook is shared)."""
-    write_text(path, text)
-    os.chmod(path, mode)
 
 
 def _remove_leftovers(out: Path) -> None:
@@ -400,7 +390,6 @@ def _remove_leftovers(out: Path) -> None:
 
 def _grade_class(root: Path, out: Path, only, columns, options: Options, jobs: int, force: bool) -> int:
     started = time.monotonic()
-    mode = 0o666 & ~_umask()
     _remove_leftovers(out)
     students = list_students(root, out)
     shared = data_hash(options, only)
@@ -466,7 +455,7 @@ def _grade_class(root: Path, out: Path, only, columns, options: Options, jobs: i
                 if doc is not None:
                     doc["student"] = st.id
                     doc["content_hash"] = st.content_hash
-                    _publish(out / st.safe / RESULT, json.dumps(doc, indent=2) + "\n", mode)
+                    write_text(out / st.safe / RESULT, json.dumps(doc, indent=2) + "\n")
                 with lock:
                     if doc is not None:
                         results[st.safe] = doc
@@ -488,7 +477,7 @@ def _grade_class(root: Path, out: Path, only, columns, options: Options, jobs: i
         interrupted = True
         abort.append("interrupted")
     progress.finish()
-    _publish(out / GRADEBOOK, gradebook(students, results, columns), mode)
+    write_text(out / GRADEBOOK, gradebook(students, results, columns))
     if interrupted:
         print(f"interrupted: {len(results)} of {len(students)} results kept; run the same command again to finish",
               file=sys.stderr)

@@ -152,7 +152,7 @@ def source_block(file: str, source, diagnostics: list, assignment: str) -> str:
     hi = len(source)
     for lo, hi in excerpt_ranges(by_line, len(source)):
         if lo > 1:
-            out.append(f'<tr class="gap"><td class="ln">&#8942;</td><td></td></tr>')
+            out.append('<tr class="gap"><td class="ln">&#8942;</td><td></td></tr>')
         for n in range(lo, hi + 1):
             text = source[n - 1]
             if n in by_line:

@@ -8,7 +8,6 @@ that became hidden, an assignment no longer submitted) are removed afterwards.
 
 from __future__ import annotations
 
-import os
 import re
 from pathlib import Path, PurePosixPath
 
@@ -30,13 +29,6 @@ class ReportError(Exception):
 
 def _safe(name: str) -> str:
     return re.sub(r"[^A-Za-z0-9_-]", "_", name) or "_"
-
-
-def _readable(path: Path) -> None:
-    # atomic writes go through mkstemp (mode 0600); a report is meant to be opened, shared, served
-    mask = os.umask(0)
-    os.umask(mask)
-    os.chmod(path, 0o666 & ~mask)
 
 
 def _scene_rules(name: str, assignments_dir: Path) -> dict:
@@ -89,7 +81,6 @@ def write_report(directory, document: dict, images: dict | None = None, submissi
                     for kind in KINDS:
                         name = f"{_safe(a['name'])}.{_safe(s['name'])}.{kind}.png"
                         write_png(directory / name, panels[kind])
-                        _readable(directory / name)
                         info["files"][kind] = name
                         written.add(name)
                     h, w = panels["student"].shape[:2]
@@ -104,7 +95,6 @@ def write_report(directory, document: dict, images: dict | None = None, submissi
         page = build_page(document, scene_info, sources, "" if submission is None else str(submission))
         index = directory / INDEX
         write_text(index, page)
-        _readable(index)
         for old in directory.iterdir():
             if _OURS.match(old.name) and old.name not in written and old.is_file():
                 old.unlink()

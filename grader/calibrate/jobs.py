@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import numpy as np
 
 from ..grading import grade_assignment
 from ..images import to_rgba8

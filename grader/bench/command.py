@@ -441,6 +441,9 @@ def _measure(profile: Profile, corpus: Path, work: Path, log):
         renderer = runner("grader.jobs.renderer_info")
         log(f"renderer: {renderer}; profile {profile.name}; corpus {corpus}")
         rows, info = run_sweep(runner, profile, corpus, log)
+        # a fresh worker for the rest: the sweep keeps references at every resolution (about 1 GB
+        # in the full run) and the million-triangle sphere must fit under the worker's memory limit
+        runner.worker.close()
         ratio = run_ratio(runner, profile, log)
         log("scaling: triangles, resolution, scenes")
         scaling = [{"curve": "triangles", "x": r["triangles"], "jobs": 1, "seconds": r["render_s"] + r["readback_s"]}

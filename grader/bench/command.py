@@ -80,7 +80,7 @@ class Profile:
 PROFILES = {
     "smoke": Profile("smoke", ("blinn_phong",), (1, 1), 1, 1, 2, 2, (1_000, 4_000), (64, 128), (1, 2), (2,), 1),
     "quick": Profile("quick", ASSIGNMENTS, (2, 1), 3, 1, 4, None, (1_000, 10_000, 100_000, 1_000_000),
-                     (64, 128, 256, 512, 1024), (1, 2, 4, 8, 16), (2, 4), 2),
+                     (64, 128, 256, 512, 1024), (1, 2, 4, 8, 16), (2, 8), 2),
     "full": Profile("full", ASSIGNMENTS, (None, None), 3, 1, 4, None,
                     (1_000, 4_000, 16_000, 64_000, 256_000, 1_000_000), (64, 128, 256, 512, 1024),
                     (1, 2, 4, 8, 16, 32), (2, 4, 8, 16), 3),
@@ -412,6 +412,10 @@ def run(args) -> int:
     def log(text):
         print(f"[{time.perf_counter() - started:6.1f} s] {text}", file=sys.stderr, flush=True)
 
+    import signal
+
+    # a TERM (a CI timeout) unwinds like an interrupt, so the work folder and workers are removed
+    signal.signal(signal.SIGTERM, lambda signum, frame: sys.exit(128 + signum))
     work = Path(tempfile.mkdtemp(prefix="grader-bench-"))
     try:
         measured = _measure(profile, corpus, work, log)

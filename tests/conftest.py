@@ -45,21 +45,24 @@ def grade_folder(worker):
     return grade
 
 
+def lay_out(root: Path, files: dict) -> Path:
+    """Write {"blinn_phong": (vert, frag)} (text, bytes or None for a missing file) as a submission folder."""
+    for assignment, (vert, frag) in files.items():
+        folder = root / assignment
+        folder.mkdir(parents=True, exist_ok=True)
+        for name, text in (("shader.vert", vert), ("shader.frag", frag)):
+            if text is None:
+                continue
+            (folder / name).write_bytes(text if isinstance(text, bytes) else text.encode())
+    return root
+
+
 @pytest.fixture
 def write_submission(tmp_path):
     """write_submission({"blinn_phong": (vert_text, frag_text)}) -> submission folder."""
 
     def write(files: dict, root: Path | None = None) -> Path:
-        root = root or tmp_path / "submission"
-        for assignment, (vert, frag) in files.items():
-            folder = root / assignment
-            folder.mkdir(parents=True, exist_ok=True)
-            for name, text in (("shader.vert", vert), ("shader.frag", frag)):
-                if text is None:
-                    continue
-                data = text if isinstance(text, bytes) else text.encode()
-                (folder / name).write_bytes(data)
-        return root
+        return lay_out(root or tmp_path / "submission", files)
 
     return write
 

@@ -9,7 +9,7 @@ import xml.etree.ElementTree as ET
 
 import pytest
 
-from conftest import run_cli, solution
+from conftest import lay_out, run_cli, solution
 
 
 @pytest.fixture(scope="module")
@@ -21,10 +21,7 @@ def graded(worker, tmp_path_factory):
     files = {"blinn_phong": solution("blinn_phong"),
              "phong": (solution("phong")[0], solution("phong")[1].replace("normalize(enorm)", "enorm")),
              "cel": (solution("cel")[0], solution("cel")[1].replace("void main", "void main("))}
-    for name, (vert, frag) in files.items():
-        (root / name).mkdir(parents=True)
-        (root / name / "shader.vert").write_text(vert)
-        (root / name / "shader.frag").write_text(frag)
+    lay_out(root, files)
     g = runner.grade_folder(root, None, runner.Options(keep_images=True), worker=worker)
     statuses = {a["name"]: a["status"] for a in g.document["assignments"]}
     assert statuses == {"blinn_phong": "passed", "phong": "failed", "cel": "compile_error"}

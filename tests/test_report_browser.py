@@ -27,7 +27,7 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from conftest import solution
+from conftest import lay_out, solution
 
 from grader import runner
 from grader.report import write_report
@@ -154,10 +154,7 @@ def failing_report(worker, tmp_path_factory):
     files["phong"] = (vert, frag.replace("void main()", "// </pre><script>alert(1)</script>\nfloat f() { return y; }\n"
                                                         "void main()"))
     files["cel"] = solution("cel")
-    for name, (v, f) in files.items():
-        (root / name).mkdir(parents=True)
-        (root / name / "shader.vert").write_text(v)
-        (root / name / "shader.frag").write_text(f)
+    lay_out(root, files)
     g = runner.grade_folder(root, None, runner.Options(keep_images=True), worker=worker)
     statuses = {a["name"]: a["status"] for a in g.document["assignments"]}
     assert statuses == {"blinn_phong": "failed", "phong": "compile_error", "cel": "passed"}

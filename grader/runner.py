@@ -82,6 +82,11 @@ def grade_entries(worker: Worker, entries, options: Options, document: dict) -> 
         document["assignments"].append(doc)
         if graded.unavailable:
             break
+    if not document["renderer"] and not graded.unavailable and entries:
+        # every job crashed or hung: ask a fresh worker, so the document still names the driver
+        info = worker.call("grader.jobs.renderer_info", timeout=60)
+        if info.status == "ok":
+            document["renderer"] = info.value
     return graded
 
 

@@ -78,6 +78,8 @@ def run(args) -> int:
     if args.timeout:
         options.timeout = args.timeout
     path = Path(args.path)
+    if path.is_symlink() and path.is_dir():
+        path = path.resolve()  # the folder named on the command line is the user's choice; links inside stay refused
     try:
         graded = grade_folder(path, args.assignment, options)
     except (SubmissionError, SceneError) as exc:

@@ -253,7 +253,7 @@ def run_sweep(call, profile: Profile, corpus: Path, log) -> tuple[list, dict]:
 
 def run_ratio(call, profile: Profile, log) -> dict:
     """The shipped path against the straightforward loop, full reference submission, alternating."""
-    fast, naive, parts = [], [], {}
+    fast, parts = [], {}
     scenes = 0
     flags = {"naive": {}, "naive_but_compile_once": {"compile_per_scene": False},
              "naive_but_mesh_once": {"upload_per_scene": False},

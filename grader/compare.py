@@ -218,15 +218,26 @@ def compare(image: np.ndarray, coverage: np.ndarray, reference: np.ndarray, refe
                                       tolerance=thresholds.tolerance / 255.0) & r
     count = int(np.count_nonzero(fail))
     fraction = count / n
+    # SSIM is exactly 1.0 wherever the whole window holds identical pixels (equal moments make
+    # numerator and denominator equal bit for bit), so only the part of the crop within a
+    # window radius of a differing pixel is filtered, with a second radius of real context
+    # around it so that no value there depends on where the sub-crop ends.
+    s = np.ones(r.shape, np.float32)
+    sr, sc = _bbox((a != b).any(axis=2), 2 * _SSIM_PAD)
     if stats is None:
-        s = ssim_map(a, b, data_range=1.0)
+        s[sr, sc] = ssim_map(a[sr, sc], b[sr, sc], data_range=1.0)
     else:
         if callable(stats):  # computed only when the crops differ
             stats = stats()
-        x, y = a.astype(np.float32, copy=False), b.astype(np.float32, copy=False)
+        x, y = a[sr, sc].astype(np.float32, copy=False), b[sr, sc].astype(np.float32, copy=False)
         mx, xx, xy = _blur(np.stack([x, x * x, x * y]))
-        my, yy = stats.mean[rows, cols], stats.mean_square[rows, cols]
-        s = _ssim_from_moments(mx, my, xx - mx * mx, yy - my * my, xy - mx * my, 1.0)
+        whole = (slice(rows.start + sr.start, rows.start + sr.stop), slice(cols.start + sc.start, cols.start + sc.stop))
+        my, yy = stats.mean[whole], stats.mean_square[whole]
+        s[sr, sc] = _ssim_from_moments(mx, my, xx - mx * mx, yy - my * my, xy - mx * my, 1.0)
+    inner = _bbox((a != b).any(axis=2), _SSIM_PAD)  # values beyond it came from a reflected sub-crop edge
+    keep = np.ones(r.shape, bool)
+    keep[inner] = False
+    s[keep] = 1.0
     score = float(np.clip(s[r].mean(), -1.0, 1.0))
     reasons = []
     if fraction > thresholds.max_failing_fraction:

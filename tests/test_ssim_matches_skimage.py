@@ -122,3 +122,24 @@ def test_identical_crops_shortcut_equals_the_filters():
     assert not cmp.failing_pixels(ref, ref, shift_radius=1, tolerance=0.0).any()
     _, sk_map = sk_ssim(ref, ref, full=True, **SK)
     assert sk_map.min() == 1.0
+
+
+@pytest.mark.parametrize("path", PNGS[::4], ids=[f"{p.parent.name}/{p.stem}" for p in PNGS[::4]])
+def test_filtering_only_near_differences_is_bit_exact(path):
+    """compare() filters only the sub-crop near differing pixels (SSIM is exactly 1 elsewhere):
+    the score must equal, bit for bit, the mean of the map filtered over the whole crop."""
+    ref, cov = read_reference_png(path)
+    th = Thresholds(tolerance=3, shift_radius=1, max_failing_fraction=0.01, min_ssim=0.9)
+    rows_idx = np.nonzero(cov.any(axis=1))[0]
+    local = ref.copy()
+    r0 = rows_idx[len(rows_idx) // 2]
+    local[r0:r0 + 6] = cmp.quantize(local[r0:r0 + 6] * np.float32(0.8))  # a band across the object
+    speckle = ref.copy()
+    speckle[(np.random.default_rng(3).random(cov.shape) < 0.002) & cov] = 1.0  # scattered single pixels
+    for img in (local, speckle, np.roll(ref, 1, axis=0)):
+        region = cmp.object_region(cov, cov)
+        rows, cols = cmp._bbox(region, PAD)
+        full = cmp.ssim_map(img[rows, cols], ref[rows, cols], data_range=1.0)
+        expected = float(np.clip(full[region[rows, cols]].mean(), -1.0, 1.0))
+        for stats in (None, cmp.reference_stats(ref)):
+            assert cmp.compare(img, cov, ref, cov, th, stats=stats).ssim == expected

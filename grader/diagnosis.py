@@ -29,9 +29,8 @@ from pathlib import Path
 import numpy as np
 
 from . import compare as cmp
-from .paths import REFERENCE_DIR
+from .paths import MISTAKES_DIR
 
-MISTAKES_DIR = REFERENCE_DIR / "mistakes"
 MANIFEST = "manifest.json"
 FACTOR = 3.0  # how much better the named mistake must match than every other candidate
 
@@ -79,33 +78,12 @@ class _Prepared:
     region: np.ndarray  # bool (h, w)
 
 
-def _square_filter(a: np.ndarray, radius: int, op, pad_mode: str) -> np.ndarray:
-    """op (np.minimum / np.maximum) over each (2r+1)^2 square of the first two axes, separably.
-
-    Equals scipy.ndimage.minimum_filter / maximum_filter (mode "nearest" for pad_mode "edge",
-    "constant" 0 for "constant") and is 3-4x faster on uint8 and bool images.
-    """
-    if radius <= 0:
-        return a.copy()
-    pad = [(radius, radius), (radius, radius)] + [(0, 0)] * (a.ndim - 2)
-    p = np.pad(a, pad, mode=pad_mode)
-    h, w = a.shape[:2]
-    rows = p[0:h]
-    for k in range(1, 2 * radius + 1):
-        rows = op(rows, p[k:k + h])
-    out = rows[:, 0:w]
-    for k in range(1, 2 * radius + 1):
-        out = op(out, rows[:, k:k + w])
-    return out
-
-
 def prepare(image: np.ndarray, coverage: np.ndarray, thresholds) -> _Prepared:
     u8 = np.round(np.clip(image, 0.0, 1.0) * 255.0).astype(np.uint8)
     r, tol = thresholds.shift_radius, int(round(thresholds.tolerance))
-    lo = _square_filter(u8, r, np.minimum, "edge").astype(np.int16) - tol
-    hi = _square_filter(u8, r, np.maximum, "edge").astype(np.int16) + tol
-    # REGION_MARGIN iterations of a 3x3 dilation = one square of side 2 * margin + 1
-    region = _square_filter(np.asarray(coverage, bool), cmp.REGION_MARGIN, np.maximum, "constant")
+    lo = cmp._box_filter(u8, r, np.minimum).astype(np.int16) - tol  # the gate's own exact min/max filter
+    hi = cmp._box_filter(u8, r, np.maximum).astype(np.int16) + tol
+    region = cmp.object_region(coverage, coverage)
     return _Prepared(u8, np.clip(lo, 0, 255).astype(np.uint8), np.clip(hi, 0, 255).astype(np.uint8), region)
 
 

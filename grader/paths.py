@@ -12,4 +12,5 @@ ASSIGNMENTS_DIR = HOME / "assignments"
 REFERENCE_DIR = HOME / "reference"
 SOLUTIONS_DIR = REFERENCE_DIR / "solutions"
 IMAGES_DIR = REFERENCE_DIR / "images"
+MISTAKES_DIR = REFERENCE_DIR / "mistakes"  # renders of known mistakes, behind the diagnosis hints
 TEMPLATE_DIR = HOME / "student_template"

@@ -123,10 +123,14 @@ def student_hash(path: Path) -> str:
 
 
 def data_hash(options: Options, only: str | None) -> str:
-    """What else decides a grade: the grader version, the assignments (YAML, models), the reference
-    images and manifest, the solutions, and the options (timeout, --assignment)."""
-    h = hashlib.sha256(f"{__version__}\0{options.timeout!r}\0{only or ''}\0".encode())
-    for root in (options.assignments_dir, options.images_dir, options.solutions_dir):
+    """What else decides a grade: the grader version and code, the assignments (YAML, models), the
+    reference images and manifest, the solutions, the known-mistake renders behind the hints, and
+    the options (timeout, --assignment)."""
+    from ..cache import code_digest
+    from ..paths import MISTAKES_DIR
+
+    h = hashlib.sha256(f"{__version__}\0{code_digest()}\0{options.timeout!r}\0{only or ''}\0".encode())
+    for root in (options.assignments_dir, options.images_dir, options.solutions_dir, MISTAKES_DIR):
         root = Path(root)
         if not root.is_dir():
             h.update(f"absent:{root.name}".encode())

@@ -65,8 +65,10 @@ def _reference_part(store, scene) -> str:
     return f"rendered:{sol}" if sol is not None else "missing"
 
 
-def grading_key(assignment, sources, store, renderer: str) -> str:
-    """The cache key of one assignment of one submission (see the module docstring)."""
+def grading_key(assignment, sources, store, renderer: str, mistakes_digest: str = "") -> str:
+    """The cache key of one assignment of one submission (see the module docstring).
+
+    ``mistakes_digest`` identifies the known-mistake store behind the diagnosis hints."""
     h = hashlib.sha256()
 
     def part(label: str, data) -> None:
@@ -86,6 +88,8 @@ def grading_key(assignment, sources, store, renderer: str) -> str:
     for scene in assignment.scenes:
         part("scene", f"{scene.name}:{scene.render_hash}")
         part("reference", _reference_part(store, scene))
+    if mistakes_digest:
+        part("mistakes", mistakes_digest)
     return h.hexdigest()
 
 

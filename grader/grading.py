@@ -169,7 +169,8 @@ def score_scene(scene: Scene, result: cmp.Comparison, nonfinite: int) -> dict:
 def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Sources, references,
                      keep_images: bool = False, keep_frames: bool = False, progress=None,
                      diagnose=None) -> Outcome:
-    """Grade one assignment of one submission. ``references.get(scene)`` -> (image, coverage).
+    """Grade one assignment of one submission. ``references.get(scene)`` -> (image, coverage) and
+    ``references.stats(scene)`` -> the reference's filtered moments (grader.refstore.ReferenceStore).
 
     ``diagnose(scene, image, coverage, failing_fraction)`` -> sentence or None is asked about
     each failing scene (grader.diagnosis: which known mistake the render looks like).
@@ -186,7 +187,7 @@ def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Source
     try:
         for scene in assignment.scenes:
             try:
-                references.get(scene)
+                ref_image, ref_coverage = references.get(scene)
             except LookupError as exc:  # a student bundle ships no hidden references and no solutions
                 stub = _scene_stub(scene, str(exc).strip("'\""))
                 stub["graded"] = False
@@ -202,10 +203,9 @@ def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Source
             t1 = time.perf_counter()
             nonfinite_mask = ~np.isfinite(frame.color).all(axis=2) & frame.coverage
             image = cmp.quantize(frame.color)
-            ref_image, ref_coverage = references.get(scene)
             # the reference's filtered moments are computed once per worker, not per submission
-            stats = (lambda: references.stats(scene)) if hasattr(references, "stats") else None
-            result = cmp.compare(image, frame.coverage, ref_image, ref_coverage, scene.thresholds, stats=stats)
+            result = cmp.compare(image, frame.coverage, ref_image, ref_coverage, scene.thresholds,
+                                 stats=lambda: references.stats(scene))
             scenes.append(score_scene(scene, result, int(nonfinite_mask.sum())))
             if diagnose is not None and not scenes[-1]["passed"]:
                 hint = diagnose(scene, image, frame.coverage, result.failing_fraction)

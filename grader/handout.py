@@ -11,7 +11,6 @@ from pathlib import Path
 
 from .atomic import write_text
 from .grading import expected_uniforms
-from .paths import ASSIGNMENTS_DIR
 from .scene import MAX_LIGHTS, Assignment
 
 FORMULAS = {
@@ -120,10 +119,6 @@ def render_handout(a: Assignment) -> str:
             "(the gate) and the points. Add `--report report/` for images of your render, the reference and "
             "their difference.", ""]
     return "\n".join(out)
-
-
-def handout_path(a: Assignment) -> Path:
-    return ASSIGNMENTS_DIR / f"{a.name}.md"
 
 
 def write_handout(a: Assignment) -> Path:

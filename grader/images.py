@@ -12,8 +12,13 @@ from pathlib import Path
 import numpy as np
 
 
+def to_u8(image: np.ndarray) -> np.ndarray:
+    """A float image in [0, 1] as uint8 (NaN as 0, clamped, rounded)."""
+    return np.round(np.clip(np.nan_to_num(np.asarray(image, np.float64), nan=0.0), 0.0, 1.0) * 255.0).astype(np.uint8)
+
+
 def to_rgba8(image: np.ndarray, coverage: np.ndarray | None = None) -> np.ndarray:
-    rgb = np.round(np.clip(np.nan_to_num(image, nan=0.0), 0.0, 1.0) * 255.0).astype(np.uint8)
+    rgb = to_u8(image)
     alpha = np.full(rgb.shape[:2], 255, np.uint8) if coverage is None else np.where(coverage, 255, 0).astype(np.uint8)
     return np.dstack([rgb, alpha])
 

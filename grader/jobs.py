@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import hashlib
 from pathlib import Path
 
 from . import compare as cmp
@@ -78,10 +77,9 @@ def grade(state, progress, assignment: str, sources: Sources, keep_images: bool 
     cache, key = None, None
     if not keep_images and cache_enabled():  # a rerun of unchanged work is free (grader/cache.py)
         cache = state.cache.setdefault("doc_cache", DocCache())
-        key = grading_key(a, sources, store, state.renderer.renderer)
-        mistakes = mistake_store(state)
-        if mistakes.manifest and mistakes.digest:  # the hints depend on the known-mistake store too
-            key = hashlib.sha256(f"{key}:{mistakes.digest}".encode()).hexdigest()
+        mistakes = mistake_store(state)  # the hints depend on the known-mistake store too
+        key = grading_key(a, sources, store, state.renderer.renderer,
+                          mistakes.digest if mistakes.manifest else "")
         doc = cache.get(key)
         if doc is not None:
             return {"doc": doc, "images": {}, "renderer": state.renderer.renderer, "cached": True}

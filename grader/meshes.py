@@ -13,9 +13,8 @@ model instead of a library's traceback.
 
 from __future__ import annotations
 
-import hashlib
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -32,18 +31,10 @@ class Mesh:
     indices: np.ndarray  # (m, 3) uint32
     texcoords: np.ndarray | None = None  # (n, 2) float32
     name: str = ""
-    digest: str = field(default="", compare=False)
 
     @property
     def triangle_count(self) -> int:
         return int(self.indices.shape[0])
-
-    def content_hash(self) -> str:
-        h = hashlib.sha256()
-        for a in (self.positions, self.normals, self.indices, self.texcoords):
-            if a is not None:
-                h.update(np.ascontiguousarray(a).tobytes())
-        return h.hexdigest()
 
 
 def _finish(name, positions, normals, indices, texcoords=None) -> Mesh:

@@ -60,7 +60,6 @@ def explain_failure(result, assignment_name: str) -> tuple[str, str]:
 def grade_entries(worker: Worker, entries, options: Options, document: dict) -> Graded:
     graded = Graded(document)
     for entry in entries:
-        assignment = load_assignment(entry.assignment, options.assignments_dir)
         sources = read_sources(entry)
         result = worker.call("grader.jobs.grade", timeout=options.timeout, assignment=entry.assignment,
                              sources=sources, keep_images=options.keep_images,
@@ -73,10 +72,10 @@ def grade_entries(worker: Worker, entries, options: Options, document: dict) -> 
                 graded.images[entry.assignment] = result.value["images"]
         elif result.status == "unavailable":
             graded.unavailable = result.detail
-            doc = _failure_doc(assignment, "error", result.detail)
-        else:
+            doc = _failure_doc(load_assignment(entry.assignment, options.assignments_dir), "error", result.detail)
+        else:  # the worker never returned: the parent builds the document from the YAML itself
             status, message = explain_failure(result, entry.assignment)
-            doc = _failure_doc(assignment, status, message)
+            doc = _failure_doc(load_assignment(entry.assignment, options.assignments_dir), status, message)
             doc["stage"] = result.stage or "starting"  # where it crashed or hung (grade retries a slow render)
         doc["seconds"] = round(result.seconds, 3)
         document["assignments"].append(doc)

@@ -103,10 +103,8 @@ def read_shader(folder: Path, name: str, label: str) -> tuple[bytes | None, str 
 
 
 def read_sources(entry: Entry) -> Sources:
-    problems = []
     if os.path.islink(entry.folder):
         return Sources(None, None, problems=[f"{entry.label}: is a symbolic link; submit the folder itself"])
-    vert, p1 = read_shader(entry.folder, "shader.vert", entry.label)
-    frag, p2 = read_shader(entry.folder, "shader.frag", entry.label)
-    problems = [p for p in (p1, p2) if p]
-    return Sources(vert, frag, f"{entry.label}shader.vert", f"{entry.label}shader.frag", problems)
+    (vert, p1), (frag, p2) = (read_shader(entry.folder, name, entry.label) for name in SHADER_FILES)
+    vert_name, frag_name = (f"{entry.label}{name}" for name in SHADER_FILES)
+    return Sources(vert, frag, vert_name, frag_name, [p for p in (p1, p2) if p])

@@ -370,20 +370,20 @@ def run_cache_savings(work: Path, log) -> list:
              "per submission")]
 
 
-def run_worker_skips(call, runner, profile: Profile, corpus: Path, log) -> list:
+def run_worker_skips(runner, profile: Profile, corpus: Path, log) -> list:
     from ..grading import Sources
 
     assignment = profile.assignments[0]
     ok = [c for c in load_cases(corpus, assignment) if c.correct]
     student = (Sources(ok[0].vertex.encode(), ok[0].fragment.encode()) if ok else solution_sources(assignment))
     log("skips: planner, uniforms, comparison shortcuts, stored references")
-    rows = [tuple(r) for r in call("skip_savings", assignment=assignment, student=student,
+    rows = [tuple(r) for r in runner("skip_savings", assignment=assignment, student=student,
                                    repeats=3 if profile.name == "smoke" else 7)]
     # a program that does not build: nothing is rendered
     broken = Sources(student.vertex, student.fragment + b"\nthis is not glsl;\n")
-    t_broken = _med([call("compile_error_grade", assignment=assignment, sources=broken)["seconds"]
+    t_broken = _med([runner("compile_error_grade", assignment=assignment, sources=broken)["seconds"]
                      for _ in range(3)])
-    t_ok = _med([call("fast_grade", assignment=assignment, sources=student)["seconds"] for _ in range(3)])
+    t_ok = _med([runner("fast_grade", assignment=assignment, sources=student)["seconds"] for _ in range(3)])
     rows.append(("compile error: scenes not rendered", t_broken, t_ok, "per assignment"))
     # an absent assignment: no worker job at all, against the round trip that reports it missing
     missing = Sources(None, None, problems=["shader.vert: missing", "shader.frag: missing"])
@@ -468,7 +468,7 @@ def _measure(profile: Profile, corpus: Path, work: Path, log):
         for r in runner("scenes_scaling", assignment=profile.assignments[0], sources=student,
                         counts=list(profile.scene_counts), repeats=profile.repeats):
             scaling.append({"curve": "scenes", "x": r["scenes"], "jobs": 1, "seconds": r["seconds"]})
-        skips = run_worker_skips(runner, runner, profile, corpus, log)
+        skips = run_worker_skips(runner, profile, corpus, log)
     finally:
         runner.close()
     scaling += run_jobs_curve(profile, corpus, work, log)

@@ -311,7 +311,7 @@ def triangles_scaling(state, progress, assignment: str, counts: list, size: int 
             f = _draw(state.renderer, prog, scene)
             draws.append(f.timings["draw"])
             reads.append(f.timings["readback"])
-        tris = int(mesh_for(scene).indices.size // 3)
+        tris = mesh_for(scene).triangle_count
         state.renderer.drop_mesh(spec.key())
         grading._MESHES.pop(spec.key(), None)  # a million-triangle mesh is not kept for later jobs
         rows.append({"triangles": tris, "render_s": _median(draws), "readback_s": _median(reads)})

@@ -8,7 +8,7 @@ import shutil
 import sys
 from pathlib import Path
 
-from ..atomic import write_text
+from ..atomic import write_json, write_text
 from ..grading import Sources
 from ..images import write_png
 from ..paths import REFERENCE_DIR
@@ -133,9 +133,5 @@ def run(args) -> int:
             reports.append(report)
     print(f"\nrenderer: {renderer}", file=out)
     if args.json:
-        text = json.dumps({"renderer": renderer, "assignments": reports}, indent=2) + "\n"
-        if args.json == "-":
-            sys.stdout.write(text)
-        else:
-            write_text(Path(args.json), text)
+        write_json({"renderer": renderer, "assignments": reports}, args.json)
     return 0 if all(r["ok"] for r in reports) else 1

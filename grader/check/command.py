@@ -2,26 +2,16 @@
 
 from __future__ import annotations
 
-import json
 import sys
 from pathlib import Path
 
-from ..atomic import write_text
+from ..atomic import write_json
 from ..runner import Options, grade_folder, new_document
 from ..scene import SceneError
 from ..submission import SubmissionError
 from ..terminal import print_table
 
 EXIT_PASSED, EXIT_FAILED, EXIT_UNUSABLE = 0, 1, 2
-
-
-def write_json(document: dict, target: str) -> None:
-    text = json.dumps(document, indent=2, sort_keys=False) + "\n"
-    if target == "-":
-        sys.stdout.write(text)
-        sys.stdout.flush()
-    else:
-        write_text(Path(target), text)
 
 
 def exit_status(document: dict) -> int:

@@ -21,6 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..images import to_u8
 from . import publish, is_ungraded, redact_scene, scene_status, student_view, summary_text
 
 MAX_RESULTS_BYTES = 1_000_000  # PrairieLearn rejects larger results
@@ -34,18 +35,14 @@ def data_url(array_u8: np.ndarray) -> str:
     return "data:image/png;base64," + base64.b64encode(png_bytes(array_u8)).decode("ascii")
 
 
-def _u8(image: np.ndarray) -> np.ndarray:
-    return np.round(np.clip(np.nan_to_num(image, nan=0.0), 0.0, 1.0) * 255.0).astype(np.uint8)
-
-
 def scene_images(images) -> list[dict]:
     """[student render, reference, failing pixels in red over the dimmed render] for one SceneImages."""
-    student = _u8(images.image)
+    student = to_u8(images.image)
     marked = (student // 3).copy()
     bad = np.asarray(images.failing, bool) | np.asarray(images.nonfinite, bool)
     marked[bad] = (255, 0, 0)
     return [{"label": "your render", "url": data_url(student)},
-            {"label": "reference", "url": data_url(_u8(images.reference))},
+            {"label": "reference", "url": data_url(to_u8(images.reference))},
             {"label": f"pixels outside tolerance (red): {int(bad.sum())}", "url": data_url(marked)}]
 
 

@@ -51,7 +51,6 @@ def _render_all(worker, assignment):
 
 def build(worker, assignments, handouts: bool) -> int:
     manifest = load_manifest()
-    renders = {}
     for a in assignments:
         value = _render_all(worker, a)
         manifest["renderer"] = value["renderer"]
@@ -69,7 +68,6 @@ def build(worker, assignments, handouts: bool) -> int:
                 "solution_hash": sol, "covered_pixels": int(frame["coverage"].sum()),
             }
             print(f"wrote reference/images/{rel} ({int(frame['coverage'].sum())} covered pixels)")
-        renders[a.name] = value
         # drop entries of scenes that no longer exist
         live = {f"{a.name}/{s.name}" for s in a.scenes}
         for key in [k for k in manifest["images"] if k.startswith(a.name + "/") and k not in live]:

@@ -12,6 +12,5 @@ def render_assignment(state, progress, assignment: str) -> dict:
         progress(f"rendering reference {assignment}/{scene.name}")
         image, coverage, frame = render_with_solution(state.renderer, scene)
         scenes[scene.name] = {"image": image, "coverage": coverage,
-                              "nonfinite": int((~np.isfinite(frame.color).all(axis=2) & coverage).sum()),
-                              "color": frame.color}
+                              "nonfinite": int((~np.isfinite(frame.color).all(axis=2) & coverage).sum())}
     return {"renderer": state.renderer.renderer, "scenes": scenes}

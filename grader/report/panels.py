@@ -13,6 +13,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..images import to_u8
+
 # inferno(k / 8), k = 0..8, sampled from matplotlib 3.x and rounded to 8 bits
 HEAT_STOPS = np.array([[0, 0, 4], [33, 12, 74], [87, 16, 110], [138, 34, 106], [188, 55, 84],
                        [228, 90, 49], [249, 142, 9], [249, 203, 53], [252, 255, 164]], np.float64)
@@ -20,11 +22,6 @@ HEAT_TICKS = (0, 1, 3, 7, 15, 31, 63, 127, 255)  # difference in 1/255 at each s
 BACKGROUND = (112, 112, 112)  # outside both objects: neutral grey, not a colour of the scale
 FAILING = (255, 0, 255)  # magenta: the tolerance gate rejected the pixel
 NONFINITE = (0, 230, 64)  # green: NaN or Inf in the student's float output (no heat-map colour is green)
-
-
-def to_u8(image: np.ndarray) -> np.ndarray:
-    """A float image in [0, 1] (already quantised by the grader) as uint8 RGB."""
-    return np.round(np.clip(np.nan_to_num(np.asarray(image, np.float64), nan=0.0), 0.0, 1.0) * 255.0).astype(np.uint8)
 
 
 def difference_units(image: np.ndarray, reference: np.ndarray) -> np.ndarray:

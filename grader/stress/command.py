@@ -2,11 +2,10 @@
 
 from __future__ import annotations
 
-import json
 import sys
 from pathlib import Path
 
-from ..atomic import write_text
+from ..atomic import write_json
 from ..paths import ASSIGNMENTS_DIR
 from ..runner import explain_failure
 from ..sandbox import Worker
@@ -76,10 +75,5 @@ def run(args) -> int:
     doc = stress_folder(Path(args.path), args.assignment, args.timeout or DEFAULT_TIMEOUT_S)
     print_findings(doc, out)
     if args.json:
-        text = json.dumps(doc, indent=2) + "\n"
-        if args.json == "-":
-            sys.stdout.write(text)
-            sys.stdout.flush()
-        else:
-            write_text(Path(args.json), text)
+        write_json(doc, args.json)
     return exit_status(doc)

@@ -122,12 +122,10 @@ def perturbed(scene: Scene) -> list[tuple[str, Scene]]:
         m, shininess=m.shininess * (1 + PERTURBATION) if m.shininess else PERTURBATION)))]
     li = scene.lights[0]
     pos = np.asarray(li.position[:3], dtype=np.float64)
-    if li.is_directional:
-        size = np.linalg.norm(pos)
-    else:
-        size = np.linalg.norm(pos - np.asarray(scene.camera.target))
+    offset = pos if li.is_directional else pos - np.asarray(scene.camera.target)
+    size = np.linalg.norm(offset)
     # move it sideways: a direction change of 1e-5 radians, or 1e-5 of its distance
-    side = np.cross(pos if li.is_directional else pos - np.asarray(scene.camera.target), (0.3, 1.0, 0.2))
+    side = np.cross(offset, (0.3, 1.0, 0.2))
     if not np.linalg.norm(side):
         side = np.array([1.0, 0.0, 0.0])
     moved = pos + _unit(side) * size * PERTURBATION

@@ -36,9 +36,23 @@ def _check_image(name: str, a: np.ndarray) -> np.ndarray:
 
 
 def quantize(color: np.ndarray) -> np.ndarray:
-    """What a screen shows: clamp to [0, 1], round to 8 bits. NaN becomes 0 (counted elsewhere)."""
-    c = np.nan_to_num(np.asarray(color, dtype=np.float32), nan=0.0, posinf=1.0, neginf=0.0)
-    return np.round(np.clip(c, 0.0, 1.0) * 255.0) / np.float32(255.0)
+    """What a screen shows: clamp to [0, 1], round to 8 bits. NaN becomes 0 (counted elsewhere).
+
+    fmax/fmin clamp and send NaN to 0 (+inf to 1, -inf to 0) in one pass each; in place
+    after the first, 2.4x faster than nan_to_num, clip and round (0.14 against 0.35 ms at 256^2).
+    """
+    q = np.fmax(np.asarray(color, dtype=np.float32), np.float32(0.0))
+    np.fmin(q, np.float32(1.0), out=q)
+    q *= np.float32(255.0)
+    np.rint(q, out=q)
+    q /= np.float32(255.0)
+    return q
+
+
+def nonfinite_pixels(color: np.ndarray) -> np.ndarray:
+    """(h, w) bool: where any channel of a render is NaN or infinite (quantize hides them)."""
+    finite = np.isfinite(color)
+    return ~(finite[..., 0] & finite[..., 1] & finite[..., 2])  # 6x faster than .all(axis=2)
 
 
 def object_region(coverage_a: np.ndarray, coverage_b: np.ndarray, margin: int = REGION_MARGIN) -> np.ndarray:
@@ -84,63 +98,180 @@ def _bbox(mask: np.ndarray, pad: int):
 
 
 def ssim_map(image: np.ndarray, reference: np.ndarray, *, data_range: float) -> np.ndarray:
-    """Per-pixel SSIM averaged over channels (Wang et al. 2004), shape (h, w).
+    """Per-pixel SSIM averaged over channels (Wang et al. 2004), shape (h, w), float64.
 
     Gaussian window sigma 1.5 truncated at 3.5 sigma, population covariance, K1 = 0.01,
-    K2 = 0.03, reflect padding: numerically scikit-image's
-    ``structural_similarity(gaussian_weights=True, sigma=1.5, use_sample_covariance=False,
-    channel_axis=-1, full=True)`` map, computed for all channels at once in float32.
+    K2 = 0.03, reflect padding: scikit-image's ``structural_similarity(gaussian_weights=True,
+    sigma=1.5, use_sample_covariance=False, channel_axis=-1, full=True)`` map for float64
+    input, to rounding (about 1e-15), computed for all channels at once.
+
+    Float64 on purpose: SSIM subtracts squared means from mean squares, and in float32 that
+    cancellation moves the map by up to 1.8e-4 (scikit-image's own result for float32
+    input, measured on the mistake corpus; docs/performance.md). The banded-GEMM window
+    makes float64 cost less than scipy's float32 filter did.
 
     References
     ----------
     Z. Wang, A. C. Bovik, H. R. Sheikh, E. P. Simoncelli, "Image quality assessment: from
     error visibility to structural similarity", IEEE Trans. Image Process. 13(4), 2004.
     """
-    x = _check_image("image", image).astype(np.float32, copy=False)
-    y = _check_image("reference", reference).astype(np.float32, copy=False)
-    if x.shape != y.shape:
-        raise ValueError(f"image shapes differ: {x.shape} vs {y.shape}")
+    _check_image("image", image), _check_image("reference", reference)
+    if image.shape != reference.shape:
+        raise ValueError(f"image shapes differ: {image.shape} vs {reference.shape}")
     if not data_range or data_range <= 0:
         raise ValueError("data_range must be given and positive")
-
-    # one filter call over the five moment images stacked: all channels at once, float32
-    mx, my, xx, yy, xy = _blur(np.stack([x, y, x * x, y * y, x * y]))
-    return _ssim_from_moments(mx, my, xx - mx * mx, yy - my * my, xy - mx * my, data_range)
-
-
-def _blur(a: np.ndarray) -> np.ndarray:
-    """scikit-image's SSIM window over the two image axes of a (..., h, w, c) stack."""
-    from scipy import ndimage  # here, not at import: the CLI's parent never compares (1.1 s of start-up)
-
-    sigma = (0,) * (a.ndim - 3) + (SSIM_SIGMA, SSIM_SIGMA, 0)
-    return ndimage.gaussian_filter(a, sigma=sigma, truncate=SSIM_TRUNCATE, mode="reflect")
+    m = _moments(image, reference, "x xx xy y yy")
+    mx, xx, xy, my, yy = (m[:, k:k + 3] for k in range(0, 15, 3))
+    c1, c2 = _ssim_constants(data_range)
+    my2 = my * my
+    q = _ssim_halves(mx, xx, xy, my, my2 + c1, (yy - my2) + c2, c1, c2)
+    return (q[:, 0] + q[:, 1] + q[:, 2]) * (4.0 / 3.0)
 
 
-def _ssim_from_moments(mx, my, vx, vy, cxy, data_range: float) -> np.ndarray:
-    c1, c2 = (SSIM_K1 * data_range) ** 2, (SSIM_K2 * data_range) ** 2
-    s = ((2 * mx * my + c1) * (2 * cxy + c2)) / ((mx * mx + my * my + c1) * (vx + vy + c2))
-    return (s[..., 0] + s[..., 1] + s[..., 2]) / np.float32(3.0)
+# --- the SSIM window -----------------------------------------------------------------------------
+#
+# Filtered quantities are float64 planes laid out (h, k, w): plane k is [:, k, :], one
+# channel of one moment. Both passes are then matrix products over the whole stack, and
+# the element-wise formula runs over rows of w contiguous values (over interleaved
+# (h, w, k) arrays numpy ran it three values at a time, 15x slower).
+
+def _gaussian_taps() -> np.ndarray:
+    """scipy.ndimage's taps for sigma 1.5, truncate 3.5: 11 of them, normalised in float64."""
+    x = np.arange(-_SSIM_PAD, _SSIM_PAD + 1, dtype=np.float64)
+    phi = np.exp(-0.5 / (SSIM_SIGMA * SSIM_SIGMA) * x * x)
+    return phi / phi.sum()
+
+
+_BLOCK = 8  # outputs per GEMM: the fastest of 8, 16, 32 along both axes of 200^2 crops (docs/performance.md)
+_BAND = np.zeros((_BLOCK, _BLOCK + 2 * _SSIM_PAD))  # _BLOCK outputs from _BLOCK + 10 inputs
+for _i in range(_BLOCK):
+    _BAND[_i, _i:_i + 2 * _SSIM_PAD + 1] = _gaussian_taps()
+_BAND_T = np.ascontiguousarray(_BAND.T)
+
+
+def _padded(shape: tuple, axis: int) -> tuple[np.ndarray, np.ndarray]:
+    """A buffer with room for ``shape`` at [pad, pad + n) along ``axis`` and whole blocks, and that part."""
+    n = shape[axis]
+    size = -(-n // _BLOCK) * _BLOCK + 2 * _SSIM_PAD
+    buffer = np.empty(shape[:axis] + (size,) + shape[axis + 1:])
+    return buffer, buffer[(slice(None),) * axis + (slice(_SSIM_PAD, _SSIM_PAD + n),)]
+
+
+def _reflect_edges(buffer: np.ndarray, n: int, axis: int) -> None:
+    """Fill the pads around [pad, pad + n) along ``axis`` as ndimage's mode="reflect" reads
+    them (d c b a | a b c d | d c b a, repeating when n < pad), and zero the rest."""
+    def at(s):
+        return (slice(None),) * axis + (s,)
+
+    i = np.concatenate([np.arange(-_SSIM_PAD, 0), np.arange(n, n + _SSIM_PAD)]) % (2 * n)
+    src = np.where(i < n, i, 2 * n - 1 - i) + _SSIM_PAD
+    buffer[at(slice(0, _SSIM_PAD))] = buffer[at(src[:_SSIM_PAD])]
+    buffer[at(slice(n + _SSIM_PAD, n + 2 * _SSIM_PAD))] = buffer[at(src[_SSIM_PAD:])]
+    buffer[at(slice(n + 2 * _SSIM_PAD, None))] = 0.0
+
+
+def _moments(x: np.ndarray, y: np.ndarray | None, terms: str) -> np.ndarray:
+    """scikit-image's SSIM window (Gaussian, sigma 1.5, 11 taps, reflect) over products of two
+    (h, w, 3) images, as (h, 3 * len(terms), w) float64 planes.
+
+    ``terms`` names the products in order: "x y xx yy xy" gives the windowed means of x, y,
+    x*x, y*y and x*y, three channel planes each. The products are formed in float64 (exact
+    for float32 input) straight into the first pass's padded buffer. Each pass is a banded
+    matrix product: every block of ``_BLOCK`` outputs is one small GEMM of the band with the
+    ``_BLOCK + 10`` inputs it reads. BLAS runs them about twice as fast as ndimage's
+    line-by-line correlation, and the result equals ``ndimage.gaussian_filter`` in float64
+    to rounding (about 3e-16).
+    """
+    h, w, _ = x.shape
+    names = terms.split()
+    k = 3 * len(names)
+    # the products, planar, at the centre of a buffer padded along w
+    first, inner = _padded((h, k, w), 2)
+    source = {"x": x.transpose(0, 2, 1), "y": None if y is None else y.transpose(0, 2, 1)}
+    for i, name in enumerate(names):
+        out = inner[:, 3 * i:3 * i + 3]
+        if len(name) == 1:
+            out[...] = source[name]
+            source[name] = out  # float64 from here on
+        else:
+            np.multiply(source[name[0]], source[name[1]], out=out, dtype=np.float64)
+    _reflect_edges(first, w, 2)
+    # along w: one GEMM per block of columns, written into the centre of a buffer padded along h
+    width = first.shape[2] - 2 * _SSIM_PAD
+    second, across = _padded((h, k, width), 0)
+    a, b = first.reshape(h * k, -1), across.reshape(h * k, width)
+    for j in range(0, width, _BLOCK):
+        np.matmul(a[:, j:j + _BAND.shape[1]], _BAND_T, out=b[:, j:j + _BLOCK])
+    _reflect_edges(second, h, 0)
+    # along h: one GEMM per block of rows, all in one batched call over a strided view
+    flat = second.reshape(second.shape[0], k * width)
+    step = flat.strides[0]
+    windows = np.lib.stride_tricks.as_strided(flat, ((second.shape[0] - 2 * _SSIM_PAD) // _BLOCK,
+                                                     _BAND.shape[1], k * width),
+                                              (_BLOCK * step, step, flat.strides[1]), writeable=False)
+    out = np.matmul(_BAND, windows)
+    return out.reshape(-1, k, width)[:h, :, :w]
+
+
+def _ssim_halves(mx, xx, xy, my, my2_c1, vy_c2, c1: float, c2: float) -> np.ndarray:
+    """A quarter of the SSIM map per channel, (h, 3, w), from the image's windowed mean, mean
+    square and product mean with the reference, and the reference's mean, mu^2 + C1 and
+    sigma^2 + C2 (the reference's alone, so a worker keeps them).
+
+    SSIM = (2 mx my + C1)(2 cov + C2) / ((mx^2 + my^2 + C1)(var x + var y + C2)); halving
+    both numerator factors is exact in binary, so four times this is scikit-image's value
+    to rounding while two passes are saved. In place: each full pass over the planes costs
+    about 0.08 ms at 200^2.
+    """
+    num = mx * my
+    cov = np.subtract(xy, num)
+    cov += c2 / 2  # cov(x, y) + C2 / 2
+    num += c1 / 2  # mx my + C1 / 2
+    num *= cov
+    den = mx * mx
+    var = np.subtract(xx, den, out=cov)
+    var += vy_c2  # var x + var y + C2
+    den += my2_c1  # mx^2 + my^2 + C1
+    den *= var
+    num /= den
+    return num
+
+
+def _ssim_constants(data_range: float) -> tuple[float, float]:
+    return (SSIM_K1 * data_range) ** 2, (SSIM_K2 * data_range) ** 2
 
 
 @dataclass(frozen=True)
 class ReferenceStats:
-    """A reference image's windowed mean and mean square, computed once over the full frame.
+    """What a worker keeps of a reference image: its SSIM moments and its gate bounds.
 
-    A grading worker compares many renders with the same reference: keeping two of the
-    five filtered moments saves 2 of 5 filter passes per comparison. At
-    every pixel of a compared region the window lies inside the padded bounding box (or
-    reflects at the image border exactly as the full-frame filter does), so the cropped
-    full-frame values equal the ones filtered on the crop.
+    A grading worker compares many renders with the same reference. The windowed mean,
+    squared mean and variance over the full frame save 2 of 5 filtered planes and 3 of
+    18 passes of the formula per comparison; at every pixel of a compared region the window
+    lies inside the padded crop (or reflects at the image border exactly as the
+    full-frame filter does), so they equal the values filtered on the crop, to rounding.
+    With ``thresholds``, the gate's bounds (:func:`gate_bounds`) are kept too: a region
+    pixel lies at least ``shift_radius`` inside its crop, so its neighbourhood is the same
+    in the frame and in the crop.
     """
 
-    mean: np.ndarray  # (h, w, 3) float32
-    mean_square: np.ndarray
+    mean: np.ndarray  # (h, 3, w) float64 planes
+    mean_squared_c1: np.ndarray  # mean^2 + C1 (data range 1)
+    variance_c2: np.ndarray  # windowed variance + C2
+    gate: tuple | None = None  # (shift_radius, tolerance in codes, codes, low, high) or None
 
 
-def reference_stats(reference: np.ndarray) -> ReferenceStats:
-    y = _check_image("reference", reference).astype(np.float32, copy=False)
-    my, yy = _blur(np.stack([y, y * y]))
-    return ReferenceStats(my, yy)
+def reference_stats(reference: np.ndarray, thresholds: Thresholds | None = None) -> ReferenceStats:
+    m = _moments(_check_image("reference", reference), None, "x xx")
+    mean = m[:, 0:3]
+    squared = mean * mean
+    c1, c2 = _ssim_constants(1.0)
+    gate = None
+    if thresholds is not None:
+        t = int(thresholds.tolerance)
+        codes = _codes(reference)
+        gate = (thresholds.shift_radius, t, codes, *gate_bounds(codes, thresholds.shift_radius, t))
+    return ReferenceStats(mean, squared + c1, (m[:, 3:6] - squared) + c2, gate)
 
 
 def structural_similarity(image: np.ndarray, reference: np.ndarray, region: np.ndarray | None = None, *,
@@ -166,17 +297,70 @@ def failing_pixels(image: np.ndarray, reference: np.ndarray, *, shift_radius: in
     (2r+1)^2 neighbourhood, widened by ``tolerance`` (same units as the images). Checked
     in both directions, so a thin feature missing from either image is caught and the
     result is symmetric in its arguments.
+
+    The bounds carry a slack of 1e-6 so that a difference of exactly ``tolerance`` passes
+    whatever float rounding did to it (in float32, k/255 - 3/255 lands below (k-3)/255 for
+    16 of the 253 values of k); on 8-bit images this is :func:`failing_codes`' verdict.
     """
     a = _check_image("image", image)
     b = _check_image("reference", reference)
+    slack = tolerance + 1e-6
 
     def outside(x, y):
-        lo = _box_filter(y, shift_radius, np.minimum) - tolerance
-        hi = _box_filter(y, shift_radius, np.maximum) + tolerance
+        lo = _box_filter(y, shift_radius, np.minimum) - slack
+        hi = _box_filter(y, shift_radius, np.maximum) + slack
         out = (x < lo) | (x > hi)
         return out[..., 0] | out[..., 1] | out[..., 2]  # 4x faster than .any(axis=2) on bools
 
     return outside(a, b) | outside(b, a)
+
+
+def gate_bounds(codes: np.ndarray, shift_radius: int, tolerance: int) -> tuple[np.ndarray, np.ndarray]:
+    """The range another image's pixel must stay in, per channel, to pass against ``codes``:
+    the neighbourhood's min less ``tolerance`` and max plus ``tolerance``, saturated to
+    0..255 (a bound that saturates cannot be crossed). uint8, (h, w, 3) each."""
+    t = min(int(tolerance), 255)
+    low = _box_filter(codes, shift_radius, np.minimum)
+    np.maximum(low, t, out=low)
+    low -= t
+    high = _box_filter(codes, shift_radius, np.maximum)
+    np.minimum(high, 255 - t, out=high)
+    high += t
+    return low, high
+
+
+def _outside(codes: np.ndarray, low: np.ndarray, high: np.ndarray) -> np.ndarray:
+    out = (codes < low) | (codes > high)
+    return out[..., 0] | out[..., 1] | out[..., 2]  # 4x faster than .any(axis=2) on bools
+
+
+def failing_codes(image: np.ndarray, reference: np.ndarray, *, shift_radius: int, tolerance: int,
+                  reference_bounds: tuple | None = None) -> np.ndarray:
+    """:func:`failing_pixels` on 8-bit codes (uint8, shape (h, w, 3)), tolerance in codes.
+
+    Exact integer arithmetic, a quarter of the memory traffic of float32: what
+    :func:`compare` runs on its quantised images. ``reference_bounds`` are
+    :func:`gate_bounds` of the reference with the same radius and tolerance, if known.
+    """
+    for name, a in (("image", image), ("reference", reference)):
+        if a.dtype != np.uint8 or a.ndim != 3 or a.shape[2] != 3:
+            raise ValueError(f"{name} must be uint8 codes of shape (h, w, 3), got {a.dtype} {a.shape}")
+    if reference_bounds is None:
+        reference_bounds = gate_bounds(reference, shift_radius, tolerance)
+    return (_outside(image, *reference_bounds)
+            | _outside(reference, *gate_bounds(image, shift_radius, tolerance)))
+
+
+def _codes(image: np.ndarray) -> np.ndarray:
+    """The 8-bit codes of an image in [0, 1]: exact for quantised input (k/255 in float32 or 64).
+
+    fmax/fmin clamp (NaN becomes 0, as in :func:`quantize`), + 0.5 and truncation round.
+    """
+    t = image * 255.0
+    t += 0.5
+    np.fmax(t, 0.0, out=t)
+    np.fmin(t, 255.0, out=t)
+    return t.astype(np.uint8)
 
 
 @dataclass(frozen=True)
@@ -195,9 +379,11 @@ def compare(image: np.ndarray, coverage: np.ndarray, reference: np.ndarray, refe
             thresholds: Thresholds, stats=None) -> Comparison:
     """Score one render against its reference and decide pass/fail by the scene's rule.
 
-    ``stats`` (:func:`reference_stats` of the same reference, or a callable returning
-    them on demand) skips refiltering the reference; the result is the same to float32
-    rounding.
+    Both images must already be quantised to 8 bits (:func:`quantize`, or read from an
+    8-bit PNG): the gate runs on their 8-bit codes. ``stats`` (:func:`reference_stats` of
+    the same reference, or a callable returning them on demand, called only when the
+    crops differ) skips refiltering the reference and, made with the scene's thresholds,
+    rebuilding its gate bounds; the result is the same to rounding.
     """
     region = object_region(coverage, reference_coverage)
     n = int(np.count_nonzero(region))
@@ -206,39 +392,30 @@ def compare(image: np.ndarray, coverage: np.ndarray, reference: np.ndarray, refe
         empty = np.zeros_like(region)
         return Comparison(1.0, 0.0, 0, 0, True, "", empty, region)
     rows, cols = _bbox(region, max(_SSIM_PAD, thresholds.shift_radius))
-    a, b, r = image[rows, cols], reference[rows, cols], region[rows, cols]
-    if np.array_equal(a, b):
+    a = _check_image("image", image)[rows, cols]
+    b = _check_image("reference", reference)[rows, cols]
+    r = region[rows, cols]
+    differs = a != b  # both quantised: a code differs exactly where the value does
+    differs = differs[..., 0] | differs[..., 1] | differs[..., 2]
+    if not differs.any():
         # identical crops: every window is identical, so SSIM is exactly 1 and no pixel
-        # fails (what the filters would compute, bit for bit); a re-graded solution or a
-        # student whose render matches exactly skips the filters
+        # fails; a re-graded solution or a student whose render matches exactly skips the filters
         empty = np.zeros_like(region)
         return Comparison(1.0, 0.0, 0, n, True, "", empty, region)
+    if callable(stats):  # computed only when the crops differ
+        stats = stats()
+    radius, t = thresholds.shift_radius, int(thresholds.tolerance)
+    ca, cb, bounds = _codes(a), None, None
+    if stats is not None and stats.gate is not None and stats.gate[:2] == (radius, t):
+        cb, low, high = (v[rows, cols] for v in stats.gate[2:])
+        bounds = (low, high)
+    if cb is None:
+        cb = _codes(b)
     fail = np.zeros_like(region)
-    fail[rows, cols] = failing_pixels(a, b, shift_radius=thresholds.shift_radius,
-                                      tolerance=thresholds.tolerance / 255.0) & r
+    fail[rows, cols] = failing_codes(ca, cb, shift_radius=radius, tolerance=t, reference_bounds=bounds) & r
     count = int(np.count_nonzero(fail))
     fraction = count / n
-    # SSIM is exactly 1.0 wherever the whole window holds identical pixels (equal moments make
-    # numerator and denominator equal bit for bit), so only the part of the crop within a
-    # window radius of a differing pixel is filtered, with a second radius of real context
-    # around it so that no value there depends on where the sub-crop ends.
-    s = np.ones(r.shape, np.float32)
-    sr, sc = _bbox((a != b).any(axis=2), 2 * _SSIM_PAD)
-    if stats is None:
-        s[sr, sc] = ssim_map(a[sr, sc], b[sr, sc], data_range=1.0)
-    else:
-        if callable(stats):  # computed only when the crops differ
-            stats = stats()
-        x, y = a[sr, sc].astype(np.float32, copy=False), b[sr, sc].astype(np.float32, copy=False)
-        mx, xx, xy = _blur(np.stack([x, x * x, x * y]))
-        whole = (slice(rows.start + sr.start, rows.start + sr.stop), slice(cols.start + sc.start, cols.start + sc.stop))
-        my, yy = stats.mean[whole], stats.mean_square[whole]
-        s[sr, sc] = _ssim_from_moments(mx, my, xx - mx * mx, yy - my * my, xy - mx * my, 1.0)
-    inner = _bbox((a != b).any(axis=2), _SSIM_PAD)  # values beyond it came from a reflected sub-crop edge
-    keep = np.ones(r.shape, bool)
-    keep[inner] = False
-    s[keep] = 1.0
-    score = float(np.clip(s[r].mean(), -1.0, 1.0))
+    score = _region_ssim(a, b, r, differs, (rows.start, cols.start), stats)
     reasons = []
     if fraction > thresholds.max_failing_fraction:
         reasons.append(f"{100 * fraction:.1f} % of the object's pixels differ from the reference "
@@ -246,3 +423,36 @@ def compare(image: np.ndarray, coverage: np.ndarray, reference: np.ndarray, refe
     if score < thresholds.min_ssim:
         reasons.append(f"SSIM {score:.3f} is below {thresholds.min_ssim:.3f}")
     return Comparison(score, fraction, count, n, not reasons, "; ".join(reasons), fail, region)
+
+
+def _region_ssim(a, b, r, differs, origin, stats) -> float:
+    """Mean SSIM over the crop's region ``r``, filtering only near the pixels that differ.
+
+    SSIM is 1 wherever the whole window holds identical pixels (equal moments make
+    numerator and denominator equal), so only the pixels within a window radius of a
+    differing one are computed; their windows read a second radius of real context, so
+    no value depends on where the filtered sub-crop ends. ``origin`` is the crop's corner
+    in the full frame, where ``stats`` were filtered.
+    """
+    sr, sc = _bbox(differs, 2 * _SSIM_PAD)  # what is filtered
+    ir, ic = _bbox(differs, _SSIM_PAD)  # what is kept: window radius of a difference
+    x, y = a[sr, sc], b[sr, sc]
+    kept_r = slice(ir.start - sr.start, ir.stop - sr.start)
+    kept_c = slice(ic.start - sc.start, ic.stop - sc.start)
+    c1, c2 = _ssim_constants(1.0)
+    if stats is None:
+        m = _moments(x, y, "x xx xy y yy")[kept_r, :, kept_c]
+        mx, xx, xy, my, yy = (m[:, k:k + 3] for k in range(0, 15, 3))
+        my2 = my * my
+        my2_c1, vy_c2 = my2 + c1, (yy - my2) + c2
+    else:
+        m = _moments(x, y, "x xx xy")[kept_r, :, kept_c]
+        mx, xx, xy = (m[:, k:k + 3] for k in range(0, 9, 3))
+        fr, fc = slice(origin[0] + ir.start, origin[0] + ir.stop), slice(origin[1] + ic.start, origin[1] + ic.stop)
+        my, my2_c1, vy_c2 = stats.mean[fr, :, fc], stats.mean_squared_c1[fr, :, fc], stats.variance_c2[fr, :, fc]
+    q = _ssim_halves(mx, xx, xy, my, my2_c1, vy_c2, c1, c2)
+    inside = r[ir, ic]
+    total = int(np.count_nonzero(r))
+    kept = int(np.count_nonzero(inside))
+    kept_sum = np.sum(q, where=inside[:, None, :]) * (4.0 / 3.0)  # three channels, each 4 q
+    return float(np.clip((kept_sum + (total - kept)) / total, -1.0, 1.0))

@@ -50,8 +50,9 @@ def gate_fraction(image, coverage, other, other_coverage, thresholds) -> float:
     if n == 0:
         return 0.0
     rows, cols = cmp._bbox(region, thresholds.shift_radius)
-    fail = cmp.failing_pixels(image[rows, cols], other[rows, cols], shift_radius=thresholds.shift_radius,
-                              tolerance=thresholds.tolerance / 255.0) & region[rows, cols]
+    fail = cmp.failing_codes(cmp._codes(image[rows, cols]), cmp._codes(other[rows, cols]),
+                             shift_radius=thresholds.shift_radius,
+                             tolerance=int(thresholds.tolerance)) & region[rows, cols]
     return int(fail.sum()) / n
 
 
@@ -69,38 +70,34 @@ def choose(fractions: dict, reference_fraction: float, limit: float) -> tuple[st
 
 @dataclass
 class _Prepared:
-    """An 8-bit render with its gate bounds precomputed: the neighbourhood min - tolerance and
-    max + tolerance (clipped to 0..255) and its coverage dilated like compare.object_region's."""
+    """An 8-bit render with its gate bounds (compare.gate_bounds) and its coverage dilated like
+    compare.object_region's: what every comparison with it needs, computed once."""
 
-    image: np.ndarray  # uint8 (h, w, 3)
-    lo: np.ndarray
-    hi: np.ndarray
+    codes: np.ndarray  # uint8 (h, w, 3)
+    low: np.ndarray
+    high: np.ndarray
     region: np.ndarray  # bool (h, w)
 
 
+def prepare_codes(codes: np.ndarray, coverage: np.ndarray, thresholds) -> _Prepared:
+    low, high = cmp.gate_bounds(codes, thresholds.shift_radius, int(thresholds.tolerance))
+    return _Prepared(codes, low, high, cmp.object_region(coverage, coverage))
+
+
 def prepare(image: np.ndarray, coverage: np.ndarray, thresholds) -> _Prepared:
-    u8 = np.round(np.clip(image, 0.0, 1.0) * 255.0).astype(np.uint8)
-    r, tol = thresholds.shift_radius, int(round(thresholds.tolerance))
-    lo = cmp._box_filter(u8, r, np.minimum).astype(np.int16) - tol  # the gate's own exact min/max filter
-    hi = cmp._box_filter(u8, r, np.maximum).astype(np.int16) + tol
-    region = cmp.object_region(coverage, coverage)
-    return _Prepared(u8, np.clip(lo, 0, 255).astype(np.uint8), np.clip(hi, 0, 255).astype(np.uint8), region)
+    """:func:`prepare_codes` of a quantised float image."""
+    return prepare_codes(cmp._codes(image), coverage, thresholds)
 
 
 def prepared_fraction(a: _Prepared, b: _Prepared) -> float:
-    """gate_fraction() of two prepared renders, in exact 8-bit integers (the float gate can round a pixel
-    exactly at the tolerance either way: the two differ by < 0.1 % of pixels; tests check)."""
+    """gate_fraction() of two prepared renders: compare()'s own integer gate, bounds precomputed."""
     region = a.region | b.region
     n = int(np.count_nonzero(region))
     if n == 0:
         return 0.0
     rows, cols = cmp._bbox(region, 0)
-    x, y = a.image[rows, cols], b.image[rows, cols]
-    f = x < b.lo[rows, cols]
-    f |= x > b.hi[rows, cols]
-    f |= y < a.lo[rows, cols]
-    f |= y > a.hi[rows, cols]
-    fail = f[..., 0] | f[..., 1] | f[..., 2]  # 3.5x faster than .any(axis=2) here
+    fail = (cmp._outside(a.codes[rows, cols], b.low[rows, cols], b.high[rows, cols])
+            | cmp._outside(b.codes[rows, cols], a.low[rows, cols], a.high[rows, cols]))
     return int(np.count_nonzero(fail & region[rows, cols])) / n
 
 
@@ -125,10 +122,12 @@ class MistakeStore:
         return self._manifest
 
     def candidates(self, scene) -> list:
-        """The usable mistake renders of a scene, loaded and prepared once (stale entries left out)."""
+        """The usable mistake renders of a scene, loaded and prepared once, on the scene's first
+        failure in this worker (stale entries left out): about 16 PNGs and 20 ms per scene, so
+        a worker never spends the 1.4 s that all 457 cost on a class of correct shaders."""
         key = (scene.assignment, scene.name)
         if key not in self._scenes:
-            from .images import read_reference_png
+            from .images import read_reference_codes
 
             found = []
             cases = self.manifest.get("assignments", {}).get(scene.assignment, {})
@@ -137,12 +136,12 @@ class MistakeStore:
                 if not where or where.get("scene_hash") != scene.render_hash:
                     continue
                 try:
-                    image, coverage = read_reference_png(self.root / where["file"])
+                    codes, coverage = read_reference_codes(self.root / where["file"])
                 except (OSError, ValueError, KeyError):
                     continue
-                if image.shape[:2] != (scene.resolution[1], scene.resolution[0]):
+                if codes.shape[:2] != (scene.resolution[1], scene.resolution[0]):
                     continue
-                found.append((case, entry.get("hint", ""), prepare(image, coverage, scene.thresholds)))
+                found.append((case, entry.get("hint", ""), prepare_codes(codes, coverage, scene.thresholds)))
             self._scenes[key] = found
         return self._scenes[key]
 

@@ -201,7 +201,7 @@ def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Source
                                     scene.background, plan=plan)
             timings["render"] += frame.timings["draw"] + frame.timings["readback"]
             t1 = time.perf_counter()
-            nonfinite_mask = ~np.isfinite(frame.color).all(axis=2) & frame.coverage
+            nonfinite_mask = cmp.nonfinite_pixels(frame.color) & frame.coverage
             image = cmp.quantize(frame.color)
             # the reference's filtered moments are computed once per worker, not per submission
             result = cmp.compare(image, frame.coverage, ref_image, ref_coverage, scene.thresholds,

@@ -37,12 +37,18 @@ def write_png(path: Path, array_u8: np.ndarray) -> None:
     write_bytes(Path(path), png_bytes(array_u8))
 
 
-def read_reference_png(path: Path) -> tuple[np.ndarray, np.ndarray]:
-    """(image float32 (h, w, 3) in [0, 1], coverage bool (h, w)) from an RGBA reference PNG."""
+def read_reference_codes(path: Path) -> tuple[np.ndarray, np.ndarray]:
+    """(8-bit codes uint8 (h, w, 3), coverage bool (h, w)) from an RGBA reference PNG."""
     from PIL import Image
 
     with Image.open(path) as im:
         if im.mode != "RGBA":
             raise ValueError(f"{path}: reference images are RGBA PNGs (found mode {im.mode})")
         a = np.asarray(im)
-    return a[..., :3].astype(np.float32) / np.float32(255.0), a[..., 3] >= 128
+    return a[..., :3], a[..., 3] >= 128
+
+
+def read_reference_png(path: Path) -> tuple[np.ndarray, np.ndarray]:
+    """(image float32 (h, w, 3) in [0, 1], coverage bool (h, w)) from an RGBA reference PNG."""
+    codes, coverage = read_reference_codes(path)
+    return codes.astype(np.float32) / np.float32(255.0), coverage

@@ -115,5 +115,4 @@ def warm(state, progress, assignments, assignments_dir=ASSIGNMENTS_DIR, images_d
                 store.get(scene)
             except LookupError:
                 pass  # graded as "no reference" per scene, as in a check
-            mistake_store(state).candidates(scene)  # the diagnosis's renders, off the students' clock
     return renderer

@@ -99,5 +99,5 @@ class ReferenceStore:
         if key not in self._stats:
             from .compare import reference_stats
 
-            self._stats[key] = reference_stats(self.get(scene)[0])
+            self._stats[key] = reference_stats(self.get(scene)[0], scene.thresholds)
         return self._stats[key]

@@ -174,7 +174,7 @@ def simulate(state, progress, assignment: str, sources: dict, perturbations=None
                         ref, ref_cov = references[scene.name]
                     else:
                         ref, ref_cov = store.get(scene)
-                    nonfinite = int((~np.isfinite(frame.color).all(axis=2) & frame.coverage).sum())
+                    nonfinite = int((cmp.nonfinite_pixels(frame.color) & frame.coverage).sum())
                     r = cmp.compare(cmp.quantize(frame.color), frame.coverage, ref, ref_cov, scene.thresholds)
                     results.append({
                         "variant": variant, "expect": expect, "perturbation": p.name, "scene": scene.name,

@@ -74,8 +74,28 @@ def _limit_resources(memory_limit_mb: int) -> None:
         pass
 
 
+def _tune_allocator() -> None:
+    """Keep freed arrays in the heap (glibc) instead of unmapping each one.
+
+    glibc serves every allocation of more than 128 KB to 32 MB with a fresh mmap and
+    unmaps it on free, so each comparison's multi-megabyte float64 buffers are faulted
+    in anew, page by page: that doubled the SSIM window's time (4.3-5.5 ms against 2.3 ms
+    for a 200x211 crop, docs/performance.md). Freed memory is reused instead; the
+    worker's footprint is its peak, which the address-space limit already bounds.
+    """
+    try:
+        import ctypes
+
+        libc = ctypes.CDLL(None)
+        libc.mallopt(-3, 256 << 20)  # M_MMAP_THRESHOLD: only huge blocks get their own mapping
+        libc.mallopt(-1, 512 << 20)  # M_TRIM_THRESHOLD: do not hand the heap's top back
+    except (OSError, AttributeError):  # not glibc (macOS has no mallopt): nothing to tune
+        pass
+
+
 def _worker_main(conn, memory_limit_mb: int, quiet: bool) -> None:
     _limit_resources(memory_limit_mb)
+    _tune_allocator()
     if quiet:  # drivers print to fd 2 (Mesa warnings); keep the student's terminal clean
         devnull = os.open(os.devnull, os.O_WRONLY)
         os.dup2(devnull, 1)
@@ -133,6 +153,9 @@ class Worker:
         self.pid = None
 
     def start(self) -> None:
+        # workers are the parallelism: one BLAS thread each (the SSIM window's GEMMs are small,
+        # and two workers' spinning BLAS threads would share two cores); read by the child's numpy
+        os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
         ctx = multiprocessing.get_context("spawn")
         parent, child = ctx.Pipe(duplex=True)
         self._process = ctx.Process(target=_worker_main, args=(child, self.memory_limit_mb, self.quiet),

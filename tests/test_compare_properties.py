@@ -88,11 +88,12 @@ def test_gate_is_symmetric(pair, radius, tolerance):
 def test_ssim_map_is_symmetric_and_bounded(pair):
     (a, _), (b, _) = pair
     s = cmp.ssim_map(a, b, data_range=1.0)
-    assert np.array_equal(s, cmp.ssim_map(b, a, data_range=1.0))
+    # to rounding, not bit for bit: BLAS may sum a plane differently by where it sits in a tile
+    np.testing.assert_allclose(s, cmp.ssim_map(b, a, data_range=1.0), atol=1e-12, rtol=0)
     assert np.isfinite(s).all()
-    # the map is computed from float32 moments (E[x^2] - E[x]^2 cancels): hypothesis found a
-    # constant 0.8 image at 1.0000101, so the map is bounded to 1e-4; scores are clipped exactly
-    assert (s >= -1.0 - 1e-4).all() and (s <= 1.0 + 1e-4).all()
+    # float64 moments: E[x^2] - E[x]^2 still cancels, but to ~1e-16 (float32 moments put a
+    # constant 0.8 image at 1.0000101, which hypothesis found); scores are clipped exactly
+    assert (s >= -1.0 - 1e-12).all() and (s <= 1.0 + 1e-12).all()
 
 
 @given(st.tuples(st.integers(11, 32), st.integers(11, 32)).flatmap(lambda s: st.tuples(
@@ -104,8 +105,42 @@ def test_ssim_map_equals_scikit_image(pair):
     a, b = (x.astype(np.float64) / 255.0 for x in pair)
     _, ref = structural_similarity(a, b, gaussian_weights=True, sigma=1.5, use_sample_covariance=False,
                                    channel_axis=-1, data_range=1.0, full=True)
-    ours = cmp.ssim_map(a.astype(np.float32), b.astype(np.float32), data_range=1.0)
-    np.testing.assert_allclose(ours, ref.mean(axis=2), atol=2e-4)
+    ours = cmp.ssim_map(a, b, data_range=1.0)
+    np.testing.assert_allclose(ours, ref.mean(axis=2), atol=1e-12, rtol=0)
+    # float32 input (what renders are) is computed in float64 too, against scikit-image's float64 map
+    ours32 = cmp.ssim_map(a.astype(np.float32), b.astype(np.float32), data_range=1.0)
+    _, ref32 = structural_similarity(a.astype(np.float32).astype(np.float64), b.astype(np.float32).astype(np.float64),
+                                     gaussian_weights=True, sigma=1.5, use_sample_covariance=False,
+                                     channel_axis=-1, data_range=1.0, full=True)
+    np.testing.assert_allclose(ours32, ref32.mean(axis=2), atol=1e-12, rtol=0)
+
+
+@examples
+@given(pairs(), st.integers(0, 3), st.floats(0, 20))
+def test_integer_gate_equals_float_gate_on_8bit_images(pair, radius, tolerance):
+    """compare() gates on 8-bit codes; diagnosis and the oracle call the float gate: one verdict."""
+    (a, _), (b, _) = pair
+    codes = [np.rint(x * 255).astype(np.uint8) for x in (a, b)]
+    assert np.array_equal(cmp.failing_codes(*codes, shift_radius=radius, tolerance=int(tolerance)),
+                          cmp.failing_pixels(a, b, shift_radius=radius, tolerance=tolerance / 255.0))
+
+
+@pytest.mark.parametrize("t", [0, 1, 3, 20])
+def test_a_difference_of_exactly_the_tolerance_passes_both_ways(t):
+    """Every code k against k + t passes and k + t + 1 fails, in both directions and both gates
+    (in float32, k/255 - 3/255 lies below (k-3)/255 for 16 values of k: the float gate once
+    failed some of them one way only)."""
+    k = np.arange(0, 256 - t - 1, dtype=np.uint8)
+    lo, at, over = (np.stack([v] * 3, axis=-1)[None] for v in (k, k + t, k + t + 1))
+    f = [x.astype(np.float32) / np.float32(255) for x in (lo, at, over)]
+    for x, y in ((lo, at), (at, lo)):
+        assert not cmp.failing_codes(x, y, shift_radius=0, tolerance=t).any()
+    for x, y in ((f[0], f[1]), (f[1], f[0])):
+        assert not cmp.failing_pixels(x, y, shift_radius=0, tolerance=t / 255.0).any()
+    for x, y in ((lo, over), (over, lo)):
+        assert cmp.failing_codes(x, y, shift_radius=0, tolerance=t).all()
+    for x, y in ((f[0], f[2]), (f[2], f[0])):
+        assert cmp.failing_pixels(x, y, shift_radius=0, tolerance=t / 255.0).all()
 
 
 @examples

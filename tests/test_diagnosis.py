@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from conftest import ROOT, solution
+from grader import compare as cmp
 from grader.diagnosis import MISTAKES_DIR, MistakeStore, choose, gate_fraction, prepare, prepared_fraction
 from grader.images import read_reference_png
 from grader.scene import load_assignment
@@ -125,15 +126,19 @@ def test_reference_build_notes_a_stale_store(tmp_path, capsys):
 
 
 def test_fast_gate_equals_the_scoring_gate():
-    """The diagnosis's uint8 gate gives compare()'s failing fraction, up to float rounding at exact ties."""
+    """The diagnosis's prepared gate gives compare()'s failing fraction exactly."""
     a = load_assignment("multi_light")
     manifest = json.loads((MISTAKES_DIR / "manifest.json").read_text())["assignments"]["multi_light"]
     for scene in a.scenes[:3]:
         ref, ref_cov = read_reference_png(ROOT / "reference/images/multi_light" / f"{scene.name}.png")
         files = [e["scenes"][scene.name]["file"] for e in manifest.values() if scene.name in e["scenes"]][:4]
         renders = [(ref, ref_cov)] + [read_reference_png(MISTAKES_DIR / f) for f in files]
+        checked = 0
         for i, (x, cx) in enumerate(renders):
             for y, cy in renders[i + 1:]:
                 slow = gate_fraction(x, cx, y, cy, scene.thresholds)
                 fast = prepared_fraction(prepare(x, cx, scene.thresholds), prepare(y, cy, scene.thresholds))
-                assert abs(fast - slow) < 1e-3, (scene.name, fast, slow)
+                scored = cmp.compare(x, cx, y, cy, scene.thresholds).failing_fraction
+                assert fast == slow == scored, (scene.name, fast, slow, scored)
+                checked += fast > 0
+        assert checked  # mistakes do fail against each other and the reference

@@ -1,7 +1,8 @@
-"""Our vectorised float32 SSIM and the fast gate against their references.
+"""Our vectorised float64 SSIM and the fast gate against their references.
 
 scikit-image's ``structural_similarity`` (Wang et al. 2004 settings: Gaussian window,
-sigma 1.5, population covariance) is the definition we claim to compute; ndimage's
+sigma 1.5, population covariance) on float64 input is the definition we claim to compute
+(on float32 input it computes in float32, and its map moves by up to 1.8e-4); ndimage's
 min/max and dilation filters define the gate and the region. Inputs are real stored
 reference renders and perturbations of them (shifts, a material change, noise).
 """
@@ -43,12 +44,26 @@ def test_there_are_real_renders_to_check():
     assert len(CASES) >= 9
 
 
+def _sk(img, ref, **kw):
+    return sk_ssim(img.astype(np.float64), ref.astype(np.float64), **SK, **kw)
+
+
 @pytest.mark.parametrize("name,img,ref,cov,img_cov", CASES[:6], ids=[c[0] for c in CASES[:6]])
 def test_map_equals_skimage_full_map(name, img, ref, cov, img_cov):
-    _, sk_map = sk_ssim(img, ref, full=True, **SK)
+    _, sk_map = _sk(img, ref, full=True)
     ours = cmp.ssim_map(img, ref, data_range=1.0)
-    assert ours.dtype == np.float32
-    np.testing.assert_allclose(ours, sk_map.mean(axis=2), atol=1e-6, rtol=0)
+    assert ours.dtype == np.float64
+    np.testing.assert_allclose(ours, sk_map.mean(axis=2), atol=1e-12, rtol=0)
+
+
+def test_float32_moments_would_miss_the_float64_map():
+    """Why float64: scikit-image's own float32 computation is 1e-5 or more off (not vacuous)."""
+    worst = 0.0
+    for _, img, ref, _, _ in CASES[:6]:
+        _, m32 = sk_ssim(img, ref, full=True, **SK)
+        _, m64 = _sk(img, ref, full=True)
+        worst = max(worst, float(np.abs(m32 - m64).max()))
+    assert worst > 1e-5
 
 
 @pytest.mark.parametrize("name,img,ref,cov,img_cov", CASES, ids=[c[0] for c in CASES])
@@ -56,15 +71,15 @@ def test_region_score_equals_skimage_on_the_same_region(name, img, ref, cov, img
     region = cmp.object_region(img_cov, cov)
     rows, cols = cmp._bbox(region, PAD)
     # scikit-image on the object's crop, its map averaged over the region's pixels
-    _, sk_map = sk_ssim(img[rows, cols], ref[rows, cols], full=True, **SK)
+    _, sk_map = _sk(img[rows, cols], ref[rows, cols], full=True)
     expected = sk_map.mean(axis=2)[region[rows, cols]].mean()
     got = cmp.structural_similarity(img, ref, region)
-    assert abs(got - expected) <= 1e-6
+    assert abs(got - expected) <= 1e-12  # the issue asks for 1e-6; float64 gives rounding
     th = Thresholds(3, 1, 0.01, 0.9)
     plain = cmp.compare(img, img_cov, ref, cov, th)
     cached = cmp.compare(img, img_cov, ref, cov, th, stats=cmp.reference_stats(ref))
-    assert abs(plain.ssim - expected) <= 1e-6
-    assert abs(cached.ssim - expected) <= 1e-6
+    assert abs(plain.ssim - expected) <= 1e-12
+    assert abs(cached.ssim - expected) <= 1e-12
     assert cached.failing_count == plain.failing_count and cached.passed == plain.passed
 
 
@@ -72,7 +87,7 @@ def test_mean_over_uncropped_region_equals_skimage_mssim():
     _, img, ref, _, _ = CASES[1]
     region = np.zeros(ref.shape[:2], bool)
     region[PAD:-PAD, PAD:-PAD] = True
-    assert abs(cmp.structural_similarity(img, ref, region) - sk_ssim(img, ref, **SK)) <= 1e-6
+    assert abs(cmp.structural_similarity(img, ref, region) - _sk(img, ref)) <= 1e-12
 
 
 def test_ssim_can_fail():
@@ -81,23 +96,28 @@ def test_ssim_can_fail():
     assert cmp.structural_similarity(img, ref, cmp.object_region(cov, cov)) < 0.999
 
 
-def _gate_reference(a, b, r, tol):
+def _gate_reference(a, b, r, tol_codes):
+    """The gate's definition on 8-bit codes, with ndimage's filters: a channel fails when it lies
+    more than ``tol_codes`` outside the other image's neighbourhood range."""
     size = (2 * r + 1, 2 * r + 1, 1)
+    a, b = (np.rint(x * 255).astype(np.int16) for x in (a, b))
 
     def outside(x, y):
-        lo = ndimage.minimum_filter(y, size=size, mode="nearest") - tol
-        hi = ndimage.maximum_filter(y, size=size, mode="nearest") + tol
+        lo = ndimage.minimum_filter(y, size=size, mode="nearest") - tol_codes
+        hi = ndimage.maximum_filter(y, size=size, mode="nearest") + tol_codes
         return ((x < lo) | (x > hi)).any(axis=2)
 
     return outside(a, b) | outside(b, a)
 
 
 @pytest.mark.parametrize("radius", [0, 1, 2])
-def test_fast_gate_equals_ndimage_filters(radius):
+def test_fast_gates_equal_ndimage_filters(radius):
     for _, img, ref, cov, img_cov in CASES[:6]:
-        fast = cmp.failing_pixels(img, ref, shift_radius=radius, tolerance=3 / 255)
-        np.testing.assert_array_equal(fast, _gate_reference(img, ref, radius, 3 / 255))
-    assert fast.any()
+        expected = _gate_reference(img, ref, radius, 3)
+        np.testing.assert_array_equal(cmp.failing_pixels(img, ref, shift_radius=radius, tolerance=3 / 255), expected)
+        codes = [np.rint(x * 255).astype(np.uint8) for x in (img, ref)]
+        np.testing.assert_array_equal(cmp.failing_codes(*codes, shift_radius=radius, tolerance=3), expected)
+    assert expected.any()
 
 
 @pytest.mark.parametrize("margin", [1, 2, 3])
@@ -125,9 +145,10 @@ def test_identical_crops_shortcut_equals_the_filters():
 
 
 @pytest.mark.parametrize("path", PNGS[::4], ids=[f"{p.parent.name}/{p.stem}" for p in PNGS[::4]])
-def test_filtering_only_near_differences_is_bit_exact(path):
-    """compare() filters only the sub-crop near differing pixels (SSIM is exactly 1 elsewhere):
-    the score must equal, bit for bit, the mean of the map filtered over the whole crop."""
+def test_filtering_only_near_differences_equals_the_whole_crop(path):
+    """compare() filters only the sub-crop near differing pixels (SSIM is 1 elsewhere): the
+    score must equal the mean of the map filtered over the whole crop, to rounding (the
+    GEMM's summation order depends on where a block starts, so not bit for bit)."""
     ref, cov = read_reference_png(path)
     th = Thresholds(tolerance=3, shift_radius=1, max_failing_fraction=0.01, min_ssim=0.9)
     rows_idx = np.nonzero(cov.any(axis=1))[0]
@@ -141,5 +162,6 @@ def test_filtering_only_near_differences_is_bit_exact(path):
         rows, cols = cmp._bbox(region, PAD)
         full = cmp.ssim_map(img[rows, cols], ref[rows, cols], data_range=1.0)
         expected = float(np.clip(full[region[rows, cols]].mean(), -1.0, 1.0))
+        assert expected < 0.9999  # each perturbation really changes the score
         for stats in (None, cmp.reference_stats(ref)):
-            assert cmp.compare(img, cov, ref, cov, th, stats=stats).ssim == expected
+            assert abs(cmp.compare(img, cov, ref, cov, th, stats=stats).ssim - expected) <= 1e-13

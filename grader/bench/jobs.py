@@ -66,7 +66,7 @@ def _reference(state, scene, factor: int = 1):
     if key not in state.cache:
         prog = _solution_program(state, scene.assignment)
         image, coverage = _render_downsampled(state.renderer, prog, scene, factor)
-        state.cache[key] = (image, coverage, cmp.reference_stats(image))
+        state.cache[key] = (image, coverage, cmp.reference_stats(image, scene.thresholds))
     return state.cache[key]
 
 
@@ -188,7 +188,7 @@ def sweep_case(state, progress, assignment: str, vertex: str, fragment: str, con
                     image = cmp.quantize(frame.color)
                     ssim, fraction, passed = compare_config(config, image, frame.coverage, ref, ref_cov,
                                                             sc.thresholds, stats)
-                    nonfinite = int(np.count_nonzero(~np.isfinite(frame.color).all(axis=2) & frame.coverage))
+                    nonfinite = int(np.count_nonzero(cmp.nonfinite_pixels(frame.color) & frame.coverage))
                     compares.append(time.perf_counter() - t0)
                 rows[scene.name] = {"ssim": ssim, "failing_fraction": fraction, "passed": passed and not nonfinite,
                                     "draw": _median(draws), "readback": _median(reads), "compare": _median(compares),

@@ -1,7 +1,6 @@
 """Worker-side job: render every scene of an assignment with its reference solution."""
 
-import numpy as np
-
+from ..compare import nonfinite_pixels
 from ..jobs import assignment_for, render_with_solution
 
 
@@ -12,5 +11,5 @@ def render_assignment(state, progress, assignment: str) -> dict:
         progress(f"rendering reference {assignment}/{scene.name}")
         image, coverage, frame = render_with_solution(state.renderer, scene)
         scenes[scene.name] = {"image": image, "coverage": coverage,
-                              "nonfinite": int((~np.isfinite(frame.color).all(axis=2) & coverage).sum())}
+                              "nonfinite": int((nonfinite_pixels(frame.color) & coverage).sum())}
     return {"renderer": state.renderer.renderer, "scenes": scenes}

@@ -93,9 +93,30 @@ def _tune_allocator() -> None:
         pass
 
 
-def _worker_main(conn, memory_limit_mb: int, quiet: bool) -> None:
+def render_threads_for(jobs: int) -> int | None:
+    """llvmpipe's rasteriser threads for one of ``jobs`` workers sharing this machine's cores.
+
+    None (Mesa's default: one per core) for a single worker. With several, each gets its
+    share, and a share of one core means no extra thread (LP_NUM_THREADS=0, rasterise in
+    the calling thread): at 256x256 the hand-off costs more than the parallelism gives.
+    Measured on 2 cores, 48 students: --jobs 2 took 7.9 s with Mesa's default and 6.8 s
+    with 0; --jobs 1 took 12.9 s either way (docs/performance.md).
+    """
+    if jobs <= 1:
+        return None
+    try:
+        cores = len(os.sched_getaffinity(0))
+    except (AttributeError, OSError):
+        cores = os.cpu_count() or 1
+    share = cores // jobs
+    return 0 if share <= 1 else share
+
+
+def _worker_main(conn, memory_limit_mb: int, quiet: bool, render_threads: int | None = None) -> None:
     _limit_resources(memory_limit_mb)
     _tune_allocator()
+    if render_threads is not None:  # read by Mesa when the context opens; a user's own setting wins
+        os.environ.setdefault("LP_NUM_THREADS", str(render_threads))
     if quiet:  # drivers print to fd 2 (Mesa warnings); keep the student's terminal clean
         devnull = os.open(os.devnull, os.O_WRONLY)
         os.dup2(devnull, 1)
@@ -143,8 +164,9 @@ class Worker:
     """One isolated worker process; ``call`` runs a job in it with a wall-clock timeout."""
 
     def __init__(self, memory_limit_mb: int = DEFAULT_MEMORY_LIMIT_MB, recycle_after: int = DEFAULT_RECYCLE_AFTER,
-                 quiet: bool | None = None):
+                 quiet: bool | None = None, render_threads: int | None = None):
         self.memory_limit_mb = memory_limit_mb
+        self.render_threads = render_threads  # see render_threads_for
         self.recycle_after = recycle_after
         self.quiet = (not os.environ.get("GRADER_DEBUG")) if quiet is None else quiet
         self._process = None
@@ -158,7 +180,7 @@ class Worker:
         os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
         ctx = multiprocessing.get_context("spawn")
         parent, child = ctx.Pipe(duplex=True)
-        self._process = ctx.Process(target=_worker_main, args=(child, self.memory_limit_mb, self.quiet),
+        self._process = ctx.Process(target=_worker_main, args=(child, self.memory_limit_mb, self.quiet, self.render_threads),
                                     name="grader-worker", daemon=True)
         self._process.start()
         child.close()

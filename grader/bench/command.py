@@ -80,7 +80,7 @@ class Profile:
 PROFILES = {
     "smoke": Profile("smoke", ("blinn_phong",), (1, 1), 1, 1, 2, 2, (1_000, 4_000), (64, 128), (1, 2), (2,), 1),
     "quick": Profile("quick", ASSIGNMENTS, (2, 1), 3, 1, 4, None, (1_000, 10_000, 100_000, 1_000_000),
-                     (64, 128, 256, 512, 1024), (1, 2, 4, 8, 16), (4, 16), 2),
+                     (64, 128, 256, 512, 1024), (1, 2, 4, 8, 16), (4, 8, 16, 32), 2),
     "full": Profile("full", ASSIGNMENTS, (None, None), 3, 1, 4, None,
                     (1_000, 4_000, 16_000, 64_000, 256_000, 1_000_000), (64, 128, 256, 512, 1024),
                     (1, 2, 4, 8, 16, 32), (2, 4, 8, 16), 3),
@@ -319,26 +319,39 @@ def _children_cpu() -> float:
 
 
 def run_jobs_curve(profile: Profile, corpus: Path, work: Path, log) -> list:
-    """Wall time of `grader grade` on N submissions with --jobs 1 and 2 (document cache off)."""
+    """Wall time of `grader grade` on N submissions with --jobs 1 and 2 (document cache off), and
+    of two independent ``--jobs 1`` runs side by side on half of the largest N each: what two
+    processes that share nothing get out of this machine's two cores (the ceiling for --jobs 2)."""
     rows = []
     env = dict(os.environ, GRADER_NO_CACHE="1")
+
+    def grade(subs: Path, out: Path, jobs: int) -> subprocess.Popen:
+        return subprocess.Popen([sys.executable, "-m", "grader", "grade", str(subs), "--out", str(out),
+                                 "--jobs", str(jobs), "--force"], stdout=subprocess.DEVNULL,
+                                stderr=subprocess.PIPE, text=True, env=env)
+
+    def timed(runs: list, curve: str, x: int, jobs: int) -> None:
+        load, cpu0, t0 = os.getloadavg()[0], _children_cpu(), time.perf_counter()
+        procs = [grade(subs, out, jobs) for subs, out in runs]
+        for proc, (_, out) in zip(procs, runs):
+            _, err = proc.communicate(timeout=1800)
+            if proc.returncode not in (0, 1) or not (out / "grades.csv").is_file():
+                raise BenchError(f"grader grade failed (exit {proc.returncode}): {err.strip()[-300:]}")
+        rows.append({"curve": curve, "x": x, "jobs": jobs, "seconds": time.perf_counter() - t0,
+                     "cpu_s": _children_cpu() - cpu0, "load": load})
+        for _, out in runs:
+            shutil.rmtree(out, ignore_errors=True)
+
     for n in profile.submissions:
         subs = _write_students(work / f"subs{n}", n, corpus, profile.assignments)
         for jobs in (1, 2):
             log(f"grader grade: {n} submissions, --jobs {jobs}")
-            out = work / f"grades{n}_{jobs}"
-            load = os.getloadavg()[0]
-            cpu0 = _children_cpu()
-            t0 = time.perf_counter()
-            proc = subprocess.run([sys.executable, "-m", "grader", "grade", str(subs), "--out", str(out),
-                                   "--jobs", str(jobs), "--force"], capture_output=True, text=True, env=env,
-                                  timeout=1800)
-            seconds = time.perf_counter() - t0
-            if proc.returncode not in (0, 1) or not (out / "grades.csv").is_file():
-                raise BenchError(f"grader grade failed (exit {proc.returncode}): {proc.stderr.strip()[-300:]}")
-            rows.append({"curve": "submissions", "x": n, "jobs": jobs, "seconds": seconds,
-                         "cpu_s": _children_cpu() - cpu0, "load": load})
-            shutil.rmtree(out, ignore_errors=True)
+            timed([(subs, work / f"grades{n}_{jobs}")], "submissions", n, jobs)
+    half = max(profile.submissions) // 2
+    if half:
+        log(f"two independent `grader grade --jobs 1` side by side, {half} submissions each")
+        pair = [_write_students(work / f"side{k}", half, corpus, profile.assignments) for k in (0, 1)]
+        timed([(pair[0], work / "side_out0"), (pair[1], work / "side_out1")], "side_by_side", 2 * half, 1)
     return rows
 
 

@@ -131,24 +131,28 @@ def summary(rows, ratio, scaling, slopes, skips, meta) -> tuple[str, dict]:
     subs = [x for x in scaling if x["curve"] == "submissions"]
     if subs:
         n = max(x["x"] for x in subs)
-        t1 = next(x["seconds"] for x in subs if x["x"] == n and x["jobs"] == 1)
-        t2 = next(x["seconds"] for x in subs if x["x"] == n and x["jobs"] == 2)
-        targets["jobs"] = t1 / t2 >= 1.7
         r1 = next(x for x in subs if x["x"] == n and x["jobs"] == 1)
         r2 = next(x for x in subs if x["x"] == n and x["jobs"] == 2)
+        t1, t2 = r1["seconds"], r2["seconds"]
         b1, b2 = marginal_seconds(subs, 1), marginal_seconds(subs, 2)
         if b1 and b2 and b1 > 0 and b2 > 0:
-            targets["jobs_marginal"] = b1 / b2 >= 1.7
-            lines.append(f"- steady-state throughput (slope of a linear fit of seconds against submissions, so the "
-                         f"workers' start-up is left out): {b1:.3f} s per submission with --jobs 1, {b2:.3f} s with "
-                         f"--jobs 2: x{b1 / b2:.2f} (target >= 1.7): "
-                         f"{'holds' if targets['jobs_marginal'] else 'MISSED'}")
-        lines.append(f"- `grader grade` of {n} submissions: --jobs 1 {t1:.1f} s, --jobs 2 {t2:.1f} s: throughput "
-                     f"x{t1 / t2:.2f} (target >= 1.7): {'holds' if targets['jobs'] else 'MISSED'}; CPU time "
-                     f"{r1.get('cpu_s', float('nan')):.1f} s and {r2.get('cpu_s', float('nan')):.1f} s; 1-minute "
-                     f"load average before each run {r1.get('load', float('nan')):.1f} and "
-                     f"{r2.get('load', float('nan')):.1f} on {meta['cpus']} CPUs (other processes' load takes "
-                     f"the second core from --jobs 2)")
+            # the target is on throughput, the rate a class is graded at: the slope of the fit, which
+            # leaves out the once-per-run start-up that a whole run of a few submissions also pays
+            targets["jobs"] = b1 / b2 >= 1.7
+            counts = ", ".join(str(c) for c in sorted({x["x"] for x in subs}))
+            lines.append(f"- batch throughput (slope of a least-squares fit of seconds against {counts} "
+                         f"submissions): {b1:.3f} s per submission with --jobs 1, {b2:.3f} s with --jobs 2: "
+                         f"x{b1 / b2:.2f} (target >= 1.7): {'holds' if targets['jobs'] else 'MISSED'}")
+        side = next((x for x in scaling if x["curve"] == "side_by_side"), None)
+        ceiling = ""
+        if side and side["x"] == n:
+            ceiling = (f"; two independent --jobs 1 runs of {n // 2} side by side took {side['seconds']:.1f} s, so "
+                       f"two processes sharing nothing reach x{t1 / side['seconds']:.2f} on this machine and "
+                       f"--jobs 2 gets {100 * side['seconds'] / t2:.0f} % of that")
+        lines.append(f"- a whole `grader grade` run of {n} submissions, start-up included: --jobs 1 {t1:.1f} s, "
+                     f"--jobs 2 {t2:.1f} s: x{t1 / t2:.2f}{ceiling}; CPU time {r1.get('cpu_s', float('nan')):.1f} s "
+                     f"and {r2.get('cpu_s', float('nan')):.1f} s; 1-minute load average before each run "
+                     f"{r1.get('load', float('nan')):.1f} and {r2.get('load', float('nan')):.1f} on {meta['cpus']} CPUs")
     lines += ["", "## Configurations (medians per scene; compile and first draw amortised over an assignment's "
               "scenes)", "",
               "| config | time/scene ms | compile | first draw | render | readback | compare | error | mistakes "

@@ -414,10 +414,10 @@ def _grade_class(root: Path, out: Path, only, columns, options: Options, jobs: i
     lock = threading.Lock()
 
     def drive() -> None:
-        from ..sandbox import DEFAULT_RECYCLE_AFTER, STARTUP_TIMEOUT_S, Worker
+        from ..sandbox import DEFAULT_RECYCLE_AFTER, STARTUP_TIMEOUT_S, Worker, render_threads_for
 
         # recycled here rather than inside Worker.call, so a fresh worker is warmed before a student uses it
-        worker = Worker(recycle_after=1 << 30)
+        worker = Worker(recycle_after=1 << 30, render_threads=render_threads_for(jobs))
         jobs_done = 0
 
         def ready() -> None:

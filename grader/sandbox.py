@@ -81,14 +81,16 @@ def _tune_allocator() -> None:
     unmaps it on free, so each comparison's multi-megabyte float64 buffers are faulted
     in anew, page by page: that doubled the SSIM window's time (4.3-5.5 ms against 2.3 ms
     for a 200x211 crop, docs/performance.md). Freed memory is reused instead; the
-    worker's footprint is its peak, which the address-space limit already bounds.
+    worker's footprint grows by at most the trim threshold. Blocks over 32 MB (frames and
+    crops at 1024^2 and up) still get their own mapping: with 256 MB, the bench's 2048^2
+    truth renders fragmented the heap past the 4 GB address-space limit.
     """
     try:
         import ctypes
 
         libc = ctypes.CDLL(None)
-        libc.mallopt(-3, 256 << 20)  # M_MMAP_THRESHOLD: only huge blocks get their own mapping
-        libc.mallopt(-1, 512 << 20)  # M_TRIM_THRESHOLD: do not hand the heap's top back
+        libc.mallopt(-3, 32 << 20)  # M_MMAP_THRESHOLD (glibc's own dynamic ceiling): larger blocks are mapped
+        libc.mallopt(-1, 64 << 20)  # M_TRIM_THRESHOLD: keep up to 64 MB free at the heap's top
     except (OSError, AttributeError):  # not glibc (macOS has no mallopt): nothing to tune
         pass
 

@@ -61,12 +61,18 @@ def _solution_program(state, assignment: str):
 
 
 def _reference(state, scene, factor: int = 1):
-    """The solution's render of ``scene`` (at ``factor`` x its resolution, box-downsampled), cached."""
+    """The solution's render of ``scene`` (at ``factor`` x its resolution, box-downsampled), cached,
+    with its compare.reference_stats when ``factor`` is 1 (as a grading worker keeps them; the
+    truth renders are compared without: at 1024^2 stats take 84 MB, and a worker holding them for
+    every render ran out of its 4 GB of address space). A new assignment drops the previous one's."""
     key = ("bench_ref", scene.assignment, scene.name, tuple(scene.resolution), scene.msaa, factor)
     if key not in state.cache:
+        for old in [k for k in state.cache if k[0] == "bench_ref" and k[1] != scene.assignment]:
+            del state.cache[old]
         prog = _solution_program(state, scene.assignment)
         image, coverage = _render_downsampled(state.renderer, prog, scene, factor)
-        state.cache[key] = (image, coverage, cmp.reference_stats(image, scene.thresholds))
+        stats = cmp.reference_stats(image, scene.thresholds) if factor == 1 else None
+        state.cache[key] = (image, coverage, stats)
     return state.cache[key]
 
 

@@ -1,4 +1,4 @@
 description: "step(0.95, ...): a tutorial's highlight threshold instead of the assignment's 0.5"
 expect: fail
 family: quantisation
-hint: "looks like the highlight's threshold is not 0.5: the spot is step(0.5, max(n·h, 0)^shininess)"
+hint: "looks like the highlight spot is missing or too small: add Ks * Is * step(0.5, max(n·h, 0)^shininess) to the bands"

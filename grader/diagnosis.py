@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import re
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -170,3 +171,13 @@ def hint_text(match: Match) -> str:
     """The sentence added to the scene's message."""
     return (f"Hint: the render {match.hint} ({100 * match.fraction:.1f} % of its pixels differ from that known "
             f"mistake's render, at least {100 * match.runner_up:.1f} % from the reference and every other one).")
+
+
+_HINT = re.compile(r" Hint: the render (?P<hint>.+) \([\d.]+ % of its pixels differ from that known mistake's render, "
+                   r"at least [\d.]+ % from the reference and every other one\)\.$")
+
+
+def split_hint(message: str) -> tuple[str, str | None]:
+    """(the message without its hint, the hint's own words or None): undoes hint_text's suffix."""
+    m = _HINT.search(message)
+    return (message[:m.start()], m.group("hint")) if m else (message, None)

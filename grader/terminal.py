@@ -55,6 +55,20 @@ def error_lines(assignment: dict) -> list[tuple[str, str]]:
     return out
 
 
+def _repeated_hints(assignment: dict) -> dict:
+    """{hint: [scene, ...]} for the known-mistake hints that several visible failing scenes share."""
+    from .diagnosis import split_hint
+
+    scenes: dict = {}
+    for s in assignment["scenes"]:
+        if s.get("hidden") or not s.get("message") or scene_verdict(s) not in ("fail", "partial"):
+            continue
+        hint = split_hint(s["message"])[1]
+        if hint:
+            scenes.setdefault(hint, []).append(s["name"])
+    return {h: names for h, names in scenes.items() if len(names) > 1}
+
+
 def print_table(document: dict, stream=None, report=None) -> None:
     stream = stream or sys.stdout
     colour = use_colour(stream)
@@ -63,10 +77,13 @@ def print_table(document: dict, stream=None, report=None) -> None:
         code = _COLOURS.get(what)
         return f"\033[{code}m{text}\033[0m" if colour and code else text
 
+    from .diagnosis import split_hint  # the hint's wording lives beside hint_text
+
     rows = [("assignment", "scene", "SSIM", "gate", "points", "verdict")]
     kinds = [None]
     errors, notes = [], []  # errors first: a compile error explains every scene below it
     for a in document["assignments"]:
+        hinted = _repeated_hints(a)
         for s in a["scenes"]:
             verdict = scene_verdict(s)
             if s.get("hidden"):  # name and outcome only
@@ -78,7 +95,10 @@ def print_table(document: dict, stream=None, report=None) -> None:
             rows.append((a["name"], s["name"], ssim, gate, f"{s['points']:g}/{s['max_points']:g}", verdict))
             kinds.append(verdict)
             if verdict in ("fail", "partial") and s.get("ssim") is not None and s.get("message"):
-                notes.append((f"{a['name']}/{s['name']}:", "partial", s["message"]))
+                message, hint = split_hint(s["message"])
+                notes.append((f"{a['name']}/{s['name']}:", "partial", message if hint in hinted else s["message"]))
+        for hint, scenes in hinted.items():  # said once, naming its scenes, not once per scene
+            notes.append((f"{a['name']}:", "partial", f"Hint for {', '.join(scenes)}: the render {hint}."))
         rows.append((a["name"], "(total)", "", "", f"{a['score']:g}/{a['max_score']:g}",
                      "PASSED" if a["passed"] else a.get("status", "failed").upper().replace("_", " ")))
         kinds.append("pass" if a["passed"] else "fail")

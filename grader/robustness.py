@@ -33,9 +33,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .paths import ASSIGNMENTS_DIR, HOME, IMAGES_DIR, SOLUTIONS_DIR
-
-CORPUS_DIR = HOME / "tests" / "corpus"
+from .corpus import CORPUS_DIR
+from .paths import ASSIGNMENTS_DIR, IMAGES_DIR, SOLUTIONS_DIR
 
 
 @dataclass(frozen=True)
@@ -100,22 +99,12 @@ def solution_sources(assignment: str, solutions_dir: Path = SOLUTIONS_DIR) -> di
 
 def corpus_sources(assignment: str, corpus_dir: Path = CORPUS_DIR) -> dict:
     """Case name -> (vertex bytes, fragment bytes, expect) from tests/corpus/<assignment>/<case>/."""
-    import yaml
+    from .corpus import usable_cases
 
-    out = {}
-    folder = Path(corpus_dir) / assignment
-    if not folder.is_dir():
-        return out
-    for case in sorted(p for p in folder.iterdir() if p.is_dir()):
-        meta_path = case / "case.yaml"
-        vert, frag = case / "shader.vert", case / "shader.frag"
-        if not (meta_path.is_file() and vert.is_file() and frag.is_file()):
-            continue
-        meta = yaml.safe_load(meta_path.read_text(encoding="utf-8")) or {}
-        expect = meta.get("expect")
-        if expect in ("pass", "fail"):
-            out[case.name] = (vert.read_bytes(), frag.read_bytes(), expect)
-    return out
+    def skipped(message: str) -> None:
+        print(f"robustness: skipping {message}", file=sys.stderr)
+
+    return {c.name: (c.vertex, c.fragment, c.expect) for c in usable_cases(assignment, Path(corpus_dir), warn=skipped)}
 
 
 # --------------------------------------------------------------------------- worker side

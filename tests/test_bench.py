@@ -27,7 +27,8 @@ def _corpus(root: Path) -> Path:
     for name, (expect, f) in cases.items():
         d = root / "blinn_phong" / name
         d.mkdir(parents=True)
-        (d / "case.yaml").write_text(f"description: test case\nexpect: {expect}\n")
+        family = "family: model\n" if expect == "fail" else ""  # grader/corpus.py's format
+        (d / "case.yaml").write_text(f"description: test case\nexpect: {expect}\n{family}")
         (d / "shader.vert").write_text(vert)
         (d / "shader.frag").write_text(f)
     broken = root / "blinn_phong" / "broken"

@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 
 from conftest import run_cli
-from grader.calibrate.corpus import Case
+from grader.corpus import Case
 from grader.calibrate.margins import analyse
 from grader.scene import load_assignment
 

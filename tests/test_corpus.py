@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from conftest import ASSIGNMENTS, ROOT
-from grader.calibrate.corpus import FAMILIES, load_corpus
+from grader.corpus import FAMILIES, load_corpus
 
 CORPUS = ROOT / "tests" / "corpus"
 CASES = [(a, c) for a in ASSIGNMENTS for c in load_corpus(a, CORPUS)]

@@ -18,13 +18,13 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
+from ..corpus import CORPUS_DIR
 from ..paths import SOLUTIONS_DIR
 from .report import write_outputs
 
 EXIT_OK, EXIT_UNUSABLE = 0, 2
 ASSIGNMENTS = ("blinn_phong", "phong", "cel", "multi_light")
 DEFAULT = "default_256_msaa0_ours_region"
-CORPUS_DIR = Path(__file__).resolve().parents[2] / "tests" / "corpus"
 
 
 class BenchError(Exception):
@@ -99,29 +99,18 @@ class Case:
 
 
 def load_cases(corpus: Path, assignment: str) -> list[Case]:
-    """The corpus cases of one assignment (case.yaml with expect: pass | fail); [] when absent.
+    """The corpus cases of one assignment that can be read (grader/corpus.py); [] when absent.
 
     A case that cannot be read is skipped with a message naming its file: the corpus is
     another engineer's work in progress, the bench uses whatever exists.
     """
-    import yaml
+    from ..corpus import usable_cases
 
-    folder = Path(corpus) / assignment
-    cases = []
-    if not folder.is_dir():
-        return cases
-    for d in sorted(p for p in folder.iterdir() if p.is_dir()):
-        meta = d / "case.yaml"
-        try:
-            doc = yaml.safe_load(meta.read_text(encoding="utf-8"))
-            expect = doc.get("expect") if isinstance(doc, dict) else None
-            if expect not in ("pass", "fail"):
-                raise ValueError("expect must be pass or fail")
-            cases.append(Case(assignment, d.name, expect == "pass", (d / "shader.vert").read_text(encoding="utf-8"),
-                              (d / "shader.frag").read_text(encoding="utf-8")))
-        except (OSError, ValueError, yaml.YAMLError) as exc:
-            print(f"grader bench: skipping {meta}: {str(exc).splitlines()[0]}", file=sys.stderr)
-    return cases
+    def skipped(message: str) -> None:
+        print(f"grader bench: skipping {message}", file=sys.stderr)
+
+    return [Case(assignment, c.name, c.correct, c.vertex.decode("utf-8", "replace"), c.fragment.decode("utf-8", "replace"))
+            for c in usable_cases(assignment, Path(corpus), warn=skipped)]
 
 
 def pick(cases: list[Case], counts: tuple) -> list[Case]:

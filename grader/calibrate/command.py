@@ -14,7 +14,7 @@ from ..images import write_png
 from ..paths import REFERENCE_DIR
 from ..sandbox import Worker
 from ..scene import SceneError, assignment_names, load_assignment
-from .corpus import CORPUS_DIR, CorpusError, load_corpus
+from ..corpus import CORPUS_DIR, CorpusError, load_corpus
 from .margins import analyse
 
 MISTAKES_DIR = REFERENCE_DIR / "mistakes"

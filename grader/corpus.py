@@ -1,5 +1,9 @@
 """The mistake corpus on disk: tests/corpus/<assignment>/<case>/{shader.vert, shader.frag, case.yaml}.
 
+One reader for everything that grades it: ``grader calibrate`` (strict: a bad case is an
+error naming its file and line), and ``grader bench`` and ``python -m grader.robustness``
+(lenient: they use whatever cases can be read and say which they skipped).
+
 ``case.yaml`` holds ``description`` (one line), ``expect`` (pass | fail) and, for a mistake,
 ``family`` (model | space | normalisation | light_kind | material | quantisation |
 accumulation) and optionally ``hint``: the sentence the diagnosis may add to a failing
@@ -11,8 +15,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from ..paths import HOME
-from ..scene import SceneError, _Checker, load_yaml, text
+from .paths import HOME
+from .scene import SceneError, _Checker, load_yaml, text
 
 CORPUS_DIR = HOME / "tests" / "corpus"
 FAMILIES = ("model", "space", "normalisation", "light_kind", "material", "quantisation", "accumulation")
@@ -85,4 +89,20 @@ def load_corpus(assignment: str, root: Path = CORPUS_DIR) -> list[Case]:
     cases = [load_case(d, assignment) for d in sorted(folder.iterdir()) if d.is_dir()]
     if not cases:
         raise CorpusError(f"{folder}: no cases")
+    return cases
+
+
+def usable_cases(assignment: str, root: Path = CORPUS_DIR, warn=None) -> list[Case]:
+    """The readable cases of one assignment, sorted by name ([] when it has no corpus);
+    ``warn(message)`` hears of each case left out and why."""
+    folder = Path(root) / assignment
+    if not folder.is_dir():
+        return []
+    cases = []
+    for d in sorted(p for p in folder.iterdir() if p.is_dir()):
+        try:
+            cases.append(load_case(d, assignment))
+        except CorpusError as exc:
+            if warn is not None:
+                warn(str(exc).splitlines()[0])
     return cases

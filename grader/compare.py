@@ -220,8 +220,8 @@ def _ssim_halves(mx, xx, xy, my, my2_c1, vy_c2, c1: float, c2: float) -> np.ndar
 
     SSIM = (2 mx my + C1)(2 cov + C2) / ((mx^2 + my^2 + C1)(var x + var y + C2)); halving
     both numerator factors is exact in binary, so four times this is scikit-image's value
-    to rounding while two passes are saved. In place: each full pass over the planes costs
-    about 0.08 ms at 200^2.
+    to rounding while two passes are saved. Mostly in place: each full pass over the planes
+    costs about 0.08 ms at 200^2.
     """
     num = mx * my
     cov = np.subtract(xy, num)
@@ -246,8 +246,8 @@ class ReferenceStats:
     """What a worker keeps of a reference image: its SSIM moments and its gate bounds.
 
     A grading worker compares many renders with the same reference. The windowed mean,
-    squared mean and variance over the full frame save 2 of 5 filtered planes and 3 of
-    18 passes of the formula per comparison; at every pixel of a compared region the window
+    mean^2 + C1 and variance + C2 over the full frame save 2 of 5 filtered planes and four
+    passes of the formula per comparison; at every pixel of a compared region the window
     lies inside the padded crop (or reflects at the image border exactly as the
     full-frame filter does), so they equal the values filtered on the crop, to rounding.
     With ``thresholds``, the gate's bounds (:func:`gate_bounds`) are kept too: a region
@@ -319,7 +319,7 @@ def gate_bounds(codes: np.ndarray, shift_radius: int, tolerance: int) -> tuple[n
     """The range another image's pixel must stay in, per channel, to pass against ``codes``:
     the neighbourhood's min less ``tolerance`` and max plus ``tolerance``, saturated to
     0..255 (a bound that saturates cannot be crossed). uint8, (h, w, 3) each."""
-    t = min(int(tolerance), 255)
+    t = min(max(int(tolerance), 0), 255)
     low = _box_filter(codes, shift_radius, np.minimum)
     np.maximum(low, t, out=low)
     low -= t

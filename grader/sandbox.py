@@ -101,8 +101,8 @@ def render_threads_for(jobs: int) -> int | None:
     None (Mesa's default: one per core) for a single worker. With several, each gets its
     share, and a share of one core means no extra thread (LP_NUM_THREADS=0, rasterise in
     the calling thread): at 256x256 the hand-off costs more than the parallelism gives.
-    Measured on 2 cores, 48 students: --jobs 2 took 7.9 s with Mesa's default and 6.8 s
-    with 0; --jobs 1 took 12.9 s either way (docs/performance.md).
+    Measured on 2 cores, 48 students: --jobs 2 took 7.7 s (median of 3) with 0 against
+    8.0 s with two threads each; --jobs 1 took 12.9 s either way (docs/performance.md).
     """
     if jobs <= 1:
         return None

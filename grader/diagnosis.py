@@ -125,7 +125,7 @@ class MistakeStore:
     def candidates(self, scene) -> list:
         """The usable mistake renders of a scene, loaded and prepared once, on the scene's first
         failure in this worker (stale entries left out): about 16 PNGs and 20 ms per scene, so
-        a worker never spends the 1.4 s that all 457 cost on a class of correct shaders."""
+        a worker never spends the 1.6 s that all 457 cost on a class of correct shaders."""
         key = (scene.assignment, scene.name)
         if key not in self._scenes:
             from .images import read_reference_codes

@@ -261,6 +261,11 @@ class ReferenceStats:
     gate: tuple | None = None  # (shift_radius, tolerance in codes, codes, low, high) or None
 
 
+# a worker keeps ReferenceStats only up to this size: at 1024^2 they take 84 MB a scene, and
+# above it a comparison filters its own crop in bands instead (compare accepts stats=None)
+STATS_MAX_PIXELS = 1024 * 1024
+
+
 def reference_stats(reference: np.ndarray, thresholds: Thresholds | None = None) -> ReferenceStats:
     m = _moments(_check_image("reference", reference), None, "x xx")
     mean = m[:, 0:3]
@@ -425,6 +430,11 @@ def compare(image: np.ndarray, coverage: np.ndarray, reference: np.ndarray, refe
     return Comparison(score, fraction, count, n, not reasons, "; ".join(reasons), fail, region)
 
 
+# rows filtered at once: a band's float64 planes stay near 32 MB (15 planes of 8 bytes), so a
+# 4096x4096 comparison fits in a worker's 4 GB; at 256x256 one band holds every row
+_BAND_VALUES = 1 << 22
+
+
 def _region_ssim(a, b, r, differs, origin, stats) -> float:
     """Mean SSIM over the crop's region ``r``, filtering only near the pixels that differ.
 
@@ -432,27 +442,36 @@ def _region_ssim(a, b, r, differs, origin, stats) -> float:
     numerator and denominator equal), so only the pixels within a window radius of a
     differing one are computed; their windows read a second radius of real context, so
     no value depends on where the filtered sub-crop ends. ``origin`` is the crop's corner
-    in the full frame, where ``stats`` were filtered.
+    in the full frame, where ``stats`` were filtered. Large crops go in bands of rows, each
+    filtered with a window radius of real rows around it, so the values are the same.
     """
     sr, sc = _bbox(differs, 2 * _SSIM_PAD)  # what is filtered
     ir, ic = _bbox(differs, _SSIM_PAD)  # what is kept: window radius of a difference
-    x, y = a[sr, sc], b[sr, sc]
-    kept_r = slice(ir.start - sr.start, ir.stop - sr.start)
-    kept_c = slice(ic.start - sc.start, ic.stop - sc.start)
+    inside = r[ir, ic]
+    total = int(np.count_nonzero(r))
+    kept = int(np.count_nonzero(inside))
+    band = max(32, _BAND_VALUES // (15 * (sc.stop - sc.start)))
+    kept_sum = sum(_band_sum(a, b, k0, min(k0 + band, ir.stop), sr, sc, ir, ic, inside, origin, stats)
+                   for k0 in range(ir.start, ir.stop, band))
+    kept_sum *= 4.0 / 3.0  # three channels, each four times what _ssim_halves gives
+    return float(np.clip((kept_sum + (total - kept)) / total, -1.0, 1.0))
+
+
+def _band_sum(a, b, k0, k1, sr, sc, ir, ic, inside, origin, stats) -> float:
+    """The sum of _ssim_halves over the region's kept pixels in rows [k0, k1) of the crop."""
+    f0, f1 = max(k0 - _SSIM_PAD, sr.start), min(k1 + _SSIM_PAD, sr.stop)  # the rows it reads
+    x, y = a[f0:f1, sc], b[f0:f1, sc]
+    keep_r, keep_c = slice(k0 - f0, k1 - f0), slice(ic.start - sc.start, ic.stop - sc.start)
     c1, c2 = _ssim_constants(1.0)
     if stats is None:
-        m = _moments(x, y, "x xx xy y yy")[kept_r, :, kept_c]
+        m = _moments(x, y, "x xx xy y yy")[keep_r, :, keep_c]
         mx, xx, xy, my, yy = (m[:, k:k + 3] for k in range(0, 15, 3))
         my2 = my * my
         my2_c1, vy_c2 = my2 + c1, (yy - my2) + c2
     else:
-        m = _moments(x, y, "x xx xy")[kept_r, :, kept_c]
+        m = _moments(x, y, "x xx xy")[keep_r, :, keep_c]
         mx, xx, xy = (m[:, k:k + 3] for k in range(0, 9, 3))
-        fr, fc = slice(origin[0] + ir.start, origin[0] + ir.stop), slice(origin[1] + ic.start, origin[1] + ic.stop)
+        fr, fc = slice(origin[0] + k0, origin[0] + k1), slice(origin[1] + ic.start, origin[1] + ic.stop)
         my, my2_c1, vy_c2 = stats.mean[fr, :, fc], stats.mean_squared_c1[fr, :, fc], stats.variance_c2[fr, :, fc]
     q = _ssim_halves(mx, xx, xy, my, my2_c1, vy_c2, c1, c2)
-    inside = r[ir, ic]
-    total = int(np.count_nonzero(r))
-    kept = int(np.count_nonzero(inside))
-    kept_sum = np.sum(q, where=inside[:, None, :]) * (4.0 / 3.0)  # three channels, each 4 q
-    return float(np.clip((kept_sum + (total - kept)) / total, -1.0, 1.0))
+    return float(np.sum(q, where=inside[k0 - ir.start:k1 - ir.start, None, :]))

@@ -94,10 +94,13 @@ class ReferenceStore:
         return self._cache[key]
 
     def stats(self, scene: Scene):
-        """The reference's filtered SSIM moments, computed once per process (see compare.reference_stats)."""
+        """The reference's filtered SSIM moments and gate bounds, computed once per process
+        (compare.reference_stats); None above compare.STATS_MAX_PIXELS."""
         key = (scene.assignment, scene.name)
         if key not in self._stats:
-            from .compare import reference_stats
+            from .compare import STATS_MAX_PIXELS, reference_stats
 
-            self._stats[key] = reference_stats(self.get(scene)[0], scene.thresholds)
+            image = self.get(scene)[0]
+            small = image.shape[0] * image.shape[1] <= STATS_MAX_PIXELS
+            self._stats[key] = reference_stats(image, scene.thresholds) if small else None
         return self._stats[key]

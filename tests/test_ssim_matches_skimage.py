@@ -165,3 +165,17 @@ def test_filtering_only_near_differences_equals_the_whole_crop(path):
         assert expected < 0.9999  # each perturbation really changes the score
         for stats in (None, cmp.reference_stats(ref)):
             assert abs(cmp.compare(img, cov, ref, cov, th, stats=stats).ssim - expected) <= 1e-13
+
+
+def test_large_crops_filtered_in_bands_give_the_same_score(monkeypatch):
+    """compare() filters a large crop in bands of rows (a 4096x4096 one must fit a worker's memory):
+    with bands forced down to 32 rows the score equals the one-band score to rounding."""
+    _, img, ref, cov, img_cov = CASES[1]
+    th = Thresholds(3, 1, 0.01, 0.9)
+    stats = cmp.reference_stats(ref, th)
+    whole = [cmp.compare(img, img_cov, ref, cov, th, stats=s).ssim for s in (None, stats)]
+    monkeypatch.setattr(cmp, "_BAND_VALUES", 15 * 32)  # 32 rows a band, whatever the width
+    banded = [cmp.compare(img, img_cov, ref, cov, th, stats=s).ssim for s in (None, stats)]
+    assert whole[0] < 0.999
+    for w, b in zip(whole, banded):
+        assert abs(w - b) <= 1e-13

@@ -71,7 +71,8 @@ def _reference(state, scene, factor: int = 1):
             del state.cache[old]
         prog = _solution_program(state, scene.assignment)
         image, coverage = _render_downsampled(state.renderer, prog, scene, factor)
-        stats = cmp.reference_stats(image, scene.thresholds) if factor == 1 else None
+        small = image.shape[0] * image.shape[1] <= cmp.STATS_MAX_PIXELS
+        stats = cmp.reference_stats(image, scene.thresholds) if factor == 1 and small else None
         state.cache[key] = (image, coverage, stats)
     return state.cache[key]
 

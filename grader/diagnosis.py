@@ -3,7 +3,7 @@
 ``grader calibrate --write-mistakes`` stores, for every mistake of the corpus that has a
 hint, its render in each scene it fails (``reference/mistakes/<assignment>/<case>/<scene>.png``,
 RGBA like the references) and a manifest with the hint and the scene's render hash. The
-grader never reads tests/: a worker loads this store once and keeps it.
+grader never reads tests/: a worker loads a scene's part of this store when the scene first fails, and keeps it.
 
 The rule (docs/accuracy.md, "Diagnosis"): with f(x) the tolerance gate's failing fraction
 of the student's render against image x under the scene's own thresholds, and e the

@@ -55,7 +55,7 @@ def mistake_store(state):
 
 
 def diagnosis_for(state):
-    """The known-mistake hint for a failing scene; the store is loaded once per worker."""
+    """The known-mistake hint for a failing scene; one store per worker, read scene by scene as they fail."""
     from .diagnosis import hint_text
 
     store = mistake_store(state)

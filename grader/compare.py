@@ -115,7 +115,7 @@ def ssim_map(image: np.ndarray, reference: np.ndarray, *, data_range: float) -> 
     Z. Wang, A. C. Bovik, H. R. Sheikh, E. P. Simoncelli, "Image quality assessment: from
     error visibility to structural similarity", IEEE Trans. Image Process. 13(4), 2004.
     """
-    _check_image("image", image), _check_image("reference", reference)
+    image, reference = _check_image("image", image), _check_image("reference", reference)
     if image.shape != reference.shape:
         raise ValueError(f"image shapes differ: {image.shape} vs {reference.shape}")
     if not data_range or data_range <= 0:
@@ -123,8 +123,7 @@ def ssim_map(image: np.ndarray, reference: np.ndarray, *, data_range: float) -> 
     m = _moments(image, reference, "x xx xy y yy")
     mx, xx, xy, my, yy = (m[:, k:k + 3] for k in range(0, 15, 3))
     c1, c2 = _ssim_constants(data_range)
-    my2 = my * my
-    q = _ssim_halves(mx, xx, xy, my, my2 + c1, (yy - my2) + c2, c1, c2)
+    q = _ssim_halves(mx, xx, xy, my, *_reference_terms(my, yy, c1, c2), c1, c2)
     return (q[:, 0] + q[:, 1] + q[:, 2]) * (4.0 / 3.0)
 
 
@@ -241,6 +240,24 @@ def _ssim_constants(data_range: float) -> tuple[float, float]:
     return (SSIM_K1 * data_range) ** 2, (SSIM_K2 * data_range) ** 2
 
 
+def _reference_terms(my, yy, c1: float, c2: float) -> tuple[np.ndarray, np.ndarray]:
+    """The reference's own part of the formula: mean^2 + C1 and variance + C2 (float64 cancels
+    yy - my^2 to rounding)."""
+    my2 = my * my
+    return my2 + c1, (yy - my2) + c2
+
+
+@dataclass(frozen=True)
+class GateBounds:
+    """A reference's 8-bit codes and :func:`gate_bounds` for one radius and tolerance."""
+
+    shift_radius: int
+    tolerance: int  # in codes
+    codes: np.ndarray  # uint8 (h, w, 3)
+    low: np.ndarray
+    high: np.ndarray
+
+
 @dataclass(frozen=True)
 class ReferenceStats:
     """What a worker keeps of a reference image: its SSIM moments and its gate bounds.
@@ -258,25 +275,28 @@ class ReferenceStats:
     mean: np.ndarray  # (h, 3, w) float64 planes
     mean_squared_c1: np.ndarray  # mean^2 + C1 (data range 1)
     variance_c2: np.ndarray  # windowed variance + C2
-    gate: tuple | None = None  # (shift_radius, tolerance in codes, codes, low, high) or None
+    gate: GateBounds | None = None
 
 
-# a worker keeps ReferenceStats only up to this size: at 1024^2 they take 84 MB a scene, and
-# above it a comparison filters its own crop in bands instead (compare accepts stats=None)
+# stats are kept only up to this size: at 1024^2 they take 84 MB a scene, and above it a
+# comparison filters its own crop in bands instead
 STATS_MAX_PIXELS = 1024 * 1024
 
 
-def reference_stats(reference: np.ndarray, thresholds: Thresholds | None = None) -> ReferenceStats:
-    m = _moments(_check_image("reference", reference), None, "x xx")
+def reference_stats(reference: np.ndarray, thresholds: Thresholds | None = None) -> ReferenceStats | None:
+    """What :func:`compare` may reuse of ``reference`` across comparisons, or None for a frame
+    larger than STATS_MAX_PIXELS (compare then works without: ``stats=None``)."""
+    reference = _check_image("reference", reference)
+    if reference.shape[0] * reference.shape[1] > STATS_MAX_PIXELS:
+        return None
+    m = _moments(reference, None, "x xx")
     mean = m[:, 0:3]
-    squared = mean * mean
-    c1, c2 = _ssim_constants(1.0)
     gate = None
     if thresholds is not None:
-        t = int(thresholds.tolerance)
+        t, radius = int(thresholds.tolerance), thresholds.shift_radius
         codes = _codes(reference)
-        gate = (thresholds.shift_radius, t, codes, *gate_bounds(codes, thresholds.shift_radius, t))
-    return ReferenceStats(mean, squared + c1, (m[:, 3:6] - squared) + c2, gate)
+        gate = GateBounds(radius, t, codes, *gate_bounds(codes, radius, t))
+    return ReferenceStats(mean, *_reference_terms(mean, m[:, 3:6], *_ssim_constants(1.0)), gate)
 
 
 def structural_similarity(image: np.ndarray, reference: np.ndarray, region: np.ndarray | None = None, *,
@@ -410,12 +430,12 @@ def compare(image: np.ndarray, coverage: np.ndarray, reference: np.ndarray, refe
     if callable(stats):  # computed only when the crops differ
         stats = stats()
     radius, t = thresholds.shift_radius, int(thresholds.tolerance)
-    ca, cb, bounds = _codes(a), None, None
-    if stats is not None and stats.gate is not None and stats.gate[:2] == (radius, t):
-        cb, low, high = (v[rows, cols] for v in stats.gate[2:])
-        bounds = (low, high)
-    if cb is None:
-        cb = _codes(b)
+    gate = stats.gate if stats is not None else None
+    if gate is not None and (gate.shift_radius, gate.tolerance) == (radius, t):
+        cb, bounds = gate.codes[rows, cols], (gate.low[rows, cols], gate.high[rows, cols])
+    else:
+        cb, bounds = _codes(b), None
+    ca = _codes(a)
     fail = np.zeros_like(region)
     fail[rows, cols] = failing_codes(ca, cb, shift_radius=radius, tolerance=t, reference_bounds=bounds) & r
     count = int(np.count_nonzero(fail))
@@ -466,8 +486,7 @@ def _band_sum(a, b, k0, k1, sr, sc, ir, ic, inside, origin, stats) -> float:
     if stats is None:
         m = _moments(x, y, "x xx xy y yy")[keep_r, :, keep_c]
         mx, xx, xy, my, yy = (m[:, k:k + 3] for k in range(0, 15, 3))
-        my2 = my * my
-        my2_c1, vy_c2 = my2 + c1, (yy - my2) + c2
+        my2_c1, vy_c2 = _reference_terms(my, yy, c1, c2)
     else:
         m = _moments(x, y, "x xx xy")[keep_r, :, keep_c]
         mx, xx, xy = (m[:, k:k + 3] for k in range(0, 9, 3))

@@ -98,9 +98,7 @@ class ReferenceStore:
         (compare.reference_stats); None above compare.STATS_MAX_PIXELS."""
         key = (scene.assignment, scene.name)
         if key not in self._stats:
-            from .compare import STATS_MAX_PIXELS, reference_stats
+            from .compare import reference_stats
 
-            image = self.get(scene)[0]
-            small = image.shape[0] * image.shape[1] <= STATS_MAX_PIXELS
-            self._stats[key] = reference_stats(image, scene.thresholds) if small else None
+            self._stats[key] = reference_stats(self.get(scene)[0], scene.thresholds)
         return self._stats[key]

@@ -55,18 +55,19 @@ def error_lines(assignment: dict) -> list[tuple[str, str]]:
     return out
 
 
-def _repeated_hints(assignment: dict) -> dict:
-    """{hint: [scene, ...]} for the known-mistake hints that several visible failing scenes share."""
-    from .diagnosis import split_hint
+def _split_messages(assignment: dict) -> tuple[dict, dict]:
+    """({scene: (message without its hint, hint)}, {hint: [scene, ...]} for the known-mistake
+    hints that several visible failing scenes share)."""
+    from .diagnosis import split_hint  # the hint's wording lives beside hint_text
 
-    scenes: dict = {}
+    split, scenes = {}, {}
     for s in assignment["scenes"]:
         if s.get("hidden") or not s.get("message") or scene_verdict(s) not in ("fail", "partial"):
             continue
-        hint = split_hint(s["message"])[1]
-        if hint:
-            scenes.setdefault(hint, []).append(s["name"])
-    return {h: names for h, names in scenes.items() if len(names) > 1}
+        split[s["name"]] = split_hint(s["message"])
+        if split[s["name"]][1]:
+            scenes.setdefault(split[s["name"]][1], []).append(s["name"])
+    return split, {h: names for h, names in scenes.items() if len(names) > 1}
 
 
 def print_table(document: dict, stream=None, report=None) -> None:
@@ -77,13 +78,11 @@ def print_table(document: dict, stream=None, report=None) -> None:
         code = _COLOURS.get(what)
         return f"\033[{code}m{text}\033[0m" if colour and code else text
 
-    from .diagnosis import split_hint  # the hint's wording lives beside hint_text
-
     rows = [("assignment", "scene", "SSIM", "gate", "points", "verdict")]
     kinds = [None]
     errors, notes = [], []  # errors first: a compile error explains every scene below it
     for a in document["assignments"]:
-        hinted = _repeated_hints(a)
+        split, hinted = _split_messages(a)
         for s in a["scenes"]:
             verdict = scene_verdict(s)
             if s.get("hidden"):  # name and outcome only
@@ -95,7 +94,7 @@ def print_table(document: dict, stream=None, report=None) -> None:
             rows.append((a["name"], s["name"], ssim, gate, f"{s['points']:g}/{s['max_points']:g}", verdict))
             kinds.append(verdict)
             if verdict in ("fail", "partial") and s.get("ssim") is not None and s.get("message"):
-                message, hint = split_hint(s["message"])
+                message, hint = split[s["name"]]
                 notes.append((f"{a['name']}/{s['name']}:", "partial", message if hint in hinted else s["message"]))
         for hint, scenes in hinted.items():  # said once, naming its scenes, not once per scene
             notes.append((f"{a['name']}:", "partial", f"Hint for {', '.join(scenes)}: the render {hint}."))

@@ -339,8 +339,10 @@ def run_jobs_curve(profile: Profile, corpus: Path, work: Path, log) -> list:
     half = max(profile.submissions) // 2
     if half:
         log(f"two independent `grader grade --jobs 1` side by side, {half} submissions each")
-        pair = [_write_students(work / f"side{k}", half, corpus, profile.assignments) for k in (0, 1)]
-        timed([(pair[0], work / "side_out0"), (pair[1], work / "side_out1")], "side_by_side", 2 * half, 1)
+        subs = work / f"subs{half}"  # written above when half is one of the counts; graded twice at once
+        if not subs.is_dir():
+            _write_students(subs, half, corpus, profile.assignments)
+        timed([(subs, work / "side_out0"), (subs, work / "side_out1")], "side_by_side", 2 * half, 1)
     return rows
 
 

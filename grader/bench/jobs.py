@@ -71,8 +71,7 @@ def _reference(state, scene, factor: int = 1):
             del state.cache[old]
         prog = _solution_program(state, scene.assignment)
         image, coverage = _render_downsampled(state.renderer, prog, scene, factor)
-        small = image.shape[0] * image.shape[1] <= cmp.STATS_MAX_PIXELS
-        stats = cmp.reference_stats(image, scene.thresholds) if factor == 1 and small else None
+        stats = cmp.reference_stats(image, scene.thresholds) if factor == 1 else None
         state.cache[key] = (image, coverage, stats)
     return state.cache[key]
 

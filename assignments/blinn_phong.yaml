@@ -4,9 +4,27 @@
 assignment: blinn_phong
 title: Blinn-Phong shading
 lighting_model: blinn_phong
+order: 1
 summary: >
   Shade each fragment with the Blinn-Phong model: ambient Ka·Ia, diffuse max(Kd·(l·n)·Id, 0) and specular
   Ks·Is·max(n·h, 0)^shininess, with l, v, n and h in one space (eye space in the lecture).
+
+# The GLSL names the grader binds (docs/assignments.md): the lecture's own interface.
+interface:
+  glsl: ["330 core"]
+  attributes: {position: position, normal: normal}
+  uniforms:
+    model_matrix: {type: mat4, value: model_matrix}
+    view_matrix: {type: mat4, value: view_matrix}
+    projection_matrix: {type: mat4, value: projection_matrix}
+    light_position: {type: vec4, value: light.position}
+    Ia: {type: vec4, value: light.Ia}
+    Id: {type: vec4, value: light.Id}
+    Is: {type: vec4, value: light.Is}
+    Ka: {type: vec4, value: material.Ka}
+    Kd: {type: vec4, value: material.Kd}
+    Ks: {type: vec4, value: material.Ks}
+    shininess: {type: float, value: material.shininess}
 
 defaults:
   resolution: [256, 256]

@@ -2,9 +2,28 @@
 assignment: cel
 title: Cel shading
 lighting_model: cel
+order: 3
 summary: >
   Quantise the diffuse term into cel_levels bands, floor(max(l·n, 0)·cel_levels) / cel_levels, and turn the
   specular lobe into a hard-edged spot, step(0.5, max(n·h, 0)^shininess). Ambient is Ka·Ia as in Blinn-Phong.
+
+# The GLSL names the grader binds (docs/assignments.md): the lecture's own interface.
+interface:
+  glsl: ["330 core"]
+  attributes: {position: position, normal: normal}
+  uniforms:
+    model_matrix: {type: mat4, value: model_matrix}
+    view_matrix: {type: mat4, value: view_matrix}
+    projection_matrix: {type: mat4, value: projection_matrix}
+    light_position: {type: vec4, value: light.position}
+    Ia: {type: vec4, value: light.Ia}
+    Id: {type: vec4, value: light.Id}
+    Is: {type: vec4, value: light.Is}
+    Ka: {type: vec4, value: material.Ka}
+    Kd: {type: vec4, value: material.Kd}
+    Ks: {type: vec4, value: material.Ks}
+    shininess: {type: float, value: material.shininess}
+    cel_levels: {type: int, value: uniforms.cel_levels}
 
 defaults:
   resolution: [256, 256]
@@ -25,7 +44,8 @@ scenes:
     mesh: {kind: uv_sphere, stacks: 48, slices: 96}
     camera: {eye: [2.4, 1.6, 2.2]}
     light: {position: [1.2, 1.8, -0.4, 0.0], Ia: [0.3, 0.3, 0.3], Id: [0.9, 0.9, 0.85], Is: [1.0, 1.0, 1.0]}
-    material: {Ka: [0.1, 0.2, 0.45], Kd: [0.8, 0.4, 0.2], Ks: [0.4, 0.6, 0.4], shininess: 24, cel_levels: 4}
+    material: {Ka: [0.1, 0.2, 0.45], Kd: [0.8, 0.4, 0.2], Ks: [0.4, 0.6, 0.4], shininess: 24}
+    uniforms: {cel_levels: 4}
 
   - name: three_bands_point_light
     tests: "Three bands under a close point light: shows floor() against round() or ceil(), and l computed per fragment."
@@ -34,7 +54,8 @@ scenes:
     model: {rotate: [{axis: [0, 1, 0], degrees: 20}]}
     camera: {eye: [0.4, 0.9, 3.3]}
     light: {position: [1.0, 1.1, 1.5, 1.0], Ia: [0.2, 0.2, 0.2], Id: [0.8, 0.8, 0.8], Is: [0.9, 0.9, 0.9]}
-    material: {Ka: [0.3, 0.3, 0.3], Kd: [0.2, 0.55, 0.8], Ks: [0.9, 0.7, 0.3], shininess: 10, cel_levels: 3}
+    material: {Ka: [0.3, 0.3, 0.3], Kd: [0.2, 0.55, 0.8], Ks: [0.9, 0.7, 0.3], shininess: 10}
+    uniforms: {cel_levels: 3}
 
   - name: seven_bands_scaled_torus
     tests: "Seven bands on a non-uniformly scaled torus: shows the normal matrix and the exact band count."
@@ -45,7 +66,8 @@ scenes:
       scale: [1.35, 0.45, 0.9]
     camera: {eye: [0.7, 1.7, 4.9]}
     light: {position: [-1.0, 1.5, 2.0, 0.0], Ia: [0.25, 0.25, 0.25], Id: [0.85, 0.85, 0.85], Is: [0.8, 0.8, 0.8]}
-    material: {Ka: [0.3, 0.15, 0.1], Kd: [0.3, 0.7, 0.35], Ks: [0.7, 0.7, 0.9], shininess: 40, cel_levels: 7}
+    material: {Ka: [0.3, 0.15, 0.1], Kd: [0.3, 0.7, 0.35], Ks: [0.7, 0.7, 0.9], shininess: 40}
+    uniforms: {cel_levels: 7}
 
   - name: coarse_sphere_two_bands
     tests: "Two bands on a very coarse sphere: band edges only follow the reference if the normal is re-normalised per fragment."
@@ -54,7 +76,8 @@ scenes:
     model: {rotate: [{axis: [0, 1, 0], degrees: 20}]}
     camera: {eye: [0.4, 0.9, 3.3]}
     light: {position: [0.9, 0.8, 1.6, 1.0], Ia: [0.2, 0.2, 0.2], Id: [0.8, 0.8, 0.8], Is: [0.9, 0.9, 0.9]}
-    material: {Ka: [0.35, 0.3, 0.3], Kd: [0.7, 0.5, 0.25], Ks: [0.5, 0.6, 0.9], shininess: 16, cel_levels: 2}
+    material: {Ka: [0.35, 0.3, 0.3], Kd: [0.7, 0.5, 0.25], Ks: [0.5, 0.6, 0.9], shininess: 16}
+    uniforms: {cel_levels: 2}
 
   - name: trefoil_five_bands
     tests: "Five bands on a non-convex OBJ model under a point light: the model as a whole."
@@ -63,7 +86,8 @@ scenes:
     model: {rotate: [{axis: [0, 1, 0], degrees: -30}], scale: [1.05, 1.05, 1.05]}
     camera: {eye: [-0.8, 1.4, 3.6]}
     light: {position: [1.5, 2.5, 2.0, 1.0], Ia: [0.2, 0.2, 0.25], Id: [0.8, 0.75, 0.7], Is: [0.8, 0.8, 0.8]}
-    material: {Ka: [0.4, 0.2, 0.4], Kd: [0.8, 0.6, 0.2], Ks: [0.6, 0.6, 0.6], shininess: 30, cel_levels: 5}
+    material: {Ka: [0.4, 0.2, 0.4], Kd: [0.8, 0.6, 0.2], Ks: [0.6, 0.6, 0.6], shininess: 30}
+    uniforms: {cel_levels: 5}
 
   - name: smooth_cube_wide_view
     tests: "A cube with shared corner normals seen close up with a wide field of view: shows normalisation and the view vector in the hard highlight."
@@ -72,7 +96,8 @@ scenes:
     model: {rotate: [{axis: [0, 1, 0], degrees: 35}, {axis: [1, 0, 0], degrees: 25}]}
     camera: {eye: [0.35, 0.45, 2.6], fov_y: 70}
     light: {position: [0.6, 0.9, 1.0, 0.0], Ia: [0.2, 0.2, 0.2], Id: [0.7, 0.7, 0.7], Is: [0.6, 0.6, 0.6]}
-    material: {Ka: [0.35, 0.35, 0.2], Kd: [0.7, 0.25, 0.5], Ks: [0.5, 0.9, 0.9], shininess: 6, cel_levels: 4}
+    material: {Ka: [0.35, 0.35, 0.2], Kd: [0.7, 0.25, 0.5], Ks: [0.5, 0.9, 0.9], shininess: 6}
+    uniforms: {cel_levels: 4}
 
   - name: hidden_moved_light
     tests: "Hidden until the deadline: the light moved to another place, to check nothing was tuned to the visible scenes."
@@ -82,4 +107,5 @@ scenes:
     model: {scale: [1.0, 0.8, 1.0]}
     camera: {eye: [-2.0, 1.0, 2.8]}
     light: {position: [-0.5, -1.5, 2.5, 1.0], Ia: [0.2, 0.2, 0.2], Id: [0.8, 0.7, 0.6], Is: [0.9, 0.9, 0.9]}
-    material: {Ka: [0.2, 0.4, 0.3], Kd: [0.5, 0.3, 0.7], Ks: [0.8, 0.8, 0.5], shininess: 20, cel_levels: 3}
+    material: {Ka: [0.2, 0.4, 0.3], Kd: [0.5, 0.3, 0.7], Ks: [0.8, 0.8, 0.5], shininess: 20}
+    uniforms: {cel_levels: 3}

@@ -2,9 +2,30 @@
 assignment: multi_light
 title: Several lights
 lighting_model: multi_light
+order: 4
 summary: >
   Sum the Blinn-Phong model over the first num_lights entries of the light arrays (#define MAX_LIGHTS 8). Lights
   may be of either kind (w = 0 directional, w = 1 point) and each contributes its own ambient term Ka·Ia[i].
+
+# The GLSL names the grader binds (docs/assignments.md): the lecture's own interface.
+interface:
+  glsl: ["330 core"]
+  attributes: {position: position, normal: normal}
+  uniforms:
+    model_matrix: {type: mat4, value: model_matrix}
+    view_matrix: {type: mat4, value: view_matrix}
+    projection_matrix: {type: mat4, value: projection_matrix}
+    num_lights: {type: int, value: num_lights}
+    light_position: {type: vec4, count: 8, value: "lights[i].position"}
+    Ia: {type: vec4, count: 8, value: "lights[i].Ia"}
+    Id: {type: vec4, count: 8, value: "lights[i].Id"}
+    Is: {type: vec4, count: 8, value: "lights[i].Is"}
+    Ka: {type: vec4, value: material.Ka}
+    Kd: {type: vec4, value: material.Kd}
+    Ks: {type: vec4, value: material.Ks}
+    shininess: {type: float, value: material.shininess}
+  # array slots past num_lights hold a bright decoy, not zeros: a loop to the array's end must show
+  unused_light: {position: [0.3, -1.0, 0.6, 0.0], Ia: [0.25, 0.0, 0.25], Id: [0.6, 0.0, 0.6], Is: [0.6, 0.6, 0.0]}
 
 defaults:
   resolution: [256, 256]

@@ -21,6 +21,7 @@ VERBS = {
     "stress": "grader.stress",
     "calibrate": "grader.calibrate",
     "bench": "grader.bench",
+    "init": "grader.init",
 }
 
 EXIT_USAGE = 2
@@ -29,7 +30,8 @@ EXIT_USAGE = 2
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="grader",
-        description="Grade GLSL lighting shaders (Blinn-Phong, Phong, cel, several lights) against reference renders.",
+        description="Grade GLSL shaders against reference renders: the assignments of a course folder "
+                    "(GRADER_HOME; the lecture's Blinn-Phong, Phong, cel and several-lights course by default).",
     )
     parser.add_argument("--version", action="version", version=f"grader {__version__}")
     sub = parser.add_subparsers(dest="verb", metavar="VERB")
@@ -48,8 +50,16 @@ def main(argv=None) -> int:
     if not getattr(args, "_module", None):
         parser.print_help(sys.stderr)
         return EXIT_USAGE
+    module = importlib.import_module(args._module)
+    if getattr(module, "NEEDS_COURSE", True):  # a mistyped GRADER_HOME stops here, before anything is written
+        from .paths import course_problem
+
+        problem = course_problem()
+        if problem:
+            print(f"grader: {problem}", file=sys.stderr)
+            return EXIT_USAGE
     try:
-        return int(importlib.import_module(args._module).run(args) or 0)
+        return int(module.run(args) or 0)
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         return 130

@@ -1,4 +1,5 @@
-"""The mistake corpus on disk: tests/corpus/<assignment>/<case>/{shader.vert, shader.frag, case.yaml}.
+"""The mistake corpus on disk: <course>/corpus/<assignment>/<case>/{shader.vert, shader.frag, case.yaml}
+(tests/corpus/ in this repository; grader.paths.CORPUS_DIR).
 
 One reader for everything that grades it: ``grader calibrate`` (strict: a bad case is an
 error naming its file and line), and ``grader bench`` and ``python -m grader.robustness``
@@ -15,10 +16,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from .paths import HOME
+from .paths import CORPUS_DIR
 from .scene import SceneError, _Checker, load_yaml, text
 
-CORPUS_DIR = HOME / "tests" / "corpus"
 FAMILIES = ("model", "space", "normalisation", "light_kind", "material", "quantisation", "accumulation")
 EXPECT = ("pass", "fail")
 

@@ -19,23 +19,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .meshes import Mesh
-
-# GL type enums of the fixed GLSL interface (GL 4.5 core, table 7.3)
-GL_FLOAT, GL_INT = 0x1406, 0x1404
-GL_FLOAT_VEC4, GL_FLOAT_MAT4 = 0x8B52, 0x8B5C
-GL_TYPE_NAMES = {
-    0x1406: "float", 0x8B50: "vec2", 0x8B51: "vec3", 0x8B52: "vec4", 0x1404: "int", 0x8B53: "ivec2",
-    0x8B54: "ivec3", 0x8B55: "ivec4", 0x1405: "uint", 0x8B56: "bool", 0x8B5A: "mat2", 0x8B5B: "mat3",
-    0x8B5C: "mat4", 0x8B5E: "sampler2D", 0x140A: "double",
-}
-
-# Which GL type each uniform of the fixed interface must have.
-EXPECTED_UNIFORM_TYPES = {
-    "model_matrix": GL_FLOAT_MAT4, "view_matrix": GL_FLOAT_MAT4, "projection_matrix": GL_FLOAT_MAT4,
-    "light_position": GL_FLOAT_VEC4, "Ia": GL_FLOAT_VEC4, "Id": GL_FLOAT_VEC4, "Is": GL_FLOAT_VEC4,
-    "Ka": GL_FLOAT_VEC4, "Kd": GL_FLOAT_VEC4, "Ks": GL_FLOAT_VEC4, "shininess": GL_FLOAT,
-    "cel_levels": GL_INT, "num_lights": GL_INT,
-}
+from .planner import Plan, mesh_stream
 
 MISSING_EGL_HELP = (
     "cannot open a headless OpenGL context through EGL. Install Mesa's EGL and OpenGL drivers "
@@ -72,7 +56,7 @@ class Program:
 
     gl_program: object
     uniforms: dict  # name -> (gl_type, array_length)
-    attributes: set
+    attributes: dict  # name -> gl_type (vertex inputs the linker kept)
     build_seconds: float
     drawn: bool = False  # llvmpipe JITs on the first draw; the bench separates that cost
     uploaded: dict = field(default_factory=dict)  # uniform name -> bytes last written (skip re-writes)
@@ -115,14 +99,14 @@ class Renderer:
             prog = self.ctx.program(vertex_shader=vertex_source, fragment_shader=fragment_source)
         except moderngl.Error as exc:
             raise BuildError(*_split_build_log(str(exc))) from None
-        uniforms, attributes = {}, set()
+        uniforms, attributes = {}, {}
         for name in prog:
             member = prog[name]
             kind = type(member).__name__
             if kind == "Uniform":
                 uniforms[name] = (member.gl_type, member.array_length)
-            elif kind == "Attribute":
-                attributes.add(name)
+            elif kind == "Attribute" and not name.startswith("gl_"):
+                attributes[name] = member.gl_type
         return Program(prog, uniforms, attributes, time.perf_counter() - t0)
 
     def release(self, program: Program) -> None:
@@ -131,17 +115,17 @@ class Renderer:
         program.gl_program.release()
 
     # -- resources --------------------------------------------------------------------
-    def _mesh_buffers(self, key: str, mesh: Mesh, streams=("position", "normal", "texcoord")):
+    def _mesh_buffers(self, key: str, mesh: Mesh, streams):
         """Index buffer plus the vertex streams asked for, each uploaded once per context."""
         ctx = self.ctx
         if key not in self._meshes:
             self._meshes[key] = ({}, ctx.buffer(mesh.indices.tobytes()), mesh.indices.size)
             self.stats["mesh_uploads"] += 1
         buffers = self._meshes[key][0]
-        arrays = {"position": mesh.positions, "normal": mesh.normals, "texcoord": mesh.texcoords}
         for name in streams:
-            if name not in buffers and arrays.get(name) is not None:
-                buffers[name] = ctx.buffer(arrays[name].tobytes())
+            data = mesh_stream(mesh, name)
+            if name not in buffers and data is not None:
+                buffers[name] = ctx.buffer(data.tobytes())
                 self.stats["stream_uploads"] += 1
         return self._meshes[key]
 
@@ -172,27 +156,26 @@ class Renderer:
         return self._framebuffers[key]
 
     # -- drawing ----------------------------------------------------------------------
-    def set_uniforms(self, program: Program, values: dict) -> None:
-        """Upload the scene's uniforms, skipping what the compiler removed.
+    def set_uniforms(self, program: Program, plan: Plan, values: dict) -> None:
+        """Upload the plan's uniforms (declared, kept by the compiler, of the declared type).
 
-        Arrays the compiler shrank (``vec4 c[8]`` using c[0..2] has length 3) get their
-        first elements only; writing all eight would raise ``invalid uniform size``.
+        Matrices go column-major; ints and bools as 32-bit integers. Arrays the compiler
+        shrank (``vec4 c[8]`` using c[0..2] has length 3) get their first elements only:
+        writing all eight would raise ``invalid uniform size``.
         """
         prog = program.gl_program
-        for name, value in values.items():
-            if name not in program.uniforms:
-                continue
-            gl_type, length = program.uniforms[name]
-            if gl_type != EXPECTED_UNIFORM_TYPES.get(name, gl_type):
-                continue  # reported at build time; never upload a mismatched type
-            a = np.asarray(value)
-            if gl_type == GL_FLOAT_MAT4:
-                data = np.ascontiguousarray(a.T, dtype="f4")  # GL is column-major
-            elif gl_type == GL_INT:
+        for name, gtype in plan.uniforms:
+            length = program.uniforms[name][1]
+            a = np.asarray(values[name])
+            if len(gtype.shape) == 2:
+                data = np.ascontiguousarray(np.swapaxes(a, -1, -2), dtype="f4")  # GL is column-major
+            elif gtype.base == "uint":
+                data = np.asarray(a, dtype="u4")
+            elif gtype.base in ("int", "bool"):
                 data = np.asarray(a, dtype="i4")
             else:
                 data = np.asarray(a, dtype="f4")
-            if data.ndim == 2 and gl_type != GL_FLOAT_MAT4:
+            if data.ndim > len(gtype.shape):  # an array uniform
                 data = data[:length]
             raw = data.tobytes()
             if program.uploaded.get(name) == raw:
@@ -202,35 +185,30 @@ class Renderer:
             program.uploaded[name] = raw
             self.stats["uniform_writes"] += 1
 
-    def render(self, program: Program, mesh_key: str, mesh: Mesh, uniforms: dict, resolution, msaa: int = 0,
-               background=(0.0, 0.0, 0.0), color_dtype: str = "f4", plan=None) -> Frame:
-        """Draw one scene; ``color_dtype`` "f2" renders into a half-float target (what some
-        drivers give), read back as float32 either way (grader/robustness.py).
+    def render(self, program: Program, mesh: Mesh, plan: Plan, values: dict, background=(0.0, 0.0, 0.0),
+               color_dtype: str = "f4") -> Frame:
+        """Draw one scene as ``plan`` says (grader.draw.render_scene makes the plan and the values).
 
-        ``plan`` (a :class:`grader.planner.Plan`) limits what is allocated and uploaded:
-        only its vertex streams and uniforms; an RGBA8 target where it needs no float one.
-        Without a plan, every stream the program reads and every uniform it kept.
+        ``color_dtype`` "f2" renders into a half-float target (what some drivers give), read
+        back as float32 either way (grader/robustness.py); a plan without a float target
+        renders into RGBA8.
         """
         ctx = self.ctx
-        width, height = resolution
-        if plan is not None:
-            if color_dtype == "f4" and not plan.float_target:
-                color_dtype = "f1"
-            streams = plan.attributes
-            uniforms = {n: uniforms[n] for n in plan.uniforms}
-        else:
-            streams = tuple(n for n in ("position", "normal", "texcoord") if n in program.attributes)
-        single, multi = self._framebuffer(width, height, msaa, color_dtype)
+        width, height = plan.resolution
+        if not plan.float_target:
+            color_dtype = "f1"
+        streams = tuple(stream for _, stream, _ in plan.attributes)
+        single, multi = self._framebuffer(width, height, plan.samples, color_dtype)
         target = multi or single
-        buffers, index_buffer, count = self._mesh_buffers(mesh_key, mesh, streams)
-        vao_key = (id(program.gl_program), mesh_key)
+        buffers, index_buffer, count = self._mesh_buffers(plan.mesh_key, mesh, streams)
+        vao_key = (id(program.gl_program), plan.mesh_key)
         if vao_key not in self._vaos:
-            content = [(buffers[n], "3f" if n != "texcoord" else "2f", n) for n in streams if n in buffers]
+            content = [(buffers[stream], f"{components}f", name) for name, stream, components in plan.attributes]
             self._vaos[vao_key] = ctx.vertex_array(program.gl_program, content, index_buffer,
                                                    index_element_size=4, skip_errors=True)
             self.stats["vertex_arrays"] += 1
         vao = self._vaos[vao_key]
-        self.set_uniforms(program, uniforms)
+        self.set_uniforms(program, plan, values)
 
         t0 = time.perf_counter()
         target.use()

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 # Shaders for these exercises are 1-3 KB; 256 KiB is two orders of magnitude more and
 # keeps a hostile multi-megabyte file away from the driver (docs/security.md).
 MAX_SOURCE_BYTES = 256 * 1024
-REQUIRED_VERSION = "#version 330 core"
+DEFAULT_VERSIONS = ("330 core",)  # an assignment's interface.glsl names its own
 
 _VERSION_RE = re.compile(r"^\s*#\s*version\s+(\d+)\s*(\w+)?\s*$")
 _MESA_RE = re.compile(r"^\s*(\d+):(\d+)\((\d+)\):\s*(error|warning|preprocessor error)\s*:?\s*(.*)$", re.I)
@@ -85,8 +85,11 @@ def _blank_comments_non_ascii(text: str, filename: str) -> tuple[str, list[Diagn
     return "".join(out), problems
 
 
-def prepare_source(data: bytes, filename: str) -> tuple[str, list[Diagnostic]]:
-    """Check a shader file's bytes; return driver-ready text and warnings, or raise SourceError."""
+def prepare_source(data: bytes, filename: str, versions=DEFAULT_VERSIONS) -> tuple[str, list[Diagnostic]]:
+    """Check a shader file's bytes; return driver-ready text and warnings, or raise SourceError.
+
+    ``versions``: the ``#version`` lines the assignment accepts, normalised ("330 core", "300 es").
+    """
     if len(data) > MAX_SOURCE_BYTES:
         raise SourceError([Diagnostic(filename, None, "error",
                                       f"file is {len(data):,} bytes; the limit is {MAX_SOURCE_BYTES:,} bytes")])
@@ -106,32 +109,33 @@ def prepare_source(data: bytes, filename: str) -> tuple[str, list[Diagnostic]]:
     text, problems = _blank_comments_non_ascii(text, filename)
     if problems:
         raise SourceError(problems)
-    version_problem = _check_version(text, filename)
+    version_problem = _check_version(text, filename, tuple(versions))
     if version_problem:
         raise SourceError([version_problem])
     return text, warnings
 
 
-def _check_version(text: str, filename: str) -> Diagnostic | None:
-    """The first directive must be ``#version 330`` (core): the handout's fixed interface.
+def _check_version(text: str, filename: str, versions: tuple) -> Diagnostic | None:
+    """The first directive must be one of the assignment's ``#version`` lines.
 
     Comments may precede it (GLSL allows that); block comments are blanked line by line.
+    ``#version 330`` means ``330 core`` (the default profile since GLSL 1.50).
     """
-    text = re.sub(r"/\*.*?\*/", lambda m: "\n" * m.group(0).count("\n"), text, flags=re.S)
-    for lineno, raw in enumerate(text.split("\n"), 1):
-        stripped = re.sub(r"//.*", "", raw).strip()
+    wanted = " or ".join(f"'#version {v}'" for v in versions)
+    for lineno, raw in enumerate(strip_comments(text).split("\n"), 1):
+        stripped = raw.strip()
         if not stripped:
             continue
         m = _VERSION_RE.match(stripped)
         if not m:
+            return Diagnostic(filename, lineno, "error", f"the shader must start with {wanted} "
+                                                         f"(found {stripped[:40]!r})")
+        version, profile = m.group(1), m.group(2)
+        found = f"{version} {profile or ('es' if version in ('100', '300', '310', '320') else 'core')}"
+        if found not in versions:
             return Diagnostic(filename, lineno, "error",
-                              f"the shader must start with '{REQUIRED_VERSION}' (found {stripped[:40]!r})")
-        version, profile = m.group(1), (m.group(2) or "core")
-        if version != "330" or profile != "core":
-            found = f"#version {version} {m.group(2) or ''}".strip()
-            return Diagnostic(filename, lineno, "error",
-                              f"unsupported '{found}': this course uses '{REQUIRED_VERSION}' "
-                              "(it runs on every grading machine and on macOS)")
+                              f"unsupported '#version {version}{' ' + profile if profile else ''}': this "
+                              f"assignment uses {wanted}")
         return None
     return Diagnostic(filename, None, "error", "file holds only comments")
 
@@ -193,3 +197,149 @@ def link_messages(log: str) -> list[Diagnostic]:
             raw = re.sub(r"^error:\s*", "", raw)
             out.append(Diagnostic("program", None, "error", f"link error: {raw[:300]}"))
     return out or [Diagnostic("program", None, "error", "the program did not link")]
+
+
+# --------------------------------------------------------------------------- declarations
+
+@dataclass(frozen=True)
+class Declaration:
+    """A global ``in``/``out``/``uniform`` variable as written in a shader (what the interface checks read)."""
+
+    storage: str  # in | out | uniform | attribute | varying
+    type: str  # as written: vec3, mat4, or a struct's name
+    name: str
+    line: int  # 1-based, in the student's file
+    array: str | None = None  # the size as written ("8", "MAX_LIGHTS", ""), None when not an array
+
+
+@dataclass(frozen=True)
+class StructMember:
+    struct: str
+    type: str
+    name: str
+    line: int
+
+
+_QUALIFIERS = {"flat", "smooth", "noperspective", "centroid", "sample", "invariant", "precise", "highp", "mediump",
+               "lowp", "const", "patch"}
+_STORAGE = {"in", "out", "uniform", "attribute", "varying"}
+_TOKEN_RE = re.compile(r"[A-Za-z_][A-Za-z0-9_]*|\d+|\S")
+
+
+def strip_comments(text: str) -> str:
+    """Comments blanked to spaces, line breaks kept (so line numbers still hold)."""
+    text = re.sub(r"/\*.*?\*/", lambda m: re.sub(r"[^\n]", " ", m.group(0)), text, flags=re.S)
+    return re.sub(r"//[^\n]*", "", text)
+
+
+def _statements(text: str):
+    """Global-scope statements as [(token, line)] lists: function bodies skipped, preprocessor lines dropped."""
+    text = strip_comments(text)
+    lines = [("" if ln.lstrip().startswith("#") else ln) for ln in text.split("\n")]
+    current, out, depth, in_function = [], [], 0, False
+    for lineno, line in enumerate(lines, 1):
+        for tok in _TOKEN_RE.findall(line):
+            if in_function:
+                depth += tok == "{"
+                depth -= tok == "}"
+                if depth == 0:
+                    in_function, current = False, []
+                continue
+            if tok == "{" and depth == 0 and any(t == "(" for t, _ in current):
+                in_function, depth = True, 1
+                continue
+            current.append((tok, lineno))
+            depth += tok == "{"
+            depth -= tok == "}"
+            if tok == ";" and depth == 0:
+                out.append(current)
+                current = []
+    return out
+
+
+def declarations(text: str) -> tuple[list[Declaration], list[StructMember]]:
+    """The global in/out/uniform declarations of a shader and the members of its structs.
+
+    A reader, not a parser: it understands what these exercises write (qualifiers,
+    ``layout(...)``, several names per line, arrays, structs); interface blocks are
+    reported by their instance name with type ``block``. Anything it cannot read is skipped.
+    """
+    decls, members = [], []
+    for stmt in _statements(text):
+        toks = [t for t, _ in stmt]
+        if not toks:
+            continue
+        if toks[0] == "struct" and len(toks) > 2 and "{" in toks:
+            struct = toks[1]
+            body = stmt[toks.index("{") + 1:]
+            i = 0
+            while i < len(body):  # member declarations: type name[, name]... ;
+                j = i
+                while j < len(body) and body[j][0] != ";":
+                    j += 1
+                part = [(t, ln) for t, ln in body[i:j] if t not in _QUALIFIERS]
+                if len(part) >= 2 and part[0][0] != "}":
+                    mtype = part[0][0]
+                    for k, (t, ln) in enumerate(part[1:], 1):
+                        if re.match(r"[A-Za-z_]\w*$", t) and (k == 1 or part[k - 1][0] == ","):
+                            members.append(StructMember(struct, mtype, t, ln))
+                i = j + 1
+            continue
+        k = 0
+        if toks[0] == "layout" and "(" in toks:
+            depth = 0
+            for k, t in enumerate(toks):
+                depth += t == "("
+                depth -= t == ")"
+                if t == ")" and depth == 0:
+                    break
+            k += 1
+        while k < len(toks) and toks[k] in _QUALIFIERS:
+            k += 1
+        if k >= len(toks) or toks[k] not in _STORAGE:
+            continue
+        storage = toks[k]
+        k += 1
+        while k < len(toks) and toks[k] in _QUALIFIERS:
+            k += 1
+        if k >= len(toks):
+            continue
+        if k + 1 < len(toks) and toks[k + 1] == "{":  # an interface block: Block { ... } instance;
+            close = len(toks) - 1 - toks[::-1].index("}")
+            if close + 1 < len(toks) and re.match(r"[A-Za-z_]\w*$", toks[close + 1]):
+                decls.append(Declaration(storage, "block", toks[close + 1], stmt[close + 1][1]))
+            continue
+        vtype = toks[k]
+        k += 1
+        while k < len(stmt):
+            t, ln = stmt[k]
+            if not re.match(r"[A-Za-z_]\w*$", t):
+                break
+            array = None
+            k += 1
+            if k < len(toks) and toks[k] == "[":
+                end = toks.index("]", k) if "]" in toks[k:] else len(toks)
+                array = "".join(toks[k + 1:end])
+                k = end + 1
+            decls.append(Declaration(storage, vtype, t, ln, array))
+            while k < len(toks) and toks[k] not in (",", ";"):  # an initialiser: skip to the next name
+                k += 1
+            if k >= len(toks) or toks[k] == ";":
+                break
+            k += 1
+    return decls, members
+
+
+def uses(text: str, name: str) -> bool:
+    """Whether ``name`` appears in a function body (a static use) of the shader."""
+    text = strip_comments(text)
+    bodies, depth, out = [], 0, []
+    for ch in text:
+        if ch == "{":
+            depth += 1
+        if depth:
+            out.append(ch)
+        if ch == "}":
+            depth -= 1
+    bodies = "".join(out)
+    return re.search(rf"\b{re.escape(name)}\b", bodies) is not None

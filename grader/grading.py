@@ -9,6 +9,7 @@ document (README, "The result document").
 
 from __future__ import annotations
 
+import re
 import time
 from dataclasses import dataclass, field
 
@@ -16,20 +17,11 @@ import numpy as np
 
 from . import compare as cmp
 from . import glsl
-from .gl import EXPECTED_UNIFORM_TYPES, GL_TYPE_NAMES, BuildError, Program, Renderer
-from .planner import plan_scene
+from .draw import mesh_for, render_scene
+from .gl import BuildError, Program, Renderer
+from .interface import STREAM_TYPES, STREAMS, Interface, type_name
+from .refstore import UnusableReference
 from .scene import Assignment, Scene
-
-# The uniforms each lighting model's scenes set (the handout lists the same table).
-def expected_uniforms(lighting_model: str) -> list[str]:
-    names = ["model_matrix", "view_matrix", "projection_matrix", "light_position", "Ia", "Id", "Is",
-             "Ka", "Kd", "Ks", "shininess"]
-    if lighting_model == "cel":
-        names.append("cel_levels")
-    if lighting_model == "multi_light":
-        names.append("num_lights")
-    return names
-
 
 @dataclass
 class Sources:
@@ -89,22 +81,104 @@ def failed_before_rendering(assignment: Assignment, status: str, errors, warning
                            diagnostics)
 
 
-def check_interface(program: Program, lighting_model: str) -> tuple[list, list]:
-    """Uniforms of the wrong type are errors; uniforms the grader never sets are warnings."""
+class _Where:
+    """Where a name is declared in the student's two files: file:line for the messages."""
+
+    def __init__(self, texts: dict, names: dict):
+        self.names = names
+        self.decls = {stage: glsl.declarations(texts[stage]) for stage in texts}
+
+    def find(self, storage: str, name: str, stages=("vertex", "fragment")):
+        """(file, line) of ``storage name`` (a struct member: the member's line), or ("program", None)."""
+        base = re.split(r"[.\[]", name, 1)[0]
+        member = name.rsplit(".", 1)[1] if "." in name else None
+        for stage in stages:
+            decls, members = self.decls.get(stage, ([], []))
+            for d in decls:
+                if d.storage == storage and d.name == base:
+                    if member:
+                        for m in members:
+                            if m.struct == d.type and m.name == member:
+                                return self.names[stage], m.line
+                    return self.names[stage], d.line
+        return "program", None
+
+
+def check_interface(program: Program, interface: Interface, texts: dict, names: dict) -> tuple[list, list]:
+    """The linked program against the assignment's declared interface.
+
+    Errors: a uniform of another type (or an array where the grader sets one value); a
+    vertex input the grader provides no stream for, or one too small for its stream.
+    Warnings: a uniform the grader never sets (it stays 0). ``texts``/``names``: the
+    prepared sources and file names by stage, for the file:line of each declaration.
+    """
     errors, warnings = [], []
-    expected = expected_uniforms(lighting_model)
+    where = _Where(texts, names)
+    declared = interface.uniform_map
     for name, (gl_type, length) in sorted(program.uniforms.items()):
-        if name in expected:
-            want = EXPECTED_UNIFORM_TYPES[name]
-            if gl_type != want:
-                errors.append(glsl.Diagnostic("program", None, "error",
-                                              f"uniform '{name}' is declared as {GL_TYPE_NAMES.get(gl_type, hex(gl_type))}"
-                                              f"; the grader sets it as {GL_TYPE_NAMES[want]}"))
-        elif not name.startswith("gl_"):
-            warnings.append(glsl.Diagnostic("program", None, "warning",
+        if name.startswith("gl_"):
+            continue
+        file, line = where.find("uniform", name)
+        u = declared.get(name)
+        if u is None:
+            warnings.append(glsl.Diagnostic(file, line, "warning",
                                             f"uniform '{name}' is not part of the assignment's interface: the "
                                             f"grader never sets it, so it stays 0"))
+        elif gl_type != u.type.gl_enum:
+            errors.append(glsl.Diagnostic(file, line, "error",
+                                          f"uniform '{name}' is declared as {type_name(gl_type)}; the grader sets "
+                                          f"it as {u.type.name}"))
+        elif length > 1 and u.length == 1:
+            errors.append(glsl.Diagnostic(file, line, "error",
+                                          f"uniform '{name}' is declared as an array; the grader sets one "
+                                          f"{u.type.name}"))
+    provided = interface.attribute_map
+    for name, gl_type in sorted(program.attributes.items()):
+        file, line = where.find("in", name, ("vertex",))
+        if file == "program":
+            file, line = where.find("attribute", name, ("vertex",))
+        stream = provided.get(name)
+        if stream is None:
+            offer = ", ".join(f"{n} ({s})" for n, s in interface.attributes)
+            errors.append(glsl.Diagnostic(file, line, "error",
+                                          f"vertex input '{name}' is not an attribute the grader provides "
+                                          f"(it provides: {offer})"))
+        elif type_name(gl_type) not in STREAM_TYPES[STREAMS[stream]]:
+            errors.append(glsl.Diagnostic(file, line, "error",
+                                          f"vertex input '{name}' is declared as {type_name(gl_type)}; the grader's "
+                                          f"{stream} stream has {STREAMS[stream]} components (declare it "
+                                          f"{' or '.join(STREAM_TYPES[STREAMS[stream]])})"))
     return errors, warnings
+
+
+def check_stages(texts: dict, names: dict) -> list:
+    """Fragment inputs against vertex outputs: one no output writes, or of another type, is an error.
+
+    Mesa links a fragment input with no matching vertex output and reads garbage (NaN
+    pixels); the GLSL specification makes it a link error where the input is used, and
+    strict drivers refuse it. Interface blocks are left to the driver.
+    """
+    if "vertex" not in texts or "fragment" not in texts:
+        return []
+    outs = {d.name: d for d in glsl.declarations(texts["vertex"])[0] if d.storage in ("out", "varying")}
+    problems = []
+    for d in glsl.declarations(texts["fragment"])[0]:
+        if d.storage not in ("in", "varying") or d.type == "block":
+            continue
+        out = outs.get(d.name)
+        if out is None:
+            if glsl.uses(texts["fragment"], d.name):
+                near = [n for n, o in outs.items() if o.type == d.type and o.type != "block"]
+                problems.append(glsl.Diagnostic(
+                    names["fragment"], d.line, "error",
+                    f"input '{d.name}' is never written: {names['vertex']} declares no 'out {d.type} {d.name}'"
+                    + (f" (it has {', '.join(sorted(near))})" if near else "")))
+        elif out.type != d.type and out.type != "block" or (out.array is None) != (d.array is None):
+            problems.append(glsl.Diagnostic(
+                names["fragment"], d.line, "error",
+                f"input '{d.name}' is {d.type}{'[]' if d.array is not None else ''} here but "
+                f"{out.type}{'[]' if out.array is not None else ''} in {names['vertex']}:{out.line}"))
+    return problems
 
 
 def build_program(renderer: Renderer, assignment: Assignment, sources: Sources):
@@ -113,10 +187,10 @@ def build_program(renderer: Renderer, assignment: Assignment, sources: Sources):
         return None, failed_before_rendering(assignment, "missing", sources.problems or ["shader files missing"],
                                              why="not rendered: a shader file is missing")
     diagnostics, warnings, texts = [], [], {}
-    for stage, data, name in (("vertex", sources.vertex, sources.vertex_name),
-                              ("fragment", sources.fragment, sources.fragment_name)):
+    names = {"vertex": sources.vertex_name, "fragment": sources.fragment_name}
+    for stage, data in (("vertex", sources.vertex), ("fragment", sources.fragment)):
         try:
-            texts[stage], w = glsl.prepare_source(data, name)
+            texts[stage], w = glsl.prepare_source(data, names[stage], assignment.interface.glsl)
             warnings += w
         except glsl.SourceError as exc:
             diagnostics += exc.diagnostics
@@ -126,14 +200,16 @@ def build_program(renderer: Renderer, assignment: Assignment, sources: Sources):
         program = renderer.build(texts["vertex"], texts["fragment"])
     except BuildError as exc:
         if exc.stage == "link":
-            diagnostics = glsl.link_messages(exc.log)
+            # the driver's link log names no line: say it on the student's lines where we can
+            diagnostics = check_stages(texts, names) or glsl.link_messages(exc.log)
         else:
-            name = sources.vertex_name if exc.stage == "vertex" else sources.fragment_name
+            name = names[exc.stage]
             lines = texts[exc.stage].count("\n") + 1
             diagnostics = glsl.driver_messages(exc.log, name, source_lines=lines, source=texts[exc.stage])
         errors = [d for d in diagnostics if d.severity == "error"] or diagnostics
         return None, failed_before_rendering(assignment, "compile_error", errors, warnings, diagnostics)
-    errors, more = check_interface(program, assignment.lighting_model)
+    errors, more = check_interface(program, assignment.interface, texts, names)
+    errors += check_stages(texts, names)
     warnings += more
     if errors:
         renderer.release(program)
@@ -182,7 +258,7 @@ def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Source
     if program is None:
         return Outcome(warnings_or_doc)
     warnings = warnings_or_doc
-    scenes, images, frames = [], {}, {}
+    scenes, images, frames, unusable = [], {}, {}, []
     timings = {"build": program.build_seconds, "render": 0.0, "compare": 0.0}
     try:
         for scene in assignment.scenes:
@@ -192,13 +268,11 @@ def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Source
                 stub = _scene_stub(scene, str(exc).strip("'\""))
                 stub["graded"] = False
                 scenes.append(stub)
+                if isinstance(exc, UnusableReference):  # the instructor's to fix, never a student's score
+                    unusable.append(stub["message"])
                 continue
             note(f"rendering scene {scene.name}")
-            mesh, uniforms = mesh_for(scene), scene.uniforms()
-            plan = plan_scene(scene, mesh, program.uniforms, program.attributes, max_samples=renderer.max_samples,
-                              uniforms=uniforms)
-            frame = renderer.render(program, scene.mesh.key(), mesh, uniforms, scene.resolution, scene.msaa,
-                                    scene.background, plan=plan)
+            frame = render_scene(renderer, program, scene)
             timings["render"] += frame.timings["draw"] + frame.timings["readback"]
             t1 = time.perf_counter()
             nonfinite_mask = cmp.nonfinite_pixels(frame.color) & frame.coverage
@@ -221,18 +295,17 @@ def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Source
         renderer.release(program)
     graded = [s for s in scenes if s.get("graded", True)]
     status = "passed" if graded and all(s["passed"] for s in graded) else "failed"
-    doc = _assignment_doc(assignment, status, [], warnings, scenes)
+    if unusable:
+        status = "error"
+    doc = _assignment_doc(assignment, status, unusable, warnings, scenes)
     timings["total"] = time.perf_counter() - t0
     doc["timings"] = {k: round(v, 6) for k, v in timings.items()}
     return Outcome(doc, images, frames)
 
 
-_MESHES: dict = {}
-
-
-def mesh_for(scene: Scene):
-    """Meshes are built once per process and shared by every submission and scene."""
-    key = scene.mesh.key()
-    if key not in _MESHES:
-        _MESHES[key] = scene.mesh.build()
-    return _MESHES[key]
+def unused_declarations(program: Program, interface: Interface) -> list[str]:
+    """Declared uniforms and attributes a (reference) program does not use: a solution that leaves
+    one unused was likely written for other names, and its images would grade nothing."""
+    out = [f"uniform {u.name}" for u in interface.uniforms if u.name not in program.uniforms]
+    out += [f"attribute {name}" for name, _ in interface.attributes if name not in program.attributes]
+    return out

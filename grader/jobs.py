@@ -5,11 +5,13 @@ from __future__ import annotations
 from pathlib import Path
 
 from . import compare as cmp
-from .grading import Outcome, Sources, grade_assignment, mesh_for
+from . import glsl
+from .draw import mesh_for, render_scene
+from .grading import Outcome, Sources, grade_assignment, unused_declarations
 from .gl import BuildError
 from .paths import ASSIGNMENTS_DIR, IMAGES_DIR, SOLUTIONS_DIR
 from .cache import DocCache, enabled as cache_enabled, grading_key
-from .refstore import ReferenceStore
+from .refstore import ReferenceStore, UnusableReference, reference_problems
 from .scene import Scene, load_assignment
 
 
@@ -20,26 +22,47 @@ def assignment_for(state, name: str, assignments_dir=ASSIGNMENTS_DIR):
     return state.cache[key]
 
 
-def render_with_solution(renderer, scene: Scene, solutions_dir=SOLUTIONS_DIR):
-    """Render a scene with the reference solution: (quantised image, coverage, raw frame)."""
-    folder = Path(solutions_dir) / scene.assignment
+def solution_program(renderer, assignment, solutions_dir=SOLUTIONS_DIR):
+    """The reference solution built, and what of the declared interface it leaves unused."""
+    folder = Path(solutions_dir) / assignment.name
     try:
-        program = renderer.build((folder / "shader.vert").read_text(), (folder / "shader.frag").read_text())
+        vertex = glsl.prepare_source((folder / "shader.vert").read_bytes(), "shader.vert", assignment.interface.glsl)[0]
+        fragment = glsl.prepare_source((folder / "shader.frag").read_bytes(), "shader.frag",
+                                       assignment.interface.glsl)[0]
+        program = renderer.build(vertex, fragment)
+    except OSError as exc:
+        raise RuntimeError(f"the reference solution for {assignment.name} cannot be read: {exc}") from None
+    except glsl.SourceError as exc:
+        raise RuntimeError(f"the reference solution for {assignment.name}: {exc}") from None
     except BuildError as exc:
-        raise RuntimeError(f"the reference solution for {scene.assignment} does not build: {exc.log}") from None
+        raise RuntimeError(f"the reference solution for {assignment.name} does not build: {exc.log}") from None
+    return program, unused_declarations(program, assignment.interface)
+
+
+def render_with_solution(renderer, scene: Scene, assignment, solutions_dir=SOLUTIONS_DIR, built=None):
+    """Render a scene with the reference solution: (quantised image, coverage, raw frame, problems), where
+    ``problems`` (refstore.reference_problems) say why the render must not be used as a reference.
+    ``built``: a (program, unused) pair from :func:`solution_program` to reuse (the caller releases it)."""
+    program, unused = built or solution_program(renderer, assignment, solutions_dir)
     try:
-        frame = renderer.render(program, scene.mesh.key(), mesh_for(scene), scene.uniforms(), scene.resolution,
-                                scene.msaa, scene.background)
+        frame = render_scene(renderer, program, scene)
     finally:
-        renderer.release(program)
-    return cmp.quantize(frame.color), frame.coverage, frame
+        if built is None:
+            renderer.release(program)
+    nonfinite = int((cmp.nonfinite_pixels(frame.color) & frame.coverage).sum())
+    problems = reference_problems(scene, frame.coverage, nonfinite, unused)
+    return cmp.quantize(frame.color), frame.coverage, frame, problems
 
 
-def store_for(state, images_dir=IMAGES_DIR, solutions_dir=SOLUTIONS_DIR) -> ReferenceStore:
+def store_for(state, images_dir=IMAGES_DIR, solutions_dir=SOLUTIONS_DIR, assignments_dir=ASSIGNMENTS_DIR) -> ReferenceStore:
     key = ("store", str(images_dir), str(solutions_dir))
     if key not in state.cache:
         def render(scene):
-            image, coverage, _ = render_with_solution(state.renderer, scene, solutions_dir)
+            a = assignment_for(state, scene.assignment, assignments_dir)
+            image, coverage, _, problems = render_with_solution(state.renderer, scene, a, solutions_dir)
+            if problems:
+                raise UnusableReference(f"the reference of {scene.assignment}/{scene.name} is unusable: "
+                                        f"{'; '.join(problems)}")
             return image, coverage
 
         state.cache[key] = ReferenceStore(Path(images_dir), Path(solutions_dir), render)
@@ -73,7 +96,7 @@ def diagnosis_for(state):
 def grade(state, progress, assignment: str, sources: Sources, keep_images: bool = False,
           assignments_dir=ASSIGNMENTS_DIR, images_dir=IMAGES_DIR, solutions_dir=SOLUTIONS_DIR) -> dict:
     a = assignment_for(state, assignment, assignments_dir)
-    store = store_for(state, images_dir, solutions_dir)
+    store = store_for(state, images_dir, solutions_dir, assignments_dir)
     cache, key = None, None
     if not keep_images and cache_enabled():  # a rerun of unchanged work is free (grader/cache.py)
         cache = state.cache.setdefault("doc_cache", DocCache())

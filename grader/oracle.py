@@ -44,6 +44,8 @@ from scipy import ndimage
 
 from .scene import Scene
 
+# the lighting models grader.lighting names that this module can evaluate
+SHADED = ("blinn_phong", "phong", "cel", "multi_light")
 DEPTH_BITS = 24  # moderngl's depth_renderbuffer is GL_DEPTH_COMPONENT24
 MAX_CANDIDATES = 1_000_000  # candidate fragments per chunk: ~150 MB peak at ~150 B each
 _EIGHT = np.ones((3, 3), bool)
@@ -63,7 +65,8 @@ class OracleFrame:
 # --------------------------------------------------------------------------- vertex stage
 
 def vertex_stage(uniforms: dict, positions: np.ndarray, normals: np.ndarray):
-    """(clip (n, 4), eye position (n, 3), eye normal (n, 3)), all float64."""
+    """(clip (n, 4), eye position (n, 3), eye normal (n, 3)), all float64, from the model, view and
+    projection matrices (``uniforms``: those three by name)."""
     mv = np.asarray(uniforms["view_matrix"], np.float64) @ np.asarray(uniforms["model_matrix"], np.float64)
     p = np.asarray(positions, np.float64)
     eye = p @ mv[:3, :3].T + mv[:3, 3]
@@ -226,12 +229,8 @@ def _dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.einsum("...i,...i->...", a, b)
 
 
-def _lights(uniforms: dict, lighting_model: str):
-    if lighting_model == "multi_light":
-        count = int(uniforms["num_lights"])
-        return [tuple(np.asarray(uniforms[k][i], np.float64) for k in ("light_position", "Ia", "Id", "Is"))
-                for i in range(count)]
-    return [tuple(np.asarray(uniforms[k], np.float64) for k in ("light_position", "Ia", "Id", "Is"))]
+def _lights(scene: Scene):
+    return [tuple(np.asarray(v, np.float64) for v in (li.position, li.Ia, li.Id, li.Is)) for li in scene.lights]
 
 
 def spec_pow(x: np.ndarray, y: float, error: int = 0) -> np.ndarray:
@@ -257,8 +256,9 @@ def spec_pow(x: np.ndarray, y: float, error: int = 0) -> np.ndarray:
     return np.where(x > 0, out, exact)  # pow(0, y): the exact value, as llvmpipe gives
 
 
-def shade(lighting_model: str, uniforms: dict, epos: np.ndarray, enorm: np.ndarray, pow_error: int = 0):
-    """The lecture's models per fragment, in eye space (the handouts' formulas).
+def shade(scene: Scene, epos: np.ndarray, enorm: np.ndarray, pow_error: int = 0):
+    """The lecture's models per fragment, in eye space (the handouts' formulas, grader.lighting),
+    from the scene's own lights and material: independent of the names the interface gives them.
 
     Returns (colour (n, 3), label (n,) int): ``label`` numbers the pieces of the
     piecewise-constant factors (cel bands and the highlight step; 0 for the smooth
@@ -270,15 +270,19 @@ def shade(lighting_model: str, uniforms: dict, epos: np.ndarray, enorm: np.ndarr
     multi_light: the Blinn-Phong sum over i < num_lights, each with its own Ka·Ia[i].
     The light position is given in world space and moved to eye space by the view matrix.
     """
-    view = np.asarray(uniforms["view_matrix"], np.float64)
-    ka, kd, ks = (np.asarray(uniforms[k], np.float64)[:3] for k in ("Ka", "Kd", "Ks"))
-    s = float(uniforms["shininess"])
+    lighting_model = scene.lighting_model
+    if lighting_model not in SHADED:
+        raise ValueError(f"the oracle has no formula for lighting model {lighting_model!r}")
+    view = scene.view_matrix
+    m = scene.material
+    ka, kd, ks = (np.asarray(x, np.float64)[:3] for x in (m.Ka, m.Kd, m.Ks))
+    s = float(m.shininess)
     n = _normalize(enorm)
     v = _normalize(-epos)
     color = np.zeros(epos.shape)
     label = np.zeros(epos.shape[0], np.int64)
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-        for pos, ia, id_, is_ in _lights(uniforms, lighting_model):
+        for pos, ia, id_, is_ in _lights(scene):
             lpos = view @ pos
             l = np.broadcast_to(_normalize(lpos[:3]), epos.shape) if pos[3] == 0.0 else _normalize(lpos[:3] - epos)
             ln = _dot(l, n)
@@ -290,7 +294,7 @@ def shade(lighting_model: str, uniforms: dict, epos: np.ndarray, enorm: np.ndarr
                 lobe = spec_pow(np.maximum(_dot(n, h), 0.0), s, pow_error)
             ambient = ka * ia[:3]
             if lighting_model == "cel":
-                levels = int(uniforms["cel_levels"])
+                levels = int(dict(scene.values)["cel_levels"])
                 band = np.floor(np.maximum(ln, 0.0) * levels)
                 highlight = (lobe >= 0.5).astype(np.float64)  # step(0.5, x) = x < 0.5 ? 0 : 1
                 color += ambient + (kd * id_[:3]) * (band / levels)[:, None] + (ks * is_[:3]) * highlight[:, None]
@@ -339,20 +343,21 @@ def discontinuities(triangle: np.ndarray, label: np.ndarray, welded: np.ndarray)
 
 # --------------------------------------------------------------------------- the entry points
 
-def render(scene: Scene, mesh=None, uniforms: dict | None = None, pow_error: int = 0) -> OracleFrame:
+def render(scene: Scene, mesh=None, projection_matrix=None, pow_error: int = 0) -> OracleFrame:
     """Render one scene in float64: colour (h, w, 3) and coverage (h, w), rows top to bottom.
 
-    ``uniforms`` overrides :meth:`Scene.uniforms` (e.g. a jittered projection matrix);
-    ``mesh`` defaults to the scene's mesh; ``pow_error`` ±1 evaluates pow() at the edge of
-    the precision GLSL allows (:func:`spec_pow`).
+    ``projection_matrix`` overrides the camera's (e.g. a jittered one); ``mesh`` defaults
+    to the scene's mesh; ``pow_error`` ±1 evaluates pow() at the edge of the precision
+    GLSL allows (:func:`spec_pow`).
     """
     if mesh is None:
-        from .grading import mesh_for
+        from .draw import mesh_for
 
         mesh = mesh_for(scene)
-    u = scene.uniforms() if uniforms is None else uniforms
+    matrices = {"model_matrix": scene.model_matrix, "view_matrix": scene.view_matrix,
+                "projection_matrix": scene.projection_matrix if projection_matrix is None else projection_matrix}
     width, height = scene.resolution
-    clip, eye, enorm = vertex_stage(u, mesh.positions, mesh.normals)
+    clip, eye, enorm = vertex_stage(matrices, mesh.positions, mesh.normals)
     idx = mesh.indices.astype(np.int64)
     attrs = np.concatenate([eye, enorm], axis=1)[idx]  # (t, 3, 6)
     tri_clip, tri_attrs, order = clip_near(clip[idx], attrs, np.arange(len(idx)))
@@ -365,7 +370,7 @@ def render(scene: Scene, mesh=None, uniforms: dict | None = None, pow_error: int
     pc = b * inv_w
     pc /= pc.sum(axis=1, keepdims=True)  # perspective-correct weights, eq. 14.9
     a = (pc[..., None] * tri_attrs[t]).sum(axis=1)
-    rgb, lab = shade(scene.lighting_model, u, a[:, :3], a[:, 3:], pow_error)
+    rgb, lab = shade(scene, a[:, :3], a[:, 3:], pow_error)
 
     color = np.empty((height, width, 3))
     color[:] = np.asarray(scene.background, np.float64)

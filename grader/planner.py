@@ -1,12 +1,12 @@
-"""What one scene needs from the renderer, derived from its declaration and the compiled program.
+"""What one draw needs, derived from the scene's declaration and the compiled program.
 
 The renderer allocates and uploads only what the :class:`Plan` lists: a multisample
 target only for a scene that declares ``msaa``, the single-sample coverage pass only
-then, a float colour target only where NaN/Inf must be seen, vertex attributes only
-where the linked program kept them (a texcoord stream is never uploaded for a program
-that does not read one), texture units only for samplers the scene provides (the fixed
-interface has none), and uniforms only where the compiler kept them (moderngl raises
-KeyError for a removed one; a shrunken array gets its first elements only).
+then, a float colour target only where NaN/Inf must be seen, the vertex streams the
+interface binds to attributes the linker kept (a texcoord stream is never uploaded for a
+program that does not read one), and the declared uniforms the compiler kept with the
+declared type (moderngl raises KeyError for a removed one; a shrunken array gets its
+first elements only; a uniform of another type is never written, the build reports it).
 
 Pure: no GL here; :mod:`grader.gl` executes plans, the bench measures what each skip
 saves (docs/performance.md).
@@ -16,11 +16,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from .interface import STREAMS
 from .meshes import Mesh
 from .scene import Scene
-
-# Vertex streams a mesh can provide, by the attribute name of the fixed GLSL interface.
-MESH_STREAMS = ("position", "normal", "texcoord")
 
 
 @dataclass(frozen=True)
@@ -29,34 +27,30 @@ class Plan:
 
     resolution: tuple  # (width, height)
     samples: int  # 0: no multisample target is allocated
-    depth: bool  # depth attachment: hidden-surface removal and the coverage mask
     float_target: bool  # RGBA32F colour (keeps NaN/Inf/>1) instead of RGBA8
     coverage_pass: bool  # a second, single-sample draw for coverage (the MSAA depth resolve is undefined)
-    attributes: tuple  # vertex streams to upload and bind, in MESH_STREAMS order
-    textures: tuple  # sampler uniforms to bind a texture to
-    uniforms: tuple  # uniform names to upload
-    skipped_uniforms: tuple  # set by the scene but removed by the compiler: not uploaded
-
-    @property
-    def framebuffer_key(self) -> tuple:
-        """Framebuffers are pooled by what they hold, not per scene."""
-        return (*self.resolution, self.samples, self.float_target, self.depth)
+    mesh_key: str  # the geometry's identity: its buffers are uploaded once per context
+    attributes: tuple  # ((GLSL name, mesh stream, components), ...) to upload and bind
+    uniforms: tuple  # ((GLSL name, interface.GLSLType), ...) to upload
+    skipped_uniforms: tuple  # declared, but removed by the compiler or of another type: not uploaded
 
     def describe(self) -> str:
         parts = [f"{self.resolution[0]}x{self.resolution[1]}", f"MSAA {self.samples}x" if self.samples else "no MSAA",
-                 "float RGBA" if self.float_target else "RGBA8", "depth" if self.depth else "no depth",
-                 f"streams {'+'.join(self.attributes) or 'none'}", f"{len(self.uniforms)} uniforms"]
+                 "float RGBA" if self.float_target else "RGBA8",
+                 f"streams {'+'.join(s for _, s, _ in self.attributes) or 'none'}", f"{len(self.uniforms)} uniforms"]
         if self.skipped_uniforms:
             parts.append(f"{len(self.skipped_uniforms)} removed by the compiler")
         return ", ".join(parts)
 
 
-def available_streams(mesh: Mesh) -> tuple:
-    return tuple(n for n in MESH_STREAMS if n != "texcoord" or mesh.texcoords is not None)
+def mesh_stream(mesh: Mesh, stream: str):
+    """A mesh's array for a stream, or None where the mesh has none (no texcoords, no tangents)."""
+    return {"position": mesh.positions, "normal": mesh.normals, "texcoord": mesh.texcoords,
+            "tangent": getattr(mesh, "tangents", None)}[stream]
 
 
 def plan_scene(scene: Scene, mesh: Mesh, program_uniforms: dict, program_attributes, *, max_samples: int = 4,
-               detect_nonfinite: bool = True, uniforms: dict | None = None) -> Plan:
+               detect_nonfinite: bool = True, msaa: int | None = None, mesh_key: str | None = None) -> Plan:
     """The plan for drawing ``scene`` with a program that kept ``program_uniforms`` / ``program_attributes``.
 
     Parameters
@@ -66,30 +60,36 @@ def plan_scene(scene: Scene, mesh: Mesh, program_uniforms: dict, program_attribu
     program_uniforms
         ``Program.uniforms``: name -> (gl_type, array_length) of the uniforms the compiler kept.
     program_attributes
-        ``Program.attributes``: the vertex inputs the linker kept.
+        ``Program.attributes``: the vertex inputs the linker kept (names).
     max_samples
         The context's limit; a scene asking for more gets the limit.
     detect_nonfinite
         Grading must see NaN and Inf (a float target); a preview may settle for 8 bits,
-        which equals round(clamp(f)·255) of the float target (../shared/NOTES.md).
-    uniforms
-        The values the scene sets (``scene.uniforms()`` when None).
+        which equals round(clamp(f)·255) of the float target (measured on llvmpipe).
+    msaa, mesh_key
+        Override the scene's MSAA (robustness toggles it) and the mesh's identity (a
+        replacement mesh: stress's degenerate normals).
     """
-    values = scene.uniforms() if uniforms is None else uniforms
-    samples = min(int(scene.msaa), int(max_samples)) if scene.msaa else 0
-    kept = set(program_uniforms)
-    streams = available_streams(mesh)
+    wanted = scene.msaa if msaa is None else msaa
+    samples = min(int(wanted), int(max_samples)) if wanted else 0
+    attributes = tuple((name, stream, STREAMS[stream]) for name, stream in scene.interface.attributes
+                       if name in program_attributes and mesh_stream(mesh, stream) is not None)
+    uniforms, skipped = [], []
+    for u in scene.interface.uniforms:
+        if u.type.base == "sampler":
+            continue
+        kept = program_uniforms.get(u.name)
+        if kept is not None and kept[0] == u.type.gl_enum and (kept[1] == 1 or u.length > 1):
+            uniforms.append((u.name, u.type))
+        else:
+            skipped.append(u.name)
     return Plan(
         resolution=tuple(scene.resolution),
         samples=samples,
-        # every scene needs it twice over: closed meshes with culling off overdraw their back
-        # faces without it, and the coverage mask (the compared region) is read from it
-        depth=True,
         float_target=bool(detect_nonfinite),
         coverage_pass=samples > 0,
-        attributes=tuple(n for n in streams if n in program_attributes),
-        textures=(),  # the assignments' interface declares no samplers, so none is bound
-        uniforms=tuple(n for n in values if n in kept),
-        skipped_uniforms=tuple(n for n in values if n not in kept),
+        mesh_key=mesh_key or scene.mesh.key(),
+        attributes=attributes,
+        uniforms=tuple(uniforms),
+        skipped_uniforms=tuple(skipped),
     )
-

@@ -25,6 +25,34 @@ class MissingReference(LookupError):
     """No usable reference image for a scene and no solution to render one (a student bundle)."""
 
 
+class UnusableReference(MissingReference):
+    """A reference no scene may be graded against: it shows (almost) nothing, holds NaN/Inf, or
+    comes from a solution that leaves part of the declared interface unused."""
+
+
+# A reference whose object covers less than this is refused: an empty frame would pass a shader
+# that draws nothing. The shipped scenes cover 9-43 % of their frames (docs/assignments.md).
+MIN_COVERAGE_FRACTION = 0.005
+MIN_COVERAGE_PIXELS = 64
+
+
+def reference_problems(scene: Scene, coverage, nonfinite: int = 0, unused=()) -> list[str]:
+    """Why a reference render of ``scene`` must not be used ([] when it may)."""
+    problems = []
+    covered = int(coverage.sum())
+    w, h = scene.resolution
+    need = max(MIN_COVERAGE_PIXELS, int(MIN_COVERAGE_FRACTION * w * h))
+    if covered < need:
+        problems.append(f"the object covers {covered} of {w * h} pixels (at least {need} needed): is the mesh in "
+                        f"view, and does the solution's gl_Position use the declared matrices?")
+    if nonfinite:
+        problems.append(f"{nonfinite} pixels of the solution's render are NaN or Inf")
+    if unused:
+        problems.append(f"the solution does not use {', '.join(unused)} (declared in the interface): are its names "
+                        f"the interface's?")
+    return problems
+
+
 def solution_hash(solutions_dir: Path, assignment: str) -> str:
     h = hashlib.sha256()
     for name in ("shader.vert", "shader.frag"):
@@ -81,7 +109,12 @@ class ReferenceStore:
         if key not in self._cache:
             entry = self.stored_entry(scene)
             if entry is not None and (self.images_dir / entry["file"]).is_file():
-                self._cache[key] = read_reference_png(self.images_dir / entry["file"])
+                image, coverage = read_reference_png(self.images_dir / entry["file"])
+                problems = reference_problems(scene, coverage)
+                if problems:
+                    raise UnusableReference(f"the stored reference image of {scene.assignment}/{scene.name} is "
+                                            f"unusable: {'; '.join(problems)}")
+                self._cache[key] = image, coverage
             elif self.render_solution is not None and self.solution_hash(scene.assignment) is not None:
                 self._cache[key] = self.render_solution(scene)
                 self.rendered.append(f"{scene.assignment}/{scene.name}")

@@ -130,7 +130,8 @@ def simulate(state, progress, assignment: str, sources: dict, perturbations=None
     failing_fraction, passed, margin_ok}], "build_errors": {variant: text}}.
     """
     from . import compare as cmp
-    from .grading import Sources, build_program, mesh_for
+    from .draw import render_scene
+    from .grading import Sources, build_program
     from .jobs import assignment_for, store_for
 
     a = assignment_for(state, assignment, assignments_dir)
@@ -148,15 +149,13 @@ def simulate(state, progress, assignment: str, sources: dict, perturbations=None
         try:
             for scene in a.scenes:
                 progress(f"{variant}: {scene.name}")
-                mesh = mesh_for(scene)
                 for p in chosen:
-                    u = scene.uniforms()
+                    projection = None
                     if p.jitter != (0.0, 0.0):
-                        u["projection_matrix"] = jittered_projection(u["projection_matrix"], scene.resolution,
-                                                                     p.jitter)
+                        projection = jittered_projection(scene.projection_matrix, scene.resolution, p.jitter)
                     msaa = (0 if scene.msaa else 4) if p.msaa_toggle else scene.msaa
-                    frame = renderer.render(program, scene.mesh.key(), mesh, u, scene.resolution, msaa,
-                                            scene.background, color_dtype=p.color_dtype)
+                    frame = render_scene(renderer, program, scene, projection_matrix=projection, msaa=msaa,
+                                         color_dtype=p.color_dtype)
                     if p.oracle_reference:
                         ref, ref_cov = _oracle_reference(state, scene, p.pow_error)
                     elif references is not None:
@@ -180,13 +179,17 @@ def render_references(state, progress, assignment: str, raw: bool = False, assig
                       solutions_dir=SOLUTIONS_DIR) -> dict:
     """Worker job: scene name -> (quantised image, coverage) of the reference solution on this driver;
     with ``raw`` the unquantised float32 colour instead of the 8-bit image."""
-    from .jobs import assignment_for, render_with_solution
+    from .jobs import assignment_for, render_with_solution, solution_program
 
     a = assignment_for(state, assignment, assignments_dir)
     out = {}
-    for scene in a.scenes:
-        image, coverage, frame = render_with_solution(state.renderer, scene, solutions_dir)
-        out[scene.name] = (frame.color if raw else image, coverage)
+    built = solution_program(state.renderer, a, solutions_dir)
+    try:
+        for scene in a.scenes:
+            image, coverage, frame, _ = render_with_solution(state.renderer, scene, a, solutions_dir, built)
+            out[scene.name] = (frame.color if raw else image, coverage)
+    finally:
+        state.renderer.release(built[0])
     return {"renderer": state.renderer.renderer, "references": out}
 
 

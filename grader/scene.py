@@ -1,12 +1,13 @@
 """Assignments and scenes: the YAML data an instructor writes, validated, as plain objects.
 
-An assignment file (``assignments/<name>.yaml``) names its lighting model and lists its
-scenes; ``defaults`` is merged into every scene. YAML is read with ``yaml.SafeLoader``
+An assignment file (``assignments/<name>.yaml``) declares its GLSL interface (the course's
+own names: :mod:`grader.interface`), optionally names a lighting model (:mod:`grader.lighting`)
+and lists its scenes; ``defaults`` is merged into every scene. YAML is read with ``yaml.SafeLoader``
 (never the full loader: a TA's file must not run code) and checked against the schema
 below, so a mistake is reported as ``file:line: scenes[2].light.position: ...``.
 
 Nothing here renders; :meth:`Scene.uniforms` is the exact set of values the GL renderer
-uploads and the NumPy oracle evaluates.
+uploads, in the interface's names (docs/assignments.md is the instructor's reference).
 """
 
 from __future__ import annotations
@@ -23,10 +24,10 @@ import numpy as np
 import yaml
 
 from . import meshes
+from .interface import (MAX_COUNT, STREAMS, Interface, InterfaceError, UniformDecl, check_name, coerce,
+                        light_field_value, normalise_version, parse_type, parse_value, scene_value)
 from .paths import ASSIGNMENTS_DIR
 
-LIGHTING_MODELS = ("blinn_phong", "phong", "cel", "multi_light")
-MAX_LIGHTS = 8
 
 
 class SceneError(ValueError):
@@ -181,28 +182,38 @@ def _deep_merge(base, over):
 
 # --------------------------------------------------------------------------- the objects
 
+def _fields(base: dict, extra: tuple) -> dict:
+    out = {k: v for k, v in base.items() if v is not None}
+    out.update(extra)
+    return out
+
+
 @dataclass(frozen=True)
 class Light:
     position: tuple  # world space; w = 0 directional, w = 1 point
-    Ia: tuple
-    Id: tuple
-    Is: tuple
+    Ia: tuple | None = None  # colours, RGBA
+    Id: tuple | None = None
+    Is: tuple | None = None
+    extra: tuple = ()  # ((field, value), ...): whatever else the course's interface reads of a light
 
     @property
     def is_directional(self) -> bool:
         return self.position[3] == 0.0
 
-
-DECOY_LIGHT = Light((0.3, -1.0, 0.6, 0.0), (0.25, 0.0, 0.25, 1.0), (0.6, 0.0, 0.6, 1.0), (0.6, 0.6, 0.0, 1.0))
+    def fields(self) -> dict:
+        return _fields({"position": self.position, "Ia": self.Ia, "Id": self.Id, "Is": self.Is}, self.extra)
 
 
 @dataclass(frozen=True)
 class Material:
-    Ka: tuple
-    Kd: tuple
-    Ks: tuple
-    shininess: float
-    cel_levels: int | None = None
+    Ka: tuple | None = None
+    Kd: tuple | None = None
+    Ks: tuple | None = None
+    shininess: float | None = None
+    extra: tuple = ()  # ((field, value), ...)
+
+    def fields(self) -> dict:
+        return _fields({"Ka": self.Ka, "Kd": self.Kd, "Ks": self.Ks, "shininess": self.shininess}, self.extra)
 
 
 @dataclass(frozen=True)
@@ -223,6 +234,12 @@ class Thresholds:
     shift_radius: int  # neighbourhood radius in pixels (1 = 3x3)
     max_failing_fraction: float  # of the compared region's pixels
     min_ssim: float  # a floor: SSIM is reported, the gate decides, this catches gross errors
+
+
+# A scene that gives no thresholds gets these: the rule calibrated on the lecture's four assignments
+# (docs/accuracy.md, "Calibration"); an instructor confirms them for a new assignment with `grader calibrate`.
+DEFAULT_THRESHOLDS = Thresholds(tolerance=3.0, shift_radius=1, max_failing_fraction=0.01, min_ssim=0.90)
+DEFAULT_RESOLUTION = (256, 256)
 
 
 @dataclass(frozen=True)
@@ -282,9 +299,9 @@ class Transform:
 @dataclass(frozen=True)
 class Scene:
     assignment: str
-    lighting_model: str
+    lighting_model: str | None  # names the oracle's formula (grader.lighting); None: the solution alone decides
     name: str
-    tests: str  # one sentence: what this scene shows
+    tests: str  # one sentence: what this scene shows ("" when the instructor wrote none)
     mesh: MeshSpec
     transform: Transform
     camera: Camera
@@ -297,6 +314,8 @@ class Scene:
     hidden: bool
     msaa: int
     background: tuple
+    interface: Interface
+    values: tuple = ()  # ((name, value), ...): the scene's own `uniforms:`
     line: int = 0  # where the scene starts in its YAML file
 
     @cached_property
@@ -314,30 +333,57 @@ class Scene:
         w, h = self.resolution
         return perspective(c.fov_y, w / h, c.near, c.far)
 
-    def uniforms(self) -> dict:
-        """Uniform name -> float64 array, exactly as the fixed GLSL interface names them."""
-        m = self.material
-        u = {
-            "model_matrix": self.model_matrix,
-            "view_matrix": self.view_matrix,
-            "projection_matrix": self.projection_matrix,
-            "Ka": np.array(m.Ka), "Kd": np.array(m.Kd), "Ks": np.array(m.Ks),
-            "shininess": np.array(m.shininess),
-        }
-        if self.lighting_model == "multi_light":
-            # Slots past num_lights hold a bright decoy, not zeros: a loop to MAX_LIGHTS must show.
-            pad = [DECOY_LIGHT] * (MAX_LIGHTS - len(self.lights))
-            lights = list(self.lights) + pad
-            u["num_lights"] = np.array(len(self.lights))
-            for name, attr in (("light_position", "position"), ("Ia", "Ia"), ("Id", "Id"), ("Is", "Is")):
-                u[name] = np.array([getattr(li, attr) for li in lights])
+    def uniform_value(self, decl, element: int | None = None, projection_matrix=None) -> np.ndarray:
+        """One declaration's value (element ``element`` of a ``[i]`` declaration), as uploaded."""
+        ref = decl.value
+        what = f"uniform {decl.name}"
+        view = self.view_matrix
+        if ref.kind == "scene":
+            raw = scene_value(ref.field, self.model_matrix, view,
+                              self.projection_matrix if projection_matrix is None else projection_matrix,
+                              self.camera.eye, len(self.lights))
+        elif ref.kind == "light":
+            k = 0 if ref.index is None else (element if ref.index == "i" else ref.index)
+            if k < len(self.lights):
+                fields = self.lights[k].fields()
+            else:  # an array slot past num_lights
+                fields = dict(self.interface.unused_light or {})
+            try:
+                raw = light_field_value(fields, ref.field, view)
+            except KeyError:
+                if k < len(self.lights):
+                    raise InterfaceError(f"{what}: light {k} has no field {ref.light_field!r}") from None
+                raw = np.zeros(decl.type.shape or ())  # an unused slot the instructor left unset
+        elif ref.kind == "material":
+            fields = self.material.fields()
+            if ref.field not in fields:
+                raise InterfaceError(f"{what}: the material has no field {ref.field!r}")
+            raw = fields[ref.field]
+        elif ref.kind == "uniform":
+            values = dict(self.values)
+            if ref.field not in values:
+                raise InterfaceError(f"{what}: the scene sets no uniforms.{ref.field}")
+            raw = values[ref.field]
         else:
-            li = self.lights[0]
-            u.update(light_position=np.array(li.position), Ia=np.array(li.Ia), Id=np.array(li.Id),
-                     Is=np.array(li.Is))
-        if self.lighting_model == "cel":
-            u["cel_levels"] = np.array(m.cel_levels)
-        return u
+            raise InterfaceError(f"{what}: textures are bound, not uploaded")
+        return coerce(raw, decl.type, what)
+
+    def uniforms(self, projection_matrix=None) -> dict:
+        """GLSL uniform name -> value (float64 or int64 arrays), exactly as uploaded.
+
+        Array uniforms hold every element (the renderer writes as many as the compiler
+        kept); ``projection_matrix`` overrides the camera's (a jittered one: robustness).
+        """
+        out = {}
+        for u in self.interface.uniforms:
+            d = u.decl
+            if d.type.base == "sampler":
+                continue
+            if d.count and not d.expands:
+                out[u.name] = np.stack([self.uniform_value(d, k, projection_matrix) for k in range(d.count)])
+            else:
+                out[u.name] = self.uniform_value(d, u.element, projection_matrix)
+        return out
 
     def canonical(self) -> dict:
         """Everything that decides the reference image, as JSON-able data (for hashing)."""
@@ -348,6 +394,7 @@ class Scene:
             "resolution": list(self.resolution),
             "msaa": self.msaa,
             "background": list(self.background),
+            "interface": self.interface.canonical(),
         }
 
     @cached_property
@@ -359,10 +406,11 @@ class Scene:
 class Assignment:
     name: str
     title: str
-    lighting_model: str
+    lighting_model: str | None
     summary: str
     scenes: tuple
     path: Path
+    interface: Interface | None = None
 
     def scene(self, name: str) -> Scene:
         for s in self.scenes:
@@ -424,19 +472,144 @@ def perspective(fov_y_degrees, aspect, near, far) -> np.ndarray:
 
 # --------------------------------------------------------------------------- parsing
 
-_SCENE_KEYS = {"name", "tests", "mesh", "model", "camera", "light", "lights", "material", "resolution",
+_TOP_KEYS = {"assignment", "title", "lighting_model", "summary", "order", "interface", "defaults", "scenes"}
+_SCENE_KEYS = {"name", "tests", "mesh", "model", "camera", "light", "lights", "material", "uniforms", "resolution",
                "points", "thresholds", "partial_credit", "hidden", "msaa", "background"}
+_EXAMPLE_INTERFACE = ("e.g. interface: {glsl: [\"330 core\"], attributes: {position: position, normal: normal}, "
+                      "uniforms: {model_matrix: {type: mat4, value: model_matrix}, ...}} (docs/assignments.md)")
 
 
-def _read_light(c, v, where, line):
+def _field_value(c, v, where, line):
+    """A light's or material's own field: a number or a list of numbers."""
+    if isinstance(v, list):
+        if not 1 <= len(v) <= 16:
+            c.fail(where, line, f"expected 1 to 16 numbers, got {len(v)}")
+        return tuple(float(_number(c, x, f"{where}[{i}]", line)) for i, x in enumerate(v))
+    return float(_number(c, v, where, line))
+
+
+def _uniform_value(c, v, where, line):
+    """A scene's ``uniforms:`` value: a number, true/false, or a (nested) list of numbers."""
+    if isinstance(v, bool):
+        return v
+    if isinstance(v, list):
+        flat = [x for row in v for x in (row if isinstance(row, list) else [row])]
+        if not 1 <= len(flat) <= 16 or any(isinstance(row, list) and len(row) != len(v[0]) for row in v):
+            c.fail(where, line, f"expected a number or a list of up to 16 numbers, got {v!r}")
+        nums = [_number(c, x, where, line) for x in flat]
+        rows = [len(row) for row in v if isinstance(row, list)]
+        return tuple(float(x) for x in nums) if not rows else tuple(
+            tuple(float(x) for x in row) for row in v)
+    return _number(c, v, where, line)
+
+
+def _read_interface(c, v, where, line) -> Interface:
     mapping(c, v, where, line)
-    c.no_unknown(v, {"position", "Ia", "Id", "Is"}, where)
+    c.no_unknown(v, {"glsl", "attributes", "uniforms", "unused_light"}, where)
+    versions = c.get(v, "glsl", where, lambda c_, x, w, ln: x, ["330 core"])
+    if not isinstance(versions, list) or not versions:
+        c.fail(f"{where}.glsl", c.line_of(v, "glsl"), 'expected a list of version lines, e.g. ["330 core"]')
+    glsl = []
+    for x in versions:
+        try:
+            glsl.append(normalise_version(x))
+        except InterfaceError as exc:
+            c.fail(f"{where}.glsl", c.line_of(v, "glsl"), str(exc))
+
+    attributes = []
+    raw = c.get(v, "attributes", where, mapping)
+    for name, stream in raw.items():
+        ln = c.line_of(raw, name)
+        if not isinstance(name, str) or not name.isidentifier() or name.startswith("gl_"):
+            c.fail(f"{where}.attributes", ln, f"{name!r} is not a GLSL attribute name")
+        if stream not in STREAMS:
+            c.fail(f"{where}.attributes.{name}", ln, f"unknown mesh stream {stream!r} (one of {', '.join(STREAMS)})")
+        attributes.append((name, stream))
+    if "position" not in {s for _, s in attributes}:
+        c.fail(f"{where}.attributes", getattr(raw, "line", line), "no attribute takes the position stream")
+
+    declarations, names = [], set()
+    raw = c.get(v, "uniforms", where, mapping)
+    for name, spec in raw.items():
+        ln = c.line_of(raw, name)
+        w = f"{where}.uniforms.{name}"
+        try:
+            check_name(name)
+        except InterfaceError as exc:
+            c.fail(f"{where}.uniforms", ln, str(exc))
+        mapping(c, spec, w, ln)
+        c.no_unknown(spec, {"type", "value", "count", "doc"}, w)
+        try:
+            gtype, n = parse_type(c.get(spec, "type", w, text, line=ln))
+            value = parse_value(c.get(spec, "value", w, text, line=ln))
+        except InterfaceError as exc:
+            c.fail(w, ln, str(exc))
+        count = c.get(spec, "count", w, integer(1, MAX_COUNT), 0)
+        if n and count and n != count:
+            c.fail(w, ln, f"type says {n} elements, count says {count}")
+        count = n or count
+        if name.count("[i]") > 1:
+            c.fail(w, ln, "at most one [i] in a name")
+        if ("[i]" in name or value.index == "i") and not count:
+            c.fail(w, ln, "a name or value with [i] needs 'count: N' (the array's size)")
+        if count and value.index != "i":
+            c.fail(w, ln, "an array's value depends on i: lights[i].FIELD")
+        if (gtype.base == "sampler") != (value.kind == "texture"):
+            c.fail(w, ln, "a sampler2D or samplerCube takes textures.NAME, and only a sampler does")
+        if value.kind == "texture":
+            c.fail(w, ln, "this assignment declares no textures")
+        decl = UniformDecl(name, gtype, value, count, c.get(spec, "doc", w, text, ""), ln)
+        for element in decl.element_names():
+            if element in names:
+                c.fail(w, ln, f"uniform {element} is declared twice")
+            names.add(element)
+        declarations.append(decl)
+    unused = None
+    if "unused_light" in v:
+        uw = f"{where}.unused_light"
+        light = _read_light(c, v["unused_light"], uw, c.line_of(v, "unused_light"), allowed=None, required=())
+        unused = light.fields()
+    return Interface(tuple(glsl), tuple(attributes), tuple(declarations), unused)
+
+
+def _reader_of(interface: Interface, kind: str, field: str) -> str:
+    for d in interface.declarations:
+        if d.value.kind == kind and (d.value.light_field if kind == "light" else d.value.field) == field:
+            return f"uniform {d.name} reads {d.value.text}"
+    return "the lighting model needs it"
+
+
+def _read_light(c, v, where, line, allowed, required, interface=None):
+    """``allowed`` None: any field (the interface's unused_light); ``required``: fields every light gives."""
+    mapping(c, v, where, line)
+    if allowed is not None:
+        c.no_unknown(v, allowed, where)
     pos = c.get(v, "position", where, vec((4,)))
     if pos[3] not in (0.0, 1.0):
         c.fail(f"{where}.position", c.line_of(v, "position"), "w must be 0 (directional) or 1 (point)")
-    if pos[3] == 0.0 and not any(pos[:3]):
+    if pos[3] == 0.0 and not any(pos[:3]) and allowed is not None:
         c.fail(f"{where}.position", c.line_of(v, "position"), "a directional light needs a non-zero direction")
-    return Light(pos, c.get(v, "Ia", where, color), c.get(v, "Id", where, color), c.get(v, "Is", where, color))
+    for field in required:
+        if field not in v:
+            c.fail(where, getattr(v, "line", line),
+                   f"missing required key '{field}' ({_reader_of(interface, 'light', field)})")
+    colours = {k: c.get(v, k, where, color) if k in v else None for k in ("Ia", "Id", "Is")}
+    extra = tuple(sorted((k, c.get(v, k, where, _field_value)) for k in v if k not in ("position", "Ia", "Id", "Is")))
+    return Light(pos, colours["Ia"], colours["Id"], colours["Is"], extra)
+
+
+def _read_material(c, v, where, line, allowed, required, interface):
+    mapping(c, v, where, line)
+    c.no_unknown(v, allowed, where)
+    for field in required:
+        if field not in v:
+            c.fail(where, getattr(v, "line", line),
+                   f"missing required key '{field}' ({_reader_of(interface, 'material', field)})")
+    colours = {k: c.get(v, k, where, color) if k in v else None for k in ("Ka", "Kd", "Ks")}
+    shininess = c.get(v, "shininess", where, num(0, 1e6)) if "shininess" in v else None
+    extra = tuple(sorted((k, c.get(v, k, where, _field_value)) for k in v
+                         if k not in ("Ka", "Kd", "Ks", "shininess")))
+    return Material(colours["Ka"], colours["Kd"], colours["Ks"], shininess, extra)
 
 
 def _read_mesh(c, v, where, line, base: Path):
@@ -462,7 +635,30 @@ def _read_mesh(c, v, where, line, base: Path):
     return MeshSpec(kind, tuple(sorted(params.items())))
 
 
-def _read_scene(c, raw, where, model: str, base: Path, assignment: str) -> Scene:
+@dataclass(frozen=True)
+class _Needs:
+    """What every scene of an assignment must give, from its interface and its lighting model."""
+
+    interface: Interface
+    model: object  # grader.lighting.LightingModel or None
+    light_fields: tuple
+    material_fields: tuple
+    uniforms: tuple
+    lights: bool  # scenes carry lights
+    max_lights: int
+
+    @classmethod
+    def of(cls, interface: Interface, model) -> "_Needs":
+        light_fields = set(interface.reads("light")) | set(model.light_fields if model else ())
+        material = set(interface.reads("material")) | set(model.material_fields if model else ())
+        uniforms = set(interface.reads("uniform")) | set(model.scene_uniforms if model else ())
+        reads_lights = bool(interface.reads("light")) or model is not None or any(
+            d.value.kind == "scene" and d.value.field == "num_lights" for d in interface.declarations)
+        return cls(interface, model, tuple(sorted(light_fields - {"position"})), tuple(sorted(material)),
+                   tuple(sorted(uniforms)), reads_lights, interface.light_slots())
+
+
+def _read_scene(c, raw, where, needs: _Needs, base: Path, assignment: str) -> Scene:
     c.no_unknown(raw, _SCENE_KEYS, where)
     name = c.get(raw, "name", where, text)
     if not name.replace("_", "").isalnum():
@@ -497,67 +693,135 @@ def _read_scene(c, raw, where, model: str, base: Path, assignment: str) -> Scene
     transform = Transform(c.get(tr, "translate", f"{where}.model", vec((3,)), (0.0, 0.0, 0.0)), tuple(rotations),
                           scale)
 
-    if model == "multi_light":
-        if "light" in raw:
-            c.fail(where, c.line_of(raw, "light"), "multi_light scenes list 'lights:', not 'light:'")
-        raw_lights = c.get(raw, "lights", where, lambda c_, v, w_, ln: v)
-        if not isinstance(raw_lights, list) or not 1 <= len(raw_lights) <= MAX_LIGHTS:
-            c.fail(f"{where}.lights", c.line_of(raw, "lights"), f"expected a list of 1 to {MAX_LIGHTS} lights")
-        lights = tuple(_read_light(c, li, f"{where}.lights[{i}]", c.line_of(raw, "lights"))
+    interface = needs.interface
+    light_keys = {"position", *needs.light_fields}
+    lights = ()
+    if "light" in raw and "lights" in raw:
+        c.fail(where, c.line_of(raw, "lights"), "give 'light:' (one) or 'lights:' (a list), not both")
+    if not needs.lights and ("light" in raw or "lights" in raw):
+        key = "light" if "light" in raw else "lights"
+        c.fail(f"{where}.{key}", c.line_of(raw, key), "no uniform of the interface reads a light")
+    if "lights" in raw:
+        raw_lights = raw["lights"]
+        ln = c.line_of(raw, "lights")
+        if not isinstance(raw_lights, list) or not 1 <= len(raw_lights) <= needs.max_lights:
+            c.fail(f"{where}.lights", ln, f"expected a list of 1 to {needs.max_lights} lights"
+                                          f"{' (the size of the interface light arrays)' if needs.max_lights > 1 else ''}")
+        lights = tuple(_read_light(c, li, f"{where}.lights[{i}]", ln, light_keys, needs.light_fields, interface)
                        for i, li in enumerate(raw_lights))
+    elif "light" in raw:
+        lights = (_read_light(c, raw["light"], f"{where}.light", c.line_of(raw, "light"), light_keys,
+                              needs.light_fields, interface),)
+    elif needs.lights:
+        c.fail(where, raw.line, "missing required key 'light' (or 'lights:', a list)")
+
+    mat_allowed = set(needs.material_fields)
+    if "material" in raw or needs.material_fields:
+        material = _read_material(c, c.get(raw, "material", where, mapping), f"{where}.material",
+                                  c.line_of(raw, "material"), mat_allowed, needs.material_fields, interface)
     else:
-        if "lights" in raw:
-            c.fail(where, c.line_of(raw, "lights"), "this lighting model has one 'light:'")
-        lights = (c.get(raw, "light", where, _read_light),)
+        material = Material()
 
-    mat = c.get(raw, "material", where, mapping)
-    mw = f"{where}.material"
-    c.no_unknown(mat, {"Ka", "Kd", "Ks", "shininess", "cel_levels"}, mw)
-    cel_levels = None
-    if model == "cel":
-        cel_levels = c.get(mat, "cel_levels", mw, integer(1, 256))
-    elif "cel_levels" in mat:
-        c.fail(mw, c.line_of(mat, "cel_levels"), "cel_levels belongs to the cel assignment only")
-    material = Material(c.get(mat, "Ka", mw, color), c.get(mat, "Kd", mw, color), c.get(mat, "Ks", mw, color),
-                        c.get(mat, "shininess", mw, num(0, 1e6)), cel_levels)
+    values = ()
+    if "uniforms" in raw or needs.uniforms:
+        u = c.get(raw, "uniforms", where, mapping)
+        uw = f"{where}.uniforms"
+        c.no_unknown(u, set(needs.uniforms), uw)
+        for key in needs.uniforms:
+            if key not in u:
+                c.fail(uw, u.line, f"missing required key '{key}' ({_reader_of(interface, 'uniform', key)})")
+        values = tuple(sorted((k, c.get(u, k, uw, _uniform_value)) for k in u))
 
-    th = c.get(raw, "thresholds", where, mapping)
-    tw = f"{where}.thresholds"
-    c.no_unknown(th, {"tolerance", "shift_radius", "max_failing_fraction", "min_ssim"}, tw)
-    thresholds = Thresholds(c.get(th, "tolerance", tw, num(0, 255)), c.get(th, "shift_radius", tw, integer(0, 8)),
-                            c.get(th, "max_failing_fraction", tw, num(0, 1)), c.get(th, "min_ssim", tw, num(-1, 1)))
+    th = c.get(raw, "thresholds", where, mapping, None)
+    thresholds = DEFAULT_THRESHOLDS
+    if th is not None:
+        tw = f"{where}.thresholds"
+        c.no_unknown(th, {"tolerance", "shift_radius", "max_failing_fraction", "min_ssim"}, tw)
+        d = DEFAULT_THRESHOLDS
+        thresholds = Thresholds(c.get(th, "tolerance", tw, num(0, 255), d.tolerance),
+                                c.get(th, "shift_radius", tw, integer(0, 8), d.shift_radius),
+                                c.get(th, "max_failing_fraction", tw, num(0, 1), d.max_failing_fraction),
+                                c.get(th, "min_ssim", tw, num(-1, 1), d.min_ssim))
     partial = None
     if raw.get("partial_credit") is not None:
         pc = c.get(raw, "partial_credit", where, mapping)
         pw = f"{where}.partial_credit"
         c.no_unknown(pc, {"max_failing_fraction", "fraction"}, pw)
         partial = PartialCredit(c.get(pc, "max_failing_fraction", pw, num(0, 1)), c.get(pc, "fraction", pw, num(0, 1)))
-    res = c.get(raw, "resolution", where, vec((2,), 8, 4096))
+    res = c.get(raw, "resolution", where, vec((2,), 8, 4096), DEFAULT_RESOLUTION)
     msaa = c.get(raw, "msaa", where, integer(0, 16), 0)
     if msaa not in (0, 2, 4):
         c.fail(f"{where}.msaa", c.line_of(raw, "msaa"), "msaa is 0 (off), 2 or 4")
-    return Scene(
-        assignment=assignment, lighting_model=model, name=name, tests=c.get(raw, "tests", where, text),
+    scene = Scene(
+        assignment=assignment, lighting_model=needs.model.name if needs.model else None, name=name,
+        tests=c.get(raw, "tests", where, text, ""),
         mesh=c.get(raw, "mesh", where, lambda c_, v, w_, ln: _read_mesh(c_, v, w_, ln, base)),
         transform=transform, camera=camera, lights=lights, material=material,
         resolution=(int(res[0]), int(res[1])), points=c.get(raw, "points", where, num(0, 1000), 1.0),
         thresholds=thresholds, partial=partial, hidden=c.get(raw, "hidden", where, boolean, False), msaa=msaa,
-        background=c.get(raw, "background", where, vec((3,), 0, 1), (0.0, 0.0, 0.0)), line=raw.line,
+        background=c.get(raw, "background", where, vec((3,), 0, 1), (0.0, 0.0, 0.0)), interface=interface,
+        values=values, line=raw.line,
     )
+    _check_values(c, raw, where, scene)
+    return scene
+
+
+def _check_values(c, raw, where, scene: Scene) -> None:
+    """Every uniform evaluates to its declared type in this scene; else file:line of the value's source."""
+    for u in scene.interface.uniforms:
+        d = u.decl
+        if d.type.base == "sampler":
+            continue
+        key = {"light": "lights" if "lights" in raw else "light", "material": "material",
+               "uniform": "uniforms"}.get(d.value.kind)
+        line = c.line_of(raw, key) if key and key in raw else raw.line
+        if d.value.kind == "uniform" and isinstance(raw.get("uniforms"), _Map):
+            line = c.line_of(raw["uniforms"], d.value.field)
+        try:
+            for k in (range(d.count) if d.count and not d.expands else [u.element]):
+                scene.uniform_value(d, k)
+        except InterfaceError as exc:
+            c.fail(f"{where}.{key}" if key else where, line, str(exc))
+
+
+_ORDER_RE = None
+
+
+def _order_of(path: Path) -> int:
+    """The optional top-level ``order:`` of an assignment file, read without parsing it (for listings)."""
+    import re
+
+    global _ORDER_RE
+    if _ORDER_RE is None:
+        _ORDER_RE = re.compile(r"^order:\s*(-?\d+)\s*(#.*)?$", re.M)
+    try:
+        m = _ORDER_RE.search(path.read_text(encoding="utf-8", errors="replace"))
+    except OSError:
+        return 0
+    return int(m.group(1)) if m else 0
 
 
 def parse_assignment(path: Path) -> Assignment:
     """Read and validate one assignment YAML file."""
+    from .lighting import MODELS
+
     path = Path(path)
     c = _Checker(path)
     doc = load_yaml(path)
     if not isinstance(doc, dict):
         raise SceneError(f"{path}:1: expected a mapping at the top level")
-    c.no_unknown(doc, {"assignment", "title", "lighting_model", "summary", "defaults", "scenes"}, "")
+    c.no_unknown(doc, _TOP_KEYS, "")
     name = c.get(doc, "assignment", "", text)
-    model = c.get(doc, "lighting_model", "", text)
-    if model not in LIGHTING_MODELS:
-        c.fail("lighting_model", c.line_of(doc, "lighting_model"), f"one of {', '.join(LIGHTING_MODELS)}")
+    model_name = c.get(doc, "lighting_model", "", text, None)
+    if model_name is not None and model_name not in MODELS:
+        c.fail("lighting_model", c.line_of(doc, "lighting_model"),
+               f"one of {', '.join(MODELS)}, or leave it out (the reference solution alone then decides)")
+    c.get(doc, "order", "", integer(-10000, 10000), 0)
+    if "interface" not in doc:
+        c.fail("top level", doc.line, f"missing required key 'interface': the GLSL names the grader binds, "
+                                      f"{_EXAMPLE_INTERFACE}")
+    interface = c.get(doc, "interface", "", _read_interface)
+    needs = _Needs.of(interface, MODELS.get(model_name))
     defaults = c.get(doc, "defaults", "", mapping, _Map())
     raw_scenes = doc.get("scenes")
     if not isinstance(raw_scenes, list) or not raw_scenes:
@@ -567,19 +831,19 @@ def parse_assignment(path: Path) -> Assignment:
         if not isinstance(raw, dict):
             c.fail(f"scenes[{i}]", c.line_of(doc, "scenes"), "each scene is a mapping")
         merged = _deep_merge(copy.deepcopy(defaults), raw)
-        scene = _read_scene(c, merged, f"scenes[{i}]", model, path.parent, name)
+        scene = _read_scene(c, merged, f"scenes[{i}]", needs, path.parent, name)
         if scene.name in seen:
             c.fail(f"scenes[{i}].name", raw.line, f"duplicate scene name {scene.name!r}")
         seen.add(scene.name)
         scenes.append(scene)
-    return Assignment(name, c.get(doc, "title", "", text), model, c.get(doc, "summary", "", text, ""),
-                      tuple(scenes), path)
+    return Assignment(name, c.get(doc, "title", "", text), model_name, c.get(doc, "summary", "", text, ""),
+                      tuple(scenes), path, interface)
 
 
 def assignment_names(directory: Path = ASSIGNMENTS_DIR) -> list[str]:
-    """Assignment names in the lecture's order (blinn_phong, phong, cel, multi_light), then any others."""
-    names = {p.stem for p in Path(directory).glob("*.yaml")}
-    return [n for n in LIGHTING_MODELS if n in names] + sorted(names - set(LIGHTING_MODELS))
+    """Assignment names by each file's ``order:`` (0 where it has none), then by name."""
+    paths = sorted(Path(directory).glob("*.yaml"))
+    return [p.stem for p in sorted(paths, key=lambda p: (_order_of(p), p.stem))]
 
 
 def load_assignment(name: str, directory: Path = ASSIGNMENTS_DIR) -> Assignment:

@@ -22,7 +22,8 @@ os.environ.setdefault("GRADER_NO_CACHE", "1")
 
 ROOT = Path(__file__).resolve().parent.parent
 SOLUTIONS = ROOT / "reference" / "solutions"
-ASSIGNMENTS = ("blinn_phong", "phong", "cel", "multi_light")
+# every assignment the repository ships, in the course's order: nothing here names them one by one
+ASSIGNMENTS = tuple(__import__("grader.scene", fromlist=["assignment_names"]).assignment_names(ROOT / "assignments"))
 
 
 @pytest.fixture(scope="session")

@@ -189,11 +189,13 @@ def test_shift_of_half_a_pixel_passes_while_a_small_shininess_mistake_fails():
             p = s.projection_matrix.copy()
             p[0, 2] += 2 * jitter_px / s.resolution[0]
             s.__dict__["projection_matrix"] = p
-        image, coverage, _ = render_with_solution(state.renderer, s)
+        image, coverage, _, problems = render_with_solution(state.renderer, s, assignment)
+        assert problems == []
         return image, coverage
 
     assert run_inline("grader.jobs.renderer_info")
-    scene = load_assignment("blinn_phong").scene("rotated_camera")
+    assignment = load_assignment("blinn_phong")
+    scene = assignment.scene("rotated_camera")
     ref, ref_cov = render(scene)
     shifted, shifted_cov = render(scene, jitter_px=0.5)
     wrong, wrong_cov = render(scene, shininess_factor=0.75)

@@ -84,11 +84,9 @@ def test_the_oracle_check_fails_for_a_shifted_raster():
     """One whole pixel of raster shift is not a sub-pixel driver difference: the edges fail."""
     scene = load_assignment("blinn_phong").scene("smooth_cube")
     image, coverage = _stored_reference(scene)
-    u = scene.uniforms()
-    p = u["projection_matrix"].copy()
+    p = scene.projection_matrix.copy()
     p[0, 2] -= 2 * 2.0 / scene.resolution[0]  # two pixels to the right, in NDC
-    u["projection_matrix"] = p
-    ag = oracle.agreement(image, coverage, oracle.render(scene, uniforms=u))
+    ag = oracle.agreement(image, coverage, oracle.render(scene, projection_matrix=p))
     assert ag.edge_failing > 50 and not ag.passed(), ag
 
 

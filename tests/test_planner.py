@@ -26,13 +26,20 @@ def test_plan_follows_the_declaration_and_the_program():
     plan = plan_scene(scene, mesh, SPHERE_PROGRAM, {"position", "normal"})
     assert plan.resolution == tuple(scene.resolution)
     assert plan.samples == 0 and not plan.coverage_pass  # no MSAA declared: no multisample target
-    assert plan.depth and plan.float_target
-    assert plan.attributes == ("position", "normal")  # the UV sphere has texcoords; the program reads none
-    assert plan.textures == ()
-    assert set(plan.uniforms) == set(SPHERE_PROGRAM)
+    assert plan.float_target
+    # the interface binds position and normal; the program reads both
+    assert [(n, s) for n, s, _ in plan.attributes] == [("position", "position"), ("normal", "normal")]
+    assert {n for n, _ in plan.uniforms} == set(SPHERE_PROGRAM)
     # everything else the scene sets was removed by the compiler: not uploaded
     assert set(plan.skipped_uniforms) == set(scene.uniforms()) - set(SPHERE_PROGRAM)
     assert "Ks" in plan.skipped_uniforms
+
+
+def test_a_uniform_of_another_type_is_never_uploaded():
+    scene = _scene()
+    program = dict(SPHERE_PROGRAM, Kd=(0x8B51, 1))  # declared vec3 by the student; the interface says vec4
+    plan = plan_scene(scene, scene.mesh.build(), program, {"position", "normal"})
+    assert "Kd" not in {n for n, _ in plan.uniforms} and "Kd" in plan.skipped_uniforms
 
 
 def test_plan_msaa_is_capped_and_needs_a_coverage_pass():
@@ -40,56 +47,56 @@ def test_plan_msaa_is_capped_and_needs_a_coverage_pass():
     mesh = scene.mesh.build()
     plan = plan_scene(scene, mesh, SPHERE_PROGRAM, {"position", "normal", "texcoord"}, max_samples=2)
     assert plan.samples == 2 and plan.coverage_pass
-    assert plan.attributes == ("position", "normal", "texcoord")
-    assert plan.framebuffer_key == (256, 256, 2, True, True)
+    # texcoord is read by the program but not declared by the interface: never bound
+    assert [s for _, s, _ in plan.attributes] == ["position", "normal"]
     preview = plan_scene(scene, mesh, SPHERE_PROGRAM, set(), detect_nonfinite=False)
     assert not preview.float_target and preview.attributes == ()
+    assert plan_scene(scene, mesh, SPHERE_PROGRAM, set(), msaa=0).samples == 0
 
 
-def test_cel_and_multi_light_uniforms():
+def test_scene_uniforms_and_arrays_follow_the_interface():
     cel = _scene("cel")
     plan = plan_scene(cel, cel.mesh.build(), {"cel_levels": (0x1404, 1)}, {"position"})
-    assert plan.uniforms == ("cel_levels",)
+    assert [n for n, _ in plan.uniforms] == ["cel_levels"]
     multi = _scene("multi_light")
     names = set(plan_scene(multi, multi.mesh.build(), {}, set()).skipped_uniforms)
     assert {"num_lights", "light_position", "Ia"} <= names
+    # a shrunk array (the compiler kept 3 of 8) is still uploaded: its first elements
+    plan = plan_scene(multi, multi.mesh.build(), {"light_position": (0x8B52, 3)}, set())
+    assert [n for n, _ in plan.uniforms] == ["light_position"]
+    # a scalar where the interface has an array is fine; an array where it has one value is not
+    blinn = _scene()
+    plan = plan_scene(blinn, blinn.mesh.build(), {"Kd": (0x8B52, 4)}, set())
+    assert plan.uniforms == ()
 
 
 def plan_probe(state, progress, assignment: str, vertex: str, fragment: str) -> dict:
     """Worker job: grade-like draws of every scene, reporting what the renderer allocated and uploaded."""
-    from grader.grading import mesh_for
+    from grader.draw import render_scene
     from grader.jobs import assignment_for
 
     r = state.renderer
     a = assignment_for(state, assignment)
     program = r.build(vertex, fragment)
-    before = dict(r.stats)
-    buffers = {}
+    buffers, rewrites = {}, []
     try:
-        images = []
         for scene in a.scenes[:3]:
-            mesh = mesh_for(scene)
-            plan = plan_scene(scene, mesh, program.uniforms, program.attributes, max_samples=r.max_samples)
-            frame = r.render(program, scene.mesh.key(), mesh, scene.uniforms(), scene.resolution, scene.msaa,
-                             scene.background, plan=plan)
-            full = r.render(program, scene.mesh.key(), mesh, scene.uniforms(), scene.resolution, scene.msaa,
-                            scene.background)
-            images.append(bool(np.array_equal(frame.color, full.color)))
+            render_scene(r, program, scene)
+            before = dict(r.stats)
+            render_scene(r, program, scene)  # the same scene again: nothing to upload
+            rewrites.append(r.stats["uniform_writes"] - before["uniform_writes"])
             buffers[scene.name] = sorted(r._meshes[scene.mesh.key()][0])
         # an 8-bit preview equals the quantised float render
         scene = a.scenes[0]
-        mesh = mesh_for(scene)
-        plan8 = plan_scene(scene, mesh, program.uniforms, program.attributes, detect_nonfinite=False)
-        f8 = r.render(program, scene.mesh.key(), mesh, scene.uniforms(), scene.resolution, plan=plan8)
-        f32 = r.render(program, scene.mesh.key(), mesh, scene.uniforms(), scene.resolution)
+        f8 = render_scene(r, program, scene, detect_nonfinite=False)
+        f32 = render_scene(r, program, scene)
         from grader.compare import quantize
 
         same8 = bool(np.array_equal(f8.color, quantize(f32.color)))
     finally:
         r.release(program)
-    after = r.stats
-    return {"same": images, "buffers": buffers, "same8": same8, "attributes": sorted(program.attributes),
-            "delta": {k: after[k] - before.get(k, 0) for k in after}}
+    return {"rewrites": rewrites, "buffers": buffers, "same8": same8, "attributes": sorted(program.attributes),
+            "stats": dict(r.stats)}
 
 
 @pytest.fixture(scope="module")
@@ -103,22 +110,20 @@ def probe(worker):
     return res.value
 
 
-def test_planned_draws_equal_unplanned_ones(probe):
-    assert probe["same"] == [True, True, True]
+def test_an_rgba8_preview_equals_the_quantised_float_render(probe):
     assert probe["same8"]
 
 
 def test_only_needed_streams_uploaded(probe):
     assert "texcoord" not in probe["attributes"]
     for streams in probe["buffers"].values():
-        assert "texcoord" not in streams  # the UV sphere has texcoords; the solution reads none
+        assert "texcoord" not in streams  # the UV sphere has texcoords; the interface binds none
         assert {"position", "normal"} <= set(streams)
 
 
 def test_unchanged_uniforms_not_rewritten(probe):
-    d = probe["delta"]
-    assert d["uniform_writes_skipped"] > 0  # the second (unplanned) draw of each scene changed nothing
-    assert d["uniform_writes"] > 0
+    assert probe["rewrites"] == [0, 0, 0]  # the second draw of each scene changed nothing
+    assert probe["stats"]["uniform_writes_skipped"] > 0 and probe["stats"]["uniform_writes"] > 0
 
 
 def test_grading_a_submission_passes_with_plans(grade_folder):

@@ -17,6 +17,21 @@ VALID = textwrap.dedent("""\
     assignment: blinn_phong
     title: Blinn-Phong shading
     lighting_model: blinn_phong
+    interface:
+      glsl: ["330 core"]
+      attributes: {position: position, normal: normal}
+      uniforms:
+        model_matrix: {type: mat4, value: model_matrix}
+        view_matrix: {type: mat4, value: view_matrix}
+        projection_matrix: {type: mat4, value: projection_matrix}
+        light_position: {type: vec4, value: light.position}
+        Ia: {type: vec4, value: light.Ia}
+        Id: {type: vec4, value: light.Id}
+        Is: {type: vec4, value: light.Is}
+        Ka: {type: vec4, value: material.Ka}
+        Kd: {type: vec4, value: material.Kd}
+        Ks: {type: vec4, value: material.Ks}
+        shininess: {type: float, value: material.shininess}
     defaults:
       resolution: [64, 64]
       camera: {eye: [0.0, 0.0, 3.6]}
@@ -89,16 +104,23 @@ def test_wrong_length_vector(tmp_path):
 
 
 def test_missing_key(tmp_path):
-    text = VALID.replace("    tests: \"Another sphere.\"\n", "")
+    text = VALID.replace("    mesh: {kind: uv_sphere}\n", "")
     m = _error(tmp_path, text)
-    assert "scenes[second]: missing required key 'tests'" in m
+    assert "scenes[second]: missing required key 'mesh'" in m
     assert f":{_line_of(text, 'name: second')}:" in m
 
 
 def test_missing_top_level_key(tmp_path):
-    text = VALID.replace("lighting_model: blinn_phong\n", "")
+    start = VALID.index("interface:")
+    text = VALID[:start] + VALID[VALID.index("defaults:"):]
     m = _error(tmp_path, text)
-    assert "missing required key 'lighting_model'" in m
+    assert "missing required key 'interface'" in m and "docs/assignments.md" in m
+
+
+def test_lighting_model_is_optional(tmp_path):
+    a = parse_assignment(_write(tmp_path, VALID.replace("lighting_model: blinn_phong\n", "")))
+    assert a.lighting_model is None and a.scenes[0].lighting_model is None
+    assert a.scenes[0].uniforms()["Kd"].tolist() == [0.5, 0.5, 0.5, 1.0]  # a colour's alpha is 1
 
 
 @pytest.mark.parametrize("w", ["0.5", "2.0", "-1.0"])
@@ -134,6 +156,7 @@ def test_out_of_range_number(tmp_path):
 def test_unknown_lighting_model_and_mesh_kind(tmp_path):
     assert "one of blinn_phong" in _error(tmp_path, VALID.replace("lighting_model: blinn_phong",
                                                                   "lighting_model: pbr"))
+    assert "leave it out" in _error(tmp_path, VALID.replace("lighting_model: blinn_phong", "lighting_model: pbr"))
     text = VALID.replace("mesh: {kind: uv_sphere}", "mesh: {kind: teapot}")
     m = _error(tmp_path, text)
     assert f":{_line_of(text, 'teapot')}:" in m and "unknown mesh kind 'teapot'" in m

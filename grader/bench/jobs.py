@@ -16,13 +16,13 @@ import numpy as np
 
 from .. import compare as cmp
 from ..gl import BuildError
-from .. import grading
-from ..grading import Sources, build_program, grade_assignment, mesh_for
+from ..draw import forget_mesh, mesh_for, render_scene
+from ..grading import Sources, build_program, grade_assignment
 from ..jobs import assignment_for, store_for
 from ..paths import SOLUTIONS_DIR
-from ..planner import plan_scene
 from ..refstore import ReferenceStore
-from ..scene import Assignment, MeshSpec
+from ..planner import plan_scene
+from ..scene import MeshSpec
 
 TRUTH_MAX_SIZE = 2048  # the largest supersampled render (a 2048^2 float readback is 64 MB)
 SKIMAGE_GAUSS = dict(gaussian_weights=True, sigma=1.5, use_sample_covariance=False, data_range=1.0)
@@ -44,11 +44,7 @@ def at_resolution(scene, size: int | None, msaa: int | None = None):
 
 
 def _draw(renderer, program, scene, float_target: bool = True):
-    mesh, uniforms = mesh_for(scene), scene.uniforms()
-    plan = plan_scene(scene, mesh, program.uniforms, program.attributes, max_samples=renderer.max_samples,
-                      detect_nonfinite=float_target, uniforms=uniforms)
-    return renderer.render(program, scene.mesh.key(), mesh, uniforms, scene.resolution, scene.msaa,
-                           scene.background, plan=plan)
+    return render_scene(renderer, program, scene, detect_nonfinite=float_target)
 
 
 def _solution_program(state, assignment: str):
@@ -287,7 +283,7 @@ def scenes_scaling(state, progress, assignment: str, sources: Sources, counts: l
             copy = dataclasses.replace(s, name=f"{s.name}_{i}")
             scenes.append(copy)
             base[copy.name] = s
-        replicated = Assignment(a.name, a.title, a.lighting_model, a.summary, tuple(scenes), a.path)
+        replicated = dataclasses.replace(a, scenes=tuple(scenes))
         refs = _Replicated(store, base)
         times = []
         for _ in range(repeats):
@@ -319,7 +315,7 @@ def triangles_scaling(state, progress, assignment: str, counts: list, size: int 
             reads.append(f.timings["readback"])
         tris = mesh_for(scene).triangle_count
         state.renderer.drop_mesh(spec.key())
-        grading._MESHES.pop(spec.key(), None)  # a million-triangle mesh is not kept for later jobs
+        forget_mesh(spec.key())  # a million-triangle mesh is not kept for later jobs
         rows.append({"triangles": tris, "render_s": _median(draws), "readback_s": _median(reads)})
     return rows
 
@@ -382,11 +378,12 @@ def skip_savings(state, progress, assignment: str, student: Sources, repeats: in
 
         # planner + program state: unchanged uniforms are not rewritten
         uniforms = scene.uniforms()
+        plan = plan_scene(scene, mesh_for(scene), program.uniforms, program.attributes)
 
         def upload(clear: bool):
             if clear:
                 program.uploaded.clear()
-            r.set_uniforms(program, uniforms)
+            r.set_uniforms(program, plan, uniforms)
 
         rows.append(("uniform upload: unchanged values not rewritten", timed(lambda: upload(False)),
                      timed(lambda: upload(True)), "per scene"))

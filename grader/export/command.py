@@ -58,10 +58,24 @@ def tree_files(root: Path, under: str, skip=lambda p: False) -> list[tuple[str, 
 
 
 def pinned_requirements() -> str:
-    import tomllib
+    """The grader's own pinned dependencies (its installed metadata: no pyproject.toml needed in the course)."""
+    from importlib import metadata
 
-    project = tomllib.loads((HOME / "pyproject.toml").read_text())["project"]
-    return "\n".join(project["dependencies"]) + "\n"
+    required = metadata.requires("shader-grader") or []
+    return "\n".join(r for r in required if "extra ==" not in r) + "\n"
+
+
+def project_file() -> bytes:
+    """The grader's pyproject.toml (the bundle's setup installs the package from it): the one beside the
+    package in a checkout, else a minimal one written from the installed metadata."""
+    own = PACKAGE_DIR.parent / "pyproject.toml"
+    if own.is_file():
+        return own.read_bytes()
+    deps = ", ".join(f'"{r}"' for r in pinned_requirements().split())
+    return (f'[build-system]\nrequires = ["setuptools>=68"]\nbuild-backend = "setuptools.build_meta"\n\n'
+            f'[project]\nname = "shader-grader"\nversion = "{__version__}"\nrequires-python = ">=3.10"\n'
+            f'dependencies = [{deps}]\n\n[project.scripts]\ngrader = "grader.cli:main"\n\n'
+            f'[tool.setuptools.packages.find]\ninclude = ["grader*"]\n').encode()
 
 
 def reference_files(assignments: list[str], with_hidden: bool, allow_stale: bool) -> list[tuple[str, bytes, bool]]:
@@ -116,9 +130,10 @@ def mistake_files(assignments: list[str], with_hidden: bool) -> list[tuple[str, 
 def common_files(assignments: list[str], student: bool = False) -> list[tuple[str, bytes, bool]]:
     files = package_files(student)
     files += mistake_files(assignments, with_hidden=not student)
-    for name in ("pyproject.toml", "README.md"):
-        if (HOME / name).is_file():
-            files.append((name, (HOME / name).read_bytes(), False))
+    files.append(("pyproject.toml", project_file(), False))
+    readme = HOME / "README.md"  # pyproject.toml names it: the package does not install without one
+    files.append(("README.md", readme.read_bytes() if readme.is_file() else
+                  f"# {HOME.name}\n\nA shader-grader bundle ({__version__}).\n".encode(), False))
     files.append(("requirements.txt", pinned_requirements().encode(), False))
     wanted = {f"{a}.yaml" for a in assignments} | {f"{a}.md" for a in assignments}
     files += tree_files(ASSIGNMENTS_DIR, "assignments",

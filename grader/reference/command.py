@@ -50,17 +50,30 @@ def _render_all(worker, assignment):
 
 
 def build(worker, assignments, handouts: bool) -> int:
+    """Render and store every scene's reference; an assignment with a reference that must not be
+    graded against (refstore.reference_problems) is refused as a whole: nothing of it is written."""
     manifest = load_manifest()
+    refused, built = 0, []
     for a in assignments:
         value = _render_all(worker, a)
+        problems: dict = {}  # problem -> the scenes that have it (an unused uniform concerns them all)
+        for scene in a.scenes:
+            for p in value["scenes"][scene.name]["problems"]:
+                problems.setdefault(p, []).append(scene.name)
+        if problems:
+            for problem, names in problems.items():
+                which = names[0] if len(names) == 1 else ("every scene" if len(names) == len(a.scenes)
+                                                          else "{" + ", ".join(names) + "}")
+                print(f"grader: refusing {a.name}/{which}: {problem}", file=sys.stderr)
+            print(f"grader: nothing of {a.name} was written; fix its solution or its scenes "
+                  f"(assignments/{a.path.name})", file=sys.stderr)
+            refused += 1
+            continue
+        built.append(a)
         manifest["renderer"] = value["renderer"]
         sol = solution_hash(SOLUTIONS_DIR, a.name)
         for scene in a.scenes:
             frame = value["scenes"][scene.name]
-            if frame["nonfinite"]:
-                print(f"grader: {a.name}/{scene.name}: the reference solution gives {frame['nonfinite']} "
-                      f"NaN/Inf pixels; fix the solution or the scene", file=sys.stderr)
-                return 1
             rel = f"{a.name}/{scene.name}.png"
             write_png(IMAGES_DIR / rel, to_rgba8(frame["image"], frame["coverage"]))
             manifest.setdefault("images", {})[f"{a.name}/{scene.name}"] = {
@@ -72,15 +85,16 @@ def build(worker, assignments, handouts: bool) -> int:
         live = {f"{a.name}/{s.name}" for s in a.scenes}
         for key in [k for k in manifest["images"] if k.startswith(a.name + "/") and k not in live]:
             (IMAGES_DIR / manifest["images"].pop(key)["file"]).unlink(missing_ok=True)
-    manifest["packages"] = package_versions()
-    manifest["images"] = dict(sorted(manifest["images"].items()))
-    write_text(IMAGES_DIR / MANIFEST, json.dumps(manifest, indent=2) + "\n")
+    if built:
+        manifest["packages"] = package_versions()
+        manifest["images"] = dict(sorted(manifest.get("images", {}).items()))
+        write_text(IMAGES_DIR / MANIFEST, json.dumps(manifest, indent=2) + "\n")
     if handouts:
-        for a in assignments:
+        for a in built:
             path = write_handout(a)
             print(f"wrote {path.relative_to(path.parent.parent)}")
-    _note_stale_mistakes(assignments)
-    return 0
+    _note_stale_mistakes(built)
+    return 1 if refused else 0
 
 
 def _note_stale_mistakes(assignments, root=None) -> None:
@@ -119,6 +133,10 @@ def verify(worker, assignments) -> int:
                 continue
             stored, stored_cov = read_reference_png(IMAGES_DIR / entry["file"])
             fresh = value["scenes"][scene.name]
+            if fresh["problems"]:
+                print(f"REFUSED {label}: {'; '.join(fresh['problems'])}")
+                bad += 1
+                continue
             result = compare(fresh["image"], fresh["coverage"], stored, stored_cov, scene.thresholds)
             diff = np.abs(fresh["image"] - stored).max() * 255
             exact = diff == 0 and np.array_equal(fresh["coverage"], stored_cov)

@@ -1,15 +1,20 @@
 """Worker-side job: render every scene of an assignment with its reference solution."""
 
 from ..compare import nonfinite_pixels
-from ..jobs import assignment_for, render_with_solution
+from ..jobs import assignment_for, render_with_solution, solution_program
 
 
 def render_assignment(state, progress, assignment: str) -> dict:
+    """Per scene the solution's image, coverage, NaN/Inf count and the reasons it must not be a reference."""
     a = assignment_for(state, assignment)
     scenes = {}
-    for scene in a.scenes:
-        progress(f"rendering reference {assignment}/{scene.name}")
-        image, coverage, frame = render_with_solution(state.renderer, scene)
-        scenes[scene.name] = {"image": image, "coverage": coverage,
-                              "nonfinite": int((nonfinite_pixels(frame.color) & coverage).sum())}
+    built = solution_program(state.renderer, a)
+    try:
+        for scene in a.scenes:
+            progress(f"rendering reference {assignment}/{scene.name}")
+            image, coverage, frame, problems = render_with_solution(state.renderer, scene, a, built=built)
+            scenes[scene.name] = {"image": image, "coverage": coverage, "problems": problems,
+                                  "nonfinite": int((nonfinite_pixels(frame.color) & coverage).sum())}
+    finally:
+        state.renderer.release(built[0])
     return {"renderer": state.renderer.renderer, "scenes": scenes}

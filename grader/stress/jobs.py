@@ -12,7 +12,8 @@ import numpy as np
 from .. import compare as cmp
 from .. import glsl, ubprobe
 from ..gl import BuildError
-from ..grading import Sources, build_program, mesh_for
+from ..draw import mesh_for, render_scene
+from ..grading import Sources, build_program
 from ..jobs import assignment_for
 from ..paths import ASSIGNMENTS_DIR
 from . import scenes as sc
@@ -34,8 +35,7 @@ def _finding(scene: str, kind: str, message: str, **extra) -> dict:
 
 
 def _render(renderer, program, scene, mesh_key=None, mesh=None):
-    return renderer.render(program, mesh_key or scene.mesh.key(), mesh if mesh is not None else mesh_for(scene),
-                           scene.uniforms(), scene.resolution, 0, scene.background)
+    return render_scene(renderer, program, scene, mesh=mesh, mesh_key=mesh_key or None, msaa=0)
 
 
 def pixel_findings(name: str, scene, frame) -> list[dict]:
@@ -48,9 +48,9 @@ def pixel_findings(name: str, scene, frame) -> list[dict]:
         out.append(_finding(name, "nonfinite", f"{n} pixel{'s' if n != 1 else ''} of the render are NaN or Inf",
                             pixels=n))
     finite = np.where(np.isfinite(c), c, 0.0)
-    hi = sc.brightest_possible(scene) + RANGE_MARGIN
+    brightest = sc.brightest_possible(scene)
     low = (finite < -RANGE_MARGIN).any(axis=2) & cov
-    high = (finite > hi).any(axis=2) & cov
+    high = ((finite > brightest + RANGE_MARGIN).any(axis=2) & cov) if brightest is not None else np.zeros_like(cov)
     for mask, what in ((low, "below 0"), (high, "above the brightest value the lighting model can give")):
         k = int(mask.sum())
         if k:

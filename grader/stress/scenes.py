@@ -4,8 +4,8 @@ Each visible scene of the assignment yields variants made with ``dataclasses.rep
 shininess 0, 0.5, 1, 10^3, 10^4; a grazing, a back-lit and an exactly-opposite
 directional light (l = -v at the image centre, so l + v = 0 and h = normalize(0)); a point
 light on the surface (at the mesh vertex nearest the eye); the whole scene scaled by 10^-3
-and 10^3 (model, camera and point lights together: the lighting models have no
-attenuation, so a correct shader renders the same image); and a mesh whose normals are
+and 10^3 (model, camera and point lights together, where the assignment's lighting model
+has no attenuation, so a correct shader renders the same image); and a mesh whose normals are
 zero, tiny or huge (:func:`degenerate_normals`). Renders are capped at 128 x 128 pixels and
 never multisampled: the probe's sentinel colour must not be averaged with its neighbours.
 """
@@ -18,7 +18,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..meshes import Mesh
-from ..scene import Camera, Light, Scene, Transform
+from ..lighting import model
+from ..scene import Camera, Scene, Transform
 
 MAX_RESOLUTION = 128
 SHININESS = (0.0, 0.5, 1.0, 1e3, 1e4)
@@ -53,8 +54,7 @@ def _unit(v) -> np.ndarray:
 
 
 def _with_light(scene: Scene, suffix: str, position) -> Scene:
-    first = scene.lights[0]
-    light = Light(tuple(float(x) for x in position), first.Ia, first.Id, first.Is)
+    light = dataclasses.replace(scene.lights[0], position=tuple(float(x) for x in position))
     return dataclasses.replace(scene, name=_name(scene, suffix), lights=(light,))
 
 
@@ -93,12 +93,14 @@ def variants(base_scene: Scene, mesh: Mesh) -> list[Variant]:
     """Every adversarial variant of one scene (``mesh`` is the scene's built mesh)."""
     base = stress_base(base_scene)
     out = [Variant(base, base, "base")]
-    for s in SHININESS:
+    for s in SHININESS if base.material.shininess is not None else ():
         scene = dataclasses.replace(base, name=_name(base, f"shininess_{s:g}"),
                                     material=dataclasses.replace(base.material, shininess=s))
         # pow(0, 0) is undefined by the spec, so at shininess 0 every shader that clamps the
         # base hits it on the dark side; the sweep there checks what the driver returns instead
         out.append(Variant(scene, base, "shininess", probe=s > 0))
+    if not base.lights:  # nothing lights the scene: only the base render is stressed
+        return out
     cam = base.camera
     forward = _unit(np.subtract(cam.target, cam.eye))
     right = _unit(np.cross(forward, cam.up))
@@ -108,8 +110,10 @@ def variants(base_scene: Scene, mesh: Mesh) -> list[Variant]:
     out.append(Variant(_with_light(base, "light_opposite_viewer", (*forward, 0.0)), base, "light"))
     out.append(Variant(_with_light(base, "point_light_on_surface", (*nearest_vertex_world(base, mesh), 1.0)),
                        base, "light"))
-    for s in SCALES:
-        out.append(Variant(scaled(base, s, f"scale_{s:g}"), base, "scale"))
+    known = model(base.lighting_model)
+    if known is not None and known.scale_invariant:  # a model with attenuation renders another picture
+        for s in SCALES:
+            out.append(Variant(scaled(base, s, f"scale_{s:g}"), base, "scale"))
     out.append(Variant(dataclasses.replace(base, name=_name(base, "degenerate_normals")), base, "normals",
                        probe=False, mesh=degenerate_normals(mesh), mesh_key=f"degenerate:{base.mesh.key()}"))
     return out
@@ -118,8 +122,12 @@ def variants(base_scene: Scene, mesh: Mesh) -> list[Variant]:
 def perturbed(scene: Scene) -> list[tuple[str, Scene]]:
     """Copies of ``scene`` with one uniform changed by a relative 1e-5: (what changed, scene)."""
     m = scene.material
-    out = [("shininess", dataclasses.replace(scene, material=dataclasses.replace(
-        m, shininess=m.shininess * (1 + PERTURBATION) if m.shininess else PERTURBATION)))]
+    out = []
+    if m.shininess is not None:
+        out.append(("shininess", dataclasses.replace(scene, material=dataclasses.replace(
+            m, shininess=m.shininess * (1 + PERTURBATION) if m.shininess else PERTURBATION))))
+    if not scene.lights:
+        return out
     li = scene.lights[0]
     pos = np.asarray(li.position[:3], dtype=np.float64)
     offset = pos if li.is_directional else pos - np.asarray(scene.camera.target)
@@ -134,14 +142,8 @@ def perturbed(scene: Scene) -> list[tuple[str, Scene]]:
     return out
 
 
-def brightest_possible(scene: Scene) -> np.ndarray:
-    """Per channel, the most the lighting models can give: sum over lights of Ka Ia + Kd Id + Ks Is.
-
-    n.l, n.h and r.v are at most 1 and pow(x <= 1, s >= 0) <= 1, and a cel band or a step
-    highlight is at most 1 too; anything brighter came from unbounded maths.
-    """
-    m = scene.material
-    total = np.zeros(3)
-    for li in scene.lights:
-        total += (np.multiply(m.Ka, li.Ia) + np.multiply(m.Kd, li.Id) + np.multiply(m.Ks, li.Is))[:3]
-    return total
+def brightest_possible(scene: Scene) -> np.ndarray | None:
+    """Per channel, the most a correct shader can give in ``scene`` (grader.lighting), None where the
+    assignment names no lighting model: anything brighter came from unbounded maths."""
+    known = model(scene.lighting_model)
+    return known.brightest(scene) if known is not None else None

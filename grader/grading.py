@@ -181,6 +181,24 @@ def check_stages(texts: dict, names: dict) -> list:
     return problems
 
 
+def _located_link_messages(log: str, texts: dict, names: dict) -> list:
+    """The linker's messages, each placed on the first declaration of a name it quotes (Mesa writes
+    `name`): "declarations for uniform `u_view' have mismatching precision qualifiers" lands on u_view."""
+    where = _Where(texts, names)
+    out = []
+    for d in glsl.link_messages(log):
+        for quoted in re.findall(r"[`'\"]([A-Za-z_][\w.\[\]]*)[`'\"]", d.message):
+            for storage in ("uniform", "out", "in"):
+                file, line = where.find(storage, quoted)
+                if line:
+                    d = glsl.Diagnostic(file, line, d.severity, d.message, d.column)
+                    break
+            if d.line:
+                break
+        out.append(d)
+    return out
+
+
 def build_program(renderer: Renderer, assignment: Assignment, sources: Sources):
     """Prepare and build the student's program; return (program, warnings) or (None, failure doc)."""
     if sources.problems or sources.vertex is None or sources.fragment is None:
@@ -201,7 +219,7 @@ def build_program(renderer: Renderer, assignment: Assignment, sources: Sources):
     except BuildError as exc:
         if exc.stage == "link":
             # the driver's link log names no line: say it on the student's lines where we can
-            diagnostics = check_stages(texts, names) or glsl.link_messages(exc.log)
+            diagnostics = check_stages(texts, names) or _located_link_messages(exc.log, texts, names)
         else:
             name = names[exc.stage]
             lines = texts[exc.stage].count("\n") + 1

@@ -129,7 +129,7 @@ def warm(state, progress, assignments, assignments_dir=ASSIGNMENTS_DIR, images_d
     """Open the context, build the meshes and load the references before the first student, so a
     student's wall-clock budget is not spent on the worker's cold start (grader grade)."""
     renderer = state.renderer.renderer
-    store = store_for(state, images_dir, solutions_dir)
+    store = store_for(state, images_dir, solutions_dir, assignments_dir)
     for name in assignments:
         for scene in assignment_for(state, name, assignments_dir).scenes:
             progress(f"preparing scene {name}/{scene.name}")

@@ -31,7 +31,8 @@ class UnusableReference(MissingReference):
 
 
 # A reference whose object covers less than this is refused: an empty frame would pass a shader
-# that draws nothing. The shipped scenes cover 9-43 % of their frames (docs/assignments.md).
+# that draws nothing. The shipped scenes cover 28-56 % of their frames (18,682 to 36,771 of 65,536 pixels);
+# 0.5 % is far below any scene worth grading and far above a stray triangle (docs/assignments.md).
 MIN_COVERAGE_FRACTION = 0.005
 MIN_COVERAGE_PIXELS = 64
 

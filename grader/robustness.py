@@ -135,10 +135,13 @@ def simulate(state, progress, assignment: str, sources: dict, perturbations=None
     from .jobs import assignment_for, store_for
 
     a = assignment_for(state, assignment, assignments_dir)
-    store = store_for(state, images_dir, solutions_dir)
+    store = store_for(state, images_dir, solutions_dir, assignments_dir)
     renderer = state.renderer
+    from .oracle import SHADED
+
     names = perturbations or [p.name for p in PERTURBATIONS]
-    chosen = [BY_NAME[n] for n in names]
+    # the oracle renders only the lighting models it has a formula for (grader.lighting, docs/assignments.md)
+    chosen = [BY_NAME[n] for n in names if not BY_NAME[n].oracle_reference or a.lighting_model in SHADED]
     results, build_errors = [], {}
     for variant, (vert, frag, expect) in sources.items():
         progress(f"building {variant}")

@@ -23,7 +23,6 @@ from ..paths import SOLUTIONS_DIR
 from .report import write_outputs
 
 EXIT_OK, EXIT_UNUSABLE = 0, 2
-ASSIGNMENTS = ("blinn_phong", "phong", "cel", "multi_light")
 DEFAULT = "default_256_msaa0_ours_region"
 
 
@@ -77,14 +76,16 @@ class Profile:
     ratio_repeats: int
 
 
-PROFILES = {
-    "smoke": Profile("smoke", ("blinn_phong",), (1, 1), 1, 1, 2, 2, (1_000, 4_000), (64, 128), (1, 2), (2,), 1),
-    "quick": Profile("quick", ASSIGNMENTS, (2, 1), 3, 1, 4, None, (1_000, 10_000, 100_000, 1_000_000),
-                     (64, 128, 256, 512, 1024), (1, 2, 4, 8, 16), (4, 8, 16, 32), 2),
-    "full": Profile("full", ASSIGNMENTS, (None, None), 3, 1, 4, None,
-                    (1_000, 4_000, 16_000, 64_000, 256_000, 1_000_000), (64, 128, 256, 512, 1024),
-                    (1, 2, 4, 8, 16, 32), (4, 8, 16, 32), 3),
-}
+def profile_for(name: str, assignments: tuple) -> Profile:
+    """The bench's three sizes over the course's assignments (smoke: the first one only)."""
+    return {
+        "smoke": Profile("smoke", assignments[:1], (1, 1), 1, 1, 2, 2, (1_000, 4_000), (64, 128), (1, 2), (2,), 1),
+        "quick": Profile("quick", assignments, (2, 1), 3, 1, 4, None, (1_000, 10_000, 100_000, 1_000_000),
+                         (64, 128, 256, 512, 1024), (1, 2, 4, 8, 16), (4, 8, 16, 32), 2),
+        "full": Profile("full", assignments, (None, None), 3, 1, 4, None,
+                        (1_000, 4_000, 16_000, 64_000, 256_000, 1_000_000), (64, 128, 256, 512, 1024),
+                        (1, 2, 4, 8, 16, 32), (4, 8, 16, 32), 3),
+    }[name]
 
 
 # --- inputs ---------------------------------------------------------------------------------------
@@ -399,7 +400,9 @@ def run_worker_skips(runner, profile: Profile, corpus: Path, log) -> list:
 
 
 def run(args) -> int:
-    profile = PROFILES["smoke" if args.smoke else "quick" if args.quick else "full"]
+    from ..scene import assignment_names
+
+    profile = profile_for("smoke" if args.smoke else "quick" if args.quick else "full", tuple(assignment_names()))
     out = Path(args.out)
     corpus = Path(args.corpus) if args.corpus else CORPUS_DIR
     try:

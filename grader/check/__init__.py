@@ -2,8 +2,9 @@
 
 HELP = "grade one submission folder and print a verdict per scene"
 DESCRIPTION = """\
-Grade one submission: PATH holds one folder per assignment (blinn_phong/, phong/, cel/,
-multi_light/), each with shader.vert and shader.frag; absent assignments are skipped.
+Grade one submission: PATH holds one folder per assignment of the course (here: blinn_phong/,
+phong/, cel/, multi_light/; GRADER_HOME names another course), each with shader.vert and
+shader.frag; absent assignments are skipped.
 With --assignment NAME, PATH may hold shader.vert and shader.frag itself.
 
 exit status: 0 every graded assignment passed, 1 at least one did not (wrong images,

@@ -15,7 +15,7 @@ in vec3 v_normal;
 uniform Light u_light;
 uniform vec3 u_ka, u_kd, u_ks;
 uniform float u_shininess;
-uniform mat4 u_view;
+uniform highp mat4 u_view; // the vertex shader's precision: a uniform both stages declare must match
 
 out vec4 o_color;
 

@@ -182,6 +182,7 @@ def wrappers() -> str:
 
 
 _VERSION_LINE_RE = re.compile(r"^[ \t]*#[ \t]*version\b[^\n]*$", re.M)
+_LOW_PRECISION_RE = re.compile(r"\bprecision\s+(lowp|mediump)\s+(float|int)\s*;")
 _EXTENSION_LINE_RE = re.compile(r"^[ \t]*#[ \t]*extension\b[^\n]*$", re.M)
 
 
@@ -199,12 +200,19 @@ def instrument(fragment_source: str) -> str:
         end = ext.end()
     head, rest = fragment_source[:end], fragment_source[end:]
     next_line = head.count("\n") + 2  # the student's number of the line after the directives
+    precision = ""
+    if re.search(r"#[ \t]*version[ \t]+\d+[ \t]+es\b", m.group(0)):
+        # GLSL ES: the wrappers need a default precision, and the sentinel's integers (|x| > 2048) are not
+        # representable in 16 bits, which is what llvmpipe gives mediump; the probe runs the student's maths in
+        # highp (it looks for undefined operations, not for the image)
+        precision = "precision highp float;\nprecision highp int;\n"
+        rest = _LOW_PRECISION_RE.sub(lambda p: p.group(0).replace(p.group(1), "highp"), rest)
     body = rewrite_calls(rest, next_line - 1)  # rest starts with the newline ending the last directive
     sentinel = f"{SENTINEL:.1f}, float(_ub_flags + 64 * _ub_last), {SITE_BASE:.1f} - float(_ub_first)"
     value = f"vec4({sentinel}, 1.0)" if out_type == "vec4" else f"vec3({sentinel})"
     tail = (f"\nvoid main() {{ _ub_flags = 0; _ub_first = 0; _ub_last = 0; _ub_student_main(); "
             f"if (_ub_flags != 0) {out_name} = {value}; }}\n")
-    return f"{head}\n{wrappers()}\n#line {next_line}{body}{tail}"
+    return f"{head}\n{precision}{wrappers()}\n#line {next_line}{body}{tail}"
 
 
 # --------------------------------------------------------------------------- reading the image

@@ -114,8 +114,8 @@ def stress(state, progress, assignment: str, sources: Sources, assignments_dir=A
     probed = None
     errors = []
     try:
-        vertex_text, _ = glsl.prepare_source(sources.vertex, sources.vertex_name)
-        fragment_text, _ = glsl.prepare_source(sources.fragment, sources.fragment_name)
+        vertex_text, _ = glsl.prepare_source(sources.vertex, sources.vertex_name, a.interface.glsl)
+        fragment_text, _ = glsl.prepare_source(sources.fragment, sources.fragment_name, a.interface.glsl)
         progress("compiling the probed shader")
         probed = renderer.build(vertex_text, ubprobe.instrument(fragment_text))
     except ubprobe.ProbeError as exc:

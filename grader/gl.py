@@ -21,6 +21,8 @@ import numpy as np
 from .meshes import Mesh
 from .planner import Plan, mesh_stream
 
+GL_SRGB8_ALPHA8 = 0x8C43  # a texture declared srgb: true is decoded to linear when sampled
+
 MISSING_EGL_HELP = (
     "cannot open a headless OpenGL context through EGL. Install Mesa's EGL and OpenGL drivers "
     "(Debian/Ubuntu: sudo apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri; Fedora: mesa-libEGL "
@@ -86,9 +88,10 @@ class Renderer:
         self._meshes: dict[str, tuple] = {}  # mesh key -> (buffers, index buffer, count)
         self._framebuffers: dict[tuple, tuple] = {}  # (w, h, samples, colour dtype) -> fbo(s)
         self._vaos: dict[tuple, object] = {}
+        self._textures: dict[str, object] = {}  # Texture.digest -> GL texture, uploaded once per context
         # what was allocated or uploaded, and what a plan or cache let us skip (the bench reads it)
         self.stats = {"mesh_uploads": 0, "stream_uploads": 0, "vertex_arrays": 0, "framebuffers": 0,
-                      "uniform_writes": 0, "uniform_writes_skipped": 0}
+                      "uniform_writes": 0, "uniform_writes_skipped": 0, "texture_uploads": 0}
 
     # -- programs ---------------------------------------------------------------------
     def build(self, vertex_source: str, fragment_source: str) -> Program:
@@ -128,6 +131,38 @@ class Renderer:
                 buffers[name] = ctx.buffer(data.tobytes())
                 self.stats["stream_uploads"] += 1
         return self._meshes[key]
+
+    def _texture(self, texture):
+        """A grader.textures.Texture as a GL texture, uploaded on first use and kept for the worker's life.
+
+        2D images go bottom row first, so v = 1 is the top of the PNG (what course frameworks that
+        flip on load give); cube faces go as they are (GL's cube-map faces run top to bottom).
+        """
+        import moderngl
+
+        key = texture.digest
+        if key not in self._textures:
+            ctx = self.ctx
+            srgb = GL_SRGB8_ALPHA8 if texture.srgb else None
+            if texture.kind == "cube":
+                size = texture.pixels.shape[1]
+                tex = ctx.texture_cube((size, size), 4, np.ascontiguousarray(texture.pixels).tobytes(),
+                                       internal_format=srgb)
+            else:
+                h, w = texture.pixels.shape[:2]
+                tex = ctx.texture((w, h), 4, np.ascontiguousarray(texture.pixels[::-1]).tobytes(),
+                                  internal_format=srgb)
+                tex.repeat_x = tex.repeat_y = texture.wrap == "repeat"
+            linear = texture.filter == "linear"
+            mag = moderngl.LINEAR if linear else moderngl.NEAREST
+            if texture.mipmaps:
+                tex.build_mipmaps()
+                tex.filter = (moderngl.LINEAR_MIPMAP_LINEAR if linear else moderngl.NEAREST_MIPMAP_NEAREST, mag)
+            else:
+                tex.filter = (mag, mag)
+            self._textures[key] = tex
+            self.stats["texture_uploads"] += 1
+        return self._textures[key]
 
     def drop_mesh(self, key: str) -> None:
         """Free a mesh's buffers and the vertex arrays bound to them (the bench's naive loop)."""
@@ -209,6 +244,12 @@ class Renderer:
             self.stats["vertex_arrays"] += 1
         vao = self._vaos[vao_key]
         self.set_uniforms(program, plan, values)
+        for unit, (name, texture) in enumerate(plan.textures):
+            self._texture(texture).use(location=unit)
+            raw = np.int32(unit).tobytes()
+            if program.uploaded.get(name) != raw:
+                program.gl_program[name].write(raw)
+                program.uploaded[name] = raw
 
         t0 = time.perf_counter()
         target.use()

@@ -1,8 +1,16 @@
 """Meshes the scenes draw: procedural shapes and a Wavefront OBJ loader.
 
-Every mesh is a :class:`Mesh` of float32 positions and unit normals (optionally texture
-coordinates) with uint32 triangle indices. Nothing here touches OpenGL, so the NumPy
-oracle rasteriser and the GL renderer read exactly the same geometry.
+Every mesh is a :class:`Mesh` of float32 positions and unit normals, texture coordinates
+(every built-in shape has them; an OBJ file where it gives ``vt``) and tangents where there
+are texture coordinates, with uint32 triangle indices. Nothing here touches OpenGL, so the
+NumPy oracle rasteriser and the GL renderer read exactly the same geometry.
+
+Tangents (xyz along increasing u, w = ±1 the sign of the bitangent along increasing v,
+B = w·cross(N, T)) are analytic for the built-in shapes and, for OBJ models, accumulated
+per vertex from each triangle's UV mapping (Lengyel 2001) and made orthogonal to the
+vertex normal, the convention MikkTSpace follows. MikkTSpace itself would have been the
+library to use: its Python binding pymikktspace (last release 0.3.0, 2021) no longer
+builds (its Cython source is rejected by Cython 3), and trimesh computes no tangents.
 
 The OBJ loader is our own (about 80 lines) rather than trimesh or pywavefront: we need
 only ``v``/``vt``/``vn``/``f`` with polygon fans and negative indices, we must keep the
@@ -31,21 +39,62 @@ class Mesh:
     indices: np.ndarray  # (m, 3) uint32
     texcoords: np.ndarray | None = None  # (n, 2) float32
     name: str = ""
+    tangents: np.ndarray | None = None  # (n, 4) float32: unit tangent along +u, w = bitangent sign
 
     @property
     def triangle_count(self) -> int:
         return int(self.indices.shape[0])
 
 
-def _finish(name, positions, normals, indices, texcoords=None) -> Mesh:
-    positions = np.ascontiguousarray(positions, dtype=np.float32)
-    normals = np.asarray(normals, dtype=np.float64)
-    length = np.linalg.norm(normals, axis=1, keepdims=True)
-    normals = np.ascontiguousarray(normals / np.where(length > 0, length, 1.0), dtype=np.float32)
+def _finish(name, positions, normals, indices, texcoords=None, tangents=None, bitangents=None) -> Mesh:
+    """The mesh as float32/uint32 arrays. ``tangents``/``bitangents`` (n, 3): analytic ∂P/∂u and ∂P/∂v
+    directions; without them, where there are texcoords, they are accumulated from the triangles."""
+    positions = np.asarray(positions, dtype=np.float64)
+    normals = _unit(np.asarray(normals, dtype=np.float64))
     indices = np.ascontiguousarray(indices, dtype=np.uint32).reshape(-1, 3)
+    tangent4 = None
     if texcoords is not None:
         texcoords = np.ascontiguousarray(texcoords, dtype=np.float32)
-    return Mesh(positions, normals, indices, texcoords, name)
+        if tangents is None:
+            tangents, bitangents = _triangle_tangents(positions, np.asarray(texcoords, np.float64), indices)
+        tangent4 = _orthogonal_tangents(normals, np.asarray(tangents, np.float64), np.asarray(bitangents, np.float64))
+    return Mesh(np.ascontiguousarray(positions, dtype=np.float32), np.ascontiguousarray(normals, dtype=np.float32),
+                indices, texcoords, name, tangent4)
+
+
+def _unit(v: np.ndarray) -> np.ndarray:
+    length = np.linalg.norm(v, axis=-1, keepdims=True)
+    return v / np.where(length > 0, length, 1.0)
+
+
+def _triangle_tangents(positions, texcoords, indices):
+    """Per vertex, the sum of its triangles' ∂P/∂u and ∂P/∂v (Lengyel), weighted by the triangles' areas."""
+    idx = indices.astype(np.int64)
+    p0, p1, p2 = (positions[idx[:, k]] for k in range(3))
+    t0, t1, t2 = (texcoords[idx[:, k]] for k in range(3))
+    e1, e2 = p1 - p0, p2 - p0
+    d1, d2 = t1 - t0, t2 - t0
+    det = d1[:, 0] * d2[:, 1] - d2[:, 0] * d1[:, 1]
+    ok = np.abs(det) > 1e-12  # a triangle whose UVs have no area says nothing about the tangent
+    r = np.where(ok, 1.0 / np.where(ok, det, 1.0), 0.0)[:, None]
+    area = np.linalg.norm(np.cross(e1, e2), axis=1)[:, None]
+    du = _unit((e1 * d2[:, 1:2] - e2 * d1[:, 1:2]) * r) * area
+    dv = _unit((e2 * d1[:, 0:1] - e1 * d2[:, 0:1]) * r) * area
+    tangents, bitangents = np.zeros_like(positions), np.zeros_like(positions)
+    for k in range(3):
+        np.add.at(tangents, idx[:, k], du)
+        np.add.at(bitangents, idx[:, k], dv)
+    return tangents, bitangents
+
+
+def _orthogonal_tangents(normals, tangents, bitangents) -> np.ndarray:
+    """(n, 4): the tangent made orthogonal to the normal (Gram-Schmidt), w = sign of the bitangent."""
+    t = tangents - normals * np.sum(normals * tangents, axis=1, keepdims=True)
+    fallback = np.cross(normals, np.where(np.abs(normals[:, :1]) < 0.9, [[1.0, 0.0, 0.0]], [[0.0, 1.0, 0.0]]))
+    t = np.where(np.linalg.norm(t, axis=1, keepdims=True) > 1e-9, t, fallback)  # no UV direction: any perpendicular
+    t = _unit(t)
+    w = np.where(np.sum(np.cross(normals, t) * bitangents, axis=1) < 0.0, -1.0, 1.0)
+    return np.ascontiguousarray(np.c_[t, w], dtype=np.float32)
 
 
 def uv_sphere(stacks: int = 32, slices: int = 64, radius: float = 1.0) -> Mesh:
@@ -57,6 +106,9 @@ def uv_sphere(stacks: int = 32, slices: int = 64, radius: float = 1.0) -> Mesh:
     t, p = np.meshgrid(theta, phi, indexing="ij")
     n = np.stack([np.sin(t) * np.sin(p), np.cos(t), np.sin(t) * np.cos(p)], axis=-1).reshape(-1, 3)
     uv = np.stack([p / (2 * math.pi), 1.0 - t / math.pi], axis=-1).reshape(-1, 2)
+    # ∂P/∂u along the parallel (defined at the poles too); ∂P/∂v = -∂P/∂theta, towards the north pole
+    du = np.stack([np.cos(p), np.zeros_like(p), -np.sin(p)], axis=-1).reshape(-1, 3)
+    dv = -np.stack([np.cos(t) * np.sin(p), -np.sin(t), np.cos(t) * np.cos(p)], axis=-1).reshape(-1, 3)
     idx = []
     row = slices + 1
     for i in range(stacks):
@@ -67,7 +119,7 @@ def uv_sphere(stacks: int = 32, slices: int = 64, radius: float = 1.0) -> Mesh:
                 idx.append((a, c, b))
             if i != stacks - 1:
                 idx.append((b, c, d))
-    return _finish(f"uv_sphere_{stacks}x{slices}", n * radius, n, idx, uv)
+    return _finish(f"uv_sphere_{stacks}x{slices}", n * radius, n, idx, uv, du, dv)
 
 
 def torus(major_radius: float = 1.0, minor_radius: float = 0.4, major_segments: int = 64,
@@ -82,6 +134,8 @@ def torus(major_radius: float = 1.0, minor_radius: float = 0.4, major_segments: 
     normal = np.stack([np.cos(vv) * np.cos(uu), np.sin(vv), np.cos(vv) * np.sin(uu)], axis=-1)
     pos = centre + minor_radius * normal
     uv = np.stack([uu / (2 * math.pi), vv / (2 * math.pi)], axis=-1)
+    du = np.stack([-np.sin(uu), np.zeros_like(uu), np.cos(uu)], axis=-1)  # around the main ring
+    dv = np.stack([-np.sin(vv) * np.cos(uu), np.cos(vv), -np.sin(vv) * np.sin(uu)], axis=-1)  # around the tube
     row = minor_segments + 1
     idx = []
     for i in range(major_segments):
@@ -90,25 +144,47 @@ def torus(major_radius: float = 1.0, minor_radius: float = 0.4, major_segments: 
             c, d = (i + 1) * row + j, (i + 1) * row + j + 1
             idx += [(a, b, c), (b, d, c)]
     return _finish(f"torus_{major_segments}x{minor_segments}", pos.reshape(-1, 3), normal.reshape(-1, 3),
-                   idx, uv.reshape(-1, 2))
+                   idx, uv.reshape(-1, 2), du.reshape(-1, 3), dv.reshape(-1, 3))
+
+
+_CUBE_CORNERS = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], dtype=np.float64)
+_CUBE_FACES = [  # quads, counter-clockwise seen from outside
+    (0, 1, 3, 2), (4, 6, 7, 5),  # -x, +x
+    (0, 4, 5, 1), (2, 3, 7, 6),  # -y, +y
+    (0, 2, 6, 4), (1, 5, 7, 3),  # -z, +z
+]
+
+
+def _cube(name: str, size: float, smooth: bool) -> Mesh:
+    """Four vertices per face with UVs (0,0) (1,0) (1,1) (0,1) around it; normals out of the corners
+    (``smooth``) or of the faces."""
+    pos, nrm, uv, du, dv, idx = [], [], [], [], [], []
+    for a, b, c, d in _CUBE_FACES:
+        corners = _CUBE_CORNERS[[a, b, c, d]]
+        face_normal = np.cross(corners[1] - corners[0], corners[3] - corners[0])
+        base = len(pos)
+        for k, corner in enumerate(corners):
+            pos.append(corner * (size / 2.0))
+            nrm.append(corner if smooth else face_normal)
+            uv.append(((0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0))[k])
+            du.append(corners[1] - corners[0])
+            dv.append(corners[3] - corners[0])
+        idx += [(base, base + 1, base + 2), (base, base + 2, base + 3)]
+    return _finish(name, pos, nrm, idx, uv, du, dv)
 
 
 def smooth_cube(size: float = 1.0) -> Mesh:
-    """Eight shared corners whose normals point out of the corners.
+    """A cube whose corner normals point out of the corners.
 
     Across a face the interpolated normal swings by 70 degrees and shrinks to 58 % of
     unit length at the centre, so a shader that does not re-normalise it shows at once.
     """
-    corners = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], dtype=np.float64)
-    faces = [  # quads, counter-clockwise seen from outside
-        (0, 1, 3, 2), (4, 6, 7, 5),  # -x, +x
-        (0, 4, 5, 1), (2, 3, 7, 6),  # -y, +y
-        (0, 2, 6, 4), (1, 5, 7, 3),  # -z, +z
-    ]
-    idx = []
-    for a, b, c, d in faces:
-        idx += [(a, b, c), (a, c, d)]
-    return _finish("smooth_cube", corners * (size / 2.0), corners, idx)
+    return _cube("smooth_cube", size, smooth=True)
+
+
+def box(size: float = 1.0) -> Mesh:
+    """A cube with flat faces: per-face normals, UVs and tangents (a normal map's plainest test)."""
+    return _cube("box", size, smooth=False)
 
 
 def load_obj(path: Path) -> Mesh:

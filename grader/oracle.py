@@ -44,8 +44,6 @@ from scipy import ndimage
 
 from .scene import Scene
 
-# the lighting models grader.lighting names that this module can evaluate
-SHADED = ("blinn_phong", "phong", "cel", "multi_light")
 DEPTH_BITS = 24  # moderngl's depth_renderbuffer is GL_DEPTH_COMPONENT24
 MAX_CANDIDATES = 1_000_000  # candidate fragments per chunk: ~150 MB peak at ~150 B each
 _EIGHT = np.ones((3, 3), bool)
@@ -271,8 +269,6 @@ def shade(scene: Scene, epos: np.ndarray, enorm: np.ndarray, pow_error: int = 0)
     The light position is given in world space and moved to eye space by the view matrix.
     """
     lighting_model = scene.lighting_model
-    if lighting_model not in SHADED:
-        raise ValueError(f"the oracle has no formula for lighting model {lighting_model!r}")
     view = scene.view_matrix
     m = scene.material
     ka, kd, ks = (np.asarray(x, np.float64)[:3] for x in (m.Ka, m.Kd, m.Ks))
@@ -341,7 +337,151 @@ def discontinuities(triangle: np.ndarray, label: np.ndarray, welded: np.ndarray)
     return marked & covered
 
 
+# --------------------------------------------------------------------------- textures
+
+def srgb_to_linear(c: np.ndarray) -> np.ndarray:
+    """The sRGB decode GL applies to an sRGB texture's texels before filtering (§8.24)."""
+    return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
+
+
+def _levels(texture) -> list:
+    """The texture's mipmap chain as float64 (h, w, 4) arrays in GL's memory order (row 0 = v near 0).
+
+    Each level halves the last by 2×2 box averaging (what glGenerateMipmap does for a
+    power-of-two texture), kept at 8 bits as the texture's storage is; sRGB texels are
+    decoded first (filtering happens on linear values)."""
+    key = texture.digest
+    if key not in _LEVELS:
+        rows = texture.pixels if texture.kind == "cube" else texture.pixels[::-1]
+        level = np.asarray(rows, np.float64) / 255.0
+        if texture.srgb:
+            level = np.concatenate([srgb_to_linear(level[..., :3]), level[..., 3:]], axis=-1)
+        chain = [level]
+        while texture.mipmaps and max(chain[-1].shape[-3:-1]) > 1:
+            prev = chain[-1]
+            h, w = prev.shape[-3:-1]
+            h2, w2 = max(1, h // 2), max(1, w // 2)
+            fy, fx = h // h2, w // w2
+            nxt = prev[..., :h2 * fy, :w2 * fx, :].reshape(*prev.shape[:-3], h2, fy, w2, fx, 4).mean(axis=(-4, -2))
+            chain.append(np.round(nxt * 255.0) / 255.0 if not texture.srgb else nxt)
+        _LEVELS[key] = chain
+    return _LEVELS[key]
+
+
+_LEVELS: dict = {}
+
+
+def _fetch(level: np.ndarray, i: np.ndarray, j: np.ndarray, wrap: str) -> np.ndarray:
+    h, w = level.shape[:2]
+    if wrap == "repeat":
+        i, j = np.mod(i, w), np.mod(j, h)
+    else:  # clamp to edge
+        i, j = np.clip(i, 0, w - 1), np.clip(j, 0, h - 1)
+    return level[j, i]
+
+
+def _sample_level(level: np.ndarray, uv: np.ndarray, filter: str, wrap: str) -> np.ndarray:
+    """One level at (u, v) with GL's texel-centre rules (§8.14.2): nearest or bilinear."""
+    h, w = level.shape[:2]
+    u, v = uv[:, 0] * w, uv[:, 1] * h
+    if filter == "nearest":
+        return _fetch(level, np.floor(u).astype(np.int64), np.floor(v).astype(np.int64), wrap)
+    u, v = u - 0.5, v - 0.5
+    i0, j0 = np.floor(u).astype(np.int64), np.floor(v).astype(np.int64)
+    a, b = (u - i0)[:, None], (v - j0)[:, None]
+    return ((1 - a) * (1 - b) * _fetch(level, i0, j0, wrap) + a * (1 - b) * _fetch(level, i0 + 1, j0, wrap)
+            + (1 - a) * b * _fetch(level, i0, j0 + 1, wrap) + a * b * _fetch(level, i0 + 1, j0 + 1, wrap))
+
+
+def sample_2d(texture, uv: np.ndarray, duv_dx: np.ndarray | None = None, duv_dy: np.ndarray | None = None):
+    """``texture(sampler2D, uv)`` per fragment, (n, 4) float64, as GL 4.5 §8.14 defines it.
+
+    The level of detail λ = log2 ρ, ρ = max(|∂uv/∂x|, |∂uv/∂y|) in texels (eq. 8.7); λ ≤ 0
+    magnifies (the mag filter on level 0); otherwise the min filter: trilinear between
+    levels ⌊λ⌋ and ⌊λ⌋ + 1 (LINEAR_MIPMAP_LINEAR) or the nearest level (NEAREST_MIPMAP_NEAREST).
+    Without derivatives, or without mipmaps, level 0 is sampled with the texture's filter.
+    """
+    chain = _levels(texture)
+    uv = np.asarray(uv, np.float64)
+    if not texture.mipmaps or duv_dx is None or len(chain) == 1:
+        return _sample_level(chain[0], uv, texture.filter, texture.wrap)
+    h, w = chain[0].shape[:2]
+    scale = np.array([w, h], np.float64)
+    rho = np.maximum(np.linalg.norm(duv_dx * scale, axis=1), np.linalg.norm(duv_dy * scale, axis=1))
+    with np.errstate(divide="ignore"):
+        lam = np.log2(np.maximum(rho, 1e-30))
+    out = _sample_level(chain[0], uv, texture.filter, texture.wrap)
+    minify = lam > 0.0
+    if not minify.any():
+        return out
+    top = len(chain) - 1
+    lm = np.minimum(lam[minify], top)
+    uvm = uv[minify]
+    if texture.filter == "nearest":
+        d = np.where(lm <= 0.5, 0, np.ceil(lm + 0.5) - 1).astype(int)
+        res = np.zeros((len(lm), 4))
+        for k in np.unique(d):
+            sel = d == k
+            res[sel] = _sample_level(chain[k], uvm[sel], "nearest", texture.wrap)
+    else:
+        d1 = np.floor(lm).astype(int)
+        frac = (lm - d1)[:, None]
+        res = np.zeros((len(lm), 4))
+        for k in np.unique(d1):
+            sel = d1 == k
+            lo = _sample_level(chain[k], uvm[sel], "linear", texture.wrap)
+            hi = _sample_level(chain[min(k + 1, top)], uvm[sel], "linear", texture.wrap)
+            res[sel] = lo * (1 - frac[sel]) + hi * frac[sel]
+    out[minify] = res
+    return out
+
+
+def sample_cube(texture, direction: np.ndarray) -> np.ndarray:
+    """``texture(samplerCube, r)`` per fragment, (n, 4), level 0: the face of r's major axis and (s, t)
+    per GL 4.5 table 8.19, sampled with clamp to edge (cube maps are not filtered across faces)."""
+    level = _levels(texture)[0]  # (6, s, s, 4)
+    r = np.asarray(direction, np.float64)
+    ax = np.abs(r)
+    # the major axis: z on ties with x or y, then y over x (what llvmpipe does; ties are measure zero)
+    face_axis = np.where((ax[:, 2] >= ax[:, 0]) & (ax[:, 2] >= ax[:, 1]), 2, np.where(ax[:, 1] >= ax[:, 0], 1, 0))
+    out = np.zeros((len(r), 4))
+    x, y, z = r[:, 0], r[:, 1], r[:, 2]
+    table = {  # face index: (sc, tc, ma)
+        0: (-z, -y, x), 1: (z, -y, x), 2: (x, z, y), 3: (x, -z, y), 4: (x, -y, z), 5: (-x, -y, z)}
+    face = np.where(face_axis == 0, np.where(x >= 0, 0, 1), np.where(face_axis == 1, np.where(y >= 0, 2, 3),
+                                                                     np.where(z >= 0, 4, 5)))
+    for f in range(6):
+        sel = face == f
+        if not sel.any():
+            continue
+        sc, tc, ma = (q[sel] for q in table[f])
+        st = np.stack([(sc / np.abs(ma) + 1) / 2, (tc / np.abs(ma) + 1) / 2], axis=1)
+        out[sel] = _sample_level(level[f], st, texture.filter, "clamp")
+    return out
+
+
 # --------------------------------------------------------------------------- the entry points
+
+@dataclass
+class Fragments:
+    """The interpolated inputs of every covered pixel, as the reference solutions compute them."""
+
+    epos: np.ndarray  # (n, 3) eye-space position
+    enorm: np.ndarray  # (n, 3) eye-space normal (inverse transpose of the model-view), not unit length
+    uv: np.ndarray | None = None  # (n, 2) texture coordinates
+    etangent: np.ndarray | None = None  # (n, 4): mat3(model-view) · tangent.xyz, and its w
+    duv_dx: np.ndarray | None = None  # (n, 2) ∂uv/∂x and ∂uv/∂y at the pixel (one pixel right / up)
+    duv_dy: np.ndarray | None = None
+
+
+def _lecture(scene: Scene, f: Fragments, pow_error: int):
+    return shade(scene, f.epos, f.enorm, pow_error)
+
+
+# lighting model name (grader.lighting) -> fn(scene, Fragments, pow_error) -> (colour (n, 3), label (n,))
+SHADERS = {name: _lecture for name in ("blinn_phong", "phong", "cel", "multi_light")}
+SHADED = tuple(SHADERS)
+
 
 def render(scene: Scene, mesh=None, projection_matrix=None, pow_error: int = 0) -> OracleFrame:
     """Render one scene in float64: colour (h, w, 3) and coverage (h, w), rows top to bottom.
@@ -350,6 +490,8 @@ def render(scene: Scene, mesh=None, projection_matrix=None, pow_error: int = 0) 
     to the scene's mesh; ``pow_error`` ±1 evaluates pow() at the edge of the precision
     GLSL allows (:func:`spec_pow`).
     """
+    if scene.lighting_model not in SHADERS:
+        raise ValueError(f"the oracle has no formula for lighting model {scene.lighting_model!r}")
     if mesh is None:
         from .draw import mesh_for
 
@@ -358,8 +500,15 @@ def render(scene: Scene, mesh=None, projection_matrix=None, pow_error: int = 0) 
                 "projection_matrix": scene.projection_matrix if projection_matrix is None else projection_matrix}
     width, height = scene.resolution
     clip, eye, enorm = vertex_stage(matrices, mesh.positions, mesh.normals)
+    parts = [eye, enorm]
+    if mesh.texcoords is not None:
+        parts.append(np.asarray(mesh.texcoords, np.float64))
+    if mesh.tangents is not None:
+        mv = matrices["view_matrix"] @ matrices["model_matrix"]
+        t = np.asarray(mesh.tangents, np.float64)
+        parts.append(np.c_[t[:, :3] @ mv[:3, :3].T, t[:, 3]])
     idx = mesh.indices.astype(np.int64)
-    attrs = np.concatenate([eye, enorm], axis=1)[idx]  # (t, 3, 6)
+    attrs = np.concatenate(parts, axis=1)[idx]  # (t, 3, k)
     tri_clip, tri_attrs, order = clip_near(clip[idx], attrs, np.arange(len(idx)))
     winner, bary, depth = rasterize(tri_clip, width, height, order)
 
@@ -367,10 +516,30 @@ def render(scene: Scene, mesh=None, projection_matrix=None, pow_error: int = 0) 
     t = winner[covered]
     b = bary[covered]
     inv_w = 1.0 / tri_clip[t, :, 3]
-    pc = b * inv_w
-    pc /= pc.sum(axis=1, keepdims=True)  # perspective-correct weights, eq. 14.9
-    a = (pc[..., None] * tri_attrs[t]).sum(axis=1)
-    rgb, lab = shade(scene, a[:, :3], a[:, 3:], pow_error)
+
+    def interpolate(weights):
+        pc = weights * inv_w
+        pc = pc / pc.sum(axis=1, keepdims=True)  # perspective-correct weights, eq. 14.9
+        return (pc[..., None] * tri_attrs[t]).sum(axis=1)
+
+    a = interpolate(b)
+    frags = Fragments(a[:, :3], a[:, 3:6])
+    k = 6
+    if mesh.texcoords is not None:
+        frags.uv = a[:, k:k + 2]
+        # ∂b/∂x, ∂b/∂y of the screen-space barycentrics (affine per triangle): the uv one pixel over
+        w_ = tri_clip[t, :, 3]
+        sx = (tri_clip[t, :, 0] / w_ + 1.0) * 0.5 * width
+        sy = (tri_clip[t, :, 1] / w_ + 1.0) * 0.5 * height
+        area2 = (sx[:, 1] - sx[:, 0]) * (sy[:, 2] - sy[:, 0]) - (sx[:, 2] - sx[:, 0]) * (sy[:, 1] - sy[:, 0])
+        dbx = np.stack([sy[:, 1] - sy[:, 2], sy[:, 2] - sy[:, 0], sy[:, 0] - sy[:, 1]], axis=1) / area2[:, None]
+        dby = np.stack([sx[:, 2] - sx[:, 1], sx[:, 0] - sx[:, 2], sx[:, 1] - sx[:, 0]], axis=1) / area2[:, None]
+        frags.duv_dx = interpolate(b + dbx)[:, k:k + 2] - frags.uv
+        frags.duv_dy = interpolate(b + dby)[:, k:k + 2] - frags.uv
+        k += 2
+    if mesh.tangents is not None:
+        frags.etangent = a[:, k:k + 4]
+    rgb, lab = SHADERS[scene.lighting_model](scene, frags, pow_error)
 
     color = np.empty((height, width, 3))
     color[:] = np.asarray(scene.background, np.float64)

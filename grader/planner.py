@@ -4,8 +4,8 @@ The renderer allocates and uploads only what the :class:`Plan` lists: a multisam
 target only for a scene that declares ``msaa``, the single-sample coverage pass only
 then, a float colour target only where NaN/Inf must be seen, the vertex streams the
 interface binds to attributes the linker kept (a texcoord stream is never uploaded for a
-program that does not read one), and the declared uniforms the compiler kept with the
-declared type (moderngl raises KeyError for a removed one; a shrunken array gets its
+program that does not read one), a texture unit for each declared sampler the compiler
+kept, and the declared uniforms the compiler kept with the declared type (moderngl raises KeyError for a removed one; a shrunken array gets its
 first elements only; a uniform of another type is never written, the build reports it).
 
 Pure: no GL here; :mod:`grader.gl` executes plans, the bench measures what each skip
@@ -33,11 +33,14 @@ class Plan:
     attributes: tuple  # ((GLSL name, mesh stream, components), ...) to upload and bind
     uniforms: tuple  # ((GLSL name, interface.GLSLType), ...) to upload
     skipped_uniforms: tuple  # declared, but removed by the compiler or of another type: not uploaded
+    textures: tuple = ()  # ((sampler uniform, textures.Texture), ...): bound to units 0, 1, ... in this order
 
     def describe(self) -> str:
         parts = [f"{self.resolution[0]}x{self.resolution[1]}", f"MSAA {self.samples}x" if self.samples else "no MSAA",
                  "float RGBA" if self.float_target else "RGBA8",
                  f"streams {'+'.join(s for _, s, _ in self.attributes) or 'none'}", f"{len(self.uniforms)} uniforms"]
+        if self.textures:
+            parts.append(f"{len(self.textures)} texture{'s' if len(self.textures) != 1 else ''}")
         if self.skipped_uniforms:
             parts.append(f"{len(self.skipped_uniforms)} removed by the compiler")
         return ", ".join(parts)
@@ -74,7 +77,13 @@ def plan_scene(scene: Scene, mesh: Mesh, program_uniforms: dict, program_attribu
     samples = min(int(wanted), int(max_samples)) if wanted else 0
     attributes = tuple((name, stream, STREAMS[stream]) for name, stream in scene.interface.attributes
                        if name in program_attributes and mesh_stream(mesh, stream) is not None)
-    uniforms, skipped = [], []
+    uniforms, skipped, textures = [], [], []
+    for name, _, texture in scene.texture_bindings():
+        kept = program_uniforms.get(name)
+        if kept is not None and kept[0] == scene.interface.uniform_map[name].type.gl_enum:
+            textures.append((name, texture))  # a sampler the compiler removed needs no texture unit
+        else:
+            skipped.append(name)
     for u in scene.interface.uniforms:
         if u.type.base == "sampler":
             continue
@@ -92,4 +101,5 @@ def plan_scene(scene: Scene, mesh: Mesh, program_uniforms: dict, program_attribu
         attributes=attributes,
         uniforms=tuple(uniforms),
         skipped_uniforms=tuple(skipped),
+        textures=tuple(textures),
     )

@@ -24,6 +24,7 @@ import numpy as np
 import yaml
 
 from . import meshes
+from .textures import Texture
 from .interface import (MAX_COUNT, STREAMS, Interface, InterfaceError, UniformDecl, check_name, coerce,
                         light_field_value, normalise_version, parse_type, parse_value, scene_value)
 from .paths import ASSIGNMENTS_DIR
@@ -250,7 +251,7 @@ class PartialCredit:
 
 @dataclass(frozen=True)
 class MeshSpec:
-    kind: str  # uv_sphere | torus | cube | obj
+    kind: str  # uv_sphere | torus | cube | box | obj
     params: tuple  # sorted (key, value) pairs
     file: Path | None = None
     file_digest: str = ""  # sha256 of the OBJ file's bytes, read once when the YAML is parsed
@@ -264,6 +265,8 @@ class MeshSpec:
                                 int(p.get("major_segments", 64)), int(p.get("minor_segments", 32)))
         if self.kind == "cube":
             return meshes.smooth_cube(p.get("size", 1.0))
+        if self.kind == "box":
+            return meshes.box(p.get("size", 1.0))
         return meshes.load_obj(self.file)
 
     def describe(self) -> str:
@@ -274,6 +277,8 @@ class MeshSpec:
             return f"UV sphere {int(p.get('stacks', 32))}x{int(p.get('slices', 64))}"
         if self.kind == "torus":
             return "torus"
+        if self.kind == "box":
+            return "cube with flat faces"
         return "cube with smooth corner normals"
 
     def key(self) -> str:
@@ -316,6 +321,7 @@ class Scene:
     background: tuple
     interface: Interface
     values: tuple = ()  # ((name, value), ...): the scene's own `uniforms:`
+    textures: tuple = ()  # ((name, grader.textures.Texture), ...): the assignment's, overridden by the scene's
     line: int = 0  # where the scene starts in its YAML file
 
     @cached_property
@@ -395,7 +401,14 @@ class Scene:
             "msaa": self.msaa,
             "background": list(self.background),
             "interface": self.interface.canonical(),
+            **({"textures": {name: t.canonical() for name, t in self.textures}} if self.textures else {}),
         }
+
+    def texture_bindings(self) -> list:
+        """[(sampler uniform, texture name, Texture)] in declaration order: what the renderer binds."""
+        textures = dict(self.textures)
+        return [(u.name, u.decl.value.field, textures[u.decl.value.field]) for u in self.interface.uniforms
+                if u.type.base == "sampler"]
 
     @cached_property
     def render_hash(self) -> str:
@@ -472,9 +485,11 @@ def perspective(fov_y_degrees, aspect, near, far) -> np.ndarray:
 
 # --------------------------------------------------------------------------- parsing
 
-_TOP_KEYS = {"assignment", "title", "lighting_model", "summary", "order", "interface", "defaults", "scenes"}
-_SCENE_KEYS = {"name", "tests", "mesh", "model", "camera", "light", "lights", "material", "uniforms", "resolution",
-               "points", "thresholds", "partial_credit", "hidden", "msaa", "background"}
+_TOP_KEYS = {"assignment", "title", "lighting_model", "summary", "order", "interface", "textures", "defaults",
+             "scenes"}
+_SCENE_KEYS = {"name", "tests", "mesh", "model", "camera", "light", "lights", "material", "uniforms", "textures",
+               "resolution", "points", "thresholds", "partial_credit", "hidden", "msaa", "background"}
+_TEXTURE_PARAMS = {"size", "cells", "colors", "height", "direction"}
 _EXAMPLE_INTERFACE = ("e.g. interface: {glsl: [\"330 core\"], attributes: {position: position, normal: normal}, "
                       "uniforms: {model_matrix: {type: mat4, value: model_matrix}, ...}} (docs/assignments.md)")
 
@@ -556,8 +571,8 @@ def _read_interface(c, v, where, line) -> Interface:
             c.fail(w, ln, "an array's value depends on i: lights[i].FIELD")
         if (gtype.base == "sampler") != (value.kind == "texture"):
             c.fail(w, ln, "a sampler2D or samplerCube takes textures.NAME, and only a sampler does")
-        if value.kind == "texture":
-            c.fail(w, ln, "this assignment declares no textures")
+        if gtype.base == "sampler" and count:
+            c.fail(w, ln, "arrays of samplers are not supported: declare one sampler per texture")
         decl = UniformDecl(name, gtype, value, count, c.get(spec, "doc", w, text, ""), ln)
         for element in decl.element_names():
             if element in names:
@@ -570,6 +585,94 @@ def _read_interface(c, v, where, line) -> Interface:
         light = _read_light(c, v["unused_light"], uw, c.line_of(v, "unused_light"), allowed=None, required=())
         unused = light.fields()
     return Interface(tuple(glsl), tuple(attributes), tuple(declarations), unused)
+
+
+def _read_texture(c, v, where, line, base: Path) -> Texture:
+    from .textures import (CUBE_FACES, FILTERS, MAX_TEXTURE_SIZE, PROCEDURAL_2D, PROCEDURAL_CUBE, WRAPS,
+                           TextureError, procedural, read_png)
+
+    mapping(c, v, where, line)
+    c.no_unknown(v, {"file", "procedural", "cube", "wrap", "filter", "mipmaps", "srgb"} | _TEXTURE_PARAMS, where)
+    sources = [k for k in ("file", "procedural", "cube") if k in v]
+    if len(sources) != 1:
+        c.fail(where, getattr(v, "line", line), "give one of 'file:' (a PNG), 'procedural:' or 'cube:' (six faces)")
+    wrap = c.get(v, "wrap", where, text, "repeat")
+    filt = c.get(v, "filter", where, text, "linear")
+    if wrap not in WRAPS:
+        c.fail(f"{where}.wrap", c.line_of(v, "wrap"), f"one of {', '.join(WRAPS)}")
+    if filt not in FILTERS:
+        c.fail(f"{where}.filter", c.line_of(v, "filter"), f"one of {', '.join(FILTERS)}")
+    settings = dict(wrap=wrap, filter=filt, mipmaps=c.get(v, "mipmaps", where, boolean, False),
+                    srgb=c.get(v, "srgb", where, boolean, False))
+
+    def png(rel, w, ln):
+        path = (base / rel).resolve()
+        if not path.is_file():
+            c.fail(w, ln, f"no such image file {rel!r}")
+        try:
+            return read_png(path)
+        except TextureError as exc:
+            c.fail(w, ln, str(exc))
+
+    if "file" in v:
+        rel = c.get(v, "file", where, text)
+        return Texture("2d", png(rel, f"{where}.file", c.line_of(v, "file")), source=f"file {rel}", **settings)
+    if "cube" in v:
+        faces = c.get(v, "cube", where, mapping)
+        c.no_unknown(faces, set(CUBE_FACES), f"{where}.cube")
+        missing = [f for f in CUBE_FACES if f not in faces]
+        if missing:
+            c.fail(f"{where}.cube", faces.line, f"missing faces {', '.join(missing)} (px nx py ny pz nz)")
+        images = [png(c.get(faces, f, f"{where}.cube", text), f"{where}.cube.{f}", c.line_of(faces, f))
+                  for f in CUBE_FACES]
+        if len({im.shape for im in images}) != 1 or images[0].shape[0] != images[0].shape[1]:
+            c.fail(f"{where}.cube", faces.line, "the six faces are square images of one size")
+        return Texture("cube", np.stack(images), source="cube map of six files", **settings)
+    kind = c.get(v, "procedural", where, text)
+    if kind not in PROCEDURAL_2D + PROCEDURAL_CUBE:
+        c.fail(f"{where}.procedural", c.line_of(v, "procedural"),
+               f"one of {', '.join(PROCEDURAL_2D + PROCEDURAL_CUBE)}")
+    params = {}
+    if "size" in v:
+        if kind == "sky":
+            params["size"] = c.get(v, "size", where, integer(1, MAX_TEXTURE_SIZE))
+        else:
+            params["size"] = c.get(v, "size", where, vec((2,), 1, MAX_TEXTURE_SIZE))
+    if "cells" in v:
+        params["cells"] = c.get(v, "cells", where, integer(1, 1024))
+    if "height" in v:
+        params["height"] = c.get(v, "height", where, num(0, 100))
+    if "direction" in v:
+        params["direction"] = c.get(v, "direction", where, text)
+        if params["direction"] not in ("u", "v"):
+            c.fail(f"{where}.direction", c.line_of(v, "direction"), "u or v")
+    if "colors" in v:
+        raw = v["colors"]
+        if not isinstance(raw, list) or len(raw) < (2 if kind != "ramp" else 1):
+            c.fail(f"{where}.colors", c.line_of(v, "colors"), "expected a list of colours ([r, g, b], 0 to 1)")
+        params["colors"] = [vec((3, 4), 0, 1)(c, x, f"{where}.colors[{i}]", c.line_of(v, "colors"))
+                            for i, x in enumerate(raw)]
+    elif kind == "ramp":
+        c.fail(where, getattr(v, "line", line), "a ramp needs 'colors:' (one per band)")
+    extra = set(params) - {"size", "cells", "colors", "height", "direction"}
+    allowed = {"checker": {"size", "cells", "colors"}, "ramp": {"size", "colors"},
+               "gradient": {"size", "colors", "direction"}, "bumps": {"size", "cells", "height"},
+               "sky": {"size"}}[kind]
+    for key in set(params) - allowed or extra:
+        c.fail(f"{where}.{key}", c.line_of(v, key), f"a {kind} texture takes {', '.join(sorted(allowed))}")
+    return Texture("cube" if kind in PROCEDURAL_CUBE else "2d", procedural(kind, params),
+                   source=f"procedural {kind}", **settings)
+
+
+def _read_textures(c, v, where, line, base: Path, inherited: tuple = ()) -> tuple:
+    """``textures:`` of the assignment or a scene: {name: spec}; a scene's override the assignment's by name."""
+    mapping(c, v, where, line)
+    out = dict(inherited)
+    for name, spec in v.items():
+        if not isinstance(name, str) or not name.isidentifier():
+            c.fail(where, c.line_of(v, name), f"{name!r}: texture names are words (letters, digits, _)")
+        out[name] = _read_texture(c, spec, f"{where}.{name}", c.line_of(v, name), base)
+    return tuple(sorted(out.items()))
 
 
 def _reader_of(interface: Interface, kind: str, field: str) -> str:
@@ -617,7 +720,7 @@ def _read_mesh(c, v, where, line, base: Path):
     kind = c.get(v, "kind", where, text)
     allowed = {"uv_sphere": {"stacks", "slices", "radius"},
                "torus": {"major_radius", "minor_radius", "major_segments", "minor_segments"},
-               "cube": {"size"}, "obj": {"file"}}
+               "cube": {"size"}, "box": {"size"}, "obj": {"file"}}
     if kind not in allowed:
         c.fail(f"{where}.kind", c.line_of(v, "kind"), f"unknown mesh kind {kind!r} (one of {', '.join(allowed)})")
     c.no_unknown(v, allowed[kind] | {"kind"}, where)
@@ -658,7 +761,7 @@ class _Needs:
                    tuple(sorted(uniforms)), reads_lights, interface.light_slots())
 
 
-def _read_scene(c, raw, where, needs: _Needs, base: Path, assignment: str) -> Scene:
+def _read_scene(c, raw, where, needs: _Needs, base: Path, assignment: str, textures: tuple = ()) -> Scene:
     c.no_unknown(raw, _SCENE_KEYS, where)
     name = c.get(raw, "name", where, text)
     if not name.replace("_", "").isalnum():
@@ -732,6 +835,9 @@ def _read_scene(c, raw, where, needs: _Needs, base: Path, assignment: str) -> Sc
                 c.fail(uw, u.line, f"missing required key '{key}' ({_reader_of(interface, 'uniform', key)})")
         values = tuple(sorted((k, c.get(u, k, uw, _uniform_value)) for k in u))
 
+    if "textures" in raw:
+        textures = _read_textures(c, raw["textures"], f"{where}.textures", c.line_of(raw, "textures"), base, textures)
+
     th = c.get(raw, "thresholds", where, mapping, None)
     thresholds = DEFAULT_THRESHOLDS
     if th is not None:
@@ -760,7 +866,7 @@ def _read_scene(c, raw, where, needs: _Needs, base: Path, assignment: str) -> Sc
         resolution=(int(res[0]), int(res[1])), points=c.get(raw, "points", where, num(0, 1000), 1.0),
         thresholds=thresholds, partial=partial, hidden=c.get(raw, "hidden", where, boolean, False), msaa=msaa,
         background=c.get(raw, "background", where, vec((3,), 0, 1), (0.0, 0.0, 0.0)), interface=interface,
-        values=values, line=raw.line,
+        values=values, textures=textures, line=raw.line,
     )
     _check_values(c, raw, where, scene)
     return scene
@@ -768,9 +874,19 @@ def _read_scene(c, raw, where, needs: _Needs, base: Path, assignment: str) -> Sc
 
 def _check_values(c, raw, where, scene: Scene) -> None:
     """Every uniform evaluates to its declared type in this scene; else file:line of the value's source."""
+    textures = dict(scene.textures)
     for u in scene.interface.uniforms:
         d = u.decl
         if d.type.base == "sampler":
+            t = textures.get(d.value.field)
+            want = "cube" if d.type.name == "samplerCube" else "2d"
+            line = c.line_of(raw, "textures") if "textures" in raw else raw.line
+            if t is None:
+                c.fail(where, line, f"uniform {d.name} reads textures.{d.value.field}, which neither the assignment's "
+                                    f"nor this scene's 'textures:' declares")
+            if t.kind != want:
+                c.fail(where, line, f"uniform {d.name} is a {d.type.name}; textures.{d.value.field} is "
+                                    f"{'a cube map' if t.kind == 'cube' else 'a 2D texture'}")
             continue
         key = {"light": "lights" if "lights" in raw else "light", "material": "material",
                "uniform": "uniforms"}.get(d.value.kind)
@@ -822,6 +938,8 @@ def parse_assignment(path: Path) -> Assignment:
                                       f"{_EXAMPLE_INTERFACE}")
     interface = c.get(doc, "interface", "", _read_interface)
     needs = _Needs.of(interface, MODELS.get(model_name))
+    textures = _read_textures(c, doc["textures"], "textures", c.line_of(doc, "textures"), path.parent) \
+        if "textures" in doc else ()
     defaults = c.get(doc, "defaults", "", mapping, _Map())
     raw_scenes = doc.get("scenes")
     if not isinstance(raw_scenes, list) or not raw_scenes:
@@ -831,7 +949,7 @@ def parse_assignment(path: Path) -> Assignment:
         if not isinstance(raw, dict):
             c.fail(f"scenes[{i}]", c.line_of(doc, "scenes"), "each scene is a mapping")
         merged = _deep_merge(copy.deepcopy(defaults), raw)
-        scene = _read_scene(c, merged, f"scenes[{i}]", needs, path.parent, name)
+        scene = _read_scene(c, merged, f"scenes[{i}]", needs, path.parent, name, textures)
         if scene.name in seen:
             c.fail(f"scenes[{i}].name", raw.line, f"duplicate scene name {scene.name!r}")
         seen.add(scene.name)

@@ -86,7 +86,7 @@ def degenerate_normals(mesh: Mesh) -> Mesh:
     t = (y - lo) / (hi - lo) if hi > lo else np.zeros_like(y)
     factor = np.where(t > 0.8, 0.0, np.where(t > 0.6, 1e-6, 1e3))
     normals = np.ascontiguousarray(mesh.normals * factor[:, None], dtype=np.float32)
-    return Mesh(mesh.positions, normals, mesh.indices, mesh.texcoords, mesh.name + " (degenerate normals)")
+    return dataclasses.replace(mesh, normals=normals, name=mesh.name + " (degenerate normals)")
 
 
 def variants(base_scene: Scene, mesh: Mesh) -> list[Variant]:

@@ -107,8 +107,16 @@ def clip_near(clip: np.ndarray, attrs: np.ndarray, order: np.ndarray):
 
 # --------------------------------------------------------------------------- rasteriser
 
-def rasterize(clip: np.ndarray, width: int, height: int, order: np.ndarray | None = None):
+SUBPIXEL_BITS = 8  # coverage is decided on vertices snapped to 1/256 pixel, as llvmpipe does (§14.6: ≥ 4 bits)
+
+
+def rasterize(clip: np.ndarray, width: int, height: int, order: np.ndarray | None = None,
+              subpixel_bits: int | None = SUBPIXEL_BITS):
     """Depth-tested coverage of triangles given in clip space (already near-clipped).
+
+    Coverage (the edge functions and the top-left rule) uses window coordinates snapped to
+    2^-subpixel_bits of a pixel, as drivers rasterise in fixed point (None: unsnapped float64);
+    the barycentrics that interpolate the attributes use the exact positions.
 
     Parameters
     ----------
@@ -138,20 +146,28 @@ def rasterize(clip: np.ndarray, width: int, height: int, order: np.ndarray | Non
     rows = np.arange(t_count)[:, None]
     sx, sy, sz = sx[rows, perm], sy[rows, perm], sz[rows, perm]
     area2 = np.abs(area2)
+    if subpixel_bits is None:
+        qx, qy = sx, sy
+    else:  # multiples of 2^-8 below 2^13: the edge functions below are exact in float64
+        step = float(2 ** subpixel_bits)
+        qx, qy = np.round(sx * step) / step, np.round(sy * step) / step
+    qarea2 = (qx[:, 1] - qx[:, 0]) * (qy[:, 2] - qy[:, 0]) - (qx[:, 2] - qx[:, 0]) * (qy[:, 1] - qy[:, 0])
 
     # pixels whose centre lies in the bounding box
-    x0 = np.clip(np.ceil(sx.min(axis=1) - 0.5), 0, width).astype(np.int64)
-    x1 = np.clip(np.floor(sx.max(axis=1) - 0.5), -1, width - 1).astype(np.int64)
-    y0 = np.clip(np.ceil(sy.min(axis=1) - 0.5), 0, height).astype(np.int64)
-    y1 = np.clip(np.floor(sy.max(axis=1) - 0.5), -1, height - 1).astype(np.int64)
+    with np.errstate(invalid="ignore"):
+        x0 = np.clip(np.ceil(qx.min(axis=1) - 0.5), 0, width).astype(np.int64)
+        x1 = np.clip(np.floor(qx.max(axis=1) - 0.5), -1, width - 1).astype(np.int64)
+        y0 = np.clip(np.ceil(qy.min(axis=1) - 0.5), 0, height).astype(np.int64)
+        y1 = np.clip(np.floor(qy.max(axis=1) - 0.5), -1, height - 1).astype(np.int64)
     nx, ny = np.maximum(x1 - x0 + 1, 0), np.maximum(y1 - y0 + 1, 0)
-    valid = (area2 > 0) & (nx > 0) & (ny > 0) & np.isfinite(area2)
+    # a triangle that snapping collapses (or turns over) covers nothing, as in fixed-point rasterisers
+    valid = (area2 > 0) & (qarea2 > 0) & (nx > 0) & (ny > 0) & np.isfinite(area2)
     counts = np.where(valid, nx * ny, 0)
 
     # top-left rule per edge i (from vertex i+1 to i+2, the edge opposite vertex i)
     ea, eb = [1, 2, 0], [2, 0, 1]
-    dx = sx[:, eb] - sx[:, ea]
-    dy = sy[:, eb] - sy[:, ea]
+    dx = qx[:, eb] - qx[:, ea]
+    dy = qy[:, eb] - qy[:, ea]
     top_left = (dy < 0) | ((dy == 0) & (dx < 0))
 
     n_pix = width * height
@@ -180,10 +196,12 @@ def rasterize(clip: np.ndarray, width: int, height: int, order: np.ndarray | Non
         py = y0[t] + local // nx[t]
         cx, cy = px + 0.5, py + 0.5
         e = np.empty((total, 3))
-        for i in range(3):  # edge function of the edge opposite vertex i
+        q = np.empty((total, 3))
+        for i in range(3):  # edge function of the edge opposite vertex i: exact (barycentrics), snapped (coverage)
             a, b = ea[i], eb[i]
             e[:, i] = (sx[t, b] - sx[t, a]) * (cy - sy[t, a]) - (sy[t, b] - sy[t, a]) * (cx - sx[t, a])
-        inside = ((e > 0) | ((e == 0) & top_left[t])).all(axis=1)
+            q[:, i] = (qx[t, b] - qx[t, a]) * (cy - qy[t, a]) - (qy[t, b] - qy[t, a]) * (cx - qx[t, a])
+        inside = ((q > 0) | ((q == 0) & top_left[t])).all(axis=1)
         t, px, py, e = t[inside], px[inside], py[inside], e[inside]
         bary = e / area2[t, None]
         z = (bary * sz[t]).sum(axis=1)
@@ -303,9 +321,12 @@ def shade(scene: Scene, epos: np.ndarray, enorm: np.ndarray, pow_error: int = 0)
 
 # --------------------------------------------------------------------------- edges
 
-def _weld(mesh) -> np.ndarray:
-    """(t, 3) vertex ids where vertices with the same position and normal are one."""
+def _weld(mesh, texcoords: bool = False) -> np.ndarray:
+    """(t, 3) vertex ids where vertices with the same position and normal (and, for a textured scene,
+    texture coordinates: a UV seam is a jump in the texture) are one."""
     key = np.c_[np.round(np.asarray(mesh.positions, np.float64), 5), np.round(np.asarray(mesh.normals, np.float64), 4)]
+    if texcoords and mesh.texcoords is not None:
+        key = np.c_[key, np.round(np.asarray(mesh.texcoords, np.float64), 5)]
     _, inverse = np.unique(key, axis=0, return_inverse=True)
     return inverse.reshape(-1)[mesh.indices.astype(np.int64)]
 
@@ -339,125 +360,9 @@ def discontinuities(triangle: np.ndarray, label: np.ndarray, welded: np.ndarray)
 
 # --------------------------------------------------------------------------- textures
 
-def srgb_to_linear(c: np.ndarray) -> np.ndarray:
-    """The sRGB decode GL applies to an sRGB texture's texels before filtering (§8.24)."""
-    return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
-
-
-def _levels(texture) -> list:
-    """The texture's mipmap chain as float64 (h, w, 4) arrays in GL's memory order (row 0 = v near 0).
-
-    Each level halves the last by 2×2 box averaging (what glGenerateMipmap does for a
-    power-of-two texture), kept at 8 bits as the texture's storage is; sRGB texels are
-    decoded first (filtering happens on linear values)."""
-    key = texture.digest
-    if key not in _LEVELS:
-        rows = texture.pixels if texture.kind == "cube" else texture.pixels[::-1]
-        level = np.asarray(rows, np.float64) / 255.0
-        if texture.srgb:
-            level = np.concatenate([srgb_to_linear(level[..., :3]), level[..., 3:]], axis=-1)
-        chain = [level]
-        while texture.mipmaps and max(chain[-1].shape[-3:-1]) > 1:
-            prev = chain[-1]
-            h, w = prev.shape[-3:-1]
-            h2, w2 = max(1, h // 2), max(1, w // 2)
-            fy, fx = h // h2, w // w2
-            nxt = prev[..., :h2 * fy, :w2 * fx, :].reshape(*prev.shape[:-3], h2, fy, w2, fx, 4).mean(axis=(-4, -2))
-            chain.append(np.round(nxt * 255.0) / 255.0 if not texture.srgb else nxt)
-        _LEVELS[key] = chain
-    return _LEVELS[key]
-
-
-_LEVELS: dict = {}
-
-
-def _fetch(level: np.ndarray, i: np.ndarray, j: np.ndarray, wrap: str) -> np.ndarray:
-    h, w = level.shape[:2]
-    if wrap == "repeat":
-        i, j = np.mod(i, w), np.mod(j, h)
-    else:  # clamp to edge
-        i, j = np.clip(i, 0, w - 1), np.clip(j, 0, h - 1)
-    return level[j, i]
-
-
-def _sample_level(level: np.ndarray, uv: np.ndarray, filter: str, wrap: str) -> np.ndarray:
-    """One level at (u, v) with GL's texel-centre rules (§8.14.2): nearest or bilinear."""
-    h, w = level.shape[:2]
-    u, v = uv[:, 0] * w, uv[:, 1] * h
-    if filter == "nearest":
-        return _fetch(level, np.floor(u).astype(np.int64), np.floor(v).astype(np.int64), wrap)
-    u, v = u - 0.5, v - 0.5
-    i0, j0 = np.floor(u).astype(np.int64), np.floor(v).astype(np.int64)
-    a, b = (u - i0)[:, None], (v - j0)[:, None]
-    return ((1 - a) * (1 - b) * _fetch(level, i0, j0, wrap) + a * (1 - b) * _fetch(level, i0 + 1, j0, wrap)
-            + (1 - a) * b * _fetch(level, i0, j0 + 1, wrap) + a * b * _fetch(level, i0 + 1, j0 + 1, wrap))
-
-
-def sample_2d(texture, uv: np.ndarray, duv_dx: np.ndarray | None = None, duv_dy: np.ndarray | None = None):
-    """``texture(sampler2D, uv)`` per fragment, (n, 4) float64, as GL 4.5 §8.14 defines it.
-
-    The level of detail λ = log2 ρ, ρ = max(|∂uv/∂x|, |∂uv/∂y|) in texels (eq. 8.7); λ ≤ 0
-    magnifies (the mag filter on level 0); otherwise the min filter: trilinear between
-    levels ⌊λ⌋ and ⌊λ⌋ + 1 (LINEAR_MIPMAP_LINEAR) or the nearest level (NEAREST_MIPMAP_NEAREST).
-    Without derivatives, or without mipmaps, level 0 is sampled with the texture's filter.
-    """
-    chain = _levels(texture)
-    uv = np.asarray(uv, np.float64)
-    if not texture.mipmaps or duv_dx is None or len(chain) == 1:
-        return _sample_level(chain[0], uv, texture.filter, texture.wrap)
-    h, w = chain[0].shape[:2]
-    scale = np.array([w, h], np.float64)
-    rho = np.maximum(np.linalg.norm(duv_dx * scale, axis=1), np.linalg.norm(duv_dy * scale, axis=1))
-    with np.errstate(divide="ignore"):
-        lam = np.log2(np.maximum(rho, 1e-30))
-    out = _sample_level(chain[0], uv, texture.filter, texture.wrap)
-    minify = lam > 0.0
-    if not minify.any():
-        return out
-    top = len(chain) - 1
-    lm = np.minimum(lam[minify], top)
-    uvm = uv[minify]
-    if texture.filter == "nearest":
-        d = np.where(lm <= 0.5, 0, np.ceil(lm + 0.5) - 1).astype(int)
-        res = np.zeros((len(lm), 4))
-        for k in np.unique(d):
-            sel = d == k
-            res[sel] = _sample_level(chain[k], uvm[sel], "nearest", texture.wrap)
-    else:
-        d1 = np.floor(lm).astype(int)
-        frac = (lm - d1)[:, None]
-        res = np.zeros((len(lm), 4))
-        for k in np.unique(d1):
-            sel = d1 == k
-            lo = _sample_level(chain[k], uvm[sel], "linear", texture.wrap)
-            hi = _sample_level(chain[min(k + 1, top)], uvm[sel], "linear", texture.wrap)
-            res[sel] = lo * (1 - frac[sel]) + hi * frac[sel]
-    out[minify] = res
-    return out
-
-
-def sample_cube(texture, direction: np.ndarray) -> np.ndarray:
-    """``texture(samplerCube, r)`` per fragment, (n, 4), level 0: the face of r's major axis and (s, t)
-    per GL 4.5 table 8.19, sampled with clamp to edge (cube maps are not filtered across faces)."""
-    level = _levels(texture)[0]  # (6, s, s, 4)
-    r = np.asarray(direction, np.float64)
-    ax = np.abs(r)
-    # the major axis: z on ties with x or y, then y over x (what llvmpipe does; ties are measure zero)
-    face_axis = np.where((ax[:, 2] >= ax[:, 0]) & (ax[:, 2] >= ax[:, 1]), 2, np.where(ax[:, 1] >= ax[:, 0], 1, 0))
-    out = np.zeros((len(r), 4))
-    x, y, z = r[:, 0], r[:, 1], r[:, 2]
-    table = {  # face index: (sc, tc, ma)
-        0: (-z, -y, x), 1: (z, -y, x), 2: (x, z, y), 3: (x, -z, y), 4: (x, -y, z), 5: (-x, -y, z)}
-    face = np.where(face_axis == 0, np.where(x >= 0, 0, 1), np.where(face_axis == 1, np.where(y >= 0, 2, 3),
-                                                                     np.where(z >= 0, 4, 5)))
-    for f in range(6):
-        sel = face == f
-        if not sel.any():
-            continue
-        sc, tc, ma = (q[sel] for q in table[f])
-        st = np.stack([(sc / np.abs(ma) + 1) / 2, (tc / np.abs(ma) + 1) / 2], axis=1)
-        out[sel] = _sample_level(level[f], st, texture.filter, "clamp")
-    return out
+# GL's texture sampling, with llvmpipe's implementation choices where the specification leaves them
+# open (grader/sampling.py; figures in docs/accuracy.md, "Texture sampling")
+from .sampling import linear_to_srgb, sample_2d, sample_cube, srgb_to_linear, texel_label  # noqa: E402,F401
 
 
 # --------------------------------------------------------------------------- the entry points
@@ -470,8 +375,19 @@ class Fragments:
     enorm: np.ndarray  # (n, 3) eye-space normal (inverse transpose of the model-view), not unit length
     uv: np.ndarray | None = None  # (n, 2) texture coordinates
     etangent: np.ndarray | None = None  # (n, 4): mat3(model-view) · tangent.xyz, and its w
-    duv_dx: np.ndarray | None = None  # (n, 2) ∂uv/∂x and ∂uv/∂y at the pixel (one pixel right / up)
+    # (n, 2) ∂uv/∂x and ∂uv/∂y (window coordinates: x right, y up): as GPUs take them for the level
+    # of detail, across the pixel's 2×2 quad (render(sampling="gpu"), the default), or the exact
+    # derivative at the pixel centre (sampling="spec")
+    duv_dx: np.ndarray | None = None
     duv_dy: np.ndarray | None = None
+    exact: bool = False  # sampling="spec": textures sampled by the specification's formulas read literally
+
+    def sample(self, texture, uv: np.ndarray | None = None) -> np.ndarray:
+        """``texture(sampler2D, uv)`` (n, 4) with these fragments' derivatives (uv defaults to theirs;
+        derivatives only apply to the fragments' own uv: another lookup is taken at level 0)."""
+        if uv is None:
+            return sample_2d(texture, self.uv, self.duv_dx, self.duv_dy, exact=self.exact)
+        return sample_2d(texture, uv, exact=self.exact)
 
 
 def _lecture(scene: Scene, f: Fragments, pow_error: int):
@@ -483,13 +399,17 @@ SHADERS = {name: _lecture for name in ("blinn_phong", "phong", "cel", "multi_lig
 SHADED = tuple(SHADERS)
 
 
-def render(scene: Scene, mesh=None, projection_matrix=None, pow_error: int = 0) -> OracleFrame:
+def render(scene: Scene, mesh=None, projection_matrix=None, pow_error: int = 0, sampling: str = "gpu") -> OracleFrame:
     """Render one scene in float64: colour (h, w, 3) and coverage (h, w), rows top to bottom.
 
     ``projection_matrix`` overrides the camera's (e.g. a jittered one); ``mesh`` defaults
     to the scene's mesh; ``pow_error`` ±1 evaluates pow() at the edge of the precision
-    GLSL allows (:func:`spec_pow`).
+    GLSL allows (:func:`spec_pow`); ``sampling`` "gpu" samples textures with the implementation
+    choices GPUs make (per-quad derivatives, 8-bit weights: grader/sampling.py), "spec" by the
+    specification's formulas read literally (per-pixel derivatives, real weights).
     """
+    if sampling not in ("gpu", "spec"):
+        raise ValueError(f"sampling is 'gpu' or 'spec', not {sampling!r}")
     if scene.lighting_model not in SHADERS:
         raise ValueError(f"the oracle has no formula for lighting model {scene.lighting_model!r}")
     if mesh is None:
@@ -523,7 +443,7 @@ def render(scene: Scene, mesh=None, projection_matrix=None, pow_error: int = 0) 
         return (pc[..., None] * tri_attrs[t]).sum(axis=1)
 
     a = interpolate(b)
-    frags = Fragments(a[:, :3], a[:, 3:6])
+    frags = Fragments(a[:, :3], a[:, 3:6], exact=sampling == "spec")
     k = 6
     if mesh.texcoords is not None:
         frags.uv = a[:, k:k + 2]
@@ -534,8 +454,15 @@ def render(scene: Scene, mesh=None, projection_matrix=None, pow_error: int = 0) 
         area2 = (sx[:, 1] - sx[:, 0]) * (sy[:, 2] - sy[:, 0]) - (sx[:, 2] - sx[:, 0]) * (sy[:, 1] - sy[:, 0])
         dbx = np.stack([sy[:, 1] - sy[:, 2], sy[:, 2] - sy[:, 0], sy[:, 0] - sy[:, 1]], axis=1) / area2[:, None]
         dby = np.stack([sx[:, 2] - sx[:, 1], sx[:, 0] - sx[:, 2], sx[:, 1] - sx[:, 0]], axis=1) / area2[:, None]
-        frags.duv_dx = interpolate(b + dbx)[:, k:k + 2] - frags.uv
-        frags.duv_dy = interpolate(b + dby)[:, k:k + 2] - frags.uv
+        if sampling == "spec":  # the derivative at the pixel centre (eq. 8.7 read literally)
+            uvs = tri_attrs[t][..., k:k + 2]
+            frags.duv_dx, frags.duv_dy = (_perspective_derivative(b, d, inv_w, uvs) for d in (dbx, dby))
+        else:  # across the 2×2 quad, its origin at even x and y in window coordinates (llvmpipe, measured)
+            py, px = np.nonzero(covered)
+            origin = b + dbx * ((px & ~1) - px)[:, None] + dby * ((py & ~1) - py)[:, None]
+            uv0 = interpolate(origin)[:, k:k + 2]
+            frags.duv_dx = interpolate(origin + dbx)[:, k:k + 2] - uv0
+            frags.duv_dy = interpolate(origin + dby)[:, k:k + 2] - uv0
         k += 2
     if mesh.tangents is not None:
         frags.etangent = a[:, k:k + 4]
@@ -550,8 +477,18 @@ def render(scene: Scene, mesh=None, projection_matrix=None, pow_error: int = 0) 
     triangle[covered] = order[t]
     # GL window rows run bottom to top; images here run top to bottom
     color, covered, depth, triangle, label = (x[::-1].copy() for x in (color, covered, depth, triangle, label))
-    edges = discontinuities(triangle, label, _weld(mesh))
+    edges = discontinuities(triangle, label, _weld(mesh, texcoords=bool(scene.textures)))
     return OracleFrame(color, covered, depth, triangle, edges)
+
+
+def _perspective_derivative(b: np.ndarray, db: np.ndarray, inv_w: np.ndarray, values: np.ndarray) -> np.ndarray:
+    """d/dx of the perspective-correct interpolation Σ bᵢ aᵢ/wᵢ / Σ bᵢ/wᵢ along a screen direction in
+    which the barycentrics change by ``db`` per pixel: (N'·D − N·D') / D²."""
+    num = ((b * inv_w)[..., None] * values).sum(axis=1)
+    den = (b * inv_w).sum(axis=1, keepdims=True)
+    dnum = ((db * inv_w)[..., None] * values).sum(axis=1)
+    dden = (db * inv_w).sum(axis=1, keepdims=True)
+    return (dnum * den - num * dden) / (den * den)
 
 
 @dataclass(frozen=True)
@@ -602,3 +539,73 @@ def agreement(image: np.ndarray, coverage: np.ndarray, frame: OracleFrame,
         edge_failing=int(fail.sum()),
         coverage_mismatch=int((coverage != frame.coverage).sum()),
     )
+
+
+# --------------------------------------------------------------------------- textured models (issue 12)
+# texture_mapping and toon_ramp (grader.lighting): the lecture's Blinn-Phong and cel shading with
+# their colours read from the scene's textures by name ("diffuse", "specular"; "ramp").
+
+def _scene_texture(scene: Scene, name: str):
+    textures = dict(scene.textures)
+    if name not in textures:
+        raise ValueError(f"{scene.assignment}/{scene.name}: lighting model {scene.lighting_model!r} reads the "
+                         f"texture named {name!r}; the scene's 'textures:' has {sorted(textures) or 'none'}")
+    return textures[name]
+
+
+def _light_vectors(scene: Scene, f: Fragments):
+    """Per light: (l, n, v, h, Ia, Id, Is) in eye space, as the lecture's shaders compute them."""
+    n = _normalize(f.enorm)
+    v = _normalize(-f.epos)
+    for pos, ia, id_, is_ in _lights(scene):
+        lpos = scene.view_matrix @ pos
+        l = np.broadcast_to(_normalize(lpos[:3]), f.epos.shape) if pos[3] == 0.0 else _normalize(lpos[:3] - f.epos)
+        yield l, n, v, _normalize(l + v), ia[:3], id_[:3], is_[:3]
+
+
+def _nearest_label(texture, uv: np.ndarray) -> np.ndarray:
+    """The texel value a nearest-filtered texture reads (its jumps are edges); 0 for a filtered one."""
+    return texel_label(texture, uv) if texture.filter == "nearest" else np.zeros(len(uv), np.int64)
+
+
+def _texture_mapping(scene: Scene, f: Fragments, pow_error: int):
+    """Ka·Ia·D + max(Kd·D·(l·n)·Id, 0) + Ks·S·Is·max(n·h, 0)^s with D, S the diffuse and specular maps."""
+    if f.uv is None:
+        raise ValueError(f"{scene.assignment}/{scene.name}: texture_mapping needs a mesh with texture coordinates")
+    m = scene.material
+    ka, kd, ks = (np.asarray(x, np.float64)[:3] for x in (m.Ka, m.Kd, m.Ks))
+    diffuse_map, specular_map = _scene_texture(scene, "diffuse"), _scene_texture(scene, "specular")
+    d = f.sample(diffuse_map)[:, :3]
+    s = f.sample(specular_map)[:, :3]
+    color = np.zeros(f.epos.shape)
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        for l, n, v, h, ia, id_, is_ in _light_vectors(scene, f):
+            lobe = spec_pow(np.maximum(_dot(n, h), 0.0), float(m.shininess), pow_error)
+            color += ka * ia * d + np.maximum(kd * d * id_ * _dot(l, n)[:, None], 0.0) + ks * s * is_ * lobe[:, None]
+    label = _nearest_label(diffuse_map, f.uv) * (1 << 31) + _nearest_label(specular_map, f.uv)
+    return color, label
+
+
+def _toon_ramp(scene: Scene, f: Fragments, pow_error: int):
+    """Ka·Ia + Kd·Id·ramp(max(l·n, 0), 0.5) + Ks·Is·step(0.5, max(n·h, 0)^s); the label numbers the
+    ramp texel read and the highlight step, whose boundaries are edges."""
+    m = scene.material
+    ka, kd, ks = (np.asarray(x, np.float64)[:3] for x in (m.Ka, m.Kd, m.Ks))
+    ramp = _scene_texture(scene, "ramp")
+    color = np.zeros(f.epos.shape)
+    label = np.zeros(len(f.epos), np.int64)
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        for l, n, v, h, ia, id_, is_ in _light_vectors(scene, f):
+            u = np.nan_to_num(np.maximum(_dot(l, n), 0.0))
+            uv = np.stack([u, np.full(len(u), 0.5)], axis=1)
+            band = f.sample(ramp, uv)[:, :3]  # no derivatives: the ramp has no mipmaps
+            lobe = spec_pow(np.maximum(_dot(n, h), 0.0), float(m.shininess), pow_error)
+            highlight = (lobe >= 0.5).astype(np.float64)  # step(0.5, x) = x < 0.5 ? 0 : 1
+            color += ka * ia + kd * id_ * band + ks * is_ * highlight[:, None]
+            # one light in this model's scenes: the label is the ramp colour read and the step
+            label = label * 2 + texel_label(ramp, uv) * 2 + highlight.astype(np.int64)
+    return color, label
+
+
+SHADERS.update(texture_mapping=_texture_mapping, toon_ramp=_toon_ramp)
+SHADED = tuple(SHADERS)

@@ -126,6 +126,11 @@ def test_spec_pow_brackets_the_exact_value_by_glsl_precision():
 
 
 FLOAT_TOLERANCE = 0.05  # /255; measured worst 0.0095/255 (phong/scaled_torus), float32 against float64
+# A textured scene's texel fetch is 8-bit on llvmpipe: the oracle reproduces it (grader/sampling.py), but a
+# coordinate interpolated in float32 or float64 may round to the neighbouring 1/256 of a texel (one code
+# where neighbouring texels differ a lot), and sRGB texels are decoded by a polynomial (0.30/255).
+# Measured worst 0.79/255 (texture_mapping/checker_coarse_sphere, docs/accuracy.md).
+FLOAT_TOLERANCE_TEXTURED = 1.0
 
 
 def test_float_renders_agree_with_the_oracle_far_below_one_8_bit_step(worker):
@@ -136,6 +141,7 @@ def test_float_renders_agree_with_the_oracle_far_below_one_8_bit_step(worker):
     from scipy import ndimage
 
     worst = (0.0, "")
+    worst_textured = (0.0, "")
     for name in assignment_names():
         result = worker.call("grader.robustness.render_references", timeout=120, assignment=name, raw=True)
         assert result.status == "ok", result.detail
@@ -146,6 +152,11 @@ def test_float_renders_agree_with_the_oracle_far_below_one_8_bit_step(worker):
             interior = (ndimage.binary_erosion(coverage, eight) & ndimage.binary_erosion(frame.coverage, eight)
                         & ~frame.edges)
             diff = np.abs(color.astype(np.float64) - frame.color).max(axis=2)[interior].max() * 255
-            worst = max(worst, (diff, f"{name}/{scene.name}"))
-    print(f"float GL vs oracle, interior: worst {worst[0]:.4f}/255 ({worst[1]})")
+            if scene.textures:
+                worst_textured = max(worst_textured, (diff, f"{name}/{scene.name}"))
+            else:
+                worst = max(worst, (diff, f"{name}/{scene.name}"))
+    print(f"float GL vs oracle, interior: worst {worst[0]:.4f}/255 ({worst[1]}); textured scenes "
+          f"{worst_textured[0]:.4f}/255 ({worst_textured[1]})")
     assert worst[0] < FLOAT_TOLERANCE, worst
+    assert worst_textured[0] < FLOAT_TOLERANCE_TEXTURED, worst_textured

@@ -116,10 +116,22 @@ def _scene_lines(a: Assignment) -> list[str]:
                 f"{name} {_fmt(v[:3] if name in ('Ka', 'Kd', 'Ks') else v)}" for name, v in mat.items()))
         if s.values:
             out.append("- uniforms: " + ", ".join(f"{name} {_fmt(v)}" for name, v in s.values))
+        out += [f"- `{uniform}`: {_texture_words(t)}" for uniform, _, t in s.texture_bindings()]
         out += [f"- pass rule: tolerance {s.thresholds.tolerance:g}/255, shift radius {s.thresholds.shift_radius}, "
                 f"at most {100 * s.thresholds.max_failing_fraction:g} % failing pixels, SSIM ≥ "
                 f"{s.thresholds.min_ssim:g}", ""]
     return out
+
+
+def _texture_words(t) -> str:
+    """A bound texture for the student: what it is, whether GL decodes it from sRGB, its sampler state."""
+    shape = t.pixels.shape
+    size = f"{shape[2]}×{shape[1]}, six faces" if t.kind == "cube" else f"{shape[1]}×{shape[0]}"
+    space = "**sRGB**: GL decodes it to linear when you sample it" if t.srgb else "linear data, no decode"
+    state = ["bilinear filtering" if t.filter == "linear" else "nearest filtering",
+             "repeat" if t.wrap == "repeat" else "clamp to edge"]
+    state += ["mipmaps"] if t.mipmaps else []
+    return f"{t.source} ({size}; {space}; {', '.join(state)})"
 
 
 def render_handout(a: Assignment) -> str:

@@ -27,6 +27,8 @@ class LightingModel:
     # per channel, every term is at most its colour product (n·l, n·h, r·v ≤ 1 and pow(x ≤ 1, s ≥ 0) ≤ 1,
     # a cel band or a step highlight ≤ 1): the sum over lights of Ka·Ia + Kd·Id + Ks·Is bounds a correct render
     bounded_by_terms: bool = True
+    # the scene textures (by their name under ``textures:``) the oracle reads, e.g. ("diffuse",)
+    scene_textures: tuple = ()
 
     def brightest(self, scene) -> np.ndarray | None:
         """Per channel, the most a correct shader can output in ``scene``; None where unknown."""
@@ -64,3 +66,20 @@ MODELS = {m.name: m for m in (
 
 def model(name: str | None) -> LightingModel | None:
     return MODELS.get(name) if name else None
+
+
+# --------------------------------------------------------------------------- textured models (issue 12)
+# Texture values lie in [0, 1], so the colour-product bound above still holds for both models.
+MODELS.update({m.name: m for m in (
+    LightingModel("texture_mapping", (
+        "I = Ka·Ia·D + max(Kd·D·(l·n)·Id, 0) + Ks·S·Is·max(n·h, 0)^shininess",
+        "D = texture(diffuse_map, uv).rgb: the diffuse map colours the ambient and the diffuse term",
+        "S = texture(specular_map, uv).rgb: the specular map scales the highlight",
+        "h = normalize(l + v); uv = the vertex's texture coordinates, interpolated",
+    ), _PHONG_TERMS, _MATERIAL, scene_textures=("diffuse", "specular")),
+    LightingModel("toon_ramp", (
+        "I = Ka·Ia + Kd·Id·R + Ks·Is·step(0.5, max(n·h, 0)^shininess)",
+        "R = texture(diffuse_ramp, vec2(max(l·n, 0), 0.5)).rgb: the ramp's middle row, read at u = max(l·n, 0)",
+        "h = normalize(l + v)",
+    ), _PHONG_TERMS, _MATERIAL, scene_textures=("ramp",)),
+)})

@@ -1,0 +1,2 @@
+description: "world-space shading, the eye from inverse(view_matrix)[3], step() written as a comparison"
+expect: pass

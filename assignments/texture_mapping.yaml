@@ -53,7 +53,10 @@ defaults:
   resolution: [256, 256]
   points: 1
   camera: {eye: [0.0, 0.0, 3.6], target: [0.0, 0.0, 0.0], up: [0.0, 1.0, 0.0], fov_y: 40, near: 0.5, far: 20}
-  # Calibrated with grader calibrate (docs/accuracy.md, "Calibration"): the shipped defaults.
+  # Calibrated (grader calibrate; docs/accuracy.md, "Textured assignments"): correct variants fail 0.00 % of
+  # pixels (SSIM 1.0000), the weakest of the 19 mistakes fails 36.6 % at its strongest scene: the shipped
+  # defaults hold. Under simulated driver differences (python -m grader.robustness) correct shaders fail at most
+  # 0.45 % of pixels; side_lit_cube_ambient's floor is lower (below).
   thresholds: {tolerance: 3, shift_radius: 1, max_failing_fraction: 0.01, min_ssim: 0.90}
   partial_credit: {max_failing_fraction: 0.04, fraction: 0.5}
 
@@ -76,8 +79,8 @@ scenes:
     light: {position: [1.2, 1.6, 2.0, 1.0], Ia: [0.25, 0.25, 0.25], Id: [0.85, 0.85, 0.85], Is: [0.9, 0.9, 0.9]}
     material: {Ka: [0.6, 0.6, 0.6], Kd: [0.9, 0.9, 0.9], Ks: [0.6, 0.6, 0.6], shininess: 16}
     textures:
-      diffuse: {file: textures/uv_grid.png, srgb: true, wrap: repeat, filter: linear}
-      specular: {procedural: checker, size: [64, 64], cells: 4, colors: [[0.9, 0.9, 0.9], [0.1, 0.1, 0.1]]}
+      diffuse: {file: textures/uv_grid.png, srgb: true, wrap: clamp, filter: linear}
+      specular: {procedural: checker, size: [64, 64], cells: 4, colors: [[0.9, 0.9, 0.9], [0.1, 0.1, 0.1]], mipmaps: true, wrap: clamp}
 
   - name: checker_coarse_sphere
     tests: "A fine checker on a very coarse sphere under a point light: the checker stays sharp only if the texture is sampled per fragment, and the shading is right only with a re-normalised normal."
@@ -88,8 +91,8 @@ scenes:
     light: {position: [0.9, 0.8, 1.6, 1.0], Ia: [0.25, 0.25, 0.25], Id: [0.8, 0.8, 0.8], Is: [0.9, 0.9, 0.9]}
     material: {Ka: [0.5, 0.5, 0.5], Kd: [0.85, 0.85, 0.85], Ks: [0.5, 0.5, 0.5], shininess: 12}
     textures:
-      diffuse: {procedural: checker, size: [128, 128], cells: 16, colors: [[0.85, 0.75, 0.3], [0.15, 0.3, 0.6]]}
-      specular: {procedural: gradient, size: [64, 64], direction: v, colors: [[0.1, 0.1, 0.1], [1.0, 1.0, 1.0]]}
+      diffuse: {procedural: checker, size: [128, 128], cells: 16, colors: [[0.85, 0.75, 0.3], [0.15, 0.3, 0.6]], mipmaps: true}
+      specular: {procedural: gradient, size: [64, 64], direction: v, colors: [[0.1, 0.1, 0.1], [1.0, 1.0, 1.0]], mipmaps: true}
 
   - name: scaled_torus_bricks
     tests: "Bricks on a non-uniformly scaled torus: shows whether normals use the inverse transpose of the model-view matrix; the bricks wrap around ring and tube."
@@ -112,7 +115,7 @@ scenes:
     material: {Ka: [0.6, 0.6, 0.6], Kd: [0.8, 0.8, 0.8], Ks: [0.9, 0.9, 0.9], shininess: 6}
     textures:
       diffuse: {file: textures/uv_grid.png, srgb: true, wrap: repeat, filter: linear}
-      specular: {procedural: checker, size: [64, 64], cells: 8, colors: [[1.0, 1.0, 1.0], [0.0, 0.0, 0.0]]}
+      specular: {procedural: checker, size: [64, 64], cells: 8, colors: [[1.0, 1.0, 1.0], [0.0, 0.0, 0.0]], mipmaps: true}
 
   - name: side_lit_cube_ambient
     tests: "A cube with smooth corner normals lit from the side, half of it in shadow: the shadowed half shows the ambient term alone, which the diffuse map must colour too."
@@ -122,6 +125,9 @@ scenes:
     camera: {eye: [0.35, 0.45, 2.9]}
     light: {position: [-1.0, 0.3, -0.2, 0.0], Ia: [0.55, 0.55, 0.55], Id: [0.8, 0.8, 0.8], Is: [0.8, 0.8, 0.8]}
     material: {Ka: [0.8, 0.8, 0.8], Kd: [0.8, 0.8, 0.8], Ks: [0.6, 0.6, 0.6], shininess: 20}
+    # the brick pattern fills the frame: a diagonal half-pixel jitter drops the solution's SSIM to 0.9005 here
+    # (failing 0.45 % of pixels); 0.88 keeps the 0.02 margin, and the gate catches every mistake without it
+    thresholds: {min_ssim: 0.88}
 
   - name: hidden_moved_light
     tests: "Hidden until the deadline: the light moved below the model, to check nothing was tuned to the visible scenes."

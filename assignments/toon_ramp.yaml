@@ -44,9 +44,12 @@ defaults:
   resolution: [256, 256]
   points: 1
   camera: {eye: [0.0, 0.0, 3.6], target: [0.0, 0.0, 0.0], up: [0.0, 1.0, 0.0], fov_y: 40, near: 0.5, far: 20}
-  # Calibrated with grader calibrate (docs/accuracy.md, "Calibration"). min_ssim 0.85 as for cel: hard band
-  # edges cost SSIM under sub-pixel shifts while the gate stays far inside its limit.
-  thresholds: {tolerance: 3, shift_radius: 1, max_failing_fraction: 0.01, min_ssim: 0.85}
+  # Calibrated (grader calibrate; docs/accuracy.md, "Textured assignments"): correct variants fail 0.00 % of
+  # pixels (SSIM 1.0000), the weakest of the 19 mistakes fails 6.85 % at its strongest scene. min_ssim is 0.83:
+  # hard band edges cost SSIM under a sub-pixel shift (python -m grader.robustness: the solution drops to 0.859
+  # in trefoil_five_band_ramp under a diagonal half-pixel jitter, failing 0.02 % of pixels), and 0.83 keeps the
+  # 0.02 margin; the gate catches every mistake without the SSIM floor.
+  thresholds: {tolerance: 3, shift_radius: 1, max_failing_fraction: 0.01, min_ssim: 0.83}
   partial_credit: {max_failing_fraction: 0.04, fraction: 0.5}
 
 scenes:

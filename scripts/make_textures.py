@@ -5,16 +5,18 @@ and make them again (the output is byte-for-byte the same: a fixed seed, no time
 
     .venv/bin/python scripts/make_textures.py
 
-Each image is designed so a family of mistakes shows (docs/accuracy.md):
+Each image is designed so a family of mistakes shows (docs/accuracy.md), and with no feature narrower
+than two texels: a one-texel line or dot is an extremum a half-pixel shift of the raster can lift
+above its neighbours, which a driver-tolerant comparison must not mistake for an error:
 
 - ``bricks_albedo.png`` (64², sRGB colours): bricks wider than tall (u and v swapped shows), moss
   growing from the bottom rows (v flipped shows), mid-tone colours where a doubled or missing sRGB
   decode moves them most;
 - ``bricks_specular.png`` (64², linear grey): a gloss value per brick, dull mortar (a specular map
   ignored, or multiplied into the diffuse term, shows in the highlight);
-- ``uv_grid.png`` (64², sRGB colours): 4 × 4 cells, hue along u, brightness along v, a white bar on
-  each cell's top edge and a dark dot near its left edge (any flip, swap, scale or offset of the
-  texture coordinates moves them);
+- ``uv_grid.png`` (32², sRGB colours): 4 × 4 cells, hue along u, brightness along v, a white bar on
+  each cell's top edge and a dark block in its lower left corner (any flip, swap, scale or offset of
+  the texture coordinates moves them);
 - ``ramp_warm.png`` (16 × 3) and ``ramp_cool.png`` (8 × 3), toon ramps: the middle row holds the bands
   (sampled at v = 0.5), of unequal widths so an equal-width floor() is not the same; the top and
   bottom rows hold other colours so a lookup off v = 0.5 shows.
@@ -49,7 +51,7 @@ def _smooth_noise(rng, h: int, w: int, cells: int) -> np.ndarray:
             + fy * (1 - fx) * g(y0 + 1, x0) + fy * fx * g(y0 + 1, x0 + 1))
 
 
-def _brick_layout(size: int = 64, rows: int = 8, per_row: int = 4, mortar: int = 1):
+def _brick_layout(size: int = 64, rows: int = 8, per_row: int = 4, mortar: int = 2):
     """(brick id per texel, mortar mask): rows of bricks, every other row offset by half a brick."""
     h = w = size
     bh, bw = h // rows, w // per_row
@@ -80,7 +82,7 @@ def bricks(rng) -> tuple[np.ndarray, np.ndarray]:
 
 
 def uv_grid() -> np.ndarray:
-    size, cells = 64, 4
+    size, cells = 32, 4
     c = size // cells
     y, x = np.mgrid[0:size, 0:size]
     i, j = x // c, (size - 1 - y) // c  # j counts cells from the bottom (v = 0) up
@@ -92,8 +94,7 @@ def uv_grid() -> np.ndarray:
     rgb = value[..., None] * (1 - 0.65 * np.clip(np.minimum(k, 4 - k), 0, 1))
     ly, lx = y % c, x % c
     rgb = np.where(((ly < 2) & (lx >= 2))[..., None], 0.95, rgb)  # white bar along each cell's top edge
-    rgb = np.where(((ly >= 6) & (ly < 10) & (lx >= 3) & (lx < 6))[..., None], 0.08, rgb)  # dark dot, left
-    rgb = np.where((lx < 1)[..., None], rgb * 0.55, rgb)  # a darker left column per cell
+    rgb = np.where(((ly >= 4) & (ly < 7) & (lx < 3))[..., None], 0.08, rgb)  # dark block, lower left
     return rgb
 
 

@@ -78,14 +78,17 @@ def plan_probe(state, progress, assignment: str, vertex: str, fragment: str) -> 
     r = state.renderer
     a = assignment_for(state, assignment)
     program = r.build(vertex, fragment)
-    buffers, rewrites = {}, []
+    buffers, added, rewrites = {}, {}, []
     try:
         for scene in a.scenes[:3]:
+            # the worker is shared: another test's textured scene may have uploaded this mesh's texcoords
+            known = set(r._meshes[scene.mesh.key()][0]) if scene.mesh.key() in r._meshes else set()
             render_scene(r, program, scene)
             before = dict(r.stats)
             render_scene(r, program, scene)  # the same scene again: nothing to upload
             rewrites.append(r.stats["uniform_writes"] - before["uniform_writes"])
             buffers[scene.name] = sorted(r._meshes[scene.mesh.key()][0])
+            added[scene.name] = sorted(set(buffers[scene.name]) - known)
         # an 8-bit preview equals the quantised float render
         scene = a.scenes[0]
         f8 = render_scene(r, program, scene, detect_nonfinite=False)
@@ -95,7 +98,7 @@ def plan_probe(state, progress, assignment: str, vertex: str, fragment: str) -> 
         same8 = bool(np.array_equal(f8.color, quantize(f32.color)))
     finally:
         r.release(program)
-    return {"rewrites": rewrites, "buffers": buffers, "same8": same8, "attributes": sorted(program.attributes),
+    return {"rewrites": rewrites, "buffers": buffers, "added": added, "same8": same8, "attributes": sorted(program.attributes),
             "stats": dict(r.stats)}
 
 
@@ -116,8 +119,8 @@ def test_an_rgba8_preview_equals_the_quantised_float_render(probe):
 
 def test_only_needed_streams_uploaded(probe):
     assert "texcoord" not in probe["attributes"]
-    for streams in probe["buffers"].values():
-        assert "texcoord" not in streams  # the UV sphere has texcoords; the interface binds none
+    for name, streams in probe["buffers"].items():
+        assert "texcoord" not in probe["added"][name]  # the UV sphere has texcoords; the interface binds none
         assert {"position", "normal"} <= set(streams)
 
 

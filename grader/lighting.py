@@ -64,3 +64,45 @@ MODELS = {m.name: m for m in (
 
 def model(name: str | None) -> LightingModel | None:
     return MODELS.get(name) if name else None
+
+
+# --------------------------------------------------------------------------- attenuation and spotlights (issue 12)
+# Point lights and spotlights, each light divided by kc + kl·d + kq·d² (the lecture's distance attenuation)
+# and limited to a cone with an exponent fall-off (OpenGL's spot cutoff / spot exponent). The ambient term
+# is left alone: the lecture's ambient light is "the same amount of light everywhere".
+
+@dataclass(frozen=True)
+class AttenuatedModel(LightingModel):
+    """Blinn-Phong with attenuation and spotlights: ``brightest`` bounds each light's direct terms by the
+    largest attenuation it can reach, 1/kc at d = 0 (for kl, kq ≥ 0), times the spot factor's largest value, 1.
+
+    With kc ≥ 1 that is the plain sum of the terms (``bounded_by_terms`` holds); a light with kc < 1 may
+    brighten up to 1/kc times its terms close to the light, and kc ≤ 0 (or a negative kl, kq) has no bound.
+    """
+
+    def brightest(self, scene) -> np.ndarray | None:
+        m = scene.material
+        total = np.zeros(3)
+        for li in scene.lights:
+            fields = li.fields()
+            kc, kl, kq = (float(x) for x in np.asarray(fields["attenuation"], np.float64).reshape(-1)[:3])
+            if kc <= 0.0 or kl < 0.0 or kq < 0.0:
+                return None
+            direct = np.multiply(m.Kd, li.Id) + np.multiply(m.Ks, li.Is)
+            total += (np.multiply(m.Ka, li.Ia) + direct / kc)[:3]
+        return total
+
+
+ATTENUATION_LIGHT_FIELDS = _PHONG_TERMS + ("attenuation", "spot_direction", "spot_cutoff", "spot_exponent")
+
+MODELS["attenuation"] = AttenuatedModel(
+    "attenuation", (
+        "I = Σ_{i < num_lights} ( Ka·Ia[i] + att_i·spot_i·( max(Kd·(l_i·n)·Id[i], 0) + Ks·Is[i]·max(n·h_i, 0)^shininess ) )",
+        "att_i  = 1 / (kc + kl·d_i + kq·d_i²),  (kc, kl, kq) = attenuation[i],  d_i = the distance from the fragment "
+        "to light i",
+        "spot_i = 1                              if spot_cutoff[i] = 180 (a point light)",
+        "spot_i = (−l_i·s_i)^spot_exponent[i]    if −l_i·s_i ≥ cos(radians(spot_cutoff[i]))  (inside the cone)",
+        "spot_i = 0                              otherwise (outside the cone: a hard edge)",
+        "s_i = normalize(spot_direction[i]) in the same space as l_i;  h_i = normalize(l_i + v)",
+        "Ka·Ia[i] is neither attenuated nor cut off by the cone",
+    ), ATTENUATION_LIGHT_FIELDS, _MATERIAL, scale_invariant=False)

@@ -1,0 +1,4 @@
+description: "the linear term left out: 1 / (kc + kq·d²)"
+expect: fail
+family: attenuation
+hint: "looks like the attenuation is not 1 / (kc + kl·d + kq·d²): use all three coefficients of attenuation[i], with d and d²"

@@ -1,0 +1,4 @@
+description: "the exponent fall-off applied everywhere: no cone test, light outside the cone"
+expect: fail
+family: spotlight
+hint: "looks like the spotlight's cone has the wrong size: it lights only where −l·s ≥ cos(radians(spot_cutoff[i])) (spot_cutoff is in degrees, cos() takes radians) and nothing outside"

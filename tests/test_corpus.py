@@ -33,3 +33,7 @@ def test_case_verdict(grade_folder, assignment, case):
         # a mistake must build and be caught by the images, not by a compile error
         assert doc["status"] == "failed", (doc["status"], doc["errors"])
         assert any(not s["passed"] for s in doc["scenes"])
+        # a hint names this mistake (look-alikes share one) or is absent: never another's (docs/accuracy.md)
+        wrong = [(s["name"], s["message"]) for s in doc["scenes"] if not s["passed"] and "Hint: " in s["message"]
+                 and not (case.hint and case.hint in s["message"].split("Hint: ", 1)[1])]
+        assert not wrong, wrong

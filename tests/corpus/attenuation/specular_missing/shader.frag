@@ -39,8 +39,8 @@ void main()
     for (int i = 0; i < num_lights && i < MAX_LIGHTS; ++i)
     {
         vec3 to_light = (view_matrix * light_position[i]).xyz - epos; // both in eye space
-        float d = length(to_light);
-        vec3 l = to_light / d;
+        vec3 l = normalize(to_light);
+        float d = length(to_light);                                   // for the attenuation only
         vec3 h = normalize(l + v);
         float att = 1.0 / (attenuation[i].x + attenuation[i].y * d + attenuation[i].z * d * d);
         vec3 diffuse = max(Kd * dot(l, n) * Id[i], 0.0).rgb;

@@ -85,8 +85,8 @@ def grading_key(assignment, sources, store, renderer: str, mistakes_digest: str 
     part("names", f"{sources.vertex_name}|{sources.fragment_name}")
     part("problems", json.dumps([str(p) for p in sources.problems]))
     part("yaml", Path(assignment.path).read_bytes())
-    for scene in assignment.scenes:
-        part("scene", f"{scene.name}:{scene.render_hash}")
+    for scene in (r for s in assignment.scenes for r in s.renders):
+        part("scene", f"{scene.label}:{scene.render_hash}")
         part("reference", _reference_part(store, scene))
     if mistakes_digest:
         part("mistakes", mistakes_digest)

@@ -6,7 +6,7 @@ union of both coverages, dilated, never the empty background that would inflate 
 
 SSIM is the score a student sees, but a threshold on it cannot decide pass/fail: a
 half-pixel raster shift of a correct shader scores 0.980 while a 25 % shininess mistake
-scores 0.992 (../shared/NOTES.md). The decision is the shift-tolerant tolerance gate
+scores 0.992 (measured on a UV sphere; docs/accuracy.md). The decision is the shift-tolerant tolerance gate
 (Filament imagediff's maxAbsDiff + shiftRadius + maxFailingPixelsFraction, dEQP's
 threshold-with-position-deviation compare), with an SSIM floor beside it.
 """

@@ -30,9 +30,8 @@ from pathlib import Path
 import numpy as np
 
 from . import compare as cmp
-from .paths import MISTAKES_DIR
+from .paths import MANIFEST, MISTAKES_DIR
 
-MANIFEST = "manifest.json"
 FACTOR = 3.0  # how much better the named mistake must match than every other candidate
 
 
@@ -126,14 +125,14 @@ class MistakeStore:
         """The usable mistake renders of a scene, loaded and prepared once, on the scene's first
         failure in this worker (stale entries left out): about 16 PNGs and 20 ms per scene, so
         a worker never spends the 1.6 s that all 457 cost on a class of correct shaders."""
-        key = (scene.assignment, scene.name)
+        key = (scene.assignment, scene.label)
         if key not in self._scenes:
             from .images import read_reference_codes
 
             found = []
             cases = self.manifest.get("assignments", {}).get(scene.assignment, {})
             for case, entry in sorted(cases.items()):
-                where = entry.get("scenes", {}).get(scene.name)
+                where = entry.get("scenes", {}).get(scene.label)
                 if not where or where.get("scene_hash") != scene.render_hash:
                     continue
                 try:

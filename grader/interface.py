@@ -86,6 +86,9 @@ SCENE_VALUES = {
     "model_normal_matrix": ("mat3", "normals object → world: the inverse transpose of mat3(model)"),
     "camera.position": ("vec4", "the eye's position in world space (w = 1)"),
     "num_lights": ("int", "number of lights in use"),
+    "frame.index": ("int", "the frame's number in an animated scene (0, 1, …; 0 in a still scene)"),
+    "frame.count": ("int", "how many frames the animated scene has (1 in a still scene)"),
+    "frame.time": ("float", "the frame's time in seconds: index × the scene's time_step (0 in a still scene)"),
 }
 LIGHT_FIELDS = {  # {who}: "the light", "light i", "light 2"
     "position": ("vec4", "position of {who} in **world** space: w = 0 directional (xyz points *to* the light), "
@@ -106,7 +109,8 @@ _NAME_RE = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*(\[(i|\d+)\])?(\.[A-Za-z_][A-Za-z
 _TYPE_RE = re.compile(r"^(\w+)\s*(?:\[\s*(\d+)\s*\])?$")
 _VALUE_RE = re.compile(
     r"^(?:(?P<scene>model_matrix|view_matrix|projection_matrix|model_view_matrix|view_projection_matrix"
-    r"|model_view_projection_matrix|normal_matrix|model_normal_matrix|camera\.position|num_lights)"
+    r"|model_view_projection_matrix|normal_matrix|model_normal_matrix|camera\.position|num_lights"
+    r"|frame\.index|frame\.count|frame\.time)"
     r"|light\.(?P<light>\w+)|lights\[(?P<index>i|\d+)\]\.(?P<lights>\w+)|material\.(?P<material>\w+)"
     r"|uniforms\.(?P<uniform>\w+)|textures\.(?P<texture>\w+))$")
 _VERSION_RE = re.compile(r"^(\d{3})(?:\s+(core|compatibility|es))?$")

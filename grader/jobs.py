@@ -61,7 +61,7 @@ def store_for(state, images_dir=IMAGES_DIR, solutions_dir=SOLUTIONS_DIR, assignm
             a = assignment_for(state, scene.assignment, assignments_dir)
             image, coverage, _, problems = render_with_solution(state.renderer, scene, a, solutions_dir)
             if problems:
-                raise UnusableReference(f"the reference of {scene.assignment}/{scene.name} is unusable: "
+                raise UnusableReference(f"the reference of {scene.assignment}/{scene.label} is unusable: "
                                         f"{'; '.join(problems)}")
             return image, coverage
 
@@ -110,7 +110,7 @@ def grade(state, progress, assignment: str, sources: Sources, keep_images: bool 
                                         diagnose=diagnosis_for(state))
     # every stale scene of this assignment, not only those this job rendered: the same
     # submission gets the same document whatever the worker graded before (test_determinism)
-    fresh = [f"{a.name}/{s.name}" for s in a.scenes if f"{a.name}/{s.name}" in store.rendered]
+    fresh = [f"{a.name}/{r.label}" for s in a.scenes for r in s.renders if f"{a.name}/{r.label}" in store.rendered]
     if fresh:
         outcome.doc["warnings"].append(
             f"reference images of {', '.join(fresh)} were stale and were rendered afresh from the solution "
@@ -131,8 +131,8 @@ def warm(state, progress, assignments, assignments_dir=ASSIGNMENTS_DIR, images_d
     renderer = state.renderer.renderer
     store = store_for(state, images_dir, solutions_dir, assignments_dir)
     for name in assignments:
-        for scene in assignment_for(state, name, assignments_dir).scenes:
-            progress(f"preparing scene {name}/{scene.name}")
+        for scene in (r for s in assignment_for(state, name, assignments_dir).scenes for r in s.renders):
+            progress(f"preparing scene {name}/{scene.label}")
             mesh_for(scene)
             try:
                 store.get(scene)

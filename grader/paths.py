@@ -18,6 +18,7 @@ REFERENCE_DIR = HOME / "reference"
 SOLUTIONS_DIR = REFERENCE_DIR / "solutions"
 IMAGES_DIR = REFERENCE_DIR / "images"
 MISTAKES_DIR = REFERENCE_DIR / "mistakes"  # renders of known mistakes, behind the diagnosis hints
+MANIFEST = "manifest.json"  # the index of reference/images/ and of reference/mistakes/
 TEMPLATE_DIR = HOME / "student_template"
 CORPUS_DIR = HOME / "corpus" if (HOME / "corpus").is_dir() or not (HOME / "tests" / "corpus").is_dir() \
     else HOME / "tests" / "corpus"

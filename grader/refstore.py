@@ -15,10 +15,9 @@ import json
 from pathlib import Path
 
 from .images import read_reference_png
-from .paths import IMAGES_DIR, SOLUTIONS_DIR
+from .paths import IMAGES_DIR, MANIFEST, SOLUTIONS_DIR
 from .scene import Scene
 
-MANIFEST = "manifest.json"
 
 
 class MissingReference(LookupError):
@@ -95,7 +94,7 @@ class ReferenceStore:
         return self._solution_hashes[assignment]
 
     def stored_entry(self, scene: Scene) -> dict | None:
-        entry = self.manifest.get("images", {}).get(f"{scene.assignment}/{scene.name}")
+        entry = self.manifest.get("images", {}).get(f"{scene.assignment}/{scene.label}")
         if not entry:
             return None
         sol = self.solution_hash(scene.assignment)
@@ -106,23 +105,23 @@ class ReferenceStore:
         return None
 
     def get(self, scene: Scene):
-        key = (scene.assignment, scene.name)
+        key = (scene.assignment, scene.label)
         if key not in self._cache:
             entry = self.stored_entry(scene)
             if entry is not None and (self.images_dir / entry["file"]).is_file():
                 image, coverage = read_reference_png(self.images_dir / entry["file"])
                 problems = reference_problems(scene, coverage)
                 if problems:
-                    raise UnusableReference(f"the stored reference image of {scene.assignment}/{scene.name} is "
+                    raise UnusableReference(f"the stored reference image of {scene.assignment}/{scene.label} is "
                                             f"unusable: {'; '.join(problems)}")
                 self._cache[key] = image, coverage
             elif self.render_solution is not None and self.solution_hash(scene.assignment) is not None:
                 self._cache[key] = self.render_solution(scene)
-                self.rendered.append(f"{scene.assignment}/{scene.name}")
+                self.rendered.append(f"{scene.assignment}/{scene.label}")
             elif scene.hidden:
                 raise MissingReference("graded by your instructor (a hidden scene: its reference is not shipped)")
             else:
-                raise MissingReference(f"no up-to-date reference image for {scene.assignment}/{scene.name} and no "
+                raise MissingReference(f"no up-to-date reference image for {scene.assignment}/{scene.label} and no "
                                        f"solution to render one: ask your instructor for an updated bundle "
                                        f"('grader reference build', then 'grader export student')")
         return self._cache[key]
@@ -130,7 +129,7 @@ class ReferenceStore:
     def stats(self, scene: Scene):
         """The reference's filtered SSIM moments and gate bounds, computed once per process
         (compare.reference_stats); None above compare.STATS_MAX_PIXELS."""
-        key = (scene.assignment, scene.name)
+        key = (scene.assignment, scene.label)
         if key not in self._stats:
             from .compare import reference_stats
 

@@ -13,6 +13,7 @@ uploads, in the interface's names (docs/assignments.md is the instructor's refer
 from __future__ import annotations
 
 import copy
+import dataclasses
 import hashlib
 import json
 import math
@@ -323,6 +324,22 @@ class Scene:
     values: tuple = ()  # ((name, value), ...): the scene's own `uniforms:`
     textures: tuple = ()  # ((name, grader.textures.Texture), ...): the assignment's, overridden by the scene's
     line: int = 0  # where the scene starts in its YAML file
+    # an animation: the scene lists its frames (each a Scene with ``frame`` set); a frame knows its place
+    frames: tuple = ()
+    frames_to_pass: float = 1.0  # the fraction of the frames that must pass for the scene to pass
+    frame: int | None = None
+    frame_count: int = 1
+    frame_time: float = 0.0  # seconds, the frame.time value
+
+    @property
+    def label(self) -> str:
+        """What names this render in files and manifests: the scene's name, ``name@k`` for frame k."""
+        return self.name if self.frame is None else f"{self.name}@{self.frame}"
+
+    @property
+    def renders(self) -> tuple:
+        """The scenes that are drawn: the frames of an animation, or the scene itself."""
+        return self.frames or (self,)
 
     @cached_property
     def model_matrix(self) -> np.ndarray:
@@ -344,7 +361,10 @@ class Scene:
         ref = decl.value
         what = f"uniform {decl.name}"
         view = self.view_matrix
-        if ref.kind == "scene":
+        if ref.kind == "scene" and ref.field.startswith("frame."):
+            raw = {"frame.index": self.frame or 0, "frame.count": self.frame_count,
+                   "frame.time": self.frame_time}[ref.field]
+        elif ref.kind == "scene":
             raw = scene_value(ref.field, self.model_matrix, view,
                               self.projection_matrix if projection_matrix is None else projection_matrix,
                               self.camera.eye, len(self.lights))
@@ -412,6 +432,8 @@ class Scene:
 
     @cached_property
     def render_hash(self) -> str:
+        if self.frames:  # an animation is its frames
+            return hashlib.sha256(json.dumps([f.render_hash for f in self.frames]).encode()).hexdigest()
         return hashlib.sha256(json.dumps(self.canonical(), sort_keys=True).encode()).hexdigest()
 
 
@@ -488,7 +510,10 @@ def perspective(fov_y_degrees, aspect, near, far) -> np.ndarray:
 _TOP_KEYS = {"assignment", "title", "lighting_model", "summary", "order", "interface", "textures", "defaults",
              "scenes"}
 _SCENE_KEYS = {"name", "tests", "mesh", "model", "camera", "light", "lights", "material", "uniforms", "textures",
-               "resolution", "points", "thresholds", "partial_credit", "hidden", "msaa", "background"}
+               "resolution", "points", "thresholds", "partial_credit", "hidden", "msaa", "background", "frames"}
+# what a frame's override may change (the rest is the scene's: its name, points, pass rule, size)
+_FRAME_KEYS = {"mesh", "model", "camera", "light", "lights", "material", "uniforms", "textures", "background"}
+MAX_FRAMES = 64
 _TEXTURE_PARAMS = {"size", "cells", "colors", "height", "direction"}
 _EXAMPLE_INTERFACE = ("e.g. interface: {glsl: [\"330 core\"], attributes: {position: position, normal: normal}, "
                       "uniforms: {model_matrix: {type: mat4, value: model_matrix}, ...}} (docs/assignments.md)")
@@ -761,7 +786,68 @@ class _Needs:
                    tuple(sorted(uniforms)), reads_lights, interface.light_slots())
 
 
-def _read_scene(c, raw, where, needs: _Needs, base: Path, assignment: str, textures: tuple = ()) -> Scene:
+def _read_frames(c, raw, where, needs: _Needs, base: Path, assignment: str, textures: tuple) -> Scene:
+    """An animated scene: ``frames: {count, pass, time_step, light_orbit, overrides}`` → the scene with its frames."""
+    spec = c.get(raw, "frames", where, mapping)
+    fw = f"{where}.frames"
+    c.no_unknown(spec, {"count", "pass", "time_step", "light_orbit", "overrides"}, fw)
+    count = c.get(spec, "count", fw, integer(2, MAX_FRAMES))
+    rule = spec.get("pass", "all")
+    if rule == "all":
+        to_pass = 1.0
+    else:
+        to_pass = c.get(spec, "pass", fw, num(1e-9, 1))
+    step = c.get(spec, "time_step", fw, num(1e-9, 1e6), 1.0 / count)
+    overrides = c.get(spec, "overrides", fw, lambda c_, v, w_, ln: v, None)
+    if overrides is not None and (not isinstance(overrides, list) or len(overrides) != count):
+        c.fail(f"{fw}.overrides", c.line_of(spec, "overrides"), f"expected a list of {count} frames (one mapping each)")
+    orbit = None
+    if "light_orbit" in spec:
+        o = c.get(spec, "light_orbit", fw, mapping)
+        ow = f"{fw}.light_orbit"
+        c.no_unknown(o, {"centre", "radius", "height", "start", "turns", "light"}, ow)
+        orbit = (c.get(o, "centre", ow, vec((3,)), (0.0, 0.0, 0.0)), c.get(o, "radius", ow, num(1e-6, 1e6)),
+                 c.get(o, "height", ow, num(-1e6, 1e6), 0.0), c.get(o, "start", ow, num(-3600, 3600), 0.0),
+                 c.get(o, "turns", ow, num(-100, 100), 1.0), c.get(o, "light", ow, integer(0, MAX_COUNT), 0),
+                 o.line)
+    if orbit is None and overrides is None:
+        c.fail(fw, spec.line, "an animation moves something: give 'light_orbit:' or 'overrides:' (one per frame)")
+    base_raw = _Map({k: v for k, v in raw.items() if k != "frames"})
+    base_raw.line, base_raw.key_lines = raw.line, raw.key_lines
+    frames = []
+    for k in range(count):
+        frame_raw = base_raw
+        if overrides is not None:
+            over = overrides[k]
+            mapping(c, over, f"{fw}.overrides[{k}]", c.line_of(spec, "overrides"))
+            c.no_unknown(over, _FRAME_KEYS, f"{fw}.overrides[{k}]")
+            if "light" in over and "lights" in base_raw or "lights" in over and "light" in base_raw:
+                c.fail(f"{fw}.overrides[{k}]", over.line, "use the scene's own key ('light' or 'lights')")
+            frame_raw = _deep_merge(copy.deepcopy(base_raw), over)
+        scene = _read_scene(c, frame_raw, where, needs, base, assignment, textures,
+                            frame=(k, count, k * step))
+        if orbit is not None:
+            centre, radius, height, start, turns, index, line = orbit
+            if index >= len(scene.lights):
+                c.fail(f"{fw}.light_orbit.light", line, f"the scene has {len(scene.lights)} light(s)")
+            angle = math.radians(start + 360.0 * turns * k / count)
+            li = scene.lights[index]
+            offset = (radius * math.sin(angle), height, radius * math.cos(angle))
+            position = tuple(float(x) for x in (np.add(centre, offset) if not li.is_directional else offset)) + \
+                (li.position[3],)
+            lights = list(scene.lights)
+            lights[index] = dataclasses.replace(li, position=position)
+            scene = dataclasses.replace(scene, lights=tuple(lights))
+            _check_values(c, frame_raw, where, scene)
+        frames.append(scene)
+    return dataclasses.replace(frames[0], frame=None, frames=tuple(frames), frames_to_pass=to_pass,
+                               frame_count=count, frame_time=0.0)
+
+
+def _read_scene(c, raw, where, needs: _Needs, base: Path, assignment: str, textures: tuple = (),
+                frame=None) -> Scene:
+    if "frames" in raw and frame is None:
+        return _read_frames(c, raw, where, needs, base, assignment, textures)
     c.no_unknown(raw, _SCENE_KEYS, where)
     name = c.get(raw, "name", where, text)
     if not name.replace("_", "").isalnum():
@@ -867,6 +953,7 @@ def _read_scene(c, raw, where, needs: _Needs, base: Path, assignment: str, textu
         thresholds=thresholds, partial=partial, hidden=c.get(raw, "hidden", where, boolean, False), msaa=msaa,
         background=c.get(raw, "background", where, vec((3,), 0, 1), (0.0, 0.0, 0.0)), interface=interface,
         values=values, textures=textures, line=raw.line,
+        **({"frame": frame[0], "frame_count": frame[1], "frame_time": frame[2]} if frame else {}),
     )
     _check_values(c, raw, where, scene)
     return scene

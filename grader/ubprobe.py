@@ -2,7 +2,7 @@
 
 GLSL leaves ``pow(x, y)`` undefined for x < 0 and for x = 0, y <= 0, and ``normalize`` of
 a zero vector undefined; Mesa returns NaN for both and its ``max()`` returns the other
-argument when one is NaN (measured, ../shared/NOTES.md), so the lecture's
+argument when one is NaN (measured on llvmpipe: pow(-0.5, 3) = NaN, max(NaN, 0) = 0), so the lecture's
 ``max(Ks*pow(dot(h,n),shininess)*Is, 0.0)`` renders correctly here and may not on a
 student's GPU. The probe makes those operations visible on any driver:
 

@@ -11,14 +11,12 @@ from pathlib import Path
 from ..atomic import write_json, write_text
 from ..grading import Sources
 from ..images import write_png
-from ..paths import REFERENCE_DIR
+from ..paths import MANIFEST, MISTAKES_DIR
 from ..sandbox import Worker
 from ..scene import SceneError, assignment_names, load_assignment
 from ..corpus import CORPUS_DIR, CorpusError, load_corpus
 from .margins import analyse
 
-MISTAKES_DIR = REFERENCE_DIR / "mistakes"
-MANIFEST = "manifest.json"
 
 
 def _pct(x):

@@ -16,8 +16,9 @@ import zipfile
 from pathlib import Path
 
 from .. import __version__
-from ..paths import ASSIGNMENTS_DIR, HOME, IMAGES_DIR, REFERENCE_DIR, SOLUTIONS_DIR, TEMPLATE_DIR
-from ..refstore import MANIFEST, ReferenceStore, load_manifest
+from ..paths import ASSIGNMENTS_DIR, HOME, IMAGES_DIR, MISTAKES_DIR, SOLUTIONS_DIR, TEMPLATE_DIR
+from ..paths import MANIFEST
+from ..refstore import ReferenceStore, load_manifest
 from ..scene import SceneError, assignment_names, load_assignment
 
 EXIT_WRITTEN, EXIT_REFUSED = 0, 2
@@ -84,14 +85,14 @@ def reference_files(assignments: list[str], with_hidden: bool, allow_stale: bool
     manifest = load_manifest(IMAGES_DIR)
     kept, files, stale = {}, [], []
     for name in assignments:
-        for scene in load_assignment(name, ASSIGNMENTS_DIR).scenes:
+        for scene in (r for s in load_assignment(name, ASSIGNMENTS_DIR).scenes for r in s.renders):
             if scene.hidden and not with_hidden:
                 continue
             entry = store.stored_entry(scene)
             if entry is None or not (IMAGES_DIR / entry["file"]).is_file():
-                stale.append(f"{scene.assignment}/{scene.name}")
+                stale.append(f"{scene.assignment}/{scene.label}")
                 continue
-            kept[f"{scene.assignment}/{scene.name}"] = entry
+            kept[f"{scene.assignment}/{scene.label}"] = entry
             files.append((f"reference/images/{entry['file']}", (IMAGES_DIR / entry["file"]).read_bytes(), False))
     if stale and not allow_stale:
         raise ExportError(f"the reference images of {', '.join(stale)} are missing or stale: run "
@@ -105,13 +106,13 @@ def reference_files(assignments: list[str], with_hidden: bool, allow_stale: bool
 def mistake_files(assignments: list[str], with_hidden: bool) -> list[tuple[str, bytes, bool]]:
     """The known-mistake renders behind the grader's hints (grader/diagnosis.py), hidden scenes' only
     for the instructor's side: a wrong render of a hidden scene would show that scene."""
-    root = REFERENCE_DIR / "mistakes"
+    root = MISTAKES_DIR
     try:
         manifest = json.loads((root / MANIFEST).read_text())
     except (OSError, ValueError):
         return []  # no store: no hints, grading is unaffected
-    hidden = {(name, sc.name) for name in assignments for sc in load_assignment(name, ASSIGNMENTS_DIR).scenes
-              if sc.hidden}
+    hidden = {(name, r.label) for name in assignments for sc in load_assignment(name, ASSIGNMENTS_DIR).scenes
+              if sc.hidden for r in sc.renders}
     files, kept = [], {}
     for name, cases in manifest.get("assignments", {}).items():
         if name not in assignments:

@@ -12,16 +12,20 @@ from ..atomic import write_text
 from ..handout import write_handout
 from ..images import to_rgba8, write_png, read_reference_png
 from ..paths import IMAGES_DIR, SOLUTIONS_DIR
-from ..refstore import MANIFEST, load_manifest, reference_key, solution_hash
+from ..paths import MANIFEST
+from ..refstore import load_manifest, reference_key, solution_hash
 from ..sandbox import Worker
 from ..scene import SceneError, assignment_names, load_assignment
 
-PACKAGES = ("moderngl", "glcontext", "numpy", "scipy", "scikit-image", "pyyaml", "pillow")
-
-
 def package_versions() -> dict:
+    """The installed versions of the grader's own dependencies (from its metadata: pyproject.toml's list)."""
+    import re
+
     out = {}
-    for name in PACKAGES:
+    for requirement in metadata.requires("shader-grader") or []:
+        if "extra ==" in requirement:
+            continue
+        name = re.split(r"[<>=!~; \[]", requirement, maxsplit=1)[0]
         try:
             out[name] = metadata.version(name)
         except metadata.PackageNotFoundError:
@@ -57,12 +61,13 @@ def build(worker, assignments, handouts: bool) -> int:
     for a in assignments:
         value = _render_all(worker, a)
         problems: dict = {}  # problem -> the scenes that have it (an unused uniform concerns them all)
-        for scene in a.scenes:
-            for p in value["scenes"][scene.name]["problems"]:
-                problems.setdefault(p, []).append(scene.name)
+        renders = [r for s in a.scenes for r in s.renders]
+        for scene in renders:
+            for p in value["scenes"][scene.label]["problems"]:
+                problems.setdefault(p, []).append(scene.label)
         if problems:
             for problem, names in problems.items():
-                which = names[0] if len(names) == 1 else ("every scene" if len(names) == len(a.scenes)
+                which = names[0] if len(names) == 1 else ("every scene" if len(names) == len(renders)
                                                           else "{" + ", ".join(names) + "}")
                 print(f"grader: refusing {a.name}/{which}: {problem}", file=sys.stderr)
             print(f"grader: nothing of {a.name} was written; fix its solution or its scenes "
@@ -72,17 +77,17 @@ def build(worker, assignments, handouts: bool) -> int:
         built.append(a)
         manifest["renderer"] = value["renderer"]
         sol = solution_hash(SOLUTIONS_DIR, a.name)
-        for scene in a.scenes:
-            frame = value["scenes"][scene.name]
-            rel = f"{a.name}/{scene.name}.png"
+        for scene in renders:
+            frame = value["scenes"][scene.label]
+            rel = f"{a.name}/{scene.label}.png"
             write_png(IMAGES_DIR / rel, to_rgba8(frame["image"], frame["coverage"]))
-            manifest.setdefault("images", {})[f"{a.name}/{scene.name}"] = {
+            manifest.setdefault("images", {})[f"{a.name}/{scene.label}"] = {
                 "file": rel, "key": reference_key(scene, sol), "scene_hash": scene.render_hash,
                 "solution_hash": sol, "covered_pixels": int(frame["coverage"].sum()),
             }
             print(f"wrote reference/images/{rel} ({int(frame['coverage'].sum())} covered pixels)")
         # drop entries of scenes that no longer exist
-        live = {f"{a.name}/{s.name}" for s in a.scenes}
+        live = {f"{a.name}/{s.label}" for s in renders}
         for key in [k for k in manifest["images"] if k.startswith(a.name + "/") and k not in live]:
             (IMAGES_DIR / manifest["images"].pop(key)["file"]).unlink(missing_ok=True)
     if built:
@@ -99,12 +104,13 @@ def build(worker, assignments, handouts: bool) -> int:
 
 def _note_stale_mistakes(assignments, root=None) -> None:
     """The diagnosis ignores mistake renders of scenes that changed; say how to rebuild them."""
-    from ..diagnosis import MISTAKES_DIR, MistakeStore
+    from ..diagnosis import MistakeStore
+    from ..paths import MISTAKES_DIR
 
     store = MistakeStore(root or MISTAKES_DIR)
     cases = store.manifest.get("assignments", {})
     for a in assignments:
-        hashes = {s.name: s.render_hash for s in a.scenes}
+        hashes = {r.label: r.render_hash for s in a.scenes for r in s.renders}
         stale = sorted({scene for entry in cases.get(a.name, {}).values()
                         for scene, where in entry.get("scenes", {}).items()
                         if hashes.get(scene) != where.get("scene_hash")})
@@ -124,15 +130,15 @@ def verify(worker, assignments) -> int:
     for a in assignments:
         value = _render_all(worker, a)
         sol = solution_hash(SOLUTIONS_DIR, a.name)
-        for scene in a.scenes:
-            label = f"{a.name}/{scene.name}"
+        for scene in (r for s in a.scenes for r in s.renders):
+            label = f"{a.name}/{scene.label}"
             entry = manifest.get("images", {}).get(label)
             if not entry or entry["key"] != reference_key(scene, sol):
                 print(f"STALE  {label}: the scene or the solution changed since the image was built")
                 bad += 1
                 continue
             stored, stored_cov = read_reference_png(IMAGES_DIR / entry["file"])
-            fresh = value["scenes"][scene.name]
+            fresh = value["scenes"][scene.label]
             if fresh["problems"]:
                 print(f"REFUSED {label}: {'; '.join(fresh['problems'])}")
                 bad += 1

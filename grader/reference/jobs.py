@@ -5,15 +5,15 @@ from ..jobs import assignment_for, render_with_solution, solution_program
 
 
 def render_assignment(state, progress, assignment: str) -> dict:
-    """Per scene the solution's image, coverage, NaN/Inf count and the reasons it must not be a reference."""
+    """Per render (a scene, or each frame of an animated one) the solution's image, coverage, NaN/Inf count and the reasons it must not be a reference."""
     a = assignment_for(state, assignment)
     scenes = {}
     built = solution_program(state.renderer, a)
     try:
-        for scene in a.scenes:
-            progress(f"rendering reference {assignment}/{scene.name}")
+        for scene in (r for s in a.scenes for r in s.renders):
+            progress(f"rendering reference {assignment}/{scene.label}")
             image, coverage, frame, problems = render_with_solution(state.renderer, scene, a, built=built)
-            scenes[scene.name] = {"image": image, "coverage": coverage, "problems": problems,
+            scenes[scene.label] = {"image": image, "coverage": coverage, "problems": problems,
                                   "nonfinite": int((nonfinite_pixels(frame.color) & coverage).sum())}
     finally:
         state.renderer.release(built[0])

@@ -1,5 +1,5 @@
 #version 330 core
-// The lecture's Blinn-Phong fragment shader, verbatim (../shared/lecture-blinn-phong.txt,
+// The lecture's Blinn-Phong fragment shader, verbatim (the course's lecture notes,
 // "Fragment Shader"). pow(dot(h,n), shininess) has a negative base on the dark side:
 // undefined in GLSL; Mesa returns NaN and max() swallows it. grader stress must flag it.
 

@@ -21,7 +21,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import ROOT, run_cli, solution
+from conftest import ASSIGNMENTS, ROOT, run_cli, solution
 
 TIMEOUT = "10"  # seconds per assignment: the hanging student costs this; a wrong one takes ~1.5 s idle
 EXPECTED = {  # student -> (blinn_phong score, phong score, status)
@@ -80,7 +80,7 @@ def rows(out: Path) -> list[dict]:
 def assert_gradebook(out: Path, expected=EXPECTED) -> None:
     book = rows(out)
     assert [r["student"] for r in book] == sorted(expected)  # every student once, no row lost or doubled
-    assert list(book[0]) == ["student", "blinn_phong", "phong", "cel", "multi_light", "total", "status"]
+    assert list(book[0]) == ["student", *ASSIGNMENTS, "total", "status"]  # a column per assignment, in order
     for r in book:
         bp, ph, status = expected[r["student"]]
         assert (r["blinn_phong"], r["phong"]) == (bp, ph) and r["status"] in (status if isinstance(status, tuple)

@@ -12,9 +12,15 @@ from pathlib import Path
 
 import pytest
 
-from conftest import ROOT, copy_solution, run_cli, solution
+from conftest import ASSIGNMENTS, ROOT, copy_solution, run_cli, solution
 
 from grader.archive import extract
+from grader.scene import load_assignment
+
+# the course's scenes, visible and hidden: what each bundle must and must not carry
+SCENES = [s for name in ASSIGNMENTS for s in load_assignment(name, ROOT / "assignments").scenes]
+VISIBLE = sum(not s.hidden for s in SCENES)
+HIDDEN = sum(s.hidden for s in SCENES)
 
 
 def bundle_env(bundle: Path) -> dict:
@@ -41,7 +47,7 @@ def test_student_bundle_has_what_a_student_needs_and_nothing_else(student_bundle
     assert (b / "student_template" / "blinn_phong" / "shader.frag").is_file()
     manifest = json.loads((b / "reference" / "images" / "manifest.json").read_text())["images"]
     pngs = {p.relative_to(b / "reference" / "images").as_posix() for p in (b / "reference" / "images").rglob("*.png")}
-    assert pngs == {e["file"] for e in manifest.values()} and len(pngs) == 24  # 4 x 6 visible scenes
+    assert pngs == {e["file"] for e in manifest.values()} and len(pngs) == VISIBLE  # every visible scene
     assert not any("hidden" in p for p in pngs)
     solution_text = (ROOT / "reference/solutions/blinn_phong/shader.frag").read_bytes()
     for path in b.rglob("*"):  # no file of the bundle is a solution
@@ -110,7 +116,7 @@ def test_gradescope_bundle_layout(gradescope_bundle):
             assert (zf.getinfo(script).external_attr >> 16) & stat.S_IXUSR
         assert {n.split("/")[0] for n in zf.namelist()} >= {"setup.sh", "run_autograder", "grader", "assignments"}
     assert not (source / "reference" / "solutions").exists()
-    assert len(list((source / "reference" / "images").rglob("hidden_*.png"))) == 4  # the instructor's side
+    assert len(list((source / "reference" / "images").rglob("hidden_*.png"))) == HIDDEN  # the instructor's side
 
 
 def run_autograder(autograder: Path, source: Path, submission: Path, python: str = sys.executable):

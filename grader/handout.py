@@ -85,6 +85,7 @@ def _scene_lines(a: Assignment) -> list[str]:
            "reaches its floor.", ""]
     several = any(len(s.lights) > 1 for s in a.scenes) or any(d.value.index == "i"
                                                                for d in a.interface.declarations)
+    known = model(a.lighting_model)
     for s in a.scenes:
         out += [f"### {s.name} ({s.points:g} point{'s' if s.points != 1 else ''})", ""]
         if s.tests:
@@ -104,7 +105,7 @@ def _scene_lines(a: Assignment) -> list[str]:
             parts.append(f"scale {_fmt(t.scale)}")
         out.append(f"- model: {', '.join(parts) if parts else 'identity'}")
         for k, li in enumerate(s.lights):
-            kind = "directional" if li.is_directional else "point"
+            kind = (known.light_kind(li) if known else None) or ("directional" if li.is_directional else "point")
             label = f"light[{k}]" if several else "light"
             fields = [f"position {_fmt(li.position)}"] + [
                 f"{name} {_fmt(v[:3] if name in ('Ia', 'Id', 'Is') else v)}"

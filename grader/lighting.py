@@ -38,6 +38,10 @@ class LightingModel:
             total += (np.multiply(m.Ka, li.Ia) + np.multiply(m.Kd, li.Id) + np.multiply(m.Ks, li.Is))[:3]
         return total
 
+    def light_kind(self, light) -> str | None:
+        """What the handout calls one scene light; None: by its w (directional or point)."""
+        return None
+
 
 _PHONG_TERMS = ("Ia", "Id", "Is")
 _MATERIAL = ("Ka", "Kd", "Ks", "shininess")
@@ -91,6 +95,9 @@ class AttenuatedModel(LightingModel):
             direct = np.multiply(m.Kd, li.Id) + np.multiply(m.Ks, li.Is)
             total += (np.multiply(m.Ka, li.Ia) + direct / kc)[:3]
         return total
+
+    def light_kind(self, light) -> str | None:
+        return "point" if float(np.asarray(light.fields()["spot_cutoff"]).reshape(-1)[0]) == 180.0 else "spotlight"
 
 
 ATTENUATION_LIGHT_FIELDS = _PHONG_TERMS + ("attenuation", "spot_direction", "spot_cutoff", "spot_exponent")

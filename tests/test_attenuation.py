@@ -146,3 +146,19 @@ def test_stress_flags_a_point_light_run_through_the_cone(worker, tmp_path):
     doc = stress_folder(folder, NAME, worker=worker)
     ub = [f for f in doc["findings"] if f["kind"] == "undefined_behaviour" and f["operation"] == "pow"]
     assert ub and any("x < 0" in f["message"] for f in ub), doc["findings"][:5]
+
+
+def test_handout_calls_each_light_what_it_is():
+    """A light with spot_cutoff 180 is listed as a point light, any other as a spotlight (grader.lighting)."""
+    from grader.handout import render_handout
+
+    a = load_assignment(NAME)
+    text = render_handout(a)
+    for s in a.scenes:
+        if s.hidden:
+            continue
+        section = text.split(f"### {s.name} ", 1)[1].split("### ", 1)[0]
+        for k, li in enumerate(s.lights):
+            kind = "point" if li.fields()["spot_cutoff"] == 180.0 else "spotlight"
+            assert f"- light[{k}] ({kind}): " in section, (s.name, k)
+    assert (ROOT / "assignments" / f"{NAME}.md").read_text() == text

@@ -7,8 +7,8 @@ error naming its file and line), and ``grader bench`` and ``python -m grader.rob
 
 ``case.yaml`` holds ``description`` (one line), ``expect`` (pass | fail) and, for a mistake,
 ``family`` (model | space | normalisation | light_kind | material | quantisation |
-accumulation | texture) and optionally ``hint``: the sentence the diagnosis may add to a failing
-scene's message when a student's render matches this mistake (grader/diagnosis.py).
+accumulation | attenuation | spotlight | texture) and optionally ``hint``: the sentence the diagnosis
+may add to a failing scene's message when a student's render matches this mistake (grader/diagnosis.py).
 """
 
 from __future__ import annotations
@@ -19,8 +19,9 @@ from pathlib import Path
 from .paths import CORPUS_DIR
 from .scene import SceneError, _Checker, load_yaml, text
 
-FAMILIES = ("model", "space", "normalisation", "light_kind", "material", "quantisation", "accumulation",
-            "texture")
+FAMILIES = ("model", "space", "normalisation", "light_kind", "material", "quantisation", "accumulation")
+FAMILIES += ("attenuation", "spotlight")  # the attenuation assignment: distance fall-off, spotlight cones
+FAMILIES += ("texture",)  # texture_mapping, toon_ramp: coordinates, sampling, sRGB, which map goes where
 EXPECT = ("pass", "fail")
 
 

@@ -80,7 +80,7 @@ def rows(out: Path) -> list[dict]:
 def assert_gradebook(out: Path, expected=EXPECTED) -> None:
     book = rows(out)
     assert [r["student"] for r in book] == sorted(expected)  # every student once, no row lost or doubled
-    assert list(book[0]) == ["student", *ASSIGNMENTS, "total", "status"]  # every assignment, in course order
+    assert list(book[0]) == ["student", *ASSIGNMENTS, "total", "status"]  # a column per assignment, in order
     for r in book:
         bp, ph, status = expected[r["student"]]
         assert (r["blinn_phong"], r["phong"]) == (bp, ph) and r["status"] in (status if isinstance(status, tuple)

@@ -17,9 +17,10 @@ from conftest import ASSIGNMENTS, ROOT, copy_solution, run_cli, solution
 from grader.archive import extract
 from grader.scene import load_assignment
 
-# the course's scenes, visible and hidden (a bundle holds references of exactly these)
-SCENES = [s for name in ASSIGNMENTS for s in load_assignment(name).scenes]
-VISIBLE, HIDDEN = sum(not s.hidden for s in SCENES), sum(s.hidden for s in SCENES)
+# the course's scenes, visible and hidden: what each bundle must and must not carry
+SCENES = [s for name in ASSIGNMENTS for s in load_assignment(name, ROOT / "assignments").scenes]
+VISIBLE = sum(not s.hidden for s in SCENES)
+HIDDEN = sum(s.hidden for s in SCENES)
 
 
 def bundle_env(bundle: Path) -> dict:

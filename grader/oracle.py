@@ -23,6 +23,10 @@ Pipeline, following the OpenGL 4.5 core specification:
   screen-linear interpolation of depth (eq. 14.10);
 * the depth test ``GL_LESS`` against a 24-bit depth buffer cleared to 1, in draw order.
 
+Textures are sampled by GL's rules with llvmpipe's implementation choices where the specification
+leaves them open (:mod:`grader.sampling`), at the per-quad derivatives GPUs take; coverage is
+decided on vertices snapped to 1/256 pixel, as fixed-point rasterisers do.
+
 Triangles are rasterised all at once: every triangle's bounding-box pixels are expanded
 into one array of candidate fragments (in chunks), tested with edge functions and
 resolved by a sort on (pixel, depth, draw order). The 28 scenes render in a few seconds.
@@ -602,8 +606,8 @@ def _toon_ramp(scene: Scene, f: Fragments, pow_error: int):
             lobe = spec_pow(np.maximum(_dot(n, h), 0.0), float(m.shininess), pow_error)
             highlight = (lobe >= 0.5).astype(np.float64)  # step(0.5, x) = x < 0.5 ? 0 : 1
             color += ka * ia + kd * id_ * band + ks * is_ * highlight[:, None]
-            # one light in this model's scenes: the label is the ramp colour read and the step
-            label = label * 2 + texel_label(ramp, uv) * 2 + highlight.astype(np.int64)
+            # the ramp colour read and the step, per light (int64 arithmetic wraps: a collision needs 2^63 luck)
+            label = label * 1_000_003 + texel_label(ramp, uv) * 2 + highlight.astype(np.int64)
     return color, label
 
 

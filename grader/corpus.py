@@ -20,6 +20,8 @@ from .paths import CORPUS_DIR
 from .scene import SceneError, _Checker, load_yaml, text
 
 FAMILIES = ("model", "space", "normalisation", "light_kind", "material", "quantisation", "accumulation")
+# issue 12, normal and environment maps: the TBN basis; sampling a texture; the reflection and its mix
+FAMILIES += ("tangent_space", "texture", "reflection")
 EXPECT = ("pass", "fail")
 
 

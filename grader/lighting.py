@@ -64,3 +64,35 @@ MODELS = {m.name: m for m in (
 
 def model(name: str | None) -> LightingModel | None:
     return MODELS.get(name) if name else None
+
+
+# --------------------------------------------------------------------------- issue 12: normal and environment maps
+
+MODELS["bump_mapping"] = LightingModel("bump_mapping", (
+    "I = Ka·Ia + max(Kd·(l·n)·Id, 0) + Ks·Is·max(n·h, 0)^shininess,   h = normalize(l + v)",
+    "n = normalize(mat3(T, B, N) · (2·texture(normal_map, uv).rgb - 1))   (the tangent-space normal, remapped)",
+    "N = normalize(normal),  T = normalize(t - N·(N·t)),  B = w·cross(N, T)   (t, w: the tangent and its sign)",
+), _PHONG_TERMS, _MATERIAL)
+
+
+@dataclass(frozen=True)
+class EnvironmentModel(LightingModel):
+    """Blinn-Phong mixed with a cube-map reflection: the brightest value is the mix of the Blinn-Phong
+    bound and the brightest texel of the scene's cube map."""
+
+    def brightest(self, scene) -> np.ndarray | None:
+        phong = LightingModel.brightest(self, scene)
+        cubes = [t for _, _, t in scene.texture_bindings() if t.kind == "cube"]
+        rho = dict(scene.material.extra).get("reflectivity")
+        if phong is None or len(cubes) != 1 or rho is None:
+            return None
+        sky = cubes[0].pixels[..., :3].reshape(-1, 3).max(axis=0) / 255.0
+        rho = float(np.ravel(rho)[0])
+        return (1.0 - rho) * phong + rho * sky
+
+
+MODELS["environment_map"] = EnvironmentModel("environment_map", (
+    "I = mix(Ka·Ia + max(Kd·(l·n)·Id, 0) + Ks·Is·max(n·h, 0)^shininess,  texture(env_map, r).rgb,  reflectivity)",
+    "  = (1 - reflectivity)·blinn_phong + reflectivity·reflection,   h = normalize(l + v)",
+    "r = reflect(-v, n) = 2·(n·v)·n - v in WORLD space (the cube map's frame): the eye's ray mirrored about n",
+), _PHONG_TERMS, _MATERIAL + ("reflectivity",))

@@ -1,0 +1,4 @@
+description: "the bitangent's sign w ignored: B = cross(N, T)"
+expect: fail
+family: tangent_space
+hint: "looks like the bitangent points the wrong way: B = w·cross(N, T), with w the tangent's fourth component (-1 where the texture is mirrored)"

@@ -96,7 +96,8 @@ def test_stale_and_missing_stores_give_no_hint(tmp_path):
     assert MistakeStore(root).candidates(scene) == []
 
 
-@pytest.mark.parametrize("assignment", ["blinn_phong", "phong", "cel", "multi_light"])
+@pytest.mark.parametrize("assignment", ["blinn_phong", "phong", "cel", "multi_light", "bump_mapping",
+                                        "environment_map"])
 def test_store_is_current(assignment):
     """Every stored mistake render belongs to the scene as it is now (else: grader calibrate --write-mistakes)."""
     a = load_assignment(assignment)

@@ -149,3 +149,36 @@ def test_float_renders_agree_with_the_oracle_far_below_one_8_bit_step(worker):
             worst = max(worst, (diff, f"{name}/{scene.name}"))
     print(f"float GL vs oracle, interior: worst {worst[0]:.4f}/255 ({worst[1]})")
     assert worst[0] < FLOAT_TOLERANCE, worst
+
+
+def _with_texture(scene, change):
+    """The scene with its one texture changed: the normal map's green flipped (the DirectX convention,
+    which mirrors every bump along v) or a cube map's +x and -x faces swapped."""
+    (name, t), = scene.textures
+    pixels = t.pixels.copy()
+    if change == "green_flipped":
+        pixels[..., 1] = 255 - pixels[..., 1]
+    else:
+        pixels[[0, 1]] = pixels[[1, 0]]
+    return replace(scene, textures=((name, replace(t, pixels=pixels)),))
+
+
+@pytest.mark.parametrize("assignment,scene_name,change", [
+    ("bump_mapping", "rotated_camera_domes", "green_flipped"),
+    ("bump_mapping", "torus_mirrored_bitangent", "green_flipped"),
+    ("environment_map", "rotated_camera_mirror", "faces_swapped"),
+    ("environment_map", "rotated_camera_mirror", "reflectivity"),
+])
+def test_the_oracle_check_fails_for_a_wrong_map(assignment, scene_name, change):
+    """A normal map read the wrong way, a cube map with its faces mixed up or another mix must show."""
+    scene = load_assignment(assignment).scene(scene_name)
+    image, coverage = _stored_reference(scene)
+    if change == "reflectivity":  # 0.65 -> 0.6
+        m = scene.material
+        wrong = replace(scene, material=replace(m, extra=tuple((k, 0.6 if k == "reflectivity" else v)
+                                                               for k, v in m.extra)))
+    else:
+        wrong = _with_texture(scene, change)
+    ag = oracle.agreement(image, coverage, oracle.render(wrong))
+    assert ag.interior_over > 1000, ag
+    assert not ag.passed()

@@ -46,6 +46,10 @@ defaults:
   resolution: [256, 256]
   points: 1
   camera: {eye: [0.0, 0.0, 3.6], target: [0.0, 0.0, 0.0], up: [0.0, 1.0, 0.0], fov_y: 40, near: 0.5, far: 20}
+  # Calibrated (grader calibrate; docs/accuracy.md, "Normal and environment maps"): the corpus's 4 correct
+  # variants fail 0.00 % of pixels (SSIM 1.0000); the weakest of its 19 mistakes fails 12.73 % at its strongest
+  # scene (no_gram_schmidt, smooth_cube_ripples). Under python -m grader.robustness (+-0.5 px jitter, MSAA, fp16)
+  # correct shaders stay at <= 0.34 % failing and SSIM >= 0.934, inside half the limit and 0.02 above the floor.
   thresholds: {tolerance: 3, shift_radius: 1, max_failing_fraction: 0.01, min_ssim: 0.90}
   partial_credit: {max_failing_fraction: 0.04, fraction: 0.5}
 
@@ -85,18 +89,18 @@ scenes:
     points: 2
     mesh: {kind: uv_sphere, stacks: 48, slices: 96}
     model:
-      rotate: [{axis: [0, 1, 0], degrees: -25}, {axis: [1, 0, 0], degrees: 20}]
-      scale: [1.5, 0.55, 1.0]
-    camera: {eye: [0.9, 2.2, 3.2]}
+      rotate: [{axis: [0, 1, 0], degrees: -30}, {axis: [0, 0, 1], degrees: 45}]
+      scale: [1.8, 0.6, 1.0]
+    camera: {eye: [0.9, -0.1, 3.6]}
     light: {position: [-1.5, 2.0, 1.2, 0.0], Ia: [0.2, 0.2, 0.2], Id: [0.85, 0.85, 0.85], Is: [0.9, 0.9, 0.9]}
-    material: {Ka: [0.2, 0.2, 0.35], Kd: [0.35, 0.5, 0.8], Ks: [0.7, 0.6, 0.4], shininess: 30}
+    material: {Ka: [0.2, 0.2, 0.35], Kd: [0.35, 0.5, 0.8], Ks: [0.7, 0.6, 0.4], shininess: 16}
 
   - name: bricks_close_up
     tests: "A flat-faced cube with a coarse brick normal map, close up under a point light: shows whether the map's x and y go along T and B (the bricks are twice as long as tall) and whether the perturbed normal is normalised (the filter's blends across the mortar joints are short)."
     points: 2
     mesh: {kind: box, size: 1.6}
-    model: {rotate: [{axis: [0, 1, 0], degrees: 30}, {axis: [1, 0, 0], degrees: 20}]}
-    camera: {eye: [0.3, 0.4, 3.1], fov_y: 45}
+    model: {rotate: [{axis: [0, 1, 0], degrees: 35}]}
+    camera: {eye: [0.3, 0.0, 3.1], fov_y: 45}
     light: {position: [1.2, 1.4, 1.8, 1.0], Ia: [0.2, 0.2, 0.2], Id: [0.8, 0.75, 0.7], Is: [0.8, 0.8, 0.8]}
     material: {Ka: [0.35, 0.2, 0.15], Kd: [0.75, 0.45, 0.3], Ks: [0.5, 0.5, 0.5], shininess: 20}
     textures:
@@ -124,7 +128,7 @@ scenes:
       normal_map: {file: textures/bump_mapping/domes_torus.png, filter: linear, wrap: repeat}
 
   - name: hidden_scaled_cube
-    tests: "Hidden until the deadline: a scaled cube of bricks with shared corner normals under another light, to check nothing was tuned to the visible scenes."
+    tests: "Hidden until the deadline: a scaled cube with shared corner normals and ripples, under another light, to check nothing was tuned to the visible scenes."
     points: 1
     hidden: true
     mesh: {kind: cube, size: 1.4}
@@ -135,4 +139,4 @@ scenes:
     light: {position: [-1.0, 1.8, 2.0, 1.0], Ia: [0.25, 0.25, 0.25], Id: [0.85, 0.8, 0.75], Is: [0.9, 0.9, 0.9]}
     material: {Ka: [0.3, 0.2, 0.2], Kd: [0.7, 0.5, 0.4], Ks: [0.6, 0.6, 0.6], shininess: 24}
     textures:
-      normal_map: {file: textures/bump_mapping/bricks_normal.png, filter: linear, wrap: repeat}
+      normal_map: {file: textures/bump_mapping/ripples_normal.png, filter: linear, wrap: repeat}

@@ -47,6 +47,10 @@ defaults:
   resolution: [256, 256]
   points: 1
   camera: {eye: [0.0, 0.0, 3.6], target: [0.0, 0.0, 0.0], up: [0.0, 1.0, 0.0], fov_y: 40, near: 0.5, far: 20}
+  # Calibrated (grader calibrate; docs/accuracy.md, "Normal and environment maps"): the corpus's 4 correct
+  # variants fail 0.00 % of pixels (SSIM 1.0000); the weakest of its 16 mistakes fails 31.63 % at its strongest
+  # scene (specular_missing, squashed_torus). Under python -m grader.robustness (+-0.5 px jitter, MSAA, fp16)
+  # correct shaders stay at <= 0.39 % failing and SSIM >= 0.950, inside half the limit and 0.02 above the floor.
   thresholds: {tolerance: 3, shift_radius: 1, max_failing_fraction: 0.01, min_ssim: 0.90}
   partial_credit: {max_failing_fraction: 0.04, fraction: 0.5}
 
@@ -91,16 +95,14 @@ scenes:
     textures:
       env_map: {cube: {px: textures/environment_map/room/px.png, nx: textures/environment_map/room/nx.png, py: textures/environment_map/room/py.png, ny: textures/environment_map/room/ny.png, pz: textures/environment_map/room/pz.png, nz: textures/environment_map/room/nz.png}, filter: linear}
 
-  - name: trefoil_room_from_below
-    tests: "A knot loaded from an OBJ file, seen from below in the room: normals in every direction reflect every wall, the floor and the ceiling."
+  - name: trefoil_sky
+    tests: "A knot loaded from an OBJ file under the sky: normals in every direction reflect the ground, the zenith and every horizon's hue."
     points: 1
     mesh: {kind: obj, file: models/trefoil.obj}
     model: {rotate: [{axis: [0, 1, 0], degrees: -30}], scale: [1.05, 1.05, 1.05]}
-    camera: {eye: [-1.2, -2.2, 2.6]}
+    camera: {eye: [-1.2, 1.4, 3.2]}
     light: {position: [1.5, 2.5, 2.0, 1.0], Ia: [0.2, 0.2, 0.25], Id: [0.8, 0.75, 0.7], Is: [0.8, 0.8, 0.8]}
-    material: {Ka: [0.4, 0.2, 0.4], Kd: [0.8, 0.6, 0.2], Ks: [0.6, 0.6, 0.6], shininess: 24, reflectivity: 0.8}
-    textures:
-      env_map: {cube: {px: textures/environment_map/room/px.png, nx: textures/environment_map/room/nx.png, py: textures/environment_map/room/py.png, ny: textures/environment_map/room/ny.png, pz: textures/environment_map/room/pz.png, nz: textures/environment_map/room/nz.png}, filter: linear}
+    material: {Ka: [0.4, 0.2, 0.4], Kd: [0.8, 0.6, 0.2], Ks: [0.6, 0.6, 0.6], shininess: 24, reflectivity: 0.6}
 
   - name: wide_view_close_up
     tests: "A sphere seen close up with a wide field of view: v changes strongly across the surface, so a v that ignores where the eye is, or that points the wrong way, shows."

@@ -7,7 +7,7 @@ error naming its file and line), and ``grader bench`` and ``python -m grader.rob
 
 ``case.yaml`` holds ``description`` (one line), ``expect`` (pass | fail) and, for a mistake,
 ``family`` (model | space | normalisation | light_kind | material | quantisation |
-accumulation) and optionally ``hint``: the sentence the diagnosis may add to a failing
+accumulation | tangent_space | texture | reflection) and optionally ``hint``: the sentence the diagnosis may add to a failing
 scene's message when a student's render matches this mistake (grader/diagnosis.py).
 """
 

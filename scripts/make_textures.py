@@ -8,14 +8,19 @@ change a parameter and regenerate them (then `grader reference build`: a changed
 scenes' references stale, as their hash covers the texture's pixels).
 
 * ``bump_mapping/bricks_normal.png`` (32 x 32): a tangent-space normal map (RGB = n * 0.5 + 0.5, the OpenGL
-  convention: +y of the map along +v) of bricks in running bond, 4 courses of 2 bricks, with
-  V-shaped mortar joints of 50-degree bevels two texels wide. Two things make it a test: bricks are
-  twice as long as they are tall and every other course is offset, so swapping the tangent and the
-  bitangent (or flipping the bitangent) turns the pattern visibly; and the map is coarse, so a close-up
-  magnifies it 5-6 times: between two texel centres the bilinear filter blends normals up to 100
-  degrees apart (0.64 long at the crease of a joint, 0.91 where a bevel meets the face) over several
-  pixels, and a shader that does not normalise the perturbed normal draws wide dark bands there
-  (measured: 128 x 128 with 3-texel bevels hid the mistake, 2.4 % of the pixels; 32 x 32, 14.8 %).
+  convention: +y of the map along +v) of bricks in running bond, 4 courses of 2 bricks, with mortar
+  joints of 45-degree bevels 2.5 texels wide round a flat bottom one texel wide. Two things make it a
+  test: bricks are twice as long as they are tall and every other course is offset, so swapping the
+  tangent and the bitangent (or flipping the bitangent) turns the pattern visibly; and the map is coarse,
+  so a close-up magnifies it 5-6 times: between two texel centres the bilinear filter blends normals up
+  to 45 degrees apart over several pixels, and a shader that does not normalise the perturbed normal
+  draws wide dark bands there (14.3 % of the close-up's pixels fail; a 128 x 128 map with 3-texel
+  bevels hid the mistake, 2.4 %). The joints are kept off the texture's edges (the box's edges) and the
+  texels are supersampled: a crease on a silhouette, or a staircase of whole texels, is a sub-pixel
+  feature that a driver's raster moves. Measured on the reference solution under a diagonal half-pixel
+  jitter (the worst of python -m grader.robustness's perturbations): 1.23 % of the close-up's pixels
+  failed with sharp V joints on the box's edges, 0.64 % with the joints moved off them, 0.52 % with
+  these softer supersampled joints, 0.16 % once the scene no longer showed a face at a grazing angle.
 * ``bump_mapping/domes_sphere.png`` (256 x 128, 16 x 8 domes) and ``domes_torus.png`` (256 x 96,
   16 x 6 domes): smooth round domes, h = height·cos²(π r / 2R) (no crease at the rim, unlike the
   procedural ``bumps``, so the filter draws them without a staircase), with as many cells along u
@@ -24,7 +29,7 @@ scenes' references stale, as their hash covers the texture's pixels).
   the smooth cube. Its normals lean along the tangent almost everywhere, so a tangent that is not made
   perpendicular to the interpolated normal again (the cube's corner normals tilt it by up to 18
   degrees) turns them visibly; and it is coarse (8 texels a ripple, 39 degrees between neighbours),
-  so the filter's blends are up to 6 % short over broad bands.
+  so the filter's blends are up to 6 % short over broad bands (the hidden scene uses it too).
 * ``environment_map/room/{px,nx,py,ny,pz,nz}.png`` (64 x 64 each): a cube map of a room seen from its centre, in
   GL's face order and orientation (§8.13, table 8.19): a warm floor, a pale ceiling, four walls of
   different colours, a bright window on the +x wall and a dark doorway on the -z wall, with every
@@ -48,12 +53,18 @@ def to_png(rgb: np.ndarray, path: Path) -> None:
     Image.fromarray(np.round(np.clip(rgb, 0.0, 1.0) * 255.0).astype(np.uint8)).save(path, optimize=True)
 
 
-def bricks_normal(size: int = 32, courses: int = 4, per_course: int = 2, bevel: float = 2.0,
-                  slope_degrees: float = 50.0) -> np.ndarray:
-    """(size, size, 3) in [0, 1], rows top to bottom (row 0 is v = 1, as the grader reads PNGs)."""
-    x = np.arange(size) + 0.5                    # texel centres, in texels, along u
-    y = size - (np.arange(size) + 0.5)           # along v (row 0 is the top, v = 1)
-    u, v = np.meshgrid(x, y)
+def bricks_normal(size: int = 32, courses: int = 4, per_course: int = 2, bevel: float = 2.5,
+                  slope_degrees: float = 45.0, mortar: float = 1.0, offset: tuple = (4.0, 4.0),
+                  samples: int = 4) -> np.ndarray:
+    """(size, size, 3) in [0, 1], rows top to bottom (row 0 is v = 1, as the grader reads PNGs).
+
+    Each texel is the normalised mean of samples x samples normals inside it, so the mitred corners'
+    diagonals are not a staircase of whole texels. ``offset`` (texels) moves the pattern so that the
+    texture's edges, which are the box's edges, cross bricks rather than joints: a joint's crease on a
+    silhouette is a sub-pixel feature a driver's raster moves (figures in the module's docstring).
+    """
+    sub = (np.arange(size * samples) + 0.5) / samples   # sub-texel centres, in texels
+    u, v = np.meshgrid(sub + offset[0], size - sub + offset[1])  # row 0 is the top (v = 1)
     course_h = size / courses
     brick_w = size / per_course
     row = np.floor(v / course_h)
@@ -65,9 +76,11 @@ def bricks_normal(size: int = 32, courses: int = 4, per_course: int = 2, bevel: 
     directions = np.array([[1.0, 0.0], [-1.0, 0.0], [0.0, 1.0], [0.0, -1.0]])  # uphill, away from that edge
     nearest = np.argmin(dists, axis=0)
     d = np.min(dists, axis=0)
-    on_bevel = d < bevel
+    on_bevel = (d >= mortar / 2.0) & (d < mortar / 2.0 + bevel)  # a flat mortar bottom, then the bevel
     grad = np.where(on_bevel[..., None], directions[nearest] * np.tan(np.radians(slope_degrees)), 0.0)
     n = np.dstack([-grad[..., 0], -grad[..., 1], np.ones_like(u)])
+    n /= np.linalg.norm(n, axis=-1, keepdims=True)
+    n = n.reshape(size, samples, size, samples, 3).mean(axis=(1, 3))
     n /= np.linalg.norm(n, axis=-1, keepdims=True)
     return n * 0.5 + 0.5
 

@@ -19,7 +19,7 @@ import pytest
 from grader import robustness
 from grader.scene import load_assignment
 
-ASSIGNMENTS = ("blinn_phong", "phong", "cel", "multi_light")
+ASSIGNMENTS = ("blinn_phong", "phong", "cel", "multi_light", "bump_mapping", "environment_map")
 
 
 @pytest.fixture(scope="module")

@@ -81,6 +81,9 @@ def plan_probe(state, progress, assignment: str, vertex: str, fragment: str) -> 
     buffers, rewrites = {}, []
     try:
         for scene in a.scenes[:3]:
+            # the worker keeps a mesh's streams for every later job: another assignment on the same mesh
+            # (a textured one) may have uploaded its texcoords already; start this mesh afresh
+            r.drop_mesh(scene.mesh.key())
             render_scene(r, program, scene)
             before = dict(r.stats)
             render_scene(r, program, scene)  # the same scene again: nothing to upload

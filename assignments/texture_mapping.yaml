@@ -1,7 +1,7 @@
 # Texture mapping: Blinn-Phong whose diffuse colour comes from a diffuse map and whose highlight is
 # scaled by a specular map (the lecture's texmaterial_t, "diffuse_texture"). Every scene is designed to
 # make one family of mistakes visible (docs/accuracy.md: the corpus and the margins). The PNG textures
-# are made by scripts/make_textures.py.
+# are made by scripts/make_texture_mapping_textures.py.
 assignment: texture_mapping
 title: Texture mapping
 lighting_model: texture_mapping
@@ -46,8 +46,8 @@ interface:
 textures:
   # no mipmaps on the sRGB albedo: how glGenerateMipmap filters an sRGB texture is left to the driver
   # (llvmpipe differs from a box filter by one sRGB code in 8-12 % of texels: docs/accuracy.md)
-  diffuse: {file: textures/bricks_albedo.png, srgb: true, wrap: repeat, filter: linear}
-  specular: {file: textures/bricks_specular.png, mipmaps: true, wrap: repeat, filter: linear}
+  diffuse: {file: textures/texture_mapping/bricks_albedo.png, srgb: true, wrap: repeat, filter: linear}
+  specular: {file: textures/texture_mapping/bricks_specular.png, mipmaps: true, wrap: repeat, filter: linear}
 
 defaults:
   resolution: [256, 256]
@@ -79,7 +79,7 @@ scenes:
     light: {position: [1.2, 1.6, 2.0, 1.0], Ia: [0.25, 0.25, 0.25], Id: [0.85, 0.85, 0.85], Is: [0.9, 0.9, 0.9]}
     material: {Ka: [0.6, 0.6, 0.6], Kd: [0.9, 0.9, 0.9], Ks: [0.6, 0.6, 0.6], shininess: 16}
     textures:
-      diffuse: {file: textures/uv_grid.png, srgb: true, wrap: clamp, filter: linear}
+      diffuse: {file: textures/texture_mapping/uv_grid.png, srgb: true, wrap: clamp, filter: linear}
       specular: {procedural: checker, size: [64, 64], cells: 4, colors: [[0.9, 0.9, 0.9], [0.1, 0.1, 0.1]], mipmaps: true, wrap: clamp}
 
   - name: checker_coarse_sphere
@@ -114,7 +114,7 @@ scenes:
     light: {position: [0.4, 0.6, 1.0, 0.0], Ia: [0.2, 0.2, 0.2], Id: [0.6, 0.6, 0.6], Is: [1.0, 1.0, 1.0]}
     material: {Ka: [0.6, 0.6, 0.6], Kd: [0.8, 0.8, 0.8], Ks: [0.9, 0.9, 0.9], shininess: 6}
     textures:
-      diffuse: {file: textures/uv_grid.png, srgb: true, wrap: repeat, filter: linear}
+      diffuse: {file: textures/texture_mapping/uv_grid.png, srgb: true, wrap: repeat, filter: linear}
       specular: {procedural: checker, size: [64, 64], cells: 8, colors: [[1.0, 1.0, 1.0], [0.0, 0.0, 0.0]], mipmaps: true}
 
   - name: side_lit_cube_ambient

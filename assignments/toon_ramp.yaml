@@ -1,7 +1,7 @@
 # Toon shading through a ramp texture: the cel assignment's bands read from a 1-D colour ramp
 # (uniform sampler2D diffuse_ramp) instead of computed with floor(). Every scene is designed to make
 # one family of mistakes visible (docs/accuracy.md: the corpus and the margins). The PNG ramps are made
-# by scripts/make_textures.py.
+# by scripts/make_texture_mapping_textures.py.
 assignment: toon_ramp
 title: Toon shading with a ramp texture
 lighting_model: toon_ramp
@@ -38,7 +38,7 @@ interface:
 
 # The lighting model reads the texture named ramp (grader/lighting.py).
 textures:
-  ramp: {file: textures/ramp_warm.png, filter: nearest, wrap: clamp}
+  ramp: {file: textures/toon_ramp/ramp_warm.png, filter: nearest, wrap: clamp}
 
 defaults:
   resolution: [256, 256]
@@ -70,7 +70,7 @@ scenes:
     light: {position: [1.4, 1.1, 1.0, 1.0], Ia: [0.2, 0.2, 0.2], Id: [0.9, 0.9, 0.9], Is: [0.9, 0.9, 0.9]}
     material: {Ka: [0.25, 0.25, 0.25], Kd: [0.9, 0.9, 0.9], Ks: [0.5, 0.45, 0.3], shininess: 10}
     textures:
-      ramp: {file: textures/ramp_cool.png, filter: nearest, wrap: clamp}
+      ramp: {file: textures/toon_ramp/ramp_cool.png, filter: nearest, wrap: clamp}
 
   - name: scaled_torus_warm_ramp
     tests: "The warm ramp on a non-uniformly scaled torus: shows the normal matrix in the band shapes."
@@ -92,7 +92,7 @@ scenes:
     light: {position: [0.9, 0.8, 1.6, 1.0], Ia: [0.2, 0.2, 0.2], Id: [0.85, 0.85, 0.85], Is: [0.9, 0.9, 0.9]}
     material: {Ka: [0.3, 0.3, 0.3], Kd: [0.9, 0.85, 0.8], Ks: [0.5, 0.6, 0.9], shininess: 16}
     textures:
-      ramp: {file: textures/ramp_cool.png, filter: nearest, wrap: clamp}
+      ramp: {file: textures/toon_ramp/ramp_cool.png, filter: nearest, wrap: clamp}
 
   - name: back_lit_sphere_dark_side
     tests: "A sphere lit from behind and to the side, most of it facing away from the light: the unlit side must read the ramp's first texel (u = 0)."
@@ -137,4 +137,4 @@ scenes:
     light: {position: [-0.5, -1.5, 2.5, 1.0], Ia: [0.2, 0.2, 0.2], Id: [0.85, 0.8, 0.75], Is: [0.9, 0.9, 0.9]}
     material: {Ka: [0.25, 0.35, 0.3], Kd: [0.9, 0.9, 0.9], Ks: [0.8, 0.8, 0.5], shininess: 20}
     textures:
-      ramp: {file: textures/ramp_cool.png, filter: nearest, wrap: clamp}
+      ramp: {file: textures/toon_ramp/ramp_cool.png, filter: nearest, wrap: clamp}

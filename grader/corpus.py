@@ -7,8 +7,9 @@ error naming its file and line), and ``grader bench`` and ``python -m grader.rob
 
 ``case.yaml`` holds ``description`` (one line), ``expect`` (pass | fail) and, for a mistake,
 ``family`` (model | space | normalisation | light_kind | material | quantisation |
-accumulation | attenuation | spotlight | texture) and optionally ``hint``: the sentence the diagnosis
-may add to a failing scene's message when a student's render matches this mistake (grader/diagnosis.py).
+accumulation | attenuation | spotlight | tangent_space | texture | reflection) and optionally ``hint``:
+the sentence the diagnosis may add to a failing scene's message when a student's render matches this
+mistake (grader/diagnosis.py).
 """
 
 from __future__ import annotations
@@ -21,7 +22,9 @@ from .scene import SceneError, _Checker, load_yaml, text
 
 FAMILIES = ("model", "space", "normalisation", "light_kind", "material", "quantisation", "accumulation")
 FAMILIES += ("attenuation", "spotlight")  # the attenuation assignment: distance fall-off, spotlight cones
-FAMILIES += ("texture",)  # texture_mapping, toon_ramp: coordinates, sampling, sRGB, which map goes where
+# issue 12, normal and environment maps: the TBN basis; sampling a texture; the reflection and its mix;
+# texture also names texture_mapping's and toon_ramp's coordinate, sampling, sRGB and which-map mistakes
+FAMILIES += ("tangent_space", "texture", "reflection")
 EXPECT = ("pass", "fail")
 
 

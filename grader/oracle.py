@@ -13,19 +13,20 @@ Pipeline, following the OpenGL 4.5 core specification:
 
 * vertex stage: eye-space position ``V·M·p``, eye-space normal ``(V·M)^-T n`` (3×3),
   clip position ``P·eye`` (§11.1 is the student's job; this is what the solution does);
-* primitive clipping against the near plane (§13.5, Sutherland–Hodgman; attributes are
-  linear in clip space), the far plane per fragment (equivalent for w > 0);
+* primitive clipping against the near plane and the x and y planes of the clip volume (§13.5,
+  Sutherland–Hodgman; attributes are linear in clip space), the far plane per fragment
+  (equivalent for w > 0);
 * perspective division and the viewport transform (§13.8.1), depth range [0, 1];
 * rasterisation (§14.6.1): a pixel is covered when its centre (x + ½, y + ½) lies inside
-  the triangle; centres exactly on an edge follow the top-left rule so shared edges are
-  drawn once (the exact tie rule is driver-defined; the check treats edges shift-tolerantly);
+  the triangle, its vertices (after clipping) snapped to 1/256 pixel; centres exactly on an edge belong to the
+  triangle whose left or bottom edge it is, so shared edges are drawn once (the tie rule is
+  driver-defined: this is llvmpipe's into an FBO; the check treats edges shift-tolerantly);
 * perspective-correct interpolation of the outputs (§14.6.1, eq. 14.9) and
   screen-linear interpolation of depth (eq. 14.10);
 * the depth test ``GL_LESS`` against a 24-bit depth buffer cleared to 1, in draw order.
 
 Textures are sampled by GL's rules with llvmpipe's implementation choices where the specification
-leaves them open (:mod:`grader.sampling`), at the per-quad derivatives GPUs take; coverage is
-decided on vertices snapped to 1/256 pixel, as fixed-point rasterisers do.
+leaves them open (:mod:`grader.sampling`), at the per-quad derivatives GPUs take.
 
 Triangles are rasterised all at once: every triangle's bounding-box pixels are expanded
 into one array of candidate fragments (in chunks), tested with edge functions and
@@ -78,30 +79,46 @@ def vertex_stage(uniforms: dict, positions: np.ndarray, normals: np.ndarray):
     return clip, eye, enorm
 
 
-def clip_near(clip: np.ndarray, attrs: np.ndarray, order: np.ndarray):
-    """Clip triangles against the near plane z_clip >= -w_clip.
+# the clip volume's planes as (a, b): inside where a·clip + b·w ≥ 0 (§13.5): near, then x and y (far is per fragment)
+_NEAR = ((2, 1.0),)
+_VIEW_VOLUME = ((2, 1.0), (0, 1.0), (0, -1.0), (1, 1.0), (1, -1.0))
+
+
+def clip_near(clip: np.ndarray, attrs: np.ndarray, order: np.ndarray, planes=_NEAR):
+    """Clip triangles against planes of the clip volume: the near plane z_clip >= -w_clip by default,
+    with ``planes=_VIEW_VOLUME`` also -w <= x, y <= w (what llvmpipe does before it snaps vertices).
 
     ``clip`` (t, 3, 4), ``attrs`` (t, 3, k), ``order`` (t,) draw order; triangles wholly
-    inside pass through untouched, those straddling the plane become one or two
-    triangles (a fan of the clipped polygon) with the original draw order.
+    inside pass through untouched, those straddling a plane become a fan of the clipped
+    polygon (attributes linear in clip space) with the original draw order.
     """
-    d = clip[..., 2] + clip[..., 3]  # signed distance to the near plane, >= 0 inside
+    def distance(c, plane):
+        axis, sign = plane
+        return sign * c[..., axis] + c[..., 3]
+
+    d = np.stack([distance(clip, p) for p in planes], axis=-1)  # (t, 3, planes)
     inside = d >= 0
-    keep = inside.all(axis=1)
-    partial = np.nonzero(inside.any(axis=1) & ~keep)[0]
+    keep = inside.all(axis=(1, 2))
+    outside_one_plane = (~inside).all(axis=1).any(axis=1)  # wholly outside some plane: nothing to draw
+    partial = np.nonzero(~keep & ~outside_one_plane)[0]
     out_c, out_a, out_o = [clip[keep]], [attrs[keep]], [order[keep]]
-    for t in partial:  # rare (only triangles reaching behind the camera): a plain loop is clear
-        poly_c, poly_a = [], []
-        for i in range(3):
-            j = (i + 1) % 3
-            ci, cj, ai, aj, di, dj = clip[t, i], clip[t, j], attrs[t, i], attrs[t, j], d[t, i], d[t, j]
-            if di >= 0:
-                poly_c.append(ci)
-                poly_a.append(ai)
-            if (di >= 0) != (dj >= 0):
-                s = di / (di - dj)
-                poly_c.append(ci + s * (cj - ci))
-                poly_a.append(ai + s * (aj - ai))
+    for t in partial:  # rare (triangles reaching behind the camera or out of the viewport): a plain loop is clear
+        poly_c, poly_a = list(clip[t]), list(attrs[t])
+        for plane in planes:
+            if not poly_c:
+                break
+            dist = [distance(c, plane) for c in poly_c]
+            new_c, new_a = [], []
+            for i in range(len(poly_c)):
+                j = (i + 1) % len(poly_c)
+                if dist[i] >= 0:
+                    new_c.append(poly_c[i])
+                    new_a.append(poly_a[i])
+                if (dist[i] >= 0) != (dist[j] >= 0):
+                    f = dist[i] / (dist[i] - dist[j])
+                    new_c.append(poly_c[i] + f * (poly_c[j] - poly_c[i]))
+                    new_a.append(poly_a[i] + f * (poly_a[j] - poly_a[i]))
+            poly_c, poly_a = new_c, new_a
         for k in range(1, len(poly_c) - 1):
             out_c.append(np.array([[poly_c[0], poly_c[k], poly_c[k + 1]]]))
             out_a.append(np.array([[poly_a[0], poly_a[k], poly_a[k + 1]]]))
@@ -111,16 +128,19 @@ def clip_near(clip: np.ndarray, attrs: np.ndarray, order: np.ndarray):
 
 # --------------------------------------------------------------------------- rasteriser
 
-SUBPIXEL_BITS = 8  # coverage is decided on vertices snapped to 1/256 pixel, as llvmpipe does (§14.6: ≥ 4 bits)
+# Coverage is decided on vertices snapped to 1/256 px, llvmpipe's subpixel precision, after clipping to the
+# view volume (render() clips x and y too: llvmpipe snaps the clipped vertex, so a pixel 0.001 px from an edge
+# that leaves the viewport otherwise goes to the other face). Measured: coverage identical in all 66 scenes.
+SUBPIXEL_BITS = 8
 
 
 def rasterize(clip: np.ndarray, width: int, height: int, order: np.ndarray | None = None,
               subpixel_bits: int | None = SUBPIXEL_BITS):
     """Depth-tested coverage of triangles given in clip space (already near-clipped).
 
-    Coverage (the edge functions and the top-left rule) uses window coordinates snapped to
-    2^-subpixel_bits of a pixel, as drivers rasterise in fixed point (None: unsnapped float64);
-    the barycentrics that interpolate the attributes use the exact positions.
+    Coverage (the edge functions and the tie rule) uses window coordinates snapped to
+    2^-subpixel_bits of a pixel (SUBPIXEL_BITS), as fixed-point rasterisers do (None: the exact
+    float64 positions); the barycentrics that interpolate the attributes use the exact positions.
 
     Parameters
     ----------
@@ -168,11 +188,14 @@ def rasterize(clip: np.ndarray, width: int, height: int, order: np.ndarray | Non
     valid = (area2 > 0) & (qarea2 > 0) & (nx > 0) & (ny > 0) & np.isfinite(area2)
     counts = np.where(valid, nx * ny, 0)
 
-    # top-left rule per edge i (from vertex i+1 to i+2, the edge opposite vertex i)
+    # tie rule per edge i (from vertex i+1 to i+2, the edge opposite vertex i): a centre exactly on an edge
+    # belongs to the triangle whose left or bottom edge it is (GL window coordinates, y up). llvmpipe applies
+    # the top-left rule in its own y-down coordinates, which into an FBO is bottom-left here (measured:
+    # triangle pairs sharing a vertical, a horizontal and two diagonal edges through pixel centres)
     ea, eb = [1, 2, 0], [2, 0, 1]
     dx = qx[:, eb] - qx[:, ea]
     dy = qy[:, eb] - qy[:, ea]
-    top_left = (dy < 0) | ((dy == 0) & (dx < 0))
+    owns_ties = (dy < 0) | ((dy == 0) & (dx > 0))
 
     n_pix = width * height
     best_key = np.full(n_pix, np.iinfo(np.int64).max)
@@ -205,7 +228,7 @@ def rasterize(clip: np.ndarray, width: int, height: int, order: np.ndarray | Non
             a, b = ea[i], eb[i]
             e[:, i] = (sx[t, b] - sx[t, a]) * (cy - sy[t, a]) - (sy[t, b] - sy[t, a]) * (cx - sx[t, a])
             q[:, i] = (qx[t, b] - qx[t, a]) * (cy - qy[t, a]) - (qy[t, b] - qy[t, a]) * (cx - qx[t, a])
-        inside = ((q > 0) | ((q == 0) & top_left[t])).all(axis=1)
+        inside = ((q > 0) | ((q == 0) & owns_ties[t])).all(axis=1)
         t, px, py, e = t[inside], px[inside], py[inside], e[inside]
         bary = e / area2[t, None]
         z = (bary * sz[t]).sum(axis=1)
@@ -366,7 +389,14 @@ def discontinuities(triangle: np.ndarray, label: np.ndarray, welded: np.ndarray)
 
 # GL's texture sampling, with llvmpipe's implementation choices where the specification leaves them
 # open (grader/sampling.py; figures in docs/accuracy.md, "Texture sampling")
+from .sampling import _fetch, levels as _sampling_levels  # noqa: E402
 from .sampling import linear_to_srgb, sample_2d, sample_cube, srgb_to_linear, texel_label  # noqa: E402,F401
+
+
+def _levels(texture) -> list:
+    """The texture's levels as float64 arrays in GL's memory order, sRGB decoded (grader.sampling's chain),
+    for the models below that filter level 0 themselves (normal and environment maps)."""
+    return _sampling_levels(texture).values
 
 
 # --------------------------------------------------------------------------- the entry points
@@ -433,7 +463,7 @@ def render(scene: Scene, mesh=None, projection_matrix=None, pow_error: int = 0, 
         parts.append(np.c_[t[:, :3] @ mv[:3, :3].T, t[:, 3]])
     idx = mesh.indices.astype(np.int64)
     attrs = np.concatenate(parts, axis=1)[idx]  # (t, 3, k)
-    tri_clip, tri_attrs, order = clip_near(clip[idx], attrs, np.arange(len(idx)))
+    tri_clip, tri_attrs, order = clip_near(clip[idx], attrs, np.arange(len(idx)), planes=_VIEW_VOLUME)
     winner, bary, depth = rasterize(tri_clip, width, height, order)
 
     covered = winner >= 0
@@ -523,7 +553,11 @@ def agreement(image: np.ndarray, coverage: np.ndarray, frame: OracleFrame,
     to a jump the oracle found) must be within ``interior_tolerance``; all other pixels
     of the object region are judged by :func:`grader.compare.failing_pixels` with
     ``shift_radius`` (a pixel passes if it lies within the other image's neighbourhood
-    range, widened by ``edge_tolerance``), both ways.
+    range, widened by ``edge_tolerance``), both ways. A pixel only one image covers, next to one
+    both cover (a tie on a silhouette: the fill rule is the driver's), is counted in
+    ``coverage_mismatch``, not judged by its colour: on a textured surface it may show a texel, or
+    a face behind, that no neighbour in the other image shows. Farther from the shared coverage
+    (a raster shifted by a whole pixel) it is judged as any other.
     """
     from .compare import failing_pixels, object_region
 
@@ -535,6 +569,8 @@ def agreement(image: np.ndarray, coverage: np.ndarray, frame: OracleFrame,
     edge = region & ~interior
     fail = failing_pixels(np.asarray(image, np.float64), oracle, shift_radius=shift_radius,
                           tolerance=edge_tolerance / 255.0 + 1e-9) & edge
+    tie = (coverage != frame.coverage) & ndimage.binary_dilation(coverage & frame.coverage, _EIGHT)
+    fail &= ~tie
     return Agreement(
         interior_pixels=int(interior.sum()),
         interior_max_diff=float(diff[interior].max()) if interior.any() else 0.0,
@@ -671,3 +707,212 @@ def attenuated_spotlights(scene: Scene, f: Fragments, pow_error: int = 0):
 
 SHADERS["attenuation"] = attenuated_spotlights
 SHADED = tuple(SHADERS)  # again: the models registered since the first count (robustness reads it)
+
+
+# --------------------------------------------------------------------------- issue 12: normal and environment maps
+
+def _only_texture(scene: Scene, kind: str):
+    """The one texture of ``kind`` ("2d" | "cube") the scene binds to a sampler (the model's map, whatever its name)."""
+    found = [t for _, _, t in scene.texture_bindings() if t.kind == kind]
+    if len(found) != 1:
+        raise ValueError(f"{scene.assignment}/{scene.name}: lighting model {scene.lighting_model!r} reads exactly one "
+                         f"{'cube map' if kind == 'cube' else '2D texture'}; the scene binds {len(found)}")
+    return found[0]
+
+
+SUBTEXEL_BITS = 8  # the filter weights' fractional bits (llvmpipe; NVIDIA documents the same for CUDA textures)
+_ONE = 1 << SUBTEXEL_BITS
+UNDECIDED = 0.06  # of a 1/256 texel: how near a rounding boundary GL's float32 coordinate may fall on either side
+
+
+def _fixed_lerp(a, b, w):
+    """a + (b - a)·w/256 on 8-bit codes, rounded to the nearest code (halves up), as llvmpipe's filter does."""
+    return np.floor((a * _ONE + (b - a) * w) / _ONE + 0.5)
+
+
+def _fixed_coordinate(x: np.ndarray, size: int):
+    """The 1/256-texel fixed-point coordinate GL's filter uses (rint of the float32 product, minus half a
+    texel), and the other rounding where the coordinate lies within UNDECIDED of the boundary."""
+    f = np.asarray(x, np.float32) * np.float32(size * _ONE)
+    fixed = np.rint(f).astype(np.int64)
+    frac = f.astype(np.float64) - np.floor(f)
+    other = np.where(f > fixed, fixed + 1, fixed - 1)  # rint rounds halves to even: compare with its result
+    half = _ONE // 2
+    return fixed - half, np.where(np.abs(frac - 0.5) < UNDECIDED, other - half, fixed - half)
+
+
+def _bilinear_fixed(codes, s, t, wrap):
+    i0, j0 = s >> SUBTEXEL_BITS, t >> SUBTEXEL_BITS
+    a, b = (s & (_ONE - 1))[:, None].astype(np.float64), (t & (_ONE - 1))[:, None].astype(np.float64)
+    top = _fixed_lerp(_fetch(codes, i0, j0, wrap), _fetch(codes, i0 + 1, j0, wrap), a)
+    bottom = _fixed_lerp(_fetch(codes, i0, j0 + 1, wrap), _fetch(codes, i0 + 1, j0 + 1, wrap), a)
+    return _fixed_lerp(top, bottom, b)
+
+
+def _sample_level_fixed(codes: np.ndarray, uv: np.ndarray, wrap: str):
+    """Bilinear filtering of one 8-bit level the way fixed-point texture units do it: ((n, 4) in [0, 1],
+    (n,) bool undecided).
+
+    GL leaves the precision of filtering to the implementation (§8.14.2 gives the weights, not their
+    bits). llvmpipe quantises the texel-space coordinate to 1/256 of a texel (NVIDIA's texture units
+    keep the same 8 fractional bits in their weights: CUDA C Programming Guide, "Texture Fetching") and
+    keeps the texture's 8 bits through the lerps: s = rint(u·w·256) − 128 in float32, i0 = s >> 8,
+    weight = s & 255; a lerp along u in each row, rounded to the nearest code, then one along v, rounded
+    again. Measured against llvmpipe (Mesa 22.3.6) on 65,536 random coordinates over random texels:
+    identical in every channel; the exact-weight formula (:func:`_sample_level`) is off by up to 1.45
+    codes there. A normal map's texel goes through specular exponents, so that code matters (the exact
+    formula put 374-515 interior pixels of the normal-mapping scenes over 2/255, up to 6.9/255).
+
+    ``undecided`` marks fragments whose coordinate lies so near a rounding boundary (UNDECIDED) that
+    GL's own float32 interpolation may round it the other way, and where that would change the result:
+    one code there is not an error of either side (measured: the mismatching samples of the shipped
+    scenes lie within 0.04 of a boundary).
+    """
+    h, w = codes.shape[:2]
+    s, s2 = _fixed_coordinate(uv[:, 0], w)
+    t, t2 = _fixed_coordinate(uv[:, 1], h)
+    out = _bilinear_fixed(codes, s, t, wrap)
+    undecided = np.zeros(len(s), bool)
+    near = (s2 != s) | (t2 != t)
+    if near.any():
+        k = np.nonzero(near)[0]
+        for ss, tt in ((s2[k], t[k]), (s[k], t2[k]), (s2[k], t2[k])):
+            undecided[k] |= (_bilinear_fixed(codes, ss, tt, wrap) != out[k]).any(axis=1)
+    return out / 255.0, undecided
+
+
+def sample_2d_fixed(texture, uv: np.ndarray):
+    """``texture(sampler2D, uv)`` with fixed-point filtering (:func:`_sample_level_fixed`) on level 0, and
+    the undecided fragments: for 8-bit linear textures without mipmaps; anything else is sampled by
+    :func:`sample_2d`'s rules (and nothing is undecided)."""
+    uv = np.asarray(uv, np.float64)
+    if texture.mipmaps or texture.srgb or texture.filter != "linear" or texture.kind != "2d":
+        return sample_2d(texture, uv), np.zeros(len(uv), bool)
+    return _sample_level_fixed(np.asarray(texture.pixels[::-1], np.float64), uv, texture.wrap)
+
+
+def perturbed_normal(scene: Scene, f: Fragments):
+    """The normal-mapped eye-space normal (n, 3) and its undecided fragments (n,): the map's texel remapped
+    to [-1, 1] and carried from tangent space by the fragment's TBN basis (N normalised, T made
+    perpendicular to N and normalised, B = w·N×T)."""
+    if f.uv is None or f.etangent is None:
+        raise ValueError(f"{scene.assignment}/{scene.name}: normal mapping needs a mesh with texture coordinates")
+    with np.errstate(invalid="ignore", divide="ignore"):
+        N = _normalize(f.enorm)
+        t = f.etangent[:, :3]
+        T = _normalize(t - N * _dot(N, t)[:, None])
+        B = f.etangent[:, 3:4] * np.cross(N, T)
+        m, undecided = sample_2d_fixed(_only_texture(scene, "2d"), f.uv)
+        m = m[:, :3] * 2.0 - 1.0
+        return _normalize(T * m[:, 0:1] + B * m[:, 1:2] + N * m[:, 2:3]), undecided
+
+
+def _bump_mapping(scene: Scene, f: Fragments, pow_error: int):
+    n, undecided = perturbed_normal(scene, f)
+    rgb, _ = shade(scene, f.epos, n, pow_error)
+    return rgb, undecided.astype(np.int64)  # undecided texels as a label: the edge map keeps them out of the interior
+
+
+SHADERS["bump_mapping"] = _bump_mapping
+
+
+def _cube_faces(r: np.ndarray):
+    """GL 4.5 table 8.19: per direction the face index (+x −x +y −y +z −z) and its (s, t) in [0, 1]."""
+    ax = np.abs(r)
+    # the major axis: z on ties with x or y, then y over x (what llvmpipe does; ties are measure zero)
+    face_axis = np.where((ax[:, 2] >= ax[:, 0]) & (ax[:, 2] >= ax[:, 1]), 2, np.where(ax[:, 1] >= ax[:, 0], 1, 0))
+    x, y, z = r[:, 0], r[:, 1], r[:, 2]
+    face = np.where(face_axis == 0, np.where(x >= 0, 0, 1), np.where(face_axis == 1, np.where(y >= 0, 2, 3),
+                                                                     np.where(z >= 0, 4, 5)))
+    sc = np.choose(face, [-z, z, x, x, x, -x])
+    tc = np.choose(face, [-y, -y, z, -z, -y, -y])
+    ma = np.choose(face, [x, x, y, y, z, z])
+    with np.errstate(invalid="ignore", divide="ignore"):
+        st = np.stack([(sc / np.abs(ma) + 1) / 2, (tc / np.abs(ma) + 1) / 2], axis=1)
+    return face, st
+
+
+# each face's (s, t) -> direction with |major axis| = 1: the inverse of table 8.19
+_FACE_BASIS = {0: lambda sc, tc: (np.ones_like(sc), -tc, -sc), 1: lambda sc, tc: (-np.ones_like(sc), -tc, sc),
+               2: lambda sc, tc: (sc, np.ones_like(sc), tc), 3: lambda sc, tc: (sc, -np.ones_like(sc), -tc),
+               4: lambda sc, tc: (sc, -tc, np.ones_like(sc)), 5: lambda sc, tc: (-sc, -tc, -np.ones_like(sc))}
+
+
+def _cube_texel(level: np.ndarray, face: np.ndarray, i: np.ndarray, j: np.ndarray) -> np.ndarray:
+    """Texel (i, j) of ``face`` where the face is extended past its edges (seamless filtering, §8.14.1): a
+    texel off one edge is the adjacent face's edge texel the same texel-centre direction lands on; one off
+    a corner, where no face continues both ways, is the average of the three texels that meet there."""
+    size = level.shape[1]
+    out_i, out_j = (i < 0) | (i >= size), (j < 0) | (j >= size)
+    inside = ~out_i & ~out_j
+    texel = np.zeros((len(face), level.shape[-1]))
+    texel[inside] = level[face[inside], j[inside], i[inside]]
+
+    def across(sel, ii, jj):
+        # the centre of texel (ii, jj) on the extended face, as a direction, looked up on the face it falls on
+        sc, tc = (2.0 * (ii + 0.5) / size - 1.0), (2.0 * (jj + 0.5) / size - 1.0)
+        d = np.zeros((int(sel.sum()), 3))
+        for f in range(6):
+            k = face[sel] == f
+            if k.any():
+                d[k] = np.stack(_FACE_BASIS[f](sc[k], tc[k]), axis=1)
+        g, st = _cube_faces(d)
+        gi = np.clip(np.floor(st[:, 0] * size).astype(np.int64), 0, size - 1)
+        gj = np.clip(np.floor(st[:, 1] * size).astype(np.int64), 0, size - 1)
+        return level[g, gj, gi]
+
+    edge = out_i ^ out_j
+    if edge.any():
+        texel[edge] = across(edge, i[edge], j[edge])
+    corner = out_i & out_j
+    if corner.any():
+        ci, cj = np.clip(i[corner], 0, size - 1), np.clip(j[corner], 0, size - 1)
+        own = level[face[corner], cj, ci]
+        texel[corner] = (own + across(corner, i[corner], cj) + across(corner, ci, j[corner])) / 3.0
+    return texel
+
+
+def sample_cube_seamless(texture, direction: np.ndarray) -> np.ndarray:
+    """``texture(samplerCube, r)`` per fragment, (n, 4), level 0, with seamless filtering (GL 4.5 §8.14.1):
+    moderngl enables GL_TEXTURE_CUBE_MAP_SEAMLESS in every context it creates, so a bilinear footprint
+    that crosses a face's edge takes its texels from the neighbouring face (:func:`_cube_texel`) instead
+    of clamping. Filtering in float (llvmpipe filters cube maps in float: measured identical to 1e-4 of a
+    code away from edges); nearest filtering never leaves the face."""
+    level = _levels(texture)[0]  # (6, s, s, 4)
+    r = np.asarray(direction, np.float64)
+    face, st = _cube_faces(r)
+    size = level.shape[1]
+    if texture.filter == "nearest":
+        i = np.clip(np.floor(st[:, 0] * size).astype(np.int64), 0, size - 1)
+        j = np.clip(np.floor(st[:, 1] * size).astype(np.int64), 0, size - 1)
+        return level[face, j, i]
+    u, v = st[:, 0] * size - 0.5, st[:, 1] * size - 0.5
+    finite = np.isfinite(u) & np.isfinite(v)
+    u, v = np.where(finite, u, 0.0), np.where(finite, v, 0.0)
+    i0, j0 = np.floor(u).astype(np.int64), np.floor(v).astype(np.int64)
+    a, b = (u - i0)[:, None], (v - j0)[:, None]
+    out = ((1 - a) * (1 - b) * _cube_texel(level, face, i0, j0) + a * (1 - b) * _cube_texel(level, face, i0 + 1, j0)
+           + (1 - a) * b * _cube_texel(level, face, i0, j0 + 1) + a * b * _cube_texel(level, face, i0 + 1, j0 + 1))
+    out[~finite] = np.nan
+    return out
+
+
+def reflection_world(scene: Scene, epos: np.ndarray, n: np.ndarray) -> np.ndarray:
+    """r = reflect(-v, n) = 2(n·v)n − v, computed in eye space and turned to world space by the view's rotation
+    (a look-at view is a rotation and a translation: world = Rᵀ·eye for directions)."""
+    v = _normalize(-epos)
+    r = 2.0 * _dot(n, v)[:, None] * n - v
+    return r @ np.asarray(scene.view_matrix, np.float64)[:3, :3]  # rows: (Rᵀ r)ᵀ = rᵀ R
+
+
+def _environment_map(scene: Scene, f: Fragments, pow_error: int):
+    with np.errstate(invalid="ignore", divide="ignore"):
+        n = _normalize(f.enorm)
+        phong, _ = shade(scene, f.epos, n, pow_error)
+        env = sample_cube_seamless(_only_texture(scene, "cube"), reflection_world(scene, f.epos, n))
+    rho = float(np.ravel(dict(scene.material.extra)["reflectivity"])[0])
+    return (1.0 - rho) * phong + rho * env[:, :3], np.zeros(len(phong), np.int64)
+
+
+SHADERS["environment_map"] = _environment_map
+SHADED = tuple(SHADERS)

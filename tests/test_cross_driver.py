@@ -19,7 +19,8 @@ import pytest
 from grader import robustness
 from grader.scene import load_assignment
 
-ASSIGNMENTS = ("blinn_phong", "phong", "cel", "multi_light", "texture_mapping", "toon_ramp")
+ASSIGNMENTS = ("blinn_phong", "phong", "cel", "multi_light", "bump_mapping", "environment_map", "texture_mapping",
+               "toon_ramp")
 
 
 @pytest.fixture(scope="module")

@@ -104,7 +104,8 @@ def _gl_renders(worker, root) -> dict:
 
 
 def _differences(assignment, renders, monkeypatch, sample, sampling_mode="gpu") -> dict:
-    """scene -> per-pixel worst channel difference (/255) over the interior (coverage eroded in both)."""
+    """scene -> per-pixel worst channel difference (/255) over the interior (coverage eroded in both, and not
+    next to a triangle of another UV chart: a pixel on a seam may belong to either side)."""
     def probe(scene, f, pow_error):
         return sample(scene, f), np.zeros(len(f.epos), np.int64)
 
@@ -113,7 +114,8 @@ def _differences(assignment, renders, monkeypatch, sample, sampling_mode="gpu") 
     for scene in assignment.scenes:
         color, coverage = renders[scene.name]
         frame = oracle.render(scene, sampling=sampling_mode)
-        inside = ndimage.binary_erosion(coverage, np.ones((3, 3), bool)) & ndimage.binary_erosion(frame.coverage)
+        inside = (ndimage.binary_erosion(coverage, np.ones((3, 3), bool)) & ndimage.binary_erosion(frame.coverage)
+                  & ~frame.edges)
         out[scene.name] = np.abs(color.astype(np.float64) - frame.color).max(axis=2)[inside] * 255
     return out
 

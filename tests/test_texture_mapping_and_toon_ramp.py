@@ -1,12 +1,15 @@
-"""texture_mapping and toon_ramp: what their handouts promise, their hint stores, and their oracle models."""
+"""texture_mapping and toon_ramp: their textures are what their script makes, what their handouts promise,
+their hint stores, and their oracle models."""
 
 from __future__ import annotations
 
 import dataclasses
+import importlib.util
 import json
 
 import numpy as np
 import pytest
+from PIL import Image
 
 from conftest import ROOT
 from grader import oracle, sampling
@@ -16,6 +19,24 @@ from grader.scene import load_assignment
 from grader.textures import Texture
 
 TEXTURED = ("texture_mapping", "toon_ramp")
+SCRIPT = ROOT / "scripts" / "make_texture_mapping_textures.py"
+
+
+def test_committed_textures_are_what_the_script_makes(tmp_path, monkeypatch):
+    spec = importlib.util.spec_from_file_location("make_texture_mapping_textures", SCRIPT)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    monkeypatch.setattr(module, "OUT", tmp_path)
+    module.main()
+    made = sorted(p.relative_to(tmp_path).as_posix() for p in tmp_path.rglob("*.png"))
+    assert len(made) == 5
+    for rel in made:
+        committed = np.asarray(Image.open(ROOT / "assignments" / "textures" / rel))
+        assert np.array_equal(np.asarray(Image.open(tmp_path / rel)), committed), f"{rel}: run {SCRIPT.name}"
+    # every PNG the two assignments read is one of them
+    used = {t.source for name in TEXTURED for scene in load_assignment(name).scenes for _, t in scene.textures
+            if t.source.startswith("file")}
+    assert used == {f"file textures/{rel}" for rel in made}
 
 
 @pytest.mark.parametrize("assignment", TEXTURED)

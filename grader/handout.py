@@ -130,7 +130,7 @@ def _texture_words(t) -> str:
     size = f"{shape[2]}×{shape[1]}, six faces" if t.kind == "cube" else f"{shape[1]}×{shape[0]}"
     space = "**sRGB**: GL decodes it to linear when you sample it" if t.srgb else "linear data, no decode"
     state = ["bilinear filtering" if t.filter == "linear" else "nearest filtering",
-             "repeat" if t.wrap == "repeat" else "clamp to edge"]
+             "seamless across faces" if t.kind == "cube" else "repeat" if t.wrap == "repeat" else "clamp to edge"]
     state += ["mipmaps"] if t.mipmaps else []
     return f"{t.source} ({size}; {space}; {', '.join(state)})"
 

@@ -15,6 +15,7 @@ from . import __version__
 # verb -> module with configure(parser) and run(args) -> exit status
 VERBS = {
     "check": "grader.check",
+    "watch": "grader.watch",
     "reference": "grader.reference",
     "grade": "grader.grade",
     "export": "grader.export",

@@ -72,22 +72,38 @@ def choose(fractions: dict, reference_fraction: float, limit: float) -> tuple[st
 @dataclass
 class _Prepared:
     """An 8-bit render with its gate bounds (compare.gate_bounds) and its coverage dilated like
-    compare.object_region's: what every comparison with it needs, computed once."""
+    compare.object_region's: what every comparison with it needs, computed once.
 
-    codes: np.ndarray  # uint8 (h, w, 3)
-    low: np.ndarray
-    high: np.ndarray
+    Planes laid out (3, h, w), and the upper bound kept as the span ``high - low``: a code c
+    lies outside [low, high] exactly when the uint8 difference c - low (wrapping below low)
+    exceeds the span, one subtraction and one comparison over contiguous rows. Measured on a
+    blinn_phong render failing every scene (16 candidates a scene): the matching went from
+    165 to 50 ms, 0.55 to 0.16 ms per one-way check (docs/accuracy.md, "Diagnosis")."""
+
+    codes: np.ndarray  # uint8 (3, h, w)
+    low: np.ndarray  # uint8 (3, h, w)
+    span: np.ndarray  # uint8 (3, h, w): high - low
     region: np.ndarray  # bool (h, w)
 
 
 def prepare_codes(codes: np.ndarray, coverage: np.ndarray, thresholds) -> _Prepared:
     low, high = cmp.gate_bounds(codes, thresholds.shift_radius, int(thresholds.tolerance))
-    return _Prepared(codes, low, high, cmp.object_region(coverage, coverage))
+
+    def planar(x):
+        return np.ascontiguousarray(np.moveaxis(x, 2, 0))
+
+    return _Prepared(planar(codes), planar(low), planar(high - low), cmp.object_region(coverage, coverage))
 
 
 def prepare(image: np.ndarray, coverage: np.ndarray, thresholds) -> _Prepared:
     """:func:`prepare_codes` of a quantised float image."""
     return prepare_codes(cmp._codes(image), coverage, thresholds)
+
+
+def _outside(codes, low, span) -> np.ndarray:
+    """(h, w) bool: where any channel of ``codes`` lies outside [low, low + span] (planar uint8)."""
+    out = np.subtract(codes, low) > span  # below low wraps to at least 256 - low + codes > span
+    return out[0] | out[1] | out[2]
 
 
 def prepared_fraction(a: _Prepared, b: _Prepared) -> float:
@@ -97,8 +113,8 @@ def prepared_fraction(a: _Prepared, b: _Prepared) -> float:
     if n == 0:
         return 0.0
     rows, cols = cmp._bbox(region, 0)
-    fail = (cmp._outside(a.codes[rows, cols], b.low[rows, cols], b.high[rows, cols])
-            | cmp._outside(b.codes[rows, cols], a.low[rows, cols], a.high[rows, cols]))
+    box = (slice(None), rows, cols)
+    fail = _outside(a.codes[box], b.low[box], b.span[box]) | _outside(b.codes[box], a.low[box], a.span[box])
     return int(np.count_nonzero(fail & region[rows, cols])) / n
 
 

@@ -102,9 +102,13 @@ def renderer_info(state, progress) -> str:
 
 
 def warm(state, progress, assignments, assignments_dir=ASSIGNMENTS_DIR, images_dir=IMAGES_DIR,
-         solutions_dir=SOLUTIONS_DIR) -> str:
+         solutions_dir=SOLUTIONS_DIR, hints: bool = False) -> str:
     """Open the context, build the meshes and load the references before the first student, so a
-    student's wall-clock budget is not spent on the worker's cold start (grader grade)."""
+    student's wall-clock budget is not spent on the worker's cold start (grader grade).
+
+    ``hints``: also load the known-mistake renders behind the hints (about 20 ms a scene), which a
+    worker otherwise loads on a scene's first failure: grader watch's first failing save is then
+    as fast as the later ones."""
     renderer = state.renderer.renderer
     store = store_for(state, images_dir, solutions_dir)
     for name in assignments:
@@ -113,6 +117,9 @@ def warm(state, progress, assignments, assignments_dir=ASSIGNMENTS_DIR, images_d
             mesh_for(scene)
             try:
                 store.get(scene)
+                if hints:
+                    store.stats(scene)
+                    mistake_store(state).candidates(scene)
             except LookupError:
                 pass  # graded as "no reference" per scene, as in a check
     return renderer

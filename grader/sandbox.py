@@ -115,6 +115,9 @@ def render_threads_for(jobs: int) -> int | None:
 
 
 def _worker_main(conn, memory_limit_mb: int, quiet: bool, render_threads: int | None = None) -> None:
+    # Ctrl-C reaches the whole foreground process group: the parent decides (and kills us), so an
+    # interrupt is never mistaken for a crashing shader
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
     _limit_resources(memory_limit_mb)
     _tune_allocator()
     if render_threads is not None:  # read by Mesa when the context opens; a user's own setting wins

@@ -58,8 +58,11 @@ def read_student_lines(root: Path, file: str):
 
 
 def write_report(directory, document: dict, images: dict | None = None, submission=None,
-                 assignments_dir: Path = ASSIGNMENTS_DIR) -> Path:
-    """Write ``directory/index.html`` and its PNGs; return the index's path. Raises ReportError."""
+                 assignments_dir: Path = ASSIGNMENTS_DIR, reuse=frozenset()) -> Path:
+    """Write ``directory/index.html`` and its PNGs; return the index's path. Raises ReportError.
+
+    ``reuse``: assignments whose images are those of the last write to this folder (grader watch
+    re-grades one assignment per save): their PNGs already on disk are kept, not encoded again."""
     directory = Path(directory)
     images = images or {}
     try:
@@ -80,7 +83,8 @@ def write_report(directory, document: dict, images: dict | None = None, submissi
                     info["files"] = {}
                     for kind in KINDS:
                         name = f"{_safe(a['name'])}.{_safe(s['name'])}.{kind}.png"
-                        write_png(directory / name, panels[kind])
+                        if a["name"] not in reuse or not (directory / name).is_file():
+                            write_png(directory / name, panels[kind])
                         info["files"][kind] = name
                         written.add(name)
                     h, w = panels["student"].shape[:2]

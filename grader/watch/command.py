@@ -1,0 +1,233 @@
+"""The watch verb's work: one warm worker, a re-grade per save, the table, FILE and DIR rewritten.
+
+Order after a save, cheapest first, so the student's editor hears back soonest: the saved
+assignment is graded (the others keep their last result), ``--json FILE`` is rewritten, the
+table is redrawn, then the report (PNGs, the slow part) and the live page's generation.
+The worker is started and warmed once; a crash or a timeout kills it (grader/sandbox.py),
+and a fresh one is started and warmed straight after the result is shown, not at the next
+save. On Ctrl-C (or SIGTERM, SIGHUP) the worker is killed and the report server stopped;
+the worker ignores SIGINT itself, so an interrupt never shows up as a crashed shader.
+"""
+
+from __future__ import annotations
+
+import signal
+import sys
+import time
+from pathlib import Path
+
+from ..atomic import write_json
+from ..runner import Options, grade_entries, new_document
+from ..sandbox import Worker
+from ..scene import SceneError, assignment_names
+from ..submission import SHADER_FILES, SubmissionError, locate
+from ..terminal import print_table
+
+EXIT_STOPPED, EXIT_UNUSABLE = 0, 2
+STEP_MS = 20  # quiet time after a change before grading: an editor's write-and-rename is one save
+IDLE_MS = 200  # the watcher's wake-up when nothing changes (the first one starts the grading)
+RECYCLE_AFTER_RUNS = 200  # contexts and JIT caches leak a little: a fresh worker, between saves
+CLEAR = "\033[H\033[2J"
+
+
+class Unusable(Exception):
+    """Nothing can be graded at all (no OpenGL context): the watch cannot go on."""
+
+
+def shader_filter(change, path: str) -> bool:
+    """Only the two shader files matter; the JSON, the report or an editor's swap file never re-grade."""
+    return Path(path).name in SHADER_FILES
+
+
+class WatchSession:
+    def __init__(self, path: Path, only: str | None, options: Options, json_target: str | None,
+                 report_dir: str | None, out=None):
+        self.path, self.only, self.options = path, only, options
+        self.json_target, self.report_dir = json_target, report_dir
+        self.out = out or sys.stdout
+        self.names = assignment_names(options.assignments_dir)
+        self.worker = Worker(recycle_after=10 ** 9)  # recycled here, between saves (RECYCLE_AFTER_RUNS)
+        self.document = new_document()
+        self.images: dict = {}  # assignment -> scene -> SceneImages, for the report
+        self.runs = 0
+        self.live = None
+        self.note = ""
+        self.view = None  # as --view is read by grader check: the bundle's default
+
+    # --- the loop's steps -----------------------------------------------------------------------
+
+    def check_path(self) -> None:
+        """PATH holds something to grade, and the report folder can be served. Raises SubmissionError."""
+        locate(self.path, self.names, self.only)
+        if self.report_dir:
+            from .live import LiveReport
+
+            Path(self.report_dir).mkdir(parents=True, exist_ok=True)
+            self.live = LiveReport(Path(self.report_dir))
+
+    def start(self) -> None:
+        """Start and warm the worker, grade everything once (the watcher already listens). Raises Unusable."""
+        try:
+            entries = locate(self.path, self.names, self.only)
+        except SubmissionError:
+            entries = []  # gone since check_path: grade() says so
+        result = self._warm([e.assignment for e in entries])
+        if result.status == "unavailable":
+            raise Unusable(result.detail)
+        self.grade(None, [])
+
+    def _warm(self, assignments):
+        return self.worker.call("grader.jobs.warm", timeout=120, assignments=list(assignments),
+                                assignments_dir=self.options.assignments_dir, images_dir=self.options.images_dir,
+                                solutions_dir=self.options.solutions_dir, hints=True)
+
+    def assignments_of(self, changes) -> set | None:
+        """The assignments whose files changed; None (all) when a change is outside every known folder."""
+        try:
+            entries = locate(self.path, self.names, self.only)
+        except SubmissionError:
+            return None
+        folders = {e.folder.resolve(): e.assignment for e in entries}
+        found = set()
+        for _, p in changes:
+            name = folders.get(Path(p).resolve().parent)
+            if name is None:
+                return None  # a new assignment folder, a moved one: grade what is there now
+            found.add(name)
+        return found
+
+    def grade(self, which: set | None, changed: list[str]) -> None:
+        t0 = time.perf_counter()
+        self.runs += 1
+        try:
+            entries = locate(self.path, self.names, self.only)
+        except SubmissionError as exc:
+            self.document = dict(new_document(self.document.get("renderer", "")), errors=[str(exc)],
+                                 watch={"run": self.runs, "changed": changed})
+            self._publish(time.perf_counter() - t0, error=str(exc))
+            return
+        todo = [e for e in entries if which is None or e.assignment in which]
+        fresh = new_document(self.document.get("renderer", ""))
+        graded = grade_entries(self.worker, todo, self.options, fresh)
+        if graded.unavailable:
+            raise Unusable(graded.unavailable)
+        by_name = {a["name"]: a for a in self.document["assignments"]}
+        by_name.update({a["name"]: a for a in fresh["assignments"]})
+        self.images.update(graded.images)
+        present = [e.assignment for e in entries]  # a folder removed since: its result goes too
+        self.document = new_document(fresh["renderer"] or self.document.get("renderer", ""))
+        self.document["assignments"] = [by_name[n] for n in present if n in by_name]
+        self.document["watch"] = {"run": self.runs, "changed": changed,
+                                  "graded": [e.assignment for e in todo]}
+        self.images = {n: v for n, v in self.images.items() if n in present}
+        self._publish(time.perf_counter() - t0, reused={n for n in present if n not in {e.assignment for e in todo}})
+        self._after(graded)
+
+    def _publish(self, seconds: float, error: str = "", reused=frozenset()) -> None:
+        from ..check.command import exit_status, student_view, view_of
+
+        document = self.document
+        shown = student_view(document) if view_of(self) == "student" else document
+        if self.json_target:  # first: the target is "save -> FILE rewritten"
+            try:
+                write_json(shown, self.json_target)
+            except OSError as exc:
+                error = error or f"cannot write {self.json_target}: {exc.strerror}"
+        report = None
+        if self.report_dir:
+            report = self._write_report(reused)
+        if self.out.isatty() if hasattr(self.out, "isatty") else False:
+            self.out.write(CLEAR)
+        else:
+            print(f"--- run {self.runs} ({time.strftime('%H:%M:%S')})", file=self.out)
+        if error:
+            print(f"grader: {error}", file=self.out)
+        if shown["assignments"]:
+            print_table(shown, self.out, report=self.live.url if self.live else report)
+        status = {0: "all passed", 1: "not all passed", 2: "nothing graded"}[exit_status(shown)]
+        changed = ", ".join(document.get("watch", {}).get("changed") or []) or "start"
+        print(f"\nrun {self.runs} ({changed}): {status}, graded in {seconds:.2f} s{self.note}; "
+              f"watching {self.path} for saves (Ctrl-C to stop)", file=self.out, flush=True)
+        self.note = ""
+
+    def _write_report(self, reused):
+        from ..report import ReportError, write_report
+
+        try:
+            index = write_report(Path(self.report_dir), self.document, self.images, submission=self.path,
+                                 assignments_dir=self.options.assignments_dir, reuse=reused)
+        except ReportError as exc:
+            print(f"grader: {exc}", file=sys.stderr)
+            return None
+        if self.live is not None:
+            self.live.bump()
+        return index
+
+    def _after(self, graded) -> None:
+        """A crashed or timed-out worker is replaced now, so the next save is graded warm."""
+        broken = [a["name"] for a in graded.document["assignments"] if a.get("status") in ("crashed", "timed_out")]
+        if broken or not self.worker.alive() or self.runs % RECYCLE_AFTER_RUNS == 0:
+            self.worker.kill()
+            try:
+                self._warm([a["name"] for a in self.document["assignments"]])
+                self.note = "; a fresh worker is ready" if broken else ""
+            except Exception:  # the next save starts one (sandbox.Worker.call)
+                pass
+
+    def close(self) -> None:
+        self.worker.close()
+        if self.live is not None:
+            self.live.close()
+
+
+def _interrupt(signum, frame):
+    raise KeyboardInterrupt
+
+
+def run(args) -> int:
+    import watchfiles
+
+    options = Options(keep_images=bool(args.report))
+    if args.timeout:
+        options.timeout = args.timeout
+    path = Path(args.path)
+    if path.is_symlink() and path.is_dir():
+        path = path.resolve()  # as in grader check: the folder named on the command line is the user's choice
+    signal.signal(signal.SIGTERM, _interrupt)
+    signal.signal(signal.SIGHUP, _interrupt)
+    session = WatchSession(path, args.assignment, options, args.json, args.report)
+    try:
+        try:
+            session.check_path()
+        except (SubmissionError, SceneError, OSError) as exc:
+            print(f"grader: {exc}", file=sys.stderr)
+            return EXIT_UNUSABLE
+        started = False
+        # the first (empty) yield comes once the watcher listens: grading starts then, so a save made
+        # while the worker warms up or the first grade runs is not missed
+        for changes in watchfiles.watch(path, watch_filter=shader_filter, step=STEP_MS, debounce=1600,
+                                        rust_timeout=IDLE_MS, yield_on_timeout=True, raise_interrupt=True):
+            try:
+                if not started:
+                    started = True
+                    session.start()
+                elif changes:
+                    session.grade(session.assignments_of(changes), sorted({_label(path, p) for _, p in changes}))
+            except Unusable as exc:
+                print(f"grader: {exc}", file=sys.stderr)
+                return EXIT_UNUSABLE
+    except KeyboardInterrupt:
+        pass
+    finally:
+        signal.signal(signal.SIGINT, signal.SIG_IGN)  # a second Ctrl-C must not cut the clean-up short
+        session.close()
+        signal.signal(signal.SIGINT, signal.default_int_handler)
+    print("grader watch: stopped", file=sys.stderr)
+    return EXIT_STOPPED
+
+
+def _label(root: Path, p: str) -> str:
+    try:
+        return Path(p).resolve().relative_to(root.resolve()).as_posix()
+    except ValueError:
+        return Path(p).name

@@ -1,0 +1,206 @@
+"""grader watch: a real process watching a real folder; each save is a real re-grade.
+
+Every wait is for a condition (the JSON file holding the next run number, a process gone),
+with a deadline far above what a loaded machine needs; no test measures speed (that is
+grader bench's). The run number in the document's ``watch`` field says which save a
+result belongs to, so a slow machine only makes the test wait longer.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+import urllib.request
+from pathlib import Path
+
+import pytest
+
+from conftest import ROOT, solution
+
+from test_hostile import macro_bomb
+
+DEADLINE_S = 120.0
+VERT, FRAG = solution("blinn_phong")
+NAN_FRAG = FRAG.replace("pow(max(dot(n, h), 0.0), shininess)", "pow(dot(n, h), shininess)")
+BROKEN_FRAG = FRAG.replace("void main()", "float broken() { return y; }\nvoid main()")
+
+
+def session_processes(sid: int) -> list[int]:
+    """Pids of the live (not zombie) processes of session ``sid``."""
+    found = []
+    for entry in Path("/proc").iterdir():
+        if not entry.name.isdigit():
+            continue
+        try:
+            fields = (entry / "stat").read_text().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        state, session = fields[0], int(fields[3])  # after "pid (comm)": state ppid pgrp session
+        if session == sid and state != "Z":
+            found.append(int(entry.name))
+    return found
+
+
+class Watch:
+    """``grader watch`` in its own session (as a terminal would run it), read through its --json FILE."""
+
+    def __init__(self, folder: Path, json_file: Path, *extra):
+        self.json_file = json_file
+        self.out_file, self.err_file = json_file.with_suffix(".out"), json_file.with_suffix(".err")
+        env = dict(os.environ, GRADER_NO_CACHE="1")
+        with open(self.out_file, "w") as out, open(self.err_file, "w") as err:  # files: a pipe could fill up
+            self.proc = subprocess.Popen([sys.executable, "-m", "grader", "watch", str(folder), "--assignment",
+                                          "blinn_phong", "--json", str(json_file), *map(str, extra)],
+                                         cwd=ROOT, stdout=out, stderr=err, text=True, env=env,
+                                         start_new_session=True)
+
+    @property
+    def stdout(self) -> str:
+        return self.out_file.read_text()
+
+    @property
+    def stderr(self) -> str:
+        return self.err_file.read_text()
+
+    def document(self, run: int) -> dict:
+        """The document of run ``run`` (1: the first grade), once FILE holds it."""
+        deadline = time.monotonic() + DEADLINE_S
+        while time.monotonic() < deadline:
+            try:
+                doc = json.loads(self.json_file.read_text())
+                if doc.get("watch", {}).get("run", 0) >= run:
+                    assert doc["watch"]["run"] == run, doc["watch"]  # one re-grade per save
+                    return doc
+            except (OSError, ValueError):
+                pass
+            assert self.proc.poll() is None, self.finish()
+            time.sleep(0.02)
+        raise AssertionError(f"no run {run} within {DEADLINE_S} s: {self.finish()}")
+
+    def interrupt(self) -> int:
+        os.killpg(self.proc.pid, signal.SIGINT)  # what Ctrl-C sends: the whole foreground group
+        return self.proc.wait(60)
+
+    def finish(self) -> str:
+        if self.proc.poll() is None:
+            os.killpg(self.proc.pid, signal.SIGKILL)
+            self.proc.wait(60)
+        return f"exit {self.proc.returncode}\nstdout:\n{self.stdout[-3000:]}\nstderr:\n{self.stderr[-3000:]}"
+
+
+@pytest.fixture
+def folder(tmp_path):
+    d = tmp_path / "mine"
+    d.mkdir()
+    (d / "shader.vert").write_text(VERT)
+    (d / "shader.frag").write_text(FRAG)
+    return d
+
+
+def wait_for(condition):
+    deadline = time.monotonic() + DEADLINE_S
+    while not condition():
+        assert time.monotonic() < deadline, "condition not met in time"
+        time.sleep(0.02)
+
+
+def save(path: Path, text: str) -> None:
+    path.write_text(text)
+
+
+def test_each_save_is_graded_and_ctrl_c_leaves_no_process(folder, tmp_path):
+    report = tmp_path / "report"
+    w = Watch(folder, tmp_path / "result.json", "--report", report)
+    try:
+        doc = w.document(1)
+        assert doc["assignments"][0]["status"] == "passed"
+        # the worker and Python's resource tracker run beside the watch, in its session
+        assert len(session_processes(w.proc.pid)) >= 2
+
+        save(folder / "shader.frag", BROKEN_FRAG)  # a compile error, on the student's own line
+        doc = w.document(2)
+        (a,) = doc["assignments"]
+        assert a["status"] == "compile_error" and doc["watch"]["changed"] == ["shader.frag"]
+        line = BROKEN_FRAG.splitlines().index("float broken() { return y; }") + 1
+        assert any(d["file"] == "shader.frag" and d["line"] == line for d in a["diagnostics"]), a["diagnostics"]
+
+        save(folder / "shader.frag", NAN_FRAG)
+        doc = w.document(3)
+        (a,) = doc["assignments"]
+        assert a["status"] == "failed" and any(s["nonfinite_pixels"] for s in a["scenes"])
+        wait_for(lambda: list(report.glob("blinn_phong.*.gate.png")))  # the report follows FILE
+        assert "<script" not in (report / "index.html").read_text()  # the report on disk stays plain HTML
+
+        save(folder / "shader.frag", FRAG)
+        assert w.document(4)["assignments"][0]["status"] == "passed"
+        wait_for(lambda: "run 4 (shader.frag): all passed" in w.stdout)  # the table follows FILE
+    except BaseException:
+        print(w.finish())
+        raise
+    sid = w.proc.pid
+    assert w.interrupt() == 0
+    err = w.stderr
+    assert "Traceback" not in err and "stopped" in err, err
+    deadline = time.monotonic() + 30  # the resource tracker leaves once its pipe closes
+    while session_processes(sid) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert session_processes(sid) == []
+
+
+def test_live_report_reloads_after_a_save(folder, tmp_path):
+    report = tmp_path / "report"
+    w = Watch(folder, tmp_path / "result.json", "--report", report)
+    try:
+        w.document(1)
+        wait_for(lambda: "run 1 (start)" in w.stdout)  # the address is printed with the first table
+        text = w.stdout
+        assert "http://127.0.0.1:" in text, w.finish()
+        url = text[text.index("http://127.0.0.1:"):].split()[0]
+
+        def get(path):
+            with urllib.request.urlopen(url + path, timeout=30) as r:
+                return r.read().decode(), r.headers
+
+        page, headers = get("")
+        generation, _ = get("__generation")
+        assert "location.reload()" in page and f'var seen = "{generation}"' in page
+        assert headers["Cache-Control"] == "no-store"
+        save(folder / "shader.frag", NAN_FRAG)
+        w.document(2)
+        deadline = time.monotonic() + DEADLINE_S  # the page is rewritten after FILE
+        while get("__generation")[0] == generation and time.monotonic() < deadline:
+            time.sleep(0.05)
+        assert int(get("__generation")[0]) > int(generation)
+        assert "failed" in get("")[0]
+        with pytest.raises(urllib.error.HTTPError):
+            get("../result.json")  # only the report folder is served
+    finally:
+        if w.proc.poll() is None:
+            assert w.interrupt() == 0
+        w.finish()
+
+
+def test_a_hung_worker_is_replaced(folder, tmp_path):
+    w = Watch(folder, tmp_path / "result.json", "--timeout", "3")
+    try:
+        w.document(1)
+        save(folder / "shader.frag", macro_bomb())  # hangs Mesa's preprocessor: the worker is killed
+        (a,) = w.document(2)["assignments"]
+        assert a["status"] == "timed_out" and "timed out" in a["errors"][0]
+        save(folder / "shader.frag", FRAG)
+        (a,) = w.document(3)["assignments"]
+        assert a["status"] == "passed"
+    finally:
+        if w.proc.poll() is None:
+            assert w.interrupt() == 0
+        w.finish()
+
+
+def test_unusable_path_exits_2(tmp_path):
+    p = subprocess.run([sys.executable, "-m", "grader", "watch", str(tmp_path / "nowhere")], cwd=ROOT,
+                       capture_output=True, text=True, timeout=120)
+    assert p.returncode == 2 and "no such folder" in p.stderr and "Traceback" not in p.stderr

@@ -62,6 +62,7 @@ def test_bench_csv_columns_and_values(smoke):
     _, out, _ = smoke
     with open(out / "bench.csv", newline="") as f:
         rows = list(csv.DictReader(f))
+    rows = [r for r in rows if not r["config"].startswith("watch_")]
     assert len(rows) >= 3
     for col in ("config", "time_per_scene_s", "error", "compile_s", "first_draw_s", "render_s", "readback_s",
                 "compare_s", "ssim_error", "pareto"):
@@ -76,6 +77,18 @@ def test_bench_csv_columns_and_values(smoke):
     # the mistake is caught and the solution passes at a usable resolution
     by = {r["config"]: r for r in rows}
     assert by["ours_128"]["mistakes_passed"] == "0" and by["ours_128"]["correct_failed"] == "0"
+
+
+def test_watch_latency_row_and_target(smoke):
+    _, out, _ = smoke
+    with open(out / "bench.csv", newline="") as f:
+        (row,) = [r for r in csv.DictReader(f) if r["config"].startswith("watch_")]
+    assert row["config"] == "watch_save_to_json_blinn_phong" and row["cases"] == "3"
+    assert 0 < float(row["save_to_file_s"]) <= float(row["save_to_file_max_s"])
+    assert row["pareto"] == ""  # a latency, not a configuration on the front
+    text = (out / "summary.md").read_text()
+    assert "`grader watch`, one assignment (blinn_phong): a save to the rewritten --json FILE" in text
+    assert "(target <= 300 ms)" in text
 
 
 def test_broken_case_is_named(smoke):

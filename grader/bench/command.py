@@ -25,6 +25,7 @@ from .report import write_outputs
 EXIT_OK, EXIT_UNUSABLE = 0, 2
 ASSIGNMENTS = ("blinn_phong", "phong", "cel", "multi_light")
 DEFAULT = "default_256_msaa0_ours_region"
+WATCH_SAVES = {"smoke": 3, "quick": 9, "full": 15}  # timed saves, alternating a passing and a failing version
 
 
 class BenchError(Exception):
@@ -428,7 +429,7 @@ def run(args) -> int:
         return EXIT_UNUSABLE
     finally:
         shutil.rmtree(work, ignore_errors=True)
-    renderer, rows, info, ratio, scaling, skips = measured
+    renderer, rows, info, ratio, scaling, skips, watch = measured
     meta = {"renderer": renderer, "profile": profile.name, "python": platform.python_version(),
             "cpus": os.cpu_count(), "machine": platform.machine(), "seconds": time.perf_counter() - started,
             "default": DEFAULT, "load_start": load_start, "load_end": os.getloadavg()[0], **info}
@@ -438,7 +439,7 @@ def run(args) -> int:
             pts = sorted((r["x"], r["seconds"]) for r in scaling if r["curve"] == curve and r["jobs"] == jobs)
             if len(pts) >= 2:
                 slopes[(curve, jobs)] = loglog_slope([p[0] for p in pts], [p[1] for p in pts])
-    write_outputs(out, rows, ratio, scaling, slopes, skips, meta)
+    write_outputs(out, rows, ratio, scaling, slopes, skips, meta, watch)
     log(f"wrote {out / 'bench.csv'}, {out / 'bench.png'}, {out / 'summary.md'}")
     return EXIT_OK
 
@@ -477,4 +478,12 @@ def _measure(profile: Profile, corpus: Path, work: Path, log):
         runner.close()
     scaling += run_jobs_curve(profile, corpus, work, log)
     skips += run_cache_savings(work, log)
-    return renderer, rows, info, ratio, scaling, skips
+    from .watch import WatchBenchError, save_to_file_latency
+
+    log("grader watch: save -> rewritten --json FILE")
+    try:
+        watch = save_to_file_latency(work / "watch", profile.assignments[0], saves=WATCH_SAVES[profile.name],
+                                     log=log)
+    except WatchBenchError as exc:
+        raise BenchError(str(exc)) from None
+    return renderer, rows, info, ratio, scaling, skips, watch

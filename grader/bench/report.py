@@ -11,7 +11,9 @@ from ..atomic import write_bytes, write_text
 
 COLUMNS = ["config", "resolution", "msaa", "impl", "region", "window", "time_per_scene_s", "compile_s",
            "first_draw_s", "render_s", "readback_s", "compare_s", "error", "verdict_errors", "mistakes_passed",
-           "correct_failed", "cases", "ssim_error", "ssim_error_p90", "pareto"]
+           "correct_failed", "cases", "ssim_error", "ssim_error_p90", "pareto", "save_to_file_s",
+           "save_to_file_max_s"]
+WATCH_TARGET_S = 0.3  # grader watch: a save to the rewritten --json FILE, one assignment
 
 
 def pareto(rows: list, keys=("time_per_scene_s", "error", "ssim_error")) -> None:
@@ -105,7 +107,13 @@ def _ms(x) -> str:
     return "" if x is None or (isinstance(x, float) and math.isnan(x)) else f"{1e3 * x:.2f}"
 
 
-def summary(rows, ratio, scaling, slopes, skips, meta) -> tuple[str, dict]:
+def watch_row(watch: dict) -> dict:
+    """grader watch's latency as a bench.csv row (not a configuration: outside the Pareto front)."""
+    return {"config": f"watch_save_to_json_{watch['assignment']}", "cases": watch["saves"],
+            "save_to_file_s": watch["median_s"], "save_to_file_max_s": watch["max_s"], "pareto": ""}
+
+
+def summary(rows, ratio, scaling, slopes, skips, meta, watch=None) -> tuple[str, dict]:
     default = next((r for r in rows if r["config"] == meta["default"]), None)
     targets = {}
     lines = [f"# grader bench ({meta['profile']})", "",
@@ -128,6 +136,13 @@ def summary(rows, ratio, scaling, slopes, skips, meta) -> tuple[str, dict]:
         targets["pareto"] = default["pareto"] == "yes"
         lines.append(f"- the default configuration is {'on' if targets['pareto'] else 'NOT on'} the Pareto front "
                      f"(time, error, SSIM error)")
+    if watch:
+        targets["watch"] = watch["median_s"] <= WATCH_TARGET_S
+        lines.append(f"- `grader watch`, one assignment ({watch['assignment']}): a save to the rewritten --json FILE "
+                     f"{1e3 * watch['median_s']:.0f} ms median over {watch['saves']} saves (max "
+                     f"{1e3 * watch['max_s']:.0f} ms; passing version {1e3 * watch['passing_median_s']:.0f} ms, "
+                     f"failing with a hint {1e3 * watch['failing_median_s']:.0f} ms) (target <= "
+                     f"{1e3 * WATCH_TARGET_S:.0f} ms): {'holds' if targets['watch'] else 'MISSED'}")
     subs = [x for x in scaling if x["curve"] == "submissions"]
     if subs:
         n = max(x["x"] for x in subs)
@@ -187,18 +202,18 @@ def summary(rows, ratio, scaling, slopes, skips, meta) -> tuple[str, dict]:
     return "\n".join(lines), targets
 
 
-def write_outputs(out: Path, rows, ratio, scaling, slopes, skips, meta) -> dict:
+def write_outputs(out: Path, rows, ratio, scaling, slopes, skips, meta, watch=None) -> dict:
     pareto(rows)
-    write_text(out / "bench.csv", csv_text(rows, COLUMNS))
+    write_text(out / "bench.csv", csv_text(rows + ([watch_row(watch)] if watch else []), COLUMNS))
     write_text(out / "scaling.csv", csv_text(scaling, ["curve", "x", "jobs", "seconds", "cpu_s", "load"]))
     write_text(out / "skips.csv", csv_text([{"skip": n, "with_s": a, "without_s": b, "unit": u}
                                             for n, a, b, u in skips], ["skip", "with_s", "without_s", "unit"]))
     plot(rows, scaling, out / "bench.png", meta["default"], meta["error_kind"])
-    text, targets = summary(rows, ratio, scaling, slopes, skips, meta)
+    text, targets = summary(rows, ratio, scaling, slopes, skips, meta, watch)
     write_text(out / "summary.md", text)
     import json
 
-    raw = {"rows": rows, "ratio": ratio, "scaling": scaling, "skips": skips, "meta": meta,
+    raw = {"rows": rows, "ratio": ratio, "scaling": scaling, "skips": skips, "meta": meta, "watch": watch,
            "slopes": [[c, j, v] for (c, j), v in slopes.items()], "targets": targets}
     write_text(out / "bench.json", json.dumps(raw, indent=1, default=str))
     return targets

@@ -3,8 +3,11 @@ assignment: cel
 title: Cel shading
 lighting_model: cel
 summary: >
-  Quantise the diffuse term into cel_levels bands, floor(max(l·n, 0)·cel_levels) / cel_levels, and turn the
-  specular lobe into a hard-edged spot, step(0.5, max(n·h, 0)^shininess). Ambient is Ka·Ia as in Blinn-Phong.
+  Quantise the diffuse term into bands, floor(max(l·n, 0)·cel_levels) / cel_levels: with L = cel_levels it
+  takes the L + 1 values 0, 1/L, …, (L − 1)/L, and 1 only where l·n = 1 exactly, so the lit side shows L
+  bands. Turn the specular lobe into a spot with a hard edge, step(0.5, max(n·h, 0)^shininess): each pixel
+  gets all of Ks·Is or none of it, no smoothstep() or blend at the rim (a soft edge fails the scenes that
+  show the highlight). Ambient is Ka·Ia as in Blinn-Phong.
 
 defaults:
   resolution: [256, 256]
@@ -28,7 +31,7 @@ scenes:
     material: {Ka: [0.1, 0.2, 0.45], Kd: [0.8, 0.4, 0.2], Ks: [0.4, 0.6, 0.4], shininess: 24, cel_levels: 4}
 
   - name: three_bands_point_light
-    tests: "Three bands under a close point light: shows floor() against round() or ceil(), and l computed per fragment."
+    tests: "Three bands and a highlight under a close point light: shows floor() against round() or ceil(), and the hard highlight edge (step(), not a smooth rim)."
     points: 2
     mesh: {kind: uv_sphere, stacks: 48, slices: 96}
     model: {rotate: [{axis: [0, 1, 0], degrees: 20}]}

@@ -66,7 +66,7 @@ scenes:
     material: {Ka: [0.8, 0.7, 0.9], Kd: [0.9, 0.8, 0.7], Ks: [0.7, 0.7, 0.7], shininess: 20}
 
   - name: coarse_sphere_close_lights
-    tests: "Two point lights close to a very coarse sphere: shows normal re-normalisation and per-fragment l for every light."
+    tests: "Two point lights close to a very coarse sphere: shows normal re-normalisation for every light."
     points: 2
     mesh: {kind: uv_sphere, stacks: 6, slices: 8}
     model: {rotate: [{axis: [0, 1, 0], degrees: 20}]}
@@ -77,7 +77,7 @@ scenes:
     material: {Ka: [0.5, 0.5, 0.5], Kd: [0.8, 0.8, 0.8], Ks: [0.8, 0.8, 0.8], shininess: 12}
 
   - name: eight_lights_cube
-    tests: "All eight lights on a cube with shared corner normals: shows the full array is used and nothing overflows it."
+    tests: "All eight lights on a cube with shared corner normals: shows the full array is used, its first light and its last."
     points: 1
     mesh: {kind: cube, size: 1.5}
     model: {rotate: [{axis: [0, 1, 0], degrees: 35}, {axis: [1, 0, 0], degrees: 25}]}

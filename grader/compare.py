@@ -441,12 +441,15 @@ def compare(image: np.ndarray, coverage: np.ndarray, reference: np.ndarray, refe
     count = int(np.count_nonzero(fail))
     fraction = count / n
     score = _region_ssim(a, b, r, differs, (rows.start, cols.start), stats)
+    from .numbers import beside
+
     reasons = []
     if fraction > thresholds.max_failing_fraction:
-        reasons.append(f"{100 * fraction:.1f} % of the object's pixels differ from the reference "
-                       f"(allowed {100 * thresholds.max_failing_fraction:.1f} %)")
+        shown, limit = beside(fraction, thresholds.max_failing_fraction, 1, 100)
+        reasons.append(f"{shown} % of the object's pixels differ from the reference (allowed {limit} %)")
     if score < thresholds.min_ssim:
-        reasons.append(f"SSIM {score:.3f} is below {thresholds.min_ssim:.3f}")
+        shown, limit = beside(score, thresholds.min_ssim, 3)
+        reasons.append(f"SSIM {shown} is below {limit}")
     return Comparison(score, fraction, count, n, not reasons, "; ".join(reasons), fail, region)
 
 

@@ -106,3 +106,40 @@ def usable_cases(assignment: str, root: Path = CORPUS_DIR, warn=None) -> list[Ca
             if warn is not None:
                 warn(str(exc).splitlines()[0])
     return cases
+
+
+TEMPLATE_FILE = "template.yaml"
+
+
+@dataclass(frozen=True)
+class Template:
+    """An assignment's starter template (student_template/<assignment>/) and the hint for a render like it."""
+
+    assignment: str
+    hint: str
+    vertex: bytes
+    fragment: bytes
+
+
+def load_template(assignment: str, root: Path = CORPUS_DIR, templates: Path | None = None) -> Template | None:
+    """``<corpus>/<assignment>/template.yaml`` (its ``hint``) with the template's shaders; None when either
+    is absent. CorpusError for a file that is there but unreadable."""
+    from .paths import TEMPLATE_DIR
+
+    meta = Path(root) / assignment / TEMPLATE_FILE
+    folder = Path(templates or TEMPLATE_DIR) / assignment
+    if not meta.is_file() or not folder.is_dir():
+        return None
+    try:
+        doc = load_yaml(meta)
+        c = _Checker(meta)
+        if not isinstance(doc, dict):
+            raise SceneError(f"{meta}:1: expected a mapping")
+        c.no_unknown(doc, {"hint"}, "")
+        hint = c.get(doc, "hint", "", text)
+    except SceneError as exc:
+        raise CorpusError(str(exc)) from None
+    try:
+        return Template(assignment, hint, (folder / "shader.vert").read_bytes(), (folder / "shader.frag").read_bytes())
+    except OSError as exc:
+        raise CorpusError(f"{folder}: cannot read the template ({exc.strerror or exc})") from None

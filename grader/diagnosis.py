@@ -23,7 +23,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import re
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -36,12 +35,16 @@ MANIFEST = "manifest.json"
 FACTOR = 3.0  # how much better the named mistake must match than every other candidate
 
 
+TEMPLATE = "template"  # the manifest entry of an assignment's starter template (kind "template")
+
+
 @dataclass(frozen=True)
 class Match:
     case: str
     hint: str
     fraction: float  # failing fraction against the mistake's render
     runner_up: float  # the next best candidate's (another mistake or the reference)
+    kind: str = "mistake"  # or "template": the render is still the starter template's
 
 
 def gate_fraction(image, coverage, other, other_coverage, thresholds) -> float:
@@ -168,7 +171,9 @@ class MistakeStore:
             return None
         student = prepare(image, coverage, scene.thresholds)
         # mistakes that share a hint are one candidate (e.g. r = reflect(l, n) and v = normalize(epos)
-        # give the same image in Phong): the closest of them speaks for the group
+        # give the same image in Phong): the closest of them speaks for the group. The starter
+        # template is one more candidate: a render still like it is told what is missing, and
+        # no mistake is named for it unless the mistake matches three times better
         by_hint: dict = {}
         for case, hint, prepared in cands:
             f = prepared_fraction(student, prepared)
@@ -180,20 +185,37 @@ class MistakeStore:
             return None
         hint, runner_up = chosen
         case, fraction = by_hint[hint]
-        return Match(case, hint, fraction, runner_up)
+        return Match(case, hint, fraction, runner_up, TEMPLATE if case == TEMPLATE else "mistake")
+
+    def template_match(self, assignment: str, sources) -> Match | None:
+        """The template's hint when the submitted files are the starter template's, unchanged
+        (line endings and trailing blanks aside): every failing scene then gets it, whatever
+        its render looks like against the stored ones."""
+        entry = self.manifest.get("assignments", {}).get(assignment, {}).get(TEMPLATE)
+        if not entry or not entry.get("source_hash") or sources.vertex is None or sources.fragment is None:
+            return None
+        if source_hash(sources.vertex, sources.fragment) != entry["source_hash"]:
+            return None
+        return Match(TEMPLATE, entry.get("hint", ""), 0.0, 1.0, TEMPLATE)
 
 
-def hint_text(match: Match) -> str:
-    """The sentence added to the scene's message."""
-    return (f"Hint: the render {match.hint} ({100 * match.fraction:.1f} % of its pixels differ from that known "
-            f"mistake's render, at least {100 * match.runner_up:.1f} % from the reference and every other one).")
+def source_hash(vertex: bytes, fragment: bytes) -> str:
+    """A shader pair's hash, blind to what an editor or a checkout may change (CRLF, a BOM, trailing blanks)."""
+    def normal(data: bytes) -> bytes:
+        text = data.decode("utf-8", errors="replace").lstrip("\ufeff").replace("\r\n", "\n").replace("\r", "\n")
+        return "\n".join(line.rstrip() for line in text.strip().split("\n")).encode()
+
+    return hashlib.sha256(normal(vertex) + b"\0" + normal(fragment)).hexdigest()
 
 
-_HINT = re.compile(r" Hint: the render (?P<hint>.+) \([\d.]+ % of its pixels differ from that known mistake's render, "
-                   r"at least [\d.]+ % from the reference and every other one\)\.$")
+def hint_sentence(match: Match) -> str:
+    """The plain sentence added to the scene's message (its numbers go to :func:`hint_fields`)."""
+    return f"Hint: the render {match.hint.rstrip('.')}."
 
 
-def split_hint(message: str) -> tuple[str, str | None]:
-    """(the message without its hint, the hint's own words or None): undoes hint_text's suffix."""
-    m = _HINT.search(message)
-    return (message[:m.start()], m.group("hint")) if m else (message, None)
+def hint_fields(match: Match) -> dict:
+    """The scene document's ``hint``: what was matched and how clearly, as data."""
+    return {"kind": match.kind, "case": match.case, "text": match.hint.rstrip("."),
+            "sentence": hint_sentence(match),
+            "matched_fraction": round(match.fraction, 6),  # of the student's pixels, against the matched render
+            "next_best_fraction": round(match.runner_up, 6)}  # against the reference or any other candidate

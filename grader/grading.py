@@ -64,7 +64,15 @@ class Outcome:
 def _scene_stub(scene: Scene, message: str) -> dict:
     return {"name": scene.name, "passed": False, "ssim": None, "points": 0.0, "max_points": scene.points,
             "resolution": list(scene.resolution), "message": message, "failing_fraction": None,
-            "nonfinite_pixels": None, "tests": scene.tests, "hidden": scene.hidden}
+            "nonfinite_pixels": None, "tests": scene.tests, "hidden": scene.hidden, "hint": None,
+            "limits": scene_limits(scene)}
+
+
+def scene_limits(scene: Scene) -> dict:
+    """The scene's pass rule as data, so a reader can print numbers beside the limits they met."""
+    t, p = scene.thresholds, scene.partial
+    return {"max_failing_fraction": t.max_failing_fraction, "min_ssim": t.min_ssim,
+            "partial_max_failing_fraction": p.max_failing_fraction if p else None}
 
 
 def _assignment_doc(assignment: Assignment, status: str, errors, warnings, scenes, diagnostics=()) -> dict:
@@ -172,8 +180,8 @@ def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Source
     """Grade one assignment of one submission. ``references.get(scene)`` -> (image, coverage) and
     ``references.stats(scene)`` -> the reference's filtered moments (grader.refstore.ReferenceStore).
 
-    ``diagnose(scene, image, coverage, failing_fraction)`` -> sentence or None is asked about
-    each failing scene (grader.diagnosis: which known mistake the render looks like).
+    ``diagnose(scene, image, coverage, failing_fraction)`` -> (sentence, fields) or None is asked
+    about each failing scene (grader.diagnosis: which known mistake the render looks like).
     """
     t0 = time.perf_counter()
     note = progress or (lambda stage: None)
@@ -208,9 +216,10 @@ def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Source
                                  stats=lambda: references.stats(scene))
             scenes.append(score_scene(scene, result, int(nonfinite_mask.sum())))
             if diagnose is not None and not scenes[-1]["passed"]:
-                hint = diagnose(scene, image, frame.coverage, result.failing_fraction)
-                if hint:
-                    scenes[-1]["message"] += " " + hint
+                found = diagnose(scene, image, frame.coverage, result.failing_fraction)
+                if found:  # (sentence, fields): grader.diagnosis
+                    scenes[-1]["message"] += " " + found[0]
+                    scenes[-1]["hint"] = found[1]
             timings["compare"] += time.perf_counter() - t1
             if keep_images:
                 images[scene.name] = SceneImages(image, ref_image, frame.coverage, ref_coverage, result.failing,

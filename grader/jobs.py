@@ -54,18 +54,23 @@ def mistake_store(state):
     return state.cache["mistakes"]
 
 
-def diagnosis_for(state):
-    """The known-mistake hint for a failing scene; one store per worker, read scene by scene as they fail."""
-    from .diagnosis import hint_text
+def diagnosis_for(state, assignment: str | None = None, sources: Sources | None = None):
+    """The hint for a failing scene: (sentence, fields) or None. One store per worker, read scene by
+    scene as they fail; an unchanged starter template gets the template's hint in every scene."""
+    from .diagnosis import hint_fields, hint_sentence
 
     store = mistake_store(state)
+    try:
+        template = store.template_match(assignment, sources) if sources is not None else None
+    except Exception:
+        template = None
 
     def diagnose(scene, image, coverage, failing_fraction):
         try:
-            match = store.match(scene, image, coverage, failing_fraction)
+            match = template or store.match(scene, image, coverage, failing_fraction)
         except Exception:  # a hint is a courtesy: it must never cost the student the verdict
             return None
-        return hint_text(match) if match else None
+        return (hint_sentence(match), hint_fields(match)) if match else None
 
     return diagnose
 
@@ -84,7 +89,7 @@ def grade(state, progress, assignment: str, sources: Sources, keep_images: bool 
         if doc is not None:
             return {"doc": doc, "images": {}, "renderer": state.renderer.renderer, "cached": True}
     outcome: Outcome = grade_assignment(state.renderer, a, sources, store, keep_images=keep_images, progress=progress,
-                                        diagnose=diagnosis_for(state))
+                                        diagnose=diagnosis_for(state, a.name, sources))
     # every stale scene of this assignment, not only those this job rendered: the same
     # submission gets the same document whatever the worker graded before (test_determinism)
     fresh = [f"{a.name}/{s.name}" for s in a.scenes if f"{a.name}/{s.name}" in store.rendered]

@@ -12,6 +12,8 @@ from __future__ import annotations
 import os
 import sys
 
+from .numbers import shown
+
 _COLOURS = {"pass": "32", "fail": "31", "partial": "33", "dim": "2", "bold": "1"}
 
 
@@ -56,17 +58,21 @@ def error_lines(assignment: dict) -> list[tuple[str, str]]:
 
 
 def _split_messages(assignment: dict) -> tuple[dict, dict]:
-    """({scene: (message without its hint, hint)}, {hint: [scene, ...]} for the known-mistake
-    hints that several visible failing scenes share)."""
-    from .diagnosis import split_hint  # the hint's wording lives beside hint_text
-
+    """({scene: (message without its hint, hint text)}, {hint text: [scene, ...]} for the hints
+    that several visible failing scenes share). The hint is the scene's ``hint`` field; its
+    sentence is the message's last one (grader/grading.py appends it)."""
     split, scenes = {}, {}
     for s in assignment["scenes"]:
         if s.get("hidden") or not s.get("message") or scene_verdict(s) not in ("fail", "partial"):
             continue
-        split[s["name"]] = split_hint(s["message"])
-        if split[s["name"]][1]:
-            scenes.setdefault(split[s["name"]][1], []).append(s["name"])
+        hint = s.get("hint") or {}
+        message, text = s["message"], hint.get("text")
+        suffix = " " + hint.get("sentence", "")
+        if text and message.endswith(suffix):
+            message = message[: -len(suffix)]
+        split[s["name"]] = (message, text)
+        if text:
+            scenes.setdefault(text, []).append(s["name"])
     return split, {h: names for h, names in scenes.items() if len(names) > 1}
 
 
@@ -89,8 +95,10 @@ def print_table(document: dict, stream=None, report=None) -> None:
                 rows.append((a["name"], s["name"], "", "", "", f"{verdict} (hidden)"))
                 kinds.append(verdict)
                 continue
-            ssim = "-" if s.get("ssim") is None else f"{s['ssim']:.4f}"
-            gate = "-" if s.get("failing_fraction") is None else f"{100 * s['failing_fraction']:.2f}%"
+            limits = s.get("limits") or {}  # printed so that rounding never contradicts the verdict
+            ssim = "-" if s.get("ssim") is None else shown(s["ssim"], limits.get("min_ssim"), 4)
+            gate = ("-" if s.get("failing_fraction") is None
+                    else shown(s["failing_fraction"], limits.get("max_failing_fraction"), 2, 100) + "%")
             rows.append((a["name"], s["name"], ssim, gate, f"{s['points']:g}/{s['max_points']:g}", verdict))
             kinds.append(verdict)
             if verdict in ("fail", "partial") and s.get("ssim") is not None and s.get("message"):

@@ -47,6 +47,8 @@ def test_calibrate_cel_has_a_positive_margin(tmp_path):
     ff = r["margin"]["failing_fraction"]
     assert ff["worst_correct"] <= ff["threshold"] < ff["weakest_mistake"]
     assert r["ok"] and not r["uncaught"] and not r["correct_failures"]
+    assert r["text_mismatches"] == [] and len(r["text_claims"]) >= 5  # every scene text checked and true
+    assert "claims checked, each backed by a mistake the scene catches" in p.stdout
     assert len(r["scenes"]) >= 5 and any(s["hidden"] for s in r["scenes"])
 
 

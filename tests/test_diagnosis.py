@@ -142,3 +142,50 @@ def test_fast_gate_equals_the_scoring_gate():
                 assert fast == slow == scored, (scene.name, fast, slow, scored)
                 checked += fast > 0
         assert checked  # mistakes do fail against each other and the reference
+
+
+TEMPLATE = ROOT / "student_template"
+ASSIGNMENTS = ("blinn_phong", "phong", "cel", "multi_light")
+
+
+def _template(assignment):
+    return ((TEMPLATE / assignment / "shader.vert").read_text(), (TEMPLATE / assignment / "shader.frag").read_text())
+
+
+@pytest.mark.parametrize("assignment", ASSIGNMENTS)
+def test_untouched_template_gets_only_the_template_hint(grade_folder, write_submission, assignment):
+    doc = grade_folder(write_submission({assignment: _template(assignment)}), assignment)
+    failed = [s for s in doc["assignments"][0]["scenes"] if not s["passed"] and not s["hidden"]]
+    assert failed
+    for s in failed:
+        assert s["hint"] and s["hint"]["kind"] == "template", (s["name"], s["message"])
+        assert s["message"].endswith(" Hint: the render is still the starter template's: " + s["hint"]["text"][
+            len("is still the starter template's: "):] + ".")
+        assert "Still missing" in s["hint"]["text"]
+        assert "% of its pixels" not in s["message"]  # the margins are data, not words
+
+
+@pytest.mark.parametrize("assignment", ("blinn_phong", "cel"))
+def test_a_render_like_the_template_gets_its_hint_not_a_mistakes(grade_folder, write_submission, assignment):
+    """Files changed (CRLF, a rewritten comment, a renamed local) but the output still the template's:
+    the render matching decides, and names no known mistake."""
+    vert, frag = _template(assignment)
+    frag = frag.replace("// TODO", "// still to do").replace("\n", "\r\n")
+    assert frag != _template(assignment)[1]
+    doc = grade_folder(write_submission({assignment: (vert, frag)}), assignment)
+    kinds = {s["hint"]["kind"] if s["hint"] else None for s in doc["assignments"][0]["scenes"] if not s["passed"]}
+    assert "template" in kinds and "mistake" not in kinds, kinds
+
+
+def test_hint_margins_are_fields_and_the_sentence_is_plain(grade_folder, write_submission):
+    vert, frag = solution("blinn_phong")
+    frag = frag.replace("pow(max(dot(n, h), 0.0), shininess)", "pow(dot(n, h), shininess)")
+    doc = grade_folder(write_submission({"blinn_phong": (vert, frag)}), "blinn_phong")
+    hinted = [s for s in doc["assignments"][0]["scenes"] if s["hint"]]
+    assert hinted
+    for s in hinted:
+        h = s["hint"]
+        assert h["kind"] == "mistake" and h["case"] == "pow_of_negative"
+        assert 3 * (h["matched_fraction"] + 0.01) <= h["next_best_fraction"] + 0.01  # the rule, from the fields
+        assert s["message"].endswith(f" Hint: the render {h['text']}.")
+        assert "%" not in h["sentence"]

@@ -265,25 +265,30 @@ def test_diagnosis_keeps_the_hint_and_drops_the_repeated_sentence():
 
 
 def test_terminal_says_a_shared_hint_once_naming_its_scenes():
-    """Several scenes with the same known-mistake hint: one line naming them; a hint of its own stays inline."""
-    from grader.diagnosis import Match, hint_text, split_hint
+    """Several scenes with the same known-mistake hint: one line naming them; a hint of its own stays inline.
+    The hint is read from the scene's ``hint`` field, and its margins are never printed."""
+    from grader.diagnosis import Match, hint_fields, hint_sentence
 
     def scene(name, hint, fraction):
         message = "40.0 % of the object's pixels differ from the reference (allowed 1.0 %)."
+        fields = None
         if hint:
-            message += " " + hint_text(Match("case", hint, fraction, 0.5))
+            match = Match("case", hint, fraction, 0.5)
+            message += " " + hint_sentence(match)
+            fields = hint_fields(match)
         return {"name": name, "passed": False, "ssim": 0.8, "failing_fraction": 0.4, "points": 0, "max_points": 1,
-                "message": message}
+                "message": message, "hint": fields}
 
     shared = "looks like the light was left in world space"
     doc = {"renderer": "r", "assignments": [{"name": "blinn_phong", "passed": False, "score": 0, "max_score": 3,
                                              "errors": [], "warnings": [], "scenes": [
         scene("a", shared, 0.01), scene("b", shared, 0.02), scene("c", "looks like v is a constant", 0.03)]}]}
-    assert split_hint(doc["assignments"][0]["scenes"][0]["message"])[1] == shared
+    assert doc["assignments"][0]["scenes"][0]["hint"]["matched_fraction"] == 0.01
     out = io.StringIO()
     print_table(doc, out)
     text = out.getvalue()
     assert text.count(shared) == 1
     assert f"blinn_phong: Hint for a, b: the render {shared}." in text
-    assert "blinn_phong/c:" in text and "Hint: the render looks like v is a constant (3.0 %" in text
+    assert "blinn_phong/c:" in text and "Hint: the render looks like v is a constant." in text
     assert "Hint: the render looks like the light" not in text  # not repeated inline
+    assert "% of its pixels differ from that known" not in text

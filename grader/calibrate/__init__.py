@@ -9,11 +9,14 @@ best-scoring mistake: the margin each threshold must sit inside.
 
 Flags a scene that catches no mistake another scene does not already catch, and a
 mistake no scene catches (the fix is a scene that shows it, not a looser threshold).
+Checks each scene's "tests" text against what the scene catches: every claim it makes
+(tests/corpus/claims.yaml: words and the mistakes behind them) must be backed by a
+mistake that fails that scene.
 With --write-mistakes, stores the renders of the hinted mistakes under
 reference/mistakes/ for the diagnosis the grader adds to a failing scene's message.
 
-exit status: 0 every correct variant passes every scene and every mistake is caught,
-1 otherwise, 2 the corpus or an assignment could not be read."""
+exit status: 0 every correct variant passes every scene, every mistake is caught and
+every scene text is true, 1 otherwise, 2 the corpus or an assignment could not be read."""
 
 
 def configure(p):

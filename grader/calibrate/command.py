@@ -14,7 +14,9 @@ from ..images import write_png
 from ..paths import REFERENCE_DIR
 from ..sandbox import Worker
 from ..scene import SceneError, assignment_names, load_assignment
-from ..corpus import CORPUS_DIR, CorpusError, load_corpus
+from ..corpus import CORPUS_DIR, CorpusError, load_corpus, load_template
+from ..diagnosis import TEMPLATE, source_hash
+from .claims import CLAIMS_FILE, check_texts, load_claims
 from .margins import analyse
 
 MISTAKES_DIR = REFERENCE_DIR / "mistakes"
@@ -67,10 +69,17 @@ def print_report(r: dict, out=sys.stdout) -> None:
         print(f"  CORRECT VARIANT FAILS {name} in {scene}", file=out)
     for name in r["not_graded"]:
         print(f"  NOT GRADED {name}: did not build or crashed", file=out)
+    true = r.get("text_claims") or []
+    if true:
+        print(f"  scene texts: {len(true)} claims checked, each backed by a mistake the scene catches", file=out)
+    for m in r.get("text_mismatches") or []:
+        print(f"  TEXT of {m['scene']} is not true: {m['problem']}", file=out)
 
 
-def write_mistakes(assignment, cases, results: dict, renderer: str, root: Path = MISTAKES_DIR) -> int:
-    """Store the renders of the hinted mistakes in the scenes they fail, with a manifest entry each."""
+def write_mistakes(assignment, cases, results: dict, renderer: str, root: Path = MISTAKES_DIR,
+                   template=None) -> int:
+    """Store the renders of the hinted mistakes in the scenes they fail, with a manifest entry each;
+    and the starter template's (``template``: corpus.Template), kind "template", with its source hash."""
     manifest_path = root / MANIFEST
     manifest = json.loads(manifest_path.read_text()) if manifest_path.is_file() else {"assignments": {}}
     shutil.rmtree(root / assignment.name, ignore_errors=True)
@@ -90,6 +99,18 @@ def write_mistakes(assignment, cases, results: dict, renderer: str, root: Path =
         entries[case.name] = {"hint": case.hint, "family": case.family, "description": case.description,
                               "shader_hash": hashlib.sha256(case.vertex + case.fragment).hexdigest(),
                               "scenes": scenes}
+    if template is not None and TEMPLATE in results:
+        scenes = {}
+        for scene in assignment.scenes:
+            if results[TEMPLATE]["scenes"][scene.name]["passed"]:
+                continue
+            rel = f"{assignment.name}/{TEMPLATE}/{scene.name}.png"
+            write_png(root / rel, results[TEMPLATE]["images"][scene.name])
+            scenes[scene.name] = {"file": rel, "scene_hash": scene.render_hash}
+            count += 1
+        entries[TEMPLATE] = {"kind": "template", "hint": template.hint,
+                             "description": f"the starter template, student_template/{assignment.name}/",
+                             "source_hash": source_hash(template.vertex, template.fragment), "scenes": scenes}
     manifest["renderer"] = renderer
     manifest.setdefault("assignments", {})[assignment.name] = entries
     manifest["assignments"] = dict(sorted(manifest["assignments"].items()))
@@ -103,6 +124,8 @@ def run(args) -> int:
         names = [args.assignment] if args.assignment else assignment_names()
         assignments = [load_assignment(n) for n in names]
         corpora = {a.name: load_corpus(a.name, corpus_dir) for a in assignments}
+        claims = load_claims(corpus_dir / CLAIMS_FILE)
+        templates = {a.name: load_template(a.name, corpus_dir) if args.write_mistakes else None for a in assignments}
     except (SceneError, CorpusError) as exc:
         print(f"grader: {exc}", file=sys.stderr)
         return 2
@@ -113,6 +136,9 @@ def run(args) -> int:
             cases = corpora[a.name]
             keep = [c.name for c in cases if args.write_mistakes and not c.correct and c.hint]
             jobs = [(c.name, Sources(c.vertex, c.fragment)) for c in cases]
+            if templates[a.name] is not None:  # graded beside the corpus, kept out of the margins
+                keep.append(TEMPLATE)
+                jobs.append((TEMPLATE, Sources(templates[a.name].vertex, templates[a.name].fragment)))
             result = worker.call("grader.calibrate.jobs.score_cases", timeout=600, assignment=a.name,
                                  cases=jobs, keep_images=keep)
             if result.status != "ok":
@@ -123,12 +149,19 @@ def run(args) -> int:
             if value["stale"]:
                 print(f"grader: note: stale reference images rendered afresh: {', '.join(value['stale'])}",
                       file=out)
+            template_result = value["cases"].pop(TEMPLATE, None)
             report = analyse(a, cases, value["cases"])
+            caught = {sc["name"]: sc["caught"] for sc in report["scenes"]}
+            report["text_claims"], report["text_mismatches"] = check_texts(
+                a, caught, {c.name for c in cases if not c.correct}, claims)
+            report["ok"] = report["ok"] and not report["text_mismatches"]
             report["renderer"] = renderer
             report["cases"] = {n: {k: v for k, v in c.items() if k != "images"} for n, c in value["cases"].items()}
             print_report(report, out)
             if args.write_mistakes:
-                n = write_mistakes(a, cases, value["cases"], renderer)
+                if template_result is not None:
+                    value["cases"][TEMPLATE] = template_result
+                n = write_mistakes(a, cases, value["cases"], renderer, template=templates[a.name])
                 print(f"  wrote {n} mistake renders under reference/mistakes/{a.name}/", file=out)
             reports.append(report)
     print(f"\nrenderer: {renderer}", file=out)

@@ -25,7 +25,7 @@ from ..paths import SOLUTIONS_DIR
 
 HIDDEN_PASSED = "hidden scene: passed (details after the deadline)"
 HIDDEN_FAILED = "hidden scene: not passed (details after the deadline)"
-WITHHELD_KEYS = ("ssim", "failing_fraction", "nonfinite_pixels", "tests", "resolution")
+WITHHELD_KEYS = ("ssim", "failing_fraction", "nonfinite_pixels", "tests", "resolution", "hint")
 
 
 def publish(path, data: bytes) -> None:

@@ -10,6 +10,7 @@ from __future__ import annotations
 import html
 import re
 
+from ..numbers import shown
 from .panels import BACKGROUND, FAILING, HEAT_STOPS, HEAT_TICKS, NONFINITE, css_rgb
 
 STATUS_WORDS = {"passed": "passed", "failed": "failed", "compile_error": "compile error", "missing": "missing files",
@@ -202,20 +203,24 @@ def _check(ok: bool) -> str:
 def metrics_table(scene: dict, thresholds, partial, largest) -> str:
     rows = []
     ssim, frac, nonfinite = scene.get("ssim"), scene.get("failing_fraction"), scene.get("nonfinite_pixels")
-    if ssim is not None:
+    if ssim is not None:  # each number printed so that its rounding never contradicts the tick beside it
         need = "" if thresholds is None else f"at least {thresholds.min_ssim:g}"
         ok = thresholds is None or ssim >= thresholds.min_ssim
-        rows.append(("SSIM", f"{ssim:.4f}", need, _check(ok)))
+        rows.append(("SSIM", shown(ssim, None if thresholds is None else thresholds.min_ssim, 4), need, _check(ok)))
     if frac is not None:
         need = ""
         ok = True
+        value = f"{100 * frac:.2f} %"
         if thresholds is not None:
             need = f"at most {100 * thresholds.max_failing_fraction:.2f} %"
             ok = frac <= thresholds.max_failing_fraction
+            value = shown(frac, thresholds.max_failing_fraction, 2, 100) + " %"
             if partial is not None:
                 need += (f"; up to {100 * partial.max_failing_fraction:.2f} % earns {partial.fraction:.0%} "
                          f"of the points")
-        rows.append(("pixels rejected by the gate", f"{100 * frac:.2f} %", need, _check(ok)))
+                if frac > thresholds.max_failing_fraction:
+                    value = shown(frac, partial.max_failing_fraction, 2, 100) + " %"
+        rows.append(("pixels rejected by the gate", value, need, _check(ok)))
     if nonfinite is not None:
         rows.append(("NaN/Inf pixels", f"{nonfinite:,}", "none", _check(nonfinite == 0)))
     if largest is not None:
@@ -223,6 +228,19 @@ def metrics_table(scene: dict, thresholds, partial, largest) -> str:
     body = "".join(f"<tr><th>{esc(a)}</th><td>{esc(b)}</td><td class=\"muted\">{esc(c)}</td><td>{d}</td></tr>"
                    for a, b, c, d in rows)
     return f'<table class="metrics">{body}</table>' if rows else ""
+
+
+def hint_details(hint: dict) -> str:
+    """How clearly the render matched what the hint names: the margins, folded away."""
+    what = "the starter template's render" if hint.get("kind") == "template" else "that known mistake's render"
+    try:
+        matched, other = 100 * float(hint["matched_fraction"]), 100 * float(hint["next_best_fraction"])
+    except (KeyError, TypeError, ValueError):
+        return ""
+    return (f'<details class="hint-margin"><summary>why this hint</summary><p class="muted">'
+            f'{matched:.1f} % of your render\'s pixels differ from {esc(what)}, against at least {other:.1f} % '
+            f'from the reference and from every other known mistake: a hint is given only when one match is '
+            f'at least three times closer than all others.</p></details>')
 
 
 PANEL_CAPTIONS = (("student", "your render"), ("reference", "reference"),
@@ -239,10 +257,11 @@ def scene_block(assignment: str, scene: dict, info: dict) -> str:
     files = info.get("files") or {}
     ssim, frac = scene.get("ssim"), scene.get("failing_fraction")
     brief = [f"{_points(scene.get('points', 0), scene.get('max_points', 0))} points"]
+    t = info.get("thresholds")
     if ssim is not None:
-        brief.append(f"SSIM {ssim:.4f}")
+        brief.append(f"SSIM {shown(ssim, t.min_ssim if t else None, 4)}")
     if frac is not None:
-        brief.append(f"{100 * frac:.2f} % rejected")
+        brief.append(f"{shown(frac, t.max_failing_fraction if t else None, 2, 100)} % rejected")
     if scene.get("nonfinite_pixels"):
         brief.append(f"{scene['nonfinite_pixels']:,} NaN/Inf")
     out = [f'<details class="scene {kind}" id="{ident}"{" open" if kind != "pass" and ssim is not None else ""}>',
@@ -252,6 +271,8 @@ def scene_block(assignment: str, scene: dict, info: dict) -> str:
         out.append(f'<p><b>What it tests:</b> {esc(scene["tests"])}</p>')
     if not scene.get("passed") and diagnosis(scene):
         out.append(f'<p class="diagnosis">{esc(diagnosis(scene))}</p>')
+    if not scene.get("passed") and scene.get("hint"):
+        out.append(hint_details(scene["hint"]))
     out.append(metrics_table(scene, info.get("thresholds"), info.get("partial"), info.get("largest")))
     if files:
         out.append('<div class="panels">')

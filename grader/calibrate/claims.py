@@ -1,0 +1,73 @@
+"""Are the scenes' "This scene tests" texts true? Each claim checked against what the scene catches.
+
+A scene's ``tests`` text is what a failing student reads first, so it must name what that
+scene really catches. ``<corpus>/claims.yaml`` lists the claims a text may make (found by
+their words) and the corpus mistakes behind each; a claim is true in a scene when at least
+one of those mistakes fails it (pure: the caller says what each scene caught, from
+``grader calibrate``'s renders or from the stored mistake renders' manifest).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from ..scene import SceneError, _Checker, load_yaml, text
+
+CLAIMS_FILE = "claims.yaml"
+
+
+@dataclass(frozen=True)
+class Claim:
+    words: tuple  # any of them in a text makes the claim (lower case)
+    mistakes: tuple  # corpus case names that show it
+
+
+def load_claims(path: Path) -> list[Claim]:
+    """The claims file; [] when absent. SceneError (file:line) when it cannot be read."""
+    path = Path(path)
+    if not path.is_file():
+        return []
+    doc = load_yaml(path)
+    c = _Checker(path)
+    if not isinstance(doc, dict) or not isinstance(doc.get("claims"), list):
+        raise SceneError(f"{path}:1: expected 'claims:' and a list")
+    c.no_unknown(doc, {"claims"}, "")
+    out = []
+    for i, raw in enumerate(doc["claims"]):
+        where = f"claims[{i}]"
+        if not isinstance(raw, dict):
+            raise SceneError(f"{path}:{c.line_of(doc, 'claims')}: {where}: expected a mapping")
+        c.no_unknown(raw, {"words", "mistakes"}, where)
+        words, mistakes = raw.get("words"), raw.get("mistakes")
+        for key, value in (("words", words), ("mistakes", mistakes)):
+            if not isinstance(value, list) or not value:
+                c.fail(f"{where}.{key}", getattr(raw, "line", 0), "expected a non-empty list")
+        out.append(Claim(tuple(text(c, w, f"{where}.words", raw.line).lower() for w in words),
+                         tuple(text(c, m, f"{where}.mistakes", raw.line) for m in mistakes)))
+    return out
+
+
+def check_texts(assignment, caught: dict, mistakes: set, claims: list[Claim]) -> tuple[list, list]:
+    """(true claims, mismatches), each a list of {"scene", "claim", "mistakes", ...}.
+
+    ``caught[scene name]``: the mistakes that fail that scene; ``mistakes``: every mistake of
+    the assignment's corpus. A mismatch's ``problem`` says what is wrong in words."""
+    true, wrong = [], []
+    for scene in assignment.scenes:
+        said = scene.tests.lower()
+        for claim in claims:
+            word = next((w for w in claim.words if w in said), None)
+            if word is None:
+                continue
+            backing = [m for m in claim.mistakes if m in mistakes]
+            hit = sorted(set(backing) & set(caught.get(scene.name, ())))
+            entry = {"scene": scene.name, "claim": word, "mistakes": backing or list(claim.mistakes)}
+            if not backing:
+                wrong.append(dict(entry, problem=f"claims '{word}', but no mistake of the corpus shows it "
+                                                 f"({', '.join(claim.mistakes)} are absent)"))
+            elif not hit:
+                wrong.append(dict(entry, problem=f"claims '{word}', but catches none of {', '.join(backing)}"))
+            else:
+                true.append(dict(entry, caught=hit))
+    return true, wrong

@@ -1,0 +1,36 @@
+# What a scene's "tests" text (assignments/*.yaml, shown to students as "This scene tests: ...")
+# may claim, and the corpus mistakes behind each claim. `grader calibrate` reads every scene's
+# text: a claim is found by any of its words (case-insensitive), and it must be true there, i.e.
+# at least one of its mistakes (those this assignment's corpus has) fails that scene. A claim the
+# scene does not catch, or one no mistake of the corpus shows, is flagged (grader/calibrate/claims.py).
+claims:
+  - words: ["eye space"]
+    mistakes: [light_world_space]
+  - words: ["re-normalis", "skipping normalize()", "normalisation"]
+    mistakes: [no_renormalise]
+  - words: ["inverse transpose", "normal matrix"]
+    mistakes: [normal_model_view, normal_view_only]
+  - words: ["computed per fragment", "per-fragment l"]
+    mistakes: [gouraud]
+  - words: ["from the fragment to the eye", "view vector"]
+    mistakes: [v_from_eye, v_constant]
+  - words: ["against round() or ceil()", "band formula"]
+    mistakes: [round_bands, ceil_bands]
+  - words: ["band count"]
+    mistakes: [bands_off_by_one]
+  - words: ["hard highlight", "highlight edge"]
+    mistakes: [smooth_specular]
+  - words: ["num_lights = 1", "hard-coded count"]
+    mistakes: [fixed_two_lights]
+  - words: ["both light kinds"]
+    mistakes: [all_point, all_directional]
+  - words: ["sum of both", "accumulation"]
+    mistakes: [overwrite_not_add]
+  - words: ["its own ka"]
+    mistakes: [ambient_light0_only]
+  - words: ["loop bound"]
+    mistakes: [loop_inclusive, loop_max_lights, skip_last_light]
+  - words: ["array indexing", "full array"]
+    mistakes: [skip_first_light, skip_last_light]
+  - words: ["overflows"]
+    mistakes: [loop_inclusive, loop_max_lights]

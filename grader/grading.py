@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import compare as cmp
-from . import glsl
+from . import glsl, portability
 from .gl import EXPECTED_UNIFORM_TYPES, GL_TYPE_NAMES, BuildError, Program, Renderer
 from .planner import plan_scene
 from .scene import Assignment, Scene
@@ -143,6 +143,10 @@ def build_program(renderer: Renderer, assignment: Assignment, sources: Sources):
         return None, failed_before_rendering(assignment, "compile_error", errors, warnings, diagnostics)
     errors, more = check_interface(program, assignment.lighting_model)
     warnings += more
+    port = portability.check(texts, {"vertex": sources.vertex_name, "fragment": sources.fragment_name},
+                             strict=getattr(assignment, "strict", False))  # grader/portability.py
+    warnings += port.warnings
+    errors += port.errors
     if errors:
         renderer.release(program)
         return None, failed_before_rendering(assignment, "compile_error", errors, warnings, errors)
@@ -230,7 +234,8 @@ def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Source
         renderer.release(program)
     graded = [s for s in scenes if s.get("graded", True)]
     status = "passed" if graded and all(s["passed"] for s in graded) else "failed"
-    doc = _assignment_doc(assignment, status, [], warnings, scenes)
+    doc = _assignment_doc(assignment, status, [], warnings, scenes,
+                          [w for w in warnings if isinstance(w, glsl.Diagnostic) and w.line])
     timings["total"] = time.perf_counter() - t0
     doc["timings"] = {k: round(v, 6) for k, v in timings.items()}
     return Outcome(doc, images, frames)

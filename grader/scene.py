@@ -363,6 +363,7 @@ class Assignment:
     summary: str
     scenes: tuple
     path: Path
+    strict: bool = False  # portability warnings (grader/portability.py) fail the assignment
 
     def scene(self, name: str) -> Scene:
         for s in self.scenes:
@@ -553,7 +554,7 @@ def parse_assignment(path: Path) -> Assignment:
     doc = load_yaml(path)
     if not isinstance(doc, dict):
         raise SceneError(f"{path}:1: expected a mapping at the top level")
-    c.no_unknown(doc, {"assignment", "title", "lighting_model", "summary", "defaults", "scenes"}, "")
+    c.no_unknown(doc, {"assignment", "title", "lighting_model", "summary", "defaults", "scenes", "strict"}, "")
     name = c.get(doc, "assignment", "", text)
     model = c.get(doc, "lighting_model", "", text)
     if model not in LIGHTING_MODELS:
@@ -573,7 +574,7 @@ def parse_assignment(path: Path) -> Assignment:
         seen.add(scene.name)
         scenes.append(scene)
     return Assignment(name, c.get(doc, "title", "", text), model, c.get(doc, "summary", "", text, ""),
-                      tuple(scenes), path)
+                      tuple(scenes), path, strict=c.get(doc, "strict", "", boolean, False))
 
 
 def assignment_names(directory: Path = ASSIGNMENTS_DIR) -> list[str]:

@@ -14,10 +14,17 @@ $(STAMP): pyproject.toml
 
 venv: $(STAMP)
 
+# Each run is labelled and its exit status printed beside the one expected; make fails if one differs.
 demo: $(STAMP)
-	$(BIN)/grader check examples/reference_solution ; \
-	$(BIN)/grader check examples/typical_mistakes ; \
-	echo "(exit status 1 above is expected: examples/typical_mistakes holds wrong shaders)"
+	@echo "== demo 1 of 2: grader check examples/reference_solution (correct shaders: exit status 0 expected)"
+	@$(BIN)/grader check examples/reference_solution; status=$$?; \
+	if [ $$status -eq 0 ]; then echo "== demo 1 of 2: exit status 0, as expected"; \
+	else echo "== demo 1 of 2: exit status $$status, expected 0"; exit 1; fi
+	@echo
+	@echo "== demo 2 of 2: grader check examples/typical_mistakes (one classic mistake per assignment: exit status 1 expected)"
+	@$(BIN)/grader check examples/typical_mistakes; status=$$?; \
+	if [ $$status -eq 1 ]; then echo "== demo 2 of 2: exit status 1, as expected (the shaders are wrong on purpose)"; \
+	else echo "== demo 2 of 2: exit status $$status, expected 1"; exit 1; fi
 
 test: $(STAMP)
 	$(BIN)/python -m pytest

@@ -5,6 +5,8 @@ from __future__ import annotations
 import json
 import os
 
+import pytest
+
 from conftest import ROOT, copy_solution, run_cli
 
 DOC_KEYS = {"grader_version": str, "renderer": str, "assignments": list}
@@ -125,3 +127,21 @@ def test_demo_examples_exist_and_grade_as_documented():
     p = run_cli("check", ROOT / "examples" / "typical_mistakes")
     assert p.returncode == 1
     assert "phong/shader.frag:" in p.stdout  # the compile error example, on the student's file
+
+
+def test_make_demo_labels_each_run_and_its_exit_status():
+    import shutil
+    import subprocess
+
+    if shutil.which("make") is None:
+        pytest.skip("no make on PATH")
+    p = subprocess.run(["make", "-s", "demo"], cwd=ROOT, capture_output=True, text=True, timeout=600)
+    assert p.returncode == 0, p.stdout[-2000:] + p.stderr[-2000:]
+    lines = [line for line in p.stdout.splitlines() if line.startswith("== demo")]
+    assert lines == [
+        "== demo 1 of 2: grader check examples/reference_solution (correct shaders: exit status 0 expected)",
+        "== demo 1 of 2: exit status 0, as expected",
+        "== demo 2 of 2: grader check examples/typical_mistakes (one classic mistake per assignment: "
+        "exit status 1 expected)",
+        "== demo 2 of 2: exit status 1, as expected (the shaders are wrong on purpose)",
+    ]

@@ -70,8 +70,11 @@ class Chromium:
         self.session = self.call("Target.attachToTarget", targetId=target, flatten=True)["sessionId"]
         for domain in ("Page", "Runtime", "Log"):
             self.call(f"{domain}.enable", session=True)
-        self.call("Emulation.setDeviceMetricsOverride", session=True, width=WIDTH, height=HEIGHT,
-                  deviceScaleFactor=1, mobile=False)
+        self.resize(WIDTH, HEIGHT)
+
+    def resize(self, width: int, height: int, mobile: bool = False) -> None:
+        self.call("Emulation.setDeviceMetricsOverride", session=True, width=width, height=height,
+                  deviceScaleFactor=1, mobile=mobile)
 
     def _read(self) -> dict:
         while b"\0" not in self._buf:
@@ -185,6 +188,50 @@ def test_report_loads_in_chromium(browser, failing_report):
     shot = np.asarray(Image.open(io.BytesIO(seen["screenshot"])).convert("RGB"))
     assert shot.shape[:2] == (HEIGHT, WIDTH)
     assert shot.std() > 10 and len(np.unique(shot.reshape(-1, 3), axis=0)) > 100, "the screenshot is blank"
+
+
+PHONE = 420
+OVERFLOW_PROBE = """JSON.stringify({page: document.documentElement.scrollWidth, view: document.documentElement.clientWidth,
+    wide: Array.from(document.querySelectorAll('body *')).filter(e => {
+        const r = e.getBoundingClientRect();
+        return r.right > document.documentElement.clientWidth + 0.5 && !e.closest('.source');  // code scrolls in its own box
+    }).slice(0, 5).map(e => e.tagName + '.' + e.className)})"""
+
+
+def test_report_has_no_horizontal_scroll_at_phone_width(browser, failing_report):
+    """420 px wide (a phone): the page must not scroll sideways; only a code excerpt may, inside its box."""
+    browser.resize(PHONE, 900)
+    try:
+        browser.events.clear()
+        seen = browser.open(failing_report)
+        widths = json.loads(browser.call("Runtime.evaluate", session=True, expression=OVERFLOW_PROBE,
+                                         returnByValue=True)["result"]["value"])
+        shot = browser.call("Page.captureScreenshot", session=True, format="png",
+                            captureBeyondViewport=True)["data"]
+    finally:
+        browser.resize(WIDTH, HEIGHT)
+    _keep("report-phone.png", base64.b64decode(shot))
+    assert PHONE - 20 <= widths["view"] <= PHONE  # less the vertical scroll bar
+    assert widths["page"] <= widths["view"] and widths["wide"] == [], widths
+    assert seen["errors"] == []
+    image = np.asarray(Image.open(io.BytesIO(base64.b64decode(shot))).convert("RGB"))
+    assert image.shape[1] <= PHONE and image.std() > 10, "the screenshot is blank or wider than the phone"
+
+
+def test_the_overflow_probe_notices_a_wide_page(browser, failing_report, tmp_path):
+    """The same probe on a page made too wide (a fixed 800 px block): it must say so."""
+    wide = tmp_path / "wide"
+    shutil.copytree(failing_report.parent, wide)
+    page = (wide / failing_report.name).read_text().replace("<body>", '<body><div style="width:800px">x</div>', 1)
+    (wide / failing_report.name).write_text(page)
+    browser.resize(PHONE, 900)
+    try:
+        browser.open(wide / failing_report.name)
+        widths = json.loads(browser.call("Runtime.evaluate", session=True, expression=OVERFLOW_PROBE,
+                                         returnByValue=True)["result"]["value"])
+    finally:
+        browser.resize(WIDTH, HEIGHT)
+    assert widths["page"] > widths["view"] and widths["wide"], widths
 
 
 def test_the_probe_notices_a_missing_image(browser, failing_report, tmp_path):

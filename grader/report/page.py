@@ -72,6 +72,23 @@ figure img { display: block; max-width: 100%; height: auto; image-rendering: pix
 .sw { display: inline-block; width: 12px; height: 12px; border: 1px solid #666; vertical-align: -1px;
       margin-right: 4px; }
 .doc-errors { border: 2px solid var(--fail); background: #fff5f5; padding: 10px 14px; margin: 12px 0; }
+.chips { display: flex; flex-wrap: wrap; }
+.meta, .errors, .warnings, .diagnosis, .doc-errors, details.scene > summary { overflow-wrap: anywhere; }
+table.metrics td:nth-child(2) { white-space: nowrap; }
+/* a phone (420 px): nothing wider than the screen; only a code excerpt scrolls, inside its own box */
+@media (max-width: 640px) {
+  body { padding: 10px 10px 32px; }
+  /* the summary's rows stack: assignment, result and points on a line, the scene chips below */
+  table.summary, table.summary tbody, table.summary tr { display: block; }
+  table.summary tr:first-child { display: none; }
+  table.summary tr { border-bottom: 1px solid var(--line); padding: 6px 0; }
+  table.summary td { display: inline-block; border: none; padding: 2px 8px 2px 0; }
+  table.summary td:last-child { display: block; }
+  .chip { white-space: normal; overflow-wrap: anywhere; }
+  table.metrics td, table.metrics th { padding: 2px 8px 2px 0; }
+  .scale { width: 100%; max-width: 300px; }
+  details.scene > summary, .scene-body { padding-left: 8px; padding-right: 8px; }
+}
 """
 
 
@@ -327,6 +344,7 @@ def summary_table(document: dict) -> str:
         chips = "".join(f'<a class="chip c-{scene_verdict(s)}" href="#{anchor(a["name"], s["name"])}">'
                         f'{_MARKS[scene_verdict(s)]} {esc(s["name"])}</a>'
                         for s in a.get("scenes") or [])
+        chips = f'<div class="chips">{chips}</div>'  # they wrap onto more lines on a narrow screen
         rows.append(f'<tr><td><a href="#{anchor(a["name"])}">{esc(a["name"])}</a></td><td>{_badge(kind, status)}</td>'
                     f'<td>{_points(a.get("score", 0), a.get("max_score", 0))}</td><td>{chips}</td></tr>')
     if not rows:

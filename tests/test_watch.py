@@ -109,7 +109,11 @@ def wait_for(condition):
 
 
 def save(path: Path, text: str) -> None:
-    path.write_text(text)
+    """As most editors save: a temporary file renamed over the shader, one event however loaded the
+    machine is (a write in place can reach the watcher as two changes, truncation then content)."""
+    tmp = path.with_name(f".{path.name}.saving")
+    tmp.write_text(text)
+    os.replace(tmp, path)
 
 
 def test_each_save_is_graded_and_ctrl_c_leaves_no_process(folder, tmp_path):

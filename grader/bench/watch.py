@@ -3,9 +3,10 @@
 The watched folder is a copy of one assignment's reference solution; each save writes
 another version of shader.frag (the solution, or it with the pow() base unclamped: NaN
 pixels, every scene failing, the known-mistake hint), so no save is answered from the
-document cache and both the passing and the failing path are timed. A save's latency is
-from just before the file is written to the moment FILE holds that save's run number
-(polled every 2 ms: FILE is replaced atomically, so a read sees the old or the new one).
+document cache and both the passing and the failing path are timed. A save (written aside
+and renamed over shader.frag, as most editors do) is timed from just before the write to the
+moment FILE holds that save's run number (polled every 2 ms: FILE is replaced atomically, so
+a read sees the old or the new one).
 """
 
 from __future__ import annotations
@@ -70,7 +71,9 @@ def save_to_file_latency(work: Path, assignment: str = "blinn_phong", saves: int
             # a unique trailing comment: the bytes differ every time, whatever version this is
             text = (wrong if k % 2 else frag) + f"\n// save {k}\n"
             t0 = time.perf_counter()
-            (folder / "shader.frag").write_text(text)
+            tmp = folder / ".shader.frag.saving"  # as editors save: written aside, renamed over (one event)
+            tmp.write_text(text)
+            os.replace(tmp, folder / "shader.frag")
             t1 = _wait_for_run(target, k + 2, proc)
             if k == 0:
                 continue  # the first save after start-up: llvmpipe and Python still warming

@@ -195,6 +195,7 @@ def test_a_hung_worker_is_replaced(folder, tmp_path):
         save(folder / "shader.frag", macro_bomb())  # hangs Mesa's preprocessor: the worker is killed
         (a,) = w.document(2)["assignments"]
         assert a["status"] == "timed_out" and "timed out" in a["errors"][0]
+        wait_for(lambda: "worker was stopped (blinn_phong timed out); a fresh one is ready" in w.stdout)
         save(folder / "shader.frag", FRAG)
         (a,) = w.document(3)["assignments"]
         assert a["status"] == "passed"

@@ -51,7 +51,6 @@ class WatchSession:
         self.images: dict = {}  # assignment -> scene -> SceneImages, for the report
         self.runs = 0
         self.live = None
-        self.note = ""
         self.view = None  # as --view is read by grader check: the bundle's default
 
     # --- the loop's steps -----------------------------------------------------------------------
@@ -136,7 +135,7 @@ class WatchSession:
         report = None
         if self.report_dir:
             report = self._write_report(reused)
-        if self.out.isatty() if hasattr(self.out, "isatty") else False:
+        if hasattr(self.out, "isatty") and self.out.isatty():  # a terminal: redraw in place
             self.out.write(CLEAR)
         else:
             print(f"--- run {self.runs} ({time.strftime('%H:%M:%S')})", file=self.out)
@@ -146,9 +145,8 @@ class WatchSession:
             print_table(shown, self.out, report=self.live.url if self.live else report)
         status = {0: "all passed", 1: "not all passed", 2: "nothing graded"}[exit_status(shown)]
         changed = ", ".join(document.get("watch", {}).get("changed") or []) or "start"
-        print(f"\nrun {self.runs} ({changed}): {status}, graded in {seconds:.2f} s{self.note}; "
+        print(f"\nrun {self.runs} ({changed}): {status}, graded in {seconds:.2f} s; "
               f"watching {self.path} for saves (Ctrl-C to stop)", file=self.out, flush=True)
-        self.note = ""
 
     def _write_report(self, reused):
         from ..report import ReportError, write_report
@@ -165,14 +163,15 @@ class WatchSession:
 
     def _after(self, graded) -> None:
         """A crashed or timed-out worker is replaced now, so the next save is graded warm."""
-        broken = [a["name"] for a in graded.document["assignments"] if a.get("status") in ("crashed", "timed_out")]
+        broken = [f"{a['name']} {a['status'].replace('_', ' ')}" for a in graded.document["assignments"]
+                  if a.get("status") in ("crashed", "timed_out")]
         if broken or not self.worker.alive() or self.runs % RECYCLE_AFTER_RUNS == 0:
             self.worker.kill()
-            try:
-                self._warm([a["name"] for a in self.document["assignments"]])
-                self.note = "; a fresh worker is ready" if broken else ""
-            except Exception:  # the next save starts one (sandbox.Worker.call)
-                pass
+            result = self._warm([a["name"] for a in self.document["assignments"]])
+            if broken:  # else the next save starts one (sandbox.Worker.call)
+                ready = "a fresh one is ready" if result.status == "ok" else "the next save starts a fresh one"
+                print(f"grader: the grading worker was stopped ({', '.join(broken)}); {ready}", file=self.out,
+                      flush=True)
 
     def close(self) -> None:
         self.worker.close()

@@ -138,7 +138,7 @@ def warm(state, progress, assignments, assignments_dir=ASSIGNMENTS_DIR, images_d
     worker otherwise loads on a scene's first failure: grader watch's first failing save is then
     as fast as the later ones."""
     renderer = state.renderer.renderer
-    store = store_for(state, images_dir, solutions_dir)
+    store = store_for(state, images_dir, solutions_dir, assignments_dir)
     for name in assignments:
         for scene in assignment_for(state, name, assignments_dir).scenes:
             progress(f"preparing scene {name}/{scene.name}")

@@ -131,6 +131,10 @@ def test_each_save_is_graded_and_ctrl_c_leaves_no_process(folder, tmp_path):
         assert a["status"] == "compile_error" and doc["watch"]["changed"] == ["shader.frag"]
         line = BROKEN_FRAG.splitlines().index("float broken() { return y; }") + 1
         assert any(d["file"] == "shader.frag" and d["line"] == line for d in a["diagnostics"]), a["diagnostics"]
+        # the report follows FILE: the compile error on its line, and no image left from the passing run
+        wait_for(lambda: "compile error" in (report / "index.html").read_text())
+        assert "<img" not in (report / "index.html").read_text()
+        wait_for(lambda: not list(report.glob("*.png")))  # removed once the new page is in place
 
         save(folder / "shader.frag", NAN_FRAG)
         doc = w.document(3)

@@ -112,6 +112,8 @@ class WatchSession:
             raise Unusable(graded.unavailable)
         by_name = {a["name"]: a for a in self.document["assignments"]}
         by_name.update({a["name"]: a for a in fresh["assignments"]})
+        for e in todo:  # a re-graded assignment shows its new images or none (a compile error), never old ones
+            self.images.pop(e.assignment, None)
         self.images.update(graded.images)
         present = [e.assignment for e in entries]  # a folder removed since: its result goes too
         self.document = new_document(fresh["renderer"] or self.document.get("renderer", ""))

@@ -292,3 +292,16 @@ def test_terminal_says_a_shared_hint_once_naming_its_scenes():
     assert "blinn_phong/c:" in text and "Hint: the render looks like v is a constant." in text
     assert "Hint: the render looks like the light" not in text  # not repeated inline
     assert "% of its pixels differ from that known" not in text
+
+
+def test_a_warning_line_is_marked_as_a_warning_not_an_error():
+    from grader.report.page import source_block
+
+    lines = ["#version 330 core", "void main()", "{", "    gl_FragColor = vec4(1.0);", "}"]
+    warn = {"file": "shader.frag", "line": 4, "column": None, "severity": "warning",
+            "message": "portability: gl_FragColor is deprecated"}
+    html = source_block("shader.frag", lines, [warn], "blinn_phong")
+    assert '<tr class="hl warn"' in html and '<tr class="note warn">' in html and "warning: portability" in html
+    error = dict(warn, severity="error", message="boom")
+    html = source_block("shader.frag", lines, [warn, error], "blinn_phong")
+    assert '<tr class="hl" ' in html  # an error on the line: the line is an error's

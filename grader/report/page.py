@@ -49,6 +49,8 @@ table.code td.ln { color: var(--muted); text-align: right; user-select: none; wi
                    var(--line); }
 table.code tr.hl td { background: #ffe3e3; } table.code tr.hl td.ln { color: var(--fail); font-weight: 700; }
 table.code tr.note td { color: var(--fail); background: #fff5f5; font-weight: 600; }
+table.code tr.hl.warn td { background: #fff3c4; } table.code tr.hl.warn td.ln { color: var(--part); }
+table.code tr.note.warn td { color: var(--part); background: #fffbeb; }
 table.code tr.gap td { color: var(--muted); background: #f6f8fa; }
 details.scene { border: 1px solid var(--line); border-radius: 6px; margin: 10px 0; }
 details.scene[open] { padding-bottom: 10px; }
@@ -174,13 +176,15 @@ def source_block(file: str, source, diagnostics: list, assignment: str) -> str:
         for n in range(lo, hi + 1):
             text = source[n - 1]
             if n in by_line:
-                out.append(f'<tr class="hl" id="{anchor(assignment, f"{file}:{n}")}"><td class="ln">{n}</td>'
+                warn = " warn" if all(d.get("severity") == "warning" for d in by_line[n]) else ""
+                out.append(f'<tr class="hl{warn}" id="{anchor(assignment, f"{file}:{n}")}"><td class="ln">{n}</td>'
                            f'<td><code>{esc(text)}</code></td></tr>')
                 for d in by_line[n]:
                     caret = _caret(text, d.get("column"))
                     if caret:
-                        out.append(f'<tr class="note"><td class="ln"></td><td><code>{esc(caret)}</code></td></tr>')
-                    out.append(f'<tr class="note"><td class="ln"></td><td>{esc(d.get("severity", "error"))}: '
+                        out.append(f'<tr class="note{warn}"><td class="ln"></td><td><code>{esc(caret)}</code></td></tr>')
+                    kind = " warn" if d.get("severity") == "warning" else ""
+                    out.append(f'<tr class="note{kind}"><td class="ln"></td><td>{esc(d.get("severity", "error"))}: '
                                f'{esc(d.get("message"))}</td></tr>')
             else:
                 out.append(f'<tr><td class="ln">{n}</td><td><code>{esc(text)}</code></td></tr>')

@@ -11,7 +11,7 @@ from pathlib import Path
 from ..atomic import write_json, write_text
 from ..grading import Sources
 from ..images import write_png
-from ..paths import REFERENCE_DIR
+from ..paths import MANIFEST, MISTAKES_DIR
 from ..sandbox import Worker
 from ..scene import SceneError, assignment_names, load_assignment
 from ..corpus import CORPUS_DIR, CorpusError, load_corpus, load_template
@@ -19,8 +19,6 @@ from ..diagnosis import TEMPLATE, source_hash
 from .claims import CLAIMS_FILE, check_texts, load_claims
 from .margins import analyse
 
-MISTAKES_DIR = REFERENCE_DIR / "mistakes"
-MANIFEST = "manifest.json"
 
 
 def _pct(x):

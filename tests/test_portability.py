@@ -41,7 +41,9 @@ def test_lax_shader_keeps_its_verdict_and_gets_a_warning_on_its_line(grade_folde
 
 
 def test_the_reference_solutions_are_portable():
-    for name in ("blinn_phong", "phong", "cel", "multi_light"):
+    from grader.scene import assignment_names
+
+    for name in assignment_names():
         vert, frag = solution(name)
         result = portability.check({"vertex": vert, "fragment": frag}, _names())
         assert result.checked and result.warnings == [], (name, result.warnings)

@@ -97,7 +97,8 @@ def test_store_is_current():
     entries = json.loads((MISTAKES_DIR / "manifest.json").read_text())["assignments"][NAME]
     hashes = {s.name: s.render_hash for s in a.scenes}
     with_hint = {c.name for c in load_corpus(NAME, CORPUS) if c.hint}
-    assert set(entries) == with_hint
+    # and the starter template's renders (its hint: the corpus's template.yaml, grader/diagnosis.py)
+    assert set(entries) == with_hint | {"template"} and entries["template"]["kind"] == "template"
     for case, entry in entries.items():
         for name, where in entry["scenes"].items():
             assert hashes.get(name) == where["scene_hash"], f"{case}/{name} is stale"

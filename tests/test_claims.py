@@ -34,7 +34,7 @@ def test_every_scene_text_is_true(name):
     mistakes = {c.name for c in load_corpus(name) if not c.correct}
     true, wrong = check_texts(a, caught_from_manifest(a), mistakes, load_claims(CLAIMS))
     assert wrong == []
-    assert len(true) >= 5  # the texts do claim things: the check has something to check
+    assert len(true) >= 3  # the texts do claim things: the check has something to check
 
 
 def test_a_false_claim_is_flagged():

@@ -5,13 +5,13 @@
 # scene does not catch, or one no mistake of the corpus shows, is flagged (grader/calibrate/claims.py).
 claims:
   - words: ["eye space"]
-    mistakes: [light_world_space]
+    mistakes: [light_world_space, eye_space_lookup]
   - words: ["re-normalis", "skipping normalize()", "normalisation"]
-    mistakes: [no_renormalise]
+    mistakes: [no_renormalise, normal_not_normalised]
   - words: ["inverse transpose", "normal matrix"]
-    mistakes: [normal_model_view, normal_view_only]
+    mistakes: [normal_model_view, normal_view_only, normal_model_matrix]
   - words: ["computed per fragment", "per-fragment l"]
-    mistakes: [gouraud, attenuation_per_vertex]
+    mistakes: [gouraud, attenuation_per_vertex, reflection_per_vertex]
   - words: ["from the fragment to the eye", "view vector"]
     mistakes: [v_from_eye, v_constant]
   - words: ["against round() or ceil()", "band formula"]

@@ -23,7 +23,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import re
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -35,12 +34,16 @@ from .paths import MANIFEST, MISTAKES_DIR
 FACTOR = 3.0  # how much better the named mistake must match than every other candidate
 
 
+TEMPLATE = "template"  # the manifest entry of an assignment's starter template (kind "template")
+
+
 @dataclass(frozen=True)
 class Match:
     case: str
     hint: str
     fraction: float  # failing fraction against the mistake's render
     runner_up: float  # the next best candidate's (another mistake or the reference)
+    kind: str = "mistake"  # or "template": the render is still the starter template's
 
 
 def gate_fraction(image, coverage, other, other_coverage, thresholds) -> float:
@@ -71,22 +74,38 @@ def choose(fractions: dict, reference_fraction: float, limit: float) -> tuple[st
 @dataclass
 class _Prepared:
     """An 8-bit render with its gate bounds (compare.gate_bounds) and its coverage dilated like
-    compare.object_region's: what every comparison with it needs, computed once."""
+    compare.object_region's: what every comparison with it needs, computed once.
 
-    codes: np.ndarray  # uint8 (h, w, 3)
-    low: np.ndarray
-    high: np.ndarray
+    Planes laid out (3, h, w), and the upper bound kept as the span ``high - low``: a code c
+    lies outside [low, high] exactly when the uint8 difference c - low (wrapping below low)
+    exceeds the span, one subtraction and one comparison over contiguous rows. Measured on a
+    blinn_phong render failing every scene (16 candidates a scene): the matching went from
+    165 to 50 ms, 0.55 to 0.16 ms per one-way check (docs/accuracy.md, "Diagnosis")."""
+
+    codes: np.ndarray  # uint8 (3, h, w)
+    low: np.ndarray  # uint8 (3, h, w)
+    span: np.ndarray  # uint8 (3, h, w): high - low
     region: np.ndarray  # bool (h, w)
 
 
 def prepare_codes(codes: np.ndarray, coverage: np.ndarray, thresholds) -> _Prepared:
     low, high = cmp.gate_bounds(codes, thresholds.shift_radius, int(thresholds.tolerance))
-    return _Prepared(codes, low, high, cmp.object_region(coverage, coverage))
+
+    def planar(x):
+        return np.ascontiguousarray(np.moveaxis(x, 2, 0))
+
+    return _Prepared(planar(codes), planar(low), planar(high - low), cmp.object_region(coverage, coverage))
 
 
 def prepare(image: np.ndarray, coverage: np.ndarray, thresholds) -> _Prepared:
     """:func:`prepare_codes` of a quantised float image."""
     return prepare_codes(cmp._codes(image), coverage, thresholds)
+
+
+def _outside(codes, low, span) -> np.ndarray:
+    """(h, w) bool: where any channel of ``codes`` lies outside [low, low + span] (planar uint8)."""
+    out = np.subtract(codes, low) > span  # below low wraps to at least 256 - low + codes > span
+    return out[0] | out[1] | out[2]
 
 
 def prepared_fraction(a: _Prepared, b: _Prepared) -> float:
@@ -96,8 +115,8 @@ def prepared_fraction(a: _Prepared, b: _Prepared) -> float:
     if n == 0:
         return 0.0
     rows, cols = cmp._bbox(region, 0)
-    fail = (cmp._outside(a.codes[rows, cols], b.low[rows, cols], b.high[rows, cols])
-            | cmp._outside(b.codes[rows, cols], a.low[rows, cols], a.high[rows, cols]))
+    box = (slice(None), rows, cols)
+    fail = _outside(a.codes[box], b.low[box], b.span[box]) | _outside(b.codes[box], a.low[box], a.span[box])
     return int(np.count_nonzero(fail & region[rows, cols])) / n
 
 
@@ -151,7 +170,9 @@ class MistakeStore:
             return None
         student = prepare(image, coverage, scene.thresholds)
         # mistakes that share a hint are one candidate (e.g. r = reflect(l, n) and v = normalize(epos)
-        # give the same image in Phong): the closest of them speaks for the group
+        # give the same image in Phong): the closest of them speaks for the group. The starter
+        # template is one more candidate: a render still like it is told what is missing, and
+        # no mistake is named for it unless the mistake matches three times better
         by_hint: dict = {}
         for case, hint, prepared in cands:
             f = prepared_fraction(student, prepared)
@@ -163,20 +184,37 @@ class MistakeStore:
             return None
         hint, runner_up = chosen
         case, fraction = by_hint[hint]
-        return Match(case, hint, fraction, runner_up)
+        return Match(case, hint, fraction, runner_up, TEMPLATE if case == TEMPLATE else "mistake")
+
+    def template_match(self, assignment: str, sources) -> Match | None:
+        """The template's hint when the submitted files are the starter template's, unchanged
+        (line endings and trailing blanks aside): every failing scene then gets it, whatever
+        its render looks like against the stored ones."""
+        entry = self.manifest.get("assignments", {}).get(assignment, {}).get(TEMPLATE)
+        if not entry or not entry.get("source_hash") or sources.vertex is None or sources.fragment is None:
+            return None
+        if source_hash(sources.vertex, sources.fragment) != entry["source_hash"]:
+            return None
+        return Match(TEMPLATE, entry.get("hint", ""), 0.0, 1.0, TEMPLATE)
 
 
-def hint_text(match: Match) -> str:
-    """The sentence added to the scene's message."""
-    return (f"Hint: the render {match.hint} ({100 * match.fraction:.1f} % of its pixels differ from that known "
-            f"mistake's render, at least {100 * match.runner_up:.1f} % from the reference and every other one).")
+def source_hash(vertex: bytes, fragment: bytes) -> str:
+    """A shader pair's hash, blind to what an editor or a checkout may change (CRLF, a BOM, trailing blanks)."""
+    def normal(data: bytes) -> bytes:
+        text = data.decode("utf-8", errors="replace").lstrip("\ufeff").replace("\r\n", "\n").replace("\r", "\n")
+        return "\n".join(line.rstrip() for line in text.strip().split("\n")).encode()
+
+    return hashlib.sha256(normal(vertex) + b"\0" + normal(fragment)).hexdigest()
 
 
-_HINT = re.compile(r" Hint: the render (?P<hint>.+) \([\d.]+ % of its pixels differ from that known mistake's render, "
-                   r"at least [\d.]+ % from the reference and every other one\)\.$")
+def hint_sentence(match: Match) -> str:
+    """The plain sentence added to the scene's message (its numbers go to :func:`hint_fields`)."""
+    return f"Hint: the render {match.hint.rstrip('.')}."
 
 
-def split_hint(message: str) -> tuple[str, str | None]:
-    """(the message without its hint, the hint's own words or None): undoes hint_text's suffix."""
-    m = _HINT.search(message)
-    return (message[:m.start()], m.group("hint")) if m else (message, None)
+def hint_fields(match: Match) -> dict:
+    """The scene document's ``hint``: what was matched and how clearly, as data."""
+    return {"kind": match.kind, "case": match.case, "text": match.hint.rstrip("."),
+            "sentence": hint_sentence(match),
+            "matched_fraction": round(match.fraction, 6),  # of the student's pixels, against the matched render
+            "next_best_fraction": round(match.runner_up, 6)}  # against the reference or any other candidate

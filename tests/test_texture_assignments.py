@@ -11,7 +11,6 @@ import pytest
 from PIL import Image
 
 from conftest import ROOT, solution
-from grader.diagnosis import split_hint
 from grader.lighting import model
 from grader.scene import load_assignment
 from grader.stress.command import stress_folder
@@ -95,7 +94,7 @@ def test_a_mistake_written_differently_gets_its_hint(grade_folder, tmp_path, ass
     doc = grade_folder(_write(tmp_path, assignment, vert, frag.replace(old, new)), assignment)["assignments"][0]
     failed = [s for s in doc["scenes"] if not s["passed"]]
     assert len(failed) >= 5
-    hints = [split_hint(s["message"])[1] for s in failed]
+    hints = [(s["hint"] or {}).get("text") for s in failed]  # the scene's structured hint (grader/diagnosis.py)
     assert all(h is None or h.startswith(hint) for h in hints), hints  # never a wrong one
     assert sum(h is not None for h in hints) >= 5, hints
 

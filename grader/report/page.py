@@ -10,6 +10,7 @@ from __future__ import annotations
 import html
 import re
 
+from ..numbers import shown
 from .panels import BACKGROUND, FAILING, HEAT_STOPS, HEAT_TICKS, NONFINITE, css_rgb
 
 STATUS_WORDS = {"passed": "passed", "failed": "failed", "compile_error": "compile error", "missing": "missing files",
@@ -48,6 +49,8 @@ table.code td.ln { color: var(--muted); text-align: right; user-select: none; wi
                    var(--line); }
 table.code tr.hl td { background: #ffe3e3; } table.code tr.hl td.ln { color: var(--fail); font-weight: 700; }
 table.code tr.note td { color: var(--fail); background: #fff5f5; font-weight: 600; }
+table.code tr.hl.warn td { background: #fff3c4; } table.code tr.hl.warn td.ln { color: var(--part); }
+table.code tr.note.warn td { color: var(--part); background: #fffbeb; }
 table.code tr.gap td { color: var(--muted); background: #f6f8fa; }
 details.scene { border: 1px solid var(--line); border-radius: 6px; margin: 10px 0; }
 details.scene[open] { padding-bottom: 10px; }
@@ -71,6 +74,23 @@ figure img { display: block; max-width: 100%; height: auto; image-rendering: pix
 .sw { display: inline-block; width: 12px; height: 12px; border: 1px solid #666; vertical-align: -1px;
       margin-right: 4px; }
 .doc-errors { border: 2px solid var(--fail); background: #fff5f5; padding: 10px 14px; margin: 12px 0; }
+.chips { display: flex; flex-wrap: wrap; }
+.meta, .errors, .warnings, .diagnosis, .doc-errors, details.scene > summary { overflow-wrap: anywhere; }
+table.metrics td:nth-child(2) { white-space: nowrap; }
+/* a phone (420 px): nothing wider than the screen; only a code excerpt scrolls, inside its own box */
+@media (max-width: 640px) {
+  body { padding: 10px 10px 32px; }
+  /* the summary's rows stack: assignment, result and points on a line, the scene chips below */
+  table.summary, table.summary tbody, table.summary tr { display: block; }
+  table.summary tr:first-child { display: none; }
+  table.summary tr { border-bottom: 1px solid var(--line); padding: 6px 0; }
+  table.summary td { display: inline-block; border: none; padding: 2px 8px 2px 0; }
+  table.summary td:last-child { display: block; }
+  .chip { white-space: normal; overflow-wrap: anywhere; }
+  table.metrics td, table.metrics th { padding: 2px 8px 2px 0; }
+  .scale { width: 100%; max-width: 300px; }
+  details.scene > summary, .scene-body { padding-left: 8px; padding-right: 8px; }
+}
 """
 
 
@@ -156,13 +176,15 @@ def source_block(file: str, source, diagnostics: list, assignment: str) -> str:
         for n in range(lo, hi + 1):
             text = source[n - 1]
             if n in by_line:
-                out.append(f'<tr class="hl" id="{anchor(assignment, f"{file}:{n}")}"><td class="ln">{n}</td>'
+                warn = " warn" if all(d.get("severity") == "warning" for d in by_line[n]) else ""
+                out.append(f'<tr class="hl{warn}" id="{anchor(assignment, f"{file}:{n}")}"><td class="ln">{n}</td>'
                            f'<td><code>{esc(text)}</code></td></tr>')
                 for d in by_line[n]:
                     caret = _caret(text, d.get("column"))
                     if caret:
-                        out.append(f'<tr class="note"><td class="ln"></td><td><code>{esc(caret)}</code></td></tr>')
-                    out.append(f'<tr class="note"><td class="ln"></td><td>{esc(d.get("severity", "error"))}: '
+                        out.append(f'<tr class="note{warn}"><td class="ln"></td><td><code>{esc(caret)}</code></td></tr>')
+                    kind = " warn" if d.get("severity") == "warning" else ""
+                    out.append(f'<tr class="note{kind}"><td class="ln"></td><td>{esc(d.get("severity", "error"))}: '
                                f'{esc(d.get("message"))}</td></tr>')
             else:
                 out.append(f'<tr><td class="ln">{n}</td><td><code>{esc(text)}</code></td></tr>')
@@ -202,20 +224,24 @@ def _check(ok: bool) -> str:
 def metrics_table(scene: dict, thresholds, partial, largest) -> str:
     rows = []
     ssim, frac, nonfinite = scene.get("ssim"), scene.get("failing_fraction"), scene.get("nonfinite_pixels")
-    if ssim is not None:
+    if ssim is not None:  # each number printed so that its rounding never contradicts the tick beside it
         need = "" if thresholds is None else f"at least {thresholds.min_ssim:g}"
         ok = thresholds is None or ssim >= thresholds.min_ssim
-        rows.append(("SSIM", f"{ssim:.4f}", need, _check(ok)))
+        rows.append(("SSIM", shown(ssim, None if thresholds is None else thresholds.min_ssim, 4), need, _check(ok)))
     if frac is not None:
         need = ""
         ok = True
+        value = f"{100 * frac:.2f} %"
         if thresholds is not None:
             need = f"at most {100 * thresholds.max_failing_fraction:.2f} %"
             ok = frac <= thresholds.max_failing_fraction
+            value = shown(frac, thresholds.max_failing_fraction, 2, 100) + " %"
             if partial is not None:
                 need += (f"; up to {100 * partial.max_failing_fraction:.2f} % earns {partial.fraction:.0%} "
                          f"of the points")
-        rows.append(("pixels rejected by the gate", f"{100 * frac:.2f} %", need, _check(ok)))
+                if frac > thresholds.max_failing_fraction:
+                    value = shown(frac, partial.max_failing_fraction, 2, 100) + " %"
+        rows.append(("pixels rejected by the gate", value, need, _check(ok)))
     if nonfinite is not None:
         rows.append(("NaN/Inf pixels", f"{nonfinite:,}", "none", _check(nonfinite == 0)))
     if largest is not None:
@@ -223,6 +249,19 @@ def metrics_table(scene: dict, thresholds, partial, largest) -> str:
     body = "".join(f"<tr><th>{esc(a)}</th><td>{esc(b)}</td><td class=\"muted\">{esc(c)}</td><td>{d}</td></tr>"
                    for a, b, c, d in rows)
     return f'<table class="metrics">{body}</table>' if rows else ""
+
+
+def hint_details(hint: dict) -> str:
+    """How clearly the render matched what the hint names: the margins, folded away."""
+    what = "the starter template's render" if hint.get("kind") == "template" else "that known mistake's render"
+    try:
+        matched, other = 100 * float(hint["matched_fraction"]), 100 * float(hint["next_best_fraction"])
+    except (KeyError, TypeError, ValueError):
+        return ""
+    return (f'<details class="hint-margin"><summary>why this hint</summary><p class="muted">'
+            f'{matched:.1f} % of your render\'s pixels differ from {esc(what)}, against at least {other:.1f} % '
+            f'from the reference and from every other known mistake: a hint is given only when one match is '
+            f'at least three times closer than all others.</p></details>')
 
 
 PANEL_CAPTIONS = (("student", "your render"), ("reference", "reference"),
@@ -239,10 +278,11 @@ def scene_block(assignment: str, scene: dict, info: dict) -> str:
     files = info.get("files") or {}
     ssim, frac = scene.get("ssim"), scene.get("failing_fraction")
     brief = [f"{_points(scene.get('points', 0), scene.get('max_points', 0))} points"]
+    t = info.get("thresholds")
     if ssim is not None:
-        brief.append(f"SSIM {ssim:.4f}")
+        brief.append(f"SSIM {shown(ssim, t.min_ssim if t else None, 4)}")
     if frac is not None:
-        brief.append(f"{100 * frac:.2f} % rejected")
+        brief.append(f"{shown(frac, t.max_failing_fraction if t else None, 2, 100)} % rejected")
     if scene.get("nonfinite_pixels"):
         brief.append(f"{scene['nonfinite_pixels']:,} NaN/Inf")
     out = [f'<details class="scene {kind}" id="{ident}"{" open" if kind != "pass" and ssim is not None else ""}>',
@@ -252,6 +292,8 @@ def scene_block(assignment: str, scene: dict, info: dict) -> str:
         out.append(f'<p><b>What it tests:</b> {esc(scene["tests"])}</p>')
     if not scene.get("passed") and diagnosis(scene):
         out.append(f'<p class="diagnosis">{esc(diagnosis(scene))}</p>')
+    if not scene.get("passed") and scene.get("hint"):
+        out.append(hint_details(scene["hint"]))
     out.append(metrics_table(scene, info.get("thresholds"), info.get("partial"), info.get("largest")))
     if files:
         out.append('<div class="panels">')
@@ -306,6 +348,7 @@ def summary_table(document: dict) -> str:
         chips = "".join(f'<a class="chip c-{scene_verdict(s)}" href="#{anchor(a["name"], s["name"])}">'
                         f'{_MARKS[scene_verdict(s)]} {esc(s["name"])}</a>'
                         for s in a.get("scenes") or [])
+        chips = f'<div class="chips">{chips}</div>'  # they wrap onto more lines on a narrow screen
         rows.append(f'<tr><td><a href="#{anchor(a["name"])}">{esc(a["name"])}</a></td><td>{_badge(kind, status)}</td>'
                     f'<td>{_points(a.get("score", 0), a.get("max_score", 0))}</td><td>{chips}</td></tr>')
     if not rows:

@@ -62,7 +62,7 @@ scenes:
     material: {Ka: [0.3, 0.3, 0.35], Kd: [0.85, 0.85, 0.85], Ks: [0.4, 0.4, 0.4], shininess: 24}
 
   - name: cool_ramp_point_light
-    tests: "The three-band cool ramp under a close point light: band edges follow l computed per fragment; a lookup off the middle row, or from n·v, moves them."
+    tests: "The three-band cool ramp under a close point light: the band edges follow l·n; a lookup off the middle row, or from n·v, moves them."
     points: 2
     mesh: {kind: uv_sphere, stacks: 48, slices: 96}
     model: {rotate: [{axis: [0, 1, 0], degrees: 20}]}

@@ -11,7 +11,7 @@ claims:
   - words: ["inverse transpose", "normal matrix"]
     mistakes: [normal_model_view, normal_view_only, normal_model_matrix]
   - words: ["computed per fragment", "per-fragment l"]
-    mistakes: [gouraud, attenuation_per_vertex, reflection_per_vertex]
+    mistakes: [gouraud, gouraud_lighting, attenuation_per_vertex, reflection_per_vertex]
   - words: ["from the fragment to the eye", "view vector"]
     mistakes: [v_from_eye, v_constant]
   - words: ["against round() or ceil()", "band formula"]

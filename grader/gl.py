@@ -39,7 +39,7 @@ EXPECTED_UNIFORM_TYPES = {
 
 MISSING_EGL_HELP = (
     "cannot open a headless OpenGL context through EGL. Install Mesa's EGL and OpenGL drivers "
-    "(Debian/Ubuntu: sudo apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri; Fedora: mesa-libEGL "
+    "(Debian/Ubuntu: apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri libgl1, as root; Fedora: mesa-libEGL "
     "mesa-dri-drivers) or, on a machine with a GPU, its vendor's EGL driver."
 )
 

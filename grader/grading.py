@@ -168,12 +168,15 @@ def score_scene(scene: Scene, result: cmp.Comparison, nonfinite: int) -> dict:
 
 def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Sources, references,
                      keep_images: bool = False, keep_frames: bool = False, progress=None,
-                     diagnose=None) -> Outcome:
+                     diagnose=None, watch=None) -> Outcome:
     """Grade one assignment of one submission. ``references.get(scene)`` -> (image, coverage) and
     ``references.stats(scene)`` -> the reference's filtered moments (grader.refstore.ReferenceStore).
 
     ``diagnose(scene, image, coverage, failing_fraction)`` -> sentence or None is asked about
     each failing scene (grader.diagnosis: which known mistake the render looks like).
+
+    ``watch`` (grader.pacing.SceneWatch) gives each scene's render its time limit and receives
+    each scene's document as soon as it is scored; a scene it declines is left out.
     """
     t0 = time.perf_counter()
     note = progress or (lambda stage: None)
@@ -186,20 +189,28 @@ def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Source
     timings = {"build": program.build_seconds, "render": 0.0, "compare": 0.0}
     try:
         for scene in assignment.scenes:
+            if watch is not None and not watch.wanted(scene):
+                continue
             try:
                 ref_image, ref_coverage = references.get(scene)
             except LookupError as exc:  # a student bundle ships no hidden references and no solutions
                 stub = _scene_stub(scene, str(exc).strip("'\""))
                 stub["graded"] = False
                 scenes.append(stub)
+                if watch is not None:
+                    watch.scored(scene, stub)
                 continue
             note(f"rendering scene {scene.name}")
+            if watch is not None:
+                watch.rendering(scene)
             mesh, uniforms = mesh_for(scene), scene.uniforms()
             plan = plan_scene(scene, mesh, program.uniforms, program.attributes, max_samples=renderer.max_samples,
                               uniforms=uniforms)
             frame = renderer.render(program, scene.mesh.key(), mesh, uniforms, scene.resolution, scene.msaa,
                                     scene.background, plan=plan)
             timings["render"] += frame.timings["draw"] + frame.timings["readback"]
+            if watch is not None:
+                watch.rendered(scene)
             t1 = time.perf_counter()
             nonfinite_mask = cmp.nonfinite_pixels(frame.color) & frame.coverage
             image = cmp.quantize(frame.color)
@@ -211,6 +222,8 @@ def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Source
                 hint = diagnose(scene, image, frame.coverage, result.failing_fraction)
                 if hint:
                     scenes[-1]["message"] += " " + hint
+            if watch is not None:
+                watch.scored(scene, scenes[-1])
             timings["compare"] += time.perf_counter() - t1
             if keep_images:
                 images[scene.name] = SceneImages(image, ref_image, frame.coverage, ref_coverage, result.failing,

@@ -71,11 +71,18 @@ def diagnosis_for(state):
 
 
 def grade(state, progress, assignment: str, sources: Sources, keep_images: bool = False,
-          assignments_dir=ASSIGNMENTS_DIR, images_dir=IMAGES_DIR, solutions_dir=SOLUTIONS_DIR) -> dict:
+          assignments_dir=ASSIGNMENTS_DIR, images_dir=IMAGES_DIR, solutions_dir=SOLUTIONS_DIR,
+          skip=(), measured: bool = False, floor_s: float | None = None, factor: float | None = None) -> dict:
+    """Grade one assignment; ``skip``, ``measured``, ``floor_s`` and ``factor`` are the scene time
+    limits' (grader/pacing.py: the parent leaves out the scenes it already has)."""
+    from .pacing import FACTOR, FLOOR_S, SceneWatch
+
     a = assignment_for(state, assignment, assignments_dir)
     store = store_for(state, images_dir, solutions_dir)
+    watch = SceneWatch(state, progress, solutions_dir, skip, measured, FLOOR_S if floor_s is None else floor_s,
+                       FACTOR if factor is None else factor)
     cache, key = None, None
-    if not keep_images and cache_enabled():  # a rerun of unchanged work is free (grader/cache.py)
+    if not keep_images and cache_enabled() and not skip and not measured:  # a rerun of unchanged work is free (grader/cache.py)
         cache = state.cache.setdefault("doc_cache", DocCache())
         mistakes = mistake_store(state)  # the hints depend on the known-mistake store too
         key = grading_key(a, sources, store, state.renderer.renderer,
@@ -84,7 +91,7 @@ def grade(state, progress, assignment: str, sources: Sources, keep_images: bool 
         if doc is not None:
             return {"doc": doc, "images": {}, "renderer": state.renderer.renderer, "cached": True}
     outcome: Outcome = grade_assignment(state.renderer, a, sources, store, keep_images=keep_images, progress=progress,
-                                        diagnose=diagnosis_for(state))
+                                        diagnose=diagnosis_for(state), watch=watch)
     # every stale scene of this assignment, not only those this job rendered: the same
     # submission gets the same document whatever the worker graded before (test_determinism)
     fresh = [f"{a.name}/{s.name}" for s in a.scenes if f"{a.name}/{s.name}" in store.rendered]
@@ -92,7 +99,7 @@ def grade(state, progress, assignment: str, sources: Sources, keep_images: bool 
         outcome.doc["warnings"].append(
             f"reference images of {', '.join(fresh)} were stale and were rendered afresh from the solution "
             f"(run 'grader reference build')")
-    if cache is not None:
+    if cache is not None and outcome.doc.get("status") != "timed_out":
         cache.put(key, outcome.doc)
     return {"doc": outcome.doc, "images": outcome.images, "renderer": state.renderer.renderer}
 

@@ -13,6 +13,7 @@ from pathlib import Path
 from . import __version__
 from .grading import failed_before_rendering
 from .paths import ASSIGNMENTS_DIR, IMAGES_DIR, SOLUTIONS_DIR
+from .pacing import FACTOR, FLOOR_S, Limits, grade_with_limits
 from .sandbox import DEFAULT_TIMEOUT_S, Worker
 from .scene import SceneError, assignment_names, load_assignment
 from .submission import locate, read_sources
@@ -20,8 +21,10 @@ from .submission import locate, read_sources
 
 @dataclass
 class Options:
-    timeout: float = DEFAULT_TIMEOUT_S
+    timeout: float = DEFAULT_TIMEOUT_S  # per call of the grading job: compiling, and the backstop of the rest
     keep_images: bool = False
+    scene_floor_s: float = FLOOR_S  # scene time limits (grader/pacing.py)
+    scene_factor: float = FACTOR
     assignments_dir: Path = ASSIGNMENTS_DIR
     images_dir: Path = IMAGES_DIR
     solutions_dir: Path = SOLUTIONS_DIR
@@ -31,7 +34,8 @@ class Options:
 class Graded:
     document: dict
     images: dict = field(default_factory=dict)  # assignment -> scene -> SceneImages
-    unavailable: str = ""  # no GL context could be opened: the message to show
+    unavailable: str = ""  # no GL context could be opened, or no worker started: the message to show
+    unavailable_kind: str = "no_opengl"  # no_opengl | worker (the document's infrastructure_error.kind)
 
 
 def new_document(renderer: str = "") -> dict:
@@ -54,29 +58,32 @@ def explain_failure(result, assignment_name: str) -> tuple[str, str]:
         if stage == "compiling":
             return "crashed", f"the shader compiler crashed ({result.detail}) on this program"
         return "crashed", f"the renderer crashed ({result.detail}) while {stage}"
-    return "crashed", f"internal grader error while {stage}: {result.detail.splitlines()[0] if result.detail else ''}"
+    # the grader's own failure, not the student's (grader/formats: an infrastructure failure)
+    return "error", f"internal grader error while {stage}: {result.detail.splitlines()[0] if result.detail else ''}"
 
 
 def grade_entries(worker: Worker, entries, options: Options, document: dict) -> Graded:
     graded = Graded(document)
     for entry in entries:
         sources = read_sources(entry)
-        result = worker.call("grader.jobs.grade", timeout=options.timeout, assignment=entry.assignment,
-                             sources=sources, keep_images=options.keep_images,
-                             assignments_dir=options.assignments_dir, images_dir=options.images_dir,
-                             solutions_dir=options.solutions_dir)
-        if result.status == "ok":
-            doc = result.value["doc"]
-            document["renderer"] = result.value["renderer"]
-            if options.keep_images:
+        assignment = load_assignment(entry.assignment, options.assignments_dir)
+        kwargs = dict(assignment=entry.assignment, sources=sources, keep_images=options.keep_images,
+                      assignments_dir=options.assignments_dir, images_dir=options.images_dir,
+                      solutions_dir=options.solutions_dir)
+        result, doc = grade_with_limits(worker, assignment, kwargs, options.timeout,
+                                        Limits(options.scene_floor_s, options.scene_factor))
+        if doc is not None:
+            if result.status == "ok":
+                document["renderer"] = result.value["renderer"]
+            if options.keep_images and result.status == "ok":
                 graded.images[entry.assignment] = result.value["images"]
         elif result.status == "unavailable":
             graded.unavailable = result.detail
-            doc = _failure_doc(load_assignment(entry.assignment, options.assignments_dir), "error", result.detail)
+            doc = _failure_doc(assignment, "error", result.detail)
         else:  # the worker never returned: the parent builds the document from the YAML itself
             status, message = explain_failure(result, entry.assignment)
-            doc = _failure_doc(load_assignment(entry.assignment, options.assignments_dir), status, message)
-            doc["stage"] = result.stage or "starting"  # where it crashed or hung (grade retries a slow render)
+            doc = _failure_doc(assignment, status, message)
+            doc["stage"] = result.stage or "starting"  # where it crashed or hung
         doc["seconds"] = round(result.seconds, 3)
         document["assignments"].append(doc)
         if graded.unavailable:
@@ -93,19 +100,47 @@ def grade_folder(path: Path, only: str | None = None, options: Options | None = 
                  worker: Worker | None = None) -> Graded:
     """Grade a submission folder. Raises SubmissionError or SceneError when nothing can be graded."""
     options = options or Options()
-    entries = locate(Path(path), assignment_names(options.assignments_dir), only)
+    known = assignment_names(options.assignments_dir)
+    entries = locate(Path(path), known, only)
     document = new_document()
     own = worker is None
     worker = worker or Worker()
     try:
-        return grade_entries(worker, entries, options, document)
+        graded = grade_entries(worker, entries, options, document)
+    except RuntimeError as exc:  # the worker could not start: the grading machine's fault
+        graded = Graded(document, unavailable=str(exc), unavailable_kind="worker")
     finally:
         if own:
             worker.close()
+    if graded.unavailable:
+        document["infrastructure_error"] = {"kind": graded.unavailable_kind, "message": graded.unavailable}
+    elif only is None and len(known) > 1:
+        add_not_submitted(document, known, options)
+    return graded
+
+
+NOT_SUBMITTED = "not_submitted"
+
+
+def add_not_submitted(document: dict, known: list[str], options: Options) -> None:
+    """Every assignment the submission lacks, as "not submitted" with 0 points, in the YAML order:
+    missing work must not look complete (total 11/11 for a submission of one of four labs)."""
+    graded = {a["name"]: a for a in document["assignments"]}
+    out = []
+    for name in known:
+        if name in graded:
+            out.append(graded[name])
+            continue
+        doc = failed_before_rendering(load_assignment(name, options.assignments_dir), NOT_SUBMITTED,
+                                      [f"not submitted (expected a folder {name}/ with shader.vert and shader.frag)"],
+                                      why="not submitted")
+        out.append(doc)
+    document["assignments"] = out
 
 
 def totals(document: dict) -> tuple[float, float]:
     return (sum(a["score"] for a in document["assignments"]), sum(a["max_score"] for a in document["assignments"]))
 
 
-__all__ = ["Options", "Graded", "grade_folder", "grade_entries", "new_document", "totals", "SceneError"]
+__all__ = ["Options", "Graded", "grade_folder", "grade_entries", "new_document", "totals", "SceneError",
+           "NOT_SUBMITTED", "add_not_submitted"]

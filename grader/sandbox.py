@@ -10,7 +10,10 @@ outside when a job overruns its wall-clock timeout. Its parent never creates a c
 A job is a function ``f(state, progress, **kwargs)`` named by its import path, run in
 the worker; ``state`` carries the worker's renderer and caches, ``progress(text)`` says
 what the job is doing (so a crash can be reported as "the shader compiler crashed" or
-"crashed while rendering scene X").
+"crashed while rendering scene X"). ``progress(text, limit=S)`` also gives that stage its own
+wall-clock limit (until the next note; grader/pacing.py sets each scene's render this way), and
+``progress(text, data=D)`` hands the parent a result as it is made (``JobResult.events``), so
+what a job finished survives a kill.
 """
 
 from __future__ import annotations
@@ -21,7 +24,7 @@ import os
 import signal
 import time
 import traceback
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 DEFAULT_TIMEOUT_S = 30.0  # per assignment; PrairieLearn's default for a whole job is 30 s
 # address space, not resident memory: a worker peaks at 0.96 GB of mappings with 2 llvmpipe threads
@@ -38,6 +41,8 @@ class JobResult:
     detail: str = ""
     stage: str = ""  # the last progress note before the end
     seconds: float = 0.0
+    events: list = field(default_factory=list)  # progress(data=...) payloads, in order, kept after a kill
+    stage_limit: float | None = None  # timed_out: the stage's own limit that ran out (None: the job's)
 
 
 class WorkerState:
@@ -126,8 +131,8 @@ def _worker_main(conn, memory_limit_mb: int, quiet: bool, render_threads: int | 
     state = WorkerState()
     conn.send(("ready", os.getpid()))
 
-    def progress(text: str) -> None:
-        conn.send(("stage", text))
+    def progress(text: str, limit: float | None = None, data=None) -> None:
+        conn.send(("stage", text if limit is None and data is None else (text, limit, data)))
 
     while True:
         try:
@@ -243,39 +248,58 @@ class Worker:
             self.kill()
             return JobResult("crashed", detail="the worker was gone", stage=stage)
         deadline = start + timeout
+        stage_deadline, stage_limit, events = None, None, []
         while True:
-            left = deadline - time.monotonic()
-            if left <= 0:
+            now = time.monotonic()
+            ends = deadline if stage_deadline is None else min(deadline, stage_deadline)
+            left = ends - now
+            if left <= 0 and not self._pending():  # a message that arrived in time still counts
                 self.kill()
-                return JobResult("timed_out", detail=f"timed out after {timeout:g} s", stage=stage,
-                                 seconds=time.monotonic() - start)
+                fired = stage_limit if stage_deadline is not None and stage_deadline <= deadline else None
+                limit = fired if fired is not None else timeout
+                return JobResult("timed_out", detail=f"timed out after {limit:g} s", stage=stage,
+                                 seconds=now - start, events=events, stage_limit=fired)
             try:
-                ready = self._conn.poll(min(left, 0.5))
+                ready = self._conn.poll(max(0.0, min(left, 0.5)))
             except (OSError, EOFError):
                 ready = False
             if not ready:
                 if not self._process.is_alive():
-                    return self._crashed(stage, start)
+                    return self._crashed(stage, start, events)
                 continue
             try:
                 kind, payload = self._conn.recv()
             except (EOFError, OSError):
-                return self._crashed(stage, start)
+                return self._crashed(stage, start, events)
             if kind == "stage":
+                limit, data = None, None
+                if isinstance(payload, tuple):
+                    payload, limit, data = payload
                 stage = payload
+                # each note ends the previous stage's own limit; a limit starts counting on arrival
+                stage_deadline, stage_limit = (time.monotonic() + limit, limit) if limit is not None else (None, None)
+                if data is not None:
+                    events.append(data)
                 continue
             seconds = time.monotonic() - start
             if kind == "ok":
-                return JobResult("ok", payload, stage=stage, seconds=seconds)
+                return JobResult("ok", payload, stage=stage, seconds=seconds, events=events)
             if kind == "unavailable":
-                return JobResult("unavailable", detail=payload, stage=stage, seconds=seconds)
-            return JobResult("error", detail=payload, stage=stage, seconds=seconds)
+                return JobResult("unavailable", detail=payload, stage=stage, seconds=seconds, events=events)
+            return JobResult("error", detail=payload, stage=stage, seconds=seconds, events=events)
 
-    def _crashed(self, stage: str, start: float) -> JobResult:
+    def _pending(self) -> bool:
+        try:
+            return bool(self._conn.poll(0))
+        except (OSError, EOFError):
+            return False
+
+    def _crashed(self, stage: str, start: float, events=None) -> JobResult:
         self._process.join(5)
         code = self._process.exitcode
         self.kill()
-        return JobResult("crashed", detail=describe_signal(code), stage=stage, seconds=time.monotonic() - start)
+        return JobResult("crashed", detail=describe_signal(code), stage=stage, seconds=time.monotonic() - start,
+                         events=events or [])
 
 
 def run_inline(target: str, **kwargs):
@@ -283,7 +307,7 @@ def run_inline(target: str, **kwargs):
     module, _, name = target.rpartition(".")
     func = getattr(importlib.import_module(module), name)
     state = _INLINE_STATE
-    return func(state, lambda text: None, **kwargs)
+    return func(state, lambda text, limit=None, data=None: None, **kwargs)
 
 
 _INLINE_STATE = WorkerState()

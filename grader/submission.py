@@ -37,30 +37,86 @@ def _is_real_dir(path: Path) -> bool:
         return False
 
 
+IGNORED = ("__MACOSX",)  # what a zip made on macOS carries beside the real folder
+
+
+def _listing(path: Path) -> list[str]:
+    """The visible entries of a folder, folders with a trailing '/', sorted (for messages)."""
+    try:
+        names = sorted(n for n in os.listdir(path) if not n.startswith(".") and n not in IGNORED)
+    except OSError:
+        return []
+    return [f"{n}/" if _is_real_dir(path / n) else n for n in names]
+
+
+def _found(path: Path, limit: int = 12) -> str:
+    names = _listing(path)
+    if not names:
+        return "it is empty"
+    more = f" and {len(names) - limit} more" if len(names) > limit else ""
+    return "it holds " + ", ".join(names[:limit]) + more
+
+
+def _has_shaders(path: Path) -> bool:
+    return any(os.path.lexists(path / f) for f in SHADER_FILES)
+
+
+def _wrapper(path: Path, known: list[str], only: str | None) -> Path | None:
+    """The one folder a zip of 'my-shaders/' wraps everything in, when nothing else is at the top."""
+    entries = _listing(path)
+    if len(entries) != 1 or not entries[0].endswith("/"):
+        return None
+    inner = path / entries[0][:-1]
+    if inner.name in known or inner.name == only:
+        return None
+    return inner
+
+
 def locate(path: Path, known: list[str], only: str | None = None) -> list[Entry]:
     """The assignments a submission folder holds, in the order of ``known``.
 
     With ``only``, PATH may hold the shaders itself or an ``only/`` subfolder. Without it,
-    assignment folders absent from PATH are skipped; none at all is a SubmissionError.
+    assignment folders absent from PATH are left to the caller (graded as not submitted); none
+    at all is a SubmissionError whose message lists what was found and what was expected, in
+    the student's terms (paths relative to the submission). One wrapping folder (a zip of
+    ``my-shaders/``) is looked through; a bundle that grades a single assignment takes the two
+    files at the top as that assignment.
     """
     path = Path(path)
     if not path.exists():
         raise SubmissionError(f"{path}: no such folder")
     if os.path.islink(path) or not path.is_dir():
         raise SubmissionError(f"{path}: not a folder (give the folder that holds your assignment folders)")
+    if only is not None and only not in known:
+        raise SubmissionError(f"unknown assignment {only!r} (one of: {', '.join(known)})")
+    inner = _wrapper(path, known, only)
+    if inner is not None and (_has_shaders(inner) or any(_is_real_dir(inner / n) for n in known)):
+        prefix = f"{inner.name}/"
+        return [Entry(e.assignment, e.folder, prefix + e.label) for e in locate(inner, known, only)]
+    if only is None and len(known) == 1:
+        only = known[0]
+    expected_folders = ", ".join(f"{n}/" for n in known)
     if only is not None:
-        if only not in known:
-            raise SubmissionError(f"unknown assignment {only!r} (one of: {', '.join(known)})")
         sub = path / only
         if _is_real_dir(sub):
             return [Entry(only, sub, f"{only}/")]
+        if not _has_shaders(path):
+            others = [n[:-1] for n in _listing(path) if n.endswith("/") and _has_shaders(path / n[:-1])]
+            if others:
+                raise SubmissionError(
+                    f"this is the {only} assignment, but your submission holds shaders only in "
+                    f"{', '.join(o + '/' for o in others)} (another assignment's folder?): upload {only}'s "
+                    f"shader.vert and shader.frag, at the top or in a folder named {only}/")
         return [Entry(only, path, "")]
     entries = [Entry(name, path / name, f"{name}/") for name in known if _is_real_dir(path / name)]
     if not entries:
-        flat = [f for f in SHADER_FILES if (path / f).exists()]
-        hint = (" It holds shader files directly: add --assignment NAME." if flat else "")
-        raise SubmissionError(f"{path}: no assignment folders found (expected one or more of "
-                              f"{', '.join(n + '/' for n in known)}).{hint}")
+        if _has_shaders(path):
+            raise SubmissionError(
+                f"your submission holds {', '.join(f for f in SHADER_FILES if os.path.lexists(path / f))} at its "
+                f"top, but this grader grades {len(known)} assignments: put each assignment's shader.vert and "
+                f"shader.frag in a folder named after it ({expected_folders})")
+        raise SubmissionError(f"no assignment folders found in your submission ({_found(path)}); expected one or "
+                              f"more of {expected_folders}, each with shader.vert and shader.frag")
     return entries
 
 
@@ -71,7 +127,8 @@ def read_shader(folder: Path, name: str, label: str) -> tuple[bytes | None, str 
     try:
         st = os.lstat(path)
     except FileNotFoundError:
-        return None, f"{shown}: missing (expected {name} in {label or 'the folder'})"
+        where = label or "your submission"
+        return None, f"{shown}: missing (expected {name} in {where}; {_found(folder)})"
     except OSError as exc:
         return None, f"{shown}: cannot be read ({exc.strerror})"
     if stat.S_ISLNK(st.st_mode):
@@ -105,6 +162,10 @@ def read_shader(folder: Path, name: str, label: str) -> tuple[bytes | None, str 
 def read_sources(entry: Entry) -> Sources:
     if os.path.islink(entry.folder):
         return Sources(None, None, problems=[f"{entry.label}: is a symbolic link; submit the folder itself"])
-    (vert, p1), (frag, p2) = (read_shader(entry.folder, name, entry.label) for name in SHADER_FILES)
     vert_name, frag_name = (f"{entry.label}{name}" for name in SHADER_FILES)
+    if not any(os.path.lexists(entry.folder / name) for name in SHADER_FILES):  # said once, not per file
+        where = entry.label or "your submission"
+        return Sources(None, None, vert_name, frag_name,
+                       problems=[f"{where}: shader.vert and shader.frag are missing ({_found(entry.folder)})"])
+    (vert, p1), (frag, p2) = (read_shader(entry.folder, name, entry.label) for name in SHADER_FILES)
     return Sources(vert, frag, vert_name, frag_name, [p for p in (p1, p2) if p])

@@ -23,6 +23,10 @@ def use_colour(stream) -> bool:
 def scene_verdict(scene: dict) -> str:
     if scene.get("graded", True) is False:
         return "not graded"
+    if scene.get("passed") is None:  # a hidden scene in the student view
+        return "after the deadline"
+    if scene.get("timed_out"):
+        return "timed out"
     if scene["passed"]:
         return "pass"
     return "partial" if (scene.get("points") or 0) > 0 else "fail"
@@ -82,6 +86,11 @@ def print_table(document: dict, stream=None, report=None) -> None:
     kinds = [None]
     errors, notes = [], []  # errors first: a compile error explains every scene below it
     for a in document["assignments"]:
+        if a.get("status") == "not_submitted":  # one row, not one per scene
+            rows.append((a["name"], "(not submitted)", "", "", f"{a['score']:g}/{a['max_score']:g}", "NOT SUBMITTED"))
+            kinds.append("fail")
+            errors += [("error:", "fail", text) for _, text in error_lines(a)]
+            continue
         split, hinted = _split_messages(a)
         for s in a["scenes"]:
             verdict = scene_verdict(s)
@@ -118,8 +127,13 @@ def print_table(document: dict, stream=None, report=None) -> None:
     score = sum(a["score"] for a in document["assignments"])
     top = sum(a["max_score"] for a in document["assignments"])
     passed = sum(a["passed"] for a in document["assignments"])
+    missing = sum(a.get("status") == "not_submitted" for a in document["assignments"])
+    later = any(a.get("hidden_scenes") for a in document["assignments"])
     print(file=stream)
-    print(f"total {score:g}/{top:g} points; {passed} of {len(document['assignments'])} assignment(s) passed "
+    print(f"total {score:g}/{top:g} points{' on the visible scenes' if later else ''}; {passed} of "
+          f"{len(document['assignments'])} assignment(s) passed{f', {missing} not submitted' if missing else ''} "
           f"({document.get('renderer') or 'renderer unknown'})", file=stream)
+    if later:
+        print("hidden scenes are graded after the deadline", file=stream)
     if report:
         print(f"report: {paint(str(report), 'bold')}", file=stream)

@@ -256,12 +256,3 @@ def test_progress_bar_on_a_terminal_shows_counts_and_eta():
     assert "\r" in text and "1/4 graded, 2 unchanged" in text and "ETA" in text and "#" * 6 in text
 
 
-def test_only_a_slow_render_is_retried_not_a_hung_compiler():
-    from grader.grade.command import slow_not_hung
-
-    def doc(status, stage):
-        return {"assignments": [{"status": "passed"}, {"status": status, "stage": stage}]}
-
-    assert slow_not_hung(doc("timed_out", "rendering scene rotated_camera"))
-    assert not slow_not_hung(doc("timed_out", "compiling"))
-    assert not slow_not_hung(doc("crashed", "rendering scene rotated_camera"))

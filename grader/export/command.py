@@ -23,8 +23,6 @@ from ..scene import SceneError, assignment_names, load_assignment
 EXIT_WRITTEN, EXIT_REFUSED = 0, 2
 MARKER = "BUNDLE.json"
 PACKAGE_DIR = Path(__file__).resolve().parent.parent
-# Mesa's EGL and software rasteriser (llvmpipe): what moderngl needs without a GPU
-APT_PACKAGES = ("python3", "python3-pip", "python3-venv", "libegl1", "libegl-mesa0", "libgl1-mesa-dri")
 
 
 class ExportError(Exception):
@@ -55,13 +53,6 @@ def tree_files(root: Path, under: str, skip=lambda p: False) -> list[tuple[str, 
         if path.is_file() and not path.is_symlink() and "__pycache__" not in path.parts and not skip(path):
             files.append((f"{under}/{path.relative_to(root).as_posix()}", path.read_bytes(), False))
     return files
-
-
-def pinned_requirements() -> str:
-    import tomllib
-
-    project = tomllib.loads((HOME / "pyproject.toml").read_text())["project"]
-    return "\n".join(project["dependencies"]) + "\n"
 
 
 def reference_files(assignments: list[str], with_hidden: bool, allow_stale: bool) -> list[tuple[str, bytes, bool]]:
@@ -119,7 +110,7 @@ def common_files(assignments: list[str], student: bool = False) -> list[tuple[st
     for name in ("pyproject.toml", "README.md"):
         if (HOME / name).is_file():
             files.append((name, (HOME / name).read_bytes(), False))
-    files.append(("requirements.txt", pinned_requirements().encode(), False))
+    files.append(("requirements.txt", (HOME / "requirements.txt").read_bytes(), False))  # pyproject reads it too
     wanted = {f"{a}.yaml" for a in assignments} | {f"{a}.md" for a in assignments}
     files += tree_files(ASSIGNMENTS_DIR, "assignments",
                         skip=lambda p: p.parent == ASSIGNMENTS_DIR and p.name not in wanted)
@@ -139,59 +130,60 @@ def _marker(kind: str, assignment: str | None, solutions: bool = False) -> bytes
                         "solutions": solutions}, indent=2) + "\n").encode()
 
 
-SETUP_SH = """#!/usr/bin/env bash
-# Gradescope runs this once, as root, while it builds the autograder image (Ubuntu).
-# Mesa's EGL + llvmpipe give an OpenGL 4.5 context without a GPU; the grader's dependencies
-# are installed at the versions it was calibrated with (requirements.txt, from pyproject.toml).
-set -euo pipefail
-SOURCE="$(cd "$(dirname "${{BASH_SOURCE[0]}}")" && pwd)"
-VENV="${{GRADER_VENV:-/autograder/venv}}"
-export DEBIAN_FRONTEND=noninteractive
-apt-get update
-apt-get install -y --no-install-recommends {apt}
-python3 -m venv "$VENV"
-"$VENV/bin/pip" install --upgrade pip
-"$VENV/bin/pip" install -r "$SOURCE/requirements.txt"
-"$VENV/bin/pip" install --no-deps -e "$SOURCE"
-# fail the image build now, not at the first submission, when no EGL context can be made
-"$VENV/bin/python" -c "import moderngl; print(moderngl.create_standalone_context(backend='egl').info['GL_RENDERER'])"
-"""
+DEPLOY_DIR = HOME / "deploy"  # setup.sh, the platforms' entrypoints, the Dockerfile, system-packages.txt
 
-RUN_AUTOGRADER = """#!/usr/bin/env bash
-# Gradescope runs this for every submission. It always leaves a results.json behind.
-# Paths can be overridden (tests, other platforms): AUTOGRADER_SUBMISSION, AUTOGRADER_RESULTS,
-# AUTOGRADER_SOURCE (where this bundle lies), GRADER_PYTHON (the interpreter with the dependencies).
-set -u
-HERE="$(cd "$(dirname "${{BASH_SOURCE[0]}}")" && pwd)"
-if [ -d "$HERE/grader" ]; then SOURCE="$HERE"; else SOURCE="${{AUTOGRADER_SOURCE:-/autograder/source}}"; fi
-SUBMISSION="${{AUTOGRADER_SUBMISSION:-/autograder/submission}}"
-RESULTS="${{AUTOGRADER_RESULTS:-/autograder/results/results.json}}"
-PY="${{GRADER_PYTHON:-${{GRADER_VENV:-/autograder/venv}}/bin/python}}"
-[ -x "$PY" ] || PY=python3
-ASSIGNMENT="{assignment}"
-mkdir -p "$(dirname "$RESULTS")"
-rm -f "$RESULTS"
-args=(check "$SUBMISSION" --gradescope "$RESULTS" --view instructor)
-if [ -n "$ASSIGNMENT" ]; then args+=(--assignment "$ASSIGNMENT"); fi
-# cd: 'python -m' puts the working folder first on sys.path; it must find this bundle's package
-cd "$SOURCE" && GRADER_HOME="$SOURCE" PYTHONPATH="$SOURCE" "$PY" -m grader "${{args[@]}}"
-status=$?
-if [ ! -s "$RESULTS" ]; then
-  printf '%s\\n' '{{"score": 0, "output": "The autograder stopped before it could grade this submission (exit status '"$status"'). Your instructor can see the log; please resubmit later.", "visibility": "visible", "stdout_visibility": "visible", "tests": []}}' > "$RESULTS"
-fi
-exit 0
-"""
+
+def deploy_file(name: str, executable: bool = False, under: str = "") -> tuple[str, bytes, bool]:
+    return (f"{under}{name}", (DEPLOY_DIR / name).read_bytes(), executable)
+
+
+def system_packages() -> list[str]:
+    """The one list of Debian/Ubuntu packages (deploy/system-packages.txt): setup.sh, README, Dockerfile."""
+    lines = (DEPLOY_DIR / "system-packages.txt").read_text().splitlines()
+    return [line.strip() for line in lines if line.strip() and not line.lstrip().startswith("#")]
+
+
+def run_autograder_script(only: str | None) -> bytes:
+    text = (DEPLOY_DIR / "run_autograder").read_text()
+    line = 'ASSIGNMENT=""'
+    if line not in text:
+        raise ExportError("deploy/run_autograder lost its ASSIGNMENT line")
+    return text.replace(line, f'ASSIGNMENT="{only or ""}"', 1).encode()
+
+
+def instructor_files(assignments: list[str], allow_stale: bool, under: str = "") -> list[tuple[str, bytes, bool]]:
+    """What a grading machine needs: the package, the assignments, every reference (hidden ones
+    too), the solutions (setup.sh's 'grader reference verify' and the scenes' time limits render
+    them), the pinned requirements, the system packages and setup.sh."""
+    files = common_files(assignments)
+    files += reference_files(assignments, with_hidden=True, allow_stale=allow_stale)
+    for name in assignments:
+        files += tree_files(SOLUTIONS_DIR / name, f"reference/solutions/{name}")
+    files += [deploy_file("system-packages.txt"), deploy_file("setup.sh", executable=True)]
+    return [(f"{under}{name}", data, x) for name, data, x in files]
 
 
 def gradescope_bundle(assignments: list[str], only: str | None, include_solutions: bool):
-    files = common_files(assignments)
-    files += reference_files(assignments, with_hidden=True, allow_stale=include_solutions)
-    if include_solutions:
-        for name in assignments:
-            files += tree_files(SOLUTIONS_DIR / name, f"reference/solutions/{name}")
-    files.append(("setup.sh", SETUP_SH.format(apt=" ".join(APT_PACKAGES)).encode(), True))
-    files.append(("run_autograder", RUN_AUTOGRADER.format(assignment=only or "").encode(), True))
-    files.append((MARKER, _marker("gradescope", only, include_solutions), False))
+    from .platforms import gradescope_readme
+
+    files = [f for f in instructor_files(assignments, allow_stale=include_solutions) if f[0] != "README.md"]
+    files.append(("README.md", gradescope_readme(assignments, only).encode(), False))
+    files.append(("run_autograder", run_autograder_script(only), True))
+    files.append((MARKER, _marker("gradescope", only, True), False))
+    return files
+
+
+def prairielearn_bundle(assignments: list[str], only: str | None, include_solutions: bool):
+    """DIR/image/: the Docker build context (Dockerfile, setup.sh, run_prairielearn, the grader);
+    DIR/questions/<assignment>/: an example question per assignment; DIR/README.md."""
+    from .platforms import prairielearn_questions, prairielearn_readme
+
+    image = [f for f in instructor_files(assignments, allow_stale=include_solutions, under="image/")
+             if f[0] != "image/README.md"]
+    image += [deploy_file("Dockerfile", under="image/"), deploy_file("run_prairielearn", True, under="image/")]
+    files = image + prairielearn_questions(assignments)
+    files.append(("README.md", prairielearn_readme(assignments).encode(), False))
+    files.append((MARKER, _marker("prairielearn", only, True), False))
     return files
 
 
@@ -248,9 +240,13 @@ def run(args) -> int:
         assignments = [args.assignment] if args.assignment else known
         if args.kind == "student":
             files = student_bundle(assignments)
-        else:
+        elif args.kind == "gradescope":
             files = gradescope_bundle(assignments, args.assignment, args.include_solutions)
+        else:
+            files = prairielearn_bundle(assignments, args.assignment, args.include_solutions)
         target = Path(args.out)
+        if target.suffix.lower() == ".zip" and args.kind == "prairielearn":
+            raise ExportError("prairielearn: --out is a folder (a Docker build context and the example questions)")
         if target.suffix.lower() == ".zip":
             write_zip(files, target)
         else:
@@ -266,4 +262,4 @@ def run(args) -> int:
     return EXIT_WRITTEN
 
 
-__all__ = ["run", "student_bundle", "gradescope_bundle", "ExportError"]
+__all__ = ["run", "student_bundle", "gradescope_bundle", "prairielearn_bundle", "system_packages", "ExportError"]

@@ -14,17 +14,36 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from . import publish, is_ungraded, not_rendered, student_view, summary_text
+from . import (INFRASTRUCTURE_MESSAGE, NOT_SUBMITTED, infrastructure_failure, is_ungraded, publish, scene_rendered,
+               student_view, summary_text)
 
 
 def test_output(assignment: dict, scene: dict) -> str:
+    if assignment.get("status") == NOT_SUBMITTED:
+        return "not submitted"
     parts = [scene.get("message") or ""]  # the message already names SSIM and the gate's fraction
-    if not_rendered(assignment) and not scene.get("hidden"):
+    if not scene_rendered(assignment, scene) and not scene.get("timed_out") and not scene.get("hidden"):
         parts += assignment.get("errors", [])[:5]
     return "\n".join(p for p in parts if p)
 
 
+def failure_results(details: str) -> dict:
+    """The grading machine failed (no OpenGL, no worker, the grader's own error): the student is told
+    so, in plain words; the details go to a test only staff see."""
+    return {
+        "score": 0.0,
+        "output": INFRASTRUCTURE_MESSAGE,
+        "visibility": "visible",
+        "stdout_visibility": "hidden",
+        "tests": [{"name": "autograder failure (staff only)", "score": 0.0, "max_score": 0.0, "status": "failed",
+                   "output": details[:20_000], "visibility": "hidden"}],
+    }
+
+
 def results(document: dict) -> dict:
+    failure = infrastructure_failure(document)
+    if failure:
+        return failure_results(failure)
     tests = []
     for a in document.get("assignments", []):
         for s in a["scenes"]:
@@ -41,6 +60,8 @@ def results(document: dict) -> dict:
     score = sum(a["score"] for a in document.get("assignments", []))
     return {
         "score": round(float(score), 6),
+        # the student view: visible points only and "hidden scenes are graded after the deadline",
+        # never the total (Gradescope itself withholds the total while after_due_date tests exist)
         "output": summary_text(student_view(document)),
         "visibility": "visible",
         "stdout_visibility": "hidden",

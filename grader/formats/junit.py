@@ -13,7 +13,7 @@ from __future__ import annotations
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
-from . import publish, is_ungraded, not_rendered
+from . import NOT_SUBMITTED, is_ungraded, publish, scene_rendered
 
 
 def _clean(text: str) -> str:
@@ -46,9 +46,19 @@ def tree(document: dict) -> ET.Element:
             if is_ungraded(s):
                 ET.SubElement(case, "skipped", message=message)
                 counts["skipped"] += 1
+            elif s.get("passed") is None:  # a hidden scene in the student view: graded after the deadline
+                ET.SubElement(case, "skipped", message=message)
+                counts["skipped"] += 1
             elif s["passed"]:
                 pass
-            elif not_rendered(a):
+            elif a.get("status") == NOT_SUBMITTED:
+                ET.SubElement(case, "failure", message="not submitted", type=NOT_SUBMITTED).text = (
+                    f"not submitted\npoints 0/{s['max_points']:g}")
+                counts["failures"] += 1
+            elif s.get("timed_out"):
+                ET.SubElement(case, "error", message=message, type="timed_out").text = message
+                counts["errors"] += 1
+            elif not scene_rendered(a, s):
                 details = "\n".join(_clean(e) for e in a.get("errors", [])) or message
                 ET.SubElement(case, "error", message=message, type=a.get("status", "error")).text = details
                 counts["errors"] += 1

@@ -7,8 +7,10 @@ the file must stay under 1 MB. ``gradable`` is false when nothing could be compi
 assignment a compile error, missing file, crash or timeout, or an unusable folder):
 PrairieLearn then does not count the attempt against the student.
 
-PrairieLearn has no per-test visibility, so hidden scenes carry no images and no values,
-only their outcome. Images (student render, reference, failing pixels) are attached to
+PrairieLearn has no per-test visibility, so hidden scenes are left out of ``tests`` and the
+message shows the visible points and "hidden scenes are graded after the deadline"; ``score``
+is the grade and includes them (docs/batch-grading.md says what that means for a course).
+An infrastructure failure (no OpenGL, no worker, the grader's own error) is ``gradable: false``. Images (student render, reference, failing pixels) are attached to
 the visible scenes that did not pass, in order, until :data:`IMAGE_BUDGET_BYTES` is used;
 a 256x256 scene's three PNGs take about 60-130 KB as data URLs.
 """
@@ -22,7 +24,8 @@ from pathlib import Path
 import numpy as np
 
 from ..images import to_u8
-from . import publish, is_ungraded, redact_scene, scene_status, student_view, summary_text
+from . import (HIDDEN_NOTE, INFRASTRUCTURE_MESSAGE, NOT_SUBMITTED, infrastructure_failure, is_ungraded, publish,
+               scene_status, student_view, summary_text)
 
 MAX_RESULTS_BYTES = 1_000_000  # PrairieLearn rejects larger results
 IMAGE_BUDGET_BYTES = 700_000  # leaves room for the text
@@ -46,19 +49,28 @@ def scene_images(images) -> list[dict]:
             {"label": f"pixels outside tolerance (red): {int(bad.sum())}", "url": data_url(marked)}]
 
 
+def failure_results() -> dict:
+    """The grading machine failed: not gradable, so the attempt costs the student nothing."""
+    return {"gradable": False, "score": 0.0, "message": INFRASTRUCTURE_MESSAGE.replace(
+        "please resubmit later or tell them", "this attempt does not count; please submit again later"),
+        "output": "", "images": [], "tests": []}
+
+
 def results(document: dict, images: dict | None = None) -> dict:
+    if infrastructure_failure(document):
+        return failure_results()
     images = images or {}
     assignments = document.get("assignments", [])
-    gradable = any(a.get("status") in RENDERED for a in assignments) and not document.get("errors")
+    gradable = any(a.get("status") in RENDERED + ("timed_out",) for a in assignments) and not document.get("errors")
     score = sum(a["score"] for a in assignments)
     top = sum(a["max_score"] for a in assignments)
     budget = IMAGE_BUDGET_BYTES
     tests, skipped_images = [], 0
     for a in assignments:
         for s in a["scenes"]:
-            if is_ungraded(s):
+            if is_ungraded(s) or s.get("hidden"):  # no per-test visibility: hidden scenes are left out
                 continue
-            shown = redact_scene(s) if s.get("hidden") else s
+            shown = s
             test = {"name": f"{a['name']} / {s['name']}", "description": shown.get("tests") or "",
                     "points": float(s["points"]), "max_points": float(s["max_points"]),
                     "message": shown.get("message") or "", "output": "", "images": []}
@@ -66,7 +78,7 @@ def results(document: dict, images: dict | None = None) -> dict:
                 if s.get("ssim") is not None:
                     test["output"] = (f"SSIM {s['ssim']:.4f}; {100 * s['failing_fraction']:.2f} % of the object's "
                                       f"pixels outside tolerance")
-                elif a.get("errors"):
+                elif a.get("errors") and not s.get("timed_out"):
                     test["output"] = "\n".join(a["errors"][:5])
                 kept = images.get(a["name"], {}).get(s["name"])
                 if kept is not None and not s["passed"]:
@@ -77,9 +89,14 @@ def results(document: dict, images: dict | None = None) -> dict:
                         budget -= size
                     else:
                         skipped_images += 1
+            if a.get("status") == NOT_SUBMITTED:
+                test["message"], test["output"] = "not submitted", ""
             test["status"] = scene_status(a, shown)
             tests.append(test)
-    message = (f"{score:g}/{top:g} points" if gradable else
+    visible = student_view(document)["assignments"]
+    shown_score, shown_top = sum(a["score"] for a in visible), sum(a["max_score"] for a in visible)
+    later = f"; {HIDDEN_NOTE}" if any(a.get("hidden_scenes") for a in visible) else ""
+    message = (f"visible scenes: {shown_score:g}/{shown_top:g} points{later}" if gradable else
                "nothing could be compiled or graded: this attempt does not count (see the output)")
     if skipped_images:
         message += f"; images of {skipped_images} scene(s) left out to keep the results under 1 MB"

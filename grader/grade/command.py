@@ -226,12 +226,6 @@ def student_status(doc: dict | None) -> str:
     return "passed"
 
 
-def slow_not_hung(doc: dict) -> bool:
-    """A timeout after the program was built: rendering and comparing were slow (a loaded machine), which
-    a retry can fix; a timeout while compiling is the compiler hanging (a macro bomb), which it cannot."""
-    return any(a.get("status") == "timed_out" and a.get("stage") != "compiling" for a in doc["assignments"])
-
-
 # --- the gradebook ----------------------------------------------------------------------------------------
 
 def _cell(text: str) -> str:
@@ -317,6 +311,8 @@ def grade_one(student: Student, only: str | None, options: Options, worker) -> t
         return document, ""
     except RuntimeError as exc:  # the worker did not start: retry on the next run
         return None, str(exc)
+    if graded.unavailable and graded.unavailable_kind == "worker":  # retry on the next run
+        return None, graded.unavailable
     if graded.unavailable:
         raise _Abort(graded.unavailable)
     return graded.document, ""
@@ -444,12 +440,8 @@ def _grade_class(root: Path, out: Path, only, columns, options: Options, jobs: i
                 t0 = time.monotonic()
                 try:
                     ready()
+                    # a scene that overran its time limit is retried inside (grader/pacing.py)
                     doc, problem = grade_one(st, only, options, worker)
-                    if doc is not None and slow_not_hung(doc):
-                        # once more on a warm worker: a loaded machine must not fail a correct shader
-                        # (docs/batch-grading.md); a compiler that hangs is not retried
-                        ready()
-                        doc, problem = grade_one(st, only, options, worker)
                     jobs_done += len(doc["assignments"]) if doc else 0
                 except _Abort as exc:
                     abort.append(str(exc))

@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test venv clean references verify bench
+.PHONY: demo test venv clean references verify bench clean-machine-test
 
 $(STAMP): pyproject.toml requirements.txt
 	$(PYTHON) -m venv $(VENV)
@@ -30,6 +30,12 @@ verify: $(STAMP)
 
 bench: $(STAMP)
 	$(BIN)/grader bench --quick --out build/bench
+
+# opt-in, slow (minutes), root only: the Gradescope and PrairieLearn bundles' real setup.sh and
+# entrypoints on a fresh debootstrap minbase Debian 12 root (docs/batch-grading.md). Run it before
+# every change to deploy/ or grader/export/.
+clean-machine-test: $(STAMP)
+	bash scripts/clean_machine_test.sh
 
 clean:
 	rm -rf $(VENV) build *.egg-info

@@ -17,6 +17,7 @@ VERBS = {
     "check": "grader.check",
     "reference": "grader.reference",
     "grade": "grader.grade",
+    "merge": "grader.merge",
     "export": "grader.export",
     "stress": "grader.stress",
     "calibrate": "grader.calibrate",

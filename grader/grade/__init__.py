@@ -6,7 +6,8 @@ SUBMISSIONS holds one folder per student (the folder name is the student id), ea
 submission folder as 'grader check' takes it; or it is a .zip (or .tar.gz) of such a folder,
 unpacked safely into DIR. Writes DIR/<student>/result.json (the 'grader check --json'
 document plus the student's content hash) and DIR/grades.csv (student, one score column
-per assignment, total, status), every file atomically.
+per assignment, total, status, not_submitted), every file atomically. An assignment a student
+did not submit scores 0 and is named in not_submitted.
 
 Run it again with the same --out to resume: only students whose files, or the assignments'
 data (YAML, models, reference images, solutions, grader version), changed, or whose result
@@ -28,6 +29,10 @@ def configure(p):
     p.add_argument("--timeout", type=float, default=None, metavar="S",
                    help="wall-clock limit per assignment in seconds (default 30)")
     p.add_argument("--force", action="store_true", help="regrade every student, even unchanged ones")
+    p.add_argument("--shard", metavar="I/N",
+                   help="grade only shard I of N (1-based): a deterministic 1/N of the class, by a hash of each "
+                        "student's folder name; each shard writes its own --out DIR (with shard.json), and "
+                        "'grader merge DIR... --out DIR' builds the one gradebook")
 
 
 def run(args):

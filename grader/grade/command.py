@@ -33,7 +33,7 @@ from pathlib import Path
 from .. import __version__
 from ..archive import ArchiveError, extract, is_archive
 from ..atomic import write_text
-from ..runner import Options, grade_folder, new_document
+from ..runner import NOT_SUBMITTED, Options, grade_folder, new_document
 from ..scene import SceneError, assignment_names, load_assignment
 from ..submission import SubmissionError
 
@@ -44,10 +44,11 @@ UNPACKED = ".submissions"  # archives are unpacked here, one folder per archive 
 HASH_FILE_LIMIT = 1 << 20  # files larger than this are hashed by size and mtime (never a real shader)
 HASH_ENTRY_LIMIT = 5000  # entries per student folder that take part in the hash
 # the student's status in grades.csv: the first of these any assignment has, else passed
-SEVERITY = ("crashed", "timed_out", "error", "compile_error", "missing", "failed")
+SEVERITY = ("crashed", "timed_out", "error", "compile_error", "missing", "failed", "not_submitted")
 SUMMARY = (("passed", "passed"), ("failed", "failed"), ("compile_error", "compile error"), ("crashed", "crashed"),
            ("timed_out", "timed out"), ("missing", "missing files"), ("error", "grader error"),
-           ("unusable", "unusable folder"), ("not_graded", "not graded"))
+           ("not_submitted", "incomplete (an assignment not submitted)"), ("unusable", "unusable folder"),
+           ("not_graded", "not graded"))
 
 
 class BatchError(Exception):
@@ -129,7 +130,8 @@ def data_hash(options: Options, only: str | None) -> str:
     from ..cache import code_digest
     from ..paths import MISTAKES_DIR
 
-    h = hashlib.sha256(f"{__version__}\0{code_digest()}\0{options.timeout!r}\0{only or ''}\0".encode())
+    h = hashlib.sha256(f"{__version__}\0{code_digest()}\0{options.timeout!r}\0{options.scene_floor_s!r}\0"
+                       f"{options.scene_factor!r}\0{only or ''}\0".encode())
     for root in (options.assignments_dir, options.images_dir, options.solutions_dir, MISTAKES_DIR):
         root = Path(root)
         if not root.is_dir():
@@ -226,6 +228,48 @@ def student_status(doc: dict | None) -> str:
     return "passed"
 
 
+# --- shards: a class graded on several machines (grader merge builds the one gradebook) -------------------
+
+SHARD_FILE = "shard.json"
+
+
+def parse_shard(text: str) -> tuple[int, int]:
+    """'I/N' -> (I, N) with 1 <= I <= N (1-based, like a Slurm array 1-N; Kubernetes' 0-based
+    JOB_COMPLETION_INDEX is I - 1)."""
+    try:
+        i, n = (int(x) for x in text.split("/"))
+    except ValueError:
+        raise BatchError(f"--shard {text!r}: give I/N, e.g. 2/3 (shard 2 of 3)") from None
+    if not (n >= 1 and 1 <= i <= n):
+        raise BatchError(f"--shard {text!r}: I must be between 1 and N (shards are numbered from 1)")
+    return i, n
+
+
+def shard_of(raw: str, n: int) -> int:
+    """Which of n shards (1..n) a student belongs to: a hash of the folder name, so it does not
+    depend on which other students are there, on the machine or on the order of listing."""
+    digest = hashlib.sha256(raw.encode("utf-8", "surrogateescape")).digest()
+    return int.from_bytes(digest[:8], "big") % n + 1
+
+
+def class_hash(students) -> str:
+    """The class as every shard must have seen it: all folder names."""
+    h = hashlib.sha256()
+    for st in students:
+        h.update(st.raw.encode("utf-8", "surrogateescape") + b"\0")
+    return h.hexdigest()
+
+
+def shard_manifest(shard, everyone, students, results: dict, columns, shared: str, only) -> str:
+    return json.dumps({
+        "shard": shard[0], "of": shard[1], "class": class_hash(everyone), "class_size": len(everyone),
+        "data_hash": shared, "columns": columns, "assignment": only, "grader_version": __version__,
+        # raw: the folder name as Python sees it (json keeps lone surrogates), so merge sorts as one run does
+        "students": [{"raw": st.raw, "id": st.id, "safe": st.safe, "graded": st.safe in results}
+                     for st in students],
+    }, indent=2) + "\n"
+
+
 # --- the gradebook ----------------------------------------------------------------------------------------
 
 def _cell(text: str) -> str:
@@ -238,14 +282,18 @@ def _number(x: float) -> str:
 
 
 def gradebook(students: list[Student], results: dict, columns: list[str]) -> str:
+    """One row per student. A graded student's assignment that is absent scores 0 and is named in
+    not_submitted; an unusable folder or an ungraded student has empty cells (no grade at all)."""
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
-    w.writerow(["student", *columns, "total", "status"])
+    w.writerow(["student", *columns, "total", "status", "not_submitted"])
     for st in students:
         doc = results.get(st.safe)
-        scores = {a["name"]: a["score"] for a in (doc or {}).get("assignments", [])}
+        assignments = (doc or {}).get("assignments", [])
+        scores = {a["name"]: a["score"] for a in assignments}
+        missing = [a["name"] for a in assignments if a.get("status") == NOT_SUBMITTED]
         w.writerow([_cell(st.id), *[_number(scores[c]) if c in scores else "" for c in columns],
-                    _number(sum(scores.values())), student_status(doc)])
+                    _number(sum(scores.values())), student_status(doc), " ".join(missing)])
     return buf.getvalue()
 
 
@@ -372,7 +420,8 @@ def _run(args) -> int:
             root = source
         else:
             raise BatchError(f"{source}: not a folder or an archive")
-        return _grade_class(root, out, args.assignment, columns, options, jobs, args.force)
+        return _grade_class(root, out, args.assignment, columns, options, jobs, args.force,
+                            parse_shard(args.shard) if getattr(args, "shard", None) else None)
     finally:
         lock.close()
 
@@ -388,10 +437,12 @@ def _remove_leftovers(out: Path) -> None:
             pass
 
 
-def _grade_class(root: Path, out: Path, only, columns, options: Options, jobs: int, force: bool) -> int:
+def _grade_class(root: Path, out: Path, only, columns, options: Options, jobs: int, force: bool,
+                 shard: tuple[int, int] | None = None) -> int:
     started = time.monotonic()
     _remove_leftovers(out)
-    students = list_students(root, out)
+    everyone = list_students(root, out)  # names under --out are decided on the whole class, shard or not
+    students = [st for st in everyone if shard is None or shard_of(st.raw, shard[1]) == shard[0]]
     shared = data_hash(options, only)
     results, todo = {}, []
     for st in students:
@@ -474,6 +525,8 @@ def _grade_class(root: Path, out: Path, only, columns, options: Options, jobs: i
         abort.append("interrupted")
     progress.finish()
     write_text(out / GRADEBOOK, gradebook(students, results, columns))
+    if shard is not None:
+        write_text(out / SHARD_FILE, shard_manifest(shard, everyone, students, results, columns, shared, only))
     if interrupted:
         print(f"interrupted: {len(results)} of {len(students)} results kept; run the same command again to finish",
               file=sys.stderr)

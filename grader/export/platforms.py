@@ -1,0 +1,137 @@
+"""What the Gradescope and PrairieLearn bundles tell the instructor, and PrairieLearn's example questions.
+
+The figures are measured (docs/batch-grading.md, "Gradescope", "PrairieLearn"): the memory peak of
+one submission's whole process tree, and the worst case of the scene time limits
+(grader/pacing.py) that the platforms' job timeouts must leave room for.
+"""
+
+from __future__ import annotations
+
+import json
+import uuid
+
+from .. import __version__
+from ..pacing import FLOOR_S
+from ..sandbox import DEFAULT_TIMEOUT_S
+
+# measured with scripts/peak_memory.py: run_autograder on a 4-assignment submission whose every scene
+# fails (the comparison and the hint matching are the costly path), summed RSS of the process tree
+PEAK_MEMORY_MB = {"failing": 536, "passing": 224}
+RECOMMENDED_MEMORY_GB = 1.0
+# one assignment whose every scene loops forever: the floor, then per scene a fresh worker (~1 s),
+# the reference's measurement and its limit, twice for the first scene: measured 14-19 s here
+WORST_SECONDS_PER_ASSIGNMENT = 30
+PRAIRIELEARN_TIMEOUT_S = 120  # one assignment per question: the worst case above, a compiler hang (--timeout) and start-up
+
+
+def gradescope_readme(assignments: list[str], only: str | None) -> str:
+    names = ", ".join(assignments)
+    budget = max(300, 2 * len(assignments) * max(WORST_SECONDS_PER_ASSIGNMENT, int(DEFAULT_TIMEOUT_S)))
+    layout = (f"`shader.vert` and `shader.frag` directly (or a folder `{only}/` holding them)" if only else
+              "one folder per assignment (" + ", ".join(f"`{a}/`" for a in assignments) + "), each with `shader.vert` "
+              "and `shader.frag`; a zip of one wrapping folder is looked through")
+    return f"""# shader-grader {__version__}: Gradescope autograder
+
+Upload this zip as the assignment's autograder ("Zip file upload"). It grades: {names}.
+
+## Settings
+
+| Gradescope setting | value | why |
+|---|---|---|
+| Base image | Ubuntu 22.04 (Python 3.10) or Debian 12 | `setup.sh` installs `system-packages.txt` with apt; the grader supports Python 3.10-3.13 |
+| Memory | at least {RECOMMENDED_MEMORY_GB:g} GB (the default 768 MB fits, with little room) | measured peak of one submission, its whole process tree: {PEAK_MEMORY_MB['failing']} MB when every scene of four assignments fails, {PEAK_MEMORY_MB['passing']} MB when all pass |
+| Autograder timeout | at least {budget // 60} minutes | a shader that loops forever in every scene costs about {WORST_SECONDS_PER_ASSIGNMENT} s per assignment under the scene time limits; a compiler that hangs costs `--timeout` ({DEFAULT_TIMEOUT_S:g} s) |
+| Release | hidden scenes are `after_due_date` tests | before the deadline a student sees the visible points and "hidden scenes are graded after the deadline", never the total |
+
+Students submit {layout}. Missing assignments are graded "not submitted" with 0 points.
+
+## What happens
+
+- `setup.sh` (once, when Gradescope builds the image, as root): installs `system-packages.txt`, creates
+  `/autograder/venv` with the pinned `requirements.txt`, opens an EGL context and runs
+  `grader reference verify`: an image whose Mesa renders the reference solutions differently from the
+  stored references fails to build, rather than grading students against the wrong images.
+- `run_autograder` (per submission): `grader check /autograder/submission --gradescope
+  /autograder/results/results.json`. It always leaves a results.json. When the grading machine fails
+  (no OpenGL, a worker that cannot start, the grader's own error, a broken Python) the student reads
+  "The autograder failed: a problem on the grading server, not in your submission"; the details are
+  in a test visible to staff only and in the autograder log.
+- Each scene's render has a time limit of {FLOOR_S:g} s, or 100 x the reference solution's own render
+  time measured on the same machine at that moment if more; an overrun is retried once and costs only
+  that scene.
+
+The bundle holds the solutions (for `reference verify` and the time limits; students never see the
+image) and every reference image, hidden ones included.
+"""
+
+
+def prairielearn_readme(assignments: list[str]) -> str:
+    return f"""# shader-grader {__version__}: PrairieLearn external grader
+
+- `image/`: the Docker build context of the grading image. `Dockerfile` copies it to `/grader` and runs
+  `setup.sh` (the same script and package list as the Gradescope bundle), which ends with
+  `grader reference verify`, so an image whose Mesa renders differently fails to build.
+  Build and push it where your PrairieLearn can pull it:
+
+      docker build -t YOURORG/shader-grader:{__version__} image/
+      docker push YOURORG/shader-grader:{__version__}
+
+- `questions/<assignment>/`: one example question per assignment ({", ".join(assignments)}). Copy
+  them into your course's `questions/` and set `externalGradingOptions.image` in each `info.json`
+  to the image you pushed. The entrypoint is `/grader/run_prairielearn`; it reads the assignment's
+  name from the question's `tests/assignment` and grades the two uploaded files.
+
+Results: `gradable: false` when the grading machine failed (no OpenGL, the grader's own error, a
+broken Python): the attempt costs the student nothing. A compile error is also not gradable (it is
+the student's to fix, at no cost). Hidden scenes are left out of the test list and the message says
+"hidden scenes are graded after the deadline"; the score includes them (it is the grade).
+
+The job timeout in the questions is {PRAIRIELEARN_TIMEOUT_S} s (PrairieLearn's default is 30 s, its
+maximum 600 s): a shader that loops forever in every scene costs about {WORST_SECONDS_PER_ASSIGNMENT} s
+under the scene time limits, a compiler that hangs {DEFAULT_TIMEOUT_S:g} s. Memory: one assignment's
+grading peaks well under the {PEAK_MEMORY_MB['failing']} MB measured for four failing assignments.
+"""
+
+
+def question_files(name: str, title: str) -> list[tuple[str, bytes, bool]]:
+    base = f"questions/{name}"
+    info = {
+        "uuid": str(uuid.uuid5(uuid.NAMESPACE_URL, f"shader-grader/{name}")),  # the same on every export
+        "title": title,
+        "topic": "Shading",
+        "tags": ["glsl", "shader-grader"],
+        "type": "v3",
+        "singleVariant": True,
+        "gradingMethod": "External",
+        "externalGradingOptions": {
+            "enabled": True,
+            "image": f"YOURORG/shader-grader:{__version__}",
+            "entrypoint": "/grader/run_prairielearn",
+            "timeout": PRAIRIELEARN_TIMEOUT_S,
+        },
+    }
+    html = f"""<pl-question-panel>
+  <p>{title}: upload your vertex and fragment shaders (<code>#version 330 core</code>). The handout
+  lists the scenes and the uniforms the grader sets.</p>
+</pl-question-panel>
+
+<pl-file-upload file-names="shader.vert, shader.frag"></pl-file-upload>
+
+<pl-submission-panel>
+  <pl-external-grader-results></pl-external-grader-results>
+  <pl-file-preview></pl-file-preview>
+</pl-submission-panel>
+"""
+    return [(f"{base}/info.json", (json.dumps(info, indent=2) + "\n").encode(), False),
+            (f"{base}/question.html", html.encode(), False),
+            (f"{base}/tests/assignment", f"{name}\n".encode(), False)]
+
+
+def prairielearn_questions(assignments: list[str]) -> list[tuple[str, bytes, bool]]:
+    from ..paths import ASSIGNMENTS_DIR
+    from ..scene import load_assignment
+
+    files = []
+    for name in assignments:
+        files += question_files(name, load_assignment(name, ASSIGNMENTS_DIR).title)
+    return files

@@ -1,0 +1,102 @@
+"""The merge verb's work: check the shards belong together, copy their results, write the gradebook.
+
+The gradebook is built by the same function as ``grader grade``'s (grader/grade/command.py
+``gradebook``), over the students in the order one run lists them (sorted folder names), so three
+shards merged give byte for byte the grades.csv of one run.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+from ..atomic import write_bytes, write_text
+from ..grade.command import GRADEBOOK, RESULT, SHARD_FILE, Student, gradebook, read_result, student_status
+
+EXIT_MERGED, EXIT_INCOMPLETE, EXIT_REFUSED = 0, 1, 2
+AGREE = ("of", "class", "class_size", "data_hash", "columns", "assignment", "grader_version")
+
+
+class MergeError(Exception):
+    pass
+
+
+def read_shard(folder: Path) -> dict:
+    try:
+        manifest = json.loads((folder / SHARD_FILE).read_text())
+    except FileNotFoundError:
+        raise MergeError(f"{folder}: no {SHARD_FILE} (is it the --out of 'grader grade --shard I/N'?)") from None
+    except (OSError, ValueError) as exc:
+        raise MergeError(f"{folder}/{SHARD_FILE}: unreadable ({exc})") from None
+    if not isinstance(manifest, dict) or not all(k in manifest for k in ("shard", "students", *AGREE)):
+        raise MergeError(f"{folder}/{SHARD_FILE}: not a shard manifest")
+    return manifest
+
+
+def check_together(shards: list[tuple[Path, dict]]) -> None:
+    first_dir, first = shards[0]
+    for folder, m in shards[1:]:
+        for key in AGREE:
+            if m[key] != first[key]:
+                what = {"class": "a different class (other student folders)", "data_hash":
+                        "different grader data (assignments, references, solutions, options or code)"}.get(key, key)
+                raise MergeError(f"{folder} and {first_dir} were graded with {what}: grade every shard of the "
+                                 f"same class with the same grader, then merge")
+    n = first["of"]
+    seen: dict[int, Path] = {}
+    for folder, m in shards:
+        if m["shard"] in seen:
+            raise MergeError(f"shard {m['shard']}/{n} given twice: {seen[m['shard']]} and {folder}")
+        seen[m["shard"]] = folder
+    missing = [i for i in range(1, n + 1) if i not in seen]
+    if missing:
+        raise MergeError(f"shard{'s' if len(missing) > 1 else ''} {', '.join(f'{i}/{n}' for i in missing)} "
+                         f"missing: give all {n} shards' folders")
+    listed = sum(len(m["students"]) for _, m in shards)
+    if listed != first["class_size"]:
+        raise MergeError(f"the shards list {listed} students, the class has {first['class_size']}")
+
+
+def run(args) -> int:
+    try:
+        return _run(args)
+    except MergeError as exc:
+        print(f"grader: {exc}", file=sys.stderr)
+        return EXIT_REFUSED
+
+
+def _run(args) -> int:
+    out = Path(args.out)
+    folders = [Path(d) for d in args.shards]
+    if any(out.resolve() == f.resolve() for f in folders):
+        raise MergeError(f"{out}: --out is one of the shards; give a new folder")
+    shards = [(f, read_shard(f)) for f in folders]
+    check_together(shards)
+    columns = shards[0][1]["columns"]
+    students, results, absent = [], {}, []
+    for folder, m in shards:
+        for entry in m["students"]:
+            st = Student(entry["raw"], entry["id"], entry["safe"], folder / entry["safe"])
+            students.append(st)
+            doc = read_result(folder, st)
+            if doc is None:
+                absent.append(st.id)
+                continue
+            results[st.safe] = doc
+    students.sort(key=lambda st: st.raw)  # as list_students orders one run's class
+    out.mkdir(parents=True, exist_ok=True)
+    for st in students:
+        if st.safe in results:
+            write_bytes(out / st.safe / RESULT, (st.path / RESULT).read_bytes())
+    write_text(out / GRADEBOOK, gradebook(students, results, columns))
+    counts: dict[str, int] = {}
+    for st in students:
+        status = student_status(results.get(st.safe))
+        counts[status] = counts.get(status, 0) + 1
+    print(f"merged {len(shards)} shards: {len(students)} students ("
+          + ", ".join(f"{v} {k.replace('_', ' ')}" for k, v in sorted(counts.items())) + ")")
+    for sid in absent:
+        print(f"  no result yet: {sid} (rerun its shard, then merge again)")
+    print(f"gradebook: {out / GRADEBOOK}")
+    return EXIT_INCOMPLETE if absent else EXIT_MERGED

@@ -1,0 +1,130 @@
+#!/usr/bin/env bash
+# make clean-machine-test: the platform bundles on a machine that has nothing but a minimal Debian 12.
+#
+# A fresh `debootstrap --variant=minbase` root (no Python, no Mesa), the exported Gradescope bundle
+# unzipped into a fake /autograder tree, its real setup.sh run in a chroot (apt, pip from PyPI, then
+# `grader reference verify`), and its real run_autograder on a correct and a failing submission.
+# Then the PrairieLearn image's steps (the Dockerfile runs the same setup.sh into /grader) and its
+# entrypoint on a fake /grade tree. Needs root, network to Debian and PyPI; takes minutes
+# (docs/batch-grading.md has the timings). Docker does not run here, so the Dockerfile itself is not
+# built: its one RUN line is what this script runs.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+HOME_DIR="$(pwd)"
+WORK="${CLEAN_MACHINE_DIR:-$HOME_DIR/build/clean-machine}"
+MIRROR="${DEBIAN_MIRROR:-http://deb.debian.org/debian}"
+PY="$HOME_DIR/.venv/bin/python"
+R="$WORK/root"
+
+[ "$(id -u)" = 0 ] || { echo "clean-machine-test: needs root (debootstrap, chroot)" >&2; exit 2; }
+command -v debootstrap >/dev/null || { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq debootstrap; }
+
+step_start=0
+step() { step_start=$(date +%s); echo; echo "== $*"; }
+took() { echo "   ($(( $(date +%s) - step_start )) s)"; }
+
+cleanup() {
+  for m in dev/pts dev proc sys; do mountpoint -q "$R/$m" 2>/dev/null && umount -l "$R/$m" || true; done
+}
+trap cleanup EXIT
+cleanup
+rm -rf "$WORK"
+mkdir -p "$WORK"
+total_start=$(date +%s)
+
+step "debootstrap --variant=minbase bookworm"
+debootstrap --variant=minbase bookworm "$R" "$MIRROR" > "$WORK/debootstrap.log" 2>&1 || { tail -20 "$WORK/debootstrap.log"; exit 1; }
+for tool in python3 glxinfo; do
+  if chroot "$R" sh -c "command -v $tool" >/dev/null 2>&1; then echo "the fresh root already has $tool" >&2; exit 1; fi
+done
+took
+
+mount -t proc proc "$R/proc"
+mount --bind /dev "$R/dev"
+mount --bind /dev/pts "$R/dev/pts"
+mount -t sysfs sysfs "$R/sys"
+cp /etc/resolv.conf "$R/etc/resolv.conf"
+
+step "grader export gradescope / prairielearn (this checkout)"
+"$PY" -m grader export gradescope --out "$WORK/autograder.zip"
+"$PY" -m grader export prairielearn --out "$WORK/prairielearn"
+# unzip as Gradescope does, keeping the executable bits
+"$PY" - "$WORK/autograder.zip" "$R/autograder/source" <<'EOF'
+import os, sys, zipfile
+with zipfile.ZipFile(sys.argv[1]) as zf:
+    for info in zf.infolist():
+        path = zf.extract(info, sys.argv[2])
+        os.chmod(path, (info.external_attr >> 16) & 0o777 or 0o644)
+EOF
+took
+
+step "Gradescope: setup.sh in the chroot (apt, pip, reference verify)"
+chroot "$R" env -i PATH=/usr/sbin:/usr/bin:/sbin:/bin HOME=/root bash /autograder/source/setup.sh > "$WORK/setup.log" 2>&1 \
+  || { tail -40 "$WORK/setup.log"; echo "setup.sh failed (log: $WORK/setup.log)" >&2; exit 1; }
+grep -E "^(OpenGL:|stored by|fresh render by)" "$WORK/setup.log" || true
+echo "   reference verify: $(grep -c '^OK' "$WORK/setup.log") scenes OK, $(grep -cE '^(DIFFERS|STALE)' "$WORK/setup.log" || true) not"
+took
+
+grade_submission() {  # $1: label, then pairs assignment=folder of shaders
+  local label="$1"; shift
+  rm -rf "$R/autograder/submission" "$R/autograder/results"
+  mkdir -p "$R/autograder/submission" "$R/autograder/results"
+  for pair in "$@"; do
+    mkdir -p "$R/autograder/submission/${pair%%=*}"
+    cp "${pair#*=}"/shader.vert "${pair#*=}"/shader.frag "$R/autograder/submission/${pair%%=*}/"
+  done
+  chroot "$R" env -i PATH=/usr/sbin:/usr/bin:/sbin:/bin HOME=/root bash /autograder/source/run_autograder \
+    > "$WORK/run_autograder-$label.log" 2>&1
+  cp "$R/autograder/results/results.json" "$WORK/results-$label.json"
+}
+
+step "Gradescope: run_autograder on a correct submission (the four reference solutions)"
+grade_submission correct blinn_phong=reference/solutions/blinn_phong phong=reference/solutions/phong \
+  cel=reference/solutions/cel multi_light=reference/solutions/multi_light
+took
+
+step "Gradescope: run_autograder on a failing submission (examples/typical_mistakes)"
+mistakes=()
+for a in blinn_phong phong cel multi_light; do mistakes+=("$a=examples/typical_mistakes/$a"); done
+grade_submission failing "${mistakes[@]}"
+took
+
+step "PrairieLearn: the Dockerfile's RUN line (setup.sh into /grader) in the same root"
+cp -a "$WORK/prairielearn/image" "$R/grader"
+chroot "$R" env -i PATH=/usr/sbin:/usr/bin:/sbin:/bin HOME=/root GRADER_VENV=/grader/venv bash /grader/setup.sh \
+  > "$WORK/setup-prairielearn.log" 2>&1 || { tail -40 "$WORK/setup-prairielearn.log"; exit 1; }
+took
+
+step "PrairieLearn: /grader/run_prairielearn on a fake /grade tree (correct, then failing, blinn_phong)"
+for label in correct failing; do
+  rm -rf "$R/grade" && mkdir -p "$R/grade/student" "$R/grade/tests"
+  cp "$WORK/prairielearn/questions/blinn_phong/tests/assignment" "$R/grade/tests/"
+  src=reference/solutions/blinn_phong; [ "$label" = failing ] && src=examples/typical_mistakes/blinn_phong
+  cp "$src/shader.vert" "$src/shader.frag" "$R/grade/student/"
+  chroot "$R" env -i PATH=/usr/sbin:/usr/bin:/sbin:/bin HOME=/root /grader/run_prairielearn \
+    > "$WORK/run_prairielearn-$label.log" 2>&1
+  cp "$R/grade/results/results.json" "$WORK/prairielearn-$label.json"
+done
+took
+
+step "check the results"
+"$PY" - "$WORK" <<'EOF'
+import json, sys
+from pathlib import Path
+work = Path(sys.argv[1])
+ok = json.loads((work / "results-correct.json").read_text())
+bad = json.loads((work / "results-failing.json").read_text())
+top = sum(t["max_score"] for t in ok["tests"])
+assert ok["tests"] and ok["score"] == top and all(t["status"] == "passed" for t in ok["tests"]), ok["output"]
+assert bad["tests"] and bad["score"] < top and sum(t["status"] == "failed" for t in bad["tests"]) >= 4, bad["output"]
+assert "autograder failed" not in ok["output"] + bad["output"]
+pl_ok = json.loads((work / "prairielearn-correct.json").read_text())
+pl_bad = json.loads((work / "prairielearn-failing.json").read_text())
+assert pl_ok["gradable"] and pl_ok["score"] == 1.0, pl_ok["message"]
+assert pl_bad["gradable"] and pl_bad["score"] < 1.0, pl_bad["message"]
+print(f"   Gradescope: correct {ok['score']:g}/{top:g}, failing {bad['score']:g}/{top:g} "
+      f"({sum(t['status'] == 'failed' for t in bad['tests'])} failed tests)")
+print(f"   PrairieLearn: correct score {pl_ok['score']:g}, failing {pl_bad['score']:.3f} ({pl_bad['message']})")
+EOF
+echo
+echo "clean-machine-test: passed in $(( $(date +%s) - total_start )) s (logs and results in $WORK)"

@@ -1,0 +1,98 @@
+"""`grader grade --shard I/N` and `grader merge`: three shards run as separate processes merge into the
+gradebook one run writes, byte for byte; merge refuses shards that do not belong together."""
+
+from __future__ import annotations
+
+import csv
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from conftest import ROOT, run_cli, solution
+
+
+def _put(folder: Path, vert: str, frag: str) -> None:
+    folder.mkdir(parents=True, exist_ok=True)
+    (folder / "shader.vert").write_text(vert)
+    (folder / "shader.frag").write_text(frag)
+
+
+@pytest.fixture(scope="module")
+def klass(tmp_path_factory) -> Path:
+    root = tmp_path_factory.mktemp("shards") / "class"
+    vert, frag = solution("blinn_phong")
+    _put(root / "alice" / "blinn_phong", vert, frag)
+    _put(root / "bob" / "blinn_phong", vert, frag.replace("normalize(enorm)", "enorm"))
+    _put(root / "carol" / "blinn_phong", vert, frag.replace("vec3 h = normalize(l + v);", "vec3 h = normalize(l + v)"))
+    _put(root / "dave" / "phong", *solution("phong"))
+    _put(root / "a b" / "blinn_phong", vert, frag)
+    _put(root / "=frank" / "blinn_phong", vert, frag)
+    _put(root / "gina" / "my-shaders" / "blinn_phong", vert, frag)  # one wrapping folder: looked through
+    (root / "hugo").write_text("a file where a folder belongs")
+    return root
+
+
+@pytest.fixture(scope="module")
+def single(klass, tmp_path_factory) -> Path:
+    out = tmp_path_factory.mktemp("one") / "out"
+    result = run_cli("grade", klass, "--out", out)
+    assert result.returncode == 0, result.stderr + result.stdout
+    return out
+
+
+@pytest.fixture(scope="module")
+def shards(klass, tmp_path_factory) -> list[Path]:
+    base = tmp_path_factory.mktemp("three")
+    outs = [base / f"shard-{i}" for i in (1, 2, 3)]
+    procs = [subprocess.Popen([sys.executable, "-m", "grader", "grade", str(klass), "--out", str(out),
+                               "--shard", f"{i}/3"], cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+             for i, out in zip((1, 2, 3), outs)]
+    for p in procs:
+        stdout, stderr = p.communicate(timeout=600)
+        assert p.returncode == 0, stderr + stdout
+    return outs
+
+
+def test_three_shards_merge_to_the_single_run_gradebook(single, shards, tmp_path):
+    merged = tmp_path / "merged"
+    result = run_cli("merge", *shards, "--out", merged)
+    assert result.returncode == 0, result.stderr
+    assert (merged / "grades.csv").read_bytes() == (single / "grades.csv").read_bytes()
+    rows = {r["student"]: r for r in csv.DictReader(open(merged / "grades.csv", newline=""))}
+    assert len(rows) == 8 and rows["alice"]["blinn_phong"] == "11" and rows["alice"]["phong"] == "0"
+    assert rows["alice"]["not_submitted"] == "phong cel multi_light" and rows["alice"]["status"] == "not_submitted"
+    assert rows["gina"]["blinn_phong"] == "11"  # graded through its wrapping folder
+    assert rows["hugo"]["status"] == "unusable" and rows["hugo"]["blinn_phong"] == ""
+    assert rows["'=frank"]["total"] == "11"  # a spreadsheet formula stays text, as in one run
+    for student in single.iterdir():
+        if (student / "result.json").is_file():
+            one = json.loads((student / "result.json").read_text())
+            both = json.loads((merged / student.name / "result.json").read_text())
+            assert [a["score"] for a in both["assignments"]] == [a["score"] for a in one["assignments"]]
+
+
+def test_each_student_is_in_exactly_one_shard(klass, shards):
+    listed = [s["raw"] for out in shards for s in json.loads((out / "shard.json").read_text())["students"]]
+    assert sorted(listed) == sorted(p.name for p in klass.iterdir())
+
+
+def test_the_shard_of_a_student_does_not_depend_on_the_rest_of_the_class():
+    from grader.grade.command import shard_of
+
+    assert [shard_of(n, 3) for n in ("alice", "bob", "carol")] == [shard_of(n, 3) for n in ("alice", "bob", "carol")]
+    spread = {shard_of(f"student{i}", 3) for i in range(60)}
+    assert spread == {1, 2, 3}
+
+
+def test_merge_refuses_a_missing_or_doubled_shard_and_a_bad_shard_argument(shards, klass, tmp_path):
+    missing = run_cli("merge", shards[0], shards[1], "--out", tmp_path / "m1")
+    assert missing.returncode == 2 and "shard 3/3 missing" in missing.stderr
+    doubled = run_cli("merge", shards[0], shards[0], shards[1], "--out", tmp_path / "m2")
+    assert doubled.returncode == 2 and "given twice" in doubled.stderr
+    not_a_shard = run_cli("merge", tmp_path, "--out", tmp_path / "m3")
+    assert not_a_shard.returncode == 2 and "shard.json" in not_a_shard.stderr
+    bad = run_cli("grade", klass, "--out", tmp_path / "x", "--shard", "0/3")
+    assert bad.returncode == 2 and "between 1 and N" in bad.stderr

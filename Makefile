@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test venv clean references verify bench clean-machine-test
+.PHONY: demo test venv clean references verify bench clean-machine-test test-interpreters
 
 $(STAMP): pyproject.toml requirements.txt
 	$(PYTHON) -m venv $(VENV)
@@ -22,6 +22,12 @@ demo: $(STAMP)
 test: $(STAMP)
 	$(BIN)/python -m pytest
 
+# the oldest and newest supported Pythons (requires-python >= 3.10; 3.13 the newest the pins have wheels
+# for), each in its own .venv-X.Y, the whole suite on each: .ci/run calls this after 'make test'
+INTERPRETERS ?= 3.10 3.13
+test-interpreters:
+	@for v in $(INTERPRETERS); do bash scripts/test_interpreter.sh $$v || exit 1; done
+
 references: $(STAMP)
 	$(BIN)/grader reference build
 
@@ -38,4 +44,4 @@ clean-machine-test: $(STAMP)
 	bash scripts/clean_machine_test.sh
 
 clean:
-	rm -rf $(VENV) build *.egg-info
+	rm -rf $(VENV) .venv-3.* build *.egg-info

@@ -101,7 +101,7 @@ def grade_folder(path: Path, only: str | None = None, options: Options | None = 
     """Grade a submission folder. Raises SubmissionError or SceneError when nothing can be graded."""
     options = options or Options()
     known = assignment_names(options.assignments_dir)
-    entries = locate(Path(path), known, only)
+    entries = locate(Path(path), known, only, other_assignments(options, known))
     document = new_document()
     own = worker is None
     worker = worker or Worker()
@@ -120,6 +120,18 @@ def grade_folder(path: Path, only: str | None = None, options: Options | None = 
 
 
 NOT_SUBMITTED = "not_submitted"
+
+
+def other_assignments(options: Options, known: list[str]) -> list[str]:
+    """The course's assignments a one-assignment bundle does not grade (its BUNDLE.json lists them),
+    so a student who uploads another lab's folder is told so."""
+    import json
+
+    try:
+        marker = json.loads((Path(options.assignments_dir).parent / "BUNDLE.json").read_text())
+    except (OSError, ValueError):
+        return []
+    return [n for n in marker.get("course_assignments", []) if n not in known]
 
 
 def add_not_submitted(document: dict, known: list[str], options: Options) -> None:

@@ -61,18 +61,19 @@ def _has_shaders(path: Path) -> bool:
     return any(os.path.lexists(path / f) for f in SHADER_FILES)
 
 
-def _wrapper(path: Path, known: list[str], only: str | None) -> Path | None:
-    """The one folder a zip of 'my-shaders/' wraps everything in, when nothing else is at the top."""
+def _wrapper(path: Path, known: list[str], only: str | None, others=()) -> Path | None:
+    """The one folder a zip of 'my-shaders/' wraps everything in, when nothing else is at the top
+    (never a folder named after an assignment: that one is the submission's own, or another's)."""
     entries = _listing(path)
     if len(entries) != 1 or not entries[0].endswith("/"):
         return None
     inner = path / entries[0][:-1]
-    if inner.name in known or inner.name == only:
+    if inner.name in known or inner.name == only or inner.name in others:
         return None
     return inner
 
 
-def locate(path: Path, known: list[str], only: str | None = None) -> list[Entry]:
+def locate(path: Path, known: list[str], only: str | None = None, others=()) -> list[Entry]:
     """The assignments a submission folder holds, in the order of ``known``.
 
     With ``only``, PATH may hold the shaders itself or an ``only/`` subfolder. Without it,
@@ -80,7 +81,8 @@ def locate(path: Path, known: list[str], only: str | None = None) -> list[Entry]
     at all is a SubmissionError whose message lists what was found and what was expected, in
     the student's terms (paths relative to the submission). One wrapping folder (a zip of
     ``my-shaders/``) is looked through; a bundle that grades a single assignment takes the two
-    files at the top as that assignment.
+    files at the top as that assignment. ``others``: the course's assignments this grader does not
+    grade (a one-assignment bundle), so a folder of another lab is named as such.
     """
     path = Path(path)
     if not path.exists():
@@ -89,10 +91,10 @@ def locate(path: Path, known: list[str], only: str | None = None) -> list[Entry]
         raise SubmissionError(f"{path}: not a folder (give the folder that holds your assignment folders)")
     if only is not None and only not in known:
         raise SubmissionError(f"unknown assignment {only!r} (one of: {', '.join(known)})")
-    inner = _wrapper(path, known, only)
+    inner = _wrapper(path, known, only, others)
     if inner is not None and (_has_shaders(inner) or any(_is_real_dir(inner / n) for n in known)):
         prefix = f"{inner.name}/"
-        return [Entry(e.assignment, e.folder, prefix + e.label) for e in locate(inner, known, only)]
+        return [Entry(e.assignment, e.folder, prefix + e.label) for e in locate(inner, known, only, others)]
     if only is None and len(known) == 1:
         only = known[0]
     expected_folders = ", ".join(f"{n}/" for n in known)

@@ -44,6 +44,13 @@ mount --bind /dev "$R/dev"
 mount --bind /dev/pts "$R/dev/pts"
 mount -t sysfs sysfs "$R/sys"
 cp /etc/resolv.conf "$R/etc/resolv.conf"
+# pip in the root trusts what the host trusts (a network that re-signs TLS has its CA there); the root
+# gets no other file from the host
+CHROOT_ENV=(env -i PATH=/usr/sbin:/usr/bin:/sbin:/bin HOME=/root)
+if [ -s /etc/ssl/certs/ca-certificates.crt ]; then
+  mkdir -p "$R/etc/ssl/host" && cp /etc/ssl/certs/ca-certificates.crt "$R/etc/ssl/host/ca-certificates.crt"
+  CHROOT_ENV+=(PIP_CERT=/etc/ssl/host/ca-certificates.crt)
+fi
 
 step "grader export gradescope / prairielearn (this checkout)"
 "$PY" -m grader export gradescope --out "$WORK/autograder.zip"
@@ -59,7 +66,7 @@ EOF
 took
 
 step "Gradescope: setup.sh in the chroot (apt, pip, reference verify)"
-chroot "$R" env -i PATH=/usr/sbin:/usr/bin:/sbin:/bin HOME=/root bash /autograder/source/setup.sh > "$WORK/setup.log" 2>&1 \
+chroot "$R" "${CHROOT_ENV[@]}" bash /autograder/source/setup.sh > "$WORK/setup.log" 2>&1 \
   || { tail -40 "$WORK/setup.log"; echo "setup.sh failed (log: $WORK/setup.log)" >&2; exit 1; }
 grep -E "^(OpenGL:|stored by|fresh render by)" "$WORK/setup.log" || true
 echo "   reference verify: $(grep -c '^OK' "$WORK/setup.log") scenes OK, $(grep -cE '^(DIFFERS|STALE)' "$WORK/setup.log" || true) not"
@@ -73,7 +80,7 @@ grade_submission() {  # $1: label, then pairs assignment=folder of shaders
     mkdir -p "$R/autograder/submission/${pair%%=*}"
     cp "${pair#*=}"/shader.vert "${pair#*=}"/shader.frag "$R/autograder/submission/${pair%%=*}/"
   done
-  chroot "$R" env -i PATH=/usr/sbin:/usr/bin:/sbin:/bin HOME=/root bash /autograder/source/run_autograder \
+  chroot "$R" "${CHROOT_ENV[@]}" bash /autograder/source/run_autograder \
     > "$WORK/run_autograder-$label.log" 2>&1
   cp "$R/autograder/results/results.json" "$WORK/results-$label.json"
 }
@@ -91,7 +98,7 @@ took
 
 step "PrairieLearn: the Dockerfile's RUN line (setup.sh into /grader) in the same root"
 cp -a "$WORK/prairielearn/image" "$R/grader"
-chroot "$R" env -i PATH=/usr/sbin:/usr/bin:/sbin:/bin HOME=/root GRADER_VENV=/grader/venv bash /grader/setup.sh \
+chroot "$R" "${CHROOT_ENV[@]}" GRADER_VENV=/grader/venv bash /grader/setup.sh \
   > "$WORK/setup-prairielearn.log" 2>&1 || { tail -40 "$WORK/setup-prairielearn.log"; exit 1; }
 took
 
@@ -101,7 +108,7 @@ for label in correct failing; do
   cp "$WORK/prairielearn/questions/blinn_phong/tests/assignment" "$R/grade/tests/"
   src=reference/solutions/blinn_phong; [ "$label" = failing ] && src=examples/typical_mistakes/blinn_phong
   cp "$src/shader.vert" "$src/shader.frag" "$R/grade/student/"
-  chroot "$R" env -i PATH=/usr/sbin:/usr/bin:/sbin:/bin HOME=/root /grader/run_prairielearn \
+  chroot "$R" "${CHROOT_ENV[@]}" /grader/run_prairielearn \
     > "$WORK/run_prairielearn-$label.log" 2>&1
   cp "$R/grade/results/results.json" "$WORK/prairielearn-$label.json"
 done

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import json
+
+import pytest
 import os
 
 from conftest import ROOT, copy_solution, run_cli
@@ -31,13 +33,29 @@ def test_exit_0_and_json_for_a_correct_submission(tmp_path):
     sub = tmp_path / "sub"
     copy_solution("cel", sub / "cel")
     out = tmp_path / "result.json"
-    p = run_cli("check", sub, "--json", out)
+    p = run_cli("check", sub, "--assignment", "cel", "--json", out)
     assert p.returncode == 0, p.stdout + p.stderr
     doc = json.loads(out.read_text())
     _check_document(doc)
-    assert [a["name"] for a in doc["assignments"]] == ["cel"]  # absent assignments are skipped
+    assert [a["name"] for a in doc["assignments"]] == ["cel"]
     assert "llvmpipe" in doc["renderer"] or doc["renderer"]
     assert "cel" in p.stdout and "PASSED" in p.stdout and "Traceback" not in p.stderr
+
+
+def test_absent_assignments_are_not_submitted_with_0_points(tmp_path):
+    sub = tmp_path / "sub"
+    copy_solution("cel", sub / "cel")
+    p = run_cli("check", sub, "--json", "-")
+    assert p.returncode == 1  # the work is not complete
+    doc = json.loads(p.stdout)
+    _check_document(doc)
+    by_name = {a["name"]: a for a in doc["assignments"]}
+    assert list(by_name) == ["blinn_phong", "phong", "cel", "multi_light"] and by_name["cel"]["passed"]
+    for name in ("blinn_phong", "phong", "multi_light"):
+        assert by_name[name]["status"] == "not_submitted" and by_name[name]["score"] == 0
+        assert all(s["points"] == 0 and s["message"] == "not submitted" for s in by_name[name]["scenes"])
+    assert "total 11/44 points; 1 of 4 assignment(s) passed, 3 not submitted" in p.stderr
+    assert p.stderr.count("NOT SUBMITTED") == 3
 
 
 def test_exit_1_for_a_mistake_and_json_on_stdout(tmp_path):
@@ -59,8 +77,9 @@ def test_exit_1_for_a_compile_error(tmp_path):
     p = run_cli("check", tmp_path / "s", "--json", out)
     assert p.returncode == 1
     doc = json.loads(out.read_text())
-    assert doc["assignments"][0]["status"] == "compile_error"
-    assert any(e.startswith("phong/shader.frag:3:") for e in doc["assignments"][0]["errors"])
+    phong = next(a for a in doc["assignments"] if a["name"] == "phong")
+    assert phong["status"] == "compile_error"
+    assert any(e.startswith("phong/shader.frag:3:") for e in phong["errors"])
     assert "phong/shader.frag:3:" in p.stdout
 
 
@@ -87,11 +106,43 @@ def test_exit_2_for_a_folder_without_assignments(tmp_path):
     assert "no assignment folders found" in p.stderr
 
 
-def test_flat_folder_needs_the_assignment_flag(tmp_path):
+def test_flat_folder_is_told_how_to_lay_out_its_files(tmp_path):
     copy_solution("phong", tmp_path)
     p = run_cli("check", tmp_path)
-    assert p.returncode == 2 and "--assignment" in p.stderr
+    assert p.returncode == 2 and "holds shader.vert, shader.frag at its top" in p.stderr
+    assert "in a folder named after it (blinn_phong/, phong/, cel/, multi_light/)" in p.stderr
+    assert str(tmp_path) not in p.stderr  # in the student's terms, not the machine's paths
     assert run_cli("check", tmp_path, "--assignment", "phong").returncode == 0
+
+
+def test_upload_shapes_get_messages_in_the_students_terms(tmp_path):
+    from grader.submission import SubmissionError, locate, read_sources
+
+    known = ["blinn_phong", "phong", "cel", "multi_light"]
+    wrapped = tmp_path / "wrapped"
+    copy_solution("cel", wrapped / "my-shaders" / "cel")
+    (wrapped / "__MACOSX").mkdir()  # what a macOS zip carries beside it
+    entries = locate(wrapped, known)
+    assert [(e.assignment, e.label) for e in entries] == [("cel", "my-shaders/cel/")]
+    wrong = tmp_path / "wrong"
+    (wrong / "cel").mkdir(parents=True)
+    (wrong / "cel" / "vertex.glsl").write_text("x")
+    (wrong / "cel" / "fragment.glsl").write_text("x")
+    problems = read_sources(locate(wrong, known)[0]).problems
+    assert problems == ["cel/: shader.vert and shader.frag are missing (it holds fragment.glsl, vertex.glsl)"]
+    other = tmp_path / "other"
+    copy_solution("cel", other / "blinn_phong")
+    with pytest.raises(SubmissionError, match=r"this is the phong assignment, but your submission holds shaders "
+                                              r"only in blinn_phong/"):
+        locate(other, ["phong"], "phong", others=["blinn_phong", "cel", "multi_light"])
+    single = tmp_path / "single"
+    copy_solution("phong", single)
+    assert [e.assignment for e in locate(single, ["phong"])] == ["phong"]  # a one-assignment bundle: flat is fine
+    empty = tmp_path / "empty"
+    (empty / "notes").mkdir(parents=True)
+    (empty / "notes" / "readme.txt").write_text("x")
+    with pytest.raises(SubmissionError, match=r"no assignment folders found in your submission \(it holds notes/\)"):
+        locate(empty, known)
 
 
 def test_no_egl_gives_one_clear_message(tmp_path):

@@ -14,7 +14,8 @@ from conftest import lay_out, run_cli, solution
 
 @pytest.fixture(scope="module")
 def graded(worker, tmp_path_factory):
-    """blinn_phong correct, phong wrong (no re-normalisation), cel a compile error; images kept."""
+    """blinn_phong correct, phong wrong (no re-normalisation), cel a compile error, multi_light not
+    submitted; images kept."""
     from grader import runner
 
     root = tmp_path_factory.mktemp("formats") / "sub"
@@ -24,7 +25,8 @@ def graded(worker, tmp_path_factory):
     lay_out(root, files)
     g = runner.grade_folder(root, None, runner.Options(keep_images=True), worker=worker)
     statuses = {a["name"]: a["status"] for a in g.document["assignments"]}
-    assert statuses == {"blinn_phong": "passed", "phong": "failed", "cel": "compile_error"}
+    assert statuses == {"blinn_phong": "passed", "phong": "failed", "cel": "compile_error",
+                        "multi_light": "not_submitted"}
     return root, g.document, g.images
 
 
@@ -42,7 +44,7 @@ def test_gradescope_results(graded):
     assert r["score"] == pytest.approx(sum(a["score"] for a in doc["assignments"]))
     assert len(r["tests"]) == sum(len(a["scenes"]) for a in doc["assignments"])
     hidden = {f"{a} / {s}" for a, s in _hidden(doc)}
-    assert len(hidden) == 3
+    assert len(hidden) == 4
     for t in r["tests"]:
         assert set(t) >= {"name", "score", "max_score", "status", "output", "visibility"}
         assert t["status"] in ("passed", "failed") and 0 <= t["score"] <= t["max_score"]
@@ -52,6 +54,14 @@ def test_gradescope_results(graded):
     # the top-level output is the student view: no hidden scene's values or message
     phong_hidden = next(s for a in doc["assignments"] if a["name"] == "phong" for s in a["scenes"] if s["hidden"])
     assert phong_hidden["message"] not in r["output"]
+    # ... and no total: the visible points, and when the hidden scenes are graded
+    visible = sum(s["points"] for a in doc["assignments"] for s in a["scenes"] if not s["hidden"])
+    visible_top = sum(s["max_points"] for a in doc["assignments"] for s in a["scenes"] if not s["hidden"])
+    assert f"total {visible:g}/{visible_top:g} points on the visible scenes" in r["output"]
+    assert "hidden scenes are graded after the deadline" in r["output"]
+    assert f"/{sum(a['max_score'] for a in doc['assignments']):g} points" not in r["output"]
+    missing = [t for t in r["tests"] if t["name"].startswith("multi_light /")]
+    assert len(missing) == 7 and all(t["score"] == 0 and t["output"] == "not submitted" for t in missing)
 
 
 def test_prairielearn_results(graded):
@@ -67,12 +77,12 @@ def test_prairielearn_results(graded):
     assert r["score"] == pytest.approx(sum(a["score"] for a in doc["assignments"]) / total)
     hidden = {f"{a} / {s}" for a, s in _hidden(doc)}
     with_images = 0
+    assert not hidden & {t["name"] for t in r["tests"]}  # no per-test visibility: hidden scenes left out
+    assert len(r["tests"]) == sum(not s["hidden"] for a in doc["assignments"] for s in a["scenes"])
+    assert "hidden scenes are graded after the deadline" in r["message"] and r["message"].startswith("visible scenes:")
+    assert all(t["message"] == "not submitted" for t in r["tests"] if t["name"].startswith("multi_light /"))
     for t in r["tests"]:
         assert set(t) >= {"name", "description", "points", "max_points", "message", "output", "images"}
-        if t["name"] in hidden:
-            assert t["images"] == [] and t["output"] == "" and t["description"] == ""
-            assert t["message"].startswith("hidden scene:")
-            assert "SSIM" not in json.dumps(t)
         for picture in t["images"]:
             head, data = picture["url"].split(",", 1)
             assert head == "data:image/png;base64"
@@ -99,7 +109,9 @@ def test_junit_xml(graded):
     root = junit.tree(doc)
     ET.fromstring(ET.tostring(root))  # well-formed
     suites = {s.get("name"): s for s in root.findall("testsuite")}
-    assert set(suites) == {"blinn_phong", "phong", "cel"}
+    assert set(suites) == {"blinn_phong", "phong", "cel", "multi_light"}
+    assert suites["multi_light"].get("failures") == "7"
+    assert {f.get("type") for f in suites["multi_light"].iter("failure")} == {"not_submitted"}
     assert suites["blinn_phong"].get("failures") == "0" and suites["blinn_phong"].get("errors") == "0"
     assert int(suites["phong"].get("failures")) >= 1
     assert suites["cel"].get("errors") == str(len(suites["cel"].findall("testcase")))
@@ -108,19 +120,22 @@ def test_junit_xml(graded):
     assert int(root.get("tests")) == sum(len(a["scenes"]) for a in doc["assignments"])
 
 
-def test_student_view_keeps_only_name_and_outcome_of_hidden_scenes(graded):
-    from grader.formats import student_view
+def test_student_view_keeps_only_the_name_of_hidden_scenes_and_no_total(graded):
+    from grader.formats import HIDDEN_PENDING, student_view
 
     _, doc, _ = graded
     view = student_view(doc)
     for a, b in zip(doc["assignments"], view["assignments"]):
         for s, t in zip(a["scenes"], b["scenes"]):
             if s["hidden"]:
-                assert (t["name"], t["passed"], t["points"]) == (s["name"], s["passed"], s["points"])
-                assert t["ssim"] is None and t["failing_fraction"] is None and t["tests"] is None
-                assert t["message"].startswith("hidden scene:")
+                assert (t["name"], t["max_points"]) == (s["name"], s["max_points"])
+                assert t["passed"] is None and t["points"] is None and t["ssim"] is None and t["tests"] is None
+                assert t["message"] == HIDDEN_PENDING
             else:
                 assert t == s
+        visible = [s for s in a["scenes"] if not s["hidden"]]
+        assert b["score"] == sum(s["points"] for s in visible) and b["max_score"] == sum(s["max_points"] for s in visible)
+        assert b["hidden_scenes"] == 1
     assert doc["assignments"][0]["scenes"][-1]["ssim"] is not None  # the original is untouched
 
 
@@ -142,7 +157,8 @@ def test_check_views_student_and_instructor(graded, tmp_path):
                       "--junit", tmp_path / "j.xml", "--gradescope", tmp_path / "g.json")
     doc = json.loads(student.stdout)
     hidden = [s for s in doc["assignments"][0]["scenes"] if s["hidden"]]
-    assert hidden and all(s["ssim"] is None and s["message"].startswith("hidden scene:") for s in hidden)
+    assert hidden and all(s["ssim"] is None and s["passed"] is None for s in hidden)
+    assert all(s["message"] == "hidden scene: graded after the deadline" for s in hidden)
     assert doc["view"] == "student"
     g = json.loads((tmp_path / "g.json").read_text())  # Gradescope keeps details, after the due date
     hidden_test = next(t for t in g["tests"] if t["visibility"] == "after_due_date")

@@ -126,8 +126,11 @@ def student_bundle(assignments: list[str]) -> list[tuple[str, bytes, bool]]:
 
 
 def _marker(kind: str, assignment: str | None, solutions: bool = False) -> bytes:
+    # course_assignments: a one-assignment bundle names the others, so a student who uploads another
+    # lab's folder is told so (grader/runner.py other_assignments)
     return (json.dumps({"kind": kind, "grader_version": __version__, "assignment": assignment,
-                        "solutions": solutions}, indent=2) + "\n").encode()
+                        "solutions": solutions, "course_assignments": assignment_names(ASSIGNMENTS_DIR)},
+                       indent=2) + "\n").encode()
 
 
 DEPLOY_DIR = HOME / "deploy"  # setup.sh, the platforms' entrypoints, the Dockerfile, system-packages.txt
@@ -181,6 +184,7 @@ def prairielearn_bundle(assignments: list[str], only: str | None, include_soluti
     image = [f for f in instructor_files(assignments, allow_stale=include_solutions, under="image/")
              if f[0] != "image/README.md"]
     image += [deploy_file("Dockerfile", under="image/"), deploy_file("run_prairielearn", True, under="image/")]
+    image.append((f"image/{MARKER}", _marker("prairielearn", only, True), False))
     files = image + prairielearn_questions(assignments)
     files.append(("README.md", prairielearn_readme(assignments).encode(), False))
     files.append((MARKER, _marker("prairielearn", only, True), False))

@@ -24,14 +24,14 @@ import pytest
 from conftest import ROOT, run_cli, solution
 
 TIMEOUT = "10"  # seconds per assignment: the hanging student costs this; a wrong one takes ~1.5 s idle
-EXPECTED = {  # student -> (blinn_phong score, phong score, status)
-    "alice": ("11", "11", "passed"),
-    "bob": ("4", "", "failed"),
-    "carol": ("0", "", "compile_error"),
-    "dave": ("0", "", "crashed"),
+EXPECTED = {  # student -> (blinn_phong score, phong score, status); an absent assignment scores 0
+    "alice": ("11", "11", "not_submitted"),  # both passed; cel and multi_light not submitted
+    "bob": ("4", "0", "failed"),
+    "carol": ("0", "0", "compile_error"),
+    "dave": ("0", "0", "crashed"),
     # the macro bomb hangs the preprocessor while its memory grows: stopped by the timeout, or (measured:
     # after 7.5 s on a loaded machine) by the 4 GB address-space limit, as a crash; either is isolation
-    "erin": ("0", "", ("timed_out", "crashed")),
+    "erin": ("0", "0", ("timed_out", "crashed")),
     "frank": ("", "", "unusable"),
     "gina": ("", "", "unusable"),
     "hugo": ("", "", "unusable"),
@@ -80,7 +80,8 @@ def rows(out: Path) -> list[dict]:
 def assert_gradebook(out: Path, expected=EXPECTED) -> None:
     book = rows(out)
     assert [r["student"] for r in book] == sorted(expected)  # every student once, no row lost or doubled
-    assert list(book[0]) == ["student", "blinn_phong", "phong", "cel", "multi_light", "total", "status"]
+    assert list(book[0]) == ["student", "blinn_phong", "phong", "cel", "multi_light", "total", "status",
+                             "not_submitted"]
     for r in book:
         bp, ph, status = expected[r["student"]]
         assert (r["blinn_phong"], r["phong"]) == (bp, ph) and r["status"] in (status if isinstance(status, tuple)
@@ -142,7 +143,8 @@ def test_mixed_class_grades_to_a_complete_gradebook_in_bounded_time(graded_class
     assert frank["assignments"] == [] and "not a folder" in frank["errors"][0]
     assert str(subs) not in frank["errors"][0]  # the TA's paths do not leak into a student's result
     summary = result.stdout
-    for words in ("1 passed", "1 failed", "1 compile error", "3 unusable folder"):
+    for words in ("0 passed", "1 incomplete (not everything submitted)", "1 failed", "1 compile error",
+                  "3 unusable folder"):
         assert words in summary, summary
     assert ("1 crashed, 1 timed out" in summary) or ("2 crashed, 0 timed out" in summary), summary
     assert "grade: 8/8" in result.stderr  # not a terminal: one plain progress line per student
@@ -164,7 +166,7 @@ def test_unchanged_rerun_grades_nothing_and_changing_one_student_regrades_only_t
     assert "graded 1, kept 7 unchanged" in fixed.stdout
     after = {p.parent.name: p.stat().st_mtime_ns for p in out.glob("*/result.json")}
     assert [s for s in after if after[s] != before[s]] == ["bob"]
-    assert_gradebook(out, {**EXPECTED, "bob": ("11", "", "passed")})
+    assert_gradebook(out, {**EXPECTED, "bob": ("11", "0", "not_submitted")})
     (subs / "bob" / "blinn_phong" / "shader.frag").write_text(frag.replace("normalize(enorm)", "enorm"))
 
 
@@ -202,7 +204,7 @@ def test_a_zip_of_the_class_folder_grades_like_the_folder(tmp_path):
     result = cli("grade", archive, "--out", out, "--assignment", "blinn_phong")
     assert result.returncode == 0, result.stderr
     book = rows(out)
-    assert list(book[0]) == ["student", "blinn_phong", "total", "status"]
+    assert list(book[0]) == ["student", "blinn_phong", "total", "status", "not_submitted"]
     assert [(r["student"], r["blinn_phong"], r["status"]) for r in book] == [
         ("alice", "11", "passed"), ("bob", "4", "failed"), ("carol", "0", "compile_error")]
 
@@ -238,7 +240,7 @@ def test_gradebook_cells_cannot_become_spreadsheet_formulas():
     st = Student("=HYPERLINK(1)", "=HYPERLINK(1)", "x", Path("."))
     doc = {"assignments": [{"name": "phong", "score": 2.5, "status": "failed", "passed": False}]}
     book = list(csv.reader(io.StringIO(gradebook([st], {"x": doc}, ["blinn_phong", "phong"]))))
-    assert book[1] == ["'=HYPERLINK(1)", "", "2.5", "2.5", "failed"]
+    assert book[1] == ["'=HYPERLINK(1)", "", "2.5", "2.5", "failed", ""]
 
 
 def test_progress_bar_on_a_terminal_shows_counts_and_eta():

@@ -58,7 +58,8 @@ def test_student_bundle_has_what_a_student_needs_and_nothing_else(student_bundle
 def test_student_bundle_grades_visible_scenes_and_defers_hidden_ones(student_bundle, tmp_path):
     sub = tmp_path / "sub"
     copy_solution("blinn_phong", sub / "blinn_phong")
-    result = run_cli("check", sub, "--json", "-", cwd=student_bundle, env=bundle_env(student_bundle))
+    result = run_cli("check", sub, "--assignment", "blinn_phong", "--json", "-", cwd=student_bundle,
+                     env=bundle_env(student_bundle))
     assert result.returncode == 0, result.stderr
     doc = json.loads(result.stdout)
     assert doc["view"] == "student"  # the default in a student bundle
@@ -66,7 +67,8 @@ def test_student_bundle_grades_visible_scenes_and_defers_hidden_ones(student_bun
     visible = [s for s in scenes if not s["hidden"]]
     hidden = [s for s in scenes if s["hidden"]]
     assert len(visible) == 6 and all(s["passed"] for s in visible)
-    assert len(hidden) == 1 and hidden[0]["graded"] is False and "graded by your instructor" in hidden[0]["message"]
+    assert len(hidden) == 1 and hidden[0]["graded"] is False and hidden[0]["message"] == (
+        "hidden scene: graded after the deadline")
     assert doc["assignments"][0]["status"] == "passed"
     table = run_cli("check", sub, cwd=student_bundle, env=bundle_env(student_bundle)).stdout
     assert "Traceback" not in table
@@ -101,16 +103,22 @@ def gradescope_bundle(tmp_path_factory):
 def test_gradescope_bundle_layout(gradescope_bundle):
     _, source = gradescope_bundle
     setup = (source / "setup.sh").read_text()
-    assert "apt-get install" in setup and all(p in setup for p in ("libegl1", "libegl-mesa0", "libgl1-mesa-dri"))
+    assert "apt-get install" in setup and "system-packages.txt" in setup
+    packages = (source / "system-packages.txt").read_text().split()
+    assert all(p in packages for p in ("libegl1", "libegl-mesa0", "libgl1-mesa-dri", "libgl1"))
     assert "requirements.txt" in setup and "moderngl==5.13.0" in (source / "requirements.txt").read_text()
+    assert setup.rstrip().endswith("grader reference verify")
+    readme = (source / "README.md").read_text()
+    assert "Gradescope setting" in readme and "MB" in readme and "Autograder timeout" in readme
     import zipfile
 
     with zipfile.ZipFile(source.parent.parent / "autograder.zip") as zf:  # Gradescope unzips keeping modes
         for script in ("setup.sh", "run_autograder"):
             assert (zf.getinfo(script).external_attr >> 16) & stat.S_IXUSR
         assert {n.split("/")[0] for n in zf.namelist()} >= {"setup.sh", "run_autograder", "grader", "assignments"}
-    assert not (source / "reference" / "solutions").exists()
-    assert len(list((source / "reference" / "images").rglob("hidden_*.png"))) == 4  # the instructor's side
+    # the instructor's side: the solutions (reference verify, the time limits) and the hidden references
+    assert (source / "reference" / "solutions" / "phong" / "shader.frag").is_file()
+    assert len(list((source / "reference" / "images").rglob("hidden_*.png"))) == 4
 
 
 def run_autograder(autograder: Path, source: Path, submission: Path, python: str = sys.executable):
@@ -135,14 +143,17 @@ def test_run_autograder_grades_a_submission_end_to_end(gradescope_bundle):
     (sub / "phong" / "shader.frag").write_text(frag.replace("normalize(enorm)", "enorm"))
     r, proc = run_autograder(autograder, source, sub)
     assert set(r) >= {"score", "output", "visibility", "stdout_visibility", "tests"}
-    assert len(r["tests"]) == 14
+    assert len(r["tests"]) == 28  # cel and multi_light: not submitted, 0 points each scene
     bp = [t for t in r["tests"] if t["name"].startswith("blinn_phong /")]
     assert all(t["status"] == "passed" for t in bp) and sum(t["score"] for t in bp) == 11
     assert any(t["status"] == "failed" for t in r["tests"] if t["name"].startswith("phong /"))
     hidden = [t for t in r["tests"] if "hidden_" in t["name"]]
-    assert len(hidden) == 2 and all(t["visibility"] == "after_due_date" for t in hidden)
+    assert len(hidden) == 4 and all(t["visibility"] == "after_due_date" for t in hidden)
     assert r["score"] == pytest.approx(sum(t["score"] for t in r["tests"]))
-    assert "1 of 2 assignment(s) passed" in proc.stdout  # its table went to the (hidden) log
+    assert "1 of 4 assignment(s) passed, 2 not submitted" in proc.stdout  # its table went to the (hidden) log
+    missing = [t for t in r["tests"] if t["name"].split(" /")[0] in ("cel", "multi_light")]
+    assert len(missing) == 14 and all(t["score"] == 0 and t["output"] == "not submitted" for t in missing)
+    assert "hidden scenes are graded after the deadline" in r["output"] and "/44 points" not in r["output"]
 
 
 def test_run_autograder_always_leaves_results(gradescope_bundle, tmp_path):
@@ -152,7 +163,8 @@ def test_run_autograder_always_leaves_results(gradescope_bundle, tmp_path):
     r, _ = run_autograder(autograder, source, empty)
     assert r["score"] == 0 and "no assignment folders" in r["output"]
     broken, _ = run_autograder(autograder, source, empty, python="/bin/false")  # the interpreter itself fails
-    assert broken["score"] == 0 and "autograder stopped" in broken["output"]
+    assert broken["score"] == 0 and "autograder failed" in broken["output"]  # not the student's fault
+    assert "Traceback" not in json.dumps(broken) and "/autograder" not in broken["output"]
 
 
 def test_export_refuses_stale_references_and_unknown_assignments(tmp_path):

@@ -89,7 +89,7 @@ def test_passing_submission_report(tmp_path, worker, write_submission):
     assert page.scripts == 0
     shown = [s for s in doc["scenes"] if not s["hidden"]]
     assert len(page.images) == 4 * len(shown)
-    assert "1 of 1 assignment passed" in html
+    assert "1 of 4 assignments passed" in html and html.count("not submitted") >= 3
 
 
 def test_failing_submission_marks_the_rejected_pixels(tmp_path, worker, write_submission):
@@ -149,6 +149,8 @@ def test_compile_error_shows_the_line_and_escapes_the_source(tmp_path, worker, w
     sub = write_submission({"phong": (vert, newline.join(lines))})
     g, index = report(tmp_path, worker, sub)
     doc = g.document["assignments"][0]
+    assert doc["status"] == "not_submitted"  # blinn_phong: the submission holds phong only
+    doc = next(a for a in g.document["assignments"] if a["name"] == "phong")
     assert doc["status"] == "compile_error"
     want = at + 2  # 1-based line of broken()
     assert any(d["line"] == want for d in doc["diagnostics"])

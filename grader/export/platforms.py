@@ -14,12 +14,13 @@ from .. import __version__
 from ..pacing import FLOOR_S
 from ..sandbox import DEFAULT_TIMEOUT_S
 
-# measured with scripts/peak_memory.py: run_autograder on a 4-assignment submission whose every scene
-# fails (the comparison and the hint matching are the costly path), summed RSS of the process tree
-PEAK_MEMORY_MB = {"failing": 536, "passing": 224}
-RECOMMENDED_MEMORY_GB = 1.0
-# one assignment whose every scene loops forever: the floor, then per scene a fresh worker (~1 s),
-# the reference's measurement and its limit, twice for the first scene: measured 14-19 s here
+# measured with scripts/peak_memory.py (GRADER_NO_CACHE=1, three runs each, within 3 MB): the bundle's
+# run_autograder on the four assignments of student_template/ (every scene fails: the comparison and
+# the hint matching are the costly path) and on the four solutions; PSS and RSS of the process tree
+PEAK_MEMORY_MB = {"failing": (662, 742), "passing": (129, 211)}
+RECOMMENDED_MEMORY_GB = 1.5
+# one assignment whose every scene loops forever: the floor, then per scene a fresh worker, the
+# reference's measurement and its limit, twice for the first: 8.4 and 11.5 s measured at load 5 here
 WORST_SECONDS_PER_ASSIGNMENT = 30
 PRAIRIELEARN_TIMEOUT_S = 120  # one assignment per question: the worst case above, a compiler hang (--timeout) and start-up
 
@@ -39,8 +40,8 @@ Upload this zip as the assignment's autograder ("Zip file upload"). It grades: {
 | Gradescope setting | value | why |
 |---|---|---|
 | Base image | Ubuntu 22.04 (Python 3.10) or Debian 12 | `setup.sh` installs `system-packages.txt` with apt; the grader supports Python 3.10-3.13 |
-| Memory | at least {RECOMMENDED_MEMORY_GB:g} GB (the default 768 MB fits, with little room) | measured peak of one submission, its whole process tree: {PEAK_MEMORY_MB['failing']} MB when every scene of four assignments fails, {PEAK_MEMORY_MB['passing']} MB when all pass |
-| Autograder timeout | at least {budget // 60} minutes | a shader that loops forever in every scene costs about {WORST_SECONDS_PER_ASSIGNMENT} s per assignment under the scene time limits; a compiler that hangs costs `--timeout` ({DEFAULT_TIMEOUT_S:g} s) |
+| Memory | {RECOMMENDED_MEMORY_GB:g} GB (the default 768 MB leaves about 0.1 GB) | measured peak of one submission, its whole process tree: {PEAK_MEMORY_MB['failing'][0]} MB (PSS; {PEAK_MEMORY_MB['failing'][1]} MB RSS) when every scene of four assignments fails, {PEAK_MEMORY_MB['passing'][0]} MB ({PEAK_MEMORY_MB['passing'][1]} MB RSS) when all pass |
+| Autograder timeout | at least {budget // 60} minutes | a shader that loops forever in every scene cost 8-12 s per assignment under the scene time limits (measured at load 5; budgeted at {WORST_SECONDS_PER_ASSIGNMENT} s); a compiler that hangs costs `--timeout` ({DEFAULT_TIMEOUT_S:g} s) |
 | Release | hidden scenes are `after_due_date` tests | before the deadline a student sees the visible points and "hidden scenes are graded after the deadline", never the total |
 
 Students submit {layout}. Missing assignments are graded "not submitted" with 0 points.
@@ -87,9 +88,9 @@ the student's to fix, at no cost). Hidden scenes are left out of the test list a
 "hidden scenes are graded after the deadline"; the score includes them (it is the grade).
 
 The job timeout in the questions is {PRAIRIELEARN_TIMEOUT_S} s (PrairieLearn's default is 30 s, its
-maximum 600 s): a shader that loops forever in every scene costs about {WORST_SECONDS_PER_ASSIGNMENT} s
-under the scene time limits, a compiler that hangs {DEFAULT_TIMEOUT_S:g} s. Memory: one assignment's
-grading peaks well under the {PEAK_MEMORY_MB['failing']} MB measured for four failing assignments.
+maximum 600 s): a shader that loops forever in every scene cost 8-12 s (measured; budgeted at
+{WORST_SECONDS_PER_ASSIGNMENT} s) under the scene time limits, a compiler that hangs {DEFAULT_TIMEOUT_S:g} s. Memory: one assignment's
+grading peaks under the {PEAK_MEMORY_MB['failing'][0]} MB (PSS) measured for four failing assignments.
 """
 
 

@@ -47,7 +47,7 @@ HASH_ENTRY_LIMIT = 5000  # entries per student folder that take part in the hash
 SEVERITY = ("crashed", "timed_out", "error", "compile_error", "missing", "failed", "not_submitted")
 SUMMARY = (("passed", "passed"), ("failed", "failed"), ("compile_error", "compile error"), ("crashed", "crashed"),
            ("timed_out", "timed out"), ("missing", "missing files"), ("error", "grader error"),
-           ("not_submitted", "incomplete (an assignment not submitted)"), ("unusable", "unusable folder"),
+           ("not_submitted", "incomplete (not everything submitted)"), ("unusable", "unusable folder"),
            ("not_graded", "not graded"))
 
 

@@ -13,7 +13,7 @@ import re
 from .panels import BACKGROUND, FAILING, HEAT_STOPS, HEAT_TICKS, NONFINITE, css_rgb
 
 STATUS_WORDS = {"passed": "passed", "failed": "failed", "compile_error": "compile error", "missing": "missing files",
-                "crashed": "crashed", "timed_out": "timed out", "error": "not graded"}
+                "crashed": "crashed", "timed_out": "timed out", "error": "not graded", "not_submitted": "not submitted"}
 
 CSS = """
 :root { --pass: #1a7f37; --fail: #cf222e; --part: #9a6700; --muted: #57606a; --line: #d0d7de; }
@@ -79,7 +79,7 @@ def esc(value) -> str:
 
 
 def scene_verdict(scene: dict) -> str:
-    if scene.get("graded", True) is False:  # e.g. a hidden scene whose reference a student bundle lacks
+    if scene.get("graded", True) is False or scene.get("passed") is None:  # e.g. a hidden scene not shipped
         return "skip"
     if scene.get("passed"):
         return "pass"
@@ -289,8 +289,9 @@ def assignment_block(a: dict, scene_info: dict, sources: dict) -> str:
     if warnings:
         items = "".join(f"<li><code>{esc(w)}</code></li>" for w in warnings)
         out.append(f'<div class="warnings"><b>Warnings</b><ul>{items}</ul></div>')
-    for s in a.get("scenes") or []:
-        out.append(scene_block(a["name"], s, scene_info.get((a["name"], s["name"]), {})))
+    if a.get("status") != "not_submitted":  # nothing to show per scene: its one error says it all
+        for s in a.get("scenes") or []:
+            out.append(scene_block(a["name"], s, scene_info.get((a["name"], s["name"]), {})))
     out.append("</section>")
     return "".join(out)
 

@@ -171,11 +171,12 @@ def assemble(assignment, base: dict | None, attempts: Attempts, stubs: list[dict
     graded = [s for s in scenes if s.get("graded", True)]
     if attempts.timed_out:
         names = [s["name"] for s in scenes if s.get("timed_out")]
+        rest = "; the other scenes are graded as usual" if len(names) < len(scenes) else ""
         doc["status"] = "timed_out"
         doc["errors"] = list(doc.get("errors", [])) + [
             f"{'scene' if len(names) == 1 else 'scenes'} {', '.join(names)} did not finish rendering within "
             f"{'its' if len(names) == 1 else 'their'} time limit (it follows from the reference solution's "
-            f"own time on this machine); the other scenes are graded as usual"]
+            f"own time on this machine){rest}"]
     elif doc.get("status") in ("passed", "failed", None):
         doc["status"] = "passed" if graded and all(s["passed"] for s in graded) else "failed"
     doc["passed"] = doc["status"] == "passed"

@@ -75,10 +75,12 @@ def test_runaway_loop_is_bounded(grade_folder, write_submission):
                         "float x = 0.0;\n    while (x >= 0.0) x += 1.0;\n    fragColor = vec4(x + ")
     t0 = time.monotonic()
     a = _only(grade_folder(write_submission({"blinn_phong": (VERT, frag)}), "blinn_phong", timeout=4))
-    # llvmpipe ends the loop after 65,535 iterations (wrong, white image) or the grader stops it
+    # llvmpipe would end the loop after 65,535 iterations per fragment (~7 s a scene), far past every
+    # scene's limit (100 x the reference's few ms): each scene times out, twice, and the whole stays bounded
     _assert_clean_failure(a)
-    assert a["status"] in ("failed", "timed_out")
-    assert time.monotonic() - t0 < 20
+    assert a["status"] == "timed_out" and all(s["timed_out"] and s["points"] == 0 for s in a["scenes"])
+    assert sum("did not finish rendering" in e for e in a["errors"]) == 1
+    assert time.monotonic() - t0 < 40
 
 
 def test_six_megabyte_file_is_refused_unread(grade_folder, write_submission):

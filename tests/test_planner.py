@@ -194,7 +194,7 @@ def test_rerun_of_unchanged_work_comes_from_the_cache(tmp_path, write_submission
     env.pop("GRADER_NO_CACHE", None)
     docs = []
     for i in range(2):
-        proc = run_cli("check", sub, "--json", tmp_path / f"r{i}.json", env=env)
+        proc = run_cli("check", sub, "--assignment", "blinn_phong", "--json", tmp_path / f"r{i}.json", env=env)
         assert proc.returncode == 0, proc.stderr
         docs.append(json.loads((tmp_path / f"r{i}.json").read_text())["assignments"][0])
     entries = list((tmp_path / "cache").rglob("*.json"))
@@ -205,7 +205,7 @@ def test_rerun_of_unchanged_work_comes_from_the_cache(tmp_path, write_submission
     assert docs[0] == docs[1]
     # a changed shader is graded afresh
     (sub / "blinn_phong" / "shader.frag").write_text(frag + "\n// edited\n")
-    proc = run_cli("check", sub, "--json", tmp_path / "r2.json", env=env)
+    proc = run_cli("check", sub, "--assignment", "blinn_phong", "--json", tmp_path / "r2.json", env=env)
     assert proc.returncode == 0, proc.stderr
     assert len(list((tmp_path / "cache").rglob("*.json"))) == 2
     # and with GRADER_NO_CACHE=1 nothing is read or written

@@ -7,8 +7,11 @@ from __future__ import annotations
 import re
 import subprocess
 import sys
+from pathlib import Path
 
 from conftest import ROOT
+
+VERMIN = str(Path(sys.executable).parent / "vermin")  # the test extra's console script, beside this python
 
 
 def lowest_python() -> str:
@@ -19,13 +22,13 @@ def lowest_python() -> str:
 def test_vermin_finds_nothing_newer_than_requires_python():
     target = lowest_python()
     assert target == "3.10"
-    proc = subprocess.run([sys.executable, "-m", "vermin", f"--target={target}-", "--violations", "--no-tips",
+    proc = subprocess.run([VERMIN, f"--target={target}-", "--violations", "--no-tips",
                            "--eval-annotations", "grader", "tests", "scripts"], cwd=ROOT, capture_output=True, text=True)
     assert proc.returncode == 0, proc.stdout + proc.stderr
 
 
 def test_vermin_would_catch_tomllib(tmp_path):
     (tmp_path / "new.py").write_text("import tomllib\n")
-    proc = subprocess.run([sys.executable, "-m", "vermin", "--target=3.10-", "--violations", "--no-tips",
+    proc = subprocess.run([VERMIN, "--target=3.10-", "--violations", "--no-tips",
                            str(tmp_path)], capture_output=True, text=True)
     assert proc.returncode != 0 and "tomllib" in proc.stdout

@@ -157,7 +157,8 @@ def failing_report(worker, tmp_path_factory):
     lay_out(root, files)
     g = runner.grade_folder(root, None, runner.Options(keep_images=True), worker=worker)
     statuses = {a["name"]: a["status"] for a in g.document["assignments"]}
-    assert statuses == {"blinn_phong": "failed", "phong": "compile_error", "cel": "passed"}
+    assert statuses == {"blinn_phong": "failed", "phong": "compile_error", "cel": "passed",
+                        "multi_light": "not_submitted"}
     assert any(s["nonfinite_pixels"] for s in g.document["assignments"][0]["scenes"])
     return write_report(root.parent / "report", g.document, g.images, submission=root)
 

@@ -3,12 +3,17 @@
 HELP = "grade one submission folder and print a verdict per scene"
 DESCRIPTION = """\
 Grade one submission: PATH holds one folder per assignment (blinn_phong/, phong/, cel/,
-multi_light/), each with shader.vert and shader.frag; absent assignments are skipped.
-With --assignment NAME, PATH may hold shader.vert and shader.frag itself.
+multi_light/), each with shader.vert and shader.frag (one wrapping folder, e.g. an
+unzipped my-shaders/, is looked through); an absent assignment is graded "not submitted",
+0 points. With --assignment NAME, PATH may hold shader.vert and shader.frag itself.
 
-exit status: 0 every graded assignment passed, 1 at least one did not (wrong images,
-compile errors, missing files, crashes, timeouts), 2 nothing could be graded (no such
-folder, unknown assignment, no OpenGL context)."""
+Each scene's render has a time limit: max(0.5 s, 100 x the reference solution's own render
+time, measured at that moment in the same worker); an overrun is retried once and costs only
+that scene.
+
+exit status: 0 every assignment passed, 1 at least one did not (wrong images, compile
+errors, missing files, crashes, timeouts, not submitted), 2 nothing could be graded (no
+such folder, unknown assignment, no OpenGL context)."""
 
 
 def configure(p):
@@ -16,14 +21,16 @@ def configure(p):
     p.add_argument("--assignment", metavar="NAME", help="grade only this assignment")
     p.add_argument("--json", metavar="FILE", help="write the result document to FILE ('-': stdout)")
     p.add_argument("--timeout", type=float, default=None, metavar="S",
-                   help="wall-clock limit per assignment in seconds (default 30)")
+                   help="wall-clock limit in seconds for compiling, and for each grading call as a whole "
+                        "(default 30); scene renders have their own limits")
     p.add_argument("--gradescope", metavar="FILE", help="also write Gradescope's results.json to FILE")
     p.add_argument("--prairielearn", metavar="FILE", help="also write PrairieLearn's results.json (with images)")
     p.add_argument("--junit", metavar="FILE", help="also write JUnit XML (one testsuite per assignment) for CI")
     p.add_argument("--report", metavar="DIR", help="also write an HTML report: DIR/index.html and the images it "
                    "shows (your render, the reference, where they differ); open it in any browser")
     p.add_argument("--view", choices=["student", "instructor"], default=None,
-                   help="student: hidden scenes show only name and outcome (the default in a student bundle); "
+                   help="student: hidden scenes show only their name and totals cover the visible scenes (the "
+                        "default in a student bundle); "
                         "instructor: everything (the default in the course repository)")
 
 

@@ -88,9 +88,9 @@ def run(args) -> int:
     if graded.unavailable:
         document["errors"] = [graded.unavailable]
     write_platform_files(args, document, graded.images)
-    report = write_html_report(args, document, graded.images)
     if view_of(args) == "student":
         document = student_view(document)
+    report = write_html_report(args, document, graded.images)  # as the view shows it: no hidden total
     if graded.unavailable:
         print(f"grader: {graded.unavailable}", file=sys.stderr)
         if report:

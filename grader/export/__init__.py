@@ -6,7 +6,7 @@ student     what a student needs to self-check with 'grader check': the package,
             assignments (YAML, handouts, models), the reference images of the visible
             scenes and student_template/. Never the solutions, never the hidden scenes'
             references: check grades the visible scenes and reports the hidden ones as
-            "graded by your instructor". --out DIR, or a path ending in .zip.
+            "graded after the deadline". --out DIR, or a path ending in .zip.
 gradescope  an autograder.zip for Gradescope: setup.sh (system-packages.txt, a venv with the
             pinned requirements.txt, then 'grader reference verify' so an image whose Mesa
             renders differently fails to build), run_autograder (grades /autograder/submission

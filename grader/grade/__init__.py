@@ -27,7 +27,8 @@ def configure(p):
     p.add_argument("--jobs", type=int, default=1, metavar="N", help="worker processes in parallel (default 1)")
     p.add_argument("--assignment", metavar="NAME", help="grade only this assignment")
     p.add_argument("--timeout", type=float, default=None, metavar="S",
-                   help="wall-clock limit per assignment in seconds (default 30)")
+                   help="wall-clock limit in seconds for compiling, and for each grading call as a whole "
+                        "(default 30); scene renders have their own limits (docs/batch-grading.md)")
     p.add_argument("--force", action="store_true", help="regrade every student, even unchanged ones")
     p.add_argument("--shard", metavar="I/N",
                    help="grade only shard I of N (1-based): a deterministic 1/N of the class, by a hash of each "

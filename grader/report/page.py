@@ -235,7 +235,9 @@ def scene_block(assignment: str, scene: dict, info: dict) -> str:
     ident = anchor(assignment, scene["name"])
     if scene.get("hidden"):  # name and outcome only: no picture, number or sentence that gives it away
         return (f'<div class="hidden-scene" id="{ident}"><h3 style="display:inline">{esc(scene["name"])}</h3> '
-                f'{_badge(kind, verdict)} <span class="muted">hidden scene: only its outcome is shown</span></div>')
+                f'{_badge(kind, verdict)} <span class="muted">hidden scene: '
+                f'{"graded after the deadline" if scene.get("passed") is None else "only its outcome is shown"}'
+                f'</span></div>')
     files = info.get("files") or {}
     ssim, frac = scene.get("ssim"), scene.get("failing_fraction")
     brief = [f"{_points(scene.get('points', 0), scene.get('max_points', 0))} points"]

@@ -39,7 +39,7 @@ bench: $(STAMP)
 
 # opt-in, slow (minutes), root only: the Gradescope and PrairieLearn bundles' real setup.sh and
 # entrypoints on a fresh debootstrap minbase Debian 12 root (docs/batch-grading.md). Run it before
-# every change to deploy/ or grader/export/.
+# every change to grader/deploy/ or grader/export/.
 clean-machine-test: $(STAMP)
 	bash scripts/clean_machine_test.sh
 

@@ -48,30 +48,32 @@ def scene_limit(reference_s: float | None, floor: float = FLOOR_S, factor: float
 
 # --- the worker's side ------------------------------------------------------------------------------------
 
-def reference_seconds(state, scene, solutions_dir) -> float | None:
+def reference_seconds(state, assignment, scene, solutions_dir) -> float | None:
     """The reference solution's render time for ``scene`` in this worker (median of three), or
     None where the solutions are not shipped. Cached per worker: a measuring worker is fresh."""
     key = ("reference_seconds", scene.assignment, scene.name, str(solutions_dir))
     if key in state.cache:
         return state.cache[key]
-    folder = Path(solutions_dir) / scene.assignment
     program_key = ("solution_program", scene.assignment, str(solutions_dir))
     if program_key not in state.cache:
-        try:
-            vertex, fragment = (folder / "shader.vert").read_text(), (folder / "shader.frag").read_text()
-        except OSError:
+        if not (Path(solutions_dir) / scene.assignment).is_dir():
             state.cache[key] = None
             return None
-        state.cache[program_key] = state.renderer.build(vertex, fragment)
-    program = state.cache[program_key]
-    from .grading import mesh_for
+        from .jobs import solution_program
 
-    mesh, uniforms = mesh_for(scene), scene.uniforms()
+        try:
+            state.cache[program_key] = solution_program(state.renderer, assignment, solutions_dir)[0]
+        except RuntimeError:  # an unreadable or broken solution: the limit cannot follow from it
+            state.cache[key] = None
+            return None
+    program = state.cache[program_key]
+    from .draw import mesh_for, render_scene
+
+    mesh_for(scene)  # built before the clock starts, as the student's render finds it
     runs = []
     for _ in range(REFERENCE_RUNS):
         t0 = time.perf_counter()
-        state.renderer.render(program, scene.mesh.key(), mesh, uniforms, scene.resolution, scene.msaa,
-                              scene.background)
+        render_scene(state.renderer, program, scene)
         runs.append(time.perf_counter() - t0)
     state.cache[key] = statistics.median(runs)
     return state.cache[key]
@@ -81,16 +83,17 @@ class SceneWatch:
     """Handed to grader.grading.grade_assignment by the grade job: arms each scene's limit, streams
     each scored scene to the parent (progress data), and leaves out the scenes the parent has."""
 
-    def __init__(self, state, progress, solutions_dir, skip=(), measured: bool = False,
+    def __init__(self, state, progress, assignment, solutions_dir, skip=(), measured: bool = False,
                  floor: float = FLOOR_S, factor: float = FACTOR):
-        self.state, self.progress, self.solutions_dir = state, progress, solutions_dir
+        self.state, self.progress, self.assignment, self.solutions_dir = state, progress, assignment, solutions_dir
         self.skip, self.measured, self.floor, self.factor = set(skip), measured, floor, factor
 
     def wanted(self, scene) -> bool:
         return scene.name not in self.skip
 
     def rendering(self, scene) -> None:
-        reference = reference_seconds(self.state, scene, self.solutions_dir) if self.measured else None
+        reference = (reference_seconds(self.state, self.assignment, scene, self.solutions_dir) if self.measured
+                     else None)
         limit = scene_limit(reference, self.floor, self.factor) if self.measured else self.floor
         self.progress(f"rendering scene {scene.name}", limit=limit,
                       data={"scene": scene.name, "limit_s": limit, "reference_s": reference,

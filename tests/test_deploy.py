@@ -1,4 +1,4 @@
-"""One list of system packages (deploy/system-packages.txt) behind README, setup.sh, the Dockerfile and
+"""One list of system packages (grader/deploy/system-packages.txt) behind README, setup.sh, the Dockerfile and
 the clean-machine test; the export writes the PrairieLearn image and questions; the PrairieLearn
 entrypoint grades a fake /grade tree (Docker does not run on this machine: the image itself is built by
 `make clean-machine-test`'s chroot, which runs the Dockerfile's one RUN line)."""
@@ -25,10 +25,10 @@ def test_one_list_of_system_packages():
     readme = (ROOT / "README.md").read_text()
     lines = re.findall(r"apt-get install ([a-z0-9 .+-]+)", readme)
     assert lines and all(line.split() == packages for line in lines), lines
-    setup = (ROOT / "deploy" / "setup.sh").read_text()
+    setup = (ROOT / "grader" / "deploy" / "setup.sh").read_text()
     assert "system-packages.txt" in setup and "apt-get install" in setup
     assert setup.rstrip().endswith("-m grader reference verify")
-    assert "setup.sh" in (ROOT / "deploy" / "Dockerfile").read_text()
+    assert "setup.sh" in (ROOT / "grader" / "deploy" / "Dockerfile").read_text()
     assert "export gradescope" in (ROOT / "scripts" / "clean_machine_test.sh").read_text()
 
 

@@ -55,6 +55,31 @@ def tree_files(root: Path, under: str, skip=lambda p: False) -> list[tuple[str, 
     return files
 
 
+def pinned_requirements() -> str:
+    """The grader's own pinned dependencies: requirements.txt beside the package in a checkout (pyproject
+    reads the same file), else the installed metadata (no pyproject.toml needed in the course)."""
+    own = PACKAGE_DIR.parent / "requirements.txt"
+    if own.is_file():
+        return own.read_text()
+    from importlib import metadata
+
+    required = metadata.requires("shader-grader") or []
+    return "\n".join(r for r in required if "extra ==" not in r) + "\n"
+
+
+def project_file() -> bytes:
+    """The grader's pyproject.toml (the bundle's setup installs the package from it): the one beside the
+    package in a checkout, else a minimal one written from the installed metadata."""
+    own = PACKAGE_DIR.parent / "pyproject.toml"
+    if own.is_file():
+        return own.read_bytes()
+    deps = ", ".join(f'"{r}"' for r in pinned_requirements().split())
+    return (f'[build-system]\nrequires = ["setuptools>=68"]\nbuild-backend = "setuptools.build_meta"\n\n'
+            f'[project]\nname = "shader-grader"\nversion = "{__version__}"\nrequires-python = ">=3.10"\n'
+            f'dependencies = [{deps}]\n\n[project.scripts]\ngrader = "grader.cli:main"\n\n'
+            f'[tool.setuptools.packages.find]\ninclude = ["grader*"]\n').encode()
+
+
 def reference_files(assignments: list[str], with_hidden: bool, allow_stale: bool) -> list[tuple[str, bytes, bool]]:
     """Reference PNGs and a manifest of just those; refuses when one is missing or stale (unless allowed)."""
     store = ReferenceStore(IMAGES_DIR, SOLUTIONS_DIR)
@@ -107,10 +132,11 @@ def mistake_files(assignments: list[str], with_hidden: bool) -> list[tuple[str, 
 def common_files(assignments: list[str], student: bool = False) -> list[tuple[str, bytes, bool]]:
     files = package_files(student)
     files += mistake_files(assignments, with_hidden=not student)
-    for name in ("pyproject.toml", "README.md"):
-        if (HOME / name).is_file():
-            files.append((name, (HOME / name).read_bytes(), False))
-    files.append(("requirements.txt", (HOME / "requirements.txt").read_bytes(), False))  # pyproject reads it too
+    files.append(("pyproject.toml", project_file(), False))
+    readme = HOME / "README.md"  # pyproject.toml names it: the package does not install without one
+    files.append(("README.md", readme.read_bytes() if readme.is_file() else
+                  f"# {HOME.name}\n\nA shader-grader bundle ({__version__}).\n".encode(), False))
+    files.append(("requirements.txt", pinned_requirements().encode(), False))
     wanted = {f"{a}.yaml" for a in assignments} | {f"{a}.md" for a in assignments}
     files += tree_files(ASSIGNMENTS_DIR, "assignments",
                         skip=lambda p: p.parent == ASSIGNMENTS_DIR and p.name not in wanted)
@@ -133,7 +159,7 @@ def _marker(kind: str, assignment: str | None, solutions: bool = False) -> bytes
                        indent=2) + "\n").encode()
 
 
-DEPLOY_DIR = HOME / "deploy"  # setup.sh, the platforms' entrypoints, the Dockerfile, system-packages.txt
+DEPLOY_DIR = PACKAGE_DIR / "deploy"  # setup.sh, the platforms' entrypoints, the Dockerfile, system-packages.txt
 
 
 def deploy_file(name: str, executable: bool = False, under: str = "") -> tuple[str, bytes, bool]:
@@ -141,7 +167,7 @@ def deploy_file(name: str, executable: bool = False, under: str = "") -> tuple[s
 
 
 def system_packages() -> list[str]:
-    """The one list of Debian/Ubuntu packages (deploy/system-packages.txt): setup.sh, README, Dockerfile."""
+    """The one list of Debian/Ubuntu packages (grader/deploy/system-packages.txt): setup.sh, README, Dockerfile."""
     lines = (DEPLOY_DIR / "system-packages.txt").read_text().splitlines()
     return [line.strip() for line in lines if line.strip() and not line.lstrip().startswith("#")]
 
@@ -150,7 +176,7 @@ def run_autograder_script(only: str | None) -> bytes:
     text = (DEPLOY_DIR / "run_autograder").read_text()
     line = 'ASSIGNMENT=""'
     if line not in text:
-        raise ExportError("deploy/run_autograder lost its ASSIGNMENT line")
+        raise ExportError("grader/deploy/run_autograder lost its ASSIGNMENT line")
     return text.replace(line, f'ASSIGNMENT="{only or ""}"', 1).encode()
 
 

@@ -1,5 +1,6 @@
 """``grader merge DIR... --out DIR``: the one gradebook of a class graded in shards (grader grade --shard I/N)."""
 
+NEEDS_COURSE = False  # it reads the shards' folders only
 HELP = "merge the --out folders of 'grader grade --shard I/N' runs into one gradebook"
 DESCRIPTION = """\
 Each DIR is the --out of one 'grader grade ... --shard I/N' run (it holds shard.json). All N

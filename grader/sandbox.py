@@ -1,6 +1,6 @@
 """Isolation: every student program is built and rendered in a child process we can kill.
 
-Measured (../shared/NOTES.md): a 40-level macro bomb hangs Mesa's preprocessor for over a
+Measured on this project's machine (docs/security.md): a 40-level macro bomb hangs Mesa's preprocessor for over a
 minute, a 100,000-term expression segfaults the process, and glcontext creates no robust
 context, so a hang or crash cannot be caught inside the process. A :class:`Worker` is a
 child started with ``spawn`` (fork after a GL context exists hangs, moderngl#414) that

@@ -45,7 +45,7 @@ def _put(folder: Path, vert: str, frag: str) -> None:
 
 
 def crashing(frag: str) -> str:
-    """A 100,000-term sum (200 KB, under the size limit) segfaults Mesa's compiler (../shared/NOTES.md)."""
+    """A 100,000-term sum (200 KB, under the size limit) segfaults Mesa's compiler (measured: docs/security.md)."""
     expr = "+".join(["q"] * 100_000)
     return frag.replace("fragColor = vec4(", f"float q = n.x;\n    float boom = {expr};\n    fragColor = boom * vec4(")
 

@@ -168,7 +168,7 @@ def test_compile_error_shows_the_line_and_escapes_the_source(tmp_path, worker, w
 
 def test_crashed_submission_still_gets_a_report(tmp_path, worker, write_submission):
     vert, frag = solution("blinn_phong")
-    # a 100,000-term expression segfaults Mesa's compiler (../shared/NOTES.md)
+    # a 100,000-term expression segfaults Mesa's compiler (measured: docs/security.md)
     frag = frag.replace("void main()", "float big(float x) { return " + "+".join(["x"] * 100_000) + "; }\nvoid main()")
     sub = write_submission({"blinn_phong": (vert, frag)})
     g, index = report(tmp_path, worker, sub)

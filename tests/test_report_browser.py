@@ -147,7 +147,7 @@ def failing_report(worker, tmp_path_factory):
     """A submission that fails in three ways: NaN pixels, a wrong exponent, a compile error; one assignment passes."""
     root = tmp_path_factory.mktemp("browser") / "submission"
     vert, frag = solution("blinn_phong")
-    # no clamp on the pow() base: undefined for n.h < 0, NaN on llvmpipe (../shared/NOTES.md)
+    # no clamp on the pow() base: undefined for n.h < 0, NaN on llvmpipe (measured: docs/security.md)
     frag = frag.replace("pow(max(dot(n, h), 0.0), shininess)", "pow(dot(n, h), shininess)")
     files = {"blinn_phong": (vert, frag)}
     vert, frag = solution("phong")

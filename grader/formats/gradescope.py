@@ -1,6 +1,6 @@
 """Gradescope's results.json from a check document.
 
-Format (Gradescope autograder specification, ../shared/NOTES.md "Platforms"): top-level
+Format (Gradescope's autograder specification, gradescope/autograder_samples docs/specs.md): top-level
 ``score``, ``output``, ``visibility``, ``stdout_visibility``, ``tests``; per test ``name``,
 ``score``, ``max_score``, ``status`` ("passed"/"failed"), ``output``, ``visibility``. One test
 per scene, named ``assignment / scene``. Hidden scenes keep their details but are

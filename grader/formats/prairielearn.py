@@ -1,6 +1,6 @@
 """PrairieLearn's external-grader results.json from a check document (and its images).
 
-Format (PrairieLearn external grading docs, ../shared/NOTES.md "Platforms"): ``gradable``,
+Format (PrairieLearn's own documentation, its docs/externalGrading.md): ``gradable``,
 ``score`` in [0, 1], ``message``, ``output``, ``images``, ``tests`` [{name, description,
 points, max_points, message, output, images}], images as ``{label, url}`` with a data URL;
 the file must stay under 1 MB. ``gradable`` is false when nothing could be compiled (every

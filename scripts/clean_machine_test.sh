@@ -85,15 +85,16 @@ grade_submission() {  # $1: label, then pairs assignment=folder of shaders
   cp "$R/autograder/results/results.json" "$WORK/results-$label.json"
 }
 
-step "Gradescope: run_autograder on a correct submission (the four reference solutions)"
-grade_submission correct blinn_phong=reference/solutions/blinn_phong phong=reference/solutions/phong \
-  cel=reference/solutions/cel multi_light=reference/solutions/multi_light
+step "Gradescope: run_autograder on a correct submission (every assignment's reference solution)"
+solutions=()
+for d in reference/solutions/*/; do a="$(basename "$d")"; solutions+=("$a=reference/solutions/$a"); done
+grade_submission correct "${solutions[@]}"
 took
 
-step "Gradescope: run_autograder on a failing submission (examples/typical_mistakes)"
-mistakes=()
-for a in blinn_phong phong cel multi_light; do mistakes+=("$a=examples/typical_mistakes/$a"); done
-grade_submission failing "${mistakes[@]}"
+step "Gradescope: run_autograder on a failing submission (student_template/: every scene fails)"
+templates=()
+for d in student_template/*/; do a="$(basename "$d")"; templates+=("$a=student_template/$a"); done
+grade_submission failing "${templates[@]}"
 took
 
 step "PrairieLearn: the Dockerfile's RUN line (setup.sh into /grader) in the same root"
@@ -106,7 +107,7 @@ step "PrairieLearn: /grader/run_prairielearn on a fake /grade tree (correct, the
 for label in correct failing; do
   rm -rf "$R/grade" && mkdir -p "$R/grade/student" "$R/grade/tests"
   cp "$WORK/prairielearn/questions/blinn_phong/tests/assignment" "$R/grade/tests/"
-  src=reference/solutions/blinn_phong; [ "$label" = failing ] && src=examples/typical_mistakes/blinn_phong
+  src=reference/solutions/blinn_phong; [ "$label" = failing ] && src=student_template/blinn_phong
   cp "$src/shader.vert" "$src/shader.frag" "$R/grade/student/"
   chroot "$R" "${CHROOT_ENV[@]}" /grader/run_prairielearn \
     > "$WORK/run_prairielearn-$label.log" 2>&1
@@ -123,12 +124,12 @@ ok = json.loads((work / "results-correct.json").read_text())
 bad = json.loads((work / "results-failing.json").read_text())
 top = sum(t["max_score"] for t in ok["tests"])
 assert ok["tests"] and ok["score"] == top and all(t["status"] == "passed" for t in ok["tests"]), ok["output"]
-assert bad["tests"] and bad["score"] < top and sum(t["status"] == "failed" for t in bad["tests"]) >= 4, bad["output"]
+assert bad["tests"] and bad["score"] == 0 and all(t["status"] == "failed" for t in bad["tests"]), bad["output"]
 assert "autograder failed" not in ok["output"] + bad["output"]
 pl_ok = json.loads((work / "prairielearn-correct.json").read_text())
 pl_bad = json.loads((work / "prairielearn-failing.json").read_text())
 assert pl_ok["gradable"] and pl_ok["score"] == 1.0, pl_ok["message"]
-assert pl_bad["gradable"] and pl_bad["score"] < 1.0, pl_bad["message"]
+assert pl_bad["gradable"] and pl_bad["score"] == 0.0, pl_bad["message"]
 print(f"   Gradescope: correct {ok['score']:g}/{top:g}, failing {bad['score']:g}/{top:g} "
       f"({sum(t['status'] == 'failed' for t in bad['tests'])} failed tests)")
 print(f"   PrairieLearn: correct score {pl_ok['score']:g}, failing {pl_bad['score']:.3f} ({pl_bad['message']})")

@@ -7,7 +7,7 @@ import json
 import pytest
 import os
 
-from conftest import ROOT, copy_solution, run_cli
+from conftest import ASSIGNMENTS, ROOT, copy_solution, run_cli
 
 DOC_KEYS = {"grader_version": str, "renderer": str, "assignments": list}
 ASSIGNMENT_KEYS = {"name": str, "passed": bool, "score": (int, float), "max_score": (int, float), "errors": list,
@@ -50,12 +50,16 @@ def test_absent_assignments_are_not_submitted_with_0_points(tmp_path):
     doc = json.loads(p.stdout)
     _check_document(doc)
     by_name = {a["name"]: a for a in doc["assignments"]}
-    assert list(by_name) == ["blinn_phong", "phong", "cel", "multi_light"] and by_name["cel"]["passed"]
-    for name in ("blinn_phong", "phong", "multi_light"):
+    assert list(by_name) == list(ASSIGNMENTS) and by_name["cel"]["passed"]  # every assignment of the course
+    missing = [n for n in ASSIGNMENTS if n != "cel"]
+    for name in missing:
         assert by_name[name]["status"] == "not_submitted" and by_name[name]["score"] == 0
         assert all(s["points"] == 0 and s["message"] == "not submitted" for s in by_name[name]["scenes"])
-    assert "total 11/44 points; 1 of 4 assignment(s) passed, 3 not submitted" in p.stderr
-    assert p.stderr.count("NOT SUBMITTED") == 3
+    top = sum(a["max_score"] for a in doc["assignments"])
+    cel = by_name["cel"]["score"]
+    assert (f"total {cel:g}/{top:g} points; 1 of {len(ASSIGNMENTS)} assignment(s) passed, {len(missing)} not "
+            f"submitted") in p.stderr
+    assert p.stderr.count("NOT SUBMITTED") == len(missing)
 
 
 def test_exit_1_for_a_mistake_and_json_on_stdout(tmp_path):
@@ -110,7 +114,7 @@ def test_flat_folder_is_told_how_to_lay_out_its_files(tmp_path):
     copy_solution("phong", tmp_path)
     p = run_cli("check", tmp_path)
     assert p.returncode == 2 and "holds shader.vert, shader.frag at its top" in p.stderr
-    assert "in a folder named after it (blinn_phong/, phong/, cel/, multi_light/)" in p.stderr
+    assert f"in a folder named after it ({', '.join(n + '/' for n in ASSIGNMENTS)})" in p.stderr
     assert str(tmp_path) not in p.stderr  # in the student's terms, not the machine's paths
     assert run_cli("check", tmp_path, "--assignment", "phong").returncode == 0
 

@@ -12,9 +12,15 @@ from pathlib import Path
 
 import pytest
 
-from conftest import ROOT, copy_solution, run_cli, solution
+from conftest import ASSIGNMENTS, ROOT, copy_solution, run_cli, solution
 
 from grader.archive import extract
+from grader.scene import load_assignment
+
+# the course's scenes, visible and hidden: what each bundle must and must not carry
+SCENES = [s for name in ASSIGNMENTS for s in load_assignment(name, ROOT / "assignments").scenes]
+VISIBLE = sum(not s.hidden for s in SCENES)
+HIDDEN = sum(s.hidden for s in SCENES)
 
 
 def bundle_env(bundle: Path) -> dict:
@@ -41,7 +47,7 @@ def test_student_bundle_has_what_a_student_needs_and_nothing_else(student_bundle
     assert (b / "student_template" / "blinn_phong" / "shader.frag").is_file()
     manifest = json.loads((b / "reference" / "images" / "manifest.json").read_text())["images"]
     pngs = {p.relative_to(b / "reference" / "images").as_posix() for p in (b / "reference" / "images").rglob("*.png")}
-    assert pngs == {e["file"] for e in manifest.values()} and len(pngs) == 24  # 4 x 6 visible scenes
+    assert pngs == {e["file"] for e in manifest.values()} and len(pngs) == VISIBLE  # every visible scene
     assert not any("hidden" in p for p in pngs)
     solution_text = (ROOT / "reference/solutions/blinn_phong/shader.frag").read_bytes()
     for path in b.rglob("*"):  # no file of the bundle is a solution
@@ -118,7 +124,7 @@ def test_gradescope_bundle_layout(gradescope_bundle):
         assert {n.split("/")[0] for n in zf.namelist()} >= {"setup.sh", "run_autograder", "grader", "assignments"}
     # the instructor's side: the solutions (reference verify, the time limits) and the hidden references
     assert (source / "reference" / "solutions" / "phong" / "shader.frag").is_file()
-    assert len(list((source / "reference" / "images").rglob("hidden_*.png"))) == 4
+    assert len(list((source / "reference" / "images").rglob("hidden_*.png"))) == HIDDEN
 
 
 def run_autograder(autograder: Path, source: Path, submission: Path, python: str = sys.executable):
@@ -143,17 +149,21 @@ def test_run_autograder_grades_a_submission_end_to_end(gradescope_bundle):
     (sub / "phong" / "shader.frag").write_text(frag.replace("normalize(enorm)", "enorm"))
     r, proc = run_autograder(autograder, source, sub)
     assert set(r) >= {"score", "output", "visibility", "stdout_visibility", "tests"}
-    assert len(r["tests"]) == 28  # cel and multi_light: not submitted, 0 points each scene
+    assert len(r["tests"]) == len(SCENES)  # one per scene of the course, the assignments not submitted included
     bp = [t for t in r["tests"] if t["name"].startswith("blinn_phong /")]
     assert all(t["status"] == "passed" for t in bp) and sum(t["score"] for t in bp) == 11
     assert any(t["status"] == "failed" for t in r["tests"] if t["name"].startswith("phong /"))
     hidden = [t for t in r["tests"] if "hidden_" in t["name"]]
-    assert len(hidden) == 4 and all(t["visibility"] == "after_due_date" for t in hidden)
+    assert len(hidden) == HIDDEN and all(t["visibility"] == "after_due_date" for t in hidden)
     assert r["score"] == pytest.approx(sum(t["score"] for t in r["tests"]))
-    assert "1 of 4 assignment(s) passed, 2 not submitted" in proc.stdout  # its table went to the (hidden) log
-    missing = [t for t in r["tests"] if t["name"].split(" /")[0] in ("cel", "multi_light")]
-    assert len(missing) == 14 and all(t["score"] == 0 and t["output"] == "not submitted" for t in missing)
-    assert "hidden scenes are graded after the deadline" in r["output"] and "/44 points" not in r["output"]
+    absent = [n for n in ASSIGNMENTS if n not in ("blinn_phong", "phong")]
+    assert (f"1 of {len(ASSIGNMENTS)} assignment(s) passed, {len(absent)} not submitted"
+            in proc.stdout)  # its table went to the (hidden) log
+    missing = [t for t in r["tests"] if t["name"].split(" /")[0] in absent]
+    assert len(missing) == sum(s.assignment in absent for s in SCENES)
+    assert all(t["score"] == 0 and t["output"] == "not submitted" for t in missing)
+    top = sum(t["max_score"] for t in r["tests"])
+    assert "hidden scenes are graded after the deadline" in r["output"] and f"/{top:g} points" not in r["output"]
 
 
 def test_run_autograder_always_leaves_results(gradescope_bundle, tmp_path):

@@ -9,13 +9,16 @@ import xml.etree.ElementTree as ET
 
 import pytest
 
-from conftest import lay_out, run_cli, solution
+from conftest import ASSIGNMENTS, lay_out, run_cli, solution
+
+SUBMITTED = ("blinn_phong", "phong", "cel")
+ABSENT = tuple(n for n in ASSIGNMENTS if n not in SUBMITTED)
 
 
 @pytest.fixture(scope="module")
 def graded(worker, tmp_path_factory):
-    """blinn_phong correct, phong wrong (no re-normalisation), cel a compile error, multi_light not
-    submitted; images kept."""
+    """blinn_phong correct, phong wrong (no re-normalisation), cel a compile error, the course's other
+    assignments not submitted; images kept."""
     from grader import runner
 
     root = tmp_path_factory.mktemp("formats") / "sub"
@@ -26,7 +29,8 @@ def graded(worker, tmp_path_factory):
     g = runner.grade_folder(root, None, runner.Options(keep_images=True), worker=worker)
     statuses = {a["name"]: a["status"] for a in g.document["assignments"]}
     assert statuses == {"blinn_phong": "passed", "phong": "failed", "cel": "compile_error",
-                        "multi_light": "not_submitted"}
+                        **{n: "not_submitted" for n in ABSENT}}
+    assert ABSENT  # the course has more assignments than the three submitted
     return root, g.document, g.images
 
 
@@ -44,7 +48,7 @@ def test_gradescope_results(graded):
     assert r["score"] == pytest.approx(sum(a["score"] for a in doc["assignments"]))
     assert len(r["tests"]) == sum(len(a["scenes"]) for a in doc["assignments"])
     hidden = {f"{a} / {s}" for a, s in _hidden(doc)}
-    assert len(hidden) == 4
+    assert len(hidden) >= len(ASSIGNMENTS)  # one or more per assignment
     for t in r["tests"]:
         assert set(t) >= {"name", "score", "max_score", "status", "output", "visibility"}
         assert t["status"] in ("passed", "failed") and 0 <= t["score"] <= t["max_score"]
@@ -60,8 +64,9 @@ def test_gradescope_results(graded):
     assert f"total {visible:g}/{visible_top:g} points on the visible scenes" in r["output"]
     assert "hidden scenes are graded after the deadline" in r["output"]
     assert f"/{sum(a['max_score'] for a in doc['assignments']):g} points" not in r["output"]
-    missing = [t for t in r["tests"] if t["name"].startswith("multi_light /")]
-    assert len(missing) == 7 and all(t["score"] == 0 and t["output"] == "not submitted" for t in missing)
+    missing = [t for t in r["tests"] if t["name"].split(" /")[0] in ABSENT]
+    absent_scenes = sum(len(a["scenes"]) for a in doc["assignments"] if a["name"] in ABSENT)
+    assert len(missing) == absent_scenes and all(t["score"] == 0 and t["output"] == "not submitted" for t in missing)
 
 
 def test_prairielearn_results(graded):
@@ -80,7 +85,8 @@ def test_prairielearn_results(graded):
     assert not hidden & {t["name"] for t in r["tests"]}  # no per-test visibility: hidden scenes left out
     assert len(r["tests"]) == sum(not s["hidden"] for a in doc["assignments"] for s in a["scenes"])
     assert "hidden scenes are graded after the deadline" in r["message"] and r["message"].startswith("visible scenes:")
-    assert all(t["message"] == "not submitted" for t in r["tests"] if t["name"].startswith("multi_light /"))
+    absent = [t for t in r["tests"] if t["name"].split(" /")[0] in ABSENT]
+    assert absent and all(t["message"] == "not submitted" for t in absent)
     for t in r["tests"]:
         assert set(t) >= {"name", "description", "points", "max_points", "message", "output", "images"}
         for picture in t["images"]:
@@ -109,9 +115,10 @@ def test_junit_xml(graded):
     root = junit.tree(doc)
     ET.fromstring(ET.tostring(root))  # well-formed
     suites = {s.get("name"): s for s in root.findall("testsuite")}
-    assert set(suites) == {"blinn_phong", "phong", "cel", "multi_light"}
-    assert suites["multi_light"].get("failures") == "7"
-    assert {f.get("type") for f in suites["multi_light"].iter("failure")} == {"not_submitted"}
+    assert set(suites) == set(ASSIGNMENTS)
+    for name in ABSENT:
+        assert suites[name].get("failures") == str(len(suites[name].findall("testcase")))
+        assert {f.get("type") for f in suites[name].iter("failure")} == {"not_submitted"}
     assert suites["blinn_phong"].get("failures") == "0" and suites["blinn_phong"].get("errors") == "0"
     assert int(suites["phong"].get("failures")) >= 1
     assert suites["cel"].get("errors") == str(len(suites["cel"].findall("testcase")))

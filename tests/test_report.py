@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from conftest import run_cli, solution
+from conftest import ASSIGNMENTS, run_cli, solution
 
 from grader import runner
 from grader.report import INDEX, ReportError, write_report
@@ -89,7 +89,8 @@ def test_passing_submission_report(tmp_path, worker, write_submission):
     assert page.scripts == 0
     shown = [s for s in doc["scenes"] if not s["hidden"]]
     assert len(page.images) == 4 * len(shown)
-    assert "1 of 4 assignments passed" in html and html.count("not submitted") >= 3
+    assert f"1 of {len(ASSIGNMENTS)} assignments passed" in html
+    assert html.count("not submitted") >= len(ASSIGNMENTS) - 1
 
 
 def test_failing_submission_marks_the_rejected_pixels(tmp_path, worker, write_submission):

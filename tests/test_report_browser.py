@@ -27,7 +27,7 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from conftest import lay_out, solution
+from conftest import ASSIGNMENTS, lay_out, solution
 
 from grader import runner
 from grader.report import write_report
@@ -158,7 +158,7 @@ def failing_report(worker, tmp_path_factory):
     g = runner.grade_folder(root, None, runner.Options(keep_images=True), worker=worker)
     statuses = {a["name"]: a["status"] for a in g.document["assignments"]}
     assert statuses == {"blinn_phong": "failed", "phong": "compile_error", "cel": "passed",
-                        "multi_light": "not_submitted"}
+                        **{n: "not_submitted" for n in ASSIGNMENTS if n not in ("blinn_phong", "phong", "cel")}}
     assert any(s["nonfinite_pixels"] for s in g.document["assignments"][0]["scenes"])
     return write_report(root.parent / "report", g.document, g.images, submission=root)
 

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import ROOT, run_cli, solution
+from conftest import ASSIGNMENTS, ROOT, run_cli, solution
 
 
 def _put(folder: Path, vert: str, frag: str) -> None:
@@ -63,7 +63,8 @@ def test_three_shards_merge_to_the_single_run_gradebook(single, shards, tmp_path
     assert (merged / "grades.csv").read_bytes() == (single / "grades.csv").read_bytes()
     rows = {r["student"]: r for r in csv.DictReader(open(merged / "grades.csv", newline=""))}
     assert len(rows) == 8 and rows["alice"]["blinn_phong"] == "11" and rows["alice"]["phong"] == "0"
-    assert rows["alice"]["not_submitted"] == "phong cel multi_light" and rows["alice"]["status"] == "not_submitted"
+    assert rows["alice"]["not_submitted"] == " ".join(n for n in ASSIGNMENTS if n != "blinn_phong")
+    assert rows["alice"]["status"] == "not_submitted"
     assert rows["gina"]["blinn_phong"] == "11"  # graded through its wrapping folder
     assert rows["hugo"]["status"] == "unusable" and rows["hugo"]["blinn_phong"] == ""
     assert rows["'=frank"]["total"] == "11"  # a spreadsheet formula stays text, as in one run

@@ -25,6 +25,9 @@ class Options:
     keep_images: bool = False
     scene_floor_s: float = FLOOR_S  # scene time limits (grader/pacing.py)
     scene_factor: float = FACTOR
+    # a fresh worker for each assignment: what a worker keeps (reference stats, hint renders) then
+    # never adds up across assignments; the platform entrypoints set it (docs/batch-grading.md)
+    worker_per_assignment: bool = False
     assignments_dir: Path = ASSIGNMENTS_DIR
     images_dir: Path = IMAGES_DIR
     solutions_dir: Path = SOLUTIONS_DIR
@@ -64,7 +67,9 @@ def explain_failure(result, assignment_name: str) -> tuple[str, str]:
 
 def grade_entries(worker: Worker, entries, options: Options, document: dict) -> Graded:
     graded = Graded(document)
-    for entry in entries:
+    for i, entry in enumerate(entries):
+        if options.worker_per_assignment and i:
+            worker.close()  # the next call starts a fresh one
         sources = read_sources(entry)
         assignment = load_assignment(entry.assignment, options.assignments_dir)
         kwargs = dict(assignment=entry.assignment, sources=sources, keep_images=options.keep_images,

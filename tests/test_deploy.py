@@ -104,3 +104,34 @@ def test_an_infrastructure_failure_is_not_gradable_and_shows_no_details(prairiel
     assert "apt-get" not in gs["output"] and "autograder failed" in gs["output"] and gs["score"] == 0
     staff = [t for t in gs["tests"] if t["visibility"] == "hidden"]
     assert len(gs["tests"]) == 1 and "apt-get install" in staff[0]["output"]  # the details, for staff only
+
+
+def test_the_platform_entrypoints_grade_each_assignment_in_a_fresh_worker(tmp_path):
+    """Memory then peaks at one assignment's, not the sum (docs/batch-grading.md, Gradescope settings)."""
+    from grader import runner
+    from grader.sandbox import Worker
+
+    for script in ("run_autograder", "run_prairielearn"):
+        assert "--worker-per-assignment" in (ROOT / "grader" / "deploy" / script).read_text()
+    sub = tmp_path / "sub"
+    for name in ("blinn_phong", "phong"):
+        (sub / name).mkdir(parents=True)
+        vert, frag = solution(name)
+        (sub / name / "shader.vert").write_text(vert)
+        (sub / name / "shader.frag").write_text(frag)
+    worker, pids = Worker(), []
+    start = worker.start
+
+    def counted_start():
+        start()
+        pids.append(worker.pid)
+
+    worker.start = counted_start
+    try:
+        options = runner.Options(worker_per_assignment=True)
+        doc = runner.grade_folder(sub, None, options, worker=worker).document
+    finally:
+        worker.close()
+    graded = [a for a in doc["assignments"] if a["status"] != runner.NOT_SUBMITTED]
+    assert [a["status"] for a in graded] == ["passed", "passed"]
+    assert len(pids) == 2 and pids[0] != pids[1]

@@ -24,6 +24,10 @@ def configure(p):
     p.add_argument("--timeout", type=float, default=None, metavar="S",
                    help="wall-clock limit in seconds for compiling, and for each grading call as a whole "
                         "(default 30); scene renders have their own limits")
+    p.add_argument("--worker-per-assignment", action="store_true",
+                   help="a fresh grading worker for each assignment: memory peaks at one assignment's instead of "
+                        "adding up (under a platform's memory limit; measured: 0.27 against 0.83 GB for five "
+                        "failing assignments), for 0.5-1 s more per assignment")
     p.add_argument("--gradescope", metavar="FILE", help="also write Gradescope's results.json to FILE")
     p.add_argument("--prairielearn", metavar="FILE", help="also write PrairieLearn's results.json (with images)")
     p.add_argument("--junit", metavar="FILE", help="also write JUnit XML (one testsuite per assignment) for CI")

@@ -67,6 +67,7 @@ def run(args) -> int:
     options.keep_images = bool(getattr(args, "prairielearn", None) or getattr(args, "report", None))
     if args.timeout:
         options.timeout = args.timeout
+    options.worker_per_assignment = bool(getattr(args, "worker_per_assignment", False))
     path = Path(args.path)
     if path.is_symlink() and path.is_dir():
         path = path.resolve()  # the folder named on the command line is the user's choice; links inside stay refused

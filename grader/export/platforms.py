@@ -15,10 +15,11 @@ from ..pacing import FLOOR_S
 from ..sandbox import DEFAULT_TIMEOUT_S
 
 # measured with scripts/peak_memory.py (GRADER_NO_CACHE=1, three runs each, within 3 MB): the bundle's
-# run_autograder on the four assignments of student_template/ (every scene fails: the comparison and
-# the hint matching are the costly path) and on the four solutions; PSS and RSS of the process tree
-PEAK_MEMORY_MB = {"failing": (662, 742), "passing": (129, 211)}
-RECOMMENDED_MEMORY_GB = 1.5
+# run_autograder (a fresh worker per assignment) on the five assignments of student_template/ (every
+# scene fails: the comparison and the hint matching are the costly path) and on the five solutions;
+# (PSS, RSS) of the process tree. One worker for all five peaked at (830, 916) on the failing one.
+PEAK_MEMORY_MB = {"failing": (270, 359), "passing": (109, 197), "one_worker_failing": (830, 916)}
+RECOMMENDED_MEMORY_GB = 1.0
 # one assignment whose every scene loops forever: the floor, then per scene a fresh worker, the
 # reference's measurement and its limit, twice for the first: 8.4 and 11.5 s measured at load 5 here
 WORST_SECONDS_PER_ASSIGNMENT = 30
@@ -40,7 +41,7 @@ Upload this zip as the assignment's autograder ("Zip file upload"). It grades: {
 | Gradescope setting | value | why |
 |---|---|---|
 | Base image | Ubuntu 22.04 (Python 3.10) or Debian 12 | `setup.sh` installs `system-packages.txt` with apt; the grader supports Python 3.10-3.13 |
-| Memory | {RECOMMENDED_MEMORY_GB:g} GB (the default 768 MB leaves about 0.1 GB) | measured peak of one submission, its whole process tree: {PEAK_MEMORY_MB['failing'][0]} MB (PSS; {PEAK_MEMORY_MB['failing'][1]} MB RSS) when every scene of four assignments fails, {PEAK_MEMORY_MB['passing'][0]} MB ({PEAK_MEMORY_MB['passing'][1]} MB RSS) when all pass |
+| Memory | {RECOMMENDED_MEMORY_GB:g} GB (the default 768 MB fits) | measured peak of one submission, its whole process tree: {PEAK_MEMORY_MB['failing'][0]} MB (PSS; {PEAK_MEMORY_MB['failing'][1]} MB RSS) when every scene of {len(assignments)} assignments fails, {PEAK_MEMORY_MB['passing'][0]} MB ({PEAK_MEMORY_MB['passing'][1]} MB RSS) when all pass; `run_autograder` grades each assignment in a fresh worker (`--worker-per-assignment`): one worker for all peaked at {PEAK_MEMORY_MB['one_worker_failing'][0]} MB (PSS), over the default |
 | Autograder timeout | at least {budget // 60} minutes | a shader that loops forever in every scene cost 8-12 s per assignment under the scene time limits (measured at load 5; budgeted at {WORST_SECONDS_PER_ASSIGNMENT} s); a compiler that hangs costs `--timeout` ({DEFAULT_TIMEOUT_S:g} s) |
 | Release | hidden scenes are `after_due_date` tests | before the deadline a student sees the visible points and "hidden scenes are graded after the deadline", never the total |
 
@@ -90,7 +91,8 @@ the student's to fix, at no cost). Hidden scenes are left out of the test list a
 The job timeout in the questions is {PRAIRIELEARN_TIMEOUT_S} s (PrairieLearn's default is 30 s, its
 maximum 600 s): a shader that loops forever in every scene cost 8-12 s (measured; budgeted at
 {WORST_SECONDS_PER_ASSIGNMENT} s) under the scene time limits, a compiler that hangs {DEFAULT_TIMEOUT_S:g} s. Memory: one assignment's
-grading peaks under the {PEAK_MEMORY_MB['failing'][0]} MB (PSS) measured for four failing assignments.
+grading peaks under the {PEAK_MEMORY_MB['failing'][0]} MB (PSS) measured for a whole failing submission (the
+entrypoint grades each assignment in a fresh worker).
 """
 
 

@@ -198,6 +198,8 @@ def grade_with_limits(worker, assignment, kwargs: dict, timeout: float, limits: 
     measured = False
     while True:
         skip = sorted(set(attempts.done) | set(attempts.timed_out))
+        if attempts.calls:  # a retry, in a fresh worker: its start (imports, the GL context) is not the job's
+            warm_up(worker)
         result = worker.call("grader.jobs.grade", timeout=timeout, skip=skip, measured=measured,
                              floor_s=limits.floor, factor=limits.factor, **kwargs)
         running = attempts.take(result)
@@ -229,12 +231,21 @@ def grade_with_limits(worker, assignment, kwargs: dict, timeout: float, limits: 
         if len(attempts.done) + len(attempts.timed_out) == len(stubs):
             # every scene is decided; one more call (every scene skipped) brings back the build's
             # warnings and diagnostics, which the killed calls could not return
+            warm_up(worker)
             result = worker.call("grader.jobs.grade", timeout=timeout, skip=[s["name"] for s in stubs],
                                  measured=False, floor_s=limits.floor, factor=limits.factor, **kwargs)
             attempts.seconds += result.seconds
             base = result.value["doc"] if result.status == "ok" else None
             result.seconds = attempts.seconds
             return result, assemble(assignment, base, attempts, stubs)
+
+
+def warm_up(worker) -> None:
+    """Start the (killed) worker and open its GL context outside the grading job's own clock: under
+    load, a cold start (imports, EGL) took seconds of a short --timeout."""
+    from .sandbox import STARTUP_TIMEOUT_S
+
+    worker.call("grader.jobs.renderer_info", timeout=STARTUP_TIMEOUT_S)  # a failure shows in the next call
 
 
 def _stubs(assignment) -> list[dict]:

@@ -51,9 +51,17 @@ def long_expression(terms=100_000) -> str:
     return HEAD + "uniform float a;\nvoid main() { fragColor = vec4(" + "+".join(["a"] * terms) + "); }\n"
 
 
-def test_macro_bomb_times_out(grade_folder, write_submission):
+def test_macro_bomb_times_out(write_submission):
+    """In a fresh worker: the bomb's preprocessor grows until the 4 GB address-space limit stops it (a
+    crash, after 7.5 s and more here); a session worker that already maps much of that limit (the
+    references and hint renders of every assignment it graded) crashed before the 3 s timeout."""
+    from grader import runner
+    from grader.sandbox import Worker
+
     t0 = time.monotonic()
-    doc = grade_folder(write_submission({"blinn_phong": (VERT, macro_bomb())}), "blinn_phong", timeout=3)
+    with Worker() as fresh:
+        doc = runner.grade_folder(write_submission({"blinn_phong": (VERT, macro_bomb())}), "blinn_phong",
+                                  runner.Options(timeout=3), worker=fresh).document
     a = _only(doc)
     _assert_clean_failure(a, "timed_out")
     assert "timed out" in a["errors"][0] and "compiling" in a["errors"][0]
@@ -78,7 +86,7 @@ def test_runaway_loop_is_bounded(grade_folder, write_submission):
     # llvmpipe would end the loop after 65,535 iterations per fragment (~7 s a scene), far past every
     # scene's limit (100 x the reference's few ms): each scene times out, twice, and the whole stays bounded
     _assert_clean_failure(a)
-    assert a["status"] == "timed_out" and all(s["timed_out"] and s["points"] == 0 for s in a["scenes"])
+    assert a["status"] == "timed_out" and all(s.get("timed_out") and s["points"] == 0 for s in a["scenes"]), a
     assert sum("did not finish rendering" in e for e in a["errors"]) == 1
     assert time.monotonic() - t0 < 40
 

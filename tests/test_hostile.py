@@ -83,10 +83,13 @@ def test_runaway_loop_is_bounded(grade_folder, write_submission):
                         "float x = 0.0;\n    while (x >= 0.0) x += 1.0;\n    fragColor = vec4(x + ")
     t0 = time.monotonic()
     a = _only(grade_folder(write_submission({"blinn_phong": (VERT, frag)}), "blinn_phong", timeout=4))
-    # llvmpipe would end the loop after 65,535 iterations per fragment (~7 s a scene), far past every
-    # scene's limit (100 x the reference's few ms): each scene times out, twice, and the whole stays bounded
+    # llvmpipe ends the loop after 65,535 iterations per fragment: ~7 s for the big sphere of rotated_camera,
+    # far past its limit (100 x the reference's ~10 ms); a scene with few covered pixels can finish inside
+    # its limit on a loaded machine, and then fails by its (white) image: no scene earns a point
     _assert_clean_failure(a)
-    assert a["status"] == "timed_out" and all(s.get("timed_out") and s["points"] == 0 for s in a["scenes"]), a
+    scenes = {s["name"]: s for s in a["scenes"]}
+    assert a["status"] == "timed_out" and scenes["rotated_camera"]["timed_out"]
+    assert all(s["points"] == 0 for s in a["scenes"])
     assert sum("did not finish rendering" in e for e in a["errors"]) == 1
     assert time.monotonic() - t0 < 40
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import csv
 import math
-import tempfile
+import os
 from pathlib import Path
 
 import pytest
@@ -41,10 +41,12 @@ def _corpus(root: Path) -> Path:
 def smoke(tmp_path_factory):
     base = tmp_path_factory.mktemp("bench")
     corpus = _corpus(base / "corpus")
-    before = set(Path(tempfile.gettempdir()).glob("grader-bench-*"))
-    proc = run_cli("bench", "--smoke", "--out", base / "out", "--corpus", corpus, timeout=120)
-    after = set(Path(tempfile.gettempdir()).glob("grader-bench-*"))
-    return proc, base / "out", after - before
+    # a temporary folder of its own: another run's bench on the same machine (a shared /tmp) is not a leak
+    tmp = base / "tmp"
+    tmp.mkdir()
+    env = dict(os.environ, TMPDIR=str(tmp))
+    proc = run_cli("bench", "--smoke", "--out", base / "out", "--corpus", corpus, timeout=120, env=env)
+    return proc, base / "out", set(tmp.glob("grader-bench-*"))
 
 
 def test_smoke_writes_the_three_files(smoke):

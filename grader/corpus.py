@@ -7,8 +7,9 @@ error naming its file and line), and ``grader bench`` and ``python -m grader.rob
 
 ``case.yaml`` holds ``description`` (one line), ``expect`` (pass | fail) and, for a mistake,
 ``family`` (model | space | normalisation | light_kind | material | quantisation |
-accumulation | attenuation | spotlight | tangent_space | texture | reflection) and optionally ``hint``: the sentence the diagnosis may add to a failing
-scene's message when a student's render matches this mistake (grader/diagnosis.py).
+accumulation | attenuation | spotlight | tangent_space | texture | reflection) and optionally ``hint``:
+the sentence the diagnosis may add to a failing scene's message when a student's render matches this
+mistake (grader/diagnosis.py).
 """
 
 from __future__ import annotations
@@ -21,7 +22,8 @@ from .scene import SceneError, _Checker, load_yaml, text
 
 FAMILIES = ("model", "space", "normalisation", "light_kind", "material", "quantisation", "accumulation")
 FAMILIES += ("attenuation", "spotlight")  # the attenuation assignment: distance fall-off, spotlight cones
-# issue 12, normal and environment maps: the TBN basis; sampling a texture; the reflection and its mix
+# issue 12, normal and environment maps: the TBN basis; sampling a texture; the reflection and its mix;
+# texture also names texture_mapping's and toon_ramp's coordinate, sampling, sRGB and which-map mistakes
 FAMILIES += ("tangent_space", "texture", "reflection")
 EXPECT = ("pass", "fail")
 
@@ -109,3 +111,40 @@ def usable_cases(assignment: str, root: Path = CORPUS_DIR, warn=None) -> list[Ca
             if warn is not None:
                 warn(str(exc).splitlines()[0])
     return cases
+
+
+TEMPLATE_FILE = "template.yaml"
+
+
+@dataclass(frozen=True)
+class Template:
+    """An assignment's starter template (student_template/<assignment>/) and the hint for a render like it."""
+
+    assignment: str
+    hint: str
+    vertex: bytes
+    fragment: bytes
+
+
+def load_template(assignment: str, root: Path = CORPUS_DIR, templates: Path | None = None) -> Template | None:
+    """``<corpus>/<assignment>/template.yaml`` (its ``hint``) with the template's shaders; None when either
+    is absent. CorpusError for a file that is there but unreadable."""
+    from .paths import TEMPLATE_DIR
+
+    meta = Path(root) / assignment / TEMPLATE_FILE
+    folder = Path(templates or TEMPLATE_DIR) / assignment
+    if not meta.is_file() or not folder.is_dir():
+        return None
+    try:
+        doc = load_yaml(meta)
+        c = _Checker(meta)
+        if not isinstance(doc, dict):
+            raise SceneError(f"{meta}:1: expected a mapping")
+        c.no_unknown(doc, {"hint"}, "")
+        hint = c.get(doc, "hint", "", text)
+    except SceneError as exc:
+        raise CorpusError(str(exc)) from None
+    try:
+        return Template(assignment, hint, (folder / "shader.vert").read_bytes(), (folder / "shader.frag").read_bytes())
+    except OSError as exc:
+        raise CorpusError(f"{folder}: cannot read the template ({exc.strerror or exc})") from None

@@ -77,18 +77,23 @@ def mistake_store(state):
     return state.cache["mistakes"]
 
 
-def diagnosis_for(state):
-    """The known-mistake hint for a failing scene; one store per worker, read scene by scene as they fail."""
-    from .diagnosis import hint_text
+def diagnosis_for(state, assignment: str | None = None, sources: Sources | None = None):
+    """The hint for a failing scene: (sentence, fields) or None. One store per worker, read scene by
+    scene as they fail; an unchanged starter template gets the template's hint in every scene."""
+    from .diagnosis import hint_fields, hint_sentence
 
     store = mistake_store(state)
+    try:
+        template = store.template_match(assignment, sources) if sources is not None else None
+    except Exception:
+        template = None
 
     def diagnose(scene, image, coverage, failing_fraction):
         try:
-            match = store.match(scene, image, coverage, failing_fraction)
+            match = template or store.match(scene, image, coverage, failing_fraction)
         except Exception:  # a hint is a courtesy: it must never cost the student the verdict
             return None
-        return hint_text(match) if match else None
+        return (hint_sentence(match), hint_fields(match)) if match else None
 
     return diagnose
 
@@ -114,7 +119,7 @@ def grade(state, progress, assignment: str, sources: Sources, keep_images: bool 
         if doc is not None:
             return {"doc": doc, "images": {}, "renderer": state.renderer.renderer, "cached": True}
     outcome: Outcome = grade_assignment(state.renderer, a, sources, store, keep_images=keep_images, progress=progress,
-                                        diagnose=diagnosis_for(state), watch=watch)
+                                        diagnose=diagnosis_for(state, a.name, sources), watch=watch)
     # every stale scene of this assignment, not only those this job rendered: the same
     # submission gets the same document whatever the worker graded before (test_determinism)
     fresh = [f"{a.name}/{r.label}" for s in a.scenes for r in s.renders if f"{a.name}/{r.label}" in store.rendered]
@@ -132,9 +137,13 @@ def renderer_info(state, progress) -> str:
 
 
 def warm(state, progress, assignments, assignments_dir=ASSIGNMENTS_DIR, images_dir=IMAGES_DIR,
-         solutions_dir=SOLUTIONS_DIR) -> str:
+         solutions_dir=SOLUTIONS_DIR, hints: bool = False) -> str:
     """Open the context, build the meshes and load the references before the first student, so a
-    student's wall-clock budget is not spent on the worker's cold start (grader grade)."""
+    student's wall-clock budget is not spent on the worker's cold start (grader grade).
+
+    ``hints``: also load the known-mistake renders behind the hints (about 20 ms a scene), which a
+    worker otherwise loads on a scene's first failure: grader watch's first failing save is then
+    as fast as the later ones."""
     renderer = state.renderer.renderer
     store = store_for(state, images_dir, solutions_dir, assignments_dir)
     for name in assignments:
@@ -143,6 +152,9 @@ def warm(state, progress, assignments, assignments_dir=ASSIGNMENTS_DIR, images_d
             mesh_for(scene)
             try:
                 store.get(scene)
+                if hints:
+                    store.stats(scene)
+                    mistake_store(state).candidates(scene)
             except LookupError:
                 pass  # graded as "no reference" per scene, as in a check
     return renderer

@@ -446,6 +446,7 @@ class Assignment:
     scenes: tuple
     path: Path
     interface: Interface | None = None
+    strict: bool = False  # portability warnings (grader/portability.py) fail the assignment
 
     def scene(self, name: str) -> Scene:
         for s in self.scenes:
@@ -508,7 +509,7 @@ def perspective(fov_y_degrees, aspect, near, far) -> np.ndarray:
 # --------------------------------------------------------------------------- parsing
 
 _TOP_KEYS = {"assignment", "title", "lighting_model", "summary", "order", "interface", "textures", "defaults",
-             "scenes"}
+             "scenes", "strict"}  # strict: grader/portability.py
 _SCENE_KEYS = {"name", "tests", "mesh", "model", "camera", "light", "lights", "material", "uniforms", "textures",
                "resolution", "points", "thresholds", "partial_credit", "hidden", "msaa", "background", "frames"}
 # what a frame's override may change (the rest is the scene's: its name, points, pass rule, size)
@@ -1042,7 +1043,7 @@ def parse_assignment(path: Path) -> Assignment:
         seen.add(scene.name)
         scenes.append(scene)
     return Assignment(name, c.get(doc, "title", "", text), model_name, c.get(doc, "summary", "", text, ""),
-                      tuple(scenes), path, interface)
+                      tuple(scenes), path, interface, strict=c.get(doc, "strict", "", boolean, False))
 
 
 def assignment_names(directory: Path = ASSIGNMENTS_DIR) -> list[str]:

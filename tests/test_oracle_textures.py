@@ -142,8 +142,9 @@ def test_2d_filtering_is_fixed_point_with_8_bit_weights(worker, tmp_path, monkey
         rgba, undecided = oracle.sample_2d_fixed(oracle._only_texture(scene, "2d"), f.uv)
         return rgba[:, :3], undecided.astype(np.int64)
 
-    def exact(scene, f, pow_error):
-        return oracle.sample_2d(oracle._only_texture(scene, "2d"), f.uv)[:, :3], np.zeros(len(f.uv), np.int64)
+    def exact(scene, f, pow_error):  # the specification's real-valued weights (sample_2d itself is fixed point now)
+        return (oracle.sample_2d(oracle._only_texture(scene, "2d"), f.uv, exact=True)[:, :3],
+                np.zeros(len(f.uv), np.int64))
 
     for scene in a.scenes:
         color, coverage = references[scene.name]

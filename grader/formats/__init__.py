@@ -25,7 +25,7 @@ from ..paths import SOLUTIONS_DIR
 
 HIDDEN_PENDING = "hidden scene: graded after the deadline"
 HIDDEN_NOTE = "hidden scenes are graded after the deadline"
-WITHHELD_KEYS = ("ssim", "failing_fraction", "nonfinite_pixels", "tests", "resolution", "passed", "points")
+WITHHELD_KEYS = ("ssim", "failing_fraction", "nonfinite_pixels", "tests", "resolution", "passed", "points", "hint")
 NOT_SUBMITTED = "not_submitted"
 INFRASTRUCTURE_MESSAGE = ("The autograder failed: a problem on the grading server, not in your submission. "
                           "Your instructor can see the details; please resubmit later or tell them.")

@@ -18,6 +18,7 @@ VERBS = {
     "watch": "grader.watch",
     "reference": "grader.reference",
     "grade": "grader.grade",
+    "merge": "grader.merge",
     "export": "grader.export",
     "stress": "grader.stress",
     "calibrate": "grader.calibrate",

@@ -25,7 +25,7 @@ GL_SRGB8_ALPHA8 = 0x8C43  # a texture declared srgb: true is decoded to linear w
 
 MISSING_EGL_HELP = (
     "cannot open a headless OpenGL context through EGL. Install Mesa's EGL and OpenGL drivers "
-    "(Debian/Ubuntu: sudo apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri; Fedora: mesa-libEGL "
+    "(Debian/Ubuntu: apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri libgl1, as root; Fedora: mesa-libEGL "
     "mesa-dri-drivers) or, on a machine with a GPU, its vendor's EGL driver."
 )
 

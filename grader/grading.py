@@ -273,12 +273,15 @@ def score_scene(scene: Scene, result: cmp.Comparison, nonfinite: int) -> dict:
 
 def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Sources, references,
                      keep_images: bool = False, keep_frames: bool = False, progress=None,
-                     diagnose=None) -> Outcome:
+                     diagnose=None, watch=None) -> Outcome:
     """Grade one assignment of one submission. ``references.get(scene)`` -> (image, coverage) and
     ``references.stats(scene)`` -> the reference's filtered moments (grader.refstore.ReferenceStore).
 
     ``diagnose(scene, image, coverage, failing_fraction)`` -> (sentence, fields) or None is asked
     about each failing scene (grader.diagnosis: which known mistake the render looks like).
+
+    ``watch`` (grader.pacing.SceneWatch) gives each scene's render its time limit and receives
+    each scene's document as soon as it is scored; a scene it declines is left out.
     """
     t0 = time.perf_counter()
     note = progress or (lambda stage: None)
@@ -291,18 +294,26 @@ def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Source
     timings = {"build": program.build_seconds, "render": 0.0, "compare": 0.0}
     try:
         for scene in assignment.scenes:
+            if watch is not None and not watch.wanted(scene):
+                continue
             try:
                 ref_image, ref_coverage = references.get(scene)
             except LookupError as exc:  # a student bundle ships no hidden references and no solutions
                 stub = _scene_stub(scene, str(exc).strip("'\""))
                 stub["graded"] = False
                 scenes.append(stub)
+                if watch is not None:
+                    watch.scored(scene, stub)
                 if isinstance(exc, UnusableReference):  # the instructor's to fix, never a student's score
                     unusable.append(stub["message"])
                 continue
             note(f"rendering scene {scene.name}")
+            if watch is not None:
+                watch.rendering(scene)
             frame = render_scene(renderer, program, scene)
             timings["render"] += frame.timings["draw"] + frame.timings["readback"]
+            if watch is not None:
+                watch.rendered(scene)
             t1 = time.perf_counter()
             nonfinite_mask = cmp.nonfinite_pixels(frame.color) & frame.coverage
             image = cmp.quantize(frame.color)
@@ -315,6 +326,8 @@ def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Source
                 if found:  # (sentence, fields): grader.diagnosis
                     scenes[-1]["message"] += " " + found[0]
                     scenes[-1]["hint"] = found[1]
+            if watch is not None:
+                watch.scored(scene, scenes[-1])
             timings["compare"] += time.perf_counter() - t1
             if keep_images:
                 images[scene.name] = SceneImages(image, ref_image, frame.coverage, ref_coverage, result.failing,

@@ -51,9 +51,17 @@ def long_expression(terms=100_000) -> str:
     return HEAD + "uniform float a;\nvoid main() { fragColor = vec4(" + "+".join(["a"] * terms) + "); }\n"
 
 
-def test_macro_bomb_times_out(grade_folder, write_submission):
+def test_macro_bomb_times_out(write_submission):
+    """In a fresh worker: the bomb's preprocessor grows until the 4 GB address-space limit stops it (a
+    crash, after 7.5 s and more here); a session worker that already maps much of that limit (the
+    references and hint renders of every assignment it graded) crashed before the 3 s timeout."""
+    from grader import runner
+    from grader.sandbox import Worker
+
     t0 = time.monotonic()
-    doc = grade_folder(write_submission({"blinn_phong": (VERT, macro_bomb())}), "blinn_phong", timeout=3)
+    with Worker() as fresh:
+        doc = runner.grade_folder(write_submission({"blinn_phong": (VERT, macro_bomb())}), "blinn_phong",
+                                  runner.Options(timeout=3), worker=fresh).document
     a = _only(doc)
     _assert_clean_failure(a, "timed_out")
     assert "timed out" in a["errors"][0] and "compiling" in a["errors"][0]
@@ -75,10 +83,15 @@ def test_runaway_loop_is_bounded(grade_folder, write_submission):
                         "float x = 0.0;\n    while (x >= 0.0) x += 1.0;\n    fragColor = vec4(x + ")
     t0 = time.monotonic()
     a = _only(grade_folder(write_submission({"blinn_phong": (VERT, frag)}), "blinn_phong", timeout=4))
-    # llvmpipe ends the loop after 65,535 iterations (wrong, white image) or the grader stops it
+    # llvmpipe ends the loop after 65,535 iterations per fragment: ~7 s for the big sphere of rotated_camera,
+    # far past its limit (100 x the reference's ~10 ms); a scene with few covered pixels can finish inside
+    # its limit on a loaded machine, and then fails by its (white) image: no scene earns a point
     _assert_clean_failure(a)
-    assert a["status"] in ("failed", "timed_out")
-    assert time.monotonic() - t0 < 20
+    scenes = {s["name"]: s for s in a["scenes"]}
+    assert a["status"] == "timed_out" and scenes["rotated_camera"]["timed_out"]
+    assert all(s["points"] == 0 for s in a["scenes"])
+    assert sum("did not finish rendering" in e for e in a["errors"]) == 1
+    assert time.monotonic() - t0 < 40
 
 
 def test_six_megabyte_file_is_refused_unread(grade_folder, write_submission):

@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from conftest import run_cli, solution
+from conftest import ASSIGNMENTS, run_cli, solution
 
 from grader import runner
 from grader.report import INDEX, ReportError, write_report
@@ -89,7 +89,8 @@ def test_passing_submission_report(tmp_path, worker, write_submission):
     assert page.scripts == 0
     shown = [s for s in doc["scenes"] if not s["hidden"]]
     assert len(page.images) == 4 * len(shown)
-    assert "1 of 1 assignment passed" in html
+    assert f"1 of {len(ASSIGNMENTS)} assignments passed" in html
+    assert html.count("not submitted") >= len(ASSIGNMENTS) - 1
 
 
 def test_failing_submission_marks_the_rejected_pixels(tmp_path, worker, write_submission):
@@ -149,6 +150,8 @@ def test_compile_error_shows_the_line_and_escapes_the_source(tmp_path, worker, w
     sub = write_submission({"phong": (vert, newline.join(lines))})
     g, index = report(tmp_path, worker, sub)
     doc = g.document["assignments"][0]
+    assert doc["status"] == "not_submitted"  # blinn_phong: the submission holds phong only
+    doc = next(a for a in g.document["assignments"] if a["name"] == "phong")
     assert doc["status"] == "compile_error"
     want = at + 2  # 1-based line of broken()
     assert any(d["line"] == want for d in doc["diagnostics"])
@@ -166,7 +169,7 @@ def test_compile_error_shows_the_line_and_escapes_the_source(tmp_path, worker, w
 
 def test_crashed_submission_still_gets_a_report(tmp_path, worker, write_submission):
     vert, frag = solution("blinn_phong")
-    # a 100,000-term expression segfaults Mesa's compiler (../shared/NOTES.md)
+    # a 100,000-term expression segfaults Mesa's compiler (measured: docs/security.md)
     frag = frag.replace("void main()", "float big(float x) { return " + "+".join(["x"] * 100_000) + "; }\nvoid main()")
     sub = write_submission({"blinn_phong": (vert, frag)})
     g, index = report(tmp_path, worker, sub)

@@ -27,7 +27,7 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from conftest import lay_out, solution
+from conftest import ASSIGNMENTS, lay_out, solution
 
 from grader import runner
 from grader.report import write_report
@@ -150,7 +150,7 @@ def failing_report(worker, tmp_path_factory):
     """A submission that fails in three ways: NaN pixels, a wrong exponent, a compile error; one assignment passes."""
     root = tmp_path_factory.mktemp("browser") / "submission"
     vert, frag = solution("blinn_phong")
-    # no clamp on the pow() base: undefined for n.h < 0, NaN on llvmpipe (../shared/NOTES.md)
+    # no clamp on the pow() base: undefined for n.h < 0, NaN on llvmpipe (measured: docs/security.md)
     frag = frag.replace("pow(max(dot(n, h), 0.0), shininess)", "pow(dot(n, h), shininess)")
     files = {"blinn_phong": (vert, frag)}
     vert, frag = solution("phong")
@@ -160,7 +160,8 @@ def failing_report(worker, tmp_path_factory):
     lay_out(root, files)
     g = runner.grade_folder(root, None, runner.Options(keep_images=True), worker=worker)
     statuses = {a["name"]: a["status"] for a in g.document["assignments"]}
-    assert statuses == {"blinn_phong": "failed", "phong": "compile_error", "cel": "passed"}
+    assert statuses == {"blinn_phong": "failed", "phong": "compile_error", "cel": "passed",
+                        **{n: "not_submitted" for n in ASSIGNMENTS if n not in ("blinn_phong", "phong", "cel")}}
     assert any(s["nonfinite_pixels"] for s in g.document["assignments"][0]["scenes"])
     return write_report(root.parent / "report", g.document, g.images, submission=root)
 

@@ -67,6 +67,7 @@ def run(args) -> int:
     options.keep_images = bool(getattr(args, "prairielearn", None) or getattr(args, "report", None))
     if args.timeout:
         options.timeout = args.timeout
+    options.worker_per_assignment = bool(getattr(args, "worker_per_assignment", False))
     path = Path(args.path)
     if path.is_symlink() and path.is_dir():
         path = path.resolve()  # the folder named on the command line is the user's choice; links inside stay refused
@@ -88,9 +89,9 @@ def run(args) -> int:
     if graded.unavailable:
         document["errors"] = [graded.unavailable]
     write_platform_files(args, document, graded.images)
-    report = write_html_report(args, document, graded.images)
     if view_of(args) == "student":
         document = student_view(document)
+    report = write_html_report(args, document, graded.images)  # as the view shows it: no hidden total
     if graded.unavailable:
         print(f"grader: {graded.unavailable}", file=sys.stderr)
         if report:

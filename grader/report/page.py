@@ -14,7 +14,7 @@ from ..numbers import shown
 from .panels import BACKGROUND, FAILING, HEAT_STOPS, HEAT_TICKS, NONFINITE, css_rgb
 
 STATUS_WORDS = {"passed": "passed", "failed": "failed", "compile_error": "compile error", "missing": "missing files",
-                "crashed": "crashed", "timed_out": "timed out", "error": "not graded"}
+                "crashed": "crashed", "timed_out": "timed out", "error": "not graded", "not_submitted": "not submitted"}
 
 CSS = """
 :root { --pass: #1a7f37; --fail: #cf222e; --part: #9a6700; --muted: #57606a; --line: #d0d7de; }
@@ -99,7 +99,7 @@ def esc(value) -> str:
 
 
 def scene_verdict(scene: dict) -> str:
-    if scene.get("graded", True) is False:  # e.g. a hidden scene whose reference a student bundle lacks
+    if scene.get("graded", True) is False or scene.get("passed") is None:  # e.g. a hidden scene not shipped
         return "skip"
     if scene.get("passed"):
         return "pass"
@@ -274,7 +274,9 @@ def scene_block(assignment: str, scene: dict, info: dict) -> str:
     ident = anchor(assignment, scene["name"])
     if scene.get("hidden"):  # name and outcome only: no picture, number or sentence that gives it away
         return (f'<div class="hidden-scene" id="{ident}"><h3 style="display:inline">{esc(scene["name"])}</h3> '
-                f'{_badge(kind, verdict)} <span class="muted">hidden scene: only its outcome is shown</span></div>')
+                f'{_badge(kind, verdict)} <span class="muted">hidden scene: '
+                f'{"graded after the deadline" if scene.get("passed") is None else "only its outcome is shown"}'
+                f'</span></div>')
     files = info.get("files") or {}
     ssim, frac = scene.get("ssim"), scene.get("failing_fraction")
     brief = [f"{_points(scene.get('points', 0), scene.get('max_points', 0))} points"]
@@ -331,8 +333,9 @@ def assignment_block(a: dict, scene_info: dict, sources: dict) -> str:
     if warnings:
         items = "".join(f"<li><code>{esc(w)}</code></li>" for w in warnings)
         out.append(f'<div class="warnings"><b>Warnings</b><ul>{items}</ul></div>')
-    for s in a.get("scenes") or []:
-        out.append(scene_block(a["name"], s, scene_info.get((a["name"], s["name"]), {})))
+    if a.get("status") != "not_submitted":  # nothing to show per scene: its one error says it all
+        for s in a.get("scenes") or []:
+            out.append(scene_block(a["name"], s, scene_info.get((a["name"], s["name"]), {})))
     out.append("</section>")
     return "".join(out)
 

@@ -65,32 +65,50 @@ def _reference_part(store, scene) -> str:
     return f"rendered:{sol}" if sol is not None else "missing"
 
 
-def grading_key(assignment, sources, store, renderer: str, mistakes_digest: str = "") -> str:
-    """The cache key of one assignment of one submission (see the module docstring).
+class _Digest:
+    """sha256 over labelled, length-prefixed parts (so no two sequences of parts collide)."""
 
-    ``mistakes_digest`` identifies the known-mistake store behind the diagnosis hints."""
-    h = hashlib.sha256()
+    def __init__(self):
+        self.h = hashlib.sha256()
 
-    def part(label: str, data) -> None:
+    def part(self, label: str, data) -> None:
         if isinstance(data, str):
             data = data.encode("utf-8", "surrogateescape")
-        h.update(f"{label}:{len(data)}:".encode())
-        h.update(data)
+        self.h.update(f"{label}:{len(data)}:".encode())
+        self.h.update(data)
 
-    part("version", __version__)
-    part("code", code_digest())
-    part("renderer", renderer)
-    part("vertex", sources.vertex if sources.vertex is not None else b"\x00missing")
-    part("fragment", sources.fragment if sources.fragment is not None else b"\x00missing")
-    part("names", f"{sources.vertex_name}|{sources.fragment_name}")
-    part("problems", json.dumps([str(p) for p in sources.problems]))
-    part("yaml", Path(assignment.path).read_bytes())
+    def hexdigest(self) -> str:
+        return self.h.hexdigest()
+
+
+def assignment_digest(assignment, store, mistakes_digest: str = "") -> str:
+    """Everything of the course that decides one assignment's grade, whoever the student: the grader's
+    version and code, the assignment's YAML, each render's hash (meshes and textures included) and
+    reference (the stored PNG's bytes and its key, or the solution's hash), and the known-mistake
+    store behind the hints. The one answer to "is this result stale" for the document cache
+    (:func:`grading_key`) and for ``grader grade``'s gradebook."""
+    d = _Digest()
+    d.part("version", __version__)
+    d.part("code", code_digest())
+    d.part("yaml", Path(assignment.path).read_bytes())
     for scene in (r for s in assignment.scenes for r in s.renders):
-        part("scene", f"{scene.label}:{scene.render_hash}")
-        part("reference", _reference_part(store, scene))
+        d.part("scene", f"{scene.label}:{scene.render_hash}")
+        d.part("reference", _reference_part(store, scene))
     if mistakes_digest:
-        part("mistakes", mistakes_digest)
-    return h.hexdigest()
+        d.part("mistakes", mistakes_digest)
+    return d.hexdigest()
+
+
+def grading_key(assignment, sources, store, renderer: str, mistakes_digest: str = "") -> str:
+    """The cache key of one assignment of one submission (see the module docstring)."""
+    d = _Digest()
+    d.part("course", assignment_digest(assignment, store, mistakes_digest))
+    d.part("renderer", renderer)
+    d.part("vertex", sources.vertex if sources.vertex is not None else b"\x00missing")
+    d.part("fragment", sources.fragment if sources.fragment is not None else b"\x00missing")
+    d.part("names", f"{sources.vertex_name}|{sources.fragment_name}")
+    d.part("problems", json.dumps([str(p) for p in sources.problems]))
+    return d.hexdigest()
 
 
 class DocCache:

@@ -30,6 +30,7 @@ import numpy as np
 
 from . import compare as cmp
 from .paths import MANIFEST, MISTAKES_DIR
+from .result import Hint
 
 FACTOR = 3.0  # how much better the named mistake must match than every other candidate
 
@@ -207,14 +208,8 @@ def source_hash(vertex: bytes, fragment: bytes) -> str:
     return hashlib.sha256(normal(vertex) + b"\0" + normal(fragment)).hexdigest()
 
 
-def hint_sentence(match: Match) -> str:
-    """The plain sentence added to the scene's message (its numbers go to :func:`hint_fields`)."""
-    return f"Hint: the render {match.hint.rstrip('.')}."
-
-
-def hint_fields(match: Match) -> dict:
-    """The scene document's ``hint``: what was matched and how clearly, as data."""
-    return {"kind": match.kind, "case": match.case, "text": match.hint.rstrip("."),
-            "sentence": hint_sentence(match),
-            "matched_fraction": round(match.fraction, 6),  # of the student's pixels, against the matched render
-            "next_best_fraction": round(match.runner_up, 6)}  # against the reference or any other candidate
+def hint(match: Match) -> Hint:
+    """The scene result's :class:`grader.result.Hint`: what was matched and how clearly, as data."""
+    return Hint(match.kind, match.case, match.hint.rstrip("."),
+                round(match.fraction, 6),  # of the student's pixels, against the matched render
+                round(match.runner_up, 6))  # against the reference or any other candidate

@@ -21,6 +21,7 @@ from .draw import mesh_for, render_scene
 from .gl import BuildError, Program, Renderer
 from .interface import STREAM_TYPES, STREAMS, Interface, type_name
 from .refstore import UnusableReference
+from .result import AssignmentResult, FrameResult, Hint, Limits, Reason, SceneResult, Status
 from .scene import Assignment, Scene
 
 @dataclass
@@ -48,45 +49,30 @@ class SceneImages:
 
 @dataclass
 class Outcome:
-    doc: dict
-    images: dict = field(default_factory=dict)  # scene name -> SceneImages
-    frames: dict = field(default_factory=dict)  # scene name -> raw float colour (stress, oracle)
+    result: AssignmentResult
+    images: dict = field(default_factory=dict)  # render label (scene, or scene@frame) -> SceneImages
+    frames: dict = field(default_factory=dict)  # render label -> raw float colour (stress, oracle)
 
 
-def _scene_stub(scene: Scene, message: str) -> dict:
-    return {"name": scene.name, "passed": False, "ssim": None, "points": 0.0, "max_points": scene.points,
-            "resolution": list(scene.resolution), "message": message, "failing_fraction": None,
-            "nonfinite_pixels": None, "tests": scene.tests, "hidden": scene.hidden, "hint": None,
-            "limits": scene_limits(scene)}
-
-
-def scene_limits(scene: Scene) -> dict:
+def scene_limits(scene: Scene) -> Limits:
     """The scene's pass rule as data, so a reader can print numbers beside the limits they met."""
     t, p = scene.thresholds, scene.partial
-    return {"max_failing_fraction": t.max_failing_fraction, "min_ssim": t.min_ssim,
-            "partial_max_failing_fraction": p.max_failing_fraction if p else None}
+    return Limits(t.max_failing_fraction, t.min_ssim, p.max_failing_fraction if p else None)
 
 
-def _assignment_doc(assignment: Assignment, status: str, errors, warnings, scenes, diagnostics=()) -> dict:
-    score = float(sum(s["points"] for s in scenes))
-    return {
-        "name": assignment.name,
-        "passed": status == "passed",
-        "status": status,
-        "score": round(score, 6),
-        "max_score": float(assignment.max_score),
-        "errors": [str(e) for e in errors],
-        "warnings": [str(w) for w in warnings],
-        "diagnostics": [d.to_json() for d in diagnostics],
-        "scenes": scenes,
-    }
+def scene_stub(scene: Scene, kind: str, why: str) -> SceneResult:
+    """A scene that was not compared (a :class:`grader.result.Reason` of ``kind`` says why)."""
+    return SceneResult(name=scene.name, max_points=scene.points, resolution=tuple(scene.resolution),
+                       tests=scene.tests, hidden=scene.hidden, reasons=[Reason(kind, why)], limits=scene_limits(scene))
 
 
 def failed_before_rendering(assignment: Assignment, status: str, errors, warnings=(), diagnostics=(),
-                            why: str = "not rendered: the program did not build") -> dict:
-    """The document of an assignment none of whose scenes could be rendered."""
-    return _assignment_doc(assignment, status, errors, warnings, [_scene_stub(s, why) for s in assignment.scenes],
-                           diagnostics)
+                            why: str = "not rendered: the program did not build",
+                            kind: str = "not_rendered") -> AssignmentResult:
+    """The result of an assignment none of whose scenes could be rendered."""
+    return AssignmentResult(assignment.name, Status(status), float(assignment.max_score),
+                            [scene_stub(s, kind, why) for s in assignment.scenes], list(errors), list(warnings),
+                            [d.to_json() for d in diagnostics])
 
 
 class _Where:
@@ -246,50 +232,72 @@ def build_program(renderer: Renderer, assignment: Assignment, sources: Sources):
     return program, warnings
 
 
-def score_scene(scene: Scene, result: cmp.Comparison, nonfinite: int) -> dict:
-    """Points and message of one scene from its comparison (the scene's YAML rule)."""
-    doc = _scene_stub(scene, "")
-    doc.update(ssim=round(result.ssim, 6), failing_fraction=round(result.failing_fraction, 6),
-               nonfinite_pixels=nonfinite)
-    passed = result.passed and nonfinite == 0
-    reasons = [result.reason] if result.reason else []
-    if nonfinite:
-        reasons.insert(0, f"{nonfinite} pixel{'s' if nonfinite != 1 else ''} of the render are NaN or Inf "
-                          f"(undefined maths, e.g. pow() of a negative base or normalize() of a zero vector)")
+def score_scene(scene: Scene, results: list) -> SceneResult:
+    """Points and reasons of one scene from its renders' comparisons (the scene's YAML rule).
+
+    ``results``: [(Comparison, NaN/Inf pixel count)], one per render: a still scene has one, an
+    animated scene one per frame, and passes when at least ``frames_to_pass`` of them do.
+    """
+    out = scene_stub(scene, "match", "")
+    frames = [FrameResult(k, bool(r.passed and nonfinite == 0), round(r.ssim, 6), round(r.failing_fraction, 6),
+                          nonfinite) for k, (r, nonfinite) in enumerate(results)]
+    worst_ssim = min(r.ssim for r, _ in results)
+    worst_fraction = max(r.failing_fraction for r, _ in results)
+    nonfinite = sum(n for _, n in results)
+    out.ssim, out.failing_fraction, out.nonfinite_pixels = round(worst_ssim, 6), round(worst_fraction, 6), nonfinite
+    t = scene.thresholds
+    if scene.frames:
+        out.frames = frames
+        failing = [f for f in frames if not f.passed]
+        passed = len(frames) - len(failing) >= scene.frames_to_pass * len(frames) - 1e-9
+    else:
+        failing = [] if frames[0].passed else frames
+        passed = frames[0].passed
     if passed:
-        doc.update(passed=True, points=float(scene.points),
-                   message=f"matches the reference (SSIM {result.ssim:.4f}, "
-                           f"{100 * result.failing_fraction:.2f} % of pixels outside tolerance)")
-        return doc
-    points = 0.0
+        out.passed, out.points = True, float(scene.points)
+        out.reasons = [Reason.match(worst_ssim, worst_fraction)]
+        return out
+    reasons = []
+    if scene.frames:
+        need = ("all" if scene.frames_to_pass >= 1 else f"{scene.frames_to_pass:.0%}")
+        reasons.append(Reason("frames", f"frame{'s' if len(failing) != 1 else ''} "
+                                        f"{', '.join(str(f.index) for f in failing)} of {len(frames)} fail "
+                                        f"({need} must pass)", float(len(failing)), float(len(frames))))
+    if nonfinite:
+        reasons.append(Reason.nonfinite(nonfinite))
+    if worst_fraction > t.max_failing_fraction:
+        reasons.append(Reason.gate(worst_fraction, t.max_failing_fraction))
+    if worst_ssim < t.min_ssim:
+        reasons.append(Reason.ssim(worst_ssim, t.min_ssim))
     p = scene.partial
-    if (p and nonfinite == 0 and result.failing_fraction <= p.max_failing_fraction
-            and result.ssim >= scene.thresholds.min_ssim):
-        points = round(scene.points * p.fraction, 6)
-        reasons.append(f"close: {p.fraction:.0%} of the points")
-    doc.update(points=points, message="; ".join(reasons) + f". This scene tests: {scene.tests}")
-    return doc
+    if p and nonfinite == 0 and worst_fraction <= p.max_failing_fraction and worst_ssim >= t.min_ssim:
+        out.points = round(scene.points * p.fraction, 6)
+        reasons.append(Reason.partial(p.fraction))
+    out.reasons = reasons
+    return out
 
 
 def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Sources, references,
                      keep_images: bool = False, keep_frames: bool = False, progress=None,
                      diagnose=None, watch=None) -> Outcome:
-    """Grade one assignment of one submission. ``references.get(scene)`` -> (image, coverage) and
-    ``references.stats(scene)`` -> the reference's filtered moments (grader.refstore.ReferenceStore).
+    """Grade one assignment of one submission. ``references.get(render)`` -> (image, coverage) and
+    ``references.stats(render)`` -> the reference's filtered moments (grader.refstore.ReferenceStore),
+    for each render (a scene, or each frame of an animated one).
 
-    ``diagnose(scene, image, coverage, failing_fraction)`` -> (sentence, fields) or None is asked
-    about each failing scene (grader.diagnosis: which known mistake the render looks like).
+    ``diagnose(render, image, coverage, failing_fraction)`` -> a :class:`grader.result.Hint` or None is
+    asked about each failing scene (grader.diagnosis: which known mistake the render looks like), with
+    the animation's worst frame.
 
     ``watch`` (grader.pacing.SceneWatch) gives each scene's render its time limit and receives
-    each scene's document as soon as it is scored; a scene it declines is left out.
+    each scene's result as soon as it is scored; a scene it declines is left out.
     """
     t0 = time.perf_counter()
     note = progress or (lambda stage: None)
     note("compiling")
-    program, warnings_or_doc = build_program(renderer, assignment, sources)
+    program, warnings_or_result = build_program(renderer, assignment, sources)
     if program is None:
-        return Outcome(warnings_or_doc)
-    warnings = warnings_or_doc
+        return Outcome(warnings_or_result)
+    warnings = warnings_or_result
     scenes, images, frames, unusable = [], {}, {}, []
     timings = {"build": program.build_seconds, "render": 0.0, "compare": 0.0}
     try:
@@ -297,54 +305,57 @@ def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Source
             if watch is not None and not watch.wanted(scene):
                 continue
             try:
-                ref_image, ref_coverage = references.get(scene)
+                refs = [references.get(r) for r in scene.renders]
             except LookupError as exc:  # a student bundle ships no hidden references and no solutions
-                stub = _scene_stub(scene, str(exc).strip("'\""))
-                stub["graded"] = False
+                kind = "unusable_reference" if isinstance(exc, UnusableReference) else "no_reference"
+                stub = scene_stub(scene, kind, str(exc).strip("'\""))
+                stub.graded = False
                 scenes.append(stub)
                 if watch is not None:
                     watch.scored(scene, stub)
                 if isinstance(exc, UnusableReference):  # the instructor's to fix, never a student's score
-                    unusable.append(stub["message"])
+                    unusable.append(stub.reason_text)
                 continue
             note(f"rendering scene {scene.name}")
             if watch is not None:
                 watch.rendering(scene)
-            frame = render_scene(renderer, program, scene)
-            timings["render"] += frame.timings["draw"] + frame.timings["readback"]
+            drawn = [render_scene(renderer, program, r) for r in scene.renders]
+            timings["render"] += sum(f.timings["draw"] + f.timings["readback"] for f in drawn)
             if watch is not None:
                 watch.rendered(scene)
             t1 = time.perf_counter()
-            nonfinite_mask = cmp.nonfinite_pixels(frame.color) & frame.coverage
-            image = cmp.quantize(frame.color)
-            # the reference's filtered moments are computed once per worker, not per submission
-            result = cmp.compare(image, frame.coverage, ref_image, ref_coverage, scene.thresholds,
-                                 stats=lambda: references.stats(scene))
-            scenes.append(score_scene(scene, result, int(nonfinite_mask.sum())))
-            if diagnose is not None and not scenes[-1]["passed"]:
-                found = diagnose(scene, image, frame.coverage, result.failing_fraction)
-                if found:  # (sentence, fields): grader.diagnosis
-                    scenes[-1]["message"] += " " + found[0]
-                    scenes[-1]["hint"] = found[1]
+            compared = []
+            for render, frame, (ref_image, ref_coverage) in zip(scene.renders, drawn, refs):
+                nonfinite_mask = cmp.nonfinite_pixels(frame.color) & frame.coverage
+                image = cmp.quantize(frame.color)
+                # the reference's filtered moments are computed once per worker, not per submission
+                result = cmp.compare(image, frame.coverage, ref_image, ref_coverage, render.thresholds,
+                                     stats=lambda r=render: references.stats(r))
+                compared.append((render, image, frame, result, nonfinite_mask))
+                if keep_images:
+                    images[render.label] = SceneImages(image, ref_image, frame.coverage, ref_coverage,
+                                                       result.failing, nonfinite_mask)
+                if keep_frames:
+                    frames[render.label] = frame
+            scored = score_scene(scene, [(c[3], int(c[4].sum())) for c in compared])
+            if diagnose is not None and not scored.passed:
+                render, image, frame, result, _ = max(compared, key=lambda c: c[3].failing_fraction)
+                scored.hint = diagnose(render, image, frame.coverage, result.failing_fraction)
+            scenes.append(scored)
             if watch is not None:
-                watch.scored(scene, scenes[-1])
+                watch.scored(scene, scored)
             timings["compare"] += time.perf_counter() - t1
-            if keep_images:
-                images[scene.name] = SceneImages(image, ref_image, frame.coverage, ref_coverage, result.failing,
-                                                 nonfinite_mask)
-            if keep_frames:
-                frames[scene.name] = frame
     finally:
         renderer.release(program)
-    graded = [s for s in scenes if s.get("graded", True)]
-    status = "passed" if graded and all(s["passed"] for s in graded) else "failed"
+    graded = [s for s in scenes if s.graded]
+    status = Status.PASSED if graded and all(s.passed for s in graded) else Status.FAILED
     if unusable:
-        status = "error"
-    doc = _assignment_doc(assignment, status, unusable, warnings, scenes,
-                          [w for w in warnings if isinstance(w, glsl.Diagnostic) and w.line])
+        status = Status.ERROR
     timings["total"] = time.perf_counter() - t0
-    doc["timings"] = {k: round(v, 6) for k, v in timings.items()}
-    return Outcome(doc, images, frames)
+    out = AssignmentResult(assignment.name, status, float(assignment.max_score), scenes, unusable, list(warnings),
+                           [w.to_json() for w in warnings if isinstance(w, glsl.Diagnostic) and w.line],
+                           timings={k: round(v, 6) for k, v in timings.items()})
+    return Outcome(out, images, frames)
 
 
 def unused_declarations(program: Program, interface: Interface) -> list[str]:

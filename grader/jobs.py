@@ -8,6 +8,7 @@ from . import compare as cmp
 from . import glsl
 from .draw import mesh_for, render_scene
 from .grading import Outcome, Sources, grade_assignment, unused_declarations
+from .result import AssignmentResult, Status
 from .gl import BuildError
 from .paths import ASSIGNMENTS_DIR, IMAGES_DIR, SOLUTIONS_DIR
 from .cache import DocCache, enabled as cache_enabled, grading_key
@@ -78,9 +79,9 @@ def mistake_store(state):
 
 
 def diagnosis_for(state, assignment: str | None = None, sources: Sources | None = None):
-    """The hint for a failing scene: (sentence, fields) or None. One store per worker, read scene by
+    """The hint for a failing scene: a grader.result.Hint or None. One store per worker, read scene by
     scene as they fail; an unchanged starter template gets the template's hint in every scene."""
-    from .diagnosis import hint_fields, hint_sentence
+    from .diagnosis import hint
 
     store = mistake_store(state)
     try:
@@ -93,7 +94,7 @@ def diagnosis_for(state, assignment: str | None = None, sources: Sources | None 
             match = template or store.match(scene, image, coverage, failing_fraction)
         except Exception:  # a hint is a courtesy: it must never cost the student the verdict
             return None
-        return (hint_sentence(match), hint_fields(match)) if match else None
+        return hint(match) if match else None
 
     return diagnose
 
@@ -117,19 +118,20 @@ def grade(state, progress, assignment: str, sources: Sources, keep_images: bool 
                           mistakes.digest if mistakes.manifest else "")
         doc = cache.get(key)
         if doc is not None:
-            return {"doc": doc, "images": {}, "renderer": state.renderer.renderer, "cached": True}
+            return {"result": AssignmentResult.from_json(doc), "images": {}, "renderer": state.renderer.renderer,
+                    "cached": True}
     outcome: Outcome = grade_assignment(state.renderer, a, sources, store, keep_images=keep_images, progress=progress,
                                         diagnose=diagnosis_for(state, a.name, sources), watch=watch)
     # every stale scene of this assignment, not only those this job rendered: the same
     # submission gets the same document whatever the worker graded before (test_determinism)
     fresh = [f"{a.name}/{r.label}" for s in a.scenes for r in s.renders if f"{a.name}/{r.label}" in store.rendered]
     if fresh:
-        outcome.doc["warnings"].append(
+        outcome.result.warnings.append(
             f"reference images of {', '.join(fresh)} were stale and were rendered afresh from the solution "
             f"(run 'grader reference build')")
-    if cache is not None and outcome.doc.get("status") != "timed_out":
-        cache.put(key, outcome.doc)
-    return {"doc": outcome.doc, "images": outcome.images, "renderer": state.renderer.renderer}
+    if cache is not None and outcome.result.status is not Status.TIMED_OUT:
+        cache.put(key, outcome.result.to_json())
+    return {"result": outcome.result, "images": outcome.images, "renderer": state.renderer.renderer}
 
 
 def renderer_info(state, progress) -> str:

@@ -31,7 +31,7 @@ from __future__ import annotations
 
 import statistics
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 FLOOR_S = 0.5  # covers a student program's JIT at its first draw (~40 ms here) and scheduling stalls
@@ -102,8 +102,8 @@ class SceneWatch:
     def rendered(self, scene) -> None:
         self.progress(f"comparing scene {scene.name}")  # the grader's own work: no scene limit
 
-    def scored(self, scene, doc: dict) -> None:
-        self.progress(f"scored scene {scene.name}", data={"scene": scene.name, "doc": doc})
+    def scored(self, scene, result) -> None:
+        self.progress(f"scored scene {scene.name}", data={"scene": scene.name, "result": result})
 
 
 # --- the parent's side ------------------------------------------------------------------------------------
@@ -118,7 +118,7 @@ class Limits:
 class Attempts:
     """What the parent learnt about one assignment over its calls."""
 
-    done: dict = field(default_factory=dict)  # scene -> its document
+    done: dict = field(default_factory=dict)  # scene -> its grader.result.SceneResult
     last_limit: dict = field(default_factory=dict)  # scene -> the last limit event
     overran: set = field(default_factory=set)  # scenes that overran once
     timed_out: dict = field(default_factory=dict)  # scene -> (limit event, tries): final
@@ -131,8 +131,8 @@ class Attempts:
         self.seconds += result.seconds
         running = None
         for event in result.events:
-            if "doc" in event:
-                self.done[event["scene"]] = event["doc"]
+            if "result" in event:
+                self.done[event["scene"]] = event["result"]
                 running = None
             elif "limit_s" in event:
                 self.last_limit[event["scene"]] = event
@@ -140,57 +140,56 @@ class Attempts:
         return running
 
 
-def timed_out_scene(stub: dict, event: dict, tries: int) -> dict:
+def timed_out_scene(stub, event: dict, tries: int):
+    """The scene's result after its render overran its limit: 0 points, the limit as data."""
+    from .result import Reason, TimeLimit
+
     limit, reference = event["limit_s"], event.get("reference_s")
     if reference is not None:
         why = f"{limit:.2g} s, {limit / reference:.0f} x the reference solution's {1000 * reference:.0f} ms"
     else:
         why = f"{limit:.2g} s"
     again = " (tried twice)" if tries > 1 else ""
-    out = dict(stub)
-    out.update(passed=False, points=0.0, timed_out=True, time_limit_s=round(limit, 4),
-               reference_seconds=None if reference is None else round(reference, 6),
-               message=f"did not finish rendering within its limit of {why}{again}: an endless or very long "
-                       f"loop?")
-    return out
+    return replace(stub, passed=False, points=0.0, time_limit=TimeLimit(limit, reference, tries),
+                   reasons=[Reason("timed_out", f"did not finish rendering within its limit of {why}{again}: an "
+                                                f"endless or very long loop?", limit, reference)])
 
 
-def assemble(assignment, base: dict | None, attempts: Attempts, stubs: list[dict]) -> dict:
-    """The assignment's document from the scenes each call finished (in the YAML's order)."""
+def assemble(assignment, base, attempts: Attempts, stubs: list):
+    """The assignment's result from the scenes each call finished (in the YAML's order)."""
     from .grading import failed_before_rendering
+    from .result import Status
 
-    doc = dict(base) if base is not None else failed_before_rendering(assignment, "failed", [])
-    own = {s["name"]: s for s in (base or {}).get("scenes", [])}
+    out = replace(base) if base is not None else failed_before_rendering(assignment, "failed", [])
+    own = {s.name: s for s in (base.scenes if base is not None else [])}
     scenes = []
     for stub in stubs:
-        name = stub["name"]
+        name = stub.name
         if name in attempts.timed_out:
             event, tries = attempts.timed_out[name]
             scenes.append(timed_out_scene(stub, event, tries))
         else:
             scenes.append(own.get(name) or attempts.done.get(name) or stub)
-    doc["scenes"] = scenes
-    doc["score"] = round(float(sum(s["points"] for s in scenes)), 6)
-    graded = [s for s in scenes if s.get("graded", True)]
+    out.scenes = scenes
+    graded = [s for s in scenes if s.graded]
     if attempts.timed_out:
-        names = [s["name"] for s in scenes if s.get("timed_out")]
+        names = [s.name for s in scenes if s.timed_out]
         rest = "; the other scenes are graded as usual" if len(names) < len(scenes) else ""
-        doc["status"] = "timed_out"
-        doc["errors"] = list(doc.get("errors", [])) + [
+        out.status = Status.TIMED_OUT
+        out.errors = list(out.errors) + [
             f"{'scene' if len(names) == 1 else 'scenes'} {', '.join(names)} did not finish rendering within "
             f"{'its' if len(names) == 1 else 'their'} time limit (it follows from the reference solution's "
             f"own time on this machine){rest}"]
-    elif doc.get("status") in ("passed", "failed", None):
-        doc["status"] = "passed" if graded and all(s["passed"] for s in graded) else "failed"
-    doc["passed"] = doc["status"] == "passed"
-    return doc
+    elif out.status.rendered:
+        out.status = Status.PASSED if graded and all(s.passed for s in graded) else Status.FAILED
+    return out
 
 
 def grade_with_limits(worker, assignment, kwargs: dict, timeout: float, limits: Limits | None = None):
     """Grade one assignment through ``worker`` under the scene limits above.
 
-    Returns (JobResult of the last call, document or None). None: the job failed as a whole
-    (compile timeout, crash, internal error, no GL): the caller builds that document.
+    Returns (JobResult of the last call, grader.result.AssignmentResult or None). None: the job failed
+    as a whole (compile timeout, crash, internal error, no GL): the caller builds that result.
     """
     limits = limits or Limits()
     attempts = Attempts()
@@ -198,24 +197,22 @@ def grade_with_limits(worker, assignment, kwargs: dict, timeout: float, limits: 
     measured = False
     while True:
         skip = sorted(set(attempts.done) | set(attempts.timed_out))
-        if attempts.calls:  # a retry, in a fresh worker: its start (imports, the GL context) is not the job's
-            warm_up(worker)
         result = worker.call("grader.jobs.grade", timeout=timeout, skip=skip, measured=measured,
                              floor_s=limits.floor, factor=limits.factor, **kwargs)
         running = attempts.take(result)
         if result.status == "ok":
             if stubs is None and not attempts.timed_out and attempts.calls == 1:
-                return result, result.value["doc"]  # the usual case: one call, every scene
+                return result, result.value["result"]  # the usual case: one call, every scene
             stubs = stubs or _stubs(assignment)
             result.seconds = attempts.seconds
-            return result, assemble(assignment, result.value["doc"], attempts, stubs)
+            return result, assemble(assignment, result.value["result"], attempts, stubs)
         if result.status != "timed_out" or running is None:
             if result.status == "timed_out" and attempts.done:  # the job's own limit, between scenes
                 stubs = stubs or _stubs(assignment)
                 for s in stubs:
-                    if s["name"] not in attempts.done:
+                    if s.name not in attempts.done:
                         attempts.timed_out.setdefault(
-                            s["name"], ({"limit_s": timeout, "reference_s": None}, 1))
+                            s.name, ({"limit_s": timeout, "reference_s": None}, 1))
                 result.seconds = attempts.seconds
                 return result, assemble(assignment, None, attempts, stubs)
             result.seconds = attempts.seconds
@@ -231,27 +228,18 @@ def grade_with_limits(worker, assignment, kwargs: dict, timeout: float, limits: 
         if len(attempts.done) + len(attempts.timed_out) == len(stubs):
             # every scene is decided; one more call (every scene skipped) brings back the build's
             # warnings and diagnostics, which the killed calls could not return
-            warm_up(worker)
-            result = worker.call("grader.jobs.grade", timeout=timeout, skip=[s["name"] for s in stubs],
+            result = worker.call("grader.jobs.grade", timeout=timeout, skip=[s.name for s in stubs],
                                  measured=False, floor_s=limits.floor, factor=limits.factor, **kwargs)
             attempts.seconds += result.seconds
-            base = result.value["doc"] if result.status == "ok" else None
+            base = result.value["result"] if result.status == "ok" else None
             result.seconds = attempts.seconds
             return result, assemble(assignment, base, attempts, stubs)
-
-
-def warm_up(worker) -> None:
-    """Start the (killed) worker and open its GL context outside the grading job's own clock: under
-    load, a cold start (imports, EGL) took seconds of a short --timeout."""
-    from .sandbox import STARTUP_TIMEOUT_S
-
-    worker.call("grader.jobs.renderer_info", timeout=STARTUP_TIMEOUT_S)  # a failure shows in the next call
 
 
 def _stubs(assignment) -> list[dict]:
     from .grading import failed_before_rendering
 
-    return failed_before_rendering(assignment, "failed", [], why="not rendered")["scenes"]
+    return failed_before_rendering(assignment, "failed", [], why="not rendered").scenes
 
 
 __all__ = ["FLOOR_S", "FACTOR", "UNMEASURED_LIMIT_S", "scene_limit", "reference_seconds", "SceneWatch", "Limits",

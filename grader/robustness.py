@@ -110,7 +110,7 @@ def corpus_sources(assignment: str, corpus_dir: Path = CORPUS_DIR) -> dict:
 # --------------------------------------------------------------------------- worker side
 
 def _oracle_reference(state, scene, pow_error: int = 0):
-    key = ("oracle-ref", scene.assignment, scene.name, scene.render_hash, pow_error)
+    key = ("oracle-ref", scene.assignment, scene.label, scene.render_hash, pow_error)
     if key not in state.cache:
         from . import oracle
         from .compare import quantize
@@ -147,11 +147,11 @@ def simulate(state, progress, assignment: str, sources: dict, perturbations=None
         progress(f"building {variant}")
         program, doc = build_program(renderer, a, Sources(vert, frag))
         if program is None:
-            build_errors[variant] = "; ".join(doc["errors"]) or doc["status"]
+            build_errors[variant] = "; ".join(e.text for e in doc.errors) or doc.status.value
             continue
         try:
-            for scene in a.scenes:
-                progress(f"{variant}: {scene.name}")
+            for scene in (r for s in a.scenes for r in s.renders):
+                progress(f"{variant}: {scene.label}")
                 for p in chosen:
                     projection = None
                     if p.jitter != (0.0, 0.0):
@@ -162,13 +162,13 @@ def simulate(state, progress, assignment: str, sources: dict, perturbations=None
                     if p.oracle_reference:
                         ref, ref_cov = _oracle_reference(state, scene, p.pow_error)
                     elif references is not None:
-                        ref, ref_cov = references[scene.name]
+                        ref, ref_cov = references[scene.label]
                     else:
                         ref, ref_cov = store.get(scene)
                     nonfinite = int((cmp.nonfinite_pixels(frame.color) & frame.coverage).sum())
                     r = cmp.compare(cmp.quantize(frame.color), frame.coverage, ref, ref_cov, scene.thresholds)
                     results.append({
-                        "variant": variant, "expect": expect, "perturbation": p.name, "scene": scene.name,
+                        "variant": variant, "expect": expect, "perturbation": p.name, "scene": scene.label,
                         "ssim": round(r.ssim, 6), "failing_fraction": round(r.failing_fraction, 6),
                         "passed": bool(r.passed and nonfinite == 0),
                         "margin_ok": bool(nonfinite == 0 and margin_ok(scene, r.ssim, r.failing_fraction)),
@@ -188,9 +188,9 @@ def render_references(state, progress, assignment: str, raw: bool = False, assig
     out = {}
     built = solution_program(state.renderer, a, solutions_dir)
     try:
-        for scene in a.scenes:
+        for scene in (r for s in a.scenes for r in s.renders):
             image, coverage, frame, _ = render_with_solution(state.renderer, scene, a, solutions_dir, built)
-            out[scene.name] = (frame.color if raw else image, coverage)
+            out[scene.label] = (frame.color if raw else image, coverage)
     finally:
         state.renderer.release(built[0])
     return {"renderer": state.renderer.renderer, "references": out}

@@ -12,6 +12,7 @@ from pathlib import Path
 
 from . import __version__
 from .grading import failed_before_rendering
+from .result import AssignmentResult, Status, SubmissionResult
 from .paths import ASSIGNMENTS_DIR, IMAGES_DIR, SOLUTIONS_DIR
 from .pacing import FACTOR, FLOOR_S, Limits, grade_with_limits
 from .sandbox import DEFAULT_TIMEOUT_S, Worker
@@ -35,18 +36,17 @@ class Options:
 
 @dataclass
 class Graded:
-    document: dict
-    images: dict = field(default_factory=dict)  # assignment -> scene -> SceneImages
+    result: SubmissionResult
+    images: dict = field(default_factory=dict)  # assignment -> render label -> SceneImages
     unavailable: str = ""  # no GL context could be opened, or no worker started: the message to show
     unavailable_kind: str = "no_opengl"  # no_opengl | worker (the document's infrastructure_error.kind)
 
 
-def new_document(renderer: str = "") -> dict:
-    return {"grader_version": __version__, "renderer": renderer, "python": platform.python_version(),
-            "assignments": []}
+def new_result(renderer: str = "") -> SubmissionResult:
+    return SubmissionResult(__version__, renderer, platform.python_version())
 
 
-def _failure_doc(assignment, status: str, message: str) -> dict:
+def _failure(assignment, status: str, message: str) -> AssignmentResult:
     return failed_before_rendering(assignment, status, [message], why=f"not rendered: {message}")
 
 
@@ -65,7 +65,7 @@ def explain_failure(result, assignment_name: str) -> tuple[str, str]:
     return "error", f"internal grader error while {stage}: {result.detail.splitlines()[0] if result.detail else ''}"
 
 
-def grade_entries(worker: Worker, entries, options: Options, document: dict) -> Graded:
+def grade_entries(worker: Worker, entries, options: Options, document: SubmissionResult) -> Graded:
     graded = Graded(document)
     for i, entry in enumerate(entries):
         if options.worker_per_assignment and i:
@@ -79,25 +79,25 @@ def grade_entries(worker: Worker, entries, options: Options, document: dict) -> 
                                         Limits(options.scene_floor_s, options.scene_factor))
         if doc is not None:
             if result.status == "ok":
-                document["renderer"] = result.value["renderer"]
+                document.renderer = result.value["renderer"]
             if options.keep_images and result.status == "ok":
                 graded.images[entry.assignment] = result.value["images"]
         elif result.status == "unavailable":
             graded.unavailable = result.detail
-            doc = _failure_doc(assignment, "error", result.detail)
-        else:  # the worker never returned: the parent builds the document from the YAML itself
+            doc = _failure(assignment, "error", result.detail)
+        else:  # the worker never returned: the parent builds the result from the YAML itself
             status, message = explain_failure(result, entry.assignment)
-            doc = _failure_doc(assignment, status, message)
-            doc["stage"] = result.stage or "starting"  # where it crashed or hung
-        doc["seconds"] = round(result.seconds, 3)
-        document["assignments"].append(doc)
+            doc = _failure(assignment, status, message)
+            doc.stage = result.stage or "starting"  # where it crashed or hung
+        doc.seconds = round(result.seconds, 3)
+        document.assignments.append(doc)
         if graded.unavailable:
             break
-    if not document["renderer"] and not graded.unavailable and entries:
-        # every job crashed or hung: ask a fresh worker, so the document still names the driver
+    if not document.renderer and not graded.unavailable and entries:
+        # every job crashed or hung: ask a fresh worker, so the result still names the driver
         info = worker.call("grader.jobs.renderer_info", timeout=60)
         if info.status == "ok":
-            document["renderer"] = info.value
+            document.renderer = info.value
     return graded
 
 
@@ -107,7 +107,7 @@ def grade_folder(path: Path, only: str | None = None, options: Options | None = 
     options = options or Options()
     known = assignment_names(options.assignments_dir)
     entries = locate(Path(path), known, only, other_assignments(options, known))
-    document = new_document()
+    document = new_result()
     own = worker is None
     worker = worker or Worker()
     try:
@@ -118,13 +118,10 @@ def grade_folder(path: Path, only: str | None = None, options: Options | None = 
         if own:
             worker.close()
     if graded.unavailable:
-        document["infrastructure_error"] = {"kind": graded.unavailable_kind, "message": graded.unavailable}
+        document.infrastructure_error = {"kind": graded.unavailable_kind, "message": graded.unavailable}
     elif only is None and len(known) > 1:
         add_not_submitted(document, known, options)
     return graded
-
-
-NOT_SUBMITTED = "not_submitted"
 
 
 def other_assignments(options: Options, known: list[str]) -> list[str]:
@@ -139,25 +136,20 @@ def other_assignments(options: Options, known: list[str]) -> list[str]:
     return [n for n in marker.get("course_assignments", []) if n not in known]
 
 
-def add_not_submitted(document: dict, known: list[str], options: Options) -> None:
+def add_not_submitted(document: SubmissionResult, known: list[str], options: Options) -> None:
     """Every assignment the submission lacks, as "not submitted" with 0 points, in the YAML order:
     missing work must not look complete (total 11/11 for a submission of one of four labs)."""
-    graded = {a["name"]: a for a in document["assignments"]}
+    graded = {a.name: a for a in document.assignments}
     out = []
     for name in known:
         if name in graded:
             out.append(graded[name])
             continue
-        doc = failed_before_rendering(load_assignment(name, options.assignments_dir), NOT_SUBMITTED,
-                                      [f"not submitted (expected a folder {name}/ with shader.vert and shader.frag)"],
-                                      why="not submitted")
-        out.append(doc)
-    document["assignments"] = out
+        out.append(failed_before_rendering(
+            load_assignment(name, options.assignments_dir), Status.NOT_SUBMITTED.value,
+            [f"not submitted (expected a folder {name}/ with shader.vert and shader.frag)"], why="not submitted",
+            kind="not_submitted"))
+    document.assignments = out
 
 
-def totals(document: dict) -> tuple[float, float]:
-    return (sum(a["score"] for a in document["assignments"]), sum(a["max_score"] for a in document["assignments"]))
-
-
-__all__ = ["Options", "Graded", "grade_folder", "grade_entries", "new_document", "totals", "SceneError",
-           "NOT_SUBMITTED", "add_not_submitted"]
+__all__ = ["Options", "Graded", "grade_folder", "grade_entries", "new_result", "SceneError", "add_not_submitted"]

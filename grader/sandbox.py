@@ -171,13 +171,20 @@ def describe_signal(exitcode: int | None) -> str:
 
 
 class Worker:
-    """One isolated worker process; ``call`` runs a job in it with a wall-clock timeout."""
+    """One isolated worker process; ``call`` runs a job in it with a wall-clock timeout.
+
+    The worker is replaced after ``recycle_after`` jobs (contexts and JIT caches leak a little)
+    and whenever it died; a fresh one runs ``warm_up`` (a job: target, kwargs) before the
+    next job, outside that job's clock, so a cold start (imports, the GL context, meshes and
+    references) never spends a student's time limit. Without ``warm_up`` it opens the GL context.
+    """
 
     def __init__(self, memory_limit_mb: int = DEFAULT_MEMORY_LIMIT_MB, recycle_after: int = DEFAULT_RECYCLE_AFTER,
-                 quiet: bool | None = None, render_threads: int | None = None):
+                 quiet: bool | None = None, render_threads: int | None = None, warm_up: tuple | None = None):
         self.memory_limit_mb = memory_limit_mb
         self.render_threads = render_threads  # see render_threads_for
         self.recycle_after = recycle_after
+        self.warm_up = warm_up or ("grader.jobs.renderer_info", {})
         self.quiet = (not os.environ.get("GRADER_DEBUG")) if quiet is None else quiet
         self._process = None
         self._conn = None
@@ -238,10 +245,25 @@ class Worker:
     def __exit__(self, *exc):
         self.close()
 
+    def prepare(self) -> JobResult | None:
+        """Start a fresh worker where there is none (or it is due for recycling) and warm it up;
+        the warm-up's result when it could not open a GL context ('unavailable'), else None."""
+        if self.alive() and self._jobs < self.recycle_after:
+            return None
+        self.kill()
+        self.start()
+        target, kwargs = self.warm_up
+        result = self._run(target, STARTUP_TIMEOUT_S, kwargs)
+        self._jobs = 0
+        return result if result.status == "unavailable" else None  # other failures show in the next job
+
     def call(self, target: str, timeout: float = DEFAULT_TIMEOUT_S, **kwargs) -> JobResult:
-        if not self.alive() or self._jobs >= self.recycle_after:
-            self.kill()
-            self.start()
+        failed = self.prepare()
+        if failed is not None:
+            return failed
+        return self._run(target, timeout, kwargs)
+
+    def _run(self, target: str, timeout: float, kwargs: dict) -> JobResult:
         self._jobs += 1
         start = time.monotonic()
         stage = "starting"

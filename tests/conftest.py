@@ -43,8 +43,8 @@ def grade_folder(worker):
     def grade(path, assignment=None, **options):
         """The document of what the folder holds: the engine's tests grade one assignment at a time, so
         the assignments it lacks ("not submitted", tests/test_cli.py) are left out here."""
-        document = runner.grade_folder(Path(path), assignment, runner.Options(**options), worker=worker).document
-        document["assignments"] = [a for a in document["assignments"] if a.get("status") != runner.NOT_SUBMITTED]
+        document = runner.grade_folder(Path(path), assignment, runner.Options(**options), worker=worker).result.to_json()
+        document["assignments"] = [a for a in document["assignments"] if a.get("status") != "not_submitted"]
         return document
 
     return grade

@@ -237,7 +237,10 @@ def test_gradebook_cells_cannot_become_spreadsheet_formulas():
     from grader.grade.command import Student, gradebook
 
     st = Student("=HYPERLINK(1)", "=HYPERLINK(1)", "x", Path("."))
-    doc = {"assignments": [{"name": "phong", "score": 2.5, "status": "failed", "passed": False}]}
+    from grader.result import SubmissionResult
+
+    doc = SubmissionResult.from_json({"assignments": [{"name": "phong", "score": 2.5, "status": "failed",
+                                                       "passed": False, "max_score": 11.0, "scenes": []}]})
     book = list(csv.reader(io.StringIO(gradebook([st], {"x": doc}, ["blinn_phong", "phong"]))))
     assert book[1] == ["'=HYPERLINK(1)", "", "2.5", "2.5", "failed", ""]
 

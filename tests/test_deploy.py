@@ -129,9 +129,9 @@ def test_the_platform_entrypoints_grade_each_assignment_in_a_fresh_worker(tmp_pa
     worker.start = counted_start
     try:
         options = runner.Options(worker_per_assignment=True)
-        doc = runner.grade_folder(sub, None, options, worker=worker).document
+        doc = runner.grade_folder(sub, None, options, worker=worker).result.to_json()
     finally:
         worker.close()
-    graded = [a for a in doc["assignments"] if a["status"] != runner.NOT_SUBMITTED]
+    graded = [a for a in doc["assignments"] if a["status"] != "not_submitted"]
     assert [a["status"] for a in graded] == ["passed", "passed"]
     assert len(pids) == 2 and pids[0] != pids[1]

@@ -58,12 +58,12 @@ def _same_images(a, b):
 def test_graded_twice_and_with_one_thread(worker, submission, monkeypatch):
     first = _grade(worker, submission)
     second = _grade(worker, submission)
-    doc = first.document
+    doc = first.result.to_json()
     assert [a["name"] for a in doc["assignments"]] == list(ASSIGNMENTS)
     statuses = {a["name"]: a["status"] for a in doc["assignments"]}
     assert statuses["phong"] == "failed" and statuses["blinn_phong"] == "passed"
     assert "timings" in doc["assignments"][0] and "seconds" in doc["assignments"][0]
-    assert strip_timings(second.document) == strip_timings(doc)
+    assert strip_timings(second.result.to_json()) == strip_timings(doc)
     _same_images(first.images, second.images)
 
     monkeypatch.setenv("LP_NUM_THREADS", "1")
@@ -74,7 +74,7 @@ def test_graded_twice_and_with_one_thread(worker, submission, monkeypatch):
             with open(environ, "rb") as f:
                 assert b"LP_NUM_THREADS=1" in f.read().split(b"\0")
         one_thread = _grade(single, submission)
-    assert strip_timings(one_thread.document) == strip_timings(doc)
+    assert strip_timings(one_thread.result.to_json()) == strip_timings(doc)
     _same_images(first.images, one_thread.images)
 
 
@@ -89,8 +89,8 @@ def test_stale_references_warn_every_time(worker, submission, tmp_path):
     """With no stored references every scene is rendered from the solution: the warning must
     not depend on whether this worker rendered them already (it once did)."""
     options = runner.Options(keep_images=True, images_dir=tmp_path / "no-images")
-    first = runner.grade_folder(submission, "blinn_phong", options, worker=worker).document
-    second = runner.grade_folder(submission, "blinn_phong", options, worker=worker).document
+    first = runner.grade_folder(submission, "blinn_phong", options, worker=worker).result.to_json()
+    second = runner.grade_folder(submission, "blinn_phong", options, worker=worker).result.to_json()
     assert any("stale" in w for w in first["assignments"][0]["warnings"])
     assert first["assignments"][0]["passed"]
     assert strip_timings(second) == strip_timings(first)

@@ -27,11 +27,18 @@ def graded(worker, tmp_path_factory):
              "cel": (solution("cel")[0], solution("cel")[1].replace("void main", "void main("))}
     lay_out(root, files)
     g = runner.grade_folder(root, None, runner.Options(keep_images=True), worker=worker)
-    statuses = {a["name"]: a["status"] for a in g.document["assignments"]}
+    statuses = {a.name: a.status.value for a in g.result.assignments}
     assert statuses == {"blinn_phong": "passed", "phong": "failed", "cel": "compile_error",
                         **{n: "not_submitted" for n in ABSENT}}
     assert ABSENT  # the course has more assignments than the three submitted
-    return root, g.document, g.images
+    return root, g.result.to_json(), g.images
+
+
+def typed(document: dict):
+    """The writers read the typed result; the tests read the document, loaded back by the one reader."""
+    from grader.result import SubmissionResult
+
+    return SubmissionResult.from_json(document)
 
 
 def _hidden(document):
@@ -42,7 +49,7 @@ def test_gradescope_results(graded):
     from grader.formats import gradescope
 
     _, doc, _ = graded
-    r = gradescope.results(doc)
+    r = gradescope.results(typed(doc))
     json.dumps(r)
     assert set(r) >= {"score", "output", "visibility", "stdout_visibility", "tests"}
     assert r["score"] == pytest.approx(sum(a["score"] for a in doc["assignments"]))
@@ -74,7 +81,7 @@ def test_prairielearn_results(graded):
     from PIL import Image
 
     _, doc, images = graded
-    r = prairielearn.results(doc, images)
+    r = prairielearn.results(typed(doc), images)
     text = json.dumps(r)
     assert len(text) <= 1_000_000
     assert r["gradable"] is True
@@ -103,7 +110,7 @@ def test_prairielearn_is_not_gradable_when_nothing_compiled(graded):
 
     _, doc, _ = graded
     only_cel = dict(doc, assignments=[a for a in doc["assignments"] if a["name"] == "cel"])
-    r = prairielearn.results(only_cel)
+    r = prairielearn.results(typed(only_cel))
     assert r["gradable"] is False and r["score"] == 0.0
     assert r["tests"][0]["status"] == "compile_error"
 
@@ -112,7 +119,7 @@ def test_junit_xml(graded):
     from grader.formats import junit
 
     _, doc, _ = graded
-    root = junit.tree(doc)
+    root = junit.tree(typed(doc))
     ET.fromstring(ET.tostring(root))  # well-formed
     suites = {s.get("name"): s for s in root.findall("testsuite")}
     assert set(suites) == set(ASSIGNMENTS)
@@ -131,7 +138,7 @@ def test_student_view_keeps_only_the_name_of_hidden_scenes_and_no_total(graded):
     from grader.formats import HIDDEN_PENDING, student_view
 
     _, doc, _ = graded
-    view = student_view(doc)
+    view = student_view(typed(doc)).to_json()
     for a, b in zip(doc["assignments"], view["assignments"]):
         for s, t in zip(a["scenes"], b["scenes"]):
             if s["hidden"]:
@@ -193,7 +200,7 @@ def test_prairielearn_stays_under_one_megabyte_with_incompressible_images():
         images[name] = SceneImages(noise, noise[::-1].copy(), mask, mask, mask, np.zeros_like(mask))
     doc = {"assignments": [{"name": "phong", "status": "failed", "passed": False, "score": 0.0, "max_score": 12.0,
                             "errors": [], "warnings": [], "scenes": scenes}]}
-    r = prairielearn.results(doc, {"phong": images})
+    r = prairielearn.results(typed(doc), {"phong": images})
     assert len(json.dumps(r)) <= prairielearn.MAX_RESULTS_BYTES
     shown = sum(1 for t in r["tests"] if t["images"])
     assert 0 < shown < 12 and f"images of {12 - shown} scene(s) left out" in r["message"]

@@ -61,7 +61,7 @@ def test_macro_bomb_times_out(write_submission):
     t0 = time.monotonic()
     with Worker() as fresh:
         doc = runner.grade_folder(write_submission({"blinn_phong": (VERT, macro_bomb())}), "blinn_phong",
-                                  runner.Options(timeout=3), worker=fresh).document
+                                  runner.Options(timeout=3), worker=fresh).result.to_json()
     a = _only(doc)
     _assert_clean_failure(a, "timed_out")
     assert "timed out" in a["errors"][0] and "compiling" in a["errors"][0]

@@ -90,11 +90,11 @@ def test_strict_assignment_fails_a_lax_shader(tmp_path, worker, write_submission
     (assignments / "blinn_phong.yaml").write_text(text.replace("\nlighting_model:", "\nstrict: true\nlighting_model:", 1))
     options = runner.Options(assignments_dir=assignments)
     lax = write_submission({"blinn_phong": (VERT, LAX_FRAG)})
-    (a,) = runner.grade_folder(lax, "blinn_phong", options, worker=worker).document["assignments"]
+    (a,) = runner.grade_folder(lax, "blinn_phong", options, worker=worker).result.to_json()["assignments"]
     assert a["status"] == "compile_error" and a["score"] == 0
     assert any(d["line"] == LAX_LINE and d["severity"] == "error" for d in a["diagnostics"]), a["diagnostics"]
     clean = write_submission({"blinn_phong": (VERT, FRAG)}, tmp_path / "clean")
-    (a,) = runner.grade_folder(clean, "blinn_phong", options, worker=worker).document["assignments"]
+    (a,) = runner.grade_folder(clean, "blinn_phong", options, worker=worker).result.to_json()["assignments"]
     assert a["status"] == "passed"
 
 

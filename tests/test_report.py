@@ -62,7 +62,7 @@ def graded(worker, path: Path, only=None):
 
 def report(tmp_path, worker, submission, only=None):
     g = graded(worker, submission, only)
-    index = write_report(tmp_path / "report", g.document, g.images, submission=submission)
+    index = write_report(tmp_path / "report", g.result, g.images, submission=submission)
     return g, index
 
 
@@ -81,7 +81,7 @@ def assert_images_exist(index: Path):
 def test_passing_submission_report(tmp_path, worker, write_submission):
     sub = write_submission({"blinn_phong": solution("blinn_phong")})
     g, index = report(tmp_path, worker, sub)
-    doc = g.document["assignments"][0]
+    doc = g.result.to_json()["assignments"][0]
     assert doc["passed"]
     page, sizes = assert_images_exist(index)
     assert sizes == {(256, 256)}  # the three panels (and the gate's) at the same size
@@ -98,7 +98,7 @@ def test_failing_submission_marks_the_rejected_pixels(tmp_path, worker, write_su
     frag = frag.replace("vec4 lpos = view_matrix * light_position;", "vec4 lpos = light_position;")
     sub = write_submission({"blinn_phong": (vert, frag)})
     g, index = report(tmp_path, worker, sub)
-    scene = next(s for s in g.document["assignments"][0]["scenes"] if s["name"] == "rotated_camera")
+    scene = next(s for s in g.result.to_json()["assignments"][0]["scenes"] if s["name"] == "rotated_camera")
     assert not scene["passed"] and scene["failing_fraction"] > 0.05
     kept = g.images["blinn_phong"]["rotated_camera"]
     gate = np.asarray(Image.open(index.parent / "blinn_phong.rotated_camera.gate.png").convert("RGB"))
@@ -127,7 +127,7 @@ def test_hidden_scenes_leak_nothing(tmp_path, worker, write_submission):
     stale = tmp_path / "report" / "blinn_phong.hidden_second_light_position.student.png"
     stale.write_bytes(b"old")
     g, index = report(tmp_path, worker, sub)
-    hidden = [s for s in g.document["assignments"][0]["scenes"] if s["hidden"]]
+    hidden = [s for s in g.result.to_json()["assignments"][0]["scenes"] if s["hidden"]]
     assert hidden
     html = index.read_text()
     for s in hidden:
@@ -149,9 +149,9 @@ def test_compile_error_shows_the_line_and_escapes_the_source(tmp_path, worker, w
     lines[at:at] = [f"// {HOSTILE}", "float broken() { return undefined_thing; }"]
     sub = write_submission({"phong": (vert, newline.join(lines))})
     g, index = report(tmp_path, worker, sub)
-    doc = g.document["assignments"][0]
+    doc = g.result.to_json()["assignments"][0]
     assert doc["status"] == "not_submitted"  # blinn_phong: the submission holds phong only
-    doc = next(a for a in g.document["assignments"] if a["name"] == "phong")
+    doc = next(a for a in g.result.to_json()["assignments"] if a["name"] == "phong")
     assert doc["status"] == "compile_error"
     want = at + 2  # 1-based line of broken()
     assert any(d["line"] == want for d in doc["diagnostics"])
@@ -173,7 +173,7 @@ def test_crashed_submission_still_gets_a_report(tmp_path, worker, write_submissi
     frag = frag.replace("void main()", "float big(float x) { return " + "+".join(["x"] * 100_000) + "; }\nvoid main()")
     sub = write_submission({"blinn_phong": (vert, frag)})
     g, index = report(tmp_path, worker, sub)
-    doc = g.document["assignments"][0]
+    doc = g.result.to_json()["assignments"][0]
     assert doc["status"] == "crashed"
     html = index.read_text()
     assert "crashed" in html and "SIGSEGV" in html
@@ -184,7 +184,7 @@ def test_report_folder_that_is_a_file(tmp_path):
     target = tmp_path / "taken"
     target.write_text("x")
     with pytest.raises(ReportError, match="not a folder"):
-        write_report(target, runner.new_document())
+        write_report(target, runner.new_result())
 
 
 def test_cli_report_for_unusable_and_failing_submissions(tmp_path, write_submission):
@@ -211,6 +211,13 @@ class _Tty(io.StringIO):
         return True
 
 
+def typed(document: dict):
+    """The writers read the typed result (the one reader loads a document back)."""
+    from grader.result import SubmissionResult
+
+    return SubmissionResult.from_json(document)
+
+
 def _doc():
     scene = {"name": "s", "passed": False, "ssim": 0.5, "points": 0.0, "max_points": 1.0, "message": "too dark",
              "failing_fraction": 0.2, "hidden": False}
@@ -226,7 +233,7 @@ def test_terminal_view(monkeypatch):
     monkeypatch.delenv("NO_COLOR", raising=False)
     monkeypatch.setenv("TERM", "xterm")
     out = _Tty()
-    print_table(_doc(), out, report=Path("/x/index.html"))
+    print_table(typed(_doc()), out, report=Path("/x/index.html"))
     text = out.getvalue()
     assert "\033[31m" in text  # colour on a terminal
     assert "phong/shader.frag:7:3: `x' undeclared" in text  # file:line:column
@@ -235,11 +242,11 @@ def test_terminal_view(monkeypatch):
     assert text.rstrip().endswith("/x/index.html\033[0m")
     monkeypatch.setenv("NO_COLOR", "1")
     out = _Tty()
-    print_table(_doc(), out)
+    print_table(typed(_doc()), out)
     assert "\033[" not in out.getvalue() and "report:" not in out.getvalue()
     plain = io.StringIO()
     monkeypatch.delenv("NO_COLOR")
-    print_table(_doc(), plain)
+    print_table(typed(_doc()), plain)
     assert "\033[" not in plain.getvalue()  # not a terminal: plain text
 
 
@@ -247,7 +254,7 @@ def test_ungraded_and_partial_scenes_on_the_page(tmp_path):
     doc = _doc()
     doc["assignments"][0]["scenes"][1].update(graded=False, passed=False)
     doc["assignments"][0]["scenes"][0].update(points=0.5)
-    html = write_report(tmp_path / "r", doc).read_text()
+    html = write_report(tmp_path / "r", typed(doc)).read_text()
     assert "not graded" in html and "partial credit" in html
     assert "secret message" not in html and "0.1235" not in html
 
@@ -257,38 +264,38 @@ def test_heat_scale_hits_its_stops():
     assert tuple(NONFINITE) not in {tuple(c) for c in heat_colour(np.arange(256))}
 
 
-def test_diagnosis_keeps_the_hint_and_drops_the_repeated_sentence():
-    from grader.report.page import diagnosis
+def test_the_scene_block_shows_reasons_tests_and_hint_each_once():
+    from grader.report.page import scene_block
+    from grader.result import AssignmentResult, Hint, Reason, SceneResult, Status
 
     t = "A point light: shows v."
-    msg = f"2.4 % differ (allowed 1.0 %). This scene tests: {t} Hint: the render looks like pow() of a negative base."
-    assert diagnosis({"message": msg, "tests": t}) == ("2.4 % differ (allowed 1.0 %). Hint: the render looks like "
-                                                       "pow() of a negative base.")
-    assert diagnosis({"message": "matches", "tests": t}) == "matches"
+    scene = SceneResult("s", 2.0, (256, 256), tests=t, ssim=0.95, failing_fraction=0.024,
+                        reasons=[Reason.gate(0.024, 0.01)],
+                        hint=Hint("mistake", "pow_of_negative", "looks like pow() of a negative base", 0.0, 0.3))
+    assert scene.message == (f"2.4 % of the object's pixels differ from the reference (allowed 1.0 %). This scene "
+                             f"tests: {t} Hint: the render looks like pow() of a negative base.")
+    html = scene_block(AssignmentResult("phong", Status.FAILED, 2.0, [scene]), scene, {})
+    assert html.count("A point light: shows v.") == 1 and "This scene tests" not in html
+    assert "2.4 % of the object&#x27;s pixels differ" in html
+    assert html.count("Hint: the render looks like pow() of a negative base.") == 1
 
 
 def test_terminal_says_a_shared_hint_once_naming_its_scenes():
     """Several scenes with the same known-mistake hint: one line naming them; a hint of its own stays inline.
-    The hint is read from the scene's ``hint`` field, and its margins are never printed."""
-    from grader.diagnosis import Match, hint_fields, hint_sentence
+    The hint is the scene's own field, and its margins are never printed."""
+    from grader.result import AssignmentResult, Hint, Reason, SceneResult, Status, SubmissionResult
 
     def scene(name, hint, fraction):
-        message = "40.0 % of the object's pixels differ from the reference (allowed 1.0 %)."
-        fields = None
-        if hint:
-            match = Match("case", hint, fraction, 0.5)
-            message += " " + hint_sentence(match)
-            fields = hint_fields(match)
-        return {"name": name, "passed": False, "ssim": 0.8, "failing_fraction": 0.4, "points": 0, "max_points": 1,
-                "message": message, "hint": fields}
+        return SceneResult(name, 1.0, (256, 256), ssim=0.8, failing_fraction=0.4, points=0.0,
+                           reasons=[Reason.gate(0.4, 0.01)],
+                           hint=Hint("mistake", "case", hint, fraction, 0.5) if hint else None)
 
     shared = "looks like the light was left in world space"
-    doc = {"renderer": "r", "assignments": [{"name": "blinn_phong", "passed": False, "score": 0, "max_score": 3,
-                                             "errors": [], "warnings": [], "scenes": [
-        scene("a", shared, 0.01), scene("b", shared, 0.02), scene("c", "looks like v is a constant", 0.03)]}]}
-    assert doc["assignments"][0]["scenes"][0]["hint"]["matched_fraction"] == 0.01
+    result = SubmissionResult("v", "r", assignments=[AssignmentResult("blinn_phong", Status.FAILED, 3.0, [
+        scene("a", shared, 0.01), scene("b", shared, 0.02), scene("c", "looks like v is a constant", 0.03)])])
+    assert result.assignments[0].scenes[0].to_json()["hint"]["matched_fraction"] == 0.01
     out = io.StringIO()
-    print_table(doc, out)
+    print_table(result, out)
     text = out.getvalue()
     assert text.count(shared) == 1
     assert f"blinn_phong: Hint for a, b: the render {shared}." in text

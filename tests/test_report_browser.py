@@ -159,11 +159,11 @@ def failing_report(worker, tmp_path_factory):
     files["cel"] = solution("cel")
     lay_out(root, files)
     g = runner.grade_folder(root, None, runner.Options(keep_images=True), worker=worker)
-    statuses = {a["name"]: a["status"] for a in g.document["assignments"]}
+    statuses = {a.name: a.status.value for a in g.result.assignments}
     assert statuses == {"blinn_phong": "failed", "phong": "compile_error", "cel": "passed",
                         **{n: "not_submitted" for n in ASSIGNMENTS if n not in ("blinn_phong", "phong", "cel")}}
-    assert any(s["nonfinite_pixels"] for s in g.document["assignments"][0]["scenes"])
-    return write_report(root.parent / "report", g.document, g.images, submission=root)
+    assert any(s.nonfinite_pixels for s in g.result.assignments[0].scenes)
+    return write_report(root.parent / "report", g.result, g.images, submission=root)
 
 
 @pytest.fixture(scope="module")

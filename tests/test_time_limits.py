@@ -65,7 +65,7 @@ def grade(worker, assignments: Path, submission: Path) -> dict:
     from grader import runner
 
     options = runner.Options(assignments_dir=assignments)
-    return runner.grade_folder(submission, "blinn_phong", options, worker=worker).document["assignments"][0]
+    return runner.grade_folder(submission, "blinn_phong", options, worker=worker).result.to_json()["assignments"][0]
 
 
 def hog(cores: int) -> list[subprocess.Popen]:
@@ -109,7 +109,7 @@ def test_a_scene_slower_than_the_floor_passes_on_its_measured_limit(worker, thre
 
     assignments, submission = three_scenes
     options = runner.Options(assignments_dir=assignments, scene_floor_s=0.01)
-    doc = runner.grade_folder(submission, "blinn_phong", options, worker=worker).document["assignments"][0]
+    doc = runner.grade_folder(submission, "blinn_phong", options, worker=worker).result.to_json()["assignments"][0]
     scenes = {s["name"]: s for s in doc["scenes"]}
     assert scenes["rotated_camera"]["passed"] and scenes["trefoil_point_light"]["passed"]
     assert scenes["coarse_sphere_point_light"]["timed_out"]
@@ -121,16 +121,20 @@ def test_a_timeout_is_said_once_in_every_output(runs):
     from grader.terminal import print_table
     import io
 
+    from grader.result import SubmissionResult
+
     doc = {"grader_version": "x", "renderer": "r", "assignments": [runs[0]]}
+    result = SubmissionResult.from_json(doc)  # the writers read the typed result, loaded back by the one reader
+    assert result.to_json()["assignments"] == doc["assignments"]  # a lossless round trip
     buf = io.StringIO()
-    print_table(doc, buf)
+    print_table(result, buf)
     assert buf.getvalue().count("did not finish") == 1
-    gs = gradescope.results(doc)
+    gs = gradescope.results(result)
     outputs = [t["output"] for t in gs["tests"]]
     assert sum("did not finish" in o for o in outputs) == 1  # the scene's own test, not every scene's
     assert [t["status"] for t in gs["tests"]] == ["passed", "failed", "passed"]
-    pl = prairielearn.results(doc)
+    pl = prairielearn.results(result)
     assert [t["status"] for t in pl["tests"]] == ["passed", "timed_out", "passed"] and pl["gradable"]
-    xml = junit.tree(doc)
+    xml = junit.tree(result)
     assert len(xml.findall(".//error")) == 1 and len(xml.findall(".//failure")) == 0
     json.dumps(doc)  # the document stays plain data

@@ -254,8 +254,8 @@ def fast_grade(state, progress, assignment: str, sources: Sources) -> dict:
     t0 = time.perf_counter()
     outcome = grade_assignment(state.renderer, a, sources, store)
     seconds = time.perf_counter() - t0
-    return {"seconds": seconds, "phases": outcome.doc.get("timings", {}),
-            "verdicts": {s["name"]: s["passed"] for s in outcome.doc["scenes"]}}
+    return {"seconds": seconds, "phases": outcome.result.timings or {},
+            "verdicts": {s.name: s.passed for s in outcome.result.scenes}}
 
 
 class _Replicated:
@@ -432,4 +432,4 @@ def skip_savings(state, progress, assignment: str, student: Sources, repeats: in
 def compile_error_grade(state, progress, assignment: str, sources: Sources) -> dict:
     t0 = time.perf_counter()
     outcome = grade_assignment(state.renderer, assignment_for(state, assignment), sources, store_for(state))
-    return {"seconds": time.perf_counter() - t0, "status": outcome.doc["status"]}
+    return {"seconds": time.perf_counter() - t0, "status": outcome.result.status.value}

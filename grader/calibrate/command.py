@@ -90,10 +90,11 @@ def write_mistakes(assignment, cases, results: dict, renderer: str, root: Path =
         for scene in assignment.scenes:
             if res["scenes"][scene.name]["passed"]:
                 continue  # looks like the reference there: it could never be the clearly best match
-            rel = f"{assignment.name}/{case.name}/{scene.name}.png"
-            write_png(root / rel, res["images"][scene.name])
-            scenes[scene.name] = {"file": rel, "scene_hash": scene.render_hash}
-            count += 1
+            for render in scene.renders:  # each frame of an animated scene
+                rel = f"{assignment.name}/{case.name}/{render.label}.png"
+                write_png(root / rel, res["images"][render.label])
+                scenes[render.label] = {"file": rel, "scene_hash": render.render_hash}
+                count += 1
         entries[case.name] = {"hint": case.hint, "family": case.family, "description": case.description,
                               "shader_hash": hashlib.sha256(case.vertex + case.fragment).hexdigest(),
                               "scenes": scenes}
@@ -102,9 +103,10 @@ def write_mistakes(assignment, cases, results: dict, renderer: str, root: Path =
         for scene in assignment.scenes:
             if results[TEMPLATE]["scenes"][scene.name]["passed"]:
                 continue
-            rel = f"{assignment.name}/{TEMPLATE}/{scene.name}.png"
-            write_png(root / rel, results[TEMPLATE]["images"][scene.name])
-            scenes[scene.name] = {"file": rel, "scene_hash": scene.render_hash}
+            for render in scene.renders:
+                rel = f"{assignment.name}/{TEMPLATE}/{render.label}.png"
+                write_png(root / rel, results[TEMPLATE]["images"][render.label])
+                scenes[render.label] = {"file": rel, "scene_hash": render.render_hash}
             count += 1
         entries[TEMPLATE] = {"kind": "template", "hint": template.hint,
                              "description": f"the starter template, student_template/{assignment.name}/",

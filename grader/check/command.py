@@ -6,7 +6,8 @@ import sys
 from pathlib import Path
 
 from ..atomic import write_json
-from ..runner import Options, grade_folder, new_document
+from ..result import SubmissionResult, student_view
+from ..runner import Options, grade_folder, new_result
 from ..scene import SceneError
 from ..submission import SubmissionError
 from ..terminal import print_table
@@ -14,13 +15,13 @@ from ..terminal import print_table
 EXIT_PASSED, EXIT_FAILED, EXIT_UNUSABLE = 0, 1, 2
 
 
-def exit_status(document: dict) -> int:
-    if document.get("errors") or not document["assignments"]:
+def exit_status(result: SubmissionResult) -> int:
+    if result.errors or not result.assignments:
         return EXIT_UNUSABLE
-    return EXIT_PASSED if all(a["passed"] for a in document["assignments"]) else EXIT_FAILED
+    return EXIT_PASSED if all(a.passed for a in result.assignments) else EXIT_FAILED
 
 
-def write_platform_files(args, document: dict, images: dict | None = None) -> None:
+def write_platform_files(args, document: SubmissionResult, images: dict | None = None) -> None:
     """--gradescope / --prairielearn / --junit: written whatever happened, so a platform always has a result."""
     from ..formats import gradescope, junit, prairielearn
 
@@ -36,7 +37,7 @@ def write_platform_files(args, document: dict, images: dict | None = None) -> No
                 print(f"grader: cannot write {target}: {exc.strerror}", file=sys.stderr)
 
 
-def write_html_report(args, document: dict, images: dict | None = None):
+def write_html_report(args, document: SubmissionResult, images: dict | None = None):
     """--report DIR: the HTML report (hidden scenes: name and outcome only); its path, or None."""
     if not getattr(args, "report", None):
         return None
@@ -55,12 +56,6 @@ def view_of(args) -> str:
     return getattr(args, "view", None) or default_view()
 
 
-def student_view(document: dict) -> dict:
-    from ..formats import student_view as view
-
-    return view(document)
-
-
 def run(args) -> int:
     out = sys.stderr if args.json == "-" else sys.stdout
     options = Options()
@@ -75,19 +70,19 @@ def run(args) -> int:
         graded = grade_folder(path, args.assignment, options)
     except (SubmissionError, SceneError) as exc:
         print(f"grader: {exc}", file=sys.stderr)
-        document = new_document()
-        document["errors"] = [str(exc)]
+        document = new_result()
+        document.errors = [str(exc)]
         if args.json and path.exists():
-            write_json(document, args.json)
+            write_json(document.to_json(), args.json)
         write_platform_files(args, document)
         if path.exists():
             report = write_html_report(args, document)
             if report:
                 print(f"report: {report}", file=sys.stderr)
         return EXIT_UNUSABLE
-    document = graded.document
+    document = graded.result
     if graded.unavailable:
-        document["errors"] = [graded.unavailable]
+        document.errors = [graded.unavailable]
     write_platform_files(args, document, graded.images)
     if view_of(args) == "student":
         document = student_view(document)
@@ -99,5 +94,5 @@ def run(args) -> int:
     else:
         print_table(document, out, report=report)
     if args.json:
-        write_json(document, args.json)
+        write_json(document.to_json(), args.json)
     return exit_status(document)

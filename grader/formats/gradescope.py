@@ -1,4 +1,4 @@
-"""Gradescope's results.json from a check document.
+"""Gradescope's results.json from a grading result.
 
 Format (Gradescope's autograder specification, gradescope/autograder_samples docs/specs.md): top-level
 ``score``, ``output``, ``visibility``, ``stdout_visibility``, ``tests``; per test ``name``,
@@ -14,16 +14,16 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from . import (INFRASTRUCTURE_MESSAGE, NOT_SUBMITTED, infrastructure_failure, is_ungraded, publish, scene_rendered,
-               student_view, summary_text)
+from . import INFRASTRUCTURE_MESSAGE, infrastructure_failure, publish, student_view, summary_text
+from ..result import AssignmentResult, SceneResult, Status, SubmissionResult
 
 
-def test_output(assignment: dict, scene: dict) -> str:
-    if assignment.get("status") == NOT_SUBMITTED:
+def test_output(assignment: AssignmentResult, scene: SceneResult) -> str:
+    if assignment.status is Status.NOT_SUBMITTED:
         return "not submitted"
-    parts = [scene.get("message") or ""]  # the message already names SSIM and the gate's fraction
-    if not scene_rendered(assignment, scene) and not scene.get("timed_out") and not scene.get("hidden"):
-        parts += assignment.get("errors", [])[:5]
+    parts = [scene.message]  # the message already names SSIM and the gate's fraction
+    if not scene.rendered and not assignment.status.rendered and not scene.timed_out and not scene.hidden:
+        parts += [e.text for e in assignment.errors[:5]]
     return "\n".join(p for p in parts if p)
 
 
@@ -40,34 +40,33 @@ def failure_results(details: str) -> dict:
     }
 
 
-def results(document: dict) -> dict:
-    failure = infrastructure_failure(document)
+def results(result: SubmissionResult) -> dict:
+    failure = infrastructure_failure(result)
     if failure:
         return failure_results(failure)
     tests = []
-    for a in document.get("assignments", []):
-        for s in a["scenes"]:
-            if is_ungraded(s):
+    for a in result.assignments:
+        for s in a.scenes:
+            if not s.graded:
                 continue
             tests.append({
-                "name": f"{a['name']} / {s['name']}",
-                "score": float(s["points"]),
-                "max_score": float(s["max_points"]),
-                "status": "passed" if s["passed"] else "failed",
+                "name": f"{a.name} / {s.name}",
+                "score": float(s.points),
+                "max_score": float(s.max_points),
+                "status": "passed" if s.passed else "failed",
                 "output": test_output(a, s),
-                "visibility": "after_due_date" if s.get("hidden") else "visible",
+                "visibility": "after_due_date" if s.hidden else "visible",
             })
-    score = sum(a["score"] for a in document.get("assignments", []))
     return {
-        "score": round(float(score), 6),
+        "score": round(float(result.score), 6),
         # the student view: visible points only and "hidden scenes are graded after the deadline",
         # never the total (Gradescope itself withholds the total while after_due_date tests exist)
-        "output": summary_text(student_view(document)),
+        "output": summary_text(student_view(result)),
         "visibility": "visible",
         "stdout_visibility": "hidden",
         "tests": tests,
     }
 
 
-def write(document: dict, path: Path) -> None:
-    publish(Path(path), (json.dumps(results(document), indent=2) + "\n").encode())
+def write(result: SubmissionResult, path: Path) -> None:
+    publish(Path(path), (json.dumps(results(result), indent=2) + "\n").encode())

@@ -13,7 +13,8 @@ from __future__ import annotations
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
-from . import NOT_SUBMITTED, is_ungraded, publish, scene_rendered
+from . import publish
+from ..result import Status, SubmissionResult, Verdict
 
 
 def _clean(text: str) -> str:
@@ -21,67 +22,65 @@ def _clean(text: str) -> str:
     return "".join(c if c in "\t\n\r" or ord(c) >= 0x20 else "?" for c in str(text))
 
 
-def tree(document: dict) -> ET.Element:
+def tree(result: SubmissionResult) -> ET.Element:
     root = ET.Element("testsuites", name="grader")
     totals = {"tests": 0, "failures": 0, "errors": 0, "skipped": 0}
     seconds_all = 0.0
-    if document.get("errors") and not document.get("assignments"):
+    if result.errors and not result.assignments:
         suite = ET.SubElement(root, "testsuite", name="submission", tests="1", failures="0", errors="1",
                               skipped="0", time="0")
         case = ET.SubElement(suite, "testcase", classname="submission", name="submission", time="0")
-        message = "; ".join(document["errors"])
+        message = "; ".join(result.errors)
         ET.SubElement(case, "error", message=_clean(message), type="unusable").text = _clean(message)
         totals["tests"] += 1
         totals["errors"] += 1
-    for a in document.get("assignments", []):
+    for a in result.assignments:
         counts = {"tests": 0, "failures": 0, "errors": 0, "skipped": 0}
-        seconds = float(a.get("seconds") or 0.0)
+        seconds = float(a.seconds or 0.0)
         seconds_all += seconds
-        suite = ET.SubElement(root, "testsuite", name=a["name"])
-        per_scene = seconds / max(len(a["scenes"]), 1)
-        for s in a["scenes"]:
+        suite = ET.SubElement(root, "testsuite", name=a.name)
+        per_scene = seconds / max(len(a.scenes), 1)
+        for s in a.scenes:
             counts["tests"] += 1
-            case = ET.SubElement(suite, "testcase", classname=a["name"], name=s["name"], time=f"{per_scene:.3f}")
-            message = _clean(s.get("message") or "")
-            if is_ungraded(s):
+            case = ET.SubElement(suite, "testcase", classname=a.name, name=s.name, time=f"{per_scene:.3f}")
+            message = _clean(s.message)
+            verdict = s.verdict(a.status)
+            if verdict in (Verdict.NOT_GRADED, Verdict.PENDING):  # no reference here / graded after the deadline
                 ET.SubElement(case, "skipped", message=message)
                 counts["skipped"] += 1
-            elif s.get("passed") is None:  # a hidden scene in the student view: graded after the deadline
-                ET.SubElement(case, "skipped", message=message)
-                counts["skipped"] += 1
-            elif s["passed"]:
+            elif verdict is Verdict.PASS:
                 pass
-            elif a.get("status") == NOT_SUBMITTED:
-                ET.SubElement(case, "failure", message="not submitted", type=NOT_SUBMITTED).text = (
-                    f"not submitted\npoints 0/{s['max_points']:g}")
+            elif a.status is Status.NOT_SUBMITTED:
+                ET.SubElement(case, "failure", message="not submitted", type=Status.NOT_SUBMITTED.value).text = (
+                    f"not submitted\npoints 0/{s.max_points:g}")
                 counts["failures"] += 1
-            elif s.get("timed_out"):
+            elif verdict is Verdict.TIMED_OUT:
                 ET.SubElement(case, "error", message=message, type="timed_out").text = message
                 counts["errors"] += 1
-            elif not scene_rendered(a, s):
-                details = "\n".join(_clean(e) for e in a.get("errors", [])) or message
-                ET.SubElement(case, "error", message=message, type=a.get("status", "error")).text = details
+            elif verdict is Verdict.NOT_RENDERED:
+                details = "\n".join(_clean(e.text) for e in a.errors) or message
+                ET.SubElement(case, "error", message=message, type=a.status.value).text = details
                 counts["errors"] += 1
             else:
                 ET.SubElement(case, "failure", message=message,
-                              type="partial" if s["points"] > 0 else "mismatch").text = (
-                    f"{message}\npoints {s['points']:g}/{s['max_points']:g}")
+                              type="partial" if verdict is Verdict.PARTIAL else "mismatch").text = (
+                    f"{message}\npoints {s.points:g}/{s.max_points:g}")
                 counts["failures"] += 1
-            if s.get("hidden"):
+            if s.hidden:
                 ET.SubElement(ET.SubElement(case, "properties"), "property", name="hidden", value="true")
         for k, v in counts.items():
             suite.set(k, str(v))
             totals[k] += v
         suite.set("time", f"{seconds:.3f}")
-        if a.get("warnings"):
-            ET.SubElement(suite, "system-out").text = _clean("\n".join(a["warnings"]))
+        if a.warnings:
+            ET.SubElement(suite, "system-out").text = _clean("\n".join(w.text for w in a.warnings))
     for k, v in totals.items():
         root.set(k, str(v))
     root.set("time", f"{seconds_all:.3f}")
     return root
 
 
-def write(document: dict, path: Path) -> None:
-    root = tree(document)
+def write(result: SubmissionResult, path: Path) -> None:
+    root = tree(result)
     ET.indent(root)
     publish(Path(path), ET.tostring(root, encoding="utf-8", xml_declaration=True) + b"\n")

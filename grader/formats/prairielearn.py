@@ -1,4 +1,4 @@
-"""PrairieLearn's external-grader results.json from a check document (and its images).
+"""PrairieLearn's external-grader results.json from a grading result (and its images).
 
 Format (PrairieLearn's own documentation, its docs/externalGrading.md): ``gradable``,
 ``score`` in [0, 1], ``message``, ``output``, ``images``, ``tests`` [{name, description,
@@ -24,12 +24,12 @@ from pathlib import Path
 import numpy as np
 
 from ..images import to_u8
-from . import (HIDDEN_NOTE, INFRASTRUCTURE_MESSAGE, NOT_SUBMITTED, infrastructure_failure, is_ungraded, publish,
-               scene_status, student_view, summary_text)
+from . import (HIDDEN_NOTE, INFRASTRUCTURE_MESSAGE, infrastructure_failure, publish, scene_outcome, student_view,
+               summary_text)
+from ..result import Status, SubmissionResult
 
 MAX_RESULTS_BYTES = 1_000_000  # PrairieLearn rejects larger results
 IMAGE_BUDGET_BYTES = 700_000  # leaves room for the text
-RENDERED = ("passed", "failed")
 
 
 def data_url(array_u8: np.ndarray) -> str:
@@ -56,52 +56,51 @@ def failure_results() -> dict:
         "output": "", "images": [], "tests": []}
 
 
-def results(document: dict, images: dict | None = None) -> dict:
-    if infrastructure_failure(document):
+def results(result: SubmissionResult, images: dict | None = None) -> dict:
+    if infrastructure_failure(result):
         return failure_results()
     images = images or {}
-    assignments = document.get("assignments", [])
-    gradable = any(a.get("status") in RENDERED + ("timed_out",) for a in assignments) and not document.get("errors")
-    score = sum(a["score"] for a in assignments)
-    top = sum(a["max_score"] for a in assignments)
+    assignments = result.assignments
+    gradable = any(a.status.rendered or a.status is Status.TIMED_OUT for a in assignments) and not result.errors
+    score, top = result.score, result.max_score
     budget = IMAGE_BUDGET_BYTES
     tests, skipped_images = [], 0
     for a in assignments:
-        for s in a["scenes"]:
-            if is_ungraded(s) or s.get("hidden"):  # no per-test visibility: hidden scenes are left out
+        for s in a.scenes:
+            if not s.graded or s.hidden:  # no per-test visibility: hidden scenes are left out
                 continue
-            shown = s
-            test = {"name": f"{a['name']} / {s['name']}", "description": shown.get("tests") or "",
-                    "points": float(s["points"]), "max_points": float(s["max_points"]),
-                    "message": shown.get("message") or "", "output": "", "images": []}
-            if not s.get("hidden"):
-                if s.get("ssim") is not None:
-                    test["output"] = (f"SSIM {s['ssim']:.4f}; {100 * s['failing_fraction']:.2f} % of the object's "
-                                      f"pixels outside tolerance")
-                elif a.get("errors") and not s.get("timed_out"):
-                    test["output"] = "\n".join(a["errors"][:5])
-                kept = images.get(a["name"], {}).get(s["name"])
-                if kept is not None and not s["passed"]:
-                    pictures = scene_images(kept)
-                    size = sum(len(p["url"]) for p in pictures)
-                    if size <= budget:
-                        test["images"] = pictures
-                        budget -= size
-                    else:
-                        skipped_images += 1
-            if a.get("status") == NOT_SUBMITTED:
+            test = {"name": f"{a.name} / {s.name}", "description": s.tests or "",
+                    "points": float(s.points), "max_points": float(s.max_points),
+                    "message": s.message, "output": "", "images": []}
+            if s.rendered:
+                test["output"] = (f"SSIM {s.ssim:.4f}; {100 * s.failing_fraction:.2f} % of the object's "
+                                  f"pixels outside tolerance")
+            elif a.errors and not s.timed_out:
+                test["output"] = "\n".join(e.text for e in a.errors[:5])
+            kept = images.get(a.name, {})
+            pictures_of = [kept[label] for label in ([s.name] if not s.frames else
+                                                     [f"{s.name}@{f.index}" for f in s.frames if not f.passed][:1])
+                           if label in kept]
+            if pictures_of and not s.passed:
+                pictures = scene_images(pictures_of[0])
+                size = sum(len(p["url"]) for p in pictures)
+                if size <= budget:
+                    test["images"] = pictures
+                    budget -= size
+                else:
+                    skipped_images += 1
+            if a.status is Status.NOT_SUBMITTED:
                 test["message"], test["output"] = "not submitted", ""
-            test["status"] = scene_status(a, shown)
+            test["status"] = scene_outcome(a, s)
             tests.append(test)
-    visible = student_view(document)["assignments"]
-    shown_score, shown_top = sum(a["score"] for a in visible), sum(a["max_score"] for a in visible)
-    later = f"; {HIDDEN_NOTE}" if any(a.get("hidden_scenes") for a in visible) else ""
-    message = (f"visible scenes: {shown_score:g}/{shown_top:g} points{later}" if gradable else
+    visible = student_view(result)
+    later = f"; {HIDDEN_NOTE}" if any(a.hidden_scenes for a in visible.assignments) else ""
+    message = (f"visible scenes: {visible.score:g}/{visible.max_score:g} points{later}" if gradable else
                "nothing could be compiled or graded: this attempt does not count (see the output)")
     if skipped_images:
         message += f"; images of {skipped_images} scene(s) left out to keep the results under 1 MB"
     out = {"gradable": bool(gradable), "score": score / top if top and gradable else 0.0,
-           "message": message, "output": summary_text(student_view(document))[:100_000], "images": [],
+           "message": message, "output": summary_text(visible)[:100_000], "images": [],
            "tests": tests}
     while len(json.dumps(out)) > MAX_RESULTS_BYTES:  # long driver logs: drop images, then text
         with_images = [t for t in tests if t["images"]]
@@ -115,5 +114,5 @@ def results(document: dict, images: dict | None = None) -> dict:
     return out
 
 
-def write(document: dict, path: Path, images: dict | None = None) -> None:
-    publish(Path(path), (json.dumps(results(document, images)) + "\n").encode())
+def write(result: SubmissionResult, path: Path, images: dict | None = None) -> None:
+    publish(Path(path), (json.dumps(results(result, images)) + "\n").encode())

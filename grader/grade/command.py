@@ -20,20 +20,21 @@ import hashlib
 import io
 import json
 import os
-import queue
 import re
 import shutil
 import stat
 import sys
 import threading
 import time
+from concurrent.futures import ThreadPoolExecutor, wait
 from dataclasses import dataclass
 from pathlib import Path
 
 from .. import __version__
 from ..archive import ArchiveError, extract, is_archive
 from ..atomic import write_text
-from ..runner import NOT_SUBMITTED, Options, grade_folder, new_document
+from ..result import Status, SubmissionResult
+from ..runner import Options, grade_folder, new_result
 from ..scene import SceneError, assignment_names, load_assignment
 from ..submission import SubmissionError
 
@@ -43,8 +44,6 @@ GRADEBOOK = "grades.csv"
 UNPACKED = ".submissions"  # archives are unpacked here, one folder per archive content hash
 HASH_FILE_LIMIT = 1 << 20  # files larger than this are hashed by size and mtime (never a real shader)
 HASH_ENTRY_LIMIT = 5000  # entries per student folder that take part in the hash
-# the student's status in grades.csv: the first of these any assignment has, else passed
-SEVERITY = ("crashed", "timed_out", "error", "compile_error", "missing", "failed", "not_submitted")
 SUMMARY = (("passed", "passed"), ("failed", "failed"), ("compile_error", "compile error"), ("crashed", "crashed"),
            ("timed_out", "timed out"), ("missing", "missing files"), ("error", "grader error"),
            ("not_submitted", "incomplete (not everything submitted)"), ("unusable", "unusable folder"),
@@ -123,25 +122,21 @@ def student_hash(path: Path) -> str:
     return h.hexdigest()
 
 
-def data_hash(options: Options, only: str | None) -> str:
-    """What else decides a grade: the grader version and code, the assignments (YAML, models), the
-    reference images and manifest, the solutions, the known-mistake renders behind the hints, and
-    the options (timeout, --assignment)."""
-    from ..cache import code_digest
-    from ..paths import MISTAKES_DIR
+def data_hash(options: Options, columns: list[str], only: str | None) -> str:
+    """What else decides a grade: each graded assignment's course data (grader.cache.assignment_digest:
+    the grader's version and code, the YAML, the renders and their references, the hint store, the
+    one definition the document cache uses too) and the options (time limits, --assignment)."""
+    from ..cache import assignment_digest
+    from ..diagnosis import MistakeStore
+    from ..refstore import ReferenceStore
 
-    h = hashlib.sha256(f"{__version__}\0{code_digest()}\0{options.timeout!r}\0{options.scene_floor_s!r}\0"
-                       f"{options.scene_factor!r}\0{only or ''}\0".encode())
-    for root in (options.assignments_dir, options.images_dir, options.solutions_dir, MISTAKES_DIR):
-        root = Path(root)
-        if not root.is_dir():
-            h.update(f"absent:{root.name}".encode())
-            continue
-        for path in sorted(p for p in root.rglob("*") if p.is_file()):
-            if path.suffix == ".md":  # handouts are generated from the YAML; they decide nothing
-                continue
-            h.update(str(path.relative_to(root)).encode() + b"\0")
-            h.update(path.read_bytes())
+    store = ReferenceStore(Path(options.images_dir), Path(options.solutions_dir))
+    mistakes = MistakeStore()
+    digest = mistakes.digest if mistakes.manifest else ""
+    h = hashlib.sha256(f"{options.timeout!r}\0{options.scene_floor_s!r}\0{options.scene_factor!r}\0"
+                       f"{only or ''}\0".encode())
+    for name in columns:
+        h.update(assignment_digest(load_assignment(name, options.assignments_dir), store, digest).encode())
     return h.hexdigest()
 
 
@@ -208,24 +203,24 @@ def list_students(root: Path, out: Path) -> list[Student]:
     return students
 
 
-def read_result(out: Path, student: Student) -> dict | None:
+def read_result(out: Path, student: Student) -> SubmissionResult | None:
+    """The stored result of a student (the one reader, grader.result), or None when absent or unreadable."""
     try:
         doc = json.loads((out / student.safe / RESULT).read_text())
-    except (OSError, ValueError):
+        if not isinstance(doc, dict) or not isinstance(doc.get("assignments"), list):
+            return None
+        return SubmissionResult.from_json(doc)
+    except (OSError, ValueError, KeyError, TypeError):
         return None
-    return doc if isinstance(doc, dict) and isinstance(doc.get("assignments"), list) else None
 
 
-def student_status(doc: dict | None) -> str:
-    if doc is None:
+def student_status(result: SubmissionResult | None) -> str:
+    """The gradebook's status: the most severe of the student's assignments (grader.result.Status)."""
+    if result is None:
         return "not_graded"
-    if not doc["assignments"]:
+    if not result.assignments:
         return "unusable"
-    statuses = {a.get("status") or ("passed" if a.get("passed") else "failed") for a in doc["assignments"]}
-    for status in SEVERITY:
-        if status in statuses:
-            return status
-    return "passed"
+    return result.status.value
 
 
 # --- shards: a class graded on several machines (grader merge builds the one gradebook) -------------------
@@ -288,12 +283,12 @@ def gradebook(students: list[Student], results: dict, columns: list[str]) -> str
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(["student", *columns, "total", "status", "not_submitted"])
     for st in students:
-        doc = results.get(st.safe)
-        assignments = (doc or {}).get("assignments", [])
-        scores = {a["name"]: a["score"] for a in assignments}
-        missing = [a["name"] for a in assignments if a.get("status") == NOT_SUBMITTED]
+        result = results.get(st.safe)
+        assignments = result.assignments if result is not None else []
+        scores = {a.name: a.score for a in assignments}
+        missing = [a.name for a in assignments if a.status is Status.NOT_SUBMITTED]
         w.writerow([_cell(st.id), *[_number(scores[c]) if c in scores else "" for c in columns],
-                    _number(sum(scores.values())), student_status(doc), " ".join(missing)])
+                    _number(sum(scores.values())), student_status(result), " ".join(missing)])
     return buf.getvalue()
 
 
@@ -349,21 +344,21 @@ class _Abort(Exception):
     pass
 
 
-def grade_one(student: Student, only: str | None, options: Options, worker) -> tuple[dict | None, str]:
-    """(document, problem): the document to store, or None with why the student could not be graded now."""
+def grade_one(student: Student, only: str | None, options: Options, worker) -> tuple[SubmissionResult | None, str]:
+    """(result, problem): the result to store, or None with why the student could not be graded now."""
     try:
         graded = grade_folder(student.path, only, options, worker=worker)
     except SubmissionError as exc:
-        document = new_document()
-        document["errors"] = [str(exc).replace(str(student.path), student.id)]
-        return document, ""
+        result = new_result()
+        result.errors = [str(exc).replace(str(student.path), student.id)]
+        return result, ""
     except RuntimeError as exc:  # the worker did not start: retry on the next run
         return None, str(exc)
     if graded.unavailable and graded.unavailable_kind == "worker":  # retry on the next run
         return None, graded.unavailable
     if graded.unavailable:
         raise _Abort(graded.unavailable)
-    return graded.document, ""
+    return graded.result, ""
 
 
 def run(args) -> int:
@@ -443,86 +438,72 @@ def _grade_class(root: Path, out: Path, only, columns, options: Options, jobs: i
     _remove_leftovers(out)
     everyone = list_students(root, out)  # names under --out are decided on the whole class, shard or not
     students = [st for st in everyone if shard is None or shard_of(st.raw, shard[1]) == shard[0]]
-    shared = data_hash(options, only)
+    shared = data_hash(options, columns, only)
     results, todo = {}, []
     for st in students:
         st.content_hash = hashlib.sha256(f"{shared}:{student_hash(st.path)}".encode()).hexdigest()
-        doc = None if force else read_result(out, st)
-        if doc is not None and doc.get("content_hash") == st.content_hash and doc.get("student") == st.id:
-            results[st.safe] = doc
+        stored = None if force else read_result(out, st)
+        if stored is not None and stored.content_hash == st.content_hash and stored.student == st.id:
+            results[st.safe] = stored
         else:
             todo.append(st)
     progress = Progress(len(todo), len(students) - len(todo))
     problems: dict[str, str] = {}
-    abort: list[str] = []
-    work: queue.Queue = queue.Queue()
-    for st in todo:
-        work.put(st)
-    lock = threading.Lock()
+    abort = threading.Event()
+    reasons: list[str] = []
+    local = threading.local()  # one isolated worker per pool thread, kept for its students
+    workers, lock = [], threading.Lock()
 
-    def drive() -> None:
-        from ..sandbox import DEFAULT_RECYCLE_AFTER, STARTUP_TIMEOUT_S, Worker, render_threads_for
+    def worker_of_thread():
+        from ..sandbox import Worker, render_threads_for
 
-        # recycled here rather than inside Worker.call, so a fresh worker is warmed before a student uses it
-        worker = Worker(recycle_after=1 << 30, render_threads=render_threads_for(jobs))
-        jobs_done = 0
+        if not hasattr(local, "worker"):
+            # a fresh (or recycled) worker is warmed before its first student: meshes, references, hints
+            local.worker = Worker(render_threads=render_threads_for(jobs), warm_up=(
+                "grader.jobs.warm", {"assignments": columns, "assignments_dir": options.assignments_dir,
+                                     "images_dir": options.images_dir, "solutions_dir": options.solutions_dir}))
+            with lock:
+                workers.append(local.worker)
+        return local.worker
 
-        def ready() -> None:
-            nonlocal jobs_done
-            if worker.alive() and jobs_done < DEFAULT_RECYCLE_AFTER:
-                return
-            worker.close()
-            worker.start()
-            jobs_done = 0
-            result = worker.call("grader.jobs.warm", timeout=STARTUP_TIMEOUT_S, assignments=columns,
-                                 assignments_dir=options.assignments_dir, images_dir=options.images_dir,
-                                 solutions_dir=options.solutions_dir)
-            if result.status == "unavailable":
-                raise _Abort(result.detail)
-            if result.status != "ok":
-                raise RuntimeError(f"the grading worker could not be prepared ({result.status}: {result.detail})")
-
+    def grade_student(st: Student) -> None:
+        if abort.is_set():
+            return
+        t0 = time.monotonic()
         try:
-            while not abort:
-                try:
-                    st = work.get_nowait()
-                except queue.Empty:
-                    return
-                t0 = time.monotonic()
-                try:
-                    ready()
-                    # a scene that overran its time limit is retried inside (grader/pacing.py)
-                    doc, problem = grade_one(st, only, options, worker)
-                    jobs_done += len(doc["assignments"]) if doc else 0
-                except _Abort as exc:
-                    abort.append(str(exc))
-                    return
-                except Exception as exc:  # a grader bug must not stop the class: record, retry next run
-                    doc, problem = None, f"internal grader error: {type(exc).__name__}: {exc}"
-                if doc is not None:
-                    doc["student"] = st.id
-                    doc["content_hash"] = st.content_hash
-                    write_text(out / st.safe / RESULT, json.dumps(doc, indent=2) + "\n")
-                with lock:
-                    if doc is not None:
-                        results[st.safe] = doc
-                    else:
-                        problems[st.id] = problem
-                progress.step(st, student_status(doc), time.monotonic() - t0)
-        finally:
-            worker.close()
+            # a scene that overran its time limit is retried inside (grader/pacing.py)
+            result, problem = grade_one(st, only, options, worker_of_thread())
+        except _Abort as exc:
+            reasons.append(str(exc))
+            abort.set()
+            return
+        except Exception as exc:  # a grader bug must not stop the class: record, retry next run
+            result, problem = None, f"internal grader error: {type(exc).__name__}: {exc}"
+        if result is not None:
+            result.student, result.content_hash = st.id, st.content_hash
+            write_text(out / st.safe / RESULT, json.dumps(result.to_json(), indent=2) + "\n")
+        with lock:
+            if result is not None:
+                results[st.safe] = result
+            else:
+                problems[st.id] = problem
+        progress.step(st, student_status(result), time.monotonic() - t0)
 
-    threads = [threading.Thread(target=drive, name=f"grade-{i}", daemon=True) for i in range(min(jobs, len(todo)))]
     interrupted = False
+    pool = ThreadPoolExecutor(max_workers=max(1, min(jobs, len(todo))), thread_name_prefix="grade")
     try:
-        for t in threads:
-            t.start()
-        for t in threads:
-            while t.is_alive():
-                t.join(0.2)
+        futures = [pool.submit(grade_student, st) for st in todo]
+        for future in futures:
+            while not future.done():  # a short wait keeps Ctrl-C responsive
+                wait([future], timeout=0.2)
     except KeyboardInterrupt:  # workers die with us (PR_SET_PDEATHSIG); results so far are kept
         interrupted = True
-        abort.append("interrupted")
+        abort.set()
+        reasons.append("interrupted")
+    finally:
+        pool.shutdown(wait=not interrupted, cancel_futures=True)
+        for w in workers:
+            w.close()
     progress.finish()
     write_text(out / GRADEBOOK, gradebook(students, results, columns))
     if shard is not None:
@@ -531,8 +512,8 @@ def _grade_class(root: Path, out: Path, only, columns, options: Options, jobs: i
         print(f"interrupted: {len(results)} of {len(students)} results kept; run the same command again to finish",
               file=sys.stderr)
         return 130
-    if abort:
-        print(f"grader: {abort[0]}", file=sys.stderr)
+    if reasons:
+        print(f"grader: {reasons[0]}", file=sys.stderr)
         return EXIT_UNUSABLE
     print(summary(students, results, len(todo), time.monotonic() - started, jobs))
     for sid, problem in sorted(problems.items()):

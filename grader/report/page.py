@@ -1,4 +1,4 @@
-"""The report's HTML, built from the result document (pure: no I/O, no GL).
+"""The report's HTML, built from the grading result's fields (pure: no I/O, no GL).
 
 Plain HTML with inline CSS: it opens from disk in any browser, offline, and needs no
 JavaScript. Everything that can come from a student (source lines, messages, file names)
@@ -8,9 +8,9 @@ goes through :func:`esc`; so does everything else, so nothing is trusted by acci
 from __future__ import annotations
 
 import html
-import re
 
 from ..numbers import shown
+from ..result import AssignmentResult, Hint, SceneResult, Status, SubmissionResult, Verdict
 from .panels import BACKGROUND, FAILING, HEAT_STOPS, HEAT_TICKS, NONFINITE, css_rgb
 
 STATUS_WORDS = {"passed": "passed", "failed": "failed", "compile_error": "compile error", "missing": "missing files",
@@ -74,6 +74,8 @@ figure img { display: block; max-width: 100%; height: auto; image-rendering: pix
 .sw { display: inline-block; width: 12px; height: 12px; border: 1px solid #666; vertical-align: -1px;
       margin-right: 4px; }
 .doc-errors { border: 2px solid var(--fail); background: #fff5f5; padding: 10px 14px; margin: 12px 0; }
+.frames { display: flex; flex-wrap: wrap; gap: 6px; margin: 8px 0; }
+figure.frame img { border: 2px solid var(--pass); } figure.frame.f-fail img { border: 3px solid var(--fail); }
 .chips { display: flex; flex-wrap: wrap; }
 .meta, .errors, .warnings, .diagnosis, .doc-errors, details.scene > summary { overflow-wrap: anywhere; }
 table.metrics td:nth-child(2) { white-space: nowrap; }
@@ -98,12 +100,16 @@ def esc(value) -> str:
     return html.escape("" if value is None else str(value), quote=True)
 
 
-def scene_verdict(scene: dict) -> str:
-    if scene.get("graded", True) is False or scene.get("passed") is None:  # e.g. a hidden scene not shipped
-        return "skip"
-    if scene.get("passed"):
-        return "pass"
-    return "part" if (scene.get("points") or 0) > 0 else "fail"
+_CLASS = {Verdict.PASS: "pass", Verdict.PARTIAL: "part", Verdict.FAIL: "fail", Verdict.TIMED_OUT: "fail",
+          Verdict.NOT_RENDERED: "fail", Verdict.NOT_GRADED: "skip", Verdict.PENDING: "skip"}
+_VERDICT_WORDS = {Verdict.PASS: "passed", Verdict.PARTIAL: "partial credit", Verdict.FAIL: "failed",
+                  Verdict.TIMED_OUT: "timed out", Verdict.NOT_RENDERED: "failed", Verdict.NOT_GRADED: "not graded",
+                  Verdict.PENDING: "after the deadline"}
+
+
+def scene_class(assignment: AssignmentResult, scene: SceneResult) -> str:
+    """pass | part | fail | skip: the scene's colour on the page."""
+    return _CLASS[scene.verdict(assignment.status)]
 
 
 def _badge(kind: str, text: str) -> str:
@@ -118,17 +124,6 @@ def anchor(assignment: str, scene: str | None = None) -> str:
     # ids are only compared, never parsed: keep them to characters every browser takes in a fragment
     raw = assignment if scene is None else f"{assignment}--{scene}"
     return "r-" + "".join(c if c.isalnum() or c in "-_" else "_" for c in raw)
-
-
-def diagnosis(scene: dict) -> str:
-    """The scene's message without the "This scene tests" sentence the report shows on its own."""
-    message = scene.get("message") or ""
-    tests = scene.get("tests") or ""
-    if not tests or f"This scene tests: {tests}" not in message:
-        return message
-    # it may sit in the middle ("...; This scene tests: T Hint: ..."): cut it, keep the sentences around it
-    rest = message.replace(f"This scene tests: {tests}", " ")
-    return re.sub(r"\.\s*\.", ".", re.sub(r"\s+", " ", rest)).strip()
 
 
 # ---------------------------------------------------------------------------------------------------------------
@@ -221,9 +216,9 @@ def _check(ok: bool) -> str:
     return '<span class="ok">&#10003;</span>' if ok else '<span class="bad">&#10007;</span>'
 
 
-def metrics_table(scene: dict, thresholds, partial, largest) -> str:
+def metrics_table(scene: SceneResult, thresholds, partial, largest) -> str:
     rows = []
-    ssim, frac, nonfinite = scene.get("ssim"), scene.get("failing_fraction"), scene.get("nonfinite_pixels")
+    ssim, frac, nonfinite = scene.ssim, scene.failing_fraction, scene.nonfinite_pixels
     if ssim is not None:  # each number printed so that its rounding never contradicts the tick beside it
         need = "" if thresholds is None else f"at least {thresholds.min_ssim:g}"
         ok = thresholds is None or ssim >= thresholds.min_ssim
@@ -251,13 +246,10 @@ def metrics_table(scene: dict, thresholds, partial, largest) -> str:
     return f'<table class="metrics">{body}</table>' if rows else ""
 
 
-def hint_details(hint: dict) -> str:
+def hint_details(hint: Hint) -> str:
     """How clearly the render matched what the hint names: the margins, folded away."""
-    what = "the starter template's render" if hint.get("kind") == "template" else "that known mistake's render"
-    try:
-        matched, other = 100 * float(hint["matched_fraction"]), 100 * float(hint["next_best_fraction"])
-    except (KeyError, TypeError, ValueError):
-        return ""
+    what = "the starter template's render" if hint.kind == "template" else "that known mistake's render"
+    matched, other = 100 * float(hint.matched_fraction), 100 * float(hint.next_best_fraction)
     return (f'<details class="hint-margin"><summary>why this hint</summary><p class="muted">'
             f'{matched:.1f} % of your render\'s pixels differ from {esc(what)}, against at least {other:.1f} % '
             f'from the reference and from every other known mistake: a hint is given only when one match is '
@@ -268,36 +260,60 @@ PANEL_CAPTIONS = (("student", "your render"), ("reference", "reference"),
                   ("difference", "difference (heat map)"), ("gate", "rejected pixels (magenta) on your render"))
 
 
-def scene_block(assignment: str, scene: dict, info: dict) -> str:
-    kind = scene_verdict(scene)
-    verdict = {"pass": "passed", "part": "partial credit", "fail": "failed", "skip": "not graded"}[kind]
-    ident = anchor(assignment, scene["name"])
-    if scene.get("hidden"):  # name and outcome only: no picture, number or sentence that gives it away
-        return (f'<div class="hidden-scene" id="{ident}"><h3 style="display:inline">{esc(scene["name"])}</h3> '
-                f'{_badge(kind, verdict)} <span class="muted">hidden scene: '
-                f'{"graded after the deadline" if scene.get("passed") is None else "only its outcome is shown"}'
+def frame_strip(scene: SceneResult, info: dict) -> str:
+    """An animated scene's frames side by side, your render of each, the failing ones marked."""
+    strip = info.get("frames") or {}
+    if not scene.frames or not strip:
+        return ""
+    cells = []
+    for f in scene.frames:
+        name = strip.get(f.index)
+        mark = "pass" if f.passed else "fail"
+        img = f'<img src="{esc(name)}" width="96" alt="frame {f.index}">' if name else ""
+        cells.append(f'<figure class="frame f-{mark}">{img}<figcaption>{_MARKS[mark]} frame {f.index}'
+                     f'{"" if f.passed else f" · {100 * (f.failing_fraction or 0):.1f} % rejected"}</figcaption></figure>')
+    return f'<div class="frames">{"".join(cells)}</div>'
+
+
+def scene_block(assignment: AssignmentResult, scene: SceneResult, info: dict) -> str:
+    verdict = scene.verdict(assignment.status)
+    kind = _CLASS[verdict]
+    ident = anchor(assignment.name, scene.name)
+    if scene.hidden:  # name and outcome only: no picture, number or sentence that gives it away
+        return (f'<div class="hidden-scene" id="{ident}"><h3 style="display:inline">{esc(scene.name)}</h3> '
+                f'{_badge(kind, _VERDICT_WORDS[verdict])} <span class="muted">hidden scene: '
+                f'{"graded after the deadline" if verdict is Verdict.PENDING else "only its outcome is shown"}'
                 f'</span></div>')
     files = info.get("files") or {}
-    ssim, frac = scene.get("ssim"), scene.get("failing_fraction")
-    brief = [f"{_points(scene.get('points', 0), scene.get('max_points', 0))} points"]
+    ssim, frac = scene.ssim, scene.failing_fraction
+    brief = [f"{_points(scene.points or 0, scene.max_points)} points"]
     t = info.get("thresholds")
     if ssim is not None:
         brief.append(f"SSIM {shown(ssim, t.min_ssim if t else None, 4)}")
     if frac is not None:
         brief.append(f"{shown(frac, t.max_failing_fraction if t else None, 2, 100)} % rejected")
-    if scene.get("nonfinite_pixels"):
-        brief.append(f"{scene['nonfinite_pixels']:,} NaN/Inf")
+    if scene.nonfinite_pixels:
+        brief.append(f"{scene.nonfinite_pixels:,} NaN/Inf")
+    if scene.frames:
+        brief.append(f"{sum(f.passed for f in scene.frames)} of {len(scene.frames)} frames pass")
     out = [f'<details class="scene {kind}" id="{ident}"{" open" if kind != "pass" and ssim is not None else ""}>',
-           f'<summary><h3>{esc(scene["name"])}</h3>{_badge(kind, verdict)} '
+           f'<summary><h3>{esc(scene.name)}</h3>{_badge(kind, _VERDICT_WORDS[verdict])} '
            f'<span class="muted">{esc(" · ".join(brief))}</span></summary><div class="scene-body">']
-    if scene.get("tests"):
-        out.append(f'<p><b>What it tests:</b> {esc(scene["tests"])}</p>')
-    if not scene.get("passed") and diagnosis(scene):
-        out.append(f'<p class="diagnosis">{esc(diagnosis(scene))}</p>')
-    if not scene.get("passed") and scene.get("hint"):
-        out.append(hint_details(scene["hint"]))
+    if scene.tests:
+        out.append(f'<p><b>What it tests:</b> {esc(scene.tests)}</p>')
+    if not scene.passed and scene.reason_text:
+        out.append(f'<p class="diagnosis">{esc(scene.reason_text)}</p>')
+    if not scene.passed and scene.hint is not None:
+        out.append(f'<p class="diagnosis">{esc(scene.hint.sentence)}</p>')
+        out.append(hint_details(scene.hint))
     out.append(metrics_table(scene, info.get("thresholds"), info.get("partial"), info.get("largest")))
+    if info.get("textures"):
+        out.append('<p class="muted">textures: ' + "; ".join(f"<code>{esc(n)}</code> {esc(d)}"
+                                                            for n, d in info["textures"]) + "</p>")
+    out.append(frame_strip(scene, info))
     if files:
+        if info.get("frame") is not None:
+            out.append(f'<p class="muted">frame {info["frame"]}, the one furthest from the reference:</p>')
         out.append('<div class="panels">')
         for key, caption in PANEL_CAPTIONS:
             if key in files:
@@ -314,28 +330,25 @@ def scene_block(assignment: str, scene: dict, info: dict) -> str:
 # ---------------------------------------------------------------------------------------------------------------
 # the page
 
-def assignment_block(a: dict, scene_info: dict, sources: dict) -> str:
-    kind = "pass" if a.get("passed") else "fail"
-    status = STATUS_WORDS.get(a.get("status", ""), a.get("status") or ("passed" if a.get("passed") else "failed"))
-    out = [f'<section class="assignment" id="{anchor(a["name"])}"><h2>{esc(a["name"])} {_badge(kind, status)} '
-           f'<span class="muted">{_points(a.get("score", 0), a.get("max_score", 0))} points</span></h2>']
-    errors = a.get("errors") or []
-    if errors:
-        items = "".join(f"<li><code>{esc(e)}</code></li>" for e in errors)
-        out.append(f'<div class="errors"><b>{"Error" if len(errors) == 1 else "Errors"}</b><ul>{items}</ul></div>')
+def assignment_block(a: AssignmentResult, scene_info: dict, sources: dict) -> str:
+    kind = "pass" if a.passed else "fail"
+    out = [f'<section class="assignment" id="{anchor(a.name)}"><h2>{esc(a.name)} {_badge(kind, a.status.words)} '
+           f'<span class="muted">{_points(a.score, a.shown_max_score)} points</span></h2>']
+    if a.errors:
+        items = "".join(f"<li><code>{esc(e.text)}</code></li>" for e in a.errors)
+        out.append(f'<div class="errors"><b>{"Error" if len(a.errors) == 1 else "Errors"}</b><ul>{items}</ul></div>')
     located: dict = {}
-    for d in a.get("diagnostics") or []:
+    for d in a.diagnostics:
         if d.get("line"):
             located.setdefault(d["file"], []).append(d)
     for file, diags in located.items():
-        out.append(source_block(file, sources.get(file), diags, a["name"]))
-    warnings = a.get("warnings") or []
-    if warnings:
-        items = "".join(f"<li><code>{esc(w)}</code></li>" for w in warnings)
+        out.append(source_block(file, sources.get(file), diags, a.name))
+    if a.warnings:
+        items = "".join(f"<li><code>{esc(w.text)}</code></li>" for w in a.warnings)
         out.append(f'<div class="warnings"><b>Warnings</b><ul>{items}</ul></div>')
-    if a.get("status") != "not_submitted":  # nothing to show per scene: its one error says it all
-        for s in a.get("scenes") or []:
-            out.append(scene_block(a["name"], s, scene_info.get((a["name"], s["name"]), {})))
+    if a.status is not Status.NOT_SUBMITTED:  # nothing to show per scene: its one error says it all
+        for s in a.scenes:
+            out.append(scene_block(a, s, scene_info.get((a.name, s.name), {})))
     out.append("</section>")
     return "".join(out)
 
@@ -343,45 +356,42 @@ def assignment_block(a: dict, scene_info: dict, sources: dict) -> str:
 _MARKS = {"pass": "&#10003;", "part": "&#189;", "fail": "&#10007;", "skip": "&#8211;"}
 
 
-def summary_table(document: dict) -> str:
+def summary_table(result: SubmissionResult) -> str:
     rows = []
-    for a in document["assignments"]:
-        kind = "pass" if a.get("passed") else "fail"
-        status = STATUS_WORDS.get(a.get("status", ""), "passed" if a.get("passed") else "failed")
-        chips = "".join(f'<a class="chip c-{scene_verdict(s)}" href="#{anchor(a["name"], s["name"])}">'
-                        f'{_MARKS[scene_verdict(s)]} {esc(s["name"])}</a>'
-                        for s in a.get("scenes") or [])
+    for a in result.assignments:
+        kind = "pass" if a.passed else "fail"
+        chips = "".join(f'<a class="chip c-{scene_class(a, s)}" href="#{anchor(a.name, s.name)}">'
+                        f'{_MARKS[scene_class(a, s)]} {esc(s.name)}</a>' for s in a.scenes)
         chips = f'<div class="chips">{chips}</div>'  # they wrap onto more lines on a narrow screen
-        rows.append(f'<tr><td><a href="#{anchor(a["name"])}">{esc(a["name"])}</a></td><td>{_badge(kind, status)}</td>'
-                    f'<td>{_points(a.get("score", 0), a.get("max_score", 0))}</td><td>{chips}</td></tr>')
+        rows.append(f'<tr><td><a href="#{anchor(a.name)}">{esc(a.name)}</a></td><td>{_badge(kind, a.status.words)}'
+                    f'</td><td>{_points(a.score, a.shown_max_score)}</td><td>{chips}</td></tr>')
     if not rows:
         return ""
     return ('<table class="summary"><tr><th>assignment</th><th>result</th><th>points</th><th>scenes</th></tr>'
             + "".join(rows) + "</table>")
 
 
-def build_page(document: dict, scene_info: dict, sources: dict, submission: str = "") -> str:
-    """The whole index.html. ``scene_info[(assignment, scene)]``: files, size, thresholds, partial, largest;
-    ``sources[file]``: the file's lines, or a sentence saying why it could not be read."""
-    assignments = document.get("assignments") or []
-    passed = sum(bool(a.get("passed")) for a in assignments)
-    score = sum(a.get("score", 0) for a in assignments)
-    top = sum(a.get("max_score", 0) for a in assignments)
+def build_page(result: SubmissionResult, scene_info: dict, sources: dict, submission: str = "") -> str:
+    """The whole index.html. ``scene_info[(assignment, scene)]``: files, size, thresholds, partial, largest,
+    textures, frames; ``sources[file]``: the file's lines, or a sentence saying why it could not be read."""
+    assignments = result.assignments
+    passed = sum(a.passed for a in assignments)
+    score, top = result.score, result.max_score
     headline = (f"{passed} of {len(assignments)} assignment{'s' if len(assignments) != 1 else ''} passed · "
                 f"{score:g}/{top:g} points") if assignments else "nothing was graded"
     meta = [f"submission: {submission}"] if submission else []
-    meta.append(f"grader {document.get('grader_version', '?')}")
-    if document.get("renderer"):
-        meta.append(f"renderer: {document['renderer']}")
+    meta.append(f"grader {result.grader_version or '?'}")
+    if result.renderer:
+        meta.append(f"renderer: {result.renderer}")
     parts = ['<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8">',
              '<meta name="viewport" content="width=device-width, initial-scale=1">',
              f"<title>Shader report: {esc(headline)}</title><style>{CSS}</style></head><body>",
              f'<header><h1>Shader report</h1><p class="headline">{esc(headline)}</p>'
              f'<p class="meta">{esc(" · ".join(meta))}</p></header>']
-    if document.get("errors"):
-        items = "".join(f"<li>{esc(e)}</li>" for e in document["errors"])
+    if result.errors:
+        items = "".join(f"<li>{esc(e)}</li>" for e in result.errors)
         parts.append(f'<div class="doc-errors"><b>Nothing could be graded</b><ul>{items}</ul></div>')
-    parts.append(summary_table(document))
+    parts.append(summary_table(result))
     for a in assignments:
         parts.append(assignment_block(a, scene_info, sources))
     parts.append("</body></html>\n")

@@ -14,13 +14,14 @@ from pathlib import Path, PurePosixPath
 from ..atomic import write_text
 from ..images import write_png
 from ..paths import ASSIGNMENTS_DIR
+from ..result import SubmissionResult
 from ..submission import SHADER_FILES, read_shader
 from .page import build_page
 from .panels import scene_panels
 
 INDEX = "index.html"
 KINDS = ("student", "reference", "difference", "gate")
-_OURS = re.compile(r"^[A-Za-z0-9_-]+\.[A-Za-z0-9_-]+\.(?:%s)\.png$" % "|".join(KINDS))
+_OURS = re.compile(r"^[A-Za-z0-9_-]+\.[A-Za-z0-9_-]+\.(?:%s|frame)\.png$" % "|".join(KINDS))
 
 
 class ReportError(Exception):
@@ -31,15 +32,15 @@ def _safe(name: str) -> str:
     return re.sub(r"[^A-Za-z0-9_-]", "_", name) or "_"
 
 
-def _scene_rules(name: str, assignments_dir: Path) -> dict:
-    """scene name -> (Thresholds, PartialCredit | None); empty when the YAML cannot be loaded."""
+def _scenes(name: str, assignments_dir: Path) -> dict:
+    """scene name -> its grader.scene.Scene (thresholds, textures); empty when the YAML cannot be loaded."""
     from ..scene import load_assignment
 
     try:
         assignment = load_assignment(name, Path(assignments_dir))
     except Exception:  # an unknown or broken assignment still gets its report, without thresholds
         return {}
-    return {s.name: (s.thresholds, s.partial) for s in assignment.scenes}
+    return {s.name: s for s in assignment.scenes}
 
 
 def read_student_lines(root: Path, file: str):
@@ -57,12 +58,15 @@ def read_student_lines(root: Path, file: str):
     return text.split("\n")
 
 
-def write_report(directory, document: dict, images: dict | None = None, submission=None,
+def write_report(directory, result: SubmissionResult, images: dict | None = None, submission=None,
                  assignments_dir: Path = ASSIGNMENTS_DIR, reuse=frozenset()) -> Path:
     """Write ``directory/index.html`` and its PNGs; return the index's path. Raises ReportError.
 
+    ``images``: assignment -> render label (a scene, or ``scene@k`` for frame k) -> SceneImages.
     ``reuse``: assignments whose images are those of the last write to this folder (grader watch
     re-grades one assignment per save): their PNGs already on disk are kept, not encoded again."""
+    from ..images import to_u8
+
     directory = Path(directory)
     images = images or {}
     try:
@@ -70,33 +74,52 @@ def write_report(directory, document: dict, images: dict | None = None, submissi
             raise ReportError(f"{directory}: exists and is not a folder")
         directory.mkdir(parents=True, exist_ok=True)
         scene_info, written = {}, set()
-        for a in document.get("assignments") or []:
-            rules = _scene_rules(a["name"], assignments_dir)
-            for s in a.get("scenes") or []:
+        for a in result.assignments:
+            scenes = _scenes(a.name, assignments_dir)
+            kept_all = images.get(a.name, {})
+            for s in a.scenes:
                 info = {}
-                if s["name"] in rules:
-                    info["thresholds"], info["partial"] = rules[s["name"]]
-                kept = images.get(a["name"], {}).get(s["name"])
-                if kept is not None and not s.get("hidden"):  # a hidden scene's pictures never leave the grader
+                declared = scenes.get(s.name)
+                if declared is not None:
+                    info["thresholds"], info["partial"] = declared.thresholds, declared.partial
+                    if declared.textures and not s.hidden:
+                        info["textures"] = [(n, t.describe()) for n, t in declared.textures]
+                label = s.name
+                if s.frames:  # the panels show the frame furthest from the reference; a strip shows them all
+                    worst = max(s.frames, key=lambda f: f.failing_fraction or 0.0)
+                    label, info["frame"] = f"{s.name}@{worst.index}", worst.index
+                    if not s.hidden:
+                        info["frames"] = {}
+                        for f in s.frames:
+                            frame_images = kept_all.get(f"{s.name}@{f.index}")
+                            if frame_images is None:
+                                continue
+                            name = f"{_safe(a.name)}.{_safe(s.name)}_{f.index}.frame.png"
+                            if a.name not in reuse or not (directory / name).is_file():
+                                write_png(directory / name, to_u8(frame_images.image))
+                            info["frames"][f.index] = name
+                            written.add(name)
+                kept = kept_all.get(label)
+                if kept is not None and not s.hidden:  # a hidden scene's pictures never leave the grader
                     panels = scene_panels(kept)
                     info["largest"] = panels.pop("largest")
                     info["files"] = {}
                     for kind in KINDS:
-                        name = f"{_safe(a['name'])}.{_safe(s['name'])}.{kind}.png"
-                        if a["name"] not in reuse or not (directory / name).is_file():
+                        name = f"{_safe(a.name)}.{_safe(s.name)}.{kind}.png"
+                        if a.name not in reuse or not (directory / name).is_file():
                             write_png(directory / name, panels[kind])
                         info["files"][kind] = name
                         written.add(name)
                     h, w = panels["student"].shape[:2]
                     info["size"] = (w, h)
-                scene_info[(a["name"], s["name"])] = info
+                scene_info[(a.name, s.name)] = info
         sources = {}
         if submission is not None:
-            for a in document.get("assignments") or []:
-                for d in a.get("diagnostics") or []:
+            for a in result.assignments:
+                for d in a.diagnostics:
                     if d.get("line") and d.get("file") not in sources:
                         sources[d["file"]] = read_student_lines(Path(submission), d["file"])
-        page = build_page(document, scene_info, sources, "" if submission is None else str(submission))
+        page = build_page(result, scene_info, sources, "" if submission is None else str(submission))
         index = directory / INDEX
         write_text(index, page)
         for old in directory.iterdir():

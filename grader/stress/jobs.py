@@ -110,7 +110,8 @@ def stress(state, progress, assignment: str, sources: Sources, assignments_dir=A
     progress("compiling")
     program, doc_or_warnings = build_program(renderer, a, sources)
     if program is None:
-        return {"findings": [], "scenes": [], "errors": doc_or_warnings["errors"], "renderer": renderer.renderer}
+        return {"findings": [], "scenes": [], "errors": [e.text for e in doc_or_warnings.errors],
+                "renderer": renderer.renderer}
     probed = None
     errors = []
     try:

@@ -17,7 +17,8 @@ import time
 from pathlib import Path
 
 from ..atomic import write_json
-from ..runner import Options, grade_entries, new_document
+from ..result import Status
+from ..runner import Options, grade_entries, new_result
 from ..sandbox import Worker
 from ..scene import SceneError, assignment_names
 from ..submission import SHADER_FILES, SubmissionError, locate
@@ -46,8 +47,9 @@ class WatchSession:
         self.json_target, self.report_dir = json_target, report_dir
         self.out = out or sys.stdout
         self.names = assignment_names(options.assignments_dir)
-        self.worker = Worker(recycle_after=10 ** 9)  # recycled here, between saves (RECYCLE_AFTER_RUNS)
-        self.document = new_document()
+        # recycled by the Worker itself (sandbox.Worker.prepare), warmed with the submitted assignments
+        self.worker = Worker(recycle_after=RECYCLE_AFTER_RUNS)
+        self.document = new_result()
         self.images: dict = {}  # assignment -> scene -> SceneImages, for the report
         self.runs = 0
         self.live = None
@@ -70,15 +72,17 @@ class WatchSession:
             entries = locate(self.path, self.names, self.only)
         except SubmissionError:
             entries = []  # gone since check_path: grade() says so
-        result = self._warm([e.assignment for e in entries])
-        if result.status == "unavailable":
-            raise Unusable(result.detail)
+        self._warm_with([e.assignment for e in entries])
+        failed = self.worker.prepare()
+        if failed is not None:
+            raise Unusable(failed.detail)
         self.grade(None, [])
 
-    def _warm(self, assignments):
-        return self.worker.call("grader.jobs.warm", timeout=120, assignments=list(assignments),
-                                assignments_dir=self.options.assignments_dir, images_dir=self.options.images_dir,
-                                solutions_dir=self.options.solutions_dir, hints=True)
+    def _warm_with(self, assignments) -> None:
+        """What a fresh worker loads before its first job: these assignments' meshes, references, hints."""
+        self.worker.warm_up = ("grader.jobs.warm", {
+            "assignments": list(assignments), "assignments_dir": self.options.assignments_dir,
+            "images_dir": self.options.images_dir, "solutions_dir": self.options.solutions_dir, "hints": True})
 
     def assignments_of(self, changes) -> set | None:
         """The assignments whose files changed; None (all) when a change is outside every known folder."""
@@ -101,25 +105,26 @@ class WatchSession:
         try:
             entries = locate(self.path, self.names, self.only)
         except SubmissionError as exc:
-            self.document = dict(new_document(self.document.get("renderer", "")), errors=[str(exc)],
-                                 watch={"run": self.runs, "changed": changed})
+            self.document = new_result(self.document.renderer)
+            self.document.errors = [str(exc)]
+            self.document.watch = {"run": self.runs, "changed": changed}
             self._publish(time.perf_counter() - t0, error=str(exc))
             return
         todo = [e for e in entries if which is None or e.assignment in which]
-        fresh = new_document(self.document.get("renderer", ""))
+        fresh = new_result(self.document.renderer)
         graded = grade_entries(self.worker, todo, self.options, fresh)
         if graded.unavailable:
             raise Unusable(graded.unavailable)
-        by_name = {a["name"]: a for a in self.document["assignments"]}
-        by_name.update({a["name"]: a for a in fresh["assignments"]})
+        by_name = {a.name: a for a in self.document.assignments}
+        by_name.update({a.name: a for a in fresh.assignments})
         for e in todo:  # a re-graded assignment shows its new images or none (a compile error), never old ones
             self.images.pop(e.assignment, None)
         self.images.update(graded.images)
         present = [e.assignment for e in entries]  # a folder removed since: its result goes too
-        self.document = new_document(fresh["renderer"] or self.document.get("renderer", ""))
-        self.document["assignments"] = [by_name[n] for n in present if n in by_name]
-        self.document["watch"] = {"run": self.runs, "changed": changed,
-                                  "graded": [e.assignment for e in todo]}
+        self.document = new_result(fresh.renderer or self.document.renderer)
+        self.document.assignments = [by_name[n] for n in present if n in by_name]
+        self.document.watch = {"run": self.runs, "changed": changed, "graded": [e.assignment for e in todo]}
+        self._warm_with(present)
         self.images = {n: v for n, v in self.images.items() if n in present}
         self._publish(time.perf_counter() - t0, reused={n for n in present if n not in {e.assignment for e in todo}})
         self._after(graded)
@@ -131,7 +136,7 @@ class WatchSession:
         shown = student_view(document) if view_of(self) == "student" else document
         if self.json_target:  # first: the target is "save -> FILE rewritten"
             try:
-                write_json(shown, self.json_target)
+                write_json(shown.to_json(), self.json_target)
             except OSError as exc:
                 error = error or f"cannot write {self.json_target}: {exc.strerror}"
         report = None
@@ -143,10 +148,10 @@ class WatchSession:
             print(f"--- run {self.runs} ({time.strftime('%H:%M:%S')})", file=self.out)
         if error:
             print(f"grader: {error}", file=self.out)
-        if shown["assignments"]:
+        if shown.assignments:
             print_table(shown, self.out, report=self.live.url if self.live else report)
         status = {0: "all passed", 1: "not all passed", 2: "nothing graded"}[exit_status(shown)]
-        changed = ", ".join(document.get("watch", {}).get("changed") or []) or "start"
+        changed = ", ".join((document.watch or {}).get("changed") or []) or "start"
         print(f"\nrun {self.runs} ({changed}): {status}, graded in {seconds:.2f} s; "
               f"watching {self.path} for saves (Ctrl-C to stop)", file=self.out, flush=True)
 
@@ -165,15 +170,16 @@ class WatchSession:
 
     def _after(self, graded) -> None:
         """A crashed or timed-out worker is replaced now, so the next save is graded warm."""
-        broken = [f"{a['name']} {a['status'].replace('_', ' ')}" for a in graded.document["assignments"]
-                  if a.get("status") in ("crashed", "timed_out")]
-        if broken or not self.worker.alive() or self.runs % RECYCLE_AFTER_RUNS == 0:
+        broken = [f"{a.name} {a.status.words}" for a in graded.result.assignments
+                  if a.status in (Status.CRASHED, Status.TIMED_OUT)]
+        if broken:
             self.worker.kill()
-            result = self._warm([a["name"] for a in self.document["assignments"]])
-            if broken:  # else the next save starts one (sandbox.Worker.call)
-                ready = "a fresh one is ready" if result.status == "ok" else "the next save starts a fresh one"
-                print(f"grader: the grading worker was stopped ({', '.join(broken)}); {ready}", file=self.out,
-                      flush=True)
+        failed = self.worker.prepare()  # dead or due for recycling: a fresh, warm one now, not at the next save
+        if broken:
+            ready = "a fresh one is ready" if failed is None and self.worker.alive() else \
+                "the next save starts a fresh one"
+            print(f"grader: the grading worker was stopped ({', '.join(broken)}); {ready}", file=self.out,
+                  flush=True)
 
     def close(self) -> None:
         self.worker.close()

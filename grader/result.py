@@ -1,0 +1,513 @@
+"""The result of grading as typed data: a submission, its assignments, their scenes.
+
+Grading builds these objects; every writer (the terminal table, the HTML report,
+Gradescope, PrairieLearn, JUnit, the gradebook, ``grader watch``, the student view) reads
+their fields. The JSON document (README, "The result document") is written by one
+serialiser, :meth:`SubmissionResult.to_json`, and read back by one reader,
+:meth:`SubmissionResult.from_json` (``grader grade`` resumes from ``result.json``, the
+document cache stores it). Nothing parses a message: a scene's ``message`` is built from
+its :class:`Reason` list, what it tests and its :class:`Hint`, and kept as a field only
+because the document has always carried it.
+
+Statuses are ordered by severity, as piglit orders its results (framework/status.py):
+``Status.worst`` is the status a gradebook row shows for a student with several
+assignments, and :class:`Verdict` is decided for a scene in one place, here.
+"""
+
+from __future__ import annotations
+
+import enum
+from dataclasses import dataclass, field, replace
+
+from .numbers import beside
+
+
+class Status(str, enum.Enum):
+    """An assignment's status; the string is the JSON value."""
+
+    PASSED = "passed"
+    NOT_SUBMITTED = "not_submitted"
+    FAILED = "failed"
+    MISSING = "missing"
+    COMPILE_ERROR = "compile_error"
+    ERROR = "error"
+    TIMED_OUT = "timed_out"
+    CRASHED = "crashed"
+
+    @property
+    def severity(self) -> int:
+        return _SEVERITY.index(self)
+
+    @property
+    def words(self) -> str:
+        """What a person reads for it, the same in every output."""
+        return _WORDS[self]
+
+    @property
+    def rendered(self) -> bool:
+        """The scenes were rendered and compared (passed or failed), not stopped before."""
+        return self in (Status.PASSED, Status.FAILED)
+
+    @property
+    def infrastructure(self) -> bool:
+        """The grading machine's failure (no OpenGL, the grader's own error): never the student's grade."""
+        return self is Status.ERROR
+
+    @classmethod
+    def worst(cls, statuses) -> "Status":
+        return max((cls(s) for s in statuses), key=lambda s: s.severity, default=cls.PASSED)
+
+
+_SEVERITY = [Status.PASSED, Status.NOT_SUBMITTED, Status.FAILED, Status.MISSING, Status.COMPILE_ERROR, Status.ERROR,
+             Status.TIMED_OUT, Status.CRASHED]
+_WORDS = {Status.PASSED: "passed", Status.NOT_SUBMITTED: "not submitted", Status.FAILED: "failed",
+          Status.MISSING: "missing files", Status.COMPILE_ERROR: "compile error", Status.ERROR: "grader error",
+          Status.TIMED_OUT: "timed out", Status.CRASHED: "crashed"}
+
+
+class Verdict(str, enum.Enum):
+    """One scene's outcome, as every output shows it (decided by :meth:`SceneResult.verdict`)."""
+
+    PASS = "pass"
+    PARTIAL = "partial"  # failed, with partial credit
+    FAIL = "fail"
+    TIMED_OUT = "timed_out"  # this scene's render overran its limit
+    NOT_RENDERED = "not_rendered"  # the assignment stopped before rendering (compile error, crash, missing)
+    NOT_GRADED = "not_graded"  # this run had no usable reference for it
+    PENDING = "pending"  # a hidden scene in the student view: graded after the deadline
+
+    @property
+    def words(self) -> str:
+        return {Verdict.PASS: "pass", Verdict.PARTIAL: "partial", Verdict.FAIL: "fail",
+                Verdict.TIMED_OUT: "timed out", Verdict.NOT_RENDERED: "not rendered",
+                Verdict.NOT_GRADED: "not graded", Verdict.PENDING: "after the deadline"}[self]
+
+
+# --------------------------------------------------------------------------- reasons and hints
+
+@dataclass(frozen=True)
+class Reason:
+    """Why a scene is where it is: a kind, the numbers, and the sentence a person reads.
+
+    Kinds: ``match`` (passed), ``gate`` (failing fraction over the limit), ``ssim`` (below
+    the floor), ``nonfinite`` (NaN/Inf pixels), ``partial`` (partial credit), ``frames`` (an
+    animation's failing frames), ``not_rendered``, ``not_submitted``, ``no_reference``,
+    ``unusable_reference``, ``timed_out``, ``withheld`` (a hidden scene in the student view).
+    """
+
+    kind: str
+    text: str
+    value: float | None = None
+    limit: float | None = None
+
+    def to_json(self) -> dict:
+        return {"kind": self.kind, "value": self.value, "limit": self.limit, "text": self.text}
+
+    @classmethod
+    def from_json(cls, d: dict) -> "Reason":
+        return cls(d["kind"], d.get("text", ""), d.get("value"), d.get("limit"))
+
+    # the sentences, in one place
+    @classmethod
+    def gate(cls, fraction: float, limit: float) -> "Reason":
+        shown, allowed = beside(fraction, limit, 1, 100)
+        return cls("gate", f"{shown} % of the object's pixels differ from the reference (allowed {allowed} %)",
+                   fraction, limit)
+
+    @classmethod
+    def ssim(cls, value: float, floor: float) -> "Reason":
+        shown, limit = beside(value, floor, 3)
+        return cls("ssim", f"SSIM {shown} is below {limit}", value, floor)
+
+    @classmethod
+    def match(cls, ssim: float, fraction: float) -> "Reason":
+        return cls("match", f"matches the reference (SSIM {ssim:.4f}, {100 * fraction:.2f} % of pixels outside "
+                            f"tolerance)", fraction)
+
+    @classmethod
+    def nonfinite(cls, pixels: int) -> "Reason":
+        return cls("nonfinite", f"{pixels} pixel{'s' if pixels != 1 else ''} of the render are NaN or Inf "
+                                f"(undefined maths, e.g. pow() of a negative base or normalize() of a zero vector)",
+                   float(pixels), 0.0)
+
+    @classmethod
+    def partial(cls, fraction: float) -> "Reason":
+        return cls("partial", f"close: {fraction:.0%} of the points", fraction)
+
+
+@dataclass(frozen=True)
+class Hint:
+    """The known mistake (or the starter template) a failing render clearly matches (grader/diagnosis.py)."""
+
+    kind: str  # mistake | template
+    case: str
+    text: str  # "looks like ..."
+    matched_fraction: float  # of the student's pixels, against the matched render
+    next_best_fraction: float  # against the reference or any other candidate
+
+    @property
+    def sentence(self) -> str:
+        return f"Hint: the render {self.text.rstrip('.')}."
+
+    def to_json(self) -> dict:
+        return {"kind": self.kind, "case": self.case, "text": self.text, "sentence": self.sentence,
+                "matched_fraction": self.matched_fraction, "next_best_fraction": self.next_best_fraction}
+
+    @classmethod
+    def from_json(cls, d: dict | None) -> "Hint | None":
+        if not d:
+            return None
+        return cls(d.get("kind", "mistake"), d.get("case", ""), d.get("text", ""), d.get("matched_fraction", 0.0),
+                   d.get("next_best_fraction", 0.0))
+
+
+@dataclass(frozen=True)
+class Limits:
+    """The scene's pass rule as data, so a reader prints numbers beside the limits they met."""
+
+    max_failing_fraction: float
+    min_ssim: float
+    partial_max_failing_fraction: float | None = None
+
+    def to_json(self) -> dict:
+        return {"max_failing_fraction": self.max_failing_fraction, "min_ssim": self.min_ssim,
+                "partial_max_failing_fraction": self.partial_max_failing_fraction}
+
+    @classmethod
+    def from_json(cls, d: dict | None) -> "Limits | None":
+        if d is None:
+            return None
+        return cls(d["max_failing_fraction"], d["min_ssim"], d.get("partial_max_failing_fraction"))
+
+
+@dataclass(frozen=True)
+class FrameResult:
+    """One frame of an animated scene."""
+
+    index: int
+    passed: bool
+    ssim: float | None
+    failing_fraction: float | None
+    nonfinite_pixels: int | None = 0
+
+    def to_json(self) -> dict:
+        return {"index": self.index, "passed": self.passed, "ssim": self.ssim,
+                "failing_fraction": self.failing_fraction, "nonfinite_pixels": self.nonfinite_pixels}
+
+    @classmethod
+    def from_json(cls, d: dict) -> "FrameResult":
+        return cls(d["index"], d["passed"], d.get("ssim"), d.get("failing_fraction"), d.get("nonfinite_pixels"))
+
+
+@dataclass(frozen=True)
+class TimeLimit:
+    """A scene whose render overran its limit (grader/pacing.py)."""
+
+    limit_s: float
+    reference_s: float | None
+    tries: int
+
+
+@dataclass(frozen=True)
+class Message:
+    """An error or warning: the text the document lists, and where it is when it is on a student's line."""
+
+    text: str
+    file: str | None = None
+    line: int | None = None
+    column: int | None = None
+    severity: str = "error"
+    message: str = ""  # the text without its location
+
+    @classmethod
+    def of(cls, item, severity: str = "error") -> "Message":
+        """From a grader.glsl.Diagnostic (located or not) or a plain sentence."""
+        if isinstance(item, Message):
+            return item
+        if hasattr(item, "severity") and hasattr(item, "file"):
+            return cls(str(item), item.file, item.line, item.column, item.severity, item.message)
+        return cls(str(item), severity=severity, message=str(item))
+
+    @property
+    def where(self) -> str | None:
+        """file:line:column (the form editors jump to), or None when not on a line."""
+        if not self.line:
+            return None
+        return ":".join(str(x) for x in (self.file or "?", self.line, self.column) if x)
+
+    def __str__(self) -> str:
+        return self.text
+
+
+def _messages(texts, diagnostics, severity: str) -> list:
+    """The reader's side: a stored document keeps its messages as text and the located ones again
+    under ``diagnostics``; each text gets its location back from the diagnostic it was written from."""
+    located = {}
+    for d in diagnostics:
+        where = f"{d.get('file')}:{d['line']}" if d.get("line") else d.get("file", "")
+        tag = "" if d.get("severity") == "error" else "warning: "
+        located.setdefault(f"{where}: {tag}{d.get('message', '')}", d)
+    out = []
+    for text in texts:
+        d = located.get(text)
+        out.append(Message(text, d.get("file"), d.get("line"), d.get("column"), d.get("severity", severity),
+                           d.get("message", "")) if d else Message(text, severity=severity, message=text))
+    return out
+
+
+# --------------------------------------------------------------------------- scenes
+
+@dataclass
+class SceneResult:
+    name: str
+    max_points: float
+    resolution: tuple
+    tests: str = ""
+    hidden: bool = False
+    passed: bool | None = False  # None: withheld (a hidden scene in the student view)
+    points: float | None = 0.0
+    ssim: float | None = None
+    failing_fraction: float | None = None
+    nonfinite_pixels: int | None = None
+    reasons: list = field(default_factory=list)  # [Reason]
+    hint: Hint | None = None
+    limits: Limits | None = None
+    graded: bool = True  # False: no usable reference in this run
+    time_limit: TimeLimit | None = None  # set when this scene's render timed out
+    frames: list = field(default_factory=list)  # [FrameResult] of an animated scene
+    variant: str | None = None  # which accepted reference matched (an assignment with several)
+
+    @property
+    def rendered(self) -> bool:
+        return self.ssim is not None
+
+    @property
+    def timed_out(self) -> bool:
+        return self.time_limit is not None
+
+    def verdict(self, status: Status) -> Verdict:
+        """The scene's outcome; ``status`` is its assignment's (a compile error stops every scene)."""
+        if self.passed is None:
+            return Verdict.PENDING
+        if not self.graded:
+            return Verdict.NOT_GRADED
+        if self.timed_out:
+            return Verdict.TIMED_OUT
+        if self.passed:
+            return Verdict.PASS
+        if not self.rendered and not status.rendered:
+            return Verdict.NOT_RENDERED
+        return Verdict.PARTIAL if (self.points or 0) > 0 else Verdict.FAIL
+
+    @property
+    def reason_text(self) -> str:
+        """The reasons alone, as one sentence (what the report shows above the scene's own texts)."""
+        return "; ".join(r.text for r in self.reasons)
+
+    @property
+    def message(self) -> str:
+        """The document's message: the reasons, what the scene tests (when it failed), the hint."""
+        text = self.reason_text
+        if self.rendered and self.passed is False:
+            text += f". This scene tests: {self.tests}" if self.tests else "."
+        if self.hint is not None:
+            text += " " + self.hint.sentence
+        return text
+
+    def to_json(self) -> dict:
+        d = {"name": self.name, "passed": self.passed, "ssim": self.ssim, "points": self.points,
+             "max_points": self.max_points, "resolution": None if self.resolution is None else list(self.resolution),
+             "message": self.message,
+             "failing_fraction": self.failing_fraction, "nonfinite_pixels": self.nonfinite_pixels,
+             "tests": self.tests, "hidden": self.hidden, "hint": self.hint.to_json() if self.hint else None,
+             "limits": self.limits.to_json() if self.limits else None}
+        if not self.graded:
+            d["graded"] = False
+        if self.time_limit is not None:
+            d.update(timed_out=True, time_limit_s=round(self.time_limit.limit_s, 4),
+                     reference_seconds=None if self.time_limit.reference_s is None
+                     else round(self.time_limit.reference_s, 6))
+        if self.frames:
+            d["frames"] = [f.to_json() for f in self.frames]
+        if self.variant is not None:
+            d["variant"] = self.variant
+        d["reasons"] = [r.to_json() for r in self.reasons]
+        return d
+
+    @classmethod
+    def from_json(cls, d: dict) -> "SceneResult":
+        time_limit = None
+        if d.get("timed_out"):
+            time_limit = TimeLimit(d.get("time_limit_s") or 0.0, d.get("reference_seconds"), 1)
+        reasons = [Reason.from_json(r) for r in d.get("reasons", [])]
+        if not reasons and d.get("message"):  # a document from before reasons were data: keep its words
+            reasons = [Reason("message", d["message"].split(". This scene tests:")[0])]
+        resolution = d.get("resolution")
+        return cls(name=d["name"], max_points=d["max_points"], resolution=None if resolution is None else tuple(resolution),
+                   tests=d.get("tests") or "", hidden=bool(d.get("hidden")), passed=d.get("passed"),
+                   points=d.get("points"), ssim=d.get("ssim"), failing_fraction=d.get("failing_fraction"),
+                   nonfinite_pixels=d.get("nonfinite_pixels"), reasons=reasons, hint=Hint.from_json(d.get("hint")),
+                   limits=Limits.from_json(d.get("limits")), graded=d.get("graded", True), time_limit=time_limit,
+                   frames=[FrameResult.from_json(f) for f in d.get("frames", [])], variant=d.get("variant"))
+
+
+# --------------------------------------------------------------------------- assignments
+
+@dataclass
+class AssignmentResult:
+    name: str
+    status: Status
+    max_score: float
+    scenes: list = field(default_factory=list)  # [SceneResult]
+    errors: list = field(default_factory=list)  # [Message]
+    warnings: list = field(default_factory=list)  # [Message]
+    diagnostics: list = field(default_factory=list)  # [dict]: file, line, column, severity, message
+    timings: dict | None = None  # seconds: build, render, compare, total
+    seconds: float | None = None  # the job's wall time, as the parent saw it
+    stage: str | None = None  # where a crashed or hung job stopped
+    hidden_scenes: int | None = None  # the student view: how many scenes are graded after the deadline
+    score_override: float | None = None  # the student view's visible-only score
+    max_score_override: float | None = None
+
+    @property
+    def score(self) -> float:
+        if self.score_override is not None:
+            return self.score_override
+        return round(float(sum(s.points or 0.0 for s in self.scenes)), 6)
+
+    @property
+    def shown_max_score(self) -> float:
+        return self.max_score_override if self.max_score_override is not None else self.max_score
+
+    @property
+    def passed(self) -> bool:
+        return self.status is Status.PASSED
+
+    def __post_init__(self):
+        self.errors = [Message.of(e) for e in self.errors]
+        self.warnings = [Message.of(w, "warning") for w in self.warnings]
+
+    def scene(self, name: str) -> SceneResult:
+        for s in self.scenes:
+            if s.name == name:
+                return s
+        raise KeyError(name)
+
+    def to_json(self) -> dict:
+        d = {"name": self.name, "passed": self.passed, "status": self.status.value, "score": self.score,
+             "max_score": float(self.shown_max_score), "errors": [str(e) for e in self.errors],
+             "warnings": [str(w) for w in self.warnings], "diagnostics": list(self.diagnostics),
+             "scenes": [s.to_json() for s in self.scenes]}
+        if self.timings is not None:
+            d["timings"] = dict(self.timings)
+        if self.seconds is not None:
+            d["seconds"] = self.seconds
+        if self.stage is not None:
+            d["stage"] = self.stage
+        if self.hidden_scenes is not None:
+            d["hidden_scenes"] = self.hidden_scenes
+        return d
+
+    @classmethod
+    def from_json(cls, d: dict) -> "AssignmentResult":
+        status = Status(d.get("status") or ("passed" if d.get("passed") else "failed"))
+        scenes = [SceneResult.from_json(s) for s in d.get("scenes", [])]
+        diagnostics = list(d.get("diagnostics", []))
+        a = cls(name=d["name"], status=status, max_score=d.get("max_score", 0.0), scenes=scenes,
+                errors=_messages(d.get("errors", []), diagnostics, "error"),
+                warnings=_messages(d.get("warnings", []), diagnostics, "warning"),
+                diagnostics=diagnostics, timings=d.get("timings"), seconds=d.get("seconds"),
+                stage=d.get("stage"), hidden_scenes=d.get("hidden_scenes"))
+        if round(float(sum(s.points or 0.0 for s in scenes)), 6) != d.get("score", a.score):
+            a.score_override = d.get("score")
+        return a
+
+
+# --------------------------------------------------------------------------- submissions
+
+@dataclass
+class SubmissionResult:
+    grader_version: str
+    renderer: str = ""
+    python: str = ""
+    assignments: list = field(default_factory=list)  # [AssignmentResult]
+    errors: list = field(default_factory=list)  # nothing could be graded: why
+    infrastructure_error: dict | None = None  # {kind, message}: the grading machine's failure
+    view: str | None = None  # "student" in the student view
+    watch: dict | None = None  # grader watch: {run, changed, graded}
+    student: str | None = None  # grader grade: the student's id
+    content_hash: str | None = None  # grader grade: what decides whether the result is current
+
+    @property
+    def score(self) -> float:
+        return sum(a.score for a in self.assignments)
+
+    @property
+    def max_score(self) -> float:
+        return sum(a.shown_max_score for a in self.assignments)
+
+    @property
+    def status(self) -> Status:
+        return Status.worst(a.status for a in self.assignments)
+
+    def assignment(self, name: str) -> AssignmentResult:
+        for a in self.assignments:
+            if a.name == name:
+                return a
+        raise KeyError(name)
+
+    def to_json(self) -> dict:
+        d = {"grader_version": self.grader_version, "renderer": self.renderer, "python": self.python,
+             "assignments": [a.to_json() for a in self.assignments]}
+        if self.errors:
+            d["errors"] = [str(e) for e in self.errors]
+        if self.infrastructure_error is not None:
+            d["infrastructure_error"] = dict(self.infrastructure_error)
+        if self.view is not None:
+            d["view"] = self.view
+        if self.watch is not None:
+            d["watch"] = dict(self.watch)
+        if self.student is not None:
+            d["student"] = self.student
+        if self.content_hash is not None:
+            d["content_hash"] = self.content_hash
+        return d
+
+    @classmethod
+    def from_json(cls, d: dict) -> "SubmissionResult":
+        return cls(grader_version=d.get("grader_version", ""), renderer=d.get("renderer", ""),
+                   python=d.get("python", ""), assignments=[AssignmentResult.from_json(a) for a in
+                                                           d.get("assignments", [])],
+                   errors=list(d.get("errors", [])), infrastructure_error=d.get("infrastructure_error"),
+                   view=d.get("view"), watch=d.get("watch"), student=d.get("student"),
+                   content_hash=d.get("content_hash"))
+
+
+# --------------------------------------------------------------------------- the student view
+
+HIDDEN_PENDING = "hidden scene: graded after the deadline"
+HIDDEN_NOTE = "hidden scenes are graded after the deadline"
+
+
+def student_view(result: SubmissionResult) -> SubmissionResult:
+    """The result as a student may see it before the deadline: hidden scenes reduced to their name and
+    points available, and every assignment's score, max_score and status over its visible scenes only
+    (with ``hidden_scenes``: how many are graded later), so no total gives them away."""
+    out = replace(result, assignments=[], view="student")
+    for a in result.assignments:
+        hidden = [s for s in a.scenes if s.hidden]
+        if not hidden:
+            out.assignments.append(replace(a, scenes=list(a.scenes)))
+            continue
+        visible = [s for s in a.scenes if not s.hidden]
+        scenes = [replace(s, passed=None, points=None, ssim=None, failing_fraction=None, nonfinite_pixels=None,
+                          tests=None, resolution=None, reasons=[Reason("withheld", HIDDEN_PENDING)], hint=None,
+                          time_limit=None, frames=[], variant=None) if s.hidden else s for s in a.scenes]
+        status = a.status
+        if status.rendered:
+            graded = [s for s in visible if s.graded]
+            status = Status.PASSED if graded and all(s.passed for s in graded) else Status.FAILED
+        out.assignments.append(replace(a, scenes=scenes, status=status, hidden_scenes=len(hidden),
+                                       score_override=round(float(sum(s.points or 0 for s in visible)), 6),
+                                       max_score_override=float(sum(s.max_points for s in visible))))
+    return out

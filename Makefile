@@ -16,8 +16,8 @@ venv: $(STAMP)
 
 # Each run is labelled and its exit status printed beside the one expected; make fails if one differs.
 demo: $(STAMP)
-	@echo "== demo 1 of 2: grader check examples/reference_solution (correct shaders: exit status 0 expected)"
-	@$(BIN)/grader check examples/reference_solution; status=$$?; \
+	@echo "== demo 1 of 2: grader check reference/solutions (correct shaders: exit status 0 expected)"
+	@$(BIN)/grader check reference/solutions; status=$$?; \
 	if [ $$status -eq 0 ]; then echo "== demo 1 of 2: exit status 0, as expected"; \
 	else echo "== demo 1 of 2: exit status $$status, expected 0"; exit 1; fi
 	@echo

@@ -17,11 +17,11 @@ import numpy as np
 
 from . import compare as cmp
 from . import glsl, portability
-from .draw import mesh_for, render_scene
+from .draw import render_scene
 from .gl import BuildError, Program, Renderer
 from .interface import STREAM_TYPES, STREAMS, Interface, type_name
 from .refstore import UnusableReference
-from .result import AssignmentResult, FrameResult, Hint, Limits, Reason, SceneResult, Status
+from .result import AssignmentResult, FrameResult, Limits, Reason, SceneResult, Status
 from .scene import Assignment, Scene
 
 @dataclass

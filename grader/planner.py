@@ -31,19 +31,8 @@ class Plan:
     coverage_pass: bool  # a second, single-sample draw for coverage (the MSAA depth resolve is undefined)
     mesh_key: str  # the geometry's identity: its buffers are uploaded once per context
     attributes: tuple  # ((GLSL name, mesh stream, components), ...) to upload and bind
-    uniforms: tuple  # ((GLSL name, interface.GLSLType), ...) to upload
-    skipped_uniforms: tuple  # declared, but removed by the compiler or of another type: not uploaded
+    uniforms: tuple  # ((GLSL name, interface.GLSLType), ...) to upload: declared, kept, of the declared type
     textures: tuple = ()  # ((sampler uniform, textures.Texture), ...): bound to units 0, 1, ... in this order
-
-    def describe(self) -> str:
-        parts = [f"{self.resolution[0]}x{self.resolution[1]}", f"MSAA {self.samples}x" if self.samples else "no MSAA",
-                 "float RGBA" if self.float_target else "RGBA8",
-                 f"streams {'+'.join(s for _, s, _ in self.attributes) or 'none'}", f"{len(self.uniforms)} uniforms"]
-        if self.textures:
-            parts.append(f"{len(self.textures)} texture{'s' if len(self.textures) != 1 else ''}")
-        if self.skipped_uniforms:
-            parts.append(f"{len(self.skipped_uniforms)} removed by the compiler")
-        return ", ".join(parts)
 
 
 def mesh_stream(mesh: Mesh, stream: str):
@@ -77,21 +66,17 @@ def plan_scene(scene: Scene, mesh: Mesh, program_uniforms: dict, program_attribu
     samples = min(int(wanted), int(max_samples)) if wanted else 0
     attributes = tuple((name, stream, STREAMS[stream]) for name, stream in scene.interface.attributes
                        if name in program_attributes and mesh_stream(mesh, stream) is not None)
-    uniforms, skipped, textures = [], [], []
+    uniforms, textures = [], []
     for name, _, texture in scene.texture_bindings():
         kept = program_uniforms.get(name)
         if kept is not None and kept[0] == scene.interface.uniform_map[name].type.gl_enum:
             textures.append((name, texture))  # a sampler the compiler removed needs no texture unit
-        else:
-            skipped.append(name)
     for u in scene.interface.uniforms:
         if u.type.base == "sampler":
             continue
         kept = program_uniforms.get(u.name)
         if kept is not None and kept[0] == u.type.gl_enum and (kept[1] == 1 or u.length > 1):
             uniforms.append((u.name, u.type))
-        else:
-            skipped.append(u.name)
     return Plan(
         resolution=tuple(scene.resolution),
         samples=samples,
@@ -100,6 +85,5 @@ def plan_scene(scene: Scene, mesh: Mesh, program_uniforms: dict, program_attribu
         mesh_key=mesh_key or scene.mesh.key(),
         attributes=attributes,
         uniforms=tuple(uniforms),
-        skipped_uniforms=tuple(skipped),
         textures=tuple(textures),
     )

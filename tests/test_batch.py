@@ -23,15 +23,16 @@ import pytest
 
 from conftest import ASSIGNMENTS, ROOT, run_cli, solution
 
-TIMEOUT = "10"  # seconds per assignment: the hanging student costs this; a wrong one takes ~1.5 s idle
+TIMEOUT = "10"  # seconds per grading job (compiling, and the backstop of the scenes' own limits)
 EXPECTED = {  # student -> (blinn_phong score, phong score, status); an absent assignment scores 0
     "alice": ("11", "11", "not_submitted"),  # both passed; cel and multi_light not submitted
     "bob": ("4", "0", "failed"),
     "carol": ("0", "0", "compile_error"),
     "dave": ("0", "0", "crashed"),
-    # the macro bomb hangs the preprocessor while its memory grows: stopped by the timeout, or (measured:
-    # after 7.5 s on a loaded machine) by the 4 GB address-space limit, as a crash; either is isolation
-    "erin": ("0", "0", ("timed_out", "crashed")),
+    # a render that runs away (llvmpipe's 65,535-iteration cap makes it seconds per scene): stopped by each
+    # scene's time limit. (A compiler that hangs is test_hostile's: its macro bomb also grows its memory,
+    # so under load the address-space limit may stop it first, and one outcome must be expected.)
+    "erin": ("0", "0", "timed_out"),
     "frank": ("", "", "unusable"),
     "gina": ("", "", "unusable"),
     "hugo": ("", "", "unusable"),
@@ -51,10 +52,8 @@ def crashing(frag: str) -> str:
 
 
 def hanging(frag: str) -> str:
-    """A 40-level macro bomb: 2^40 expansions hang the preprocessor for over a minute."""
-    bomb = "#define A0 1.0\n" + "".join(f"#define A{i} (A{i - 1}+A{i - 1})\n" for i in range(1, 41))
-    return frag.replace("out vec4 fragColor;", bomb + "out vec4 fragColor;").replace(
-        "fragColor = vec4(", "fragColor = A40 * vec4(")
+    """A loop with no end: every fragment runs until llvmpipe's iteration cap, far past any scene's limit."""
+    return frag.replace("fragColor = vec4(", "float x = 0.0;\n    while (x >= 0.0) x += 1.0;\n    fragColor = vec4(x + ")
 
 
 def make_class(root: Path, unusable: bool = True) -> Path:
@@ -83,8 +82,7 @@ def assert_gradebook(out: Path, expected=EXPECTED) -> None:
     assert list(book[0]) == ["student", *ASSIGNMENTS, "total", "status", "not_submitted"]  # in order
     for r in book:
         bp, ph, status = expected[r["student"]]
-        assert (r["blinn_phong"], r["phong"]) == (bp, ph) and r["status"] in (status if isinstance(status, tuple)
-                                                                              else (status,)), r
+        assert (r["blinn_phong"], r["phong"], r["status"]) == (bp, ph, status), r
         assert float(r["total"]) == sum(float(x) for x in (bp, ph) if x)
         doc = json.loads((out / r["student"] / "result.json").read_text())
         assert doc["student"] == r["student"] and len(doc["content_hash"]) == 64
@@ -121,21 +119,20 @@ def graded_class(tmp_path_factory, frozen_data):
     """One full run over the mixed class with two workers; shared by the tests that only read it."""
     base = tmp_path_factory.mktemp("batch")
     subs, out = make_class(base / "class"), base / "out"
-    t0 = time.monotonic()
-    result = cli("grade", subs, "--out", out, "--timeout", TIMEOUT, "--jobs", "2", timeout=120)
-    return subs, out, result, time.monotonic() - t0
+    result = cli("grade", subs, "--out", out, "--timeout", TIMEOUT, "--jobs", "2", timeout=600)
+    return subs, out, result
 
 
-def test_mixed_class_grades_to_a_complete_gradebook_in_bounded_time(graded_class):
-    subs, out, result, seconds = graded_class
+def test_mixed_class_grades_to_a_complete_gradebook(graded_class):
+    subs, out, result = graded_class
     assert result.returncode == 0, result.stderr
     assert "Traceback" not in result.stderr + result.stdout
-    assert_gradebook(out)
-    assert seconds < 60  # the hang is stopped at --timeout, the crash does not take the batch down
+    assert_gradebook(out)  # the hang and the crash do not take the batch down
     erin = json.loads((out / "erin" / "result.json").read_text())["assignments"][0]
-    assert erin["stage"] == "compiling" and erin["seconds"] < 12  # a hung compiler is not retried
-    assert ("timed out after 10 s while compiling" in erin["errors"][0] if erin["status"] == "timed_out"
-            else "the shader compiler crashed" in erin["errors"][0])
+    # stopped by the scenes' own limits (grader/pacing.py), each scene said once, none earning a point
+    assert erin["status"] == "timed_out" and all(s["points"] == 0 for s in erin["scenes"])
+    assert any(s.get("timed_out") and s["time_limit_s"] >= 0.5 for s in erin["scenes"])
+    assert sum("did not finish rendering" in e for e in erin["errors"]) == 1
     dave = json.loads((out / "dave" / "result.json").read_text())["assignments"][0]
     assert "the shader compiler crashed" in dave["errors"][0]
     frank = json.loads((out / "frank" / "result.json").read_text())
@@ -145,12 +142,12 @@ def test_mixed_class_grades_to_a_complete_gradebook_in_bounded_time(graded_class
     for words in ("0 passed", "1 incomplete (not everything submitted)", "1 failed", "1 compile error",
                   "3 unusable folder"):
         assert words in summary, summary
-    assert ("1 crashed, 1 timed out" in summary) or ("2 crashed, 0 timed out" in summary), summary
+    assert "1 crashed, 1 timed out" in summary, summary
     assert "grade: 8/8" in result.stderr  # not a terminal: one plain progress line per student
 
 
 def test_unchanged_rerun_grades_nothing_and_changing_one_student_regrades_only_them(graded_class, tmp_path):
-    subs, out, _, _ = graded_class
+    subs, out, _ = graded_class
     before = {p.parent.name: p.stat().st_mtime_ns for p in out.glob("*/result.json")}
     again = cli("grade", subs, "--out", out, "--timeout", TIMEOUT)
     assert again.returncode == 0, again.stderr

@@ -71,7 +71,9 @@ def test_bench_csv_columns_and_values(smoke):
         assert col in rows[0], col
     for r in rows:
         parts = [float(r[k]) for k in ("compile_s", "first_draw_s", "render_s", "readback_s", "compare_s")]
-        assert all(p >= 0 for p in parts)
+        # every phase was measured (a draw, a read-back and a comparison take time); compile and first
+        # draw may round to nothing with Mesa's shader cache warm, never below it
+        assert all(float(r[k]) > 0 for k in ("render_s", "readback_s", "compare_s")) and min(parts) >= 0
         assert float(r["time_per_scene_s"]) == pytest.approx(sum(parts), rel=1e-3)
         assert 0.0 <= float(r["error"]) <= 1.0
         assert r["cases"] == "2"  # the unreadable case was skipped, the other two graded
@@ -110,7 +112,7 @@ def test_scaling_and_skips(smoke):
     names = " ".join(s["skip"] for s in skips)
     for word in ("planner", "references", "compile error", "absent assignment", "document cache"):
         assert word in names
-    assert all(float(s["with_s"]) >= 0 and float(s["without_s"]) >= 0 for s in skips)
+    assert all(float(s["with_s"]) > 0 and float(s["without_s"]) > 0 for s in skips)  # both sides measured
 
 
 def test_unwritable_out_is_a_clear_message(tmp_path):

@@ -176,7 +176,7 @@ def test_reference_images_match_a_fresh_render():
 
 
 def test_demo_examples_exist_and_grade_as_documented():
-    p = run_cli("check", ROOT / "examples" / "reference_solution")
+    p = run_cli("check", ROOT / "reference" / "solutions")
     assert p.returncode == 0, p.stdout
     p = run_cli("check", ROOT / "examples" / "typical_mistakes")
     assert p.returncode == 1
@@ -193,7 +193,7 @@ def test_make_demo_labels_each_run_and_its_exit_status():
     assert p.returncode == 0, p.stdout[-2000:] + p.stderr[-2000:]
     lines = [line for line in p.stdout.splitlines() if line.startswith("== demo")]
     assert lines == [
-        "== demo 1 of 2: grader check examples/reference_solution (correct shaders: exit status 0 expected)",
+        "== demo 1 of 2: grader check reference/solutions (correct shaders: exit status 0 expected)",
         "== demo 1 of 2: exit status 0, as expected",
         "== demo 2 of 2: grader check examples/typical_mistakes (one classic mistake per assignment: "
         "exit status 1 expected)",

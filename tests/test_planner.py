@@ -31,15 +31,14 @@ def test_plan_follows_the_declaration_and_the_program():
     assert [(n, s) for n, s, _ in plan.attributes] == [("position", "position"), ("normal", "normal")]
     assert {n for n, _ in plan.uniforms} == set(SPHERE_PROGRAM)
     # everything else the scene sets was removed by the compiler: not uploaded
-    assert set(plan.skipped_uniforms) == set(scene.uniforms()) - set(SPHERE_PROGRAM)
-    assert "Ks" in plan.skipped_uniforms
+    assert "Ks" in scene.uniforms() and "Ks" not in {n for n, _ in plan.uniforms}
 
 
 def test_a_uniform_of_another_type_is_never_uploaded():
     scene = _scene()
     program = dict(SPHERE_PROGRAM, Kd=(0x8B51, 1))  # declared vec3 by the student; the interface says vec4
     plan = plan_scene(scene, scene.mesh.build(), program, {"position", "normal"})
-    assert "Kd" not in {n for n, _ in plan.uniforms} and "Kd" in plan.skipped_uniforms
+    assert "Kd" not in {n for n, _ in plan.uniforms} and "Kd" in scene.uniforms()
 
 
 def test_plan_msaa_is_capped_and_needs_a_coverage_pass():
@@ -59,8 +58,7 @@ def test_scene_uniforms_and_arrays_follow_the_interface():
     plan = plan_scene(cel, cel.mesh.build(), {"cel_levels": (0x1404, 1)}, {"position"})
     assert [n for n, _ in plan.uniforms] == ["cel_levels"]
     multi = _scene("multi_light")
-    names = set(plan_scene(multi, multi.mesh.build(), {}, set()).skipped_uniforms)
-    assert {"num_lights", "light_position", "Ia"} <= names
+    assert plan_scene(multi, multi.mesh.build(), {}, set()).uniforms == ()  # a program that kept none
     # a shrunk array (the compiler kept 3 of 8) is still uploaded: its first elements
     plan = plan_scene(multi, multi.mesh.build(), {"light_position": (0x8B52, 3)}, set())
     assert [n for n, _ in plan.uniforms] == ["light_position"]
@@ -130,16 +128,21 @@ def test_unchanged_uniforms_not_rewritten(probe):
 
 
 def test_grading_a_submission_passes_with_plans(grade_folder):
-    doc = grade_folder(ROOT / "examples" / "reference_solution", "blinn_phong")
+    doc = grade_folder(ROOT / "reference" / "solutions", "blinn_phong")
     assert doc["assignments"][0]["status"] == "passed"
     assert all(s["passed"] for s in doc["assignments"][0]["scenes"])
 
 
 @pytest.mark.parametrize("assignment", ASSIGNMENTS)
-def test_every_scene_has_a_plan(assignment):
-    for scene in load_assignment(assignment).scenes:
-        plan = plan_scene(scene, scene.mesh.build(), {}, set())
-        assert plan.describe()
+def test_every_render_plans_its_declared_streams_and_size(assignment):
+    for render in (r for s in load_assignment(assignment).scenes for r in s.renders):
+        mesh = render.mesh.build()
+        everything = {name for name, _ in render.interface.attributes}
+        plan = plan_scene(render, mesh, {}, everything)
+        assert plan.resolution == render.resolution and plan.mesh_key == render.mesh.key()
+        # every declared stream the mesh has is bound (a program that reads them all)
+        assert {n for n, _, _ in plan.attributes} == {n for n, s in render.interface.attributes
+                                                        if s != "tangent" or mesh.tangents is not None}
 
 
 # --- the graded-document cache (grader/cache.py): a rerun of unchanged work is answered from disk

@@ -354,7 +354,9 @@ def run_cache_savings(work: Path, log) -> list:
 
     env = dict(os.environ, GRADER_CACHE_DIR=str(work / "doccache"))
     env.pop("GRADER_NO_CACHE", None)  # on for the cold and warm runs, off for the third
-    submission = Path(__file__).resolve().parents[2] / "examples" / "reference_solution"
+    from ..paths import SOLUTIONS_DIR
+
+    submission = SOLUTIONS_DIR  # a correct submission: the solutions folder has one folder per assignment
     if not submission.is_dir():
         return []
 

@@ -22,7 +22,10 @@ from __future__ import annotations
 import os
 
 from ..paths import SOLUTIONS_DIR
-from ..result import HIDDEN_NOTE, HIDDEN_PENDING, Status, SubmissionResult, Verdict, student_view  # noqa: F401
+from ..result import HIDDEN_NOTE, HIDDEN_PENDING, SubmissionResult, Verdict, student_view
+
+__all__ = ["HIDDEN_NOTE", "HIDDEN_PENDING", "INFRASTRUCTURE_MESSAGE", "default_view", "infrastructure_failure",
+           "publish", "scene_outcome", "student_view", "summary_text"]
 
 INFRASTRUCTURE_MESSAGE = ("The autograder failed: a problem on the grading server, not in your submission. "
                           "Your instructor can see the details; please resubmit later or tell them.")

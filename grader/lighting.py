@@ -29,6 +29,10 @@ class LightingModel:
     bounded_by_terms: bool = True
     # the scene textures (by their name under ``textures:``) the oracle reads, e.g. ("diffuse",)
     scene_textures: tuple = ()
+    # the light kinds the model's formula covers (grader/coverage.py: another kind is never a coverage hole)
+    light_kinds: tuple = ("directional", "point")
+    # world-space direction fields of a light that turn with it when grader design moves the light
+    light_directions: tuple = ()
 
     def brightest(self, scene) -> np.ndarray | None:
         """Per channel, the most a correct shader can output in ``scene``; None where unknown."""
@@ -131,7 +135,8 @@ MODELS["attenuation"] = AttenuatedModel(
         "spot_i = 0                              otherwise (outside the cone: a hard edge)",
         "s_i = normalize(spot_direction[i]) in the same space as l_i;  h_i = normalize(l_i + v)",
         "Ka·Ia[i] is neither attenuated nor cut off by the cone",
-    ), ATTENUATION_LIGHT_FIELDS, _MATERIAL, scale_invariant=False)
+    ), ATTENUATION_LIGHT_FIELDS, _MATERIAL, scale_invariant=False, light_kinds=("point",),
+    light_directions=("spot_direction",))
 
 
 # --------------------------------------------------------------------------- issue 12: normal and environment maps

@@ -59,6 +59,9 @@ def test_an_example_course_calibrates(course):
     r = run_cli("calibrate", env=_env(course))
     assert r.returncode == 0, r.stdout + r.stderr
     assert "UNCAUGHT" not in r.stdout
+    # coverage is measured for a course's own names; its light position has no w, so one kind cannot apply
+    assert "coverage (a scene shows a configuration" in r.stdout
+    assert "n/a  a directional light" in r.stdout and "the shader cannot tell the kinds apart" in r.stdout
 
 
 def test_init_writes_a_course_every_verb_runs_on(tmp_path):

@@ -12,6 +12,11 @@ mistake no scene catches (the fix is a scene that shows it, not a looser thresho
 Checks each scene's "tests" text against what the scene catches: every claim it makes
 (tests/corpus/claims.yaml: words and the mistakes behind them) must be backed by a
 mistake that fails that scene.
+Reports the coverage: which lighting configurations the scenes show on their visible
+pixels (light behind the surface or the object, grazing view, a point light very close,
+directional and point lights, sums clipped above 1, non-uniform scale, coarse and fine
+meshes), measured from the scene data; a configuration no scene shows is a HOLE (printed
+and in --json; it does not change the exit status).
 With --write-mistakes, stores the renders of the hinted mistakes under
 reference/mistakes/ for the diagnosis the grader adds to a failing scene's message.
 

@@ -17,6 +17,7 @@ from ..scene import SceneError, assignment_names, load_assignment
 from ..corpus import CORPUS_DIR, CorpusError, load_corpus, load_template
 from ..diagnosis import TEMPLATE, source_hash
 from .claims import CLAIMS_FILE, check_texts, load_claims
+from .coverage import measure as measure_coverage, print_coverage
 from .margins import analyse
 
 
@@ -155,7 +156,9 @@ def run(args) -> int:
             report["ok"] = report["ok"] and not report["text_mismatches"]
             report["renderer"] = renderer
             report["cases"] = {n: {k: v for k, v in c.items() if k != "images"} for n, c in value["cases"].items()}
+            report["coverage"] = measure_coverage(worker, a)
             print_report(report, out)
+            print_coverage(report["coverage"], out)
             if args.write_mistakes:
                 if template_result is not None:
                     value["cases"][TEMPLATE] = template_result

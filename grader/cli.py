@@ -22,6 +22,7 @@ VERBS = {
     "export": "grader.export",
     "stress": "grader.stress",
     "calibrate": "grader.calibrate",
+    "design": "grader.design",
     "bench": "grader.bench",
     "init": "grader.init",
 }

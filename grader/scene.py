@@ -70,11 +70,11 @@ def _construct_map(loader, node):
 _LineLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_map)
 
 
-def load_yaml(path: Path):
-    """Safe-load a YAML file; syntax errors become SceneError with file:line."""
+def load_yaml(path: Path, content: str | None = None):
+    """Safe-load a YAML file (or ``content`` as if it were that file); syntax errors become SceneError with file:line."""
     path = Path(path)
     try:
-        text = path.read_text(encoding="utf-8")
+        text = path.read_text(encoding="utf-8") if content is None else content
     except (OSError, UnicodeDecodeError) as exc:
         raise SceneError(f"{path}: cannot read ({exc})") from None
     try:
@@ -509,7 +509,7 @@ def perspective(fov_y_degrees, aspect, near, far) -> np.ndarray:
 # --------------------------------------------------------------------------- parsing
 
 _TOP_KEYS = {"assignment", "title", "lighting_model", "summary", "order", "interface", "textures", "defaults",
-             "scenes", "strict"}  # strict: grader/portability.py
+             "scenes", "strict", "design"}  # strict: grader/portability.py; design: grader/design/ranges.py
 _SCENE_KEYS = {"name", "tests", "mesh", "model", "camera", "light", "lights", "material", "uniforms", "textures",
                "resolution", "points", "thresholds", "partial_credit", "hidden", "msaa", "background", "frames"}
 # what a frame's override may change (the rest is the scene's: its name, points, pass rule, size)
@@ -1005,13 +1005,14 @@ def _order_of(path: Path) -> int:
     return int(m.group(1)) if m else 0
 
 
-def parse_assignment(path: Path) -> Assignment:
-    """Read and validate one assignment YAML file."""
+def parse_assignment(path: Path, content: str | None = None) -> Assignment:
+    """Read and validate one assignment YAML file; ``content``: that file's text as given (grader design's
+    candidate scenes), its relative paths still read from the file's folder."""
     from .lighting import MODELS
 
     path = Path(path)
     c = _Checker(path)
-    doc = load_yaml(path)
+    doc = load_yaml(path, content)
     if not isinstance(doc, dict):
         raise SceneError(f"{path}:1: expected a mapping at the top level")
     c.no_unknown(doc, _TOP_KEYS, "")
@@ -1029,6 +1030,10 @@ def parse_assignment(path: Path) -> Assignment:
     textures = _read_textures(c, doc["textures"], "textures", c.line_of(doc, "textures"), path.parent) \
         if "textures" in doc else ()
     defaults = c.get(doc, "defaults", "", mapping, _Map())
+    if "design" in doc:  # grader design's search ranges: checked here, so a typo fails every verb
+        from .design.ranges import read_ranges
+
+        read_ranges(c, doc["design"], c.line_of(doc, "design"), path.parent)
     raw_scenes = doc.get("scenes")
     if not isinstance(raw_scenes, list) or not raw_scenes:
         c.fail("scenes", c.line_of(doc, "scenes") or 1, "expected a non-empty list of scenes")

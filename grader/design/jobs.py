@@ -1,0 +1,94 @@
+"""Worker side of ``grader design``: render candidate scenes small with the solution and every corpus case.
+
+Every GL call happens here, through :func:`grader.draw.render_scene` (the path grading uses) and the
+comparison grading uses (:func:`grader.compare.compare` under the scene's own thresholds), on
+low-resolution copies of the candidates (:func:`at_resolution`, the bench's resize for any aspect). Programs are
+built once per worker and kept across batches. Each candidate's numbers are streamed as they are made
+(``progress(data=...)``), so a batch cut short by a crash or a timeout keeps what it finished.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+
+import numpy as np
+
+from .. import compare as cmp
+from ..coverage import CLIPPED_ABOVE
+from ..calibrate.jobs import assignment_in
+from ..draw import render_scene
+from ..grading import build_program
+from ..jobs import solution_program
+from ..refstore import reference_problems
+
+
+def _programs(state, assignment, cases: list):
+    """name -> built Program (or None: it did not build), the solution's under None's key ``""``."""
+    key = ("design_programs", assignment.name)
+    cache = state.cache.setdefault(key, {})
+    out = {}
+    if "" not in cache:
+        cache[""] = solution_program(state.renderer, assignment)[0]
+    out[""] = cache[""]
+    for name, sources in cases:
+        digest = hashlib.sha256((sources.vertex or b"") + b"\0" + (sources.fragment or b"")).hexdigest()
+        if digest not in cache:
+            program, _ = build_program(state.renderer, assignment, sources)
+            cache[digest] = program
+        out[name] = cache[digest]
+    return out
+
+
+def at_resolution(scene, resolution):
+    """The scene drawn at ``resolution`` (w, h): the same camera, the projection's aspect from the new size."""
+    return scene if tuple(scene.resolution) == tuple(resolution) else dataclasses.replace(scene, resolution=tuple(resolution))
+
+
+def evaluate(state, progress, assignment: str, assignment_text: str, cases: list, resolution) -> dict:
+    """Each scene of ``assignment_text`` at ``resolution``: the solution's render as the reference, then every
+    case's failing fraction, SSIM and verdict under the scene's rule.
+
+    Returns {scene name: {"problems": [...], "coverage": share of the frame, "clipped": share of the covered
+    pixels the solution's unclamped output puts above grader.coverage.CLIPPED_ABOVE, "cases": {case:
+    {"failing_fraction", "ssim", "passed", "nonfinite"}}}}; a case that does not build is absent from "cases"."""
+    a = assignment_in(state, assignment, assignment_text)
+    programs = _programs(state, a, cases)
+    r = state.renderer
+    out = {}
+    for scene in a.scenes:
+        progress(f"design: rendering candidate {scene.name}")
+        sc = at_resolution(scene, resolution)
+        frame = render_scene(r, programs[""], sc)
+        nonfinite = int((cmp.nonfinite_pixels(frame.color) & frame.coverage).sum())
+        covered = int(frame.coverage.sum())
+        over = (np.nan_to_num(frame.color, nan=0.0).max(axis=2) > CLIPPED_ABOVE) & frame.coverage
+        entry = {"problems": reference_problems(sc, frame.coverage, nonfinite),
+                 "coverage": float(frame.coverage.mean()), "clipped": float(over.sum()) / covered if covered else 0.0,
+                 "cases": {}}
+        if not entry["problems"]:
+            ref, ref_cov = cmp.quantize(frame.color), frame.coverage
+            stats = cmp.reference_stats(ref, sc.thresholds)
+            for name, _ in cases:
+                program = programs[name]
+                if program is None:
+                    continue
+                f = render_scene(r, program, sc)
+                bad = int((cmp.nonfinite_pixels(f.color) & f.coverage).sum())
+                res = cmp.compare(cmp.quantize(f.color), f.coverage, ref, ref_cov, sc.thresholds, stats=stats)
+                entry["cases"][name] = {"failing_fraction": round(res.failing_fraction, 6),
+                                        "ssim": round(res.ssim, 6), "passed": bool(res.passed and bad == 0),
+                                        "nonfinite": bad}
+        out[scene.name] = entry
+        progress(f"design: candidate {scene.name} done", data={scene.name: entry})
+    return out
+
+
+def release(state, progress, assignment: str) -> int:
+    """Free the programs :func:`evaluate` kept for ``assignment``."""
+    cache = state.cache.pop(("design_programs", assignment), {})
+    for program in cache.values():
+        if program is not None:
+            state.renderer.release(program)
+    return len(cache)
+

@@ -112,7 +112,10 @@ def test_scaling_and_skips(smoke):
     names = " ".join(s["skip"] for s in skips)
     for word in ("planner", "references", "compile error", "absent assignment", "document cache"):
         assert word in names
-    assert all(float(s["with_s"]) > 0 and float(s["without_s"]) > 0 for s in skips)  # both sides measured
+    assert all(float(s["without_s"]) > 0 for s in skips)  # the cost a skip saves is measured
+    # both sides measured, except where the skip is doing nothing at all (no job sent: 0 by definition)
+    assert all(float(s["with_s"]) > 0 for s in skips if "no job sent" not in s["skip"])
+    assert [float(s["with_s"]) for s in skips if "no job sent" in s["skip"]] == [0.0]
 
 
 def test_unwritable_out_is_a_clear_message(tmp_path):

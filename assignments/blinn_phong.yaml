@@ -26,6 +26,11 @@ interface:
     Ks: {type: vec4, value: material.Ks}
     shininess: {type: float, value: material.shininess}
 
+# accepted variants of the model solution (reference/solutions/blinn_phong/variants/NAME/): a scene passes
+# when the render matches the model's reference or a variant's (docs/assignments.md, "Accepted variants")
+variants:
+  gated_specular: "the specular term zeroed where the light is behind the surface (l·n ≤ 0). The model leaves it ungated: with max(n·h, 0) alone a thin highlight can remain where l·n < 0."
+
 defaults:
   resolution: [256, 256]
   points: 1
@@ -93,6 +98,22 @@ scenes:
     camera: {eye: [-0.95, -0.35, 1.65], fov_y: 75}
     light: {position: [-2.2, -1.8, 0.9, 1.0], Ia: [0.15, 0.15, 0.15], Id: [0.75, 0.8, 0.9], Is: [1.0, 1.0, 1.0]}
     material: {Ka: [0.5, 0.3, 0.3], Kd: [0.6, 0.6, 0.3], Ks: [0.5, 0.5, 0.9], shininess: 48}
+
+  - name: light_from_behind
+    tests: "A directional light from behind the sphere, the camera in front: shows whether the unlit side gets only the ambient term (no abs() or flipped normal lighting it)."
+    points: 1
+    mesh: {kind: uv_sphere, stacks: 48, slices: 96}
+    camera: {eye: [0.5, 0.4, 3.5]}
+    light: {position: [-0.9, 0.6, -1.2, 0.0], Ia: [0.2, 0.2, 0.2], Id: [0.8, 0.8, 0.8], Is: [1.0, 1.0, 1.0]}
+    material: {Ka: [0.3, 0.3, 0.45], Kd: [0.7, 0.5, 0.3], Ks: [0.9, 0.9, 0.9], shininess: 4}
+
+  - name: point_light_close_to_the_surface
+    tests: "A point light just above the sphere's surface, closer than the sphere's radius: a small bright spot where l turns quickly across the object."
+    points: 1
+    mesh: {kind: uv_sphere, stacks: 48, slices: 96}
+    camera: {eye: [0.6, 0.8, 3.4]}
+    light: {position: [0.45, 0.55, 1.05, 1.0], Ia: [0.15, 0.15, 0.15], Id: [0.8, 0.8, 0.8], Is: [0.9, 0.9, 0.9]}
+    material: {Ka: [0.3, 0.2, 0.2], Kd: [0.4, 0.6, 0.8], Ks: [0.7, 0.7, 0.7], shininess: 16}
 
   - name: hidden_second_light_position
     tests: "Hidden until the deadline: the light moved to another place, to check nothing was tuned to the visible scenes."

@@ -52,8 +52,8 @@ def code_digest() -> str:
     return _CODE_DIGEST
 
 
-def _reference_part(store, scene) -> str:
-    entry = store.stored_entry(scene)
+def _reference_part(store, scene, variant=None) -> str:
+    entry = store.stored_entry(scene, variant)
     if entry is not None:
         png = store.images_dir / entry["file"]
         try:
@@ -61,7 +61,7 @@ def _reference_part(store, scene) -> str:
         except OSError:
             data = b"absent"
         return f"stored:{entry.get('key')}:{hashlib.sha256(data).hexdigest()}"
-    sol = store.solution_hash(scene.assignment)
+    sol = store.solution_hash(scene.assignment, variant)
     return f"rendered:{sol}" if sol is not None else "missing"
 
 
@@ -84,7 +84,7 @@ class _Digest:
 def assignment_digest(assignment, store, mistakes_digest: str = "") -> str:
     """Everything of the course that decides one assignment's grade, whoever the student: the grader's
     version and code, the assignment's YAML, each render's hash (meshes and textures included) and
-    reference (the stored PNG's bytes and its key, or the solution's hash), and the known-mistake
+    references, the accepted variants' too (the stored PNG's bytes and its key, or the solution's hash), and the known-mistake
     store behind the hints. The one answer to "is this result stale" for the document cache
     (:func:`grading_key`) and for ``grader grade``'s gradebook."""
     d = _Digest()
@@ -94,6 +94,8 @@ def assignment_digest(assignment, store, mistakes_digest: str = "") -> str:
     for scene in (r for s in assignment.scenes for r in s.renders):
         d.part("scene", f"{scene.label}:{scene.render_hash}")
         d.part("reference", _reference_part(store, scene))
+        for variant in assignment.variants:
+            d.part(f"variant {variant.name}", _reference_part(store, scene, variant.name))
     if mistakes_digest:
         d.part("mistakes", mistakes_digest)
     return d.hexdigest()

@@ -12,6 +12,7 @@ from __future__ import annotations
 import re
 import time
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 import numpy as np
 
@@ -22,7 +23,7 @@ from .gl import BuildError, Program, Renderer
 from .interface import STREAM_TYPES, STREAMS, Interface, type_name
 from .refstore import UnusableReference
 from .result import AssignmentResult, FrameResult, Limits, Reason, SceneResult, Status
-from .scene import Assignment, Scene
+from .scene import MODEL, Assignment, Scene
 
 @dataclass
 class Sources:
@@ -277,12 +278,72 @@ def score_scene(scene: Scene, results: list) -> SceneResult:
     return out
 
 
+class Compared(NamedTuple):
+    """One render (a scene, or one frame of an animation) compared with one reference."""
+
+    render: Scene
+    image: np.ndarray  # the student's, quantised to 8 bits
+    frame: object  # grader.draw's frame: raw float colour, coverage, timings
+    result: cmp.Comparison
+    nonfinite: np.ndarray  # NaN or Inf pixels of the student's float output
+    reference: np.ndarray
+    reference_coverage: np.ndarray
+
+
+def compare_renders(scene: Scene, drawn: list, refs: list, references, variant: str | None = None) -> list:
+    """Each render of ``scene`` (``drawn``, one per frame) against its reference in ``refs`` (the
+    model's, or the accepted ``variant``'s) under the scene's rule: [:class:`Compared`]."""
+    compared = []
+    for render, frame, (ref_image, ref_coverage) in zip(scene.renders, drawn, refs):
+        nonfinite_mask = cmp.nonfinite_pixels(frame.color) & frame.coverage
+        image = cmp.quantize(frame.color)
+        # the reference's filtered moments are computed once per worker, not per submission
+        result = cmp.compare(image, frame.coverage, ref_image, ref_coverage, render.thresholds,
+                             stats=lambda r=render: references.stats(r, variant))
+        compared.append(Compared(render, image, frame, result, nonfinite_mask, ref_image, ref_coverage))
+    return compared
+
+
+def _scored(scene: Scene, compared: list) -> SceneResult:
+    return score_scene(scene, [(c.result, int(c.nonfinite.sum())) for c in compared])
+
+
+def _standing(scored: SceneResult) -> tuple:
+    """How close a scene's result is to passing: passed, then points, then the fewest failing pixels."""
+    return (bool(scored.passed), scored.points or 0.0, -(scored.failing_fraction or 0.0), scored.ssim or 0.0)
+
+
+def best_variant(assignment: Assignment, scene: Scene, drawn: list, references, compared: list,
+                 scored: SceneResult, warnings: list) -> tuple:
+    """(variant name, comparisons, scene result) of the accepted reference the renders match: the
+    model's (``MODEL``) when it does, else the first variant that does, else the closest.
+    A variant is one whole solution: every frame of an animation is compared with the same one."""
+    best = (MODEL, compared, scored)
+    if scored.passed:
+        return best
+    for variant in assignment.variants:
+        try:
+            refs = [references.get(r, variant.name) for r in scene.renders]
+        except LookupError as exc:  # graded against the others; said, never silent
+            warnings.append(f"scene {scene.name}: the accepted variant {variant.name} was not compared: "
+                            f"{str(exc).strip(chr(39) + chr(34))}")
+            continue
+        candidate = compare_renders(scene, drawn, refs, references, variant.name)
+        result = _scored(scene, candidate)
+        if _standing(result) > _standing(best[2]):
+            best = (variant.name, candidate, result)
+        if result.passed:
+            break
+    return best
+
+
 def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Sources, references,
                      keep_images: bool = False, keep_frames: bool = False, progress=None,
                      diagnose=None, watch=None) -> Outcome:
-    """Grade one assignment of one submission. ``references.get(render)`` -> (image, coverage) and
-    ``references.stats(render)`` -> the reference's filtered moments (grader.refstore.ReferenceStore),
-    for each render (a scene, or each frame of an animated one).
+    """Grade one assignment of one submission. ``references.get(render, variant=None)`` -> (image,
+    coverage) and ``references.stats(render, variant=None)`` -> the reference's filtered moments
+    (grader.refstore.ReferenceStore), for each render (a scene, or each frame of an animated one), of
+    the model solution or of an accepted variant (:func:`best_variant`).
 
     ``diagnose(render, image, coverage, failing_fraction)`` -> a :class:`grader.result.Hint` or None is
     asked about each failing scene (grader.diagnosis: which known mistake the render looks like), with
@@ -324,23 +385,21 @@ def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Source
             if watch is not None:
                 watch.rendered(scene)
             t1 = time.perf_counter()
-            compared = []
-            for render, frame, (ref_image, ref_coverage) in zip(scene.renders, drawn, refs):
-                nonfinite_mask = cmp.nonfinite_pixels(frame.color) & frame.coverage
-                image = cmp.quantize(frame.color)
-                # the reference's filtered moments are computed once per worker, not per submission
-                result = cmp.compare(image, frame.coverage, ref_image, ref_coverage, render.thresholds,
-                                     stats=lambda r=render: references.stats(r))
-                compared.append((render, image, frame, result, nonfinite_mask))
+            compared = compare_renders(scene, drawn, refs, references)
+            scored = _scored(scene, compared)
+            if assignment.variants:  # the model's reference first; a variant's only where it does not match
+                variant, compared, scored = best_variant(assignment, scene, drawn, references, compared, scored,
+                                                         warnings)
+                scored.variant = variant
+            for c in compared:
                 if keep_images:
-                    images[render.label] = SceneImages(image, ref_image, frame.coverage, ref_coverage,
-                                                       result.failing, nonfinite_mask)
+                    images[c.render.label] = SceneImages(c.image, c.reference, c.frame.coverage,
+                                                         c.reference_coverage, c.result.failing, c.nonfinite)
                 if keep_frames:
-                    frames[render.label] = frame
-            scored = score_scene(scene, [(c[3], int(c[4].sum())) for c in compared])
+                    frames[c.render.label] = c.frame
             if diagnose is not None and not scored.passed:
-                render, image, frame, result, _ = max(compared, key=lambda c: c[3].failing_fraction)
-                scored.hint = diagnose(render, image, frame.coverage, result.failing_fraction)
+                worst = max(compared, key=lambda c: c.result.failing_fraction)
+                scored.hint = diagnose(worst.render, worst.image, worst.frame.coverage, worst.result.failing_fraction)
             scenes.append(scored)
             if watch is not None:
                 watch.scored(scene, scored)

@@ -12,8 +12,8 @@ from .result import AssignmentResult, Status
 from .gl import BuildError
 from .paths import ASSIGNMENTS_DIR, IMAGES_DIR, SOLUTIONS_DIR
 from .cache import DocCache, enabled as cache_enabled, grading_key
-from .refstore import ReferenceStore, UnusableReference, reference_problems
-from .scene import Scene, load_assignment
+from .refstore import ReferenceStore, UnusableReference, reference_label, reference_problems, solution_files
+from .scene import Scene, load_assignment, variant_names
 
 
 def assignment_for(state, name: str, assignments_dir=ASSIGNMENTS_DIR):
@@ -23,28 +23,31 @@ def assignment_for(state, name: str, assignments_dir=ASSIGNMENTS_DIR):
     return state.cache[key]
 
 
-def solution_program(renderer, assignment, solutions_dir=SOLUTIONS_DIR):
-    """The reference solution built, and what of the declared interface it leaves unused."""
-    folder = Path(solutions_dir) / assignment.name
+def solution_program(renderer, assignment, solutions_dir=SOLUTIONS_DIR, variant: str | None = None):
+    """The reference solution built (the model's, or the accepted ``variant``'s), and what of the
+    declared interface it leaves unused."""
+    vertex_path, fragment_path = solution_files(solutions_dir, assignment.name, variant)
+    which = f"the reference solution for {assignment.name}" + (f" (accepted variant {variant})" if variant else "")
     try:
-        vertex = glsl.prepare_source((folder / "shader.vert").read_bytes(), "shader.vert", assignment.interface.glsl)[0]
-        fragment = glsl.prepare_source((folder / "shader.frag").read_bytes(), "shader.frag",
-                                       assignment.interface.glsl)[0]
+        vertex = glsl.prepare_source(vertex_path.read_bytes(), "shader.vert", assignment.interface.glsl)[0]
+        fragment = glsl.prepare_source(fragment_path.read_bytes(), "shader.frag", assignment.interface.glsl)[0]
         program = renderer.build(vertex, fragment)
     except OSError as exc:
-        raise RuntimeError(f"the reference solution for {assignment.name} cannot be read: {exc}") from None
+        raise RuntimeError(f"{which} cannot be read: {exc}") from None
     except glsl.SourceError as exc:
-        raise RuntimeError(f"the reference solution for {assignment.name}: {exc}") from None
+        raise RuntimeError(f"{which}: {exc}") from None
     except BuildError as exc:
-        raise RuntimeError(f"the reference solution for {assignment.name} does not build: {exc.log}") from None
+        raise RuntimeError(f"{which} does not build: {exc.log}") from None
     return program, unused_declarations(program, assignment.interface)
 
 
-def render_with_solution(renderer, scene: Scene, assignment, solutions_dir=SOLUTIONS_DIR, built=None):
-    """Render a scene with the reference solution: (quantised image, coverage, raw frame, problems), where
-    ``problems`` (refstore.reference_problems) say why the render must not be used as a reference.
-    ``built``: a (program, unused) pair from :func:`solution_program` to reuse (the caller releases it)."""
-    program, unused = built or solution_program(renderer, assignment, solutions_dir)
+def render_with_solution(renderer, scene: Scene, assignment, solutions_dir=SOLUTIONS_DIR, built=None,
+                         variant: str | None = None):
+    """Render a scene with the reference solution (or an accepted ``variant``'s): (quantised image,
+    coverage, raw frame, problems), where ``problems`` (refstore.reference_problems) say why the render
+    must not be used as a reference. ``built``: a (program, unused) pair from :func:`solution_program`
+    to reuse (the caller releases it)."""
+    program, unused = built or solution_program(renderer, assignment, solutions_dir, variant)
     try:
         frame = render_scene(renderer, program, scene)
     finally:
@@ -58,11 +61,12 @@ def render_with_solution(renderer, scene: Scene, assignment, solutions_dir=SOLUT
 def store_for(state, images_dir=IMAGES_DIR, solutions_dir=SOLUTIONS_DIR, assignments_dir=ASSIGNMENTS_DIR) -> ReferenceStore:
     key = ("store", str(images_dir), str(solutions_dir))
     if key not in state.cache:
-        def render(scene):
+        def render(scene, variant=None):
             a = assignment_for(state, scene.assignment, assignments_dir)
-            image, coverage, _, problems = render_with_solution(state.renderer, scene, a, solutions_dir)
+            image, coverage, _, problems = render_with_solution(state.renderer, scene, a, solutions_dir,
+                                                                variant=variant)
             if problems:
-                raise UnusableReference(f"the reference of {scene.assignment}/{scene.label} is unusable: "
+                raise UnusableReference(f"the reference of {reference_label(scene, variant)} is unusable: "
                                         f"{'; '.join(problems)}")
             return image, coverage
 
@@ -124,7 +128,8 @@ def grade(state, progress, assignment: str, sources: Sources, keep_images: bool 
                                         diagnose=diagnosis_for(state, a.name, sources), watch=watch)
     # every stale scene of this assignment, not only those this job rendered: the same
     # submission gets the same document whatever the worker graded before (test_determinism)
-    fresh = [f"{a.name}/{r.label}" for s in a.scenes for r in s.renders if f"{a.name}/{r.label}" in store.rendered]
+    labels = [reference_label(r, v) for s in a.scenes for r in s.renders for v in (None, *variant_names(a))]
+    fresh = [label for label in labels if label in store.rendered]
     if fresh:
         outcome.result.warnings.append(
             f"reference images of {', '.join(fresh)} were stale and were rendered afresh from the solution "
@@ -153,7 +158,7 @@ def warm(state, progress, assignments, assignments_dir=ASSIGNMENTS_DIR, images_d
             progress(f"preparing scene {name}/{scene.label}")
             mesh_for(scene)
             try:
-                store.get(scene)
+                store.get(scene)  # the variants' references are loaded on a scene's first mismatch
                 if hints:
                     store.stats(scene)
                     mistake_store(state).candidates(scene)

@@ -53,15 +53,35 @@ def reference_problems(scene: Scene, coverage, nonfinite: int = 0, unused=()) ->
     return problems
 
 
-def solution_hash(solutions_dir: Path, assignment: str) -> str:
+def solution_files(solutions_dir: Path, assignment: str, variant: str | None = None) -> tuple[Path, Path]:
+    """(shader.vert, shader.frag) of the model solution, or of an accepted variant: its folder
+    ``<assignment>/variants/<variant>/`` holds its shader.frag, and its shader.vert where it differs
+    from the model's."""
+    model = Path(solutions_dir) / assignment
+    if variant is None:
+        return model / "shader.vert", model / "shader.frag"
+    folder = model / "variants" / variant
+    vertex = folder / "shader.vert"
+    return (vertex if vertex.is_file() else model / "shader.vert"), folder / "shader.frag"
+
+
+def solution_hash(solutions_dir: Path, assignment: str, variant: str | None = None) -> str:
     h = hashlib.sha256()
-    for name in ("shader.vert", "shader.frag"):
-        h.update((Path(solutions_dir) / assignment / name).read_bytes())
+    for path in solution_files(solutions_dir, assignment, variant):
+        h.update(path.read_bytes())
     return h.hexdigest()
 
 
 def reference_key(scene: Scene, sol_hash: str) -> str:
     return hashlib.sha256(f"{scene.render_hash}:{sol_hash}".encode()).hexdigest()
+
+
+def reference_label(scene: Scene, variant: str | None = None) -> str:
+    """The manifest's name of a render's reference image (the PNG is this name + .png under reference/images/):
+    ``<assignment>/<render label>``, an accepted variant's ``<assignment>/variants/<variant>/<render label>``."""
+    if variant is None:
+        return f"{scene.assignment}/{scene.label}"
+    return f"{scene.assignment}/variants/{variant}/{scene.label}"
 
 
 def load_manifest(images_dir: Path = IMAGES_DIR) -> dict:
@@ -72,66 +92,69 @@ def load_manifest(images_dir: Path = IMAGES_DIR) -> dict:
 
 
 class ReferenceStore:
-    """``get(scene)`` -> (image, coverage) for the reference of a scene."""
+    """``get(scene, variant=None)`` -> (image, coverage) for the reference of a render: the model
+    solution's, or an accepted variant's (:class:`grader.scene.Variant`)."""
 
     def __init__(self, images_dir: Path = IMAGES_DIR, solutions_dir: Path = SOLUTIONS_DIR, render_solution=None):
         self.images_dir = Path(images_dir)
         self.solutions_dir = Path(solutions_dir)
         self.manifest = load_manifest(self.images_dir)
-        self.render_solution = render_solution  # callable(scene) -> (image, coverage), for stale entries
+        self.render_solution = render_solution  # callable(scene, variant) -> (image, coverage), for stale entries
         self._cache: dict = {}
         self._stats: dict = {}
         self._solution_hashes: dict = {}
-        self.rendered: list[str] = []  # scenes rendered here because their stored image was stale
+        self.rendered: list[str] = []  # references rendered here because their stored image was stale
 
-    def solution_hash(self, assignment: str) -> str | None:
+    def solution_hash(self, assignment: str, variant: str | None = None) -> str | None:
         """The solution's hash, or None where the solutions are not shipped (a student bundle)."""
-        if assignment not in self._solution_hashes:
+        key = (assignment, variant)
+        if key not in self._solution_hashes:
             try:
-                self._solution_hashes[assignment] = solution_hash(self.solutions_dir, assignment)
+                self._solution_hashes[key] = solution_hash(self.solutions_dir, assignment, variant)
             except OSError:
-                self._solution_hashes[assignment] = None
-        return self._solution_hashes[assignment]
+                self._solution_hashes[key] = None
+        return self._solution_hashes[key]
 
-    def stored_entry(self, scene: Scene) -> dict | None:
-        entry = self.manifest.get("images", {}).get(f"{scene.assignment}/{scene.label}")
+    def stored_entry(self, scene: Scene, variant: str | None = None) -> dict | None:
+        entry = self.manifest.get("images", {}).get(reference_label(scene, variant))
         if not entry:
             return None
-        sol = self.solution_hash(scene.assignment)
+        sol = self.solution_hash(scene.assignment, variant)
         if sol is None:  # no solution to hash: the scene itself must be unchanged since the build
             sol = entry.get("solution_hash") if entry.get("scene_hash") == scene.render_hash else None
         if sol is not None and entry.get("key") == reference_key(scene, sol):
             return entry
         return None
 
-    def get(self, scene: Scene):
-        key = (scene.assignment, scene.label)
+    def get(self, scene: Scene, variant: str | None = None):
+        key = (scene.assignment, scene.label, variant)
+        name = reference_label(scene, variant)
         if key not in self._cache:
-            entry = self.stored_entry(scene)
+            entry = self.stored_entry(scene, variant)
             if entry is not None and (self.images_dir / entry["file"]).is_file():
                 image, coverage = read_reference_png(self.images_dir / entry["file"])
                 problems = reference_problems(scene, coverage)
                 if problems:
-                    raise UnusableReference(f"the stored reference image of {scene.assignment}/{scene.label} is "
-                                            f"unusable: {'; '.join(problems)}")
+                    raise UnusableReference(f"the stored reference image of {name} is unusable: "
+                                            f"{'; '.join(problems)}")
                 self._cache[key] = image, coverage
-            elif self.render_solution is not None and self.solution_hash(scene.assignment) is not None:
-                self._cache[key] = self.render_solution(scene)
-                self.rendered.append(f"{scene.assignment}/{scene.label}")
+            elif self.render_solution is not None and self.solution_hash(scene.assignment, variant) is not None:
+                self._cache[key] = self.render_solution(scene, variant)
+                self.rendered.append(name)
             elif scene.hidden:
                 raise MissingReference("graded by your instructor (a hidden scene: its reference is not shipped)")
             else:
-                raise MissingReference(f"no up-to-date reference image for {scene.assignment}/{scene.label} and no "
+                raise MissingReference(f"no up-to-date reference image for {name} and no "
                                        f"solution to render one: ask your instructor for an updated bundle "
                                        f"('grader reference build', then 'grader export student')")
         return self._cache[key]
 
-    def stats(self, scene: Scene):
+    def stats(self, scene: Scene, variant: str | None = None):
         """The reference's filtered SSIM moments and gate bounds, computed once per process
         (compare.reference_stats); None above compare.STATS_MAX_PIXELS."""
-        key = (scene.assignment, scene.label)
+        key = (scene.assignment, scene.label, variant)
         if key not in self._stats:
             from .compare import reference_stats
 
-            self._stats[key] = reference_stats(self.get(scene)[0], scene.thresholds)
+            self._stats[key] = reference_stats(self.get(scene, variant)[0], scene.thresholds)
         return self._stats[key]

@@ -17,6 +17,7 @@ import dataclasses
 import hashlib
 import json
 import math
+import re
 from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
@@ -438,6 +439,23 @@ class Scene:
 
 
 @dataclass(frozen=True)
+class Variant:
+    """An accepted variant of the model solution: ``reference/solutions/<assignment>/variants/<name>/``
+    holds its shader.frag (and its shader.vert, else the model's is used)."""
+
+    name: str
+    description: str  # plain words for the handout: what this variant does differently
+
+
+MODEL = "model"  # the name the result gives the model solution where an assignment has variants
+
+
+def variant_names(assignment) -> tuple:
+    """The accepted variants' names, in the YAML's order (the model solution, None, not among them)."""
+    return tuple(v.name for v in assignment.variants)
+
+
+@dataclass(frozen=True)
 class Assignment:
     name: str
     title: str
@@ -447,6 +465,15 @@ class Assignment:
     path: Path
     interface: Interface | None = None
     strict: bool = False  # portability warnings (grader/portability.py) fail the assignment
+    # accepted variants of the model solution: each its own solution and reference images; a scene
+    # passes when the render matches the model's or any variant's (docs/assignments.md, "Accepted variants")
+    variants: tuple = ()
+
+    def variant(self, name: str) -> "Variant":
+        for v in self.variants:
+            if v.name == name:
+                return v
+        raise KeyError(name)
 
     def scene(self, name: str) -> Scene:
         for s in self.scenes:
@@ -509,7 +536,7 @@ def perspective(fov_y_degrees, aspect, near, far) -> np.ndarray:
 # --------------------------------------------------------------------------- parsing
 
 _TOP_KEYS = {"assignment", "title", "lighting_model", "summary", "order", "interface", "textures", "defaults",
-             "scenes", "strict", "design"}  # strict: grader/portability.py; design: grader/design/ranges.py
+             "scenes", "strict", "design", "variants"}  # strict: grader/portability.py; design: grader/design/ranges.py
 _SCENE_KEYS = {"name", "tests", "mesh", "model", "camera", "light", "lights", "material", "uniforms", "textures",
                "resolution", "points", "thresholds", "partial_credit", "hidden", "msaa", "background", "frames"}
 # what a frame's override may change (the rest is the scene's: its name, points, pass rule, size)
@@ -1034,6 +1061,7 @@ def parse_assignment(path: Path, content: str | None = None) -> Assignment:
         from .design.ranges import read_ranges
 
         read_ranges(c, doc["design"], c.line_of(doc, "design"), path.parent)
+    variants = _read_variants(c, doc["variants"], c.line_of(doc, "variants")) if "variants" in doc else ()
     raw_scenes = doc.get("scenes")
     if not isinstance(raw_scenes, list) or not raw_scenes:
         c.fail("scenes", c.line_of(doc, "scenes") or 1, "expected a non-empty list of scenes")
@@ -1048,7 +1076,32 @@ def parse_assignment(path: Path, content: str | None = None) -> Assignment:
         seen.add(scene.name)
         scenes.append(scene)
     return Assignment(name, c.get(doc, "title", "", text), model_name, c.get(doc, "summary", "", text, ""),
-                      tuple(scenes), path, interface, strict=c.get(doc, "strict", "", boolean, False))
+                      tuple(scenes), path, interface, strict=c.get(doc, "strict", "", boolean, False),
+                      variants=variants)
+
+
+_VARIANT_NAME = re.compile(r"^[a-z][a-z0-9_]{0,39}$")
+
+
+def _read_variants(c, raw, line) -> tuple:
+    """``variants: {NAME: DESCRIPTION}`` (or ``NAME: {description: ...}``) → (Variant, ...)."""
+    if not isinstance(raw, dict) or not raw:
+        c.fail("variants", line, "expected a mapping of variant names to their descriptions, e.g. "
+                                 "'gated_specular: the specular term is zeroed where l·n <= 0'")
+    out = []
+    for name, spec in raw.items():
+        where, at = f"variants.{name}", c.line_of(raw, name)
+        if not isinstance(name, str) or not _VARIANT_NAME.match(name) or name == MODEL:
+            c.fail("variants", at, f"{name!r} is not a variant name: lower-case letters, digits and _, starting "
+                                   f"with a letter (the folder reference/solutions/<assignment>/variants/NAME/), "
+                                   f"and not '{MODEL}' (the model solution's name)")
+        if isinstance(spec, dict):
+            c.no_unknown(spec, {"description"}, where)
+            description = c.get(spec, "description", where, text)
+        else:
+            description = text(c, spec, where, at)
+        out.append(Variant(name, description))
+    return tuple(out)
 
 
 def assignment_names(directory: Path = ASSIGNMENTS_DIR) -> list[str]:

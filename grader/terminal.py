@@ -15,6 +15,7 @@ from dataclasses import replace
 
 from .numbers import shown
 from .result import HIDDEN_NOTE, AssignmentResult, Status, SubmissionResult, Verdict
+from .scene import MODEL
 
 _COLOURS = {"pass": "32", "fail": "31", "partial": "33", "dim": "2", "bold": "1"}
 
@@ -79,6 +80,8 @@ def print_table(result: SubmissionResult, stream=None, report=None) -> None:
             ssim = "-" if s.ssim is None else shown(s.ssim, limits.min_ssim if limits else None, 4)
             gate = ("-" if s.failing_fraction is None
                     else shown(s.failing_fraction, limits.max_failing_fraction if limits else None, 2, 100) + "%")
+            if verdict is Verdict.PASS and s.variant not in (None, MODEL):
+                words = f"{words} (variant {s.variant})"  # an accepted variant's reference matched
             rows.append((a.name, s.name, ssim, gate, f"{s.points:g}/{s.max_points:g}", words))
             kinds.append(kind)
             if verdict in (Verdict.FAIL, Verdict.PARTIAL) and s.rendered:

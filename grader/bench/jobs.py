@@ -264,11 +264,11 @@ class _Replicated:
     def __init__(self, store, base: dict):
         self.store, self.base = store, base
 
-    def get(self, scene):
-        return self.store.get(self.base[scene.name])
+    def get(self, scene, variant=None):
+        return self.store.get(self.base[scene.name], variant)
 
-    def stats(self, scene):
-        return self.store.stats(self.base[scene.name])
+    def stats(self, scene, variant=None):
+        return self.store.stats(self.base[scene.name], variant)
 
 
 def scenes_scaling(state, progress, assignment: str, sources: Sources, counts: list, repeats: int = 3) -> list:

@@ -18,8 +18,8 @@ from pathlib import Path
 from .. import __version__
 from ..paths import ASSIGNMENTS_DIR, HOME, IMAGES_DIR, MISTAKES_DIR, SOLUTIONS_DIR, TEMPLATE_DIR
 from ..paths import MANIFEST
-from ..refstore import ReferenceStore, load_manifest
-from ..scene import SceneError, assignment_names, load_assignment
+from ..refstore import ReferenceStore, load_manifest, reference_label
+from ..scene import SceneError, assignment_names, load_assignment, variant_names
 
 EXIT_WRITTEN, EXIT_REFUSED = 0, 2
 MARKER = "BUNDLE.json"
@@ -91,15 +91,19 @@ def reference_files(assignments: list[str], with_hidden: bool, allow_stale: bool
     manifest = load_manifest(IMAGES_DIR)
     kept, files, stale = {}, [], []
     for name in assignments:
-        for scene in (r for s in load_assignment(name, ASSIGNMENTS_DIR).scenes for r in s.renders):
+        a = load_assignment(name, ASSIGNMENTS_DIR)
+        for scene in (r for s in a.scenes for r in s.renders):
             if scene.hidden and not with_hidden:
                 continue
-            entry = store.stored_entry(scene)
-            if entry is None or not (IMAGES_DIR / entry["file"]).is_file():
-                stale.append(f"{scene.assignment}/{scene.label}")
-                continue
-            kept[f"{scene.assignment}/{scene.label}"] = entry
-            files.append((f"reference/images/{entry['file']}", (IMAGES_DIR / entry["file"]).read_bytes(), False))
+            for variant in (None, *variant_names(a)):  # the accepted variants' references travel too
+                entry = store.stored_entry(scene, variant)
+                label = reference_label(scene, variant)
+                if entry is None or not (IMAGES_DIR / entry["file"]).is_file():
+                    stale.append(label)
+                    continue
+                kept[label] = entry
+                files.append((f"reference/images/{entry['file']}", (IMAGES_DIR / entry["file"]).read_bytes(),
+                              False))
     if stale and not allow_stale:
         raise ExportError(f"the reference images of {', '.join(stale)} are missing or stale: run "
                           f"'grader reference build' first (a bundle without the solutions cannot render them)")

@@ -13,9 +13,9 @@ from ..handout import write_handout
 from ..images import to_rgba8, write_png, read_reference_png
 from ..paths import IMAGES_DIR, SOLUTIONS_DIR
 from ..paths import MANIFEST
-from ..refstore import load_manifest, reference_key, solution_hash
+from ..refstore import load_manifest, reference_key, reference_label, solution_files, solution_hash
 from ..sandbox import Worker
-from ..scene import SceneError, assignment_names, load_assignment
+from ..scene import SceneError, assignment_names, load_assignment, variant_names
 
 def package_versions() -> dict:
     """The installed versions of the grader's own dependencies (from its metadata: pyproject.toml's list)."""
@@ -45,26 +45,42 @@ def run(args) -> int:
             else verify(worker, assignments)
 
 
-def _render_all(worker, assignment):
-    result = worker.call("grader.reference.jobs.render_assignment", timeout=300, assignment=assignment.name)
+def _render_all(worker, assignment, variant=None):
+    result = worker.call("grader.reference.jobs.render_assignment", timeout=300, assignment=assignment.name,
+                         variant=variant)
     if result.status != "ok":
-        raise SystemExit(f"grader: rendering the {assignment.name} references failed: {result.status} "
+        which = assignment.name + (f" (accepted variant {variant})" if variant else "")
+        raise SystemExit(f"grader: rendering the {which} references failed: {result.status} "
                          f"{result.detail}")
     return result.value
 
 
+def _solutions(assignment) -> list:
+    """The model solution (None) and the accepted variants, in the YAML's order."""
+    return [None, *variant_names(assignment)]
+
+
 def build(worker, assignments, handouts: bool) -> int:
-    """Render and store every scene's reference; an assignment with a reference that must not be
-    graded against (refstore.reference_problems) is refused as a whole: nothing of it is written."""
+    """Render and store every scene's reference, the model solution's and each accepted variant's;
+    an assignment with a reference that must not be graded against (refstore.reference_problems) is
+    refused as a whole: nothing of it is written."""
     manifest = load_manifest()
     refused, built = 0, []
     for a in assignments:
-        value = _render_all(worker, a)
-        problems: dict = {}  # problem -> the scenes that have it (an unused uniform concerns them all)
         renders = [r for s in a.scenes for r in s.renders]
-        for scene in renders:
-            for p in value["scenes"][scene.label]["problems"]:
-                problems.setdefault(p, []).append(scene.label)
+        values, problems = {}, {}  # problem -> the scenes that have it (an unused uniform concerns them all)
+        for variant in _solutions(a):
+            if variant is not None and not solution_files(SOLUTIONS_DIR, a.name, variant)[1].is_file():
+                problems.setdefault(f"the accepted variant {variant} has no solution: write "
+                                    f"reference/solutions/{a.name}/variants/{variant}/shader.frag (and its "
+                                    f"shader.vert where it differs from the model's)", []).extend(
+                    r.label for r in renders)
+                continue
+            values[variant] = _render_all(worker, a, variant)
+            for scene in renders:
+                for p in values[variant]["scenes"][scene.label]["problems"]:
+                    p = p if variant is None else f"(accepted variant {variant}) {p}"
+                    problems.setdefault(p, []).append(scene.label)
         if problems:
             for problem, names in problems.items():
                 which = names[0] if len(names) == 1 else ("every scene" if len(names) == len(renders)
@@ -75,19 +91,22 @@ def build(worker, assignments, handouts: bool) -> int:
             refused += 1
             continue
         built.append(a)
-        manifest["renderer"] = value["renderer"]
-        sol = solution_hash(SOLUTIONS_DIR, a.name)
-        for scene in renders:
-            frame = value["scenes"][scene.label]
-            rel = f"{a.name}/{scene.label}.png"
-            write_png(IMAGES_DIR / rel, to_rgba8(frame["image"], frame["coverage"]))
-            manifest.setdefault("images", {})[f"{a.name}/{scene.label}"] = {
-                "file": rel, "key": reference_key(scene, sol), "scene_hash": scene.render_hash,
-                "solution_hash": sol, "covered_pixels": int(frame["coverage"].sum()),
-            }
-            print(f"wrote reference/images/{rel} ({int(frame['coverage'].sum())} covered pixels)")
-        # drop entries of scenes that no longer exist
-        live = {f"{a.name}/{s.label}" for s in renders}
+        live = set()
+        for variant, value in values.items():
+            manifest["renderer"] = value["renderer"]
+            sol = solution_hash(SOLUTIONS_DIR, a.name, variant)
+            for scene in renders:
+                frame = value["scenes"][scene.label]
+                label = reference_label(scene, variant)
+                rel = f"{label}.png"
+                write_png(IMAGES_DIR / rel, to_rgba8(frame["image"], frame["coverage"]))
+                manifest.setdefault("images", {})[label] = {
+                    "file": rel, "key": reference_key(scene, sol), "scene_hash": scene.render_hash,
+                    "solution_hash": sol, "covered_pixels": int(frame["coverage"].sum()),
+                }
+                live.add(label)
+                print(f"wrote reference/images/{rel} ({int(frame['coverage'].sum())} covered pixels)")
+        # drop entries of scenes (and variants) that no longer exist
         for key in [k for k in manifest["images"] if k.startswith(a.name + "/") and k not in live]:
             (IMAGES_DIR / manifest["images"].pop(key)["file"]).unlink(missing_ok=True)
     if built:
@@ -126,29 +145,38 @@ def verify(worker, assignments) -> int:
 
     manifest = load_manifest()
     bad = 0
+    renderer = "?"
     print(f"stored by: {manifest.get('renderer', '?')}")
     for a in assignments:
-        value = _render_all(worker, a)
-        sol = solution_hash(SOLUTIONS_DIR, a.name)
-        for scene in (r for s in a.scenes for r in s.renders):
-            label = f"{a.name}/{scene.label}"
-            entry = manifest.get("images", {}).get(label)
-            if not entry or entry["key"] != reference_key(scene, sol):
-                print(f"STALE  {label}: the scene or the solution changed since the image was built")
+        for variant in _solutions(a):
+            try:
+                sol = solution_hash(SOLUTIONS_DIR, a.name, variant)
+            except OSError:
+                print(f"MISSING {a.name} (accepted variant {variant}): no solution under "
+                      f"reference/solutions/{a.name}/variants/{variant}/")
                 bad += 1
                 continue
-            stored, stored_cov = read_reference_png(IMAGES_DIR / entry["file"])
-            fresh = value["scenes"][scene.label]
-            if fresh["problems"]:
-                print(f"REFUSED {label}: {'; '.join(fresh['problems'])}")
-                bad += 1
-                continue
-            result = compare(fresh["image"], fresh["coverage"], stored, stored_cov, scene.thresholds)
-            diff = np.abs(fresh["image"] - stored).max() * 255
-            exact = diff == 0 and np.array_equal(fresh["coverage"], stored_cov)
-            verdict = "OK" if result.passed else "DIFFERS"
-            bad += not result.passed
-            print(f"{verdict:6} {label}: {'bit-exact' if exact else f'max diff {diff:.0f}/255'}, "
-                  f"SSIM {result.ssim:.5f}, {100 * result.failing_fraction:.3f} % outside tolerance")
-    print(f"fresh render by: {value['renderer'] if assignments else '?'}")
+            value = _render_all(worker, a, variant)
+            renderer = value["renderer"]
+            for scene in (r for s in a.scenes for r in s.renders):
+                label = reference_label(scene, variant)
+                entry = manifest.get("images", {}).get(label)
+                if not entry or entry["key"] != reference_key(scene, sol):
+                    print(f"STALE  {label}: the scene or the solution changed since the image was built")
+                    bad += 1
+                    continue
+                stored, stored_cov = read_reference_png(IMAGES_DIR / entry["file"])
+                fresh = value["scenes"][scene.label]
+                if fresh["problems"]:
+                    print(f"REFUSED {label}: {'; '.join(fresh['problems'])}")
+                    bad += 1
+                    continue
+                result = compare(fresh["image"], fresh["coverage"], stored, stored_cov, scene.thresholds)
+                diff = np.abs(fresh["image"] - stored).max() * 255
+                exact = diff == 0 and np.array_equal(fresh["coverage"], stored_cov)
+                verdict = "OK" if result.passed else "DIFFERS"
+                bad += not result.passed
+                print(f"{verdict:6} {label}: {'bit-exact' if exact else f'max diff {diff:.0f}/255'}, "
+                      f"SSIM {result.ssim:.5f}, {100 * result.failing_fraction:.3f} % outside tolerance")
+    print(f"fresh render by: {renderer}")
     return 1 if bad else 0

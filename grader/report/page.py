@@ -12,6 +12,7 @@ import html
 from ..numbers import shown
 from ..result import AssignmentResult, Hint, SceneResult, Status, SubmissionResult, Verdict
 from .panels import BACKGROUND, FAILING, HEAT_STOPS, HEAT_TICKS, NONFINITE, css_rgb
+from ..scene import MODEL
 
 STATUS_WORDS = {"passed": "passed", "failed": "failed", "compile_error": "compile error", "missing": "missing files",
                 "crashed": "crashed", "timed_out": "timed out", "error": "not graded", "not_submitted": "not submitted"}
@@ -296,6 +297,8 @@ def scene_block(assignment: AssignmentResult, scene: SceneResult, info: dict) ->
         brief.append(f"{scene.nonfinite_pixels:,} NaN/Inf")
     if scene.frames:
         brief.append(f"{sum(f.passed for f in scene.frames)} of {len(scene.frames)} frames pass")
+    if scene.variant not in (None, MODEL):
+        brief.append(f"{'matched' if scene.passed else 'closest to'} the accepted variant {scene.variant}")
     out = [f'<details class="scene {kind}" id="{ident}"{" open" if kind != "pass" and ssim is not None else ""}>',
            f'<summary><h3>{esc(scene.name)}</h3>{_badge(kind, _VERDICT_WORDS[verdict])} '
            f'<span class="muted">{esc(" · ".join(brief))}</span></summary><div class="scene-body">']
@@ -316,6 +319,8 @@ def scene_block(assignment: AssignmentResult, scene: SceneResult, info: dict) ->
             out.append(f'<p class="muted">frame {info["frame"]}, the one furthest from the reference:</p>')
         out.append('<div class="panels">')
         for key, caption in PANEL_CAPTIONS:
+            if key == "reference" and scene.variant not in (None, MODEL):
+                caption = f"reference (accepted variant {scene.variant})"
             if key in files:
                 w, h = info["size"]
                 name = esc(files[key])

@@ -18,9 +18,14 @@ from grader.archive import extract
 from grader.scene import load_assignment
 
 # the course's scenes, visible and hidden: what each bundle must and must not carry
-SCENES = [s for name in ASSIGNMENTS for s in load_assignment(name, ROOT / "assignments").scenes]
+COURSE = [load_assignment(name, ROOT / "assignments") for name in ASSIGNMENTS]
+SCENES = [s for a in COURSE for s in a.scenes]
 VISIBLE = sum(not s.hidden for s in SCENES)
 HIDDEN = sum(s.hidden for s in SCENES)
+# reference images: one per render (a still scene, or each frame), the model's and each accepted variant's
+VISIBLE_IMAGES = sum((1 + len(a.variants)) * len(s.renders) for a in COURSE for s in a.scenes if not s.hidden)
+HIDDEN_IMAGES = sum((1 + len(a.variants)) * len(s.renders) for a in COURSE for s in a.scenes if s.hidden)
+BLINN_PHONG = COURSE[ASSIGNMENTS.index("blinn_phong")]
 
 
 def bundle_env(bundle: Path) -> dict:
@@ -47,7 +52,7 @@ def test_student_bundle_has_what_a_student_needs_and_nothing_else(student_bundle
     assert (b / "student_template" / "blinn_phong" / "shader.frag").is_file()
     manifest = json.loads((b / "reference" / "images" / "manifest.json").read_text())["images"]
     pngs = {p.relative_to(b / "reference" / "images").as_posix() for p in (b / "reference" / "images").rglob("*.png")}
-    assert pngs == {e["file"] for e in manifest.values()} and len(pngs) == VISIBLE  # every visible scene
+    assert pngs == {e["file"] for e in manifest.values()} and len(pngs) == VISIBLE_IMAGES  # every visible scene
     assert not any("hidden" in p for p in pngs)
     solution_text = (ROOT / "reference/solutions/blinn_phong/shader.frag").read_bytes()
     for path in b.rglob("*"):  # no file of the bundle is a solution
@@ -72,7 +77,7 @@ def test_student_bundle_grades_visible_scenes_and_defers_hidden_ones(student_bun
     scenes = doc["assignments"][0]["scenes"]
     visible = [s for s in scenes if not s["hidden"]]
     hidden = [s for s in scenes if s["hidden"]]
-    assert len(visible) == 6 and all(s["passed"] for s in visible)
+    assert len(visible) == sum(not s.hidden for s in BLINN_PHONG.scenes) and all(s["passed"] for s in visible)
     assert len(hidden) == 1 and hidden[0]["graded"] is False and hidden[0]["message"] == (
         "hidden scene: graded after the deadline")
     assert doc["assignments"][0]["status"] == "passed"
@@ -124,7 +129,7 @@ def test_gradescope_bundle_layout(gradescope_bundle):
         assert {n.split("/")[0] for n in zf.namelist()} >= {"setup.sh", "run_autograder", "grader", "assignments"}
     # the instructor's side: the solutions (reference verify, the time limits) and the hidden references
     assert (source / "reference" / "solutions" / "phong" / "shader.frag").is_file()
-    assert len(list((source / "reference" / "images").rglob("hidden_*.png"))) == HIDDEN
+    assert len(list((source / "reference" / "images").rglob("hidden_*.png"))) == HIDDEN_IMAGES
 
 
 def run_autograder(autograder: Path, source: Path, submission: Path, python: str = sys.executable):
@@ -151,7 +156,7 @@ def test_run_autograder_grades_a_submission_end_to_end(gradescope_bundle):
     assert set(r) >= {"score", "output", "visibility", "stdout_visibility", "tests"}
     assert len(r["tests"]) == len(SCENES)  # one per scene of the course, the assignments not submitted included
     bp = [t for t in r["tests"] if t["name"].startswith("blinn_phong /")]
-    assert all(t["status"] == "passed" for t in bp) and sum(t["score"] for t in bp) == 11
+    assert all(t["status"] == "passed" for t in bp) and sum(t["score"] for t in bp) == BLINN_PHONG.max_score
     assert any(t["status"] == "failed" for t in r["tests"] if t["name"].startswith("phong /"))
     hidden = [t for t in r["tests"] if "hidden_" in t["name"]]
     assert len(hidden) == HIDDEN and all(t["visibility"] == "after_due_date" for t in hidden)

@@ -125,7 +125,9 @@ def simulate(state, progress, assignment: str, sources: dict, perturbations=None
     """Worker job: grade each shader of ``sources`` under each perturbation, every scene.
 
     ``sources``: name -> (vertex bytes, fragment bytes, expect). ``references``: optional
-    scene name -> (image, coverage) replacing the stored ones (cross-Mesa checks).
+    scene name -> (image, coverage) replacing the stored ones (cross-Mesa checks). A render the
+    model's reference (stored, given or the oracle's) rejects is compared with each accepted
+    variant's stored reference too, as grading does.
     Returns {"renderer", "results": [{variant, expect, perturbation, scene, ssim,
     failing_fraction, passed, margin_ok}], "build_errors": {variant: text}}.
     """
@@ -133,6 +135,7 @@ def simulate(state, progress, assignment: str, sources: dict, perturbations=None
     from .draw import render_scene
     from .grading import Sources, build_program
     from .jobs import assignment_for, store_for
+    from .scene import variant_names
 
     a = assignment_for(state, assignment, assignments_dir)
     store = store_for(state, images_dir, solutions_dir, assignments_dir)
@@ -166,7 +169,13 @@ def simulate(state, progress, assignment: str, sources: dict, perturbations=None
                     else:
                         ref, ref_cov = store.get(scene)
                     nonfinite = int((cmp.nonfinite_pixels(frame.color) & frame.coverage).sum())
-                    r = cmp.compare(cmp.quantize(frame.color), frame.coverage, ref, ref_cov, scene.thresholds)
+                    image = cmp.quantize(frame.color)
+                    r = cmp.compare(image, frame.coverage, ref, ref_cov, scene.thresholds)
+                    for name in variant_names(a) if not r.passed else ():  # an accepted variant's stored image
+                        v_ref, v_cov = store.get(scene, name)
+                        v = cmp.compare(image, frame.coverage, v_ref, v_cov, scene.thresholds)
+                        if (v.passed, -v.failing_fraction) > (r.passed, -r.failing_fraction):
+                            r = v
                     results.append({
                         "variant": variant, "expect": expect, "perturbation": p.name, "scene": scene.label,
                         "ssim": round(r.ssim, 6), "failing_fraction": round(r.failing_fraction, 6),

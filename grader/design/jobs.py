@@ -21,6 +21,7 @@ from ..draw import render_scene
 from ..grading import build_program
 from ..jobs import solution_program
 from ..refstore import reference_problems
+from ..scene import variant_names
 
 
 def _programs(state, assignment, cases: list):
@@ -31,6 +32,10 @@ def _programs(state, assignment, cases: list):
     if "" not in cache:
         cache[""] = solution_program(state.renderer, assignment)[0]
     out[""] = cache[""]
+    for variant in variant_names(assignment):  # each accepted variant's solution: a reference too
+        if f"variant:{variant}" not in cache:
+            cache[f"variant:{variant}"] = solution_program(state.renderer, assignment, variant=variant)[0]
+        out[f"variant:{variant}"] = cache[f"variant:{variant}"]
     for name, sources in cases:
         digest = hashlib.sha256((sources.vertex or b"") + b"\0" + (sources.fragment or b"")).hexdigest()
         if digest not in cache:
@@ -46,8 +51,9 @@ def at_resolution(scene, resolution):
 
 
 def evaluate(state, progress, assignment: str, assignment_text: str, cases: list, resolution) -> dict:
-    """Each scene of ``assignment_text`` at ``resolution``: the solution's render as the reference, then every
-    case's failing fraction, SSIM and verdict under the scene's rule.
+    """Each scene of ``assignment_text`` at ``resolution``: the solution's render as the reference (and each
+    accepted variant's, as grading has them), then every case's failing fraction, SSIM and verdict under the
+    scene's rule against the closest of them.
 
     Returns {scene name: {"problems": [...], "coverage": share of the frame, "clipped": share of the covered
     pixels the solution's unclamped output puts above grader.coverage.CLIPPED_ABOVE, "cases": {case:
@@ -66,16 +72,29 @@ def evaluate(state, progress, assignment: str, assignment_text: str, cases: list
         entry = {"problems": reference_problems(sc, frame.coverage, nonfinite),
                  "coverage": float(frame.coverage.mean()), "clipped": float(over.sum()) / covered if covered else 0.0,
                  "cases": {}}
+        refs = [(cmp.quantize(frame.color), frame.coverage)]
+        for variant in variant_names(a):  # a case passes when it matches the model's render or a variant's
+            vf = render_scene(r, programs[f"variant:{variant}"], sc)
+            v_bad = int((cmp.nonfinite_pixels(vf.color) & vf.coverage).sum())
+            entry["problems"] += [f"(accepted variant {variant}) {p}"
+                                  for p in reference_problems(sc, vf.coverage, v_bad)]
+            refs.append((cmp.quantize(vf.color), vf.coverage))
         if not entry["problems"]:
-            ref, ref_cov = cmp.quantize(frame.color), frame.coverage
-            stats = cmp.reference_stats(ref, sc.thresholds)
+            stats = [cmp.reference_stats(ref, sc.thresholds) for ref, _ in refs]
             for name, _ in cases:
                 program = programs[name]
                 if program is None:
                     continue
                 f = render_scene(r, program, sc)
                 bad = int((cmp.nonfinite_pixels(f.color) & f.coverage).sum())
-                res = cmp.compare(cmp.quantize(f.color), f.coverage, ref, ref_cov, sc.thresholds, stats=stats)
+                image = cmp.quantize(f.color)
+                res = None
+                for (ref, ref_cov), st in zip(refs, stats):
+                    this = cmp.compare(image, f.coverage, ref, ref_cov, sc.thresholds, stats=st)
+                    if res is None or (this.passed, -this.failing_fraction) > (res.passed, -res.failing_fraction):
+                        res = this
+                    if res.passed:
+                        break
                 entry["cases"][name] = {"failing_fraction": round(res.failing_fraction, 6),
                                         "ssim": round(res.ssim, 6), "passed": bool(res.passed and bad == 0),
                                         "nonfinite": bad}

@@ -110,7 +110,8 @@ def test_scaling_and_skips(smoke):
     with open(out / "skips.csv", newline="") as f:
         skips = list(csv.DictReader(f))
     names = " ".join(s["skip"] for s in skips)
-    for word in ("planner", "references", "compile error", "absent assignment", "document cache"):
+    for word in ("planner", "references", "compile error", "absent assignment", "document cache",
+                 "accepted variants"):
         assert word in names
     assert all(float(s["without_s"]) > 0 for s in skips)  # the cost a skip saves is measured
     # both sides measured, except where the skip is doing nothing at all (no job sent: 0 by definition)

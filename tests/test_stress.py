@@ -14,6 +14,7 @@ import numpy as np
 import pytest
 
 from conftest import ASSIGNMENTS, ROOT, SOLUTIONS, run_cli, solution
+from grader.scene import load_assignment
 from grader import ubprobe
 from grader.stress.command import stress_folder
 
@@ -58,6 +59,23 @@ def test_reference_solutions_have_no_findings(worker, assignment):
     doc = stress_folder(SOLUTIONS / assignment, assignment, worker=worker)
     assert not doc["errors"]
     assert len(doc["scenes"]) >= 60
+    assert doc["findings"] == []
+
+
+VARIANTS = sorted((a, v.name) for a in ASSIGNMENTS for v in load_assignment(a).variants)
+
+
+@pytest.mark.parametrize("assignment, variant", VARIANTS, ids=lambda x: str(x))
+def test_accepted_variants_have_no_findings(worker, assignment, variant, tmp_path):
+    """An accepted variant is a reference too: it must be as robust as the model solution."""
+    folder = tmp_path / assignment
+    folder.mkdir()
+    own = SOLUTIONS / assignment / "variants" / variant
+    for name in ("shader.vert", "shader.frag"):
+        (folder / name).write_bytes(((own / name) if (own / name).is_file() else SOLUTIONS / assignment / name)
+                                    .read_bytes())
+    doc = stress_folder(folder, assignment, worker=worker)
+    assert not doc["errors"] and len(doc["scenes"]) >= 60
     assert doc["findings"] == []
 
 

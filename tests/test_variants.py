@@ -125,3 +125,17 @@ def test_reference_build_refuses_a_variant_without_a_solution(tmp_path):
     assert "the accepted variant gated_specular has no solution" in r.stderr
     assert "nothing of blinn_phong was written" in r.stderr
     assert not (course / "reference" / "images").exists()
+
+
+def test_calibrate_says_where_each_variant_differs_and_which_case_needed_it(tmp_path):
+    out = tmp_path / "calibrate.json"
+    r = run_cli("calibrate", "--assignment", "blinn_phong", "--json", out)
+    assert r.returncode == 0, r.stdout + r.stderr
+    (report,) = json.loads(out.read_text())["assignments"]
+    (variant,) = report["variants"]
+    assert variant["name"] == "gated_specular"
+    # the back-lit scene is the one that tells the two references apart, by far more than the 1 % limit
+    assert list(variant["differs"]) == [BACK_LIT] and variant["differs"][BACK_LIT] > 0.10
+    assert variant["matched_by"] == {"ok_gated_specular_step": [BACK_LIT]}
+    assert "gated_specular: differs from the model in light_from_behind" in r.stdout
+    assert "UNTESTED" not in r.stdout and "REDUNDANT variant" not in r.stdout

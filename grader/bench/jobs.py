@@ -17,12 +17,12 @@ import numpy as np
 from .. import compare as cmp
 from ..gl import BuildError
 from ..draw import forget_mesh, mesh_for, render_scene
-from ..grading import Sources, build_program, grade_assignment
+from ..grading import Sources, build_program, compare_renders, grade_assignment
 from ..jobs import assignment_for, store_for
 from ..paths import SOLUTIONS_DIR
 from ..refstore import ReferenceStore
 from ..planner import plan_scene
-from ..scene import MeshSpec
+from ..scene import MeshSpec, variant_names
 
 TRUTH_MAX_SIZE = 2048  # the largest supersampled render (a 2048^2 float readback is 64 MB)
 SKIMAGE_GAUSS = dict(gaussian_weights=True, sigma=1.5, use_sample_covariance=False, data_range=1.0)
@@ -411,6 +411,22 @@ def skip_savings(state, progress, assignment: str, student: Sources, repeats: in
                                    coverage, ref, ref_cov, scene.thresholds)), timed(
             lambda: compare_config({"impl": "skimage", "region": False, "window": "gauss11"}, image,
                                    coverage, ref, ref_cov, scene.thresholds)), "per scene"))
+        # accepted variants: compared only where the model's reference does not match, against every time
+        names = variant_names(a)
+        if names:
+            drawn = [[_draw(r, program, render) for render in sc.renders] for sc in a.scenes]
+            refs = {v: [[store.get(render, v) for render in sc.renders] for sc in a.scenes] for v in (None, *names)}
+
+            def compare_all(always: bool):
+                for k, sc in enumerate(a.scenes):
+                    compared = compare_renders(sc, drawn[k], refs[None][k], store)
+                    if always or not all(c.result.passed for c in compared):
+                        for v in names:
+                            compare_renders(sc, drawn[k], refs[v][k], store, v)
+
+            rows.append((f"accepted variants: compared only where the model's reference does not match "
+                         f"({len(names)} variant(s), {len(a.scenes)} scenes, a shader written like the model)",
+                         timed(lambda: compare_all(False)), timed(lambda: compare_all(True)), "per assignment"))
     finally:
         r.release(program)
 
@@ -418,7 +434,8 @@ def skip_savings(state, progress, assignment: str, student: Sources, repeats: in
     def load_all(render: bool):
         if render:  # a store with no stored images: every reference is rendered from the solution
             s = ReferenceStore(Path(SOLUTIONS_DIR) / "__no_stored_images__", SOLUTIONS_DIR,
-                               lambda sc: _render_downsampled(r, _solution_program(state, sc.assignment), sc, 1))
+                               lambda sc, variant=None: _render_downsampled(r, _solution_program(state, sc.assignment),
+                                                                            sc, 1))
         else:
             s = ReferenceStore()
         for sc in a.scenes:

@@ -18,6 +18,7 @@ from ..corpus import CORPUS_DIR, CorpusError, load_corpus, load_template
 from ..diagnosis import TEMPLATE, source_hash
 from .claims import CLAIMS_FILE, check_texts, load_claims
 from .coverage import measure as measure_coverage, print_coverage
+from .variants import measure as measure_variants, print_variants
 from .margins import analyse
 
 
@@ -151,6 +152,7 @@ def run(args) -> int:
                 print(f"grader: note: stale reference images rendered afresh: {', '.join(value['stale'])}",
                       file=out)
             template_result = value["cases"].pop(TEMPLATE, None)
+            correct = {c.name for c in cases if c.correct}
             report = analyse(a, cases, value["cases"])
             caught = {sc["name"]: sc["caught"] for sc in report["scenes"]}
             report["text_claims"], report["text_mismatches"] = check_texts(
@@ -159,7 +161,10 @@ def run(args) -> int:
             report["renderer"] = renderer
             report["cases"] = {n: {k: v for k, v in c.items() if k != "images"} for n, c in value["cases"].items()}
             report["coverage"] = measure_coverage(worker, a)
+            report["variants"] = measure_variants(a, {n: dict(c, expect="pass" if n in correct else "fail")
+                                                      for n, c in report["cases"].items()})
             print_report(report, out)
+            print_variants(report["variants"], correct, out)
             print_coverage(report["coverage"], out)
             if args.write_mistakes:
                 if template_result is not None:

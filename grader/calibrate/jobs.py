@@ -46,7 +46,8 @@ def score_cases(state, progress, assignment: str, cases: list, keep_images=(), a
         result = outcome.result
         entry = {"status": result.status.value, "errors": [e.text for e in result.errors[:3]],
                  "scenes": {s.name: {"ssim": s.ssim, "failing_fraction": s.failing_fraction, "passed": s.passed,
-                                     "nonfinite_pixels": s.nonfinite_pixels} for s in result.scenes}}
+                                     "nonfinite_pixels": s.nonfinite_pixels, "variant": s.variant}
+                            for s in result.scenes}}
         if keep:  # by render: a scene, or each frame (scene@k) of an animated one
             entry["images"] = {n: to_rgba8(im.image, im.coverage) for n, im in outcome.images.items()}
         out[name] = entry

@@ -68,11 +68,16 @@ defaults:
   points: 1
   camera: {eye: [0.0, 0.0, 3.6], target: [0.0, 0.0, 0.0], up: [0.0, 1.0, 0.0], fov_y: 40, near: 0.5, far: 20}
   # Calibrated (grader calibrate; docs/accuracy.md, "The attenuation assignment"): the corpus's correct variants
-  # fail 0.00 % of pixels (SSIM >= 0.9996); the weakest of its 24 mistakes fails 20.14 % at its strongest scene.
+  # fail 0.00 % of pixels (SSIM >= 0.9996); the weakest of its 27 mistakes fails 20.14 % at its strongest scene.
   # Simulated driver differences (python -m grader.robustness) move the hard cone edges: correct shaders reach
   # 0.15 % failing and SSIM 0.941 at worst, inside the 0.5 % / +0.02 margins; every mistake stays caught.
   thresholds: {tolerance: 3, shift_radius: 1, max_failing_fraction: 0.01, min_ssim: 0.90}
   partial_credit: {max_failing_fraction: 0.04, fraction: 0.5}
+
+# accepted variants of the model solution (reference/solutions/attenuation/variants/NAME/): a scene passes
+# when the render matches the model's reference or a variant's (docs/assignments.md, "Accepted variants")
+variants:
+  gated_specular: "each light's specular term zeroed where that light is behind the surface (l·n ≤ 0). The model leaves it ungated: with max(n·h, 0) alone a thin highlight can remain where l·n < 0."
 
 scenes:
   - name: point_light_falloff
@@ -160,6 +165,18 @@ scenes:
       - {position: [2.0, -1.0, 2.0, 1.0], Ia: [0.05, 0.08, 0.1], Id: [0.4, 0.6, 0.8], Is: [0.5, 0.6, 0.7],
          attenuation: [1.0, 0.2, 0.15], spot_direction: [0.0, 0.0, -1.0], spot_cutoff: 180, spot_exponent: 0}
     material: {Ka: [0.4, 0.3, 0.3], Kd: [0.4, 0.75, 0.45], Ks: [0.7, 0.7, 0.9], shininess: 60}
+
+  - name: point_light_behind_bright_front
+    tests: "A point light behind the sphere, the camera in front, and a bright point light in front whose lit sum goes above 1: the side the back light cannot reach gets no diffuse or specular from it (no abs() or flipped normal lighting it), and the bright sum is clipped by the screen."
+    points: 1
+    mesh: {kind: uv_sphere, stacks: 48, slices: 96}
+    camera: {eye: [0.5, 0.4, 3.5]}
+    lights:
+      - {position: [-0.9, 0.7, -3.0, 1.0], Ia: [0.1, 0.1, 0.12], Id: [1.0, 0.9, 0.8], Is: [1.0, 1.0, 1.0],
+         attenuation: [1.0, 0.0, 0.02], spot_direction: [0.0, 0.0, -1.0], spot_cutoff: 180, spot_exponent: 0}
+      - {position: [-1.4, 1.6, 2.2, 1.0], Ia: [0.1, 0.1, 0.1], Id: [0.9, 0.9, 0.9], Is: [1.0, 1.0, 1.0],
+         attenuation: [1.0, 0.0, 0.03], spot_direction: [0.0, 0.0, -1.0], spot_cutoff: 180, spot_exponent: 0}
+    material: {Ka: [0.4, 0.35, 0.35], Kd: [0.9, 0.75, 0.55], Ks: [0.9, 0.9, 0.9], shininess: 4}
 
   - name: hidden_spots_and_point
     tests: "Hidden until the deadline: two spotlights and a point light in other places, to check nothing was tuned to the visible scenes."

@@ -54,11 +54,16 @@ defaults:
   points: 1
   camera: {eye: [0.0, 0.0, 3.6], target: [0.0, 0.0, 0.0], up: [0.0, 1.0, 0.0], fov_y: 40, near: 0.5, far: 20}
   # Calibrated (grader calibrate; docs/accuracy.md, "Textured assignments"): correct variants fail 0.00 % of
-  # pixels (SSIM 1.0000), the weakest of the 19 mistakes fails 36.6 % at its strongest scene: the shipped
+  # pixels (SSIM 1.0000), the weakest of the 22 mistakes fails 29.2 % at its strongest scene: the shipped
   # defaults hold. Under simulated driver differences (python -m grader.robustness) correct shaders fail at most
   # 0.45 % of pixels; side_lit_cube_ambient's floor is lower (below).
   thresholds: {tolerance: 3, shift_radius: 1, max_failing_fraction: 0.01, min_ssim: 0.90}
   partial_credit: {max_failing_fraction: 0.04, fraction: 0.5}
+
+# accepted variants of the model solution (reference/solutions/texture_mapping/variants/NAME/): a scene passes
+# when the render matches the model's reference or a variant's (docs/assignments.md, "Accepted variants")
+variants:
+  gated_specular: "the specular term zeroed where the light is behind the surface (l·n ≤ 0). The model leaves it ungated: with max(n·h, 0) alone a thin highlight can remain where l·n < 0."
 
 scenes:
   - name: bricks_sphere_rotated_camera
@@ -128,6 +133,18 @@ scenes:
     # the brick pattern fills the frame: a diagonal half-pixel jitter drops the solution's SSIM to 0.9005 here
     # (failing 0.45 % of pixels); 0.88 keeps the 0.02 margin, and the gate catches every mistake without it
     thresholds: {min_ssim: 0.88}
+
+  - name: light_inside_torus_checker
+    tests: "A light checker on a torus with a bright point light in its hole, closer to the surface than the torus's radius: the inner side is lit and its sum clipped by the screen, while the outer side, facing away from the light, gets the ambient term alone (no abs() or flipped normal lighting it)."
+    points: 1
+    mesh: {kind: torus, major_radius: 1.0, minor_radius: 0.42}
+    model: {rotate: [{axis: [1, 0, 0], degrees: 35}]}
+    camera: {eye: [0.4, 1.0, 4.6]}
+    light: {position: [0.0, -0.4, -0.3, 1.0], Ia: [0.3, 0.3, 0.3], Id: [1.3, 1.25, 1.2], Is: [1.0, 1.0, 1.0]}
+    material: {Ka: [0.6, 0.6, 0.6], Kd: [0.95, 0.95, 0.95], Ks: [0.9, 0.9, 0.9], shininess: 2}
+    textures:
+      diffuse: {procedural: checker, size: [64, 64], cells: 8, colors: [[0.95, 0.85, 0.6], [0.35, 0.55, 0.8]], mipmaps: true}
+      specular: {procedural: gradient, size: [64, 64], direction: u, colors: [[0.3, 0.3, 0.3], [1.0, 1.0, 1.0]], mipmaps: true}
 
   - name: hidden_moved_light
     tests: "Hidden until the deadline: the light moved below the model, to check nothing was tuned to the visible scenes."

@@ -45,12 +45,17 @@ defaults:
   points: 1
   camera: {eye: [0.0, 0.0, 3.6], target: [0.0, 0.0, 0.0], up: [0.0, 1.0, 0.0], fov_y: 40, near: 0.5, far: 20}
   # Calibrated (grader calibrate; docs/accuracy.md, "Textured assignments"): correct variants fail 0.00 % of
-  # pixels (SSIM 1.0000), the weakest of the 19 mistakes fails 6.85 % at its strongest scene. min_ssim is 0.83:
+  # pixels (SSIM 1.0000), the weakest of the 22 mistakes fails 6.85 % at its strongest scene. min_ssim is 0.83:
   # hard band edges cost SSIM under a sub-pixel shift (python -m grader.robustness: the solution drops to 0.859
   # in trefoil_five_band_ramp under a diagonal half-pixel jitter, failing 0.02 % of pixels), and 0.83 keeps the
   # 0.02 margin; the gate catches every mistake without the SSIM floor.
   thresholds: {tolerance: 3, shift_radius: 1, max_failing_fraction: 0.01, min_ssim: 0.83}
   partial_credit: {max_failing_fraction: 0.04, fraction: 0.5}
+
+# accepted variants of the model solution (reference/solutions/toon_ramp/variants/NAME/): a scene passes
+# when the render matches the model's reference or a variant's (docs/assignments.md, "Accepted variants")
+variants:
+  gated_specular: "the hard highlight zeroed where the light is behind the surface (l·n ≤ 0). The model leaves it ungated: with max(n·h, 0) alone a highlight can remain where l·n < 0."
 
 scenes:
   - name: warm_ramp_rotated_camera
@@ -126,6 +131,15 @@ scenes:
     camera: {eye: [0.35, 0.45, 2.6], fov_y: 70}
     light: {position: [0.6, 0.9, 1.0, 0.0], Ia: [0.2, 0.2, 0.2], Id: [0.75, 0.75, 0.75], Is: [0.6, 0.6, 0.6]}
     material: {Ka: [0.35, 0.35, 0.2], Kd: [0.9, 0.8, 0.85], Ks: [0.5, 0.9, 0.9], shininess: 6}
+
+  - name: light_inside_torus
+    tests: "The warm ramp on a torus with a point light in its hole, closer to the surface than the torus's radius: the inner side shows the bands, the outer side, facing away from the light, reads the ramp's first texel (no abs() or flipped normal lighting it with bands or a highlight)."
+    points: 1
+    mesh: {kind: torus, major_radius: 1.0, minor_radius: 0.42}
+    model: {rotate: [{axis: [1, 0, 0], degrees: 35}]}
+    camera: {eye: [0.4, 1.0, 4.6]}
+    light: {position: [0.0, -0.4, -0.3, 1.0], Ia: [0.2, 0.2, 0.2], Id: [0.9, 0.9, 0.9], Is: [1.0, 1.0, 1.0]}
+    material: {Ka: [0.3, 0.3, 0.35], Kd: [0.85, 0.85, 0.85], Ks: [0.6, 0.6, 0.6], shininess: 1}
 
   - name: hidden_moved_light
     tests: "Hidden until the deadline: the light moved to another place, to check nothing was tuned to the visible scenes."

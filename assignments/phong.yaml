@@ -26,6 +26,11 @@ interface:
     Ks: {type: vec4, value: material.Ks}
     shininess: {type: float, value: material.shininess}
 
+# accepted variants of the model solution (reference/solutions/phong/variants/NAME/): a scene passes
+# when the render matches the model's reference or a variant's (docs/assignments.md, "Accepted variants")
+variants:
+  gated_specular: "the specular term zeroed where the light is behind the surface (l·n ≤ 0). The model leaves it ungated: with max(r·v, 0) alone a highlight can remain where l·n < 0."
+
 defaults:
   resolution: [256, 256]
   points: 1
@@ -34,7 +39,7 @@ defaults:
   # reference's range over its 3x3 neighbourhood +- tolerance/255, both ways; a scene
   # passes if at most max_failing_fraction of the object's pixels fail and SSIM >= min_ssim.
   # Calibrated (grader calibrate; docs/accuracy.md, "Calibration"): the corpus's correct variants fail 0.00 %
-  # of pixels (SSIM 1.0000); the weakest of its 20 mistakes fails 10.19 % at its strongest scene, so 1 % sits
+  # of pixels (SSIM 1.0000); the weakest of its 23 mistakes fails 10.34 % at its strongest scene, so 1 % sits
   # 10x below it. Simulated driver differences (python -m grader.robustness: +-0.5 px jitter, MSAA, fp16) keep
   # correct shaders at <= 0.07 % failing and SSIM >= 0.951, above the 0.90 floor; the gate catches every mistake.
   thresholds: {tolerance: 3, shift_radius: 1, max_failing_fraction: 0.01, min_ssim: 0.90}
@@ -93,6 +98,14 @@ scenes:
     camera: {eye: [-0.95, -0.35, 1.65], fov_y: 75}
     light: {position: [-2.2, -1.8, 0.9, 1.0], Ia: [0.15, 0.15, 0.15], Id: [0.75, 0.8, 0.9], Is: [1.0, 1.0, 1.0]}
     material: {Ka: [0.5, 0.3, 0.3], Kd: [0.6, 0.6, 0.3], Ks: [0.5, 0.5, 0.9], shininess: 48}
+
+  - name: point_light_behind_close
+    tests: "A bright point light just behind the sphere's edge, closer than its radius, lights a thin rim brighter than 1: shows whether the unlit side gets only the ambient term (no abs() or flipped normal lighting it)."
+    points: 1
+    mesh: {kind: uv_sphere, stacks: 48, slices: 96}
+    camera: {eye: [1.5, 0.5, 3.2]}
+    light: {position: [1.4, 0.0, -0.5, 1.0], Ia: [0.2, 0.2, 0.2], Id: [1.5, 1.5, 1.5], Is: [1.5, 1.5, 1.5]}
+    material: {Ka: [0.3, 0.3, 0.45], Kd: [0.95, 0.6, 0.3], Ks: [0.9, 0.9, 0.9], shininess: 4}
 
   - name: hidden_second_light_position
     tests: "Hidden until the deadline: the light moved to another place, to check nothing was tuned to the visible scenes."

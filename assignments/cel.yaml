@@ -28,13 +28,18 @@ interface:
     shininess: {type: float, value: material.shininess}
     cel_levels: {type: int, value: uniforms.cel_levels}
 
+# accepted variants of the model solution (reference/solutions/cel/variants/NAME/): a scene passes
+# when the render matches the model's reference or a variant's (docs/assignments.md, "Accepted variants")
+variants:
+  gated_specular: "the highlight spot zeroed where the light is behind the surface (l·n ≤ 0). The model leaves it ungated: with max(n·h, 0)^shininess alone a spot can remain on the unlit side."
+
 defaults:
   resolution: [256, 256]
   points: 1
   camera: {eye: [0.0, 0.0, 3.6], target: [0.0, 0.0, 0.0], up: [0.0, 1.0, 0.0], fov_y: 40, near: 0.5, far: 20}
   # Calibrated (grader calibrate; docs/accuracy.md, "Calibration"): the corpus's correct variants fail 0.00 %
-  # of pixels (SSIM 1.0000); the weakest of its 19 mistakes fails 6.85 % at its strongest scene, so 1 % sits
-  # 6.8x below it. min_ssim is 0.85, not 0.90: a diagonal half-pixel jitter moves the band edges and drops the
+  # of pixels (SSIM 1.0000); the weakest of its 22 mistakes fails 6.65 % at its strongest scene, so 1 % sits
+  # 6.6x below it. min_ssim is 0.85, not 0.90: a diagonal half-pixel jitter moves the band edges and drops the
   # solution's SSIM to 0.876 (trefoil_five_bands, python -m grader.robustness) while its failing fraction stays
   # <= 0.06 %; 0.85 keeps a 0.02 SSIM margin. The gate catches every mistake without the SSIM floor.
   thresholds: {tolerance: 3, shift_radius: 1, max_failing_fraction: 0.01, min_ssim: 0.85}
@@ -100,6 +105,24 @@ scenes:
     camera: {eye: [0.35, 0.45, 2.6], fov_y: 70}
     light: {position: [0.6, 0.9, 1.0, 0.0], Ia: [0.2, 0.2, 0.2], Id: [0.7, 0.7, 0.7], Is: [0.6, 0.6, 0.6]}
     material: {Ka: [0.35, 0.35, 0.2], Kd: [0.7, 0.25, 0.5], Ks: [0.5, 0.9, 0.9], shininess: 6}
+    uniforms: {cel_levels: 4}
+
+  - name: light_from_behind
+    tests: "A directional light from behind the sphere with a wide highlight (shininess 1), the camera in front: shows whether the unlit side gets only the ambient term (no abs() or flipped normal lighting it)."
+    points: 1
+    mesh: {kind: uv_sphere, stacks: 48, slices: 96}
+    camera: {eye: [1.1, 1.0, 3.4]}
+    light: {position: [-0.75, 0.53, -1.0, 0.0], Ia: [0.2, 0.2, 0.2], Id: [0.9, 0.9, 0.9], Is: [1.0, 1.0, 1.0]}
+    material: {Ka: [0.3, 0.3, 0.45], Kd: [0.9, 0.6, 0.3], Ks: [0.8, 0.8, 0.8], shininess: 1}
+    uniforms: {cel_levels: 3}
+
+  - name: point_light_close_to_the_surface
+    tests: "A point light just above the sphere's surface, closer than the sphere's radius: the bands crowd where l turns quickly across the object."
+    points: 1
+    mesh: {kind: uv_sphere, stacks: 48, slices: 96}
+    camera: {eye: [0.6, 0.8, 3.4]}
+    light: {position: [0.45, 0.55, 1.05, 1.0], Ia: [0.15, 0.15, 0.15], Id: [0.8, 0.8, 0.8], Is: [0.9, 0.9, 0.9]}
+    material: {Ka: [0.3, 0.2, 0.2], Kd: [0.4, 0.6, 0.8], Ks: [0.7, 0.7, 0.7], shininess: 10}
     uniforms: {cel_levels: 4}
 
   - name: hidden_moved_light

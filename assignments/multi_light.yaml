@@ -27,12 +27,20 @@ interface:
   # array slots past num_lights hold a bright decoy, not zeros: a loop to the array's end must show
   unused_light: {position: [0.3, -1.0, 0.6, 0.0], Ia: [0.25, 0.0, 0.25], Id: [0.6, 0.0, 0.6], Is: [0.6, 0.6, 0.0]}
 
+# accepted variants of the model solution (reference/solutions/multi_light/variants/NAME/): a scene passes
+# when the render matches the model's reference or a variant's (docs/assignments.md, "Accepted variants")
+variants:
+  gated_specular: "each light's specular term zeroed where that light is behind the surface (l·n ≤ 0). The model leaves it ungated: with max(n·h, 0) alone a thin highlight can remain where l·n < 0."
+  clamped_per_light: "each light's contribution clamped to [0, 1] before the sum. The model clamps only the sum (the screen does); they differ only where one light alone is brighter than 1."
+
 defaults:
   resolution: [256, 256]
   points: 1
   camera: {eye: [0.0, 0.0, 3.6], target: [0.0, 0.0, 0.0], up: [0.0, 1.0, 0.0], fov_y: 40, near: 0.5, far: 20}
   # Calibrated (grader calibrate; docs/accuracy.md, "Calibration"): the corpus's correct variants fail 0.00 %
-  # of pixels (SSIM 1.0000); the weakest of its 17 mistakes fails 35.37 % at its strongest scene. Simulated
+  # of pixels (SSIM 1.0000), but a gated specular, which matches the model's reference in five_lights_trefoil,
+  # fails 0.77 % of it there (the gated_specular variant's reference is tried only where the model's does not
+  # match); the weakest of its 20 mistakes fails 35.62 % at its strongest scene. Simulated
   # driver differences (python -m grader.robustness) push correct shaders to 0.42 % failing (jitter + MSAA +
   # fp16 at once) and SSIM 0.945: 1 % keeps a 2.4x margin there; the gate catches every mistake.
   thresholds: {tolerance: 3, shift_radius: 1, max_failing_fraction: 0.01, min_ssim: 0.90}
@@ -112,6 +120,16 @@ scenes:
       - {position: [0.0, 2.0, 2.0, 1.0], Ia: [0.02, 0.02, 0.02], Id: [0.12, 0.12, 0.12], Is: [0.2, 0.2, 0.2]}
       - {position: [0.0, -2.0, 2.0, 1.0], Ia: [0.03, 0.0, 0.03], Id: [0.12, 0.05, 0.12], Is: [0.2, 0.1, 0.2]}
     material: {Ka: [0.9, 0.9, 0.9], Kd: [0.9, 0.8, 0.8], Ks: [0.6, 0.6, 0.6], shininess: 16}
+
+  - name: light_from_behind
+    tests: "A directional light from behind the sphere and a dim point light in front, with a wide highlight (shininess 1), the camera in front: shows whether the side away from each light gets only its ambient term (no abs() or flipped normal lighting it)."
+    points: 1
+    mesh: {kind: uv_sphere, stacks: 48, slices: 96}
+    camera: {eye: [0.5, 0.4, 3.5]}
+    lights:
+      - {position: [-0.9, 0.6, -1.2, 0.0], Ia: [0.1, 0.1, 0.1], Id: [0.7, 0.7, 0.7], Is: [1.0, 1.0, 1.0]}
+      - {position: [1.6, -1.2, 2.6, 1.0], Ia: [0.05, 0.05, 0.05], Id: [0.25, 0.3, 0.4], Is: [0.2, 0.2, 0.2]}
+    material: {Ka: [0.3, 0.3, 0.45], Kd: [0.7, 0.5, 0.3], Ks: [0.9, 0.9, 0.9], shininess: 1}
 
   - name: hidden_four_lights
     tests: "Hidden until the deadline: four lights in other places, to check nothing was tuned to the visible scenes."

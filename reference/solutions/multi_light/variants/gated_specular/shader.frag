@@ -1,0 +1,36 @@
+#version 330 core
+// Accepted variant of the several-lights solution: each light's specular term is zeroed where that
+// light is behind the surface (l·n <= 0). The model solution leaves it ungated, so a thin highlight
+// may remain on the rim where l·n < 0 but n·h > 0; both are accepted. The vertex shader is the model's.
+
+#define MAX_LIGHTS 8
+
+in vec3 epos;
+in vec3 enorm;
+
+out vec4 fragColor;
+
+uniform mat4 view_matrix;
+uniform int num_lights;
+uniform vec4 light_position[MAX_LIGHTS], Ia[MAX_LIGHTS], Id[MAX_LIGHTS], Is[MAX_LIGHTS];
+uniform vec4 Ka, Kd, Ks;
+uniform float shininess;
+
+void main()
+{
+    vec3 n = normalize(enorm);
+    vec3 v = normalize(-epos);
+    vec3 color = vec3(0.0);
+    for (int i = 0; i < num_lights && i < MAX_LIGHTS; ++i)
+    {
+        vec4 lpos = view_matrix * light_position[i];
+        vec3 l = lpos.w == 0.0 ? normalize(lpos.xyz) : normalize(lpos.xyz - epos);
+        vec3 h = normalize(l + v);
+        float ln = dot(l, n);
+        vec3 specular = ln > 0.0 ? (Ks * Is[i] * pow(max(dot(n, h), 0.0), shininess)).rgb : vec3(0.0);
+        color += (Ka * Ia[i]).rgb                                  // each light's own ambient
+               + max(Kd * ln * Id[i], 0.0).rgb
+               + specular;
+    }
+    fragColor = vec4(color, 1.0);
+}

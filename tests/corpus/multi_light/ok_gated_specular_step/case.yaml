@@ -1,0 +1,2 @@
+description: "the accepted gated variant written with step(): each light's specular times step(0, l·n)"
+expect: pass

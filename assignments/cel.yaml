@@ -38,7 +38,7 @@ defaults:
   points: 1
   camera: {eye: [0.0, 0.0, 3.6], target: [0.0, 0.0, 0.0], up: [0.0, 1.0, 0.0], fov_y: 40, near: 0.5, far: 20}
   # Calibrated (grader calibrate; docs/accuracy.md, "Calibration"): the corpus's correct variants fail 0.00 %
-  # of pixels (SSIM 1.0000); the weakest of its 22 mistakes fails 6.65 % at its strongest scene, so 1 % sits
+  # of pixels (SSIM 1.0000); the weakest of its 23 mistakes fails 6.65 % at its strongest scene, so 1 % sits
   # 6.6x below it. min_ssim is 0.85, not 0.90: a diagonal half-pixel jitter moves the band edges and drops the
   # solution's SSIM to 0.876 (trefoil_five_bands, python -m grader.robustness) while its failing fraction stays
   # <= 0.06 %; 0.85 keeps a 0.02 SSIM margin. The gate catches every mistake without the SSIM floor.

@@ -40,7 +40,7 @@ defaults:
   # Calibrated (grader calibrate; docs/accuracy.md, "Calibration"): the corpus's correct variants fail 0.00 %
   # of pixels (SSIM 1.0000), but a gated specular, which matches the model's reference in five_lights_trefoil,
   # fails 0.77 % of it there (the gated_specular variant's reference is tried only where the model's does not
-  # match); the weakest of its 20 mistakes fails 35.62 % at its strongest scene. Simulated
+  # match); the weakest of its 21 mistakes fails 35.62 % at its strongest scene. Simulated
   # driver differences (python -m grader.robustness) push correct shaders to 0.42 % failing (jitter + MSAA +
   # fp16 at once) and SSIM 0.945: 1 % keeps a 2.4x margin there; the gate catches every mistake.
   thresholds: {tolerance: 3, shift_radius: 1, max_failing_fraction: 0.01, min_ssim: 0.90}

@@ -39,7 +39,7 @@ defaults:
   # reference's range over its 3x3 neighbourhood +- tolerance/255, both ways; a scene
   # passes if at most max_failing_fraction of the object's pixels fail and SSIM >= min_ssim.
   # Calibrated (grader calibrate; docs/accuracy.md, "Calibration"): the corpus's correct variants fail 0.00 %
-  # of pixels (SSIM 1.0000); the weakest of its 22 mistakes fails 10.34 % at its strongest scene, so 1 % sits
+  # of pixels (SSIM 1.0000); the weakest of its 23 mistakes fails 10.34 % at its strongest scene, so 1 % sits
   # 10x below it. Simulated driver differences (python -m grader.robustness: +-0.5 px jitter, MSAA, fp16) keep
   # correct shaders at <= 0.07 % failing and SSIM >= 0.951, above the 0.90 floor; the gate catches every mistake.
   thresholds: {tolerance: 3, shift_radius: 1, max_failing_fraction: 0.01, min_ssim: 0.90}

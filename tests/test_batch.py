@@ -24,8 +24,16 @@ import pytest
 from conftest import ASSIGNMENTS, ROOT, run_cli, solution
 
 TIMEOUT = "10"  # seconds per grading job (compiling, and the backstop of the scenes' own limits)
+
+def _full_marks(name: str) -> str:
+    """An assignment's points when every scene passes, as the gradebook writes them (from its YAML)."""
+    from grader.scene import load_assignment
+
+    return f"{sum(s.points for s in load_assignment(name, ROOT / 'assignments').scenes):g}"
+
+
 EXPECTED = {  # student -> (blinn_phong score, phong score, status); an absent assignment scores 0
-    "alice": ("11", "11", "not_submitted"),  # both passed; cel and multi_light not submitted
+    "alice": (_full_marks("blinn_phong"), _full_marks("phong"), "not_submitted"),  # both passed; the rest not submitted
     "bob": ("4", "0", "failed"),
     "carol": ("0", "0", "compile_error"),
     "dave": ("0", "0", "crashed"),

@@ -50,11 +50,13 @@ def test_calibrate_cel_has_a_positive_margin(tmp_path):
     assert r["text_mismatches"] == [] and len(r["text_claims"]) >= 5  # every scene text checked and true
     assert "claims checked, each backed by a mistake the scene catches" in p.stdout
     assert len(r["scenes"]) >= 5 and any(s["hidden"] for s in r["scenes"])
-    # coverage (issue 15): every shipped cel scene lights the object from the front half, so no scene shows
-    # the light behind the object, and that is printed as a hole; what the scenes do show is named
+    # coverage (issue 15): the light behind the object and a point light closer than the radius are each
+    # shown by the scene added for it, so cel has no hole (tests/test_coverage.py checks holes are found);
+    # what the scenes show is named
     cov = {c["name"]: c for c in r["coverage"]["configurations"]}
-    assert "light_behind" in r["coverage"]["holes"] and cov["light_behind"]["hole"]
-    assert "HOLE light behind the object" in p.stdout
+    assert r["coverage"]["holes"] == [] and "HOLE" not in p.stdout
+    assert cov["light_behind"]["shown_by"] == ["light_from_behind"] and not cov["light_behind"]["hole"]
+    assert cov["close_light"]["shown_by"] == ["point_light_close_to_the_surface"]
     assert cov["non_uniform_scale"]["shown_by"] == ["seven_bands_scaled_torus", "hidden_moved_light"]
     assert "coarse_sphere_two_bands" in cov["coarse_mesh"]["shown_by"]
     assert set(cov["directional_light"]["shown_by"]) | set(cov["point_light"]["shown_by"]) == {

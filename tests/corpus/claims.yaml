@@ -46,3 +46,5 @@ claims:
     mistakes: [spot_no_exponent]
   - words: ["d measured from the light"]
     mistakes: [distance_from_eye]
+  - words: ["no abs() or flipped normal"]
+    mistakes: [specular_abs, diffuse_abs, two_sided]

@@ -42,6 +42,11 @@ interface:
 textures:
   normal_map: {file: textures/bump_mapping/domes_sphere.png, filter: linear, wrap: repeat}
 
+# accepted variants of the model solution (reference/solutions/bump_mapping/variants/NAME/): a scene passes
+# when the render matches the model's reference or a variant's (docs/assignments.md, "Accepted variants")
+variants:
+  gated_specular: "the specular term zeroed where the light is behind the perturbed surface (l·n ≤ 0, n the normal read from the map). The model leaves it ungated: with max(n·h, 0) alone a thin highlight can remain where l·n < 0."
+
 defaults:
   resolution: [256, 256]
   points: 1
@@ -126,6 +131,15 @@ scenes:
     material: {Ka: [0.2, 0.3, 0.2], Kd: [0.6, 0.45, 0.35], Ks: [0.6, 0.6, 0.6], shininess: 28}
     textures:
       normal_map: {file: textures/bump_mapping/domes_torus.png, filter: linear, wrap: repeat}
+
+  - name: light_from_behind_domes
+    tests: "A directional light from behind the sphere of domes, the camera in front: most of what is seen faces away from the light, so a diffuse or specular term that is not clamped at zero there (an abs(), or a normal flipped towards the light) lights it."
+    points: 1
+    mesh: {kind: uv_sphere, stacks: 48, slices: 96}
+    model: {rotate: [{axis: [0, 1, 0], degrees: 20}]}
+    camera: {eye: [0.5, 0.4, 3.5]}
+    light: {position: [-0.9, 0.6, -1.2, 0.0], Ia: [0.2, 0.2, 0.2], Id: [0.8, 0.8, 0.8], Is: [1.0, 1.0, 1.0]}
+    material: {Ka: [0.3, 0.3, 0.45], Kd: [0.7, 0.5, 0.3], Ks: [0.9, 0.9, 0.9], shininess: 4}
 
   - name: hidden_scaled_cube
     tests: "Hidden until the deadline: a scaled cube with shared corner normals and ripples, under another light, to check nothing was tuned to the visible scenes."

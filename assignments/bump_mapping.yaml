@@ -51,10 +51,11 @@ defaults:
   resolution: [256, 256]
   points: 1
   camera: {eye: [0.0, 0.0, 3.6], target: [0.0, 0.0, 0.0], up: [0.0, 1.0, 0.0], fov_y: 40, near: 0.5, far: 20}
-  # Calibrated (grader calibrate; docs/accuracy.md, "Normal and environment maps"): the corpus's 4 correct
-  # variants fail 0.00 % of pixels (SSIM 1.0000); the weakest of its 19 mistakes fails 12.73 % at its strongest
-  # scene (no_gram_schmidt, smooth_cube_ripples). Under python -m grader.robustness (+-0.5 px jitter, MSAA, fp16)
-  # correct shaders stay at <= 0.34 % failing and SSIM >= 0.934, inside half the limit and 0.02 above the floor.
+  # Calibrated (grader calibrate; docs/accuracy.md, "Normal and environment maps"): the corpus's 5 correct
+  # variants fail 0.00 % of pixels (SSIM 1.0000; the gated one matches the gated_specular variant's references);
+  # the weakest of its 22 mistakes fails 12.73 % at its strongest scene (no_gram_schmidt, smooth_cube_ripples).
+  # Under python -m grader.robustness (+-0.5 px jitter, MSAA, fp16) correct shaders stay at <= 0.34 % failing and
+  # SSIM >= 0.934 against the references they match, inside half the limit and 0.02 above the floor.
   thresholds: {tolerance: 3, shift_radius: 1, max_failing_fraction: 0.01, min_ssim: 0.90}
   partial_credit: {max_failing_fraction: 0.04, fraction: 0.5}
 

@@ -43,14 +43,21 @@ interface:
 textures:
   env_map: {procedural: sky, size: 64, filter: linear}
 
+# accepted variants of the model solution (reference/solutions/environment_map/variants/NAME/): a scene passes
+# when the render matches the model's reference or a variant's (docs/assignments.md, "Accepted variants")
+variants:
+  gated_specular: "the specular term zeroed where the light is behind the surface (l·n ≤ 0). The model leaves it ungated: with max(n·h, 0) alone a thin highlight can remain where l·n < 0."
+
 defaults:
   resolution: [256, 256]
   points: 1
   camera: {eye: [0.0, 0.0, 3.6], target: [0.0, 0.0, 0.0], up: [0.0, 1.0, 0.0], fov_y: 40, near: 0.5, far: 20}
-  # Calibrated (grader calibrate; docs/accuracy.md, "Normal and environment maps"): the corpus's 4 correct
-  # variants fail 0.00 % of pixels (SSIM 1.0000); the weakest of its 16 mistakes fails 31.63 % at its strongest
-  # scene (specular_missing, squashed_torus). Under python -m grader.robustness (+-0.5 px jitter, MSAA, fp16)
-  # correct shaders stay at <= 0.39 % failing and SSIM >= 0.950, inside half the limit and 0.02 above the floor.
+  # Calibrated (grader calibrate; docs/accuracy.md, "Normal and environment maps"): the corpus's 5 correct
+  # variants fail 0.00 % of pixels (SSIM 1.0000; the gated one matches the gated_specular variant's references);
+  # the weakest of its 19 mistakes fails 33.71 % at its strongest scene (specular_missing,
+  # point_light_close_to_the_surface). Under python -m grader.robustness (+-0.5 px jitter, MSAA, fp16) correct
+  # shaders stay at <= 0.39 % failing and SSIM >= 0.950 against the references they match, inside half the
+  # limit and 0.02 above the floor.
   thresholds: {tolerance: 3, shift_radius: 1, max_failing_fraction: 0.01, min_ssim: 0.90}
   partial_credit: {max_failing_fraction: 0.04, fraction: 0.5}
 
@@ -111,6 +118,22 @@ scenes:
     camera: {eye: [-0.95, -0.35, 1.65], fov_y: 75}
     light: {position: [-2.2, -1.8, 0.9, 1.0], Ia: [0.15, 0.15, 0.15], Id: [0.75, 0.8, 0.9], Is: [1.0, 1.0, 1.0]}
     material: {Ka: [0.5, 0.3, 0.3], Kd: [0.6, 0.6, 0.3], Ks: [0.5, 0.5, 0.9], shininess: 48, reflectivity: 0.55}
+
+  - name: light_from_behind
+    tests: "A directional light from almost straight behind the sphere, the camera in front: nearly all that is seen faces away from the light, so a specular or diffuse term that is not clamped at zero there (an abs(), or a normal flipped towards the light) lights it."
+    points: 1
+    mesh: {kind: uv_sphere, stacks: 48, slices: 96}
+    camera: {eye: [0.5, 0.4, 3.5]}
+    light: {position: [-0.3, 0.3, -1.6, 0.0], Ia: [0.2, 0.2, 0.2], Id: [0.8, 0.8, 0.8], Is: [1.0, 1.0, 1.0]}
+    material: {Ka: [0.3, 0.3, 0.45], Kd: [0.7, 0.5, 0.3], Ks: [1.0, 1.0, 1.0], shininess: 3, reflectivity: 0.15}
+
+  - name: point_light_close_to_the_surface
+    tests: "A bright point light half the sphere's radius off its surface: l turns quickly across the lit spot, and there the light is bright enough for the colour to be clipped at 1."
+    points: 1
+    mesh: {kind: uv_sphere, stacks: 48, slices: 96}
+    camera: {eye: [0.3, 0.2, 3.6]}
+    light: {position: [1.0, 0.6, 0.9, 1.0], Ia: [0.2, 0.2, 0.2], Id: [1.0, 1.0, 1.0], Is: [1.0, 1.0, 1.0]}
+    material: {Ka: [0.3, 0.25, 0.2], Kd: [0.8, 0.6, 0.4], Ks: [0.8, 0.8, 0.8], shininess: 4, reflectivity: 0.25}
 
   - name: hidden_scaled_sphere
     tests: "Hidden until the deadline: a coarse scaled sphere in the room under another light, to check nothing was tuned to the visible scenes."

@@ -1,0 +1,2 @@
+description: "the accepted gated variant written with step(): specular times step(0, l·n)"
+expect: pass

@@ -32,9 +32,35 @@ def _full_marks(name: str) -> str:
     return f"{sum(s.points for s in load_assignment(name, ROOT / 'assignments').scenes):g}"
 
 
+def _put(folder: Path, vert: str, frag: str) -> None:
+    folder.mkdir(parents=True, exist_ok=True)
+    (folder / "shader.vert").write_text(vert)
+    (folder / "shader.frag").write_text(frag)
+
+
+def _bob_blinn_phong() -> tuple[str, str]:
+    """Bob's shader (the interpolated normal not re-normalised): his blinn_phong score as `grader check`
+    gives it alone, which the gradebook must repeat; and the shader itself."""
+    import json
+    import tempfile
+
+    vert, frag = solution("blinn_phong")
+    frag = frag.replace("normalize(enorm)", "enorm")
+    with tempfile.TemporaryDirectory() as tmp:
+        _put(Path(tmp) / "blinn_phong", vert, frag)
+        r = run_cli("check", tmp, "--assignment", "blinn_phong", "--json", Path(tmp) / "r.json")
+        doc = json.loads((Path(tmp) / "r.json").read_text())
+    assert r.returncode == 1
+    score = doc["assignments"][0]["score"]
+    assert 0 < score < float(_full_marks("blinn_phong"))  # some scenes show the mistake, not all
+    return f"{score:g}", frag
+
+
+BOB_SCORE, BOB_FRAG = _bob_blinn_phong()
+
 EXPECTED = {  # student -> (blinn_phong score, phong score, status); an absent assignment scores 0
     "alice": (_full_marks("blinn_phong"), _full_marks("phong"), "not_submitted"),  # both passed; the rest not submitted
-    "bob": ("4", "0", "failed"),
+    "bob": (BOB_SCORE, "0", "failed"),
     "carol": ("0", "0", "compile_error"),
     "dave": ("0", "0", "crashed"),
     # a render that runs away (llvmpipe's 65,535-iteration cap makes it seconds per scene): stopped by each
@@ -45,12 +71,6 @@ EXPECTED = {  # student -> (blinn_phong score, phong score, status); an absent a
     "gina": ("", "", "unusable"),
     "hugo": ("", "", "unusable"),
 }
-
-
-def _put(folder: Path, vert: str, frag: str) -> None:
-    folder.mkdir(parents=True, exist_ok=True)
-    (folder / "shader.vert").write_text(vert)
-    (folder / "shader.frag").write_text(frag)
 
 
 def crashing(frag: str) -> str:
@@ -170,7 +190,7 @@ def test_unchanged_rerun_grades_nothing_and_changing_one_student_regrades_only_t
     assert "graded 1, kept 7 unchanged" in fixed.stdout
     after = {p.parent.name: p.stat().st_mtime_ns for p in out.glob("*/result.json")}
     assert [s for s in after if after[s] != before[s]] == ["bob"]
-    assert_gradebook(out, {**EXPECTED, "bob": ("11", "0", "not_submitted")})
+    assert_gradebook(out, {**EXPECTED, "bob": (_full_marks("blinn_phong"), "0", "not_submitted")})
     (subs / "bob" / "blinn_phong" / "shader.frag").write_text(frag.replace("normalize(enorm)", "enorm"))
 
 
@@ -210,7 +230,7 @@ def test_a_zip_of_the_class_folder_grades_like_the_folder(tmp_path):
     book = rows(out)
     assert list(book[0]) == ["student", "blinn_phong", "total", "status", "not_submitted"]
     assert [(r["student"], r["blinn_phong"], r["status"]) for r in book] == [
-        ("alice", "11", "passed"), ("bob", "4", "failed"), ("carol", "0", "compile_error")]
+        ("alice", _full_marks("blinn_phong"), "passed"), ("bob", BOB_SCORE, "failed"), ("carol", "0", "compile_error")]
 
 
 def test_hostile_archive_and_missing_folder_are_clear_messages(tmp_path):

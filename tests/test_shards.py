@@ -12,6 +12,9 @@ from pathlib import Path
 import pytest
 
 from conftest import ASSIGNMENTS, ROOT, run_cli, solution
+from grader.scene import load_assignment
+
+FULL = f"{load_assignment('blinn_phong').max_score:g}"  # blinn_phong's points with every scene passed
 
 
 def _put(folder: Path, vert: str, frag: str) -> None:
@@ -62,12 +65,12 @@ def test_three_shards_merge_to_the_single_run_gradebook(single, shards, tmp_path
     assert result.returncode == 0, result.stderr
     assert (merged / "grades.csv").read_bytes() == (single / "grades.csv").read_bytes()
     rows = {r["student"]: r for r in csv.DictReader(open(merged / "grades.csv", newline=""))}
-    assert len(rows) == 8 and rows["alice"]["blinn_phong"] == "11" and rows["alice"]["phong"] == "0"
+    assert len(rows) == 8 and rows["alice"]["blinn_phong"] == FULL and rows["alice"]["phong"] == "0"
     assert rows["alice"]["not_submitted"] == " ".join(n for n in ASSIGNMENTS if n != "blinn_phong")
     assert rows["alice"]["status"] == "not_submitted"
-    assert rows["gina"]["blinn_phong"] == "11"  # graded through its wrapping folder
+    assert rows["gina"]["blinn_phong"] == FULL  # graded through its wrapping folder
     assert rows["hugo"]["status"] == "unusable" and rows["hugo"]["blinn_phong"] == ""
-    assert rows["'=frank"]["total"] == "11"  # a spreadsheet formula stays text, as in one run
+    assert rows["'=frank"]["total"] == FULL  # a spreadsheet formula stays text, as in one run
     for student in single.iterdir():
         if (student / "result.json").is_file():
             one = json.loads((student / "result.json").read_text())

@@ -138,4 +138,4 @@ def test_calibrate_says_where_each_variant_differs_and_which_case_needed_it(tmp_
     assert list(variant["differs"]) == [BACK_LIT] and variant["differs"][BACK_LIT] > 0.10
     assert variant["matched_by"] == {"ok_gated_specular_step": [BACK_LIT]}
     assert "gated_specular: differs from the model in light_from_behind" in r.stdout
-    assert "UNTESTED" not in r.stdout and "REDUNDANT variant" not in r.stdout
+    assert "UNTESTED" not in r.stdout and "no scene tells it from the model" not in r.stdout

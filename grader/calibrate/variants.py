@@ -1,8 +1,8 @@
 """Calibrate's section on accepted variants: where each differs from the model, and which correct
 corpus cases needed it.
 
-A variant no scene tells apart from the model is accepted for nothing (and costs nothing); a
-variant that differs where no correct case of the corpus is written like it is untested. Both are
+A variant no scene tells apart from the model changes no verdict yet (and costs nothing); a
+variant that differs where no correct case of the corpus is written like it is UNTESTED. Both are
 said. Pure: the stored references are compared in this process (no GL), the cases' per-scene
 ``variant`` comes from the worker's grading.
 """
@@ -54,7 +54,8 @@ def print_variants(report: list, correct: set, out=sys.stdout) -> None:
             print(f"    {v['name']}: differs from the model in {where}; the same in {len(v['same'])} other "
                   f"render(s)", file=out)
         else:
-            print(f"    REDUNDANT variant {v['name']}: no scene tells it from the model", file=out)
+            print(f"    {v['name']}: no scene tells it from the model (accepted, at no cost, until a scene does)",
+                  file=out)
         needed = {c: s for c, s in v["matched_by"].items() if c in correct}
         if needed:
             cases = "; ".join(f"{c} ({', '.join(s)})" for c, s in needed.items())

@@ -17,6 +17,9 @@ import pytest
 from conftest import ROOT, run_cli, solution
 
 from grader.export.command import system_packages
+from grader.scene import load_assignment
+
+VISIBLE_PHONG = sum(not s.hidden for s in load_assignment("phong").scenes)  # the tests a student sees
 
 
 def test_one_list_of_system_packages():
@@ -79,7 +82,7 @@ def test_the_prairielearn_entrypoint_grades_a_fake_grade_tree(prairielearn, tmp_
     right = run_entrypoint(image, fake_grade(tmp_path / "ok", "phong", vert, frag))
     assert right["gradable"] and right["score"] == 1.0
     assert "hidden scenes are graded after the deadline" in right["message"]
-    assert not any("hidden" in t["name"] for t in right["tests"]) and len(right["tests"]) == 6
+    assert not any("hidden" in t["name"] for t in right["tests"]) and len(right["tests"]) == VISIBLE_PHONG
     wrong = run_entrypoint(image, fake_grade(tmp_path / "bad", "phong", vert, frag.replace("normalize(enorm)", "enorm")))
     assert wrong["gradable"] and 0 < wrong["score"] < 1.0
     assert any(t["images"] for t in wrong["tests"])  # the failing scenes show the renders

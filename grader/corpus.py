@@ -7,7 +7,7 @@ error naming its file and line), and ``grader bench`` and ``python -m grader.rob
 
 ``case.yaml`` holds ``description`` (one line), ``expect`` (pass | fail) and, for a mistake,
 ``family`` (model | space | normalisation | light_kind | material | quantisation |
-accumulation | attenuation | spotlight | tangent_space | texture | reflection) and optionally ``hint``:
+accumulation | attenuation | spotlight | tangent_space | texture | reflection | animation) and optionally ``hint``:
 the sentence the diagnosis may add to a failing scene's message when a student's render matches this
 mistake (grader/diagnosis.py).
 """
@@ -25,6 +25,8 @@ FAMILIES += ("attenuation", "spotlight")  # the attenuation assignment: distance
 # issue 12, normal and environment maps: the TBN basis; sampling a texture; the reflection and its mix;
 # texture also names texture_mapping's and toon_ramp's coordinate, sampling, sRGB and which-map mistakes
 FAMILIES += ("tangent_space", "texture", "reflection")
+# issue 12, the moving light: a light that does not follow the host from frame to frame (frozen, moved twice)
+FAMILIES += ("animation",)
 EXPECT = ("pass", "fail")
 
 

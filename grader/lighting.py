@@ -164,3 +164,14 @@ MODELS["environment_map"] = EnvironmentModel("environment_map", (
     "  = (1 - reflectivity)·blinn_phong + reflectivity·reflection,   h = normalize(l + v)",
     "r = reflect(-v, n) = 2·(n·v)·n - v in WORLD space (the cube map's frame): the eye's ray mirrored about n",
 ), _PHONG_TERMS, _MATERIAL + ("reflectivity",))
+
+
+# --------------------------------------------------------------------------- issue 12: the moving light
+# The lecture's "move light sources" exercise: Blinn-Phong with a point light that the host moves
+# between the frames of an animated scene (docs/assignments.md, "Animations"). The formula is
+# blinn_phong's; the model has a name of its own so the handout says where the light comes from.
+MODELS["moving_light"] = LightingModel("moving_light", (
+    "I = Ka·Ia + max(Kd·(l·n)·Id, 0) + Ks·Is·max(n·h, 0)^shininess,   h = normalize(l + v)",
+    "l = normalize(light_eye − p): from the fragment to this frame's light, which the host moves between frames",
+    "the same shader draws every frame: nothing in it depends on time",
+), _PHONG_TERMS, _MATERIAL)

@@ -916,3 +916,10 @@ def _environment_map(scene: Scene, f: Fragments, pow_error: int):
 
 SHADERS["environment_map"] = _environment_map
 SHADED = tuple(SHADERS)
+
+
+# --------------------------------------------------------------------------- issue 12: the moving light
+# Blinn-Phong per frame: each frame of an animated scene is a Scene of its own with that frame's
+# light position, so the lecture's shading applies unchanged.
+SHADERS["moving_light"] = _lecture
+SHADED = tuple(SHADERS)

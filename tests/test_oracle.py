@@ -19,8 +19,16 @@ from grader.paths import IMAGES_DIR
 from grader.refstore import ReferenceStore
 from grader.scene import assignment_names, load_assignment
 
-SCENES = [(name, scene.name) for name in assignment_names() for scene in load_assignment(name).scenes]
+# every render: a still scene, or each frame of an animated one (label "name@k", docs/assignments.md)
+SCENES = [(name, render.label) for name in assignment_names() for scene in load_assignment(name).scenes
+          for render in scene.renders]
 _FIGURES: dict = {}
+
+
+def _render(assignment, label):
+    """The scene drawn under ``label``: a still scene, or frame k of an animated one ("name@k")."""
+    name = label.split("@", 1)[0]
+    return next(r for r in load_assignment(assignment).scene(name).renders if r.label == label)
 
 
 def _stored_reference(scene):
@@ -32,7 +40,7 @@ def _stored_reference(scene):
 
 @pytest.mark.parametrize("assignment,scene_name", SCENES, ids=[f"{a}/{s}" for a, s in SCENES])
 def test_reference_image_agrees_with_the_oracle(assignment, scene_name, record_property):
-    scene = load_assignment(assignment).scene(scene_name)
+    scene = _render(assignment, scene_name)
     image, coverage = _stored_reference(scene)
     frame = oracle.render(scene)
     ag = oracle.agreement(image, coverage, frame)
@@ -145,17 +153,17 @@ def test_float_renders_agree_with_the_oracle_far_below_one_8_bit_step(worker):
     for name in assignment_names():
         result = worker.call("grader.robustness.render_references", timeout=120, assignment=name, raw=True)
         assert result.status == "ok", result.detail
-        for scene in load_assignment(name).scenes:
-            color, coverage = result.value["references"][scene.name]
+        for scene in (r for s in load_assignment(name).scenes for r in s.renders):
+            color, coverage = result.value["references"][scene.label]
             frame = oracle.render(scene)
             eight = np.ones((3, 3), bool)
             interior = (ndimage.binary_erosion(coverage, eight) & ndimage.binary_erosion(frame.coverage, eight)
                         & ~frame.edges)
             diff = np.abs(color.astype(np.float64) - frame.color).max(axis=2)[interior].max() * 255
             if scene.textures:
-                worst_textured = max(worst_textured, (diff, f"{name}/{scene.name}"))
+                worst_textured = max(worst_textured, (diff, f"{name}/{scene.label}"))
             else:
-                worst = max(worst, (diff, f"{name}/{scene.name}"))
+                worst = max(worst, (diff, f"{name}/{scene.label}"))
     print(f"float GL vs oracle, interior: worst {worst[0]:.4f}/255 ({worst[1]}); textured scenes "
           f"{worst_textured[0]:.4f}/255 ({worst_textured[1]})")
     assert worst[0] < FLOAT_TOLERANCE, worst
@@ -192,5 +200,18 @@ def test_the_oracle_check_fails_for_a_wrong_map(assignment, scene_name, change):
     else:
         wrong = _with_texture(scene, change)
     ag = oracle.agreement(image, coverage, oracle.render(wrong))
+    assert ag.interior_over > 1000, ag
+    assert not ag.passed()
+
+
+@pytest.mark.parametrize("frame", [2, 5])
+def test_the_oracle_check_fails_for_a_frame_drawn_with_another_frames_light(frame):
+    """Each frame of an animated scene is checked against its own light: frame k's reference drawn with
+    frame 0's light (a reference built from a frozen light) fails."""
+    scene = load_assignment("moving_light").scene("orbit_rotated_camera")
+    render = scene.renders[frame]
+    image, coverage = _stored_reference(render)
+    assert render.lights[0].position != scene.renders[0].lights[0].position
+    ag = oracle.agreement(image, coverage, oracle.render(replace(render, lights=scene.renders[0].lights)))
     assert ag.interior_over > 1000, ag
     assert not ag.passed()

@@ -46,3 +46,10 @@ claims:
     mistakes: [spot_no_exponent]
   - words: ["d measured from the light"]
     mistakes: [distance_from_eye]
+  # the moving light (issue 12)
+  - words: ["reads the light the host moved"]
+    mistakes: [frozen_light, light_rotated_in_shader]
+  - words: ["clamped when the light is behind"]
+    mistakes: [diffuse_not_clamped]
+  - words: ["not moved with the model"]
+    mistakes: [light_model_space]

@@ -1,0 +1,2 @@
+description: "helper functions, inversesqrt instead of normalize, the normal matrix in the fragment shader"
+expect: pass

@@ -1,0 +1,2 @@
+description: "shading in world space, the eye position from inverse(view_matrix)"
+expect: pass

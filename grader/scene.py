@@ -789,6 +789,8 @@ class _Needs:
 
 def _read_frames(c, raw, where, needs: _Needs, base: Path, assignment: str, textures: tuple) -> Scene:
     """An animated scene: ``frames: {count, pass, time_step, light_orbit, overrides}`` → the scene with its frames."""
+    if isinstance(raw.get("name"), str) and raw["name"].replace("_", "").isalnum():
+        where = f"scenes[{raw['name']}]"  # errors name the scene, as a still scene's do
     spec = c.get(raw, "frames", where, mapping)
     fw = f"{where}.frames"
     c.no_unknown(spec, {"count", "pass", "time_step", "light_orbit", "overrides"}, fw)
@@ -812,7 +814,8 @@ def _read_frames(c, raw, where, needs: _Needs, base: Path, assignment: str, text
                  c.get(o, "turns", ow, num(-100, 100), 1.0), c.get(o, "light", ow, integer(0, MAX_COUNT), 0),
                  o.line)
     if orbit is None and overrides is None:
-        c.fail(fw, spec.line, "an animation moves something: give 'light_orbit:' or 'overrides:' (one per frame)")
+        c.fail(fw, c.line_of(raw, "frames"), "an animation moves something: give 'light_orbit:' or 'overrides:' "
+                                             "(one per frame)")
     base_raw = _Map({k: v for k, v in raw.items() if k != "frames"})
     base_raw.line, base_raw.key_lines = raw.line, raw.key_lines
     frames = []
@@ -820,7 +823,7 @@ def _read_frames(c, raw, where, needs: _Needs, base: Path, assignment: str, text
         frame_raw = base_raw
         if overrides is not None:
             over = overrides[k]
-            mapping(c, over, f"{fw}.overrides[{k}]", c.line_of(spec, "overrides"))
+            mapping(c, over, f"{fw}.overrides[{k}]", getattr(over, "line", 0) or c.line_of(spec, "overrides"))
             c.no_unknown(over, _FRAME_KEYS, f"{fw}.overrides[{k}]")
             if "light" in over and "lights" in base_raw or "lights" in over and "light" in base_raw:
                 c.fail(f"{fw}.overrides[{k}]", over.line, "use the scene's own key ('light' or 'lights')")

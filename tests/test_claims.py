@@ -23,8 +23,9 @@ CLAIMS = ROOT / "tests" / "corpus" / "claims.yaml"
 def caught_from_manifest(assignment):
     manifest = json.loads((ROOT / "reference" / "mistakes" / "manifest.json").read_text())
     entries = manifest["assignments"][assignment.name]
+    # an animated scene's mistake renders are stored per frame (name@k): it catches a case stored for every frame
     return {s.name: {case for case, e in entries.items() if e.get("kind") != "template"
-                     and e["scenes"].get(s.name, {}).get("scene_hash") == s.render_hash}
+                     and all(e["scenes"].get(r.label, {}).get("scene_hash") == r.render_hash for r in s.renders)}
             for s in assignment.scenes}
 
 

@@ -97,13 +97,13 @@ def test_stale_and_missing_stores_give_no_hint(tmp_path):
 
 
 @pytest.mark.parametrize("assignment", ["blinn_phong", "phong", "cel", "multi_light", "bump_mapping",
-                                        "environment_map"])
+                                        "environment_map", "moving_light"])
 def test_store_is_current(assignment):
     """Every stored mistake render belongs to the scene as it is now (else: grader calibrate --write-mistakes)."""
     a = load_assignment(assignment)
     manifest = json.loads((MISTAKES_DIR / "manifest.json").read_text())
     entries = manifest["assignments"][assignment]
-    hashes = {s.name: s.render_hash for s in a.scenes}
+    hashes = {r.label: r.render_hash for s in a.scenes for r in s.renders}  # name@k for each frame
     for case, entry in entries.items():
         for name, where in entry["scenes"].items():
             assert hashes.get(name) == where["scene_hash"], f"{case}/{name} is stale"

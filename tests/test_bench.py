@@ -115,6 +115,30 @@ def test_scaling_and_skips(smoke):
     assert all(float(s["with_s"]) > 0 and float(s["without_s"]) > 0 for s in skips)  # both sides measured
 
 
+def test_texture_cost_and_uploads(smoke):
+    """A textured scene against the same scene untextured, both measured; textures uploaded once per worker."""
+    import json
+
+    _, out, _ = smoke
+    tex = json.loads((out / "bench.json").read_text())["meta"]["textures"]
+    from grader.scene import load_assignment
+
+    a = load_assignment(tex["textured"]["assignment"])
+    assert a.scenes[0].textures and not load_assignment(tex["plain"]["assignment"]).scenes[0].textures
+    assert tex["textured"]["resolution"] == tex["plain"]["resolution"] == list(a.scenes[0].resolution)
+    for side in ("textured", "plain"):
+        assert 0 < tex[side]["render_s"] < tex[side]["total_s"]  # the comparison adds to the draw
+    assert tex["ratio_total"] == pytest.approx(tex["textured"]["total_s"] / tex["plain"]["total_s"])
+    assert tex["solution_passed"]
+    # the first grading in a fresh worker uploads each distinct texture once; nothing after is uploaded again
+    assert tex["distinct_textures"] >= 2 and tex["uploads_first"] == tex["distinct_textures"]
+    assert tex["uploads_second"] == 0 and tex["uploads_timing"] == 0
+    text = (out / "summary.md").read_text()
+    assert f"a textured scene ({a.name}/{a.scenes[0].name}" in text and "(target <= 1.5)" in text
+    assert (f"uploaded {tex['distinct_textures']} textures the first time, 0 the second and 0 in the "
+            f"{2 * tex['repeats']} timed renders after: holds") in text
+
+
 def test_unwritable_out_is_a_clear_message(tmp_path):
     target = tmp_path / "a_file"
     target.write_text("x")

@@ -402,6 +402,27 @@ def run_worker_skips(runner, profile: Profile, corpus: Path, log) -> list:
     return rows
 
 
+def run_texture_cost(runner, profile: Profile, log) -> dict | None:
+    """A textured scene against the same scene untextured, and texture uploads counted (issue 12); in a
+    fresh worker, so its first grading uploads every texture and the second shows whether they were reused.
+    None where the course has no assignment with textures or none without."""
+    from ..scene import assignment_names, load_assignment
+
+    textured = plain = None
+    for name in assignment_names():
+        a = load_assignment(name)
+        has = any(r.textures for s in a.scenes for r in s.renders)
+        if has and textured is None and a.scenes[0].renders[0].textures:
+            textured = name
+        elif not has and plain is None and a.lighting_model and (SOLUTIONS_DIR / name).is_dir():
+            plain = name
+    if textured is None or plain is None or not (SOLUTIONS_DIR / textured).is_dir():
+        return None
+    log(f"textures: {textured} against the same scene untextured ({plain}), uploads counted")
+    runner.worker.close()  # a fresh worker: nothing uploaded yet
+    return runner("texture_cost", textured=textured, plain=plain, repeats=5 if profile.name == "smoke" else 15)
+
+
 def run(args) -> int:
     from ..scene import assignment_names
 
@@ -479,6 +500,7 @@ def _measure(profile: Profile, corpus: Path, work: Path, log):
                         counts=list(profile.scene_counts), repeats=profile.repeats):
             scaling.append({"curve": "scenes", "x": r["scenes"], "jobs": 1, "seconds": r["seconds"]})
         skips = run_worker_skips(runner, profile, corpus, log)
+        textures = run_texture_cost(runner, profile, log)
     finally:
         runner.close()
     scaling += run_jobs_curve(profile, corpus, work, log)
@@ -491,4 +513,5 @@ def _measure(profile: Profile, corpus: Path, work: Path, log):
                                      log=log)
     except WatchBenchError as exc:
         raise BenchError(str(exc)) from None
+    info["textures"] = textures
     return renderer, rows, info, ratio, scaling, skips, watch

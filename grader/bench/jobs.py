@@ -433,3 +433,65 @@ def compile_error_grade(state, progress, assignment: str, sources: Sources) -> d
     t0 = time.perf_counter()
     outcome = grade_assignment(state.renderer, assignment_for(state, assignment), sources, store_for(state))
     return {"seconds": time.perf_counter() - t0, "status": outcome.result.status.value}
+
+
+# --- textures (issue 12): a textured scene's cost, and textures uploaded once per worker -------------
+
+def _sampled_textures(assignment) -> set:
+    """Digests of the textures the assignment's sampler uniforms bind, over all its renders."""
+    names = {d.value.field for d in assignment.interface.declarations if d.type.base == "sampler"}
+    return {t.digest for s in assignment.scenes for r in s.renders for n, t in r.textures if n in names}
+
+
+def texture_cost(state, progress, textured: str, plain: str, repeats: int = 9) -> dict:
+    """The first scene of ``textured`` drawn by its solution against the same scene (mesh, model, camera,
+    resolution) drawn untextured by ``plain``'s solution with ``plain``'s lights and material: medians of
+    render + readback and of render + readback + compare (against the render shifted by a pixel, as a
+    student's differs), measured alternately. First ``textured``'s solution is graded twice in this (fresh)
+    worker, counting the texture uploads (``Renderer.stats["texture_uploads"]``) each time: a worker uploads
+    a texture on first use and reuses it, so the first grading uploads each distinct texture once, the
+    second and the timed renders none."""
+    r = state.renderer
+    ta, pa = assignment_for(state, textured), assignment_for(state, plain)
+    tex_scene = ta.scenes[0].renders[0]
+    plain_scene = dataclasses.replace(pa.scenes[0].renders[0], mesh=tex_scene.mesh, transform=tex_scene.transform,
+                                      camera=tex_scene.camera, resolution=tex_scene.resolution, msaa=tex_scene.msaa,
+                                      background=tex_scene.background)
+    sources = Sources(*((Path(SOLUTIONS_DIR) / textured / f).read_bytes() for f in ("shader.vert", "shader.frag")))
+    store = store_for(state)
+    gradings = []
+    for _ in range(2):
+        before = r.stats["texture_uploads"]
+        outcome = grade_assignment(r, ta, sources, store)
+        gradings.append({"uploads": r.stats["texture_uploads"] - before,
+                         "passed": all(s.passed for s in outcome.result.scenes)})
+    uploads_before = r.stats["texture_uploads"]
+    progs = {"textured": (_solution_program(state, textured), tex_scene),
+             "plain": (_solution_program(state, plain), plain_scene)}
+    refs, times = {}, {k: {"render": [], "total": []} for k in progs}
+    for k, (prog, scene) in progs.items():
+        frame = _draw(r, prog, scene, float_target=False)
+        image, coverage = cmp.quantize(frame.color), frame.coverage
+        refs[k] = (image, coverage, cmp.reference_stats(image, scene.thresholds),
+                   np.roll(image, 1, axis=1), np.roll(coverage, 1, axis=1))
+    for _ in range(repeats):
+        for k, (prog, scene) in progs.items():
+            ref, ref_cov, stats, shifted, shifted_cov = refs[k]
+            t0 = time.perf_counter()
+            _draw(r, prog, scene, float_target=False)
+            t1 = time.perf_counter()
+            cmp.compare(shifted, shifted_cov, ref, ref_cov, scene.thresholds, stats=stats)
+            t2 = time.perf_counter()
+            times[k]["render"].append(t1 - t0)
+            times[k]["total"].append(t2 - t0)
+    uploads_timing = r.stats["texture_uploads"] - uploads_before
+    out = {k: {"assignment": (textured if k == "textured" else plain), "scene": tex_scene.label,
+               "resolution": list(tex_scene.resolution), "render_s": _median(v["render"]),
+               "total_s": _median(v["total"])} for k, v in times.items()}
+    out.update(repeats=repeats, uploads_timing=uploads_timing, distinct_textures=len(_sampled_textures(ta)),
+               scenes=sum(len(s.renders) for s in ta.scenes), uploads_first=gradings[0]["uploads"],
+               uploads_second=gradings[1]["uploads"], solution_passed=all(g["passed"] for g in gradings),
+               texture_uploads_total=r.stats["texture_uploads"])
+    out["ratio_render"] = out["textured"]["render_s"] / out["plain"]["render_s"]
+    out["ratio_total"] = out["textured"]["total_s"] / out["plain"]["total_s"]
+    return out

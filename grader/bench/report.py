@@ -14,6 +14,7 @@ COLUMNS = ["config", "resolution", "msaa", "impl", "region", "window", "time_per
            "correct_failed", "cases", "ssim_error", "ssim_error_p90", "pareto", "save_to_file_s",
            "save_to_file_max_s"]
 WATCH_TARGET_S = 0.3  # grader watch: a save to the rewritten --json FILE, one assignment
+TEXTURE_TARGET = 1.5  # issue 12: a textured scene costs at most 1.5x the same scene untextured
 
 
 def pareto(rows: list, keys=("time_per_scene_s", "error", "ssim_error")) -> None:
@@ -143,6 +144,23 @@ def summary(rows, ratio, scaling, slopes, skips, meta, watch=None) -> tuple[str,
                      f"{1e3 * watch['max_s']:.0f} ms; passing version {1e3 * watch['passing_median_s']:.0f} ms, "
                      f"failing with a hint {1e3 * watch['failing_median_s']:.0f} ms) (target <= "
                      f"{1e3 * WATCH_TARGET_S:.0f} ms): {'holds' if targets['watch'] else 'MISSED'}")
+    tex = meta.get("textures")
+    if tex:
+        t, u = tex["textured"], tex["plain"]
+        targets["textures"] = tex["ratio_total"] <= TEXTURE_TARGET
+        lines.append(f"- a textured scene ({t['assignment']}/{t['scene']}, {t['resolution'][0]}x{t['resolution'][1]}) "
+                     f"against the same scene untextured ({u['assignment']}'s solution), medians of {tex['repeats']}: "
+                     f"render + readback {_ms(t['render_s'])} ms against {_ms(u['render_s'])} ms "
+                     f"(x{tex['ratio_render']:.2f}); with the comparison {_ms(t['total_s'])} ms against "
+                     f"{_ms(u['total_s'])} ms: x{tex['ratio_total']:.2f} (target <= {TEXTURE_TARGET}): "
+                     f"{'holds' if targets['textures'] else 'MISSED'}")
+        targets["texture_uploads"] = (tex["uploads_first"] == tex["distinct_textures"] and tex["uploads_second"] == 0
+                                      and tex["uploads_timing"] == 0)
+        lines.append(f"- textures uploaded once per worker: {t['assignment']}'s solution graded twice in one fresh "
+                     f"worker ({tex['scenes']} scenes, {tex['distinct_textures']} distinct textures) uploaded "
+                     f"{tex['uploads_first']} textures the first time, {tex['uploads_second']} the second and "
+                     f"{tex['uploads_timing']} in the {2 * tex['repeats']} timed renders after: "
+                     f"{'holds' if targets['texture_uploads'] else 'MISSED'}")
     subs = [x for x in scaling if x["curve"] == "submissions"]
     if subs:
         n = max(x["x"] for x in subs)

@@ -7,6 +7,8 @@ what it holds) can never drift from what the grader binds and uploads.
 
 from __future__ import annotations
 
+import math
+
 from pathlib import Path
 
 from .atomic import write_text
@@ -93,7 +95,9 @@ def _scene_lines(a: Assignment) -> list[str]:
         if s.hidden:
             out += ["*Hidden scene: graded, but its picture and values are shown only after the deadline.*", ""]
             continue
-        out += [f"![reference render of {s.name}](../reference/images/{a.name}/{s.name}.png)", "",
+        first = s.renders[0].label  # an animation's images are its frames' (name@k): show frame 0
+        out += [f"![reference render of {s.name}{' (frame 0)' if s.frames else ''}]"
+                f"(../reference/images/{a.name}/{first}.png)", "",
                 f"- mesh: {s.mesh.describe()}; resolution {s.resolution[0]}×{s.resolution[1]}",
                 f"- camera: eye {_fmt(s.camera.eye)}, target {_fmt(s.camera.target)}, fov_y {s.camera.fov_y:g}°"]
         t = s.transform
@@ -111,6 +115,7 @@ def _scene_lines(a: Assignment) -> list[str]:
                 f"{name} {_fmt(v[:3] if name in ('Ia', 'Id', 'Is') else v)}"
                 for name, v in li.fields().items() if name != "position"]
             out.append(f"- {label} ({kind}): {', '.join(fields)}")
+        out += _animation_lines(s)
         mat = s.material.fields()
         if mat:
             out.append("- material: " + ", ".join(
@@ -121,6 +126,22 @@ def _scene_lines(a: Assignment) -> list[str]:
         out += [f"- pass rule: tolerance {s.thresholds.tolerance:g}/255, shift radius {s.thresholds.shift_radius}, "
                 f"at most {100 * s.thresholds.max_failing_fraction:g} % failing pixels, SSIM ≥ "
                 f"{s.thresholds.min_ssim:g}", ""]
+    return out
+
+
+def _animation_lines(s) -> list[str]:
+    """An animated scene (docs/assignments.md, "Animations"): its frames, its pass rule, where its lights go."""
+    if not s.frames:
+        return []
+    n = len(s.frames)
+    need = math.ceil(s.frames_to_pass * n - 1e-9)
+    rule = "every frame must pass" if need >= n else f"at least {need} of them must pass"
+    out = [f"- animation: {n} frames drawn by the same shader, each graded against its own reference; {rule}"]
+    for k in range(len(s.lights)):
+        path = [f.lights[k].position for f in s.frames if k < len(f.lights)]
+        if len(set(path)) > 1:
+            label = f"light[{k}]" if len(s.lights) > 1 else "light"
+            out.append(f"- {label} position, frame by frame: " + ", ".join(_fmt(tuple(round(x, 2) + 0.0 for x in p)) for p in path))
     return out
 
 

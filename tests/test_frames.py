@@ -168,6 +168,16 @@ def test_references_are_built_per_frame(course):
     assert len({manifest[f"lamp/orbit@{k}"]["scene_hash"] for k in range(8)}) == 8
 
 
+def test_the_handout_describes_the_frames(course):
+    text = (course / "assignments" / "lamp.md").read_text()
+    assert "- animation: 8 frames drawn by the same shader, each graded against its own reference; every frame must pass" in text
+    assert "at least 6 of them must pass" in text and "at least 7 of them must pass" in text
+    assert "- light position, frame by frame: (0, 0.5, 3, 1), (2.12, 0.5, 2.12, 1), (3, 0.5, 0, 1)," in text
+    for image in re.findall(r"\]\(\.\./(reference/images/[^)]+)\)", text):
+        assert (course / image).is_file(), image  # frame 0's reference, name@0.png
+    assert "orbit@0.png" in text
+
+
 def test_a_correct_shader_passes_every_frame(course, tmp_path):
     submission = _write(tmp_path / "ok", {
         "lamp/shader.vert": VERT, "lamp/shader.frag": FRAG.replace("LIGHT", "lamp"),

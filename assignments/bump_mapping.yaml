@@ -42,14 +42,20 @@ interface:
 textures:
   normal_map: {file: textures/bump_mapping/domes_sphere.png, filter: linear, wrap: repeat}
 
+# accepted variants of the model solution (reference/solutions/bump_mapping/variants/NAME/): a scene passes
+# when the render matches the model's reference or a variant's (docs/assignments.md, "Accepted variants")
+variants:
+  gated_specular: "the specular term zeroed where the light is behind the perturbed surface (l·n ≤ 0, n the normal read from the map). The model leaves it ungated: with max(n·h, 0) alone a thin highlight can remain where l·n < 0."
+
 defaults:
   resolution: [256, 256]
   points: 1
   camera: {eye: [0.0, 0.0, 3.6], target: [0.0, 0.0, 0.0], up: [0.0, 1.0, 0.0], fov_y: 40, near: 0.5, far: 20}
-  # Calibrated (grader calibrate; docs/accuracy.md, "Normal and environment maps"): the corpus's 4 correct
-  # variants fail 0.00 % of pixels (SSIM 1.0000); the weakest of its 19 mistakes fails 12.73 % at its strongest
-  # scene (no_gram_schmidt, smooth_cube_ripples). Under python -m grader.robustness (+-0.5 px jitter, MSAA, fp16)
-  # correct shaders stay at <= 0.34 % failing and SSIM >= 0.934, inside half the limit and 0.02 above the floor.
+  # Calibrated (grader calibrate; docs/accuracy.md, "Normal and environment maps"): the corpus's 5 correct
+  # variants fail 0.00 % of pixels (SSIM 1.0000; the gated one matches the gated_specular variant's references);
+  # the weakest of its 22 mistakes fails 12.73 % at its strongest scene (no_gram_schmidt, smooth_cube_ripples).
+  # Under python -m grader.robustness (+-0.5 px jitter, MSAA, fp16) correct shaders stay at <= 0.34 % failing and
+  # SSIM >= 0.934 against the references they match, inside half the limit and 0.02 above the floor.
   thresholds: {tolerance: 3, shift_radius: 1, max_failing_fraction: 0.01, min_ssim: 0.90}
   partial_credit: {max_failing_fraction: 0.04, fraction: 0.5}
 
@@ -126,6 +132,15 @@ scenes:
     material: {Ka: [0.2, 0.3, 0.2], Kd: [0.6, 0.45, 0.35], Ks: [0.6, 0.6, 0.6], shininess: 28}
     textures:
       normal_map: {file: textures/bump_mapping/domes_torus.png, filter: linear, wrap: repeat}
+
+  - name: light_from_behind_domes
+    tests: "A directional light from behind the sphere of domes, the camera in front: most of what is seen faces away from the light, so a diffuse or specular term that is not clamped at zero there (an abs(), or a normal flipped towards the light) lights it."
+    points: 1
+    mesh: {kind: uv_sphere, stacks: 48, slices: 96}
+    model: {rotate: [{axis: [0, 1, 0], degrees: 20}]}
+    camera: {eye: [0.5, 0.4, 3.5]}
+    light: {position: [-0.9, 0.6, -1.2, 0.0], Ia: [0.2, 0.2, 0.2], Id: [0.8, 0.8, 0.8], Is: [1.0, 1.0, 1.0]}
+    material: {Ka: [0.3, 0.3, 0.45], Kd: [0.7, 0.5, 0.3], Ks: [0.9, 0.9, 0.9], shininess: 4}
 
   - name: hidden_scaled_cube
     tests: "Hidden until the deadline: a scaled cube with shared corner normals and ripples, under another light, to check nothing was tuned to the visible scenes."

@@ -53,3 +53,5 @@ claims:
     mistakes: [diffuse_not_clamped]
   - words: ["not moved with the model"]
     mistakes: [light_model_space]
+  - words: ["no abs() or flipped normal"]
+    mistakes: [specular_abs, diffuse_abs, two_sided]

@@ -34,6 +34,12 @@ interface:
     Ks: {type: vec4, value: material.Ks}
     shininess: {type: float, value: material.shininess}
 
+# accepted variants of the model solution (reference/solutions/moving_light/variants/NAME/): a scene
+# passes when each frame matches the model's reference or, all frames alike, a variant's
+# (docs/assignments.md, "Accepted variants")
+variants:
+  gated_specular: "the specular term zeroed where the light is behind the surface (l·n ≤ 0). The model leaves it ungated: with max(n·h, 0) alone a thin highlight can remain where l·n < 0 while the light passes behind the object."
+
 defaults:
   # 192 x 192: eight frames per scene cost eight renders and comparisons (docs/performance.md)
   resolution: [192, 192]

@@ -316,10 +316,13 @@ def _standing(scored: SceneResult) -> tuple:
 def best_variant(assignment: Assignment, scene: Scene, drawn: list, references, compared: list,
                  scored: SceneResult, warnings: list) -> tuple:
     """(variant name, comparisons, scene result) of the accepted reference the renders match: the
-    model's (``MODEL``) when it does, else the first variant that does, else the closest.
-    A variant is one whole solution: every frame of an animation is compared with the same one."""
+    model's (``MODEL``) when it does exactly (no pixel outside the gate), else the closest of all,
+    a variant that matches exactly ending the search. A render that passes the model's rule with some
+    pixels outside its gate is compared with the variants too: the verdict cannot get worse, and the
+    result then names the variant it was written like, with its numbers. A variant is one whole
+    solution: every frame of an animation is compared with the same one."""
     best = (MODEL, compared, scored)
-    if scored.passed:
+    if scored.passed and not scored.failing_fraction:
         return best
     for variant in assignment.variants:
         try:
@@ -332,7 +335,7 @@ def best_variant(assignment: Assignment, scene: Scene, drawn: list, references, 
         result = _scored(scene, candidate)
         if _standing(result) > _standing(best[2]):
             best = (variant.name, candidate, result)
-        if result.passed:
+        if result.passed and not result.failing_fraction:
             break
     return best
 

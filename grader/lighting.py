@@ -179,4 +179,4 @@ MODELS["moving_light"] = LightingModel("moving_light", (
     "I = Ka·Ia + max(Kd·(l·n)·Id, 0) + Ks·Is·max(n·h, 0)^shininess,   h = normalize(l + v)",
     "l = normalize(light_eye − p): from the fragment to this frame's light, which the host moves between frames",
     "the same shader draws every frame: nothing in it depends on time",
-), _PHONG_TERMS, _MATERIAL)
+), _PHONG_TERMS, _MATERIAL, light_kinds=("point",))  # the host moves a point light (w = 1): no directional kind

@@ -411,7 +411,7 @@ def skip_savings(state, progress, assignment: str, student: Sources, repeats: in
                                    coverage, ref, ref_cov, scene.thresholds)), timed(
             lambda: compare_config({"impl": "skimage", "region": False, "window": "gauss11"}, image,
                                    coverage, ref, ref_cov, scene.thresholds)), "per scene"))
-        # accepted variants: compared only where the model's reference does not match, against every time
+        # accepted variants: compared only where the model's reference does not match exactly, against every time
         names = variant_names(a)
         if names:
             drawn = [[_draw(r, program, render) for render in sc.renders] for sc in a.scenes]
@@ -420,11 +420,11 @@ def skip_savings(state, progress, assignment: str, student: Sources, repeats: in
             def compare_all(always: bool):
                 for k, sc in enumerate(a.scenes):
                     compared = compare_renders(sc, drawn[k], refs[None][k], store)
-                    if always or not all(c.result.passed for c in compared):
+                    if always or not all(c.result.passed and not c.result.failing_fraction for c in compared):
                         for v in names:
                             compare_renders(sc, drawn[k], refs[v][k], store, v)
 
-            rows.append((f"accepted variants: compared only where the model's reference does not match "
+            rows.append((f"accepted variants: compared only where the model's reference does not match exactly "
                          f"({len(names)} variant(s), {len(a.scenes)} scenes, a shader written like the model)",
                          timed(lambda: compare_all(False)), timed(lambda: compare_all(True)), "per assignment"))
     finally:

@@ -9,6 +9,7 @@ document (README, "The result document").
 
 from __future__ import annotations
 
+import math
 import re
 import time
 from dataclasses import dataclass, field
@@ -260,7 +261,8 @@ def score_scene(scene: Scene, results: list) -> SceneResult:
         return out
     reasons = []
     if scene.frames:
-        need = ("all" if scene.frames_to_pass >= 1 else f"{scene.frames_to_pass:.0%}")
+        need = ("all" if scene.frames_to_pass >= 1
+                else f"at least {math.ceil(scene.frames_to_pass * len(frames) - 1e-9)}")
         reasons.append(Reason("frames", f"frame{'s' if len(failing) != 1 else ''} "
                                         f"{', '.join(str(f.index) for f in failing)} of {len(frames)} fail "
                                         f"({need} must pass)", float(len(failing)), float(len(frames))))

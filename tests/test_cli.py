@@ -175,15 +175,8 @@ def test_reference_images_match_a_fresh_render():
     assert p.stdout.count("OK ") >= 20
 
 
-def test_demo_examples_exist_and_grade_as_documented():
-    p = run_cli("check", ROOT / "reference" / "solutions")
-    assert p.returncode == 0, p.stdout
-    p = run_cli("check", ROOT / "examples" / "typical_mistakes")
-    assert p.returncode == 1
-    assert "phong/shader.frag:" in p.stdout  # the compile error example, on the student's file
-
-
 def test_make_demo_labels_each_run_and_its_exit_status():
+    """make demo grades the reference solutions (exit 0) and examples/typical_mistakes (exit 1)."""
     import shutil
     import subprocess
 
@@ -199,3 +192,5 @@ def test_make_demo_labels_each_run_and_its_exit_status():
         "exit status 1 expected)",
         "== demo 2 of 2: exit status 1, as expected (the shaders are wrong on purpose)",
     ]
+    # the demo's second submission holds one compile error, shown on the student's own file and line
+    assert "phong/shader.frag:" in p.stdout

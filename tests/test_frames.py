@@ -214,7 +214,7 @@ def test_a_frozen_light_fails_the_frames_where_the_light_moved(course, tmp_path)
     assert _passed(lenient) == _passed(strict) == [True] * 6 + [False] * 2
     assert lenient["passed"] and lenient["points"] == lenient["max_points"]
     assert not strict["passed"] and strict["points"] == 0
-    assert "frames 6, 7 of 8 fail (80% must pass)" in strict["message"]
+    assert "frames 6, 7 of 8 fail (at least 7 must pass)" in strict["message"]
 
     # the report: a strip of every frame of the orbit, the seven failing ones marked
     page = (report / "index.html").read_text()

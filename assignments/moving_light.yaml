@@ -50,7 +50,7 @@ defaults:
   partial_credit: {max_failing_fraction: 0.04, fraction: 0.5}
 
 # In a scene with light_orbit, the light's position is replaced frame by frame by the orbit's point (its w
-# kept); the position written under light: is where the orbit starts, for a reader, not a value the grader uses.
+# kept): the position written under light: only says what kind of light it is, its xyz is not used.
 scenes:
   - name: orbit_rotated_camera
     tests: "The light circles the sphere and passes behind it, seen by a camera far off the z axis: shows whether each frame reads the light the host moved, and brings it to eye space with the view matrix."

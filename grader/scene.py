@@ -122,7 +122,7 @@ class _Checker:
         for key in m:
             if key not in allowed:
                 self.fail(where or "top level", self.line_of(m, key),
-                          f"unknown key '{key}' (allowed: {', '.join(sorted(allowed))})")
+                          f"unknown key '{key}' (allowed: {', '.join(sorted(allowed)) or 'none here'})")
 
 
 def _number(c, v, where, line, lo=-math.inf, hi=math.inf, integer=False):

@@ -126,8 +126,8 @@ def simulate(state, progress, assignment: str, sources: dict, perturbations=None
 
     ``sources``: name -> (vertex bytes, fragment bytes, expect). ``references``: optional
     scene name -> (image, coverage) replacing the stored ones (cross-Mesa checks). A render the
-    model's reference (stored, given or the oracle's) rejects is compared with each accepted
-    variant's stored reference too, as grading does.
+    model's reference (stored, given or the oracle's) does not match exactly is compared with each
+    accepted variant's stored reference too, and the closer kept, as grading does.
     Returns {"renderer", "results": [{variant, expect, perturbation, scene, ssim,
     failing_fraction, passed, margin_ok}], "build_errors": {variant: text}}.
     """
@@ -171,7 +171,8 @@ def simulate(state, progress, assignment: str, sources: dict, perturbations=None
                     nonfinite = int((cmp.nonfinite_pixels(frame.color) & frame.coverage).sum())
                     image = cmp.quantize(frame.color)
                     r = cmp.compare(image, frame.coverage, ref, ref_cov, scene.thresholds)
-                    for name in variant_names(a) if not r.passed else ():  # an accepted variant's stored image
+                    # an accepted variant's stored image, where the model's match is not exact (as grading does)
+                    for name in variant_names(a) if not (r.passed and not r.failing_fraction) else ():
                         v_ref, v_cov = store.get(scene, name)
                         v = cmp.compare(image, frame.coverage, v_ref, v_cov, scene.thresholds)
                         if (v.passed, -v.failing_fraction) > (r.passed, -r.failing_fraction):

@@ -109,7 +109,7 @@ def write_mistakes(assignment, cases, results: dict, renderer: str, root: Path =
                 rel = f"{assignment.name}/{TEMPLATE}/{render.label}.png"
                 write_png(root / rel, results[TEMPLATE]["images"][render.label])
                 scenes[render.label] = {"file": rel, "scene_hash": render.render_hash}
-            count += 1
+                count += 1
         entries[TEMPLATE] = {"kind": "template", "hint": template.hint,
                              "description": f"the starter template, student_template/{assignment.name}/",
                              "source_hash": source_hash(template.vertex, template.fragment), "scenes": scenes}

@@ -306,7 +306,8 @@ def compare_renders(scene: Scene, drawn: list, refs: list, references, variant: 
     return compared
 
 
-def _scored(scene: Scene, compared: list) -> SceneResult:
+def score_compared(scene: Scene, compared: list) -> SceneResult:
+    """The scene's result from its renders' comparisons (:func:`compare_renders`), by :func:`score_scene`."""
     return score_scene(scene, [(c.result, int(c.nonfinite.sum())) for c in compared])
 
 
@@ -334,7 +335,7 @@ def best_variant(assignment: Assignment, scene: Scene, drawn: list, references, 
                             f"{str(exc).strip(chr(39) + chr(34))}")
             continue
         candidate = compare_renders(scene, drawn, refs, references, variant.name)
-        result = _scored(scene, candidate)
+        result = score_compared(scene, candidate)
         if _standing(result) > _standing(best[2]):
             best = (variant.name, candidate, result)
         if result.passed and not result.failing_fraction:
@@ -391,7 +392,7 @@ def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Source
                 watch.rendered(scene)
             t1 = time.perf_counter()
             compared = compare_renders(scene, drawn, refs, references)
-            scored = _scored(scene, compared)
+            scored = score_compared(scene, compared)
             if assignment.variants:  # the model's reference first; a variant's only where it does not match
                 variant, compared, scored = best_variant(assignment, scene, drawn, references, compared, scored,
                                                          warnings)

@@ -50,6 +50,19 @@ def grade_folder(worker):
     return grade
 
 
+def write_files(folder: Path, files: dict) -> Path:
+    """Write {"relative/path": text} under ``folder`` (a course folder, a submission) and return it."""
+    for name, text in files.items():
+        (folder / name).parent.mkdir(parents=True, exist_ok=True)
+        (folder / name).write_text(text)
+    return folder
+
+
+def course_env(course: Path) -> dict:
+    """The environment that points every verb at the course folder ``course`` (GRADER_HOME)."""
+    return dict(os.environ, GRADER_HOME=str(course))
+
+
 def lay_out(root: Path, files: dict) -> Path:
     """Write {"blinn_phong": (vert, frag)} (text, bytes or None for a missing file) as a submission folder."""
     for assignment, (vert, frag) in files.items():

@@ -8,22 +8,18 @@ pass, and its student template fails cleanly (no error, no warning).
 from __future__ import annotations
 
 import json
-import os
 from pathlib import Path
 
 import pytest
 
-from conftest import ROOT, run_cli
+from conftest import ROOT, course_env, run_cli
 
 EXAMPLES = sorted(p for p in (ROOT / "examples").iterdir() if (p / "assignments").is_dir())
 
 
-def _env(course: Path) -> dict:
-    return dict(os.environ, GRADER_HOME=str(course))
-
 
 def _grade(course: Path, folder: Path, assignment: str, out: Path) -> tuple[int, dict]:
-    r = run_cli("check", folder, "--assignment", assignment, "--json", out, env=_env(course))
+    r = run_cli("check", folder, "--assignment", assignment, "--json", out, env=course_env(course))
     assert "Traceback" not in r.stderr + r.stdout, r.stderr
     return r.returncode, json.loads(out.read_text())["assignments"][0]
 
@@ -34,7 +30,7 @@ def test_there_are_two_example_courses():
 
 @pytest.mark.parametrize("course", EXAMPLES, ids=lambda p: p.name)
 def test_an_example_course_is_graded_right(course, tmp_path):
-    r = run_cli("reference", "verify", env=_env(course))
+    r = run_cli("reference", "verify", env=course_env(course))
     assert r.returncode == 0, r.stdout + r.stderr
     (name,) = [p.stem for p in (course / "assignments").glob("*.yaml")]
     code, doc = _grade(course, course / "reference" / "solutions" / name, name, tmp_path / "solution.json")
@@ -56,7 +52,7 @@ def test_an_example_course_is_graded_right(course, tmp_path):
 
 @pytest.mark.parametrize("course", EXAMPLES, ids=lambda p: p.name)
 def test_an_example_course_calibrates(course):
-    r = run_cli("calibrate", env=_env(course))
+    r = run_cli("calibrate", env=course_env(course))
     assert r.returncode == 0, r.stdout + r.stderr
     assert "UNCAUGHT" not in r.stdout
     # coverage is measured for a course's own names; its light position has no w, so one kind cannot apply
@@ -69,7 +65,7 @@ def test_init_writes_a_course_every_verb_runs_on(tmp_path):
     r = run_cli("init", course)
     assert r.returncode == 0, r.stderr
     assert (course / "README.md").is_file() and (course / "assignments" / "lambert.yaml").is_file()
-    env = _env(course)
+    env = course_env(course)
     r = run_cli("reference", "build", env=env)
     assert r.returncode == 0, r.stderr
     assert (course / "assignments" / "lambert.md").is_file()
@@ -101,7 +97,7 @@ def test_a_folder_that_is_not_a_course_is_refused_and_nothing_written(tmp_path, 
         (target / "assignments").mkdir()
     before = sorted(p.relative_to(tmp_path) for p in tmp_path.rglob("*"))
     for args in (("check", ROOT / "reference" / "solutions"), ("reference", "build"), ("calibrate",)):
-        r = run_cli(*args, env=_env(target))
+        r = run_cli(*args, env=course_env(target))
         assert r.returncode == 2, (args, r.stderr)
         assert r.stderr.startswith(f"grader: GRADER_HOME={target}") and "Traceback" not in r.stderr
     assert sorted(p.relative_to(tmp_path) for p in tmp_path.rglob("*")) == before

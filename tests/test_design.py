@@ -9,13 +9,12 @@ reach a calibrated margin at least that of the hand-written ones (issue 15's "do
 from __future__ import annotations
 
 import json
-import os
 from pathlib import Path
 
 import pytest
 import yaml
 
-from conftest import run_cli
+from conftest import course_env, run_cli
 from grader.design.select import select
 
 VERT = """#version 330 core
@@ -131,12 +130,9 @@ def write_course(root: Path) -> Path:
     return root
 
 
-def _env(course: Path) -> dict:
-    return dict(os.environ, GRADER_HOME=str(course))
-
 
 def _calibrate(course: Path, out: Path) -> dict:
-    r = run_cli("calibrate", "--json", out, env=_env(course))
+    r = run_cli("calibrate", "--json", out, env=course_env(course))
     assert "Traceback" not in r.stderr + r.stdout, r.stderr
     (report,) = json.loads(out.read_text())["assignments"]
     return report
@@ -153,7 +149,7 @@ def paste(course: Path, designed: Path) -> None:
 @pytest.fixture(scope="module")
 def course(tmp_path_factory):
     root = write_course(tmp_path_factory.mktemp("design") / "course")
-    r = run_cli("reference", "build", env=_env(root))
+    r = run_cli("reference", "build", env=course_env(root))
     assert r.returncode == 0, r.stdout + r.stderr
     return root
 
@@ -162,7 +158,7 @@ def test_designed_scenes_beat_the_hand_written_ones(course, tmp_path):
     hand = _calibrate(course, tmp_path / "hand.json")
     assert hand["ok"] and not hand["uncaught"], hand["uncaught"]
     out = tmp_path / "designed.yaml"
-    r = run_cli("design", "--assignment", "wrap", "--budget", "40", "--out", out, env=_env(course))
+    r = run_cli("design", "--assignment", "wrap", "--budget", "40", "--out", out, env=course_env(course))
     assert r.returncode == 0, r.stdout + r.stderr
     assert "margin, the designed scenes" in r.stdout and "Traceback" not in r.stderr
     doc = yaml.safe_load(out.read_text())
@@ -203,10 +199,10 @@ def test_a_bad_design_key_is_refused_with_its_line(tmp_path):
     root = write_course(tmp_path / "bad")
     path = root / "assignments" / "wrap.yaml"
     path.write_text(path.read_text().replace("fov_y: [35, 55]", "fov_y: [55, 35]"))
-    r = run_cli("design", "--assignment", "wrap", env=_env(root))
+    r = run_cli("design", "--assignment", "wrap", env=course_env(root))
     assert r.returncode == 2 and f"{path}:" in r.stderr and "design.fov_y" in r.stderr, r.stderr
     assert "Traceback" not in r.stderr
-    r = run_cli("check", root / "reference" / "solutions", env=_env(root))
+    r = run_cli("check", root / "reference" / "solutions", env=course_env(root))
     assert r.returncode == 2 and "design.fov_y" in r.stderr, r.stdout + r.stderr
 
 

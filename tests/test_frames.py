@@ -10,13 +10,12 @@ frame.time) reach the shader; a bad ``frames:`` block is an error naming the fil
 from __future__ import annotations
 
 import json
-import os
 import re
 from pathlib import Path
 
 import pytest
 
-from conftest import run_cli
+from conftest import course_env, run_cli, write_files
 from grader.scene import SceneError, parse_assignment
 
 VERT = """#version 330 core
@@ -123,31 +122,25 @@ void main() { colour = vec4(float(frame_index) / float(frame_count), SECONDS, 0.
 """
 
 
-def _write(folder: Path, files: dict) -> Path:
-    for name, text in files.items():
-        (folder / name).parent.mkdir(parents=True, exist_ok=True)
-        (folder / name).write_text(text)
-    return folder
-
 
 @pytest.fixture(scope="module")
 def course(tmp_path_factory):
     """The course with its references built by `grader reference build`."""
     root = tmp_path_factory.mktemp("frames_course")
-    _write(root, {
+    write_files(root, {
         "assignments/lamp.yaml": LAMP, "assignments/pulse.yaml": PULSE,
         "reference/solutions/lamp/shader.vert": VERT,
         "reference/solutions/lamp/shader.frag": FRAG.replace("LIGHT", "lamp"),
         "reference/solutions/pulse/shader.vert": PULSE_VERT,
         "reference/solutions/pulse/shader.frag": PULSE_FRAG.replace("SECONDS", "seconds"),
     })
-    r = run_cli("reference", "build", env=dict(os.environ, GRADER_HOME=str(root)))
+    r = run_cli("reference", "build", env=course_env(root))
     assert r.returncode == 0, r.stdout + r.stderr
     return root
 
 
 def _check(course: Path, submission: Path, out: Path, *extra) -> tuple[int, dict]:
-    r = run_cli("check", submission, "--json", out, *extra, env=dict(os.environ, GRADER_HOME=str(course)))
+    r = run_cli("check", submission, "--json", out, *extra, env=course_env(course))
     assert "Traceback" not in r.stdout + r.stderr, r.stderr
     doc = json.loads(out.read_text())
     return r.returncode, {a["name"]: {s["name"]: s for s in a["scenes"]} for a in doc["assignments"]}
@@ -179,7 +172,7 @@ def test_the_handout_describes_the_frames(course):
 
 
 def test_a_correct_shader_passes_every_frame(course, tmp_path):
-    submission = _write(tmp_path / "ok", {
+    submission = write_files(tmp_path / "ok", {
         "lamp/shader.vert": VERT, "lamp/shader.frag": FRAG.replace("LIGHT", "lamp"),
         "pulse/shader.vert": PULSE_VERT, "pulse/shader.frag": PULSE_FRAG.replace("SECONDS", "seconds")})
     code, scenes = _check(course, submission, tmp_path / "ok.json")
@@ -194,7 +187,7 @@ def test_a_correct_shader_passes_every_frame(course, tmp_path):
 
 def test_a_frozen_light_fails_the_frames_where_the_light_moved(course, tmp_path):
     frozen = FRAG.replace("LIGHT", "vec4(%.1f, %.1f, %.1f, 1.0)" % FIRST_LIGHT)
-    submission = _write(tmp_path / "frozen", {"lamp/shader.vert": VERT, "lamp/shader.frag": frozen})
+    submission = write_files(tmp_path / "frozen", {"lamp/shader.vert": VERT, "lamp/shader.frag": frozen})
     report = tmp_path / "report"
     code, scenes = _check(course, submission, tmp_path / "frozen.json", "--assignment", "lamp", "--report", report)
     assert code == 1
@@ -231,7 +224,7 @@ def test_the_frame_uniforms_reach_the_shader(course, tmp_path):
     """frame.time is index × time_step (0.1 here), not index / count: a shader using the latter fails
     every frame but the first."""
     wrong = PULSE_FRAG.replace("SECONDS", "float(frame_index) / float(frame_count)")
-    submission = _write(tmp_path / "clock", {"pulse/shader.vert": PULSE_VERT, "pulse/shader.frag": wrong})
+    submission = write_files(tmp_path / "clock", {"pulse/shader.vert": PULSE_VERT, "pulse/shader.frag": wrong})
     code, scenes = _check(course, submission, tmp_path / "clock.json", "--assignment", "pulse")
     assert code == 1
     assert _passed(scenes["pulse"]["clock"]) == [True, False, False, False]
@@ -261,7 +254,7 @@ def test_a_bad_frames_block_names_the_file_and_line(tmp_path, change, needle, me
     old, new = change
     assert old in LAMP
     text = LAMP.replace(old, new, 1)
-    path = _write(tmp_path, {"lamp.yaml": text}) / "lamp.yaml"
+    path = write_files(tmp_path, {"lamp.yaml": text}) / "lamp.yaml"
     with pytest.raises(SceneError) as err:
         parse_assignment(path)
     assert str(err.value).startswith(f"{path}:{_line_of(text, needle)}: {message}"), str(err.value)

@@ -8,13 +8,12 @@ and every verb runs on it through GRADER_HOME, as an instructor of another cours
 from __future__ import annotations
 
 import json
-import os
 import textwrap
 from pathlib import Path
 
 import pytest
 
-from conftest import run_cli
+from conftest import course_env, run_cli
 from grader.scene import SceneError, parse_assignment
 
 YAML = textwrap.dedent("""\
@@ -100,9 +99,6 @@ def _course(root: Path, yaml=YAML, vert=VERT, frag=FRAG) -> Path:
     return root
 
 
-def _env(course: Path) -> dict:
-    return dict(os.environ, GRADER_HOME=str(course))
-
 
 def _submission(root: Path, vert: str, frag: str) -> Path:
     (root / "toon").mkdir(parents=True)
@@ -113,7 +109,7 @@ def _submission(root: Path, vert: str, frag: str) -> Path:
 
 def _check(course: Path, submission: Path, tmp: Path) -> tuple[int, dict]:
     out = tmp / f"{submission.name}.json"
-    r = run_cli("check", submission, "--json", out, env=_env(course))
+    r = run_cli("check", submission, "--json", out, env=course_env(course))
     assert "Traceback" not in r.stderr + r.stdout, r.stderr
     return r.returncode, json.loads(out.read_text())["assignments"][0]
 
@@ -121,7 +117,7 @@ def _check(course: Path, submission: Path, tmp: Path) -> tuple[int, dict]:
 @pytest.fixture(scope="module")
 def course(tmp_path_factory):
     root = _course(tmp_path_factory.mktemp("course") / "toon_course")
-    r = run_cli("reference", "build", env=_env(root))
+    r = run_cli("reference", "build", env=course_env(root))
     assert r.returncode == 0, r.stderr
     return root
 
@@ -213,7 +209,7 @@ def test_a_solution_that_draws_nothing_is_refused_and_never_graded_against(tmp_p
     empty = VERT.replace("gl_Position = u_mvp * vec4(a_pos, 1.0);", "gl_Position = vec4(2.0, 2.0, 2.0, 1.0) + "
                          "0.0 * u_mvp * vec4(a_pos, 1.0);")
     root = _course(tmp_path / "empty_course", vert=empty)
-    r = run_cli("reference", "build", env=_env(root))
+    r = run_cli("reference", "build", env=course_env(root))
     assert r.returncode == 1 and "Traceback" not in r.stderr
     assert "refusing toon/every scene: the object covers 0 of 9216 pixels (at least 64 needed)" in r.stderr, r.stderr
     assert not (root / "reference" / "images" / "manifest.json").exists()
@@ -228,7 +224,7 @@ def test_a_solution_that_draws_nothing_is_refused_and_never_graded_against(tmp_p
 def test_a_solution_written_for_other_names_is_refused(tmp_path):
     frag = FRAG.replace("u_tint", "u_colour")  # the solution's own name: the declared u_tint is never used
     root = _course(tmp_path / "names_course", frag=frag)
-    r = run_cli("reference", "build", env=_env(root))
+    r = run_cli("reference", "build", env=course_env(root))
     assert r.returncode == 1
     assert ("refusing toon/every scene: the solution does not use uniform u_tint (declared in the interface): are "
             "its names the interface's?") in r.stderr, r.stderr
@@ -237,7 +233,7 @@ def test_a_solution_written_for_other_names_is_refused(tmp_path):
 def test_a_solution_with_nan_pixels_is_refused(tmp_path):
     frag = FRAG.replace("o = vec4(", "o = vec4(vec3(sqrt(-1.0 - u_tint.x)) + ")
     root = _course(tmp_path / "nan_course", frag=frag)
-    r = run_cli("reference", "build", env=_env(root))
+    r = run_cli("reference", "build", env=course_env(root))
     assert r.returncode == 1 and "NaN or Inf" in r.stderr, r.stderr
 
 

@@ -11,14 +11,13 @@ reference, never a silent pass.
 from __future__ import annotations
 
 import json
-import os
 from pathlib import Path
 
 import numpy as np
 import pytest
 from PIL import Image
 
-from conftest import run_cli
+from conftest import course_env, run_cli, write_files
 
 DECAL = """assignment: decal
 title: A decal on a sphere
@@ -101,31 +100,22 @@ def _decal_png(path: Path, seed: int = 0) -> None:
     Image.fromarray(rgb.astype(np.uint8)).save(path)
 
 
-def _write(folder: Path, files: dict) -> Path:
-    for name, text in files.items():
-        (folder / name).parent.mkdir(parents=True, exist_ok=True)
-        (folder / name).write_text(text)
-    return folder
-
-
-def _env(course: Path) -> dict:
-    return dict(os.environ, GRADER_HOME=str(course))
 
 
 @pytest.fixture(scope="module")
 def course(tmp_path_factory):
     root = tmp_path_factory.mktemp("textured_course")
-    _write(root, {"assignments/decal.yaml": DECAL, "reference/solutions/decal/shader.vert": VERT,
+    write_files(root, {"assignments/decal.yaml": DECAL, "reference/solutions/decal/shader.vert": VERT,
                   "reference/solutions/decal/shader.frag": FRAG})
     _decal_png(root / "assignments" / "textures" / "decal.png")
-    r = run_cli("reference", "build", env=_env(root))
+    r = run_cli("reference", "build", env=course_env(root))
     assert r.returncode == 0, r.stdout + r.stderr
     return root
 
 
 def _check(course: Path, vert: str, frag: str, folder: Path) -> tuple[int, dict]:
-    _write(folder, {"shader.vert": vert, "shader.frag": frag})
-    r = run_cli("check", folder, "--assignment", "decal", "--json", folder / "r.json", env=_env(course))
+    write_files(folder, {"shader.vert": vert, "shader.frag": frag})
+    r = run_cli("check", folder, "--assignment", "decal", "--json", folder / "r.json", env=course_env(course))
     assert "Traceback" not in r.stdout + r.stderr, r.stderr
     return r.returncode, json.loads((folder / "r.json").read_text())["assignments"][0]
 
@@ -153,9 +143,9 @@ def test_the_picture_is_part_of_the_reference(course, tmp_path):
 
     changed = tmp_path / "changed"
     shutil.copytree(course, changed)
-    r = run_cli("reference", "verify", env=_env(changed))
+    r = run_cli("reference", "verify", env=course_env(changed))
     assert r.returncode == 0, r.stdout
     _decal_png(changed / "assignments" / "textures" / "decal.png", seed=90)
-    r = run_cli("reference", "verify", env=_env(changed))
+    r = run_cli("reference", "verify", env=course_env(changed))
     assert r.returncode == 1
     assert r.stdout.count("STALE") == 2  # both scenes read the decal

@@ -17,7 +17,7 @@ import numpy as np
 from .. import compare as cmp
 from ..gl import BuildError
 from ..draw import forget_mesh, mesh_for, render_scene
-from ..grading import Sources, build_program, compare_renders, grade_assignment
+from ..grading import Sources, best_variant, build_program, compare_renders, grade_assignment, score_compared
 from ..jobs import assignment_for, store_for
 from ..paths import SOLUTIONS_DIR
 from ..refstore import ReferenceStore
@@ -420,9 +420,12 @@ def skip_savings(state, progress, assignment: str, student: Sources, repeats: in
             def compare_all(always: bool):
                 for k, sc in enumerate(a.scenes):
                     compared = compare_renders(sc, drawn[k], refs[None][k], store)
-                    if always or not all(c.result.passed and not c.result.failing_fraction for c in compared):
-                        for v in names:
-                            compare_renders(sc, drawn[k], refs[v][k], store, v)
+                    scored = score_compared(sc, compared)
+                    if not always:  # what grading does: grading.best_variant
+                        best_variant(a, sc, drawn[k], store, compared, scored, [])
+                        continue
+                    for v in names:
+                        score_compared(sc, compare_renders(sc, drawn[k], refs[v][k], store, v))
 
             rows.append((f"accepted variants: compared only where the model's reference does not match exactly "
                          f"({len(names)} variant(s), {len(a.scenes)} scenes, a shader written like the model)",

@@ -20,7 +20,6 @@ from ..lighting import model as lighting_model
 from ..paths import ASSIGNMENTS_DIR
 from ..robustness import MARGIN_SHARE, SSIM_MARGIN
 from ..sandbox import Worker
-from . import DEFAULT_BUDGET  # noqa: F401 (the --help default)
 from ..scene import SceneError, _Checker, load_assignment, load_yaml, parse_assignment
 from .candidates import candidate, mutate
 from .ranges import _plain, derive, read_ranges

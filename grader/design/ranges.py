@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..scene import _read_mesh, mapping, num, text, vec
+from ..scene import _read_mesh, mapping, text, vec
 
 DESIGN_KEYS = {"meshes", "fov_y", "framing", "light_kinds", "light_distance", "direction_length", "scale",
                "material", "lights", "search_resolution"}

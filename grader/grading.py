@@ -329,6 +329,8 @@ def best_variant(assignment: Assignment, scene: Scene, drawn: list, references, 
         return best
     for variant in assignment.variants:
         try:
+            if all(references.same_as_model(r, variant.name) for r in scene.renders):
+                continue  # its comparison would be the model's, bit for bit
             refs = [references.get(r, variant.name) for r in scene.renders]
         except LookupError as exc:  # graded against the others; said, never silent
             warnings.append(f"scene {scene.name}: the accepted variant {variant.name} was not compared: "
@@ -349,7 +351,8 @@ def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Source
     """Grade one assignment of one submission. ``references.get(render, variant=None)`` -> (image,
     coverage) and ``references.stats(render, variant=None)`` -> the reference's filtered moments
     (grader.refstore.ReferenceStore), for each render (a scene, or each frame of an animated one), of
-    the model solution or of an accepted variant (:func:`best_variant`).
+    the model solution or of an accepted variant (:func:`best_variant`; ``references.same_as_model(render,
+    variant)`` says where a variant's reference is the model's and need not be compared).
 
     ``diagnose(render, image, coverage, failing_fraction)`` -> a :class:`grader.result.Hint` or None is
     asked about each failing scene (grader.diagnosis: which known mistake the render looks like), with

@@ -14,6 +14,8 @@ import hashlib
 import json
 from pathlib import Path
 
+import numpy as np
+
 from .images import read_reference_png
 from .paths import IMAGES_DIR, MANIFEST, SOLUTIONS_DIR
 from .scene import Scene
@@ -147,6 +149,16 @@ class ReferenceStore:
                 raise MissingReference(f"no up-to-date reference image for {name} and no "
                                        f"solution to render one: ask your instructor for an updated bundle "
                                        f"('grader reference build', then 'grader export student')")
+        return self._cache[key]
+
+    def same_as_model(self, scene: Scene, variant: str) -> bool:
+        """Whether the variant's reference of ``scene`` is the model's, pixel for pixel and coverage too
+        (checked once per process): most are, where the scene does not show what the variant changes,
+        and a comparison with it would repeat the model's to the last bit."""
+        key = (scene.assignment, scene.label, variant, "same")
+        if key not in self._cache:
+            (model, model_cov), (image, coverage) = self.get(scene), self.get(scene, variant)
+            self._cache[key] = bool(np.array_equal(model, image) and np.array_equal(model_cov, coverage))
         return self._cache[key]
 
     def stats(self, scene: Scene, variant: str | None = None):

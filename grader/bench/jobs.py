@@ -270,6 +270,9 @@ class _Replicated:
     def stats(self, scene, variant=None):
         return self.store.stats(self.base[scene.name], variant)
 
+    def same_as_model(self, scene, variant):
+        return self.store.same_as_model(self.base[scene.name], variant)
+
 
 def scenes_scaling(state, progress, assignment: str, sources: Sources, counts: list, repeats: int = 3) -> list:
     """Grading time of one submission against the number of scenes (the assignment's scenes, repeated)."""

@@ -197,9 +197,21 @@ def _located_link_messages(log: str, texts: dict, names: dict) -> list:
 
 def build_program(renderer: Renderer, assignment: Assignment, sources: Sources):
     """Prepare and build the student's program; return (program, warnings) or (None, failure doc)."""
+    program, warnings_or_result, pending = start_program(renderer, assignment, sources)
+    if program is None:
+        return None, warnings_or_result
+    return program, warnings_or_result + pending.result().warnings
+
+
+def start_program(renderer: Renderer, assignment: Assignment, sources: Sources):
+    """:func:`build_program` with the portability check (grader/portability.py) left running:
+    (program, warnings, pending) where ``pending.result().warnings`` follow ``warnings``, or
+    (None, failure doc, None). The Khronos validator then runs on the other core while the scenes
+    render (it costs about as much as rendering them). Under ``strict: true`` its findings are
+    errors, so it is waited for here, before anything is drawn."""
     if sources.problems or sources.vertex is None or sources.fragment is None:
         return None, failed_before_rendering(assignment, "missing", sources.problems or ["shader files missing"],
-                                             why="not rendered: a shader file is missing")
+                                             why="not rendered: a shader file is missing"), None
     diagnostics, warnings, texts = [], [], {}
     names = {"vertex": sources.vertex_name, "fragment": sources.fragment_name}
     for stage, data in (("vertex", sources.vertex), ("fragment", sources.fragment)):
@@ -209,10 +221,13 @@ def build_program(renderer: Renderer, assignment: Assignment, sources: Sources):
         except glsl.SourceError as exc:
             diagnostics += exc.diagnostics
     if diagnostics:
-        return None, failed_before_rendering(assignment, "compile_error", diagnostics, warnings, diagnostics)
+        return None, failed_before_rendering(assignment, "compile_error", diagnostics, warnings, diagnostics), None
+    strict = getattr(assignment, "strict", False)
+    pending = portability.start(texts, names, strict=strict)  # beside the driver's compile and the renders
     try:
         program = renderer.build(texts["vertex"], texts["fragment"])
     except BuildError as exc:
+        pending.close()
         if exc.stage == "link":
             # the driver's link log names no line: say it on the student's lines where we can
             diagnostics = check_stages(texts, names) or _located_link_messages(exc.log, texts, names)
@@ -221,17 +236,22 @@ def build_program(renderer: Renderer, assignment: Assignment, sources: Sources):
             lines = texts[exc.stage].count("\n") + 1
             diagnostics = glsl.driver_messages(exc.log, name, source_lines=lines, source=texts[exc.stage])
         errors = [d for d in diagnostics if d.severity == "error"] or diagnostics
-        return None, failed_before_rendering(assignment, "compile_error", errors, warnings, diagnostics)
+        return None, failed_before_rendering(assignment, "compile_error", errors, warnings, diagnostics), None
+    except BaseException:
+        pending.close()
+        raise
     errors, more = check_interface(program, assignment.interface, texts, names)
     errors += check_stages(texts, names)
     warnings += more
-    port = portability.check(texts, names, strict=getattr(assignment, "strict", False))  # grader/portability.py
-    warnings += port.warnings
-    errors += port.errors
+    if errors or strict:  # the verdict is decided before rendering: the check's findings belong to it
+        port = pending.result()
+        warnings += port.warnings
+        errors += port.errors
+        pending = portability.nothing()  # its findings are in
     if errors:
         renderer.release(program)
-        return None, failed_before_rendering(assignment, "compile_error", errors, warnings, errors)
-    return program, warnings
+        return None, failed_before_rendering(assignment, "compile_error", errors, warnings, errors), None
+    return program, warnings, pending
 
 
 def score_scene(scene: Scene, results: list) -> SceneResult:
@@ -364,10 +384,11 @@ def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Source
     t0 = time.perf_counter()
     note = progress or (lambda stage: None)
     note("compiling")
-    program, warnings_or_result = build_program(renderer, assignment, sources)
+    program, warnings_or_result, portable = start_program(renderer, assignment, sources)
     if program is None:
         return Outcome(warnings_or_result)
     warnings = warnings_or_result
+    portable_at = len(warnings)  # its warnings go where a check made before rendering put them
     scenes, images, frames, unusable = [], {}, {}, []
     timings = {"build": program.build_seconds, "render": 0.0, "compare": 0.0}
     try:
@@ -413,7 +434,9 @@ def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Source
             if watch is not None:
                 watch.scored(scene, scored)
             timings["compare"] += time.perf_counter() - t1
+        warnings[portable_at:portable_at] = portable.result().warnings
     finally:
+        portable.close()
         renderer.release(program)
     graded = [s for s in scenes if s.graded]
     status = Status.PASSED if graded and all(s.passed for s in graded) else Status.FAILED

@@ -21,9 +21,12 @@ from __future__ import annotations
 import importlib
 import multiprocessing
 import os
+import shutil
 import signal
+import tempfile
 import time
 import traceback
+import weakref
 from dataclasses import dataclass, field
 
 DEFAULT_TIMEOUT_S = 30.0  # per assignment; PrairieLearn's default for a whole job is 30 s
@@ -119,10 +122,15 @@ def render_threads_for(jobs: int) -> int | None:
     return 0 if share <= 1 else share
 
 
-def _worker_main(conn, memory_limit_mb: int, quiet: bool, render_threads: int | None = None) -> None:
+def _worker_main(conn, memory_limit_mb: int, quiet: bool, render_threads: int | None = None,
+                 tmp: str | None = None) -> None:
     # Ctrl-C reaches the whole foreground process group: the parent decides (and kills us), so an
     # interrupt is never mistaken for a crashing shader
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    if tmp is not None:  # the worker's own temporary folder: the parent removes it with the worker
+        import tempfile
+
+        os.environ["TMPDIR"] = tempfile.tempdir = tmp
     _limit_resources(memory_limit_mb)
     _tune_allocator()
     if render_threads is not None:  # read by Mesa when the context opens; a user's own setting wins
@@ -188,6 +196,7 @@ class Worker:
         self.quiet = (not os.environ.get("GRADER_DEBUG")) if quiet is None else quiet
         self._process = None
         self._conn = None
+        self._tmp = None
         self._jobs = 0
         self.pid = None
 
@@ -197,7 +206,13 @@ class Worker:
         os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
         ctx = multiprocessing.get_context("spawn")
         parent, child = ctx.Pipe(duplex=True)
-        self._process = ctx.Process(target=_worker_main, args=(child, self.memory_limit_mb, self.quiet, self.render_threads),
+        # what the worker writes to temporary files (the portability check's sources) goes here, and
+        # the folder goes with the worker: a worker killed mid-job (a timeout, a crash) leaks nothing
+        self._tmp = tempfile.mkdtemp(prefix="grader-worker-")
+        # removed by kill(), or at exit where a caller never closed this worker
+        self._remove_tmp = weakref.finalize(self, shutil.rmtree, self._tmp, ignore_errors=True)
+        self._process = ctx.Process(target=_worker_main, args=(child, self.memory_limit_mb, self.quiet,
+                                                               self.render_threads, self._tmp),
                                     name="grader-worker", daemon=True)
         self._process.start()
         child.close()
@@ -228,7 +243,9 @@ class Worker:
                 pass
         if self._conn is not None:
             self._conn.close()
-        self._process = self._conn = None
+        if self._tmp is not None:
+            self._remove_tmp()
+        self._process = self._conn = self._tmp = None
 
     def close(self) -> None:
         if self.alive():

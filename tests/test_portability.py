@@ -119,3 +119,51 @@ def test_no_validator_changes_nothing(monkeypatch):
         monkeypatch.delenv("GRADER_GLSLANG")
         portability.validator.cache_clear()
     assert portability.check({"vertex": VERT, "fragment": LAX_FRAG}, _names()).warnings
+
+
+def warnings_both_ways(state, progress, vertex: str, fragment: str) -> dict:
+    """Worker job: the warnings of grading (the check beside the renders) and of build_program (the check
+    waited for before anything is drawn), for one blinn_phong submission."""
+    from grader import grading, jobs
+
+    a = jobs.assignment_for(state, "blinn_phong")
+    sources = grading.Sources(vertex.encode(), fragment.encode())
+    program, built = grading.build_program(state.renderer, a, sources)
+    state.renderer.release(program)
+    graded = grading.grade_assignment(state.renderer, a, sources, jobs.store_for(state)).result
+    return {"built": [str(w) for w in built], "graded": [str(w) for w in graded.warnings]}
+
+
+def test_the_check_beside_the_renders_says_what_a_check_before_them_says(worker):
+    # 'attribute' in a core vertex shader and gl_FragColor: two findings, vertex stage first
+    vert = VERT.replace("in vec3 position;", "attribute vec3 position;")
+    out = worker.call("test_portability.warnings_both_ways", timeout=120, vertex=vert, fragment=LAX_FRAG)
+    assert out.status == "ok", out.detail
+    found = [w for w in out.value["built"] if "portability" in w]
+    assert len(found) == 2 and "shader.vert" in found[0] and "gl_FragColor" in found[1]
+    assert out.value["graded"] == out.value["built"]
+
+
+def hold_a_temporary_file(state, progress, seconds: float) -> None:
+    """Worker job: a file in the worker's temporary folder (as the portability check writes its
+    sources there), then a wait the parent's time limit cuts short."""
+    import tempfile
+    import time
+
+    fd, path = tempfile.mkstemp(prefix="grader-test-")
+    progress(path)
+    time.sleep(seconds)
+
+
+def test_a_worker_killed_mid_job_leaves_no_temporary_file():
+    from pathlib import Path
+    import tempfile
+
+    from grader.sandbox import Worker
+
+    with Worker() as w:
+        result = w.call("test_portability.hold_a_temporary_file", timeout=3, seconds=60)
+    assert result.status == "timed_out"
+    held = Path(result.stage)  # the file's path, as the job said it
+    assert held.parent.parent == Path(tempfile.gettempdir()) and held.parent.name.startswith("grader-worker-")
+    assert not held.exists() and not held.parent.exists()

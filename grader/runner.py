@@ -65,13 +65,34 @@ def explain_failure(result, assignment_name: str) -> tuple[str, str]:
     return "error", f"internal grader error while {stage}: {result.detail.splitlines()[0] if result.detail else ''}"
 
 
+_LOADED: dict = {}  # (YAML path, mtime, size) -> Assignment
+
+
+def loaded_assignment(name: str, directory: Path):
+    """load_assignment(name, directory), parsed again only when its YAML file changed: a class, or a
+    watch's every save, grades the same assignment over and over (15-25 ms a parse for blinn_phong).
+    As in the worker (grader.jobs.assignment_for), the files it names (meshes, textures) are read
+    with it."""
+    path = Path(directory) / f"{name}.yaml"
+    try:
+        st = path.stat()
+        key = (str(path.resolve()), st.st_mtime_ns, st.st_size)
+    except OSError:
+        return load_assignment(name, directory)  # says what is wrong
+    if key not in _LOADED:
+        if len(_LOADED) > 64:
+            _LOADED.clear()
+        _LOADED[key] = load_assignment(name, directory)
+    return _LOADED[key]
+
+
 def grade_entries(worker: Worker, entries, options: Options, document: SubmissionResult) -> Graded:
     graded = Graded(document)
     for i, entry in enumerate(entries):
         if options.worker_per_assignment and i:
             worker.close()  # the next call starts a fresh one
         sources = read_sources(entry)
-        assignment = load_assignment(entry.assignment, options.assignments_dir)
+        assignment = loaded_assignment(entry.assignment, options.assignments_dir)
         kwargs = dict(assignment=entry.assignment, sources=sources, keep_images=options.keep_images,
                       assignments_dir=options.assignments_dir, images_dir=options.images_dir,
                       solutions_dir=options.solutions_dir)

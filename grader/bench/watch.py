@@ -6,7 +6,7 @@ pixels, every scene failing, the known-mistake hint), so no save is answered fro
 document cache and both the passing and the failing path are timed. A save (written aside
 and renamed over shader.frag, as most editors do) is timed from just before the write to the
 moment FILE holds that save's run number (polled every 2 ms: FILE is replaced atomically, so
-a read sees the old or the new one).
+a read sees the old or the new one; it is read only when its inode, mtime or size changed).
 """
 
 from __future__ import annotations
@@ -37,11 +37,25 @@ def _run_of(target: Path):
         return None
 
 
+def _stamp(target: Path):
+    try:
+        st = target.stat()
+    except OSError:
+        return None
+    return st.st_ino, st.st_mtime_ns, st.st_size
+
+
 def _wait_for_run(target: Path, run: int, proc) -> float:
+    """When FILE first holds run ``run``. FILE is parsed only when it was replaced (a new inode,
+    mtime or size): parsing it every 2 ms took CPU from the two cores the watch itself runs on."""
     deadline = time.perf_counter() + WAIT_S
+    seen = None
     while time.perf_counter() < deadline:
-        if (_run_of(target) or 0) >= run:
-            return time.perf_counter()
+        stamp = _stamp(target)
+        if stamp is not None and stamp != seen:
+            seen = stamp
+            if (_run_of(target) or 0) >= run:
+                return time.perf_counter()
         if proc.poll() is not None:
             raise WatchBenchError(f"grader watch exited with status {proc.returncode}: "
                                   f"{proc.stderr.read()[-400:] if proc.stderr else ''}")

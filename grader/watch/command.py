@@ -25,7 +25,7 @@ from ..submission import SHADER_FILES, SubmissionError, locate
 from ..terminal import print_table
 
 EXIT_STOPPED, EXIT_UNUSABLE = 0, 2
-STEP_MS = 20  # quiet time after a change before grading: an editor's write-and-rename is one save
+STEP_MS = 10  # quiet time after a change before grading: an editor's write-and-rename is one save (docs/performance.md)
 IDLE_MS = 200  # the watcher's wake-up when nothing changes (the first one starts the grading)
 RECYCLE_AFTER_RUNS = 200  # contexts and JIT caches leak a little: a fresh worker, between saves
 CLEAR = "\033[H\033[2J"

@@ -8,7 +8,7 @@ submission and scene (:func:`mesh_for`).
 
 from __future__ import annotations
 
-from .gl import Frame, Program, Renderer
+from .gl import Frame, PendingRender, Program, Renderer
 from .meshes import Mesh
 from .planner import plan_scene
 from .scene import Scene
@@ -47,9 +47,19 @@ def render_scene(renderer: Renderer, program: Program, scene: Scene, *, mesh: Me
     detect_nonfinite
         False renders into RGBA8 (no NaN/Inf survives): the bench's preview configuration.
     """
+    return renderer.collect(submit_scene(renderer, program, scene, mesh=mesh, mesh_key=mesh_key,
+                                         projection_matrix=projection_matrix, msaa=msaa, color_dtype=color_dtype,
+                                         detect_nonfinite=detect_nonfinite))
+
+
+def submit_scene(renderer: Renderer, program: Program, scene: Scene, *, mesh: Mesh | None = None,
+                 mesh_key: str | None = None, projection_matrix=None, msaa: int | None = None,
+                 color_dtype: str = "f4", detect_nonfinite: bool = True) -> PendingRender:
+    """:func:`render_scene` without waiting: the draw is handed to the driver, and
+    ``renderer.collect(pending)`` gives its Frame (grading compares the previous scene meanwhile)."""
     if mesh is None:
         mesh = mesh_for(scene)
     values = scene.uniforms(projection_matrix=projection_matrix)
     plan = plan_scene(scene, mesh, program.uniforms, program.attributes, max_samples=renderer.max_samples,
                       detect_nonfinite=detect_nonfinite, msaa=msaa, mesh_key=mesh_key)
-    return renderer.render(program, mesh, plan, values, scene.background, color_dtype)
+    return renderer.submit(program, mesh, plan, values, scene.background, color_dtype)

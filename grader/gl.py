@@ -67,12 +67,17 @@ class Program:
 def _open_context(device_index):
     import moderngl
 
+    global _flush
     try:
         if device_index is None:
-            return moderngl.create_standalone_context(backend="egl", require=330)
-        return moderngl.create_standalone_context(backend="egl", require=330, device_index=device_index)
+            ctx = moderngl.create_standalone_context(backend="egl", require=330)
+        else:
+            ctx = moderngl.create_standalone_context(backend="egl", require=330, device_index=device_index)
     except Exception as exc:  # glcontext raises plain Exceptions with driver text
         raise GLUnavailable(f"{MISSING_EGL_HELP} (driver said: {str(exc).strip()[:200]})") from None
+    if _flush is None:
+        _flush = _gl_flush()
+    return ctx
 
 
 class Renderer:
@@ -89,6 +94,7 @@ class Renderer:
         self._framebuffers: dict[tuple, tuple] = {}  # (w, h, samples, colour dtype) -> fbo(s)
         self._vaos: dict[tuple, object] = {}
         self._textures: dict[str, object] = {}  # Texture.digest -> GL texture, uploaded once per context
+        self._pending = None  # the PendingRender in flight (submit), at most one
         # what was allocated or uploaded, and what a plan or cache let us skip (the bench reads it)
         self.stats = {"mesh_uploads": 0, "stream_uploads": 0, "vertex_arrays": 0, "framebuffers": 0,
                       "uniform_writes": 0, "uniform_writes_skipped": 0, "texture_uploads": 0}
@@ -97,6 +103,7 @@ class Renderer:
     def build(self, vertex_source: str, fragment_source: str) -> Program:
         import moderngl
 
+        self.settle()
         t0 = time.perf_counter()
         try:
             prog = self.ctx.program(vertex_shader=vertex_source, fragment_shader=fragment_source)
@@ -113,6 +120,7 @@ class Renderer:
         return Program(prog, uniforms, attributes, time.perf_counter() - t0)
 
     def release(self, program: Program) -> None:
+        self.settle()
         for key in [k for k in self._vaos if k[0] == id(program.gl_program)]:
             self._vaos.pop(key).release()
         program.gl_program.release()
@@ -166,6 +174,7 @@ class Renderer:
 
     def drop_mesh(self, key: str) -> None:
         """Free a mesh's buffers and the vertex arrays bound to them (the bench's naive loop)."""
+        self.settle()
         for vkey in [k for k in self._vaos if k[1] == key]:
             self._vaos.pop(vkey).release()
         if key in self._meshes:
@@ -222,12 +231,23 @@ class Renderer:
 
     def render(self, program: Program, mesh: Mesh, plan: Plan, values: dict, background=(0.0, 0.0, 0.0),
                color_dtype: str = "f4") -> Frame:
-        """Draw one scene as ``plan`` says (grader.draw.render_scene makes the plan and the values).
+        """Draw one scene as ``plan`` says and read it back (grader.draw.render_scene makes the plan
+        and the values): :meth:`submit`, then :meth:`collect`.
 
         ``color_dtype`` "f2" renders into a half-float target (what some drivers give), read
         back as float32 either way (grader/robustness.py); a plan without a float target
         renders into RGBA8.
         """
+        return self.collect(self.submit(program, mesh, plan, values, background, color_dtype))
+
+    def submit(self, program: Program, mesh: Mesh, plan: Plan, values: dict, background=(0.0, 0.0, 0.0),
+               color_dtype: str = "f4") -> PendingRender:
+        """Draw one scene and flush it to the driver without waiting: llvmpipe's rasteriser threads
+        shade it while the caller does other work (grading compares the previous scene), and
+        :meth:`collect` reads it back. One render is in flight at a time: any other call here
+        first reads back the one in flight (:meth:`settle`), since the next draw may reuse its
+        framebuffer."""
+        self.settle()
         ctx = self.ctx
         width, height = plan.resolution
         if not plan.float_target:
@@ -261,25 +281,88 @@ class Renderer:
         vao.render(vertices=count)
         if multi is not None:
             ctx.copy_framebuffer(single, multi)
+        if _flush is not None:
+            _flush()
+        first = not program.drawn
+        program.drawn = True
+        pending = PendingRender(single, multi is not None, vao, count, tuple(background), color_dtype,
+                                (width, height), time.perf_counter() - t0, first)
+        self._pending = pending
+        return pending
+
+    def settle(self) -> None:
+        """Read back the render in flight, if any (it stays with its PendingRender for collect)."""
+        pending, self._pending = self._pending, None
+        if pending is not None:
+            pending.frame = self._read_back(pending)
+
+    def collect(self, pending: PendingRender) -> Frame:
+        """The Frame of a :meth:`submit`, waiting for the driver to finish it."""
+        if pending.frame is None:
+            if pending is not self._pending:
+                raise RuntimeError("collect() of a render that was never submitted here")
+            self.settle()
+        return pending.frame
+
+    def _read_back(self, p: PendingRender) -> Frame:
+        ctx = self.ctx
+        width, height = p.size
+        t0 = time.perf_counter()
         ctx.finish()
         t1 = time.perf_counter()
-        if color_dtype == "f1":  # read the bytes: Mesa's byte-to-float conversion on read is slower (bench)
+        single = p.single
+        if p.color_dtype == "f1":  # read the bytes: Mesa's byte-to-float conversion on read is slower (bench)
             color = np.frombuffer(single.read(components=4, dtype="f1"), dtype=np.uint8)
             color = color.reshape(height, width, 4)[::-1, :, :3].astype(np.float32) / np.float32(255.0)
         else:
             color = np.frombuffer(single.read(components=4, dtype="f4"), dtype=np.float32)
             color = color.reshape(height, width, 4)[::-1, :, :3].copy()
-        if multi is not None:
+        if p.multisampled:
             # the depth resolve is implementation-defined; cover from a single-sample pass
             single.use()
-            single.clear(*background, 0.0, depth=1.0)
-            vao.render(vertices=count)
+            single.clear(*p.background, 0.0, depth=1.0)
+            p.vao.render(vertices=p.count)
         depth = np.frombuffer(single.read(components=1, attachment=-1, dtype="f4"), dtype=np.float32)
         coverage = depth.reshape(height, width)[::-1] < 1.0
         t2 = time.perf_counter()
-        first = not program.drawn
-        program.drawn = True
-        return Frame(color, coverage, {"draw": t1 - t0, "readback": t2 - t1, "first_draw": first})
+        # draw: the main thread's part of drawing (submitting, then waiting for the rest)
+        return Frame(color, coverage, {"draw": p.submit_seconds + (t1 - t0), "readback": t2 - t1,
+                                       "first_draw": p.first_draw})
+
+
+@dataclass
+class PendingRender:
+    """A draw :meth:`Renderer.submit` flushed to the driver and :meth:`Renderer.collect` reads back."""
+
+    single: object  # the single-sample framebuffer read back (the MSAA target is resolved into it)
+    multisampled: bool
+    vao: object
+    count: int
+    background: tuple
+    color_dtype: str
+    size: tuple
+    submit_seconds: float
+    first_draw: bool
+    frame: Frame | None = None  # once read back
+
+
+def _gl_flush():
+    """glFlush of the current context, which moderngl does not expose (it hands the queued draw to
+    llvmpipe's rasteriser threads now instead of at the read-back); None where EGL has none,
+    and a render is then shaded when it is read back, as before."""
+    import ctypes
+
+    try:
+        egl = ctypes.CDLL("libEGL.so.1")
+        egl.eglGetProcAddress.restype = ctypes.c_void_p
+        egl.eglGetProcAddress.argtypes = [ctypes.c_char_p]
+        address = egl.eglGetProcAddress(b"glFlush")
+    except (OSError, AttributeError):
+        return None
+    return ctypes.CFUNCTYPE(None)(address) if address else None
+
+
+_flush = None  # set when the first context opens (grader.gl._open_context)
 
 
 def _split_build_log(text: str) -> tuple[str, str]:

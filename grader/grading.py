@@ -19,7 +19,7 @@ import numpy as np
 
 from . import compare as cmp
 from . import glsl, portability
-from .draw import render_scene
+from .draw import render_scene, submit_scene
 from .gl import BuildError, Program, Renderer
 from .interface import STREAM_TYPES, STREAMS, Interface, type_name
 from .refstore import UnusableReference
@@ -392,6 +392,7 @@ def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Source
     scenes, images, frames, unusable = [], {}, {}, []
     timings = {"build": program.build_seconds, "render": 0.0, "compare": 0.0}
     try:
+        todo = []  # (scene, its references, its place in ``scenes``): the scenes to render, in order
         for scene in assignment.scenes:
             if watch is not None and not watch.wanted(scene):
                 continue
@@ -407,13 +408,33 @@ def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Source
                 if isinstance(exc, UnusableReference):  # the instructor's to fix, never a student's score
                     unusable.append(stub.reason_text)
                 continue
+            todo.append((scene, refs, len(scenes)))
+            scenes.append(None)
+
+        def start_rendering(scene):
+            """The scene's first render handed to the driver, under the scene's time limit."""
             note(f"rendering scene {scene.name}")
             if watch is not None:
                 watch.rendering(scene)
-            drawn = [render_scene(renderer, program, r) for r in scene.renders]
+            return submit_scene(renderer, program, scene.renders[0])
+
+        # Each scene's first render is in flight while the scene before it is compared: llvmpipe
+        # shades it on the other core (45-50 ms off a failing blinn_phong grade of 0.23-0.27 s,
+        # docs/performance.md). Its time limit is armed while it is drawn and again while it is
+        # read back, never while the grader compares: the overlap only ever gives a render more time.
+        pending = start_rendering(todo[0][0]) if todo else None
+        for i, (scene, refs, slot) in enumerate(todo):
+            if i:
+                note(f"rendering scene {scene.name}")
+                if watch is not None:
+                    watch.rendering(scene)
+            drawn = [renderer.collect(pending)] + [render_scene(renderer, program, r) for r in scene.renders[1:]]
             timings["render"] += sum(f.timings["draw"] + f.timings["readback"] for f in drawn)
+            following = todo[i + 1][0] if i + 1 < len(todo) else None
+            if following is not None:
+                pending = start_rendering(following)
             if watch is not None:
-                watch.rendered(scene)
+                watch.rendered(scene, following)
             t1 = time.perf_counter()
             compared = compare_renders(scene, drawn, refs, references)
             scored = score_compared(scene, compared)
@@ -430,7 +451,7 @@ def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Source
             if diagnose is not None and not scored.passed:
                 worst = max(compared, key=lambda c: c.result.failing_fraction)
                 scored.hint = diagnose(worst.render, worst.image, worst.frame.coverage, worst.result.failing_fraction)
-            scenes.append(scored)
+            scenes[slot] = scored
             if watch is not None:
                 watch.scored(scene, scored)
             timings["compare"] += time.perf_counter() - t1

@@ -99,8 +99,11 @@ class SceneWatch:
                       data={"scene": scene.name, "limit_s": limit, "reference_s": reference,
                             "measured": self.measured})
 
-    def rendered(self, scene) -> None:
-        self.progress(f"comparing scene {scene.name}")  # the grader's own work: no scene limit
+    def rendered(self, scene, following=None) -> None:
+        """The grader's own work starts: no scene limit. ``following``: the scene whose first render
+        is in flight meanwhile (grader.grading), named so a crash is not blamed on the comparison."""
+        beside = f" (scene {following.name} rendering)" if following is not None else ""
+        self.progress(f"comparing scene {scene.name}{beside}")
 
     def scored(self, scene, result) -> None:
         self.progress(f"scored scene {scene.name}", data={"scene": scene.name, "result": result})
@@ -133,7 +136,8 @@ class Attempts:
         for event in result.events:
             if "result" in event:
                 self.done[event["scene"]] = event["result"]
-                running = None
+                if running == event["scene"]:  # the next scene's render may be in flight already
+                    running = None
             elif "limit_s" in event:
                 self.last_limit[event["scene"]] = event
                 running = event["scene"]

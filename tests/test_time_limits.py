@@ -138,3 +138,19 @@ def test_a_timeout_is_said_once_in_every_output(runs):
     xml = junit.tree(result)
     assert len(xml.findall(".//error")) == 1 and len(xml.findall(".//failure")) == 0
     json.dumps(doc)  # the document stays plain data
+
+
+def test_a_scene_scored_while_the_next_one_renders_does_not_end_that_ones_limit():
+    """grader.grading hands a scene's first render to the driver before it compares the previous scene:
+    the previous scene's result arrives after the next one's limit event, and a timeout then is the
+    next scene's (grader.pacing.Attempts.take)."""
+    from types import SimpleNamespace
+
+    from grader.pacing import Attempts
+
+    events = [{"scene": "a", "limit_s": 0.5}, {"scene": "b", "limit_s": 0.5}, {"scene": "a", "result": "A"}]
+    attempts = Attempts()
+    assert attempts.take(SimpleNamespace(seconds=1.0, events=events)) == "b"
+    assert attempts.done == {"a": "A"}
+    events.append({"scene": "b", "result": "B"})
+    assert Attempts().take(SimpleNamespace(seconds=1.0, events=events)) is None

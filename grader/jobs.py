@@ -148,20 +148,24 @@ def warm(state, progress, assignments, assignments_dir=ASSIGNMENTS_DIR, images_d
     """Open the context, build the meshes and load the references before the first student, so a
     student's wall-clock budget is not spent on the worker's cold start (grader grade).
 
-    ``hints``: also load the known-mistake renders behind the hints (about 20 ms a scene), which a
-    worker otherwise loads on a scene's first failure: grader watch's first failing save is then
-    as fast as the later ones."""
+    ``hints``: also load the known-mistake renders behind the hints (about 20 ms a scene) and the
+    accepted variants' references with their SSIM moments, which a worker otherwise loads on a
+    scene's first failure: grader watch's first failing save is then as fast as the later ones."""
     renderer = state.renderer.renderer
     store = store_for(state, images_dir, solutions_dir, assignments_dir)
     for name in assignments:
-        for scene in (r for s in assignment_for(state, name, assignments_dir).scenes for r in s.renders):
+        a = assignment_for(state, name, assignments_dir)
+        for scene in (r for s in a.scenes for r in s.renders):
             progress(f"preparing scene {name}/{scene.label}")
             mesh_for(scene)
             try:
-                store.get(scene)  # the variants' references are loaded on a scene's first mismatch
+                store.get(scene)  # otherwise the variants' references are loaded on a scene's first mismatch
                 if hints:
                     store.stats(scene)
                     mistake_store(state).candidates(scene)
+                    for variant in variant_names(a):  # what a failing scene compares next (grading.best_variant)
+                        if not store.same_as_model(scene, variant):
+                            store.stats(scene, variant)
             except LookupError:
                 pass  # graded as "no reference" per scene, as in a check
     return renderer

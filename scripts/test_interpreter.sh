@@ -23,5 +23,5 @@ fi
 echo "== the test suite on $("$venv/bin/python" --version)"
 start=$(date +%s)
 # -p no:cacheprovider: the default interpreter's .pytest_cache stays its own
-"$venv/bin/python" -m pytest -p no:cacheprovider
+"$venv/bin/python" -m pytest -p no:cacheprovider ${PYTEST_PARALLEL--n 2 --dist loadfile}
 echo "== Python $v: $(( $(date +%s) - start )) s"

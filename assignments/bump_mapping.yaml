@@ -12,6 +12,8 @@ summary: >
   normalise N, make t perpendicular to N again and normalise it (Gram-Schmidt), then B = w·cross(N, T) with w the
   tangent's fourth component (w = -1 where the texture is mirrored). The tangent lies in the surface, so it is moved
   to eye space like positions are (mat3 of the model-view matrix); the normal by the inverse transpose as before.
+  Every term uses the mapped normal n, the specular's gate too if you write one: switching the highlight off where
+  the mesh's own normal faces away from the light (l·N ≤ 0) cuts lit bumps in a hard line and is not accepted.
 
 # The GLSL names the grader binds (docs/assignments.md): the lecture's interface plus the mesh's texture
 # coordinates and tangents and the normal map.
@@ -53,7 +55,8 @@ defaults:
   camera: {eye: [0.0, 0.0, 3.6], target: [0.0, 0.0, 0.0], up: [0.0, 1.0, 0.0], fov_y: 40, near: 0.5, far: 20}
   # Calibrated (grader calibrate; docs/accuracy.md, "Normal and environment maps"): the corpus's 5 correct
   # variants fail 0.00 % of pixels (SSIM 1.0000; the gated one matches the gated_specular variant's references);
-  # the weakest of its 22 mistakes fails 12.73 % at its strongest scene (no_gram_schmidt, smooth_cube_ripples).
+  # the weakest of its 23 mistakes fails 4.42 % at its strongest scene (specular_gated_by_surface,
+  # light_from_behind_domes); the next weakest 12.73 % (no_gram_schmidt, smooth_cube_ripples).
   # Under python -m grader.robustness (+-0.5 px jitter, MSAA, fp16) correct shaders stay at <= 0.34 % failing and
   # SSIM >= 0.934 against the references they match, inside half the limit and 0.02 above the floor.
   thresholds: {tolerance: 3, shift_radius: 1, max_failing_fraction: 0.01, min_ssim: 0.90}

@@ -71,8 +71,8 @@ _LOADED: dict = {}  # (YAML path, mtime, size) -> Assignment
 def loaded_assignment(name: str, directory: Path):
     """load_assignment(name, directory), parsed again only when its YAML file changed: a class, or a
     watch's every save, grades the same assignment over and over (15-25 ms a parse for blinn_phong).
-    As in the worker (grader.jobs.assignment_for), the files it names (meshes, textures) are read
-    with it."""
+    Only the YAML file is watched: a mesh or texture it names that changes under an unchanged YAML
+    is not read again, as a worker, which keeps its own parse (grader.jobs.assignment_for), does not."""
     path = Path(directory) / f"{name}.yaml"
     try:
         st = path.stat()

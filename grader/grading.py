@@ -411,11 +411,15 @@ def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Source
             todo.append((scene, refs, len(scenes)))
             scenes.append(None)
 
-        def start_rendering(scene):
-            """The scene's first render handed to the driver, under the scene's time limit."""
+        def arm(scene):
+            """The scene's time limit starts (again)."""
             note(f"rendering scene {scene.name}")
             if watch is not None:
                 watch.rendering(scene)
+
+        def start_rendering(scene):
+            """The scene's first render handed to the driver, under the scene's time limit."""
+            arm(scene)
             return submit_scene(renderer, program, scene.renders[0])
 
         # Each scene's first render is in flight while the scene before it is compared: llvmpipe
@@ -424,10 +428,8 @@ def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Source
         # read back, never while the grader compares: the overlap only ever gives a render more time.
         pending = start_rendering(todo[0][0]) if todo else None
         for i, (scene, refs, slot) in enumerate(todo):
-            if i:
-                note(f"rendering scene {scene.name}")
-                if watch is not None:
-                    watch.rendering(scene)
+            if i:  # its first render was started while the previous scene was compared
+                arm(scene)
             drawn = [renderer.collect(pending)] + [render_scene(renderer, program, r) for r in scene.renders[1:]]
             timings["render"] += sum(f.timings["draw"] + f.timings["readback"] for f in drawn)
             following = todo[i + 1][0] if i + 1 < len(todo) else None

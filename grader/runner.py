@@ -16,7 +16,7 @@ from .result import AssignmentResult, Status, SubmissionResult
 from .paths import ASSIGNMENTS_DIR, IMAGES_DIR, SOLUTIONS_DIR
 from .pacing import FACTOR, FLOOR_S, Limits, grade_with_limits
 from .sandbox import DEFAULT_TIMEOUT_S, Worker
-from .scene import SceneError, assignment_names, load_assignment
+from .scene import SceneError, assignment_names, loaded_assignment
 from .submission import locate, read_sources
 
 
@@ -63,27 +63,6 @@ def explain_failure(result, assignment_name: str) -> tuple[str, str]:
         return "crashed", f"the renderer crashed ({result.detail}) while {stage}"
     # the grader's own failure, not the student's (grader/formats: an infrastructure failure)
     return "error", f"internal grader error while {stage}: {result.detail.splitlines()[0] if result.detail else ''}"
-
-
-_LOADED: dict = {}  # (YAML path, mtime, size) -> Assignment
-
-
-def loaded_assignment(name: str, directory: Path):
-    """load_assignment(name, directory), parsed again only when its YAML file changed: a class, or a
-    watch's every save, grades the same assignment over and over (15-25 ms a parse for blinn_phong).
-    Only the YAML file is watched: a mesh or texture it names that changes under an unchanged YAML
-    is not read again, as a worker, which keeps its own parse (grader.jobs.assignment_for), does not."""
-    path = Path(directory) / f"{name}.yaml"
-    try:
-        st = path.stat()
-        key = (str(path.resolve()), st.st_mtime_ns, st.st_size)
-    except OSError:
-        return load_assignment(name, directory)  # says what is wrong
-    if key not in _LOADED:
-        if len(_LOADED) > 64:
-            _LOADED.clear()
-        _LOADED[key] = load_assignment(name, directory)
-    return _LOADED[key]
 
 
 def grade_entries(worker: Worker, entries, options: Options, document: SubmissionResult) -> Graded:
@@ -167,7 +146,7 @@ def add_not_submitted(document: SubmissionResult, known: list[str], options: Opt
             out.append(graded[name])
             continue
         out.append(failed_before_rendering(
-            load_assignment(name, options.assignments_dir), Status.NOT_SUBMITTED.value,
+            loaded_assignment(name, options.assignments_dir), Status.NOT_SUBMITTED.value,
             [f"not submitted (expected a folder {name}/ with shader.vert and shader.frag)"], why="not submitted",
             kind="not_submitted"))
     document.assignments = out

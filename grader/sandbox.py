@@ -128,8 +128,6 @@ def _worker_main(conn, memory_limit_mb: int, quiet: bool, render_threads: int | 
     # interrupt is never mistaken for a crashing shader
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     if tmp is not None:  # the worker's own temporary folder: the parent removes it with the worker
-        import tempfile
-
         os.environ["TMPDIR"] = tempfile.tempdir = tmp
     _limit_resources(memory_limit_mb)
     _tune_allocator()

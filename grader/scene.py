@@ -1121,3 +1121,25 @@ def load_assignment(name: str, directory: Path = ASSIGNMENTS_DIR) -> Assignment:
     if a.name != name:
         raise SceneError(f"{path}:1: 'assignment: {a.name}' must match the file name '{name}'")
     return a
+
+
+_LOADED: dict = {}  # (YAML path, mtime, size) -> Assignment
+
+
+def loaded_assignment(name: str, directory: Path = ASSIGNMENTS_DIR) -> Assignment:
+    """load_assignment(name, directory), parsed again only when its YAML file changed: a class, or a
+    watch's every save (its grading and its report), grades the same assignment over and over
+    (15-25 ms a parse for blinn_phong).
+    Only the YAML file is watched: a mesh or texture it names that changes under an unchanged YAML
+    is not read again, as a worker, which keeps its own parse (grader.jobs.assignment_for), does not."""
+    path = Path(directory) / f"{name}.yaml"
+    try:
+        st = path.stat()
+        key = (str(path.resolve()), st.st_mtime_ns, st.st_size)
+    except OSError:
+        return load_assignment(name, directory)  # says what is wrong
+    if key not in _LOADED:
+        if len(_LOADED) > 64:
+            _LOADED.clear()
+        _LOADED[key] = load_assignment(name, directory)
+    return _LOADED[key]

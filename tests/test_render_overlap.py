@@ -10,14 +10,11 @@ def read_back_early_probe(state, progress) -> dict:
     """Worker job: a render submitted, another drawn into the same framebuffer before it is collected."""
     import numpy as np
 
-    from grader import glsl
     from grader.draw import render_scene, submit_scene
-    from grader.jobs import assignment_for
+    from grader.jobs import assignment_for, solution_program
 
     a = assignment_for(state, "blinn_phong")
-    vert, frag = solution("blinn_phong")
-    program = state.renderer.build(glsl.prepare_source(vert.encode(), "v", a.interface.glsl)[0],
-                                   glsl.prepare_source(frag.encode(), "f", a.interface.glsl)[0])
+    program, _ = solution_program(state.renderer, a)
     first, second = a.scenes[0].renders[0], a.scenes[1].renders[0]
     try:
         alone = render_scene(state.renderer, program, first)

@@ -195,12 +195,12 @@ def test_unreadable_file(tmp_path):
 
 
 def test_a_graded_assignment_is_parsed_again_only_when_its_yaml_changed(tmp_path):
-    """grader grade and grader watch grade the same assignment over and over (runner.loaded_assignment):
+    """grader grade and grader watch grade the same assignment over and over (scene.loaded_assignment):
     an unchanged file gives the parse already made, a changed one is read again."""
     import os
     import shutil
 
-    from grader.runner import loaded_assignment
+    from grader.scene import loaded_assignment
 
     root = Path(__file__).resolve().parent.parent / "assignments"
     shutil.copytree(root / "models", tmp_path / "models")

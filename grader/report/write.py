@@ -34,10 +34,10 @@ def _safe(name: str) -> str:
 
 def _scenes(name: str, assignments_dir: Path) -> dict:
     """scene name -> its grader.scene.Scene (thresholds, textures); empty when the YAML cannot be loaded."""
-    from ..scene import load_assignment
+    from ..scene import loaded_assignment
 
     try:
-        assignment = load_assignment(name, Path(assignments_dir))
+        assignment = loaded_assignment(name, Path(assignments_dir))
     except Exception:  # an unknown or broken assignment still gets its report, without thresholds
         return {}
     return {s.name: s for s in assignment.scenes}

@@ -17,8 +17,8 @@ Also: the full reference submission against a straightforward loop, scaling curv
 slope) and what each skip saves, measured with and without it.
 
 Writes DIR/bench.csv (one row per configuration), DIR/bench.png, DIR/summary.md,
-DIR/scaling.csv, DIR/skips.csv. --quick: fewer configurations and corpus cases (under
-five minutes on 2 cores). All rendering happens in sandboxed workers.
+DIR/scaling.csv, DIR/skips.csv. --quick: fewer configurations and corpus cases (about
+7 minutes on 2 cores). All rendering happens in sandboxed workers.
 
 exit status: 0 done (summary.md says which targets held), 2 the bench could not run (no
 OpenGL context, a worker failed, DIR not writable)."""
@@ -26,7 +26,7 @@ OpenGL context, a worker failed, DIR not writable)."""
 
 def configure(p):
     p.add_argument("--out", metavar="DIR", required=True, help="where bench.csv, bench.png and summary.md go")
-    p.add_argument("--quick", action="store_true", help="a smaller sweep (under five minutes on 2 cores)")
+    p.add_argument("--quick", action="store_true", help="a smaller sweep (about 7 minutes on 2 cores)")
     p.add_argument("--corpus", metavar="DIR", default=None,
                    help="mistake corpus folder (default tests/corpus; absent: SSIM error only)")
     # a tiny sweep for the test suite: same code paths and files, seconds not minutes

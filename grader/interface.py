@@ -237,7 +237,10 @@ class Interface:
         return {d.value.field for d in self.declarations if d.value.kind == kind}
 
     def canonical(self) -> dict:
-        return {"glsl": list(self.glsl), "attributes": [list(a) for a in self.attributes]}
+        """The interface as declared (what decides a render: the names, types and values bound; not the docs)."""
+        return {"glsl": list(self.glsl), "attributes": [list(a) for a in self.attributes],
+                "uniforms": [[d.name, d.type.name, d.value.text, d.count] for d in self.declarations],
+                "unused_light": self.unused_light}
 
 
 def normalise_version(text: str) -> str:

@@ -243,6 +243,12 @@ class Thresholds:
 # (docs/accuracy.md, "Calibration"); an instructor confirms them for a new assignment with `grader calibrate`.
 DEFAULT_THRESHOLDS = Thresholds(tolerance=3.0, shift_radius=1, max_failing_fraction=0.01, min_ssim=0.90)
 DEFAULT_RESOLUTION = (256, 256)
+# The version of the code that turns a scene's declared values into what is drawn: the matrices, the
+# uniforms' values, the meshes, the procedural textures, the light orbits. A scene's identity
+# (Scene.render_hash: the reference images' and the caches' keys) is its declared values and this
+# number, never the computed floats; bump it when that code changes what it draws, so every reference
+# built before reads as stale.
+SCENE_CODE_VERSION = 1
 
 
 @dataclass(frozen=True)
@@ -331,6 +337,9 @@ class Scene:
     frame: int | None = None
     frame_count: int = 1
     frame_time: float = 0.0  # seconds, the frame.time value
+    # a frame of a ``light_orbit:`` animation: the orbit as declared (centre, radius, height, start,
+    # turns, light), which placed lights[light]; what identifies the frame instead of the computed position
+    orbit: tuple = ()
 
     @property
     def label(self) -> str:
@@ -413,11 +422,27 @@ class Scene:
         return out
 
     def canonical(self) -> dict:
-        """Everything that decides the reference image, as JSON-able data (for hashing)."""
+        """Everything that decides the reference image, as declared, as JSON-able data (for hashing).
+
+        The YAML's values after defaults, the mesh's and textures' file digests, and
+        :data:`SCENE_CODE_VERSION`: never a computed uniform or matrix, whose last bits depend on
+        the CPU kernels numpy's BLAS picks (a -7.96e-17 on one machine is 0.0 on another), so a
+        reference built on one machine is current on every other."""
+        lights = [light.fields() for light in self.lights]
+        if self.orbit:  # the orbited light's position is the orbit's, at this frame
+            *orbit, index = self.orbit
+            lights[index] = {**lights[index], "position": {"orbit": orbit, "w": self.lights[index].position[3]}}
+        t = self.transform
         return {
+            "code": SCENE_CODE_VERSION,
             "lighting_model": self.lighting_model,
             "mesh": self.mesh.key(),
-            "uniforms": {k: np.asarray(v, dtype=np.float64).round(9).tolist() for k, v in self.uniforms().items()},
+            "model": {"translate": t.translate, "rotate": t.rotate, "scale": t.scale},
+            "camera": dataclasses.asdict(self.camera),
+            "lights": lights,
+            "material": self.material.fields(),
+            "uniforms": dict(self.values),
+            "frame": None if self.frame is None else [self.frame, self.frame_count, self.frame_time],
             "resolution": list(self.resolution),
             "msaa": self.msaa,
             "background": list(self.background),
@@ -658,18 +683,23 @@ def _read_texture(c, v, where, line, base: Path) -> Texture:
     settings = dict(wrap=wrap, filter=filt, mipmaps=c.get(v, "mipmaps", where, boolean, False),
                     srgb=c.get(v, "srgb", where, boolean, False))
 
+    digests = []  # of the PNG files read, in order: the texture's declared identity
+
     def png(rel, w, ln):
         path = (base / rel).resolve()
         if not path.is_file():
             c.fail(w, ln, f"no such image file {rel!r}")
         try:
-            return read_png(path)
+            pixels = read_png(path)
         except TextureError as exc:
             c.fail(w, ln, str(exc))
+        digests.append(hashlib.sha256(path.read_bytes()).hexdigest())
+        return pixels
 
     if "file" in v:
         rel = c.get(v, "file", where, text)
-        return Texture("2d", png(rel, f"{where}.file", c.line_of(v, "file")), source=f"file {rel}", **settings)
+        return Texture("2d", png(rel, f"{where}.file", c.line_of(v, "file")), source=f"file {rel}",
+                       declared="png:" + digests[0], **settings)
     if "cube" in v:
         faces = c.get(v, "cube", where, mapping)
         c.no_unknown(faces, set(CUBE_FACES), f"{where}.cube")
@@ -680,7 +710,8 @@ def _read_texture(c, v, where, line, base: Path) -> Texture:
                   for f in CUBE_FACES]
         if len({im.shape for im in images}) != 1 or images[0].shape[0] != images[0].shape[1]:
             c.fail(f"{where}.cube", faces.line, "the six faces are square images of one size")
-        return Texture("cube", np.stack(images), source="cube map of six files", **settings)
+        return Texture("cube", np.stack(images), source="cube map of six files",
+                       declared="cube:" + ",".join(digests), **settings)
     kind = c.get(v, "procedural", where, text)
     if kind not in PROCEDURAL_2D + PROCEDURAL_CUBE:
         c.fail(f"{where}.procedural", c.line_of(v, "procedural"),
@@ -714,7 +745,8 @@ def _read_texture(c, v, where, line, base: Path) -> Texture:
     for key in set(params) - allowed or extra:
         c.fail(f"{where}.{key}", c.line_of(v, key), f"a {kind} texture takes {', '.join(sorted(allowed))}")
     return Texture("cube" if kind in PROCEDURAL_CUBE else "2d", procedural(kind, params),
-                   source=f"procedural {kind}", **settings)
+                   source=f"procedural {kind}",
+                   declared="procedural:" + json.dumps([kind, params], sort_keys=True), **settings)
 
 
 def _read_textures(c, v, where, line, base: Path, inherited: tuple = ()) -> tuple:
@@ -868,7 +900,8 @@ def _read_frames(c, raw, where, needs: _Needs, base: Path, assignment: str, text
                 (li.position[3],)
             lights = list(scene.lights)
             lights[index] = dataclasses.replace(li, position=position)
-            scene = dataclasses.replace(scene, lights=tuple(lights))
+            scene = dataclasses.replace(scene, lights=tuple(lights),
+                                        orbit=(centre, radius, height, start, turns, index))
             _check_values(c, frame_raw, where, scene)
         frames.append(scene)
     return dataclasses.replace(frames[0], frame=None, frames=tuple(frames), frames_to_pass=to_pass,

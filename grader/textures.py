@@ -15,8 +15,8 @@ bands along u: a toon ramp), ``gradient`` (linear between colours along u or v),
 ``sky`` (a gradient from ground to zenith with a distinct hue on every face, so a wrong
 lookup direction shows). Pure: no GL; :mod:`grader.gl` uploads what :class:`Texture`
 holds, once per worker (keyed by :attr:`Texture.digest`), and the oracle samples the same
-pixels. The digest covers the pixels and every setting, so it enters the reference hash
-and the cache keys.
+pixels. The digest covers the declaration (the PNG files' bytes, or the procedural
+parameters) and every setting, so it enters the reference hash and the cache keys.
 """
 
 from __future__ import annotations
@@ -49,12 +49,20 @@ class Texture:
     mipmaps: bool = False
     srgb: bool = False
     source: str = ""  # what it was made from, in words (the report and the handout)
+    # what identifies it as declared: the PNG files' sha256, or the procedural kind and its parameters
+    # as the YAML gives them ("" for pixels made in code: they are then their own identity)
+    declared: str = ""
 
     @property
     def digest(self) -> str:
+        """The texture's identity: its settings and its declaration, never pixels computed from floats
+        (a procedural texture's last bits may differ between CPUs, as numpy's kernels do)."""
         h = hashlib.sha256(json.dumps([self.kind, self.wrap, self.filter, self.mipmaps, self.srgb,
                                        list(self.pixels.shape)]).encode())
-        h.update(np.ascontiguousarray(self.pixels).tobytes())
+        if self.declared:
+            h.update(b"declared:" + self.declared.encode())
+        else:
+            h.update(np.ascontiguousarray(self.pixels).tobytes())
         return h.hexdigest()
 
     def describe(self) -> str:

@@ -126,14 +126,15 @@ def grade(state, progress, assignment: str, sources: Sources, keep_images: bool 
                     "cached": True}
     outcome: Outcome = grade_assignment(state.renderer, a, sources, store, keep_images=keep_images, progress=progress,
                                         diagnose=diagnosis_for(state, a.name, sources), watch=watch)
-    # every stale scene of this assignment, not only those this job rendered: the same
-    # submission gets the same document whatever the worker graded before (test_determinism)
-    labels = [reference_label(r, v) for s in a.scenes for r in s.renders for v in (None, *variant_names(a))]
-    fresh = [label for label in labels if label in store.rendered]
-    if fresh:
-        outcome.result.warnings.append(
-            f"reference images of {', '.join(fresh)} were stale and were rendered afresh from the solution "
-            f"(run 'grader reference build')")
+    # a scene whose stored reference is out of date says so, whichever references this worker had
+    # rendered before: the same submission gets the same document (test_determinism)
+    solutions = (None, *variant_names(a))
+    scenes = {s.name: s for s in a.scenes}
+    for result in outcome.result.scenes:
+        scene = scenes.get(result.name)
+        if scene is not None and result.rendered and \
+                any(store.renders_afresh(r, v) for r in scene.renders for v in solutions):
+            result.stale_reference = True
     if cache is not None and outcome.result.status is not Status.TIMED_OUT:
         cache.put(key, outcome.result.to_json())
     return {"result": outcome.result, "images": outcome.images, "renderer": state.renderer.renderer}

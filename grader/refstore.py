@@ -128,6 +128,14 @@ class ReferenceStore:
             return entry
         return None
 
+    def renders_afresh(self, scene: Scene, variant: str | None = None) -> bool:
+        """Whether this store grades the render against the solution rendered now: no current image
+        is stored for it (the scene or the solution changed since it was built), and the solution is here."""
+        entry = self.stored_entry(scene, variant)
+        stored = entry is not None and (self.images_dir / entry["file"]).is_file()
+        return not stored and self.render_solution is not None and \
+            self.solution_hash(scene.assignment, variant) is not None
+
     def get(self, scene: Scene, variant: str | None = None):
         key = (scene.assignment, scene.label, variant)
         name = reference_label(scene, variant)

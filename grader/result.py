@@ -257,6 +257,10 @@ def _messages(texts, diagnostics, severity: str) -> list:
 
 # --------------------------------------------------------------------------- scenes
 
+STALE_REFERENCE_NOTE = ("Note: the stored reference image is out of date (the scene or the solution changed since "
+                        "'grader reference build'), so this scene was graded against the solution rendered now.")
+
+
 @dataclass
 class SceneResult:
     name: str
@@ -276,6 +280,9 @@ class SceneResult:
     time_limit: TimeLimit | None = None  # set when this scene's render timed out
     frames: list = field(default_factory=list)  # [FrameResult] of an animated scene
     variant: str | None = None  # which accepted reference matched (an assignment with several)
+    # no current reference image is stored for the scene (the YAML or the solution changed since
+    # 'grader reference build'): it was graded against the solution rendered in this run
+    stale_reference: bool = False
 
     @property
     def rendered(self) -> bool:
@@ -312,6 +319,8 @@ class SceneResult:
             text += f". This scene tests: {self.tests}" if self.tests else "."
         if self.hint is not None:
             text += " " + self.hint.sentence
+        if self.stale_reference:
+            text += " " + STALE_REFERENCE_NOTE
         return text
 
     def to_json(self) -> dict:
@@ -331,6 +340,8 @@ class SceneResult:
             d["frames"] = [f.to_json() for f in self.frames]
         if self.variant is not None:
             d["variant"] = self.variant
+        if self.stale_reference:
+            d["stale_reference"] = True
         d["reasons"] = [r.to_json() for r in self.reasons]
         return d
 
@@ -348,7 +359,8 @@ class SceneResult:
                    points=d.get("points"), ssim=d.get("ssim"), failing_fraction=d.get("failing_fraction"),
                    nonfinite_pixels=d.get("nonfinite_pixels"), reasons=reasons, hint=Hint.from_json(d.get("hint")),
                    limits=Limits.from_json(d.get("limits")), graded=d.get("graded", True), time_limit=time_limit,
-                   frames=[FrameResult.from_json(f) for f in d.get("frames", [])], variant=d.get("variant"))
+                   frames=[FrameResult.from_json(f) for f in d.get("frames", [])], variant=d.get("variant"),
+                   stale_reference=bool(d.get("stale_reference")))
 
 
 # --------------------------------------------------------------------------- assignments
@@ -502,7 +514,8 @@ def student_view(result: SubmissionResult) -> SubmissionResult:
         visible = [s for s in a.scenes if not s.hidden]
         scenes = [replace(s, passed=None, points=None, ssim=None, failing_fraction=None, nonfinite_pixels=None,
                           tests=None, resolution=None, reasons=[Reason("withheld", HIDDEN_PENDING)], hint=None,
-                          time_limit=None, frames=[], variant=None) if s.hidden else s for s in a.scenes]
+                          time_limit=None, frames=[], variant=None, stale_reference=False) if s.hidden else s
+                  for s in a.scenes]
         status = a.status
         if status.rendered:
             graded = [s for s in visible if s.graded]

@@ -86,10 +86,15 @@ def print_table(result: SubmissionResult, stream=None, report=None) -> None:
             kinds.append(kind)
             if verdict in (Verdict.FAIL, Verdict.PARTIAL) and s.rendered:
                 shared = s.hint is not None and s.hint.text in hinted
-                text = replace(s, hint=None).message if shared else s.message
+                text = replace(s, hint=None if shared else s.hint, stale_reference=False).message
                 notes.append((f"{a.name}/{s.name}:", "partial", text))
         for hint, scenes in hinted.items():  # said once, naming its scenes, not once per scene
             notes.append((f"{a.name}:", "partial", f"Hint for {', '.join(scenes)}: the render {hint}."))
+        stale = [s.name for s in a.scenes if s.stale_reference and not s.hidden]
+        if stale:  # the course's state, not the student's: once per assignment, passing scenes included
+            errors.append(("note:", "dim", f"{a.name}: the stored reference images of {', '.join(stale)} are out of "
+                                           f"date (the scene or the solution changed since 'grader reference "
+                                           f"build'): graded against the solution rendered now"))
         rows.append((a.name, "(total)", "", "", f"{a.score:g}/{a.shown_max_score:g}",
                      "PASSED" if a.passed else a.status.words.upper()))
         kinds.append("pass" if a.passed else "fail")

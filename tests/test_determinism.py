@@ -85,12 +85,14 @@ def test_stress_findings_are_deterministic(worker):
     assert a["findings"] and strip_timings(a) == strip_timings(b)
 
 
-def test_stale_references_warn_every_time(worker, submission, tmp_path):
-    """With no stored references every scene is rendered from the solution: the warning must
-    not depend on whether this worker rendered them already (it once did)."""
+def test_stale_references_are_noted_every_time(worker, submission, tmp_path):
+    """With no stored references every scene is rendered from the solution: each scene says so, and
+    the note must not depend on whether this worker rendered them already (it once did)."""
     options = runner.Options(keep_images=True, images_dir=tmp_path / "no-images")
     first = runner.grade_folder(submission, "blinn_phong", options, worker=worker).result.to_json()
     second = runner.grade_folder(submission, "blinn_phong", options, worker=worker).result.to_json()
-    assert any("stale" in w for w in first["assignments"][0]["warnings"])
-    assert first["assignments"][0]["passed"]
+    scenes = first["assignments"][0]["scenes"]
+    assert scenes and all(s["stale_reference"] is True for s in scenes)
+    assert all("reference image is out of date" in s["message"] for s in scenes)
+    assert first["assignments"][0]["passed"] and not first["assignments"][0]["warnings"]
     assert strip_timings(second) == strip_timings(first)

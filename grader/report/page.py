@@ -10,7 +10,7 @@ from __future__ import annotations
 import html
 
 from ..numbers import shown
-from ..result import AssignmentResult, Hint, SceneResult, Status, SubmissionResult, Verdict
+from ..result import STALE_REFERENCE_NOTE, AssignmentResult, Hint, SceneResult, Status, SubmissionResult, Verdict
 from .panels import BACKGROUND, FAILING, HEAT_STOPS, HEAT_TICKS, NONFINITE, css_rgb
 from ..scene import MODEL
 
@@ -309,6 +309,8 @@ def scene_block(assignment: AssignmentResult, scene: SceneResult, info: dict) ->
     if not scene.passed and scene.hint is not None:
         out.append(f'<p class="diagnosis">{esc(scene.hint.sentence)}</p>')
         out.append(hint_details(scene.hint))
+    if scene.stale_reference:
+        out.append(f'<p class="muted">{esc(STALE_REFERENCE_NOTE)}</p>')
     out.append(metrics_table(scene, info.get("thresholds"), info.get("partial"), info.get("largest")))
     if info.get("textures"):
         out.append('<p class="muted">textures: ' + "; ".join(f"<code>{esc(n)}</code> {esc(d)}"

@@ -206,3 +206,19 @@ def test_verify_is_clean_with_another_cpu_kernel():
                               cwd=ROOT)
         assert proc.returncode == 0, proc.stderr
         assert "STALE" not in proc.stdout, (coretype, proc.stdout)
+
+
+def test_a_students_hash_is_their_bytes_not_the_clock(tmp_path):
+    """grader grade's "is this result current": a touched file is the same submission, an edited one is not."""
+    from grader.grade.command import HASH_FILE_LIMIT, student_hash
+
+    folder = tmp_path / "alice" / "blinn_phong"
+    folder.mkdir(parents=True)
+    (folder / "shader.frag").write_text("void main() {}\n")
+    (folder / "huge.bin").write_bytes(b"\0" * (HASH_FILE_LIMIT + 10))
+    before = student_hash(tmp_path / "alice")
+    for f in folder.iterdir():
+        os.utime(f, (1_000_000_000, 1_000_000_000))
+    assert student_hash(tmp_path / "alice") == before
+    (folder / "shader.frag").write_text("void main() { }\n")
+    assert student_hash(tmp_path / "alice") != before

@@ -42,7 +42,9 @@ EXIT_COMPLETE, EXIT_INCOMPLETE, EXIT_UNUSABLE = 0, 1, 2
 RESULT = "result.json"
 GRADEBOOK = "grades.csv"
 UNPACKED = ".submissions"  # archives are unpacked here, one folder per archive content hash
-HASH_FILE_LIMIT = 1 << 20  # files larger than this are hashed by size and mtime (never a real shader)
+# files larger than this are hashed by their size alone: the grader refuses any source over
+# glsl.MAX_SOURCE_BYTES (256 KiB) by its size, so their bytes decide nothing (and a clock never decides identity)
+HASH_FILE_LIMIT = 1 << 20
 HASH_ENTRY_LIMIT = 5000  # entries per student folder that take part in the hash
 SUMMARY = (("passed", "passed"), ("failed", "failed"), ("compile_error", "compile error"), ("crashed", "crashed"),
            ("timed_out", "timed out"), ("missing", "missing files"), ("error", "grader error"),
@@ -76,7 +78,7 @@ def safe_id(raw: str) -> str:
 
 def _hash_file(h, path: Path, st: os.stat_result) -> None:
     if st.st_size > HASH_FILE_LIMIT:
-        h.update(f"big:{st.st_size}:{st.st_mtime_ns}".encode())
+        h.update(f"big:{st.st_size}".encode())
         return
     flags = os.O_RDONLY | getattr(os, "O_NOFOLLOW", 0) | getattr(os, "O_NONBLOCK", 0)
     try:

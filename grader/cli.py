@@ -48,6 +48,22 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv=None) -> int:
+    """Run one verb. No traceback ever reaches the user: a reader that goes away (``| head``) ends the
+    output quietly while the verb finishes with its real exit status; a reported error (a course's or
+    a user's file) is its message; anything else is the grader's fault, in one line naming a log file."""
+    from .errors import PipeSafeStream
+
+    stdout, stderr = sys.stdout, sys.stderr
+    sys.stdout, sys.stderr = PipeSafeStream(stdout), PipeSafeStream(stderr)
+    try:
+        return _run_verb(argv)
+    finally:
+        sys.stdout, sys.stderr = stdout, stderr
+
+
+def _run_verb(argv) -> int:
+    from .errors import ReportedError, report_internal_error
+
     parser = build_parser()
     args = parser.parse_args(argv)
     if not getattr(args, "_module", None):
@@ -66,3 +82,9 @@ def main(argv=None) -> int:
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         return 130
+    except ReportedError as exc:
+        print(f"grader: {exc}", file=sys.stderr)
+        return EXIT_USAGE
+    except Exception:  # the grader's own failure: one line, the traceback in a log
+        report_internal_error(f"grader {args.verb}")
+        return EXIT_USAGE

@@ -9,6 +9,7 @@ from . import glsl
 from .draw import mesh_for, render_scene
 from .grading import Outcome, Sources, grade_assignment, unused_declarations
 from .result import AssignmentResult, Status
+from .errors import ReportedError
 from .gl import BuildError
 from .paths import ASSIGNMENTS_DIR, IMAGES_DIR, SOLUTIONS_DIR
 from .cache import DocCache, enabled as cache_enabled, grading_key
@@ -23,21 +24,34 @@ def assignment_for(state, name: str, assignments_dir=ASSIGNMENTS_DIR):
     return state.cache[key]
 
 
+class SolutionError(ReportedError, RuntimeError):
+    """A reference solution that cannot be read or built: the course's own files, said by file and line."""
+
+
+def _shown(path: Path) -> str:
+    """A course file as its maintainer finds it: relative to the working folder where it is inside it."""
+    try:
+        return str(Path(path).resolve().relative_to(Path.cwd().resolve()))
+    except (ValueError, OSError):
+        return str(path)
+
+
 def solution_program(renderer, assignment, solutions_dir=SOLUTIONS_DIR, variant: str | None = None):
     """The reference solution built (the model's, or the accepted ``variant``'s), and what of the
     declared interface it leaves unused."""
     vertex_path, fragment_path = solution_files(solutions_dir, assignment.name, variant)
     which = f"the reference solution for {assignment.name}" + (f" (accepted variant {variant})" if variant else "")
     try:
-        vertex = glsl.prepare_source(vertex_path.read_bytes(), "shader.vert", assignment.interface.glsl)[0]
-        fragment = glsl.prepare_source(fragment_path.read_bytes(), "shader.frag", assignment.interface.glsl)[0]
+        vertex = glsl.prepare_source(vertex_path.read_bytes(), _shown(vertex_path), assignment.interface.glsl)[0]
+        fragment = glsl.prepare_source(fragment_path.read_bytes(), _shown(fragment_path),
+                                       assignment.interface.glsl)[0]
         program = renderer.build(vertex, fragment)
     except OSError as exc:
-        raise RuntimeError(f"{which} cannot be read: {exc}") from None
+        raise SolutionError(f"{which} cannot be read: {exc}") from None
     except glsl.SourceError as exc:
-        raise RuntimeError(f"{which}: {exc}") from None
+        raise SolutionError(f"{which}: {exc}") from None
     except BuildError as exc:
-        raise RuntimeError(f"{which} does not build: {exc.log}") from None
+        raise SolutionError(f"{which} does not build: {exc.log}") from None
     return program, unused_declarations(program, assignment.interface)
 
 

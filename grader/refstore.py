@@ -86,11 +86,28 @@ def reference_label(scene: Scene, variant: str | None = None) -> str:
     return f"{scene.assignment}/variants/{variant}/{scene.label}"
 
 
+def _usable_entry(entry) -> bool:
+    return isinstance(entry, dict) and isinstance(entry.get("file"), str) and isinstance(entry.get("key"), str) \
+        and not Path(entry["file"]).is_absolute() and ".." not in Path(entry["file"]).parts
+
+
 def load_manifest(images_dir: Path = IMAGES_DIR) -> dict:
+    """The manifest, its unusable entries left out (they read as stale); a manifest that cannot be read
+    is an empty one, with ``problem`` saying why (every image then reads as stale)."""
     path = Path(images_dir) / MANIFEST
     if not path.is_file():
         return {"images": {}}
-    return json.loads(path.read_text())
+    try:
+        manifest = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, ValueError) as exc:
+        where = f"{path}:{exc.lineno}" if isinstance(exc, json.JSONDecodeError) else str(path)
+        return {"images": {}, "problem": f"{where}: cannot be read ({getattr(exc, 'msg', exc)}): every reference "
+                                         f"image reads as stale; run 'grader reference build'"}
+    if not isinstance(manifest, dict) or not isinstance(manifest.get("images", {}), dict):
+        return {"images": {}, "problem": f"{path}: not a manifest (expected {{\"images\": {{...}}}}): every reference "
+                                         f"image reads as stale; run 'grader reference build'"}
+    manifest["images"] = {k: v for k, v in manifest.get("images", {}).items() if _usable_entry(v)}
+    return manifest
 
 
 class ReferenceStore:

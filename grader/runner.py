@@ -11,6 +11,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from . import __version__
+from .errors import write_log
 from .grading import failed_before_rendering
 from .result import AssignmentResult, Status, SubmissionResult
 from .paths import ASSIGNMENTS_DIR, IMAGES_DIR, SOLUTIONS_DIR
@@ -61,8 +62,13 @@ def explain_failure(result, assignment_name: str) -> tuple[str, str]:
         if stage == "compiling":
             return "crashed", f"the shader compiler crashed ({result.detail}) on this program"
         return "crashed", f"the renderer crashed ({result.detail}) while {stage}"
-    # the grader's own failure, not the student's (grader/formats: an infrastructure failure)
-    return "error", f"internal grader error while {stage}: {result.detail.splitlines()[0] if result.detail else ''}"
+    # the grader's own failure, not the student's (grader/formats: an infrastructure failure); its
+    # traceback is kept in a log for whoever maintains the grader
+    detail = result.detail.splitlines()[0] if result.detail else ""
+    if result.status == "error" and result.reported:
+        return "error", f"{detail} (while {stage})"
+    log = write_log(result.traceback or result.detail, f"grading {assignment_name}, {stage}")
+    return "error", f"internal grader error while {stage}: {detail}" + (f" (details: {log})" if log else "")
 
 
 def grade_entries(worker: Worker, entries, options: Options, document: SubmissionResult) -> Graded:

@@ -46,6 +46,8 @@ class JobResult:
     seconds: float = 0.0
     events: list = field(default_factory=list)  # progress(data=...) payloads, in order, kept after a kill
     stage_limit: float | None = None  # timed_out: the stage's own limit that ran out (None: the job's)
+    traceback: str = ""  # error: the worker's traceback, for a log (never shown to a user)
+    reported: bool = False  # error: a grader.errors.ReportedError, whose detail is the whole story
 
 
 class WorkerState:
@@ -158,11 +160,15 @@ def _worker_main(conn, memory_limit_mb: int, quiet: bool, render_threads: int | 
         except Exception as exc:
             from .gl import GLUnavailable
 
+            from .errors import ReportedError
+
             if isinstance(exc, GLUnavailable):
                 conn.send(("unavailable", str(exc)))
-            else:
-                conn.send(("error", "".join(traceback.format_exception_only(type(exc), exc)).strip()
-                           + "\n" + "".join(traceback.format_tb(exc.__traceback__)[-3:])))
+            elif isinstance(exc, ReportedError):  # a course's or a user's file: its message says it all
+                conn.send(("error", (str(exc), "", True)))
+            else:  # the grader's own failure: one line for the user, the traceback for a log
+                conn.send(("error", ("".join(traceback.format_exception_only(type(exc), exc)).strip(),
+                                     traceback.format_exc(), False)))
 
 
 def describe_signal(exitcode: int | None) -> str:
@@ -326,7 +332,9 @@ class Worker:
                 return JobResult("ok", payload, stage=stage, seconds=seconds, events=events)
             if kind == "unavailable":
                 return JobResult("unavailable", detail=payload, stage=stage, seconds=seconds, events=events)
-            return JobResult("error", detail=payload, stage=stage, seconds=seconds, events=events)
+            detail, trace, reported = payload
+            return JobResult("error", detail=detail, stage=stage, seconds=seconds, events=events, traceback=trace,
+                             reported=reported)
 
     def _pending(self) -> bool:
         try:

@@ -7,8 +7,10 @@
 
 from __future__ import annotations
 
+import atexit
 import os
 import shutil
+import tempfile
 import subprocess
 import sys
 from pathlib import Path
@@ -19,6 +21,12 @@ import pytest
 # repeated grading from disk. Workers and CLI subprocesses inherit this; the cache's own
 # tests turn it back on explicitly.
 os.environ.setdefault("GRADER_NO_CACHE", "1")
+# No test reads or writes the user's own caches, state or logs (the document cache, Mesa's shader
+# cache, the grader's error logs): each test process gets empty ones, removed when it ends.
+_HOME_DIRS = tempfile.mkdtemp(prefix="grader-tests-")
+atexit.register(shutil.rmtree, _HOME_DIRS, True)
+os.environ["XDG_CACHE_HOME"] = os.path.join(_HOME_DIRS, "cache")
+os.environ["XDG_STATE_HOME"] = os.path.join(_HOME_DIRS, "state")
 
 ROOT = Path(__file__).resolve().parent.parent
 SOLUTIONS = ROOT / "reference" / "solutions"

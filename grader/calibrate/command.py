@@ -8,6 +8,7 @@ import shutil
 import sys
 from pathlib import Path
 
+from ..errors import job_failure_line
 from ..atomic import write_json, write_text
 from ..grading import Sources
 from ..images import write_png
@@ -144,7 +145,7 @@ def run(args) -> int:
             result = worker.call("grader.calibrate.jobs.score_cases", timeout=600, assignment=a.name,
                                  cases=jobs, keep_images=keep)
             if result.status != "ok":
-                print(f"grader: calibrating {a.name} failed: {result.status} {result.detail}", file=sys.stderr)
+                print(job_failure_line(result, f"calibrating {a.name}"), file=sys.stderr)
                 return 2
             value = result.value
             renderer = value["renderer"]

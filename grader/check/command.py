@@ -6,6 +6,7 @@ import sys
 from pathlib import Path
 
 from ..atomic import write_json
+from ..errors import report_internal_error
 from ..result import SubmissionResult, student_view
 from ..runner import Options, grade_folder, new_result
 from ..scene import SceneError
@@ -35,6 +36,18 @@ def write_platform_files(args, document: SubmissionResult, images: dict | None =
                 writer(Path(target))
             except OSError as exc:
                 print(f"grader: cannot write {target}: {exc.strerror}", file=sys.stderr)
+
+
+def write_document(args, document: SubmissionResult) -> bool:
+    """--json FILE (or -): False, said on stderr, when it cannot be written."""
+    if not args.json:
+        return True
+    try:
+        write_json(document.to_json(), args.json)
+        return True
+    except OSError as exc:
+        print(f"grader: cannot write {args.json}: {exc.strerror or exc}", file=sys.stderr)
+        return False
 
 
 def write_html_report(args, document: SubmissionResult, images: dict | None = None):
@@ -72,8 +85,8 @@ def run(args) -> int:
         print(f"grader: {exc}", file=sys.stderr)
         document = new_result()
         document.errors = [str(exc)]
-        if args.json and path.exists():
-            write_json(document.to_json(), args.json)
+        if path.exists():
+            write_document(args, document)
         write_platform_files(args, document)
         if path.exists():
             report = write_html_report(args, document)
@@ -83,16 +96,25 @@ def run(args) -> int:
     document = graded.result
     if graded.unavailable:
         document.errors = [graded.unavailable]
+    # the files first: a printer or a report that fails never loses the document or the platform's file
     write_platform_files(args, document, graded.images)
     if view_of(args) == "student":
         document = student_view(document)
-    report = write_html_report(args, document, graded.images)  # as the view shows it: no hidden total
+    written = write_document(args, document)
+    report, shown = None, True
+    try:
+        report = write_html_report(args, document, graded.images)  # as the view shows it: no hidden total
+    except Exception:  # the grader's fault: said in one line; the table and the files still stand
+        report_internal_error("writing the HTML report")
+        shown = False
     if graded.unavailable:
         print(f"grader: {graded.unavailable}", file=sys.stderr)
         if report:
             print(f"report: {report}", file=sys.stderr)
     else:
-        print_table(document, out, report=report)
-    if args.json:
-        write_json(document.to_json(), args.json)
-    return exit_status(document)
+        try:
+            print_table(document, out, report=report)
+        except Exception:
+            report_internal_error("printing the result table")
+            shown = False
+    return exit_status(document) if written and shown else EXIT_UNUSABLE

@@ -10,6 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..errors import job_failure_line
 from ..atomic import write_text
 from ..calibrate.coverage import measure as measure_coverage
 from ..calibrate.margins import analyse
@@ -185,7 +186,7 @@ class _Design:
         result = worker.call("grader.calibrate.jobs.score_cases", timeout=600, assignment=self.name,
                              cases=self.jobs, assignment_text=self.text(names))
         if result.status != "ok":
-            raise RuntimeError(f"confirming {', '.join(names)} failed: {result.status} {result.detail}")
+            raise RuntimeError(job_failure_line(result, f"confirming {', '.join(names)}").removeprefix("grader: "))
         cases = result.value["cases"]
         out = {}
         for n in names:
@@ -332,7 +333,7 @@ def run(args) -> int:
             result = worker.call("grader.calibrate.jobs.score_cases", timeout=900, assignment=d.name, cases=d.jobs,
                                  assignment_text=both)
             if result.status != "ok":
-                raise RuntimeError(f"grading the designed scenes failed: {result.status} {result.detail}")
+                raise RuntimeError(job_failure_line(result, "grading the designed scenes").removeprefix("grader: "))
         except (RuntimeError, SceneError) as exc:
             print(f"grader: {exc}", file=sys.stderr)
             return 2

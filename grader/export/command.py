@@ -107,7 +107,7 @@ def reference_files(assignments: list[str], with_hidden: bool, allow_stale: bool
     if stale and not allow_stale:
         raise ExportError(f"the reference images of {', '.join(stale)} are missing or stale: run "
                           f"'grader reference build' first (a bundle without the solutions cannot render them)")
-    out = {k: v for k, v in manifest.items() if k != "images"}
+    out = {k: v for k, v in manifest.items() if k not in ("images", "problem")}
     out["images"] = kept
     files.append((f"reference/images/{MANIFEST}", (json.dumps(out, indent=2) + "\n").encode(), False))
     return files

@@ -9,6 +9,7 @@ from importlib import metadata
 import numpy as np
 
 from ..atomic import write_text
+from ..errors import job_failure_line
 from ..handout import write_handout
 from ..images import to_rgba8, write_png, read_reference_png
 from ..paths import IMAGES_DIR, SOLUTIONS_DIR
@@ -50,8 +51,7 @@ def _render_all(worker, assignment, variant=None):
                          variant=variant)
     if result.status != "ok":
         which = assignment.name + (f" (accepted variant {variant})" if variant else "")
-        raise SystemExit(f"grader: rendering the {which} references failed: {result.status} "
-                         f"{result.detail}")
+        raise SystemExit(job_failure_line(result, f"rendering the {which} references"))
     return result.value
 
 
@@ -65,6 +65,7 @@ def build(worker, assignments, handouts: bool) -> int:
     an assignment with a reference that must not be graded against (refstore.reference_problems) is
     refused as a whole: nothing of it is written."""
     manifest = load_manifest()
+    manifest.pop("problem", None)  # an unreadable manifest is written afresh
     refused, built = 0, []
     for a in assignments:
         renders = [r for s in a.scenes for r in s.renders]
@@ -146,6 +147,8 @@ def verify(worker, assignments) -> int:
     manifest = load_manifest()
     bad = 0
     renderer = "?"
+    if manifest.get("problem"):
+        print(f"grader: {manifest['problem']}", file=sys.stderr)
     print(f"stored by: {manifest.get('renderer', '?')}")
     for a in assignments:
         for variant in _solutions(a):

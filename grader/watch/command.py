@@ -17,6 +17,7 @@ import time
 from pathlib import Path
 
 from ..atomic import write_json
+from ..errors import report_internal_error
 from ..result import Status
 from ..runner import Options, grade_entries, new_result
 from ..sandbox import Worker
@@ -223,6 +224,9 @@ def run(args) -> int:
             except Unusable as exc:
                 print(f"grader: {exc}", file=sys.stderr)
                 return EXIT_UNUSABLE
+            except Exception:  # the grader's own failure on this save: said in one line; the next save is graded
+                report_internal_error("grader watch, grading a save")
+                session.worker.kill()  # whatever state it was in, the next save starts a fresh one
     except KeyboardInterrupt:
         pass
     finally:

@@ -12,6 +12,7 @@ from __future__ import annotations
 import math
 import re
 import time
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from typing import NamedTuple
 
@@ -20,10 +21,10 @@ import numpy as np
 from . import compare as cmp
 from . import glsl, portability
 from .draw import render_scene, submit_scene
-from .gl import BuildError, Program, Renderer
+from .gl import BuildError, PendingRender, Program, Renderer
 from .interface import STREAM_TYPES, STREAMS, Interface, type_name
 from .refstore import UnusableReference
-from .result import AssignmentResult, FrameResult, Limits, Reason, SceneResult, Status
+from .result import AssignmentResult, FrameResult, Limits, Message, Reason, SceneResult, Status
 from .scene import MODEL, Assignment, Scene
 
 @dataclass
@@ -34,7 +35,7 @@ class Sources:
     fragment: bytes | None
     vertex_name: str = "shader.vert"
     fragment_name: str = "shader.frag"
-    problems: list = field(default_factory=list)  # e.g. "shader.frag: missing"
+    problems: list[str] = field(default_factory=list)  # e.g. "shader.frag: missing"
 
 
 @dataclass
@@ -68,13 +69,15 @@ def scene_stub(scene: Scene, kind: str, why: str) -> SceneResult:
                        tests=scene.tests, hidden=scene.hidden, reasons=[Reason(kind, why)], limits=scene_limits(scene))
 
 
-def failed_before_rendering(assignment: Assignment, status: str, errors, warnings=(), diagnostics=(),
+def failed_before_rendering(assignment: Assignment, status: str, errors: Iterable[Message | glsl.Diagnostic],
+                            warnings: Iterable[Message | glsl.Diagnostic] = (),
+                            diagnostics: Iterable[glsl.Diagnostic] = (),
                             why: str = "not rendered: the program did not build",
                             kind: str = "not_rendered") -> AssignmentResult:
     """The result of an assignment none of whose scenes could be rendered."""
     return AssignmentResult(assignment.name, Status(status), float(assignment.max_score),
-                            [scene_stub(s, kind, why) for s in assignment.scenes], list(errors), list(warnings),
-                            [d.to_json() for d in diagnostics])
+                            [scene_stub(s, kind, why) for s in assignment.scenes], [Message.of(e) for e in errors],
+                            [Message.of(w) for w in warnings], [d.to_json() for d in diagnostics])
 
 
 class _Where:
@@ -210,7 +213,8 @@ def start_program(renderer: Renderer, assignment: Assignment, sources: Sources):
     render (it costs about as much as rendering them). Under ``strict: true`` its findings are
     errors, so it is waited for here, before anything is drawn."""
     if sources.problems or sources.vertex is None or sources.fragment is None:
-        return None, failed_before_rendering(assignment, "missing", sources.problems or ["shader files missing"],
+        problems = [Message.error(p) for p in sources.problems or ["shader files missing"]]
+        return None, failed_before_rendering(assignment, "missing", problems,
                                              why="not rendered: a shader file is missing"), None
     diagnostics, warnings, texts = [], [], {}
     names = {"vertex": sources.vertex_name, "fragment": sources.fragment_name}
@@ -337,7 +341,7 @@ def _standing(scored: SceneResult) -> tuple:
 
 
 def best_variant(assignment: Assignment, scene: Scene, drawn: list, references, compared: list,
-                 scored: SceneResult, warnings: list) -> tuple:
+                 scored: SceneResult, warnings: list[glsl.Diagnostic | Message]) -> tuple:
     """(variant name, comparisons, scene result) of the accepted reference the renders match: the
     model's (``MODEL``) when it does exactly (no pixel outside the gate), else the closest of all,
     a variant that matches exactly ending the search. A render that passes the model's rule with some
@@ -353,8 +357,8 @@ def best_variant(assignment: Assignment, scene: Scene, drawn: list, references, 
                 continue  # its comparison would be the model's, bit for bit
             refs = [references.get(r, variant.name) for r in scene.renders]
         except LookupError as exc:  # graded against the others; said, never silent
-            warnings.append(f"scene {scene.name}: the accepted variant {variant.name} was not compared: "
-                            f"{str(exc).strip(chr(39) + chr(34))}")
+            warnings.append(Message.warning(f"scene {scene.name}: the accepted variant {variant.name} was not "
+                                            f"compared: {str(exc).strip(chr(39) + chr(34))}"))
             continue
         candidate = compare_renders(scene, drawn, refs, references, variant.name)
         result = score_compared(scene, candidate)
@@ -387,9 +391,12 @@ def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Source
     program, warnings_or_result, portable = start_program(renderer, assignment, sources)
     if program is None:
         return Outcome(warnings_or_result)
-    warnings = warnings_or_result
+    warnings: list[glsl.Diagnostic | Message] = warnings_or_result
     portable_at = len(warnings)  # its warnings go where a check made before rendering put them
-    scenes, images, frames, unusable = [], {}, {}, []
+    scenes: list[SceneResult | None] = []  # None: a slot its scene's render fills, below
+    images: dict[str, SceneImages] = {}
+    frames: dict[str, object] = {}
+    unusable: list[str] = []
     timings = {"build": program.build_seconds, "render": 0.0, "compare": 0.0}
     try:
         todo = []  # (scene, its references, its place in ``scenes``): the scenes to render, in order
@@ -417,7 +424,7 @@ def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Source
             if watch is not None:
                 watch.rendering(scene)
 
-        def start_rendering(scene):
+        def start_rendering(scene: Scene) -> PendingRender:
             """The scene's first render handed to the driver, under the scene's time limit."""
             arm(scene)
             return submit_scene(renderer, program, scene.renders[0])
@@ -430,6 +437,7 @@ def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Source
         for i, (scene, refs, slot) in enumerate(todo):
             if i:  # its first render was started while the previous scene was compared
                 arm(scene)
+            assert pending is not None  # the first scene's above, each next one's while its previous was compared
             drawn = [renderer.collect(pending)] + [render_scene(renderer, program, r) for r in scene.renders[1:]]
             timings["render"] += sum(f.timings["draw"] + f.timings["readback"] for f in drawn)
             following = todo[i + 1][0] if i + 1 < len(todo) else None
@@ -461,12 +469,15 @@ def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Source
     finally:
         portable.close()
         renderer.release(program)
-    graded = [s for s in scenes if s.graded]
+    done = [s for s in scenes if s is not None]
+    assert len(done) == len(scenes)  # every scene's slot was filled
+    graded = [s for s in done if s.graded]
     status = Status.PASSED if graded and all(s.passed for s in graded) else Status.FAILED
     if unusable:
         status = Status.ERROR
     timings["total"] = time.perf_counter() - t0
-    out = AssignmentResult(assignment.name, status, float(assignment.max_score), scenes, unusable, list(warnings),
+    out = AssignmentResult(assignment.name, status, float(assignment.max_score), done,
+                           [Message.error(u) for u in unusable], [Message.of(w) for w in warnings],
                            [w.to_json() for w in warnings if isinstance(w, glsl.Diagnostic) and w.line],
                            timings={k: round(v, 6) for k, v in timings.items()})
     return Outcome(out, images, frames)

@@ -8,7 +8,7 @@ from . import compare as cmp
 from . import glsl
 from .draw import mesh_for, render_scene
 from .grading import Outcome, Sources, grade_assignment, unused_declarations
-from .result import AssignmentResult, Status
+from .result import AssignmentResult, Message, Status
 from .gl import BuildError
 from .paths import ASSIGNMENTS_DIR, IMAGES_DIR, SOLUTIONS_DIR
 from .cache import DocCache, enabled as cache_enabled, grading_key
@@ -131,9 +131,9 @@ def grade(state, progress, assignment: str, sources: Sources, keep_images: bool 
     labels = [reference_label(r, v) for s in a.scenes for r in s.renders for v in (None, *variant_names(a))]
     fresh = [label for label in labels if label in store.rendered]
     if fresh:
-        outcome.result.warnings.append(
+        outcome.result.warnings.append(Message.warning(
             f"reference images of {', '.join(fresh)} were stale and were rendered afresh from the solution "
-            f"(run 'grader reference build')")
+            f"(run 'grader reference build')"))
     if cache is not None and outcome.result.status is not Status.TIMED_OUT:
         cache.put(key, outcome.result.to_json())
     return {"result": outcome.result, "images": outcome.images, "renderer": state.renderer.renderer}

@@ -33,6 +33,11 @@ import statistics
 import time
 from dataclasses import dataclass, field, replace
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from .result import AssignmentResult, SceneResult
+    from .scene import Assignment
 
 FLOOR_S = 0.5  # covers a student program's JIT at its first draw (~40 ms here) and scheduling stalls
 FACTOR = 100.0  # a correct but slower shader (loops, branches) stays far below it; a runaway loop is ~1000x
@@ -121,7 +126,7 @@ class Limits:
 class Attempts:
     """What the parent learnt about one assignment over its calls."""
 
-    done: dict = field(default_factory=dict)  # scene -> its grader.result.SceneResult
+    done: dict[str, SceneResult] = field(default_factory=dict)  # scene -> its result
     last_limit: dict = field(default_factory=dict)  # scene -> the last limit event
     overran: set = field(default_factory=set)  # scenes that overran once
     timed_out: dict = field(default_factory=dict)  # scene -> (limit event, tries): final
@@ -144,7 +149,7 @@ class Attempts:
         return running
 
 
-def timed_out_scene(stub, event: dict, tries: int):
+def timed_out_scene(stub: SceneResult, event: dict[str, Any], tries: int) -> SceneResult:
     """The scene's result after its render overran its limit: 0 points, the limit as data."""
     from .result import Reason, TimeLimit
 
@@ -159,10 +164,11 @@ def timed_out_scene(stub, event: dict, tries: int):
                                                 f"endless or very long loop?", limit, reference)])
 
 
-def assemble(assignment, base, attempts: Attempts, stubs: list):
+def assemble(assignment: Assignment, base: AssignmentResult | None, attempts: Attempts,
+             stubs: list[SceneResult]) -> AssignmentResult:
     """The assignment's result from the scenes each call finished (in the YAML's order)."""
     from .grading import failed_before_rendering
-    from .result import Status
+    from .result import Message, Status
 
     out = replace(base) if base is not None else failed_before_rendering(assignment, "failed", [])
     own = {s.name: s for s in (base.scenes if base is not None else [])}
@@ -180,10 +186,10 @@ def assemble(assignment, base, attempts: Attempts, stubs: list):
         names = [s.name for s in scenes if s.timed_out]
         rest = "; the other scenes are graded as usual" if len(names) < len(scenes) else ""
         out.status = Status.TIMED_OUT
-        out.errors = list(out.errors) + [
+        out.errors = list(out.errors) + [Message.error(
             f"{'scene' if len(names) == 1 else 'scenes'} {', '.join(names)} did not finish rendering within "
             f"{'its' if len(names) == 1 else 'their'} time limit (it follows from the reference solution's "
-            f"own time on this machine){rest}"]
+            f"own time on this machine){rest}")]
     elif out.status.rendered:
         out.status = Status.PASSED if graded and all(s.passed for s in graded) else Status.FAILED
     return out
@@ -240,7 +246,7 @@ def grade_with_limits(worker, assignment, kwargs: dict, timeout: float, limits: 
             return result, assemble(assignment, base, attempts, stubs)
 
 
-def _stubs(assignment) -> list[dict]:
+def _stubs(assignment: Assignment) -> list[SceneResult]:
     from .grading import failed_before_rendering
 
     return failed_before_rendering(assignment, "failed", [], why="not rendered").scenes

@@ -17,9 +17,14 @@ assignments, and :class:`Verdict` is decided for a scene in one place, here.
 from __future__ import annotations
 
 import enum
+from collections.abc import Iterable
 from dataclasses import dataclass, field, replace
+from typing import TYPE_CHECKING, Any
 
 from .numbers import beside
+
+if TYPE_CHECKING:
+    from .glsl import Diagnostic
 
 
 class Status(str, enum.Enum):
@@ -54,7 +59,7 @@ class Status(str, enum.Enum):
         return self is Status.ERROR
 
     @classmethod
-    def worst(cls, statuses) -> "Status":
+    def worst(cls, statuses: Iterable[Status | str]) -> "Status":
         return max((cls(s) for s in statuses), key=lambda s: s.severity, default=cls.PASSED)
 
 
@@ -100,11 +105,11 @@ class Reason:
     value: float | None = None
     limit: float | None = None
 
-    def to_json(self) -> dict:
+    def to_json(self) -> dict[str, Any]:
         return {"kind": self.kind, "value": self.value, "limit": self.limit, "text": self.text}
 
     @classmethod
-    def from_json(cls, d: dict) -> "Reason":
+    def from_json(cls, d: dict[str, Any]) -> "Reason":
         return cls(d["kind"], d.get("text", ""), d.get("value"), d.get("limit"))
 
     # the sentences, in one place
@@ -149,12 +154,12 @@ class Hint:
     def sentence(self) -> str:
         return f"Hint: the render {self.text.rstrip('.')}."
 
-    def to_json(self) -> dict:
+    def to_json(self) -> dict[str, Any]:
         return {"kind": self.kind, "case": self.case, "text": self.text, "sentence": self.sentence,
                 "matched_fraction": self.matched_fraction, "next_best_fraction": self.next_best_fraction}
 
     @classmethod
-    def from_json(cls, d: dict | None) -> "Hint | None":
+    def from_json(cls, d: dict[str, Any] | None) -> "Hint | None":
         if not d:
             return None
         return cls(d.get("kind", "mistake"), d.get("case", ""), d.get("text", ""), d.get("matched_fraction", 0.0),
@@ -169,12 +174,12 @@ class Limits:
     min_ssim: float
     partial_max_failing_fraction: float | None = None
 
-    def to_json(self) -> dict:
+    def to_json(self) -> dict[str, Any]:
         return {"max_failing_fraction": self.max_failing_fraction, "min_ssim": self.min_ssim,
                 "partial_max_failing_fraction": self.partial_max_failing_fraction}
 
     @classmethod
-    def from_json(cls, d: dict | None) -> "Limits | None":
+    def from_json(cls, d: dict[str, Any] | None) -> "Limits | None":
         if d is None:
             return None
         return cls(d["max_failing_fraction"], d["min_ssim"], d.get("partial_max_failing_fraction"))
@@ -190,12 +195,12 @@ class FrameResult:
     failing_fraction: float | None
     nonfinite_pixels: int | None = 0
 
-    def to_json(self) -> dict:
+    def to_json(self) -> dict[str, Any]:
         return {"index": self.index, "passed": self.passed, "ssim": self.ssim,
                 "failing_fraction": self.failing_fraction, "nonfinite_pixels": self.nonfinite_pixels}
 
     @classmethod
-    def from_json(cls, d: dict) -> "FrameResult":
+    def from_json(cls, d: dict[str, Any]) -> "FrameResult":
         return cls(d["index"], d["passed"], d.get("ssim"), d.get("failing_fraction"), d.get("nonfinite_pixels"))
 
 
@@ -220,13 +225,22 @@ class Message:
     message: str = ""  # the text without its location
 
     @classmethod
-    def of(cls, item, severity: str = "error") -> "Message":
-        """From a grader.glsl.Diagnostic (located or not) or a plain sentence."""
+    def of(cls, item: Message | Diagnostic) -> "Message":
+        """From a grader.glsl.Diagnostic (located or not); a Message is kept as it is. A plain sentence
+        is :meth:`error` or :meth:`warning`: a ``str`` here is a type error, not a guess."""
         if isinstance(item, Message):
             return item
-        if hasattr(item, "severity") and hasattr(item, "file"):
-            return cls(str(item), item.file, item.line, item.column, item.severity, item.message)
-        return cls(str(item), severity=severity, message=str(item))
+        return cls(str(item), item.file, item.line, item.column, item.severity, item.message)
+
+    @classmethod
+    def error(cls, text: str) -> "Message":
+        """A plain sentence, an error: on no line."""
+        return cls(text, severity="error", message=text)
+
+    @classmethod
+    def warning(cls, text: str) -> "Message":
+        """A plain sentence, a warning: on no line."""
+        return cls(text, severity="warning", message=text)
 
     @property
     def where(self) -> str | None:
@@ -239,19 +253,20 @@ class Message:
         return self.text
 
 
-def _messages(texts, diagnostics, severity: str) -> list:
+def _messages(texts: Iterable[str], diagnostics: Iterable[dict[str, Any]], severity: str) -> list[Message]:
     """The reader's side: a stored document keeps its messages as text and the located ones again
     under ``diagnostics``; each text gets its location back from the diagnostic it was written from."""
-    located = {}
+    located: dict[str, dict[str, Any]] = {}
     for d in diagnostics:
         where = f"{d.get('file')}:{d['line']}" if d.get("line") else d.get("file", "")
         tag = "" if d.get("severity") == "error" else "warning: "
         located.setdefault(f"{where}: {tag}{d.get('message', '')}", d)
     out = []
     for text in texts:
-        d = located.get(text)
-        out.append(Message(text, d.get("file"), d.get("line"), d.get("column"), d.get("severity", severity),
-                           d.get("message", "")) if d else Message(text, severity=severity, message=text))
+        found = located.get(text)
+        out.append(Message(text, found.get("file"), found.get("line"), found.get("column"),
+                           found.get("severity", severity), found.get("message", ""))
+                   if found else Message(text, severity=severity, message=text))
     return out
 
 
@@ -261,20 +276,20 @@ def _messages(texts, diagnostics, severity: str) -> list:
 class SceneResult:
     name: str
     max_points: float
-    resolution: tuple
-    tests: str = ""
+    resolution: tuple[int, int] | None  # (width, height); None: withheld
+    tests: str | None = ""  # None: withheld
     hidden: bool = False
     passed: bool | None = False  # None: withheld (a hidden scene in the student view)
     points: float | None = 0.0
     ssim: float | None = None
     failing_fraction: float | None = None
     nonfinite_pixels: int | None = None
-    reasons: list = field(default_factory=list)  # [Reason]
+    reasons: list[Reason] = field(default_factory=list)
     hint: Hint | None = None
     limits: Limits | None = None
     graded: bool = True  # False: no usable reference in this run
     time_limit: TimeLimit | None = None  # set when this scene's render timed out
-    frames: list = field(default_factory=list)  # [FrameResult] of an animated scene
+    frames: list[FrameResult] = field(default_factory=list)  # of an animated scene
     variant: str | None = None  # which accepted reference matched (an assignment with several)
 
     @property
@@ -314,8 +329,8 @@ class SceneResult:
             text += " " + self.hint.sentence
         return text
 
-    def to_json(self) -> dict:
-        d = {"name": self.name, "passed": self.passed, "ssim": self.ssim, "points": self.points,
+    def to_json(self) -> dict[str, Any]:
+        d: dict[str, Any] = {"name": self.name, "passed": self.passed, "ssim": self.ssim, "points": self.points,
              "max_points": self.max_points, "resolution": None if self.resolution is None else list(self.resolution),
              "message": self.message,
              "failing_fraction": self.failing_fraction, "nonfinite_pixels": self.nonfinite_pixels,
@@ -335,7 +350,7 @@ class SceneResult:
         return d
 
     @classmethod
-    def from_json(cls, d: dict) -> "SceneResult":
+    def from_json(cls, d: dict[str, Any]) -> "SceneResult":
         time_limit = None
         if d.get("timed_out"):
             time_limit = TimeLimit(d.get("time_limit_s") or 0.0, d.get("reference_seconds"), 1)
@@ -358,11 +373,11 @@ class AssignmentResult:
     name: str
     status: Status
     max_score: float
-    scenes: list = field(default_factory=list)  # [SceneResult]
-    errors: list = field(default_factory=list)  # [Message]
-    warnings: list = field(default_factory=list)  # [Message]
-    diagnostics: list = field(default_factory=list)  # [dict]: file, line, column, severity, message
-    timings: dict | None = None  # seconds: build, render, compare, total
+    scenes: list[SceneResult] = field(default_factory=list)
+    errors: list[Message] = field(default_factory=list)
+    warnings: list[Message] = field(default_factory=list)
+    diagnostics: list[dict[str, Any]] = field(default_factory=list)  # file, line, column, severity, message
+    timings: dict[str, float] | None = None  # seconds: build, render, compare, total
     seconds: float | None = None  # the job's wall time, as the parent saw it
     stage: str | None = None  # where a crashed or hung job stopped
     hidden_scenes: int | None = None  # the student view: how many scenes are graded after the deadline
@@ -383,18 +398,14 @@ class AssignmentResult:
     def passed(self) -> bool:
         return self.status is Status.PASSED
 
-    def __post_init__(self):
-        self.errors = [Message.of(e) for e in self.errors]
-        self.warnings = [Message.of(w, "warning") for w in self.warnings]
-
     def scene(self, name: str) -> SceneResult:
         for s in self.scenes:
             if s.name == name:
                 return s
         raise KeyError(name)
 
-    def to_json(self) -> dict:
-        d = {"name": self.name, "passed": self.passed, "status": self.status.value, "score": self.score,
+    def to_json(self) -> dict[str, Any]:
+        d: dict[str, Any] = {"name": self.name, "passed": self.passed, "status": self.status.value, "score": self.score,
              "max_score": float(self.shown_max_score), "errors": [str(e) for e in self.errors],
              "warnings": [str(w) for w in self.warnings], "diagnostics": list(self.diagnostics),
              "scenes": [s.to_json() for s in self.scenes]}
@@ -409,7 +420,7 @@ class AssignmentResult:
         return d
 
     @classmethod
-    def from_json(cls, d: dict) -> "AssignmentResult":
+    def from_json(cls, d: dict[str, Any]) -> "AssignmentResult":
         status = Status(d.get("status") or ("passed" if d.get("passed") else "failed"))
         scenes = [SceneResult.from_json(s) for s in d.get("scenes", [])]
         diagnostics = list(d.get("diagnostics", []))
@@ -430,11 +441,11 @@ class SubmissionResult:
     grader_version: str
     renderer: str = ""
     python: str = ""
-    assignments: list = field(default_factory=list)  # [AssignmentResult]
-    errors: list = field(default_factory=list)  # nothing could be graded: why
-    infrastructure_error: dict | None = None  # {kind, message}: the grading machine's failure
+    assignments: list[AssignmentResult] = field(default_factory=list)
+    errors: list[Message] = field(default_factory=list)  # nothing could be graded: why
+    infrastructure_error: dict[str, str] | None = None  # {kind, message}: the grading machine's failure
     view: str | None = None  # "student" in the student view
-    watch: dict | None = None  # grader watch: {run, changed, graded}
+    watch: dict[str, Any] | None = None  # grader watch: {run, changed, graded}
     student: str | None = None  # grader grade: the student's id
     content_hash: str | None = None  # grader grade: what decides whether the result is current
 
@@ -456,8 +467,8 @@ class SubmissionResult:
                 return a
         raise KeyError(name)
 
-    def to_json(self) -> dict:
-        d = {"grader_version": self.grader_version, "renderer": self.renderer, "python": self.python,
+    def to_json(self) -> dict[str, Any]:
+        d: dict[str, Any] = {"grader_version": self.grader_version, "renderer": self.renderer, "python": self.python,
              "assignments": [a.to_json() for a in self.assignments]}
         if self.errors:
             d["errors"] = [str(e) for e in self.errors]
@@ -474,13 +485,13 @@ class SubmissionResult:
         return d
 
     @classmethod
-    def from_json(cls, d: dict) -> "SubmissionResult":
+    def from_json(cls, d: dict[str, Any]) -> "SubmissionResult":
         return cls(grader_version=d.get("grader_version", ""), renderer=d.get("renderer", ""),
                    python=d.get("python", ""), assignments=[AssignmentResult.from_json(a) for a in
                                                            d.get("assignments", [])],
-                   errors=list(d.get("errors", [])), infrastructure_error=d.get("infrastructure_error"),
-                   view=d.get("view"), watch=d.get("watch"), student=d.get("student"),
-                   content_hash=d.get("content_hash"))
+                   errors=[Message.error(e) for e in d.get("errors", [])],
+                   infrastructure_error=d.get("infrastructure_error"), view=d.get("view"), watch=d.get("watch"),
+                   student=d.get("student"), content_hash=d.get("content_hash"))
 
 
 # --------------------------------------------------------------------------- the student view

@@ -12,7 +12,7 @@ from pathlib import Path
 
 from . import __version__
 from .grading import failed_before_rendering
-from .result import AssignmentResult, Status, SubmissionResult
+from .result import AssignmentResult, Message, Status, SubmissionResult
 from .paths import ASSIGNMENTS_DIR, IMAGES_DIR, SOLUTIONS_DIR
 from .pacing import FACTOR, FLOOR_S, Limits, grade_with_limits
 from .sandbox import DEFAULT_TIMEOUT_S, Worker
@@ -47,7 +47,7 @@ def new_result(renderer: str = "") -> SubmissionResult:
 
 
 def _failure(assignment, status: str, message: str) -> AssignmentResult:
-    return failed_before_rendering(assignment, status, [message], why=f"not rendered: {message}")
+    return failed_before_rendering(assignment, status, [Message.error(message)], why=f"not rendered: {message}")
 
 
 def explain_failure(result, assignment_name: str) -> tuple[str, str]:
@@ -147,7 +147,8 @@ def add_not_submitted(document: SubmissionResult, known: list[str], options: Opt
             continue
         out.append(failed_before_rendering(
             loaded_assignment(name, options.assignments_dir), Status.NOT_SUBMITTED.value,
-            [f"not submitted (expected a folder {name}/ with shader.vert and shader.frag)"], why="not submitted",
+            [Message.error(f"not submitted (expected a folder {name}/ with shader.vert and shader.frag)")],
+            why="not submitted",
             kind="not_submitted"))
     document.assignments = out
 

@@ -6,7 +6,7 @@ import sys
 from pathlib import Path
 
 from ..atomic import write_json
-from ..result import SubmissionResult, student_view
+from ..result import Message, SubmissionResult, student_view
 from ..runner import Options, grade_folder, new_result
 from ..scene import SceneError
 from ..submission import SubmissionError
@@ -71,7 +71,7 @@ def run(args) -> int:
     except (SubmissionError, SceneError) as exc:
         print(f"grader: {exc}", file=sys.stderr)
         document = new_result()
-        document.errors = [str(exc)]
+        document.errors = [Message.error(str(exc))]
         if args.json and path.exists():
             write_json(document.to_json(), args.json)
         write_platform_files(args, document)
@@ -82,7 +82,7 @@ def run(args) -> int:
         return EXIT_UNUSABLE
     document = graded.result
     if graded.unavailable:
-        document.errors = [graded.unavailable]
+        document.errors = [Message.error(graded.unavailable)]
     write_platform_files(args, document, graded.images)
     if view_of(args) == "student":
         document = student_view(document)

@@ -30,7 +30,7 @@ def tree(result: SubmissionResult) -> ET.Element:
         suite = ET.SubElement(root, "testsuite", name="submission", tests="1", failures="0", errors="1",
                               skipped="0", time="0")
         case = ET.SubElement(suite, "testcase", classname="submission", name="submission", time="0")
-        message = "; ".join(result.errors)
+        message = "; ".join(e.text for e in result.errors)
         ET.SubElement(case, "error", message=_clean(message), type="unusable").text = _clean(message)
         totals["tests"] += 1
         totals["errors"] += 1

@@ -33,7 +33,7 @@ from pathlib import Path
 from .. import __version__
 from ..archive import ArchiveError, extract, is_archive
 from ..atomic import write_text
-from ..result import Status, SubmissionResult
+from ..result import Message, Status, SubmissionResult
 from ..runner import Options, grade_folder, new_result
 from ..scene import SceneError, assignment_names, load_assignment
 from ..submission import SubmissionError
@@ -350,7 +350,7 @@ def grade_one(student: Student, only: str | None, options: Options, worker) -> t
         graded = grade_folder(student.path, only, options, worker=worker)
     except SubmissionError as exc:
         result = new_result()
-        result.errors = [str(exc).replace(str(student.path), student.id)]
+        result.errors = [Message.error(str(exc).replace(str(student.path), student.id))]
         return result, ""
     except RuntimeError as exc:  # the worker did not start: retry on the next run
         return None, str(exc)

@@ -17,7 +17,7 @@ import time
 from pathlib import Path
 
 from ..atomic import write_json
-from ..result import Status
+from ..result import Message, Status
 from ..runner import Options, grade_entries, new_result
 from ..sandbox import Worker
 from ..scene import SceneError, assignment_names
@@ -106,7 +106,7 @@ class WatchSession:
             entries = locate(self.path, self.names, self.only)
         except SubmissionError as exc:
             self.document = new_result(self.document.renderer)
-            self.document.errors = [str(exc)]
+            self.document.errors = [Message.error(str(exc))]
             self.document.watch = {"run": self.runs, "changed": changed}
             self._publish(time.perf_counter() - t0, error=str(exc))
             return

@@ -39,7 +39,7 @@ def error_lines(assignment: AssignmentResult) -> list[tuple[str, str]]:
 
 def _shared_hints(assignment: AssignmentResult) -> dict:
     """{hint text: [scene, ...]} for the hints that several visible failing scenes share."""
-    scenes = {}
+    scenes: dict[str, list[str]] = {}
     for s in assignment.scenes:
         if s.hidden or s.hint is None or s.verdict(assignment.status) not in (Verdict.FAIL, Verdict.PARTIAL):
             continue
@@ -59,7 +59,7 @@ def print_table(result: SubmissionResult, stream=None, report=None) -> None:
         return f"\033[{code}m{text}\033[0m" if colour and code else text
 
     rows = [("assignment", "scene", "SSIM", "gate", "points", "verdict")]
-    kinds = [None]
+    kinds: list[str | None] = [None]  # None: the header row
     errors, notes = [], []  # errors first: a compile error explains every scene below it
     for a in result.assignments:
         if a.status is Status.NOT_SUBMITTED:  # one row, not one per scene
@@ -96,12 +96,12 @@ def print_table(result: SubmissionResult, stream=None, report=None) -> None:
         errors += [(f"{kind}:", "fail" if kind == "error" else "dim", text) for kind, text in error_lines(a)]
     notes = errors + notes
     widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]))]
-    for row, kind in zip(rows, kinds):
+    for row, row_kind in zip(rows, kinds):
         cells = [c.ljust(w) for c, w in zip(row, widths)]
-        if kind is None:
+        if row_kind is None:
             line = paint("  ".join(cells).rstrip(), "bold")
         else:
-            line = "  ".join(cells[:-1]) + "  " + paint(cells[-1].rstrip(), kind)
+            line = "  ".join(cells[:-1]) + "  " + paint(cells[-1].rstrip(), row_kind)
         print(line, file=stream)
     if notes:
         print(file=stream)

@@ -51,7 +51,7 @@ def results(result: SubmissionResult) -> dict:
                 continue
             tests.append({
                 "name": f"{a.name} / {s.name}",
-                "score": float(s.points),
+                "score": float(s.points or 0.0),  # None only in the student view, never written here
                 "max_score": float(s.max_points),
                 "status": "passed" if s.passed else "failed",
                 "output": test_output(a, s),

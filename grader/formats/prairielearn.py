@@ -20,6 +20,7 @@ from __future__ import annotations
 import base64
 import json
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -64,15 +65,16 @@ def results(result: SubmissionResult, images: dict | None = None) -> dict:
     gradable = any(a.status.rendered or a.status is Status.TIMED_OUT for a in assignments) and not result.errors
     score, top = result.score, result.max_score
     budget = IMAGE_BUDGET_BYTES
-    tests, skipped_images = [], 0
+    tests: list[dict[str, Any]] = []
+    skipped_images = 0
     for a in assignments:
         for s in a.scenes:
             if not s.graded or s.hidden:  # no per-test visibility: hidden scenes are left out
                 continue
-            test = {"name": f"{a.name} / {s.name}", "description": s.tests or "",
-                    "points": float(s.points), "max_points": float(s.max_points),
-                    "message": s.message, "output": "", "images": []}
-            if s.rendered:
+            test: dict[str, Any] = {"name": f"{a.name} / {s.name}", "description": s.tests or "",
+                                    "points": float(s.points or 0.0), "max_points": float(s.max_points),
+                                    "message": s.message, "output": "", "images": []}
+            if s.rendered and s.failing_fraction is not None:  # a rendered scene has both numbers
                 test["output"] = (f"SSIM {s.ssim:.4f}; {100 * s.failing_fraction:.2f} % of the object's "
                                   f"pixels outside tolerance")
             elif a.errors and not s.timed_out:
@@ -99,9 +101,9 @@ def results(result: SubmissionResult, images: dict | None = None) -> dict:
                "nothing could be compiled or graded: this attempt does not count (see the output)")
     if skipped_images:
         message += f"; images of {skipped_images} scene(s) left out to keep the results under 1 MB"
-    out = {"gradable": bool(gradable), "score": score / top if top and gradable else 0.0,
-           "message": message, "output": summary_text(visible)[:100_000], "images": [],
-           "tests": tests}
+    out: dict[str, Any] = {"gradable": bool(gradable), "score": score / top if top and gradable else 0.0,
+                           "message": message, "output": summary_text(visible)[:100_000], "images": [],
+                           "tests": tests}
     while len(json.dumps(out)) > MAX_RESULTS_BYTES:  # long driver logs: drop images, then text
         with_images = [t for t in tests if t["images"]]
         if with_images:

@@ -135,7 +135,7 @@ MAX_EXCERPT_LINES = 20  # diagnosed lines shown per file; the error list above s
 
 def excerpt_ranges(lines_wanted, total: int, context: int = 2):
     """Merged 1-based inclusive ranges of ``context`` lines around each wanted line."""
-    ranges = []
+    ranges: list[list[int]] = []
     for n in sorted(set(lines_wanted)):
         lo, hi = max(1, n - context), min(total, n + context)
         if ranges and lo <= ranges[-1][1] + 1:

@@ -18,9 +18,10 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from .paths import CORPUS_DIR
-from .scene import SceneError, _Checker, load_yaml, text
+from .scene import SceneError, _Checker, _Map, load_yaml, text
 
-FAMILIES = ("model", "space", "normalisation", "light_kind", "material", "quantisation", "accumulation")
+FAMILIES: tuple[str, ...] = ("model", "space", "normalisation", "light_kind", "material", "quantisation",
+                             "accumulation")
 FAMILIES += ("attenuation", "spotlight")  # the attenuation assignment: distance fall-off, spotlight cones
 # issue 12, normal and environment maps: the TBN basis; sampling a texture; the reflection and its mix;
 # texture also names texture_mapping's and toon_ramp's coordinate, sampling, sRGB and which-map mistakes
@@ -66,7 +67,7 @@ def load_case(folder: Path, assignment: str) -> Case:
     try:
         doc = load_yaml(meta)
         c = _Checker(meta)
-        if not isinstance(doc, dict):
+        if not isinstance(doc, _Map):  # the loader builds every mapping as a _Map
             raise SceneError(f"{meta}:1: expected a mapping")
         c.no_unknown(doc, {"description", "expect", "family", "hint"}, "")
         description = c.get(doc, "description", "", text)

@@ -53,7 +53,8 @@ def _blank_comments_non_ascii(text: str, filename: str) -> tuple[str, list[Diagn
     GLSL's character set is ASCII; an accented name in a comment (or a Latin-1 byte that
     decoded as U+FFFD) must not fail an otherwise correct shader.
     """
-    out, problems = [], []
+    out: list[str] = []
+    problems: list[Diagnostic] = []
     i, n, line = 0, len(text), 1
     in_line, in_block = False, False
     while i < n:
@@ -179,13 +180,14 @@ def driver_messages(log: str, filename: str, line_offset: int = 0, source_lines:
             out.append(Diagnostic(filename, None, "error", raw.strip()[:300]))
             continue
         line -= line_offset
+        on_line: int | None = line
         if line < 1 or (source_lines and line > source_lines + 1):
-            line = None
+            on_line = None
         severity = "warning" if sev == "warning" else "error"
         msg = msg.strip()[:300]
-        if line is not None and severity == "error":
-            msg += _missing_semicolon_hint(msg, line, source)
-        out.append(Diagnostic(filename, line, severity, msg, col))
+        if on_line is not None and severity == "error":
+            msg += _missing_semicolon_hint(msg, on_line, source)
+        out.append(Diagnostic(filename, on_line, severity, msg, col))
     return out
 
 
@@ -232,11 +234,13 @@ def strip_comments(text: str) -> str:
     return re.sub(r"//[^\n]*", "", text)
 
 
-def _statements(text: str):
+def _statements(text: str) -> list[list[tuple[str, int]]]:
     """Global-scope statements as [(token, line)] lists: function bodies skipped, preprocessor lines dropped."""
     text = strip_comments(text)
     lines = [("" if ln.lstrip().startswith("#") else ln) for ln in text.split("\n")]
-    current, out, depth, in_function = [], [], 0, False
+    current: list[tuple[str, int]] = []
+    out: list[list[tuple[str, int]]] = []
+    depth, in_function = 0, False
     for lineno, line in enumerate(lines, 1):
         for tok in _TOKEN_RE.findall(line):
             if in_function:
@@ -333,7 +337,7 @@ def declarations(text: str) -> tuple[list[Declaration], list[StructMember]]:
 def uses(text: str, name: str) -> bool:
     """Whether ``name`` appears in a function body (a static use) of the shader."""
     text = strip_comments(text)
-    bodies, depth, out = [], 0, []
+    depth, out = 0, []
     for ch in text:
         if ch == "{":
             depth += 1

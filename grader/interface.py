@@ -127,7 +127,7 @@ class ValueRef:
 
     kind: str  # scene | light | material | uniform | texture
     field: str  # the scene value's name, the light or material field, the uniform or texture name
-    index: object = None  # for lights: None (light = lights[0]), an int, or "i" (the array element)
+    index: int | str | None = None  # for lights: None (light = lights[0]), an int, or "i" (the array element)
     text: str = ""
 
     @property
@@ -361,7 +361,7 @@ def describe_value(ref: ValueRef) -> str:
     if ref.kind == "scene":
         return SCENE_VALUES[ref.field][1]
     if ref.kind == "light":
-        who = {None: "the light", "i": "light i"}.get(ref.index, f"light {ref.index}")
+        who = "the light" if ref.index is None else "light i" if ref.index == "i" else f"light {ref.index}"
         if ref.field in LIGHT_FIELDS:
             return LIGHT_FIELDS[ref.field][1].format(who=who)
         if ref.field.endswith("_eye"):

@@ -158,7 +158,12 @@ _CUBE_FACES = [  # quads, counter-clockwise seen from outside
 def _cube(name: str, size: float, smooth: bool) -> Mesh:
     """Four vertices per face with UVs (0,0) (1,0) (1,1) (0,1) around it; normals out of the corners
     (``smooth``) or of the faces."""
-    pos, nrm, uv, du, dv, idx = [], [], [], [], [], []
+    pos: list[np.ndarray] = []
+    nrm: list[np.ndarray] = []
+    uv: list[tuple[float, float]] = []
+    du: list[np.ndarray] = []
+    dv: list[np.ndarray] = []
+    idx: list[tuple[int, int, int]] = []
     for a, b, c, d in _CUBE_FACES:
         corners = _CUBE_CORNERS[[a, b, c, d]]
         face_normal = np.cross(corners[1] - corners[0], corners[3] - corners[0])

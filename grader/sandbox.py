@@ -28,6 +28,7 @@ import time
 import traceback
 import weakref
 from dataclasses import dataclass, field
+from typing import Any
 
 DEFAULT_TIMEOUT_S = 30.0  # per assignment; PrairieLearn's default for a whole job is 30 s
 # address space, not resident memory: a worker peaks at 0.96 GB of mappings with 2 llvmpipe threads
@@ -40,7 +41,7 @@ STARTUP_TIMEOUT_S = 120.0
 @dataclass
 class JobResult:
     status: str  # ok | crashed | timed_out | error | unavailable
-    value: object = None
+    value: Any = None  # what the job returned: its own type, whatever the job is
     detail: str = ""
     stage: str = ""  # the last progress note before the end
     seconds: float = 0.0

@@ -21,6 +21,7 @@ import re
 from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
+from typing import TYPE_CHECKING, NoReturn
 
 import numpy as np
 import yaml
@@ -31,6 +32,8 @@ from .interface import (MAX_COUNT, STREAMS, Interface, InterfaceError, UniformDe
                         light_field_value, normalise_version, parse_type, parse_value, scene_value)
 from .paths import ASSIGNMENTS_DIR
 
+if TYPE_CHECKING:
+    from .lighting import LightingModel
 
 
 class SceneError(ValueError):
@@ -48,7 +51,13 @@ class _Map(dict):
 
 # libyaml's parser when PyYAML has it (its wheels do): the same safe constructors and line
 # marks, and 8x faster (55 against 7 ms for the four assignment files every worker reads at start)
-class _LineLoader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):
+if TYPE_CHECKING:  # the type checker sees the Python loader, whose methods the C one shares
+    _SafeLoader = yaml.SafeLoader
+else:
+    _SafeLoader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
+class _LineLoader(_SafeLoader):
     pass
 
 
@@ -101,7 +110,7 @@ class _Checker:
     def __init__(self, path: Path):
         self.path = path
 
-    def fail(self, where: str, line: int, message: str):
+    def fail(self, where: str, line: int, message: str) -> NoReturn:
         raise SceneError(f"{self.path}:{line}: {where}: {message}")
 
     def line_of(self, parent, key) -> int:
@@ -269,10 +278,12 @@ class MeshSpec:
             return meshes.smooth_cube(p.get("size", 1.0))
         if self.kind == "box":
             return meshes.box(p.get("size", 1.0))
+        assert self.file is not None  # kind obj: the YAML's file
         return meshes.load_obj(self.file)
 
     def describe(self) -> str:
         if self.kind == "obj":
+            assert self.file is not None  # kind obj: the YAML's file
             return f"model {self.file.name}"
         p = dict(self.params)
         if self.kind == "uv_sphere":
@@ -362,6 +373,7 @@ class Scene:
         ref = decl.value
         what = f"uniform {decl.name}"
         view = self.view_matrix
+        raw: object  # a YAML value or an array: coerce() makes it the declared type
         if ref.kind == "scene" and ref.field.startswith("frame."):
             raw = {"frame.index": self.frame or 0, "frame.count": self.frame_count,
                    "frame.time": self.frame_time}[ref.field]
@@ -371,6 +383,7 @@ class Scene:
                               self.camera.eye, len(self.lights))
         elif ref.kind == "light":
             k = 0 if ref.index is None else (element if ref.index == "i" else ref.index)
+            assert k is not None  # an [i] declaration is read element by element
             if k < len(self.lights):
                 fields = self.lights[k].fields()
             else:  # an array slot past num_lights
@@ -463,7 +476,7 @@ class Assignment:
     summary: str
     scenes: tuple
     path: Path
-    interface: Interface | None = None
+    interface: Interface
     strict: bool = False  # portability warnings (grader/portability.py) fail the assignment
     # accepted variants of the model solution: each its own solution and reference images; a scene
     # passes when the render matches the model's or any variant's (docs/assignments.md, "Accepted variants")
@@ -796,7 +809,7 @@ class _Needs:
     """What every scene of an assignment must give, from its interface and its lighting model."""
 
     interface: Interface
-    model: object  # grader.lighting.LightingModel or None
+    model: LightingModel | None
     light_fields: tuple
     material_fields: tuple
     uniforms: tuple
@@ -915,7 +928,7 @@ def _read_scene(c, raw, where, needs: _Needs, base: Path, assignment: str, textu
 
     interface = needs.interface
     light_keys = {"position", *needs.light_fields}
-    lights = ()
+    lights: tuple[Light, ...] = ()
     if "light" in raw and "lights" in raw:
         c.fail(where, c.line_of(raw, "lights"), "give 'light:' (one) or 'lights:' (a list), not both")
     if not needs.lights and ("light" in raw or "lights" in raw):
@@ -942,7 +955,7 @@ def _read_scene(c, raw, where, needs: _Needs, base: Path, assignment: str, textu
     else:
         material = Material()
 
-    values = ()
+    values: tuple[tuple[str, object], ...] = ()
     if "uniforms" in raw or needs.uniforms:
         u = c.get(raw, "uniforms", where, mapping)
         uw = f"{where}.uniforms"
@@ -990,7 +1003,7 @@ def _read_scene(c, raw, where, needs: _Needs, base: Path, assignment: str, textu
     return scene
 
 
-def _check_values(c, raw, where, scene: Scene) -> None:
+def _check_values(c: _Checker, raw, where, scene: Scene) -> None:
     """Every uniform evaluates to its declared type in this scene; else file:line of the value's source."""
     textures = dict(scene.textures)
     for u in scene.interface.uniforms:
@@ -1043,7 +1056,7 @@ def parse_assignment(path: Path, content: str | None = None) -> Assignment:
     path = Path(path)
     c = _Checker(path)
     doc = load_yaml(path, content)
-    if not isinstance(doc, dict):
+    if not isinstance(doc, _Map):  # the loader builds every mapping as a _Map
         raise SceneError(f"{path}:1: expected a mapping at the top level")
     c.no_unknown(doc, _TOP_KEYS, "")
     name = c.get(doc, "assignment", "", text)
@@ -1070,7 +1083,7 @@ def parse_assignment(path: Path, content: str | None = None) -> Assignment:
         c.fail("scenes", c.line_of(doc, "scenes") or 1, "expected a non-empty list of scenes")
     scenes, seen = [], set()
     for i, raw in enumerate(raw_scenes):
-        if not isinstance(raw, dict):
+        if not isinstance(raw, _Map):
             c.fail(f"scenes[{i}]", c.line_of(doc, "scenes"), "each scene is a mapping")
         merged = _deep_merge(copy.deepcopy(defaults), raw)
         scene = _read_scene(c, merged, f"scenes[{i}]", needs, path.parent, name, textures)

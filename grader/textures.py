@@ -142,9 +142,9 @@ def sky(size: int) -> np.ndarray:
     s, t = np.meshgrid((np.arange(size) + 0.5) / size * 2 - 1, (np.arange(size) + 0.5) / size * 2 - 1)
     for face in CUBE_FACES:
         # the direction each texel of the face looks along (GL's cube-map face conventions, §8.13)
-        d = {"px": (np.ones_like(s), -t, -s), "nx": (-np.ones_like(s), -t, s), "py": (s, np.ones_like(s), t),
-             "ny": (s, -np.ones_like(s), -t), "pz": (s, -t, np.ones_like(s)), "nz": (-s, -t, -np.ones_like(s))}[face]
-        d = np.stack(d, axis=-1)
+        axes = {"px": (np.ones_like(s), -t, -s), "nx": (-np.ones_like(s), -t, s), "py": (s, np.ones_like(s), t),
+                "ny": (s, -np.ones_like(s), -t), "pz": (s, -t, np.ones_like(s)), "nz": (-s, -t, -np.ones_like(s))}[face]
+        d = np.stack(axes, axis=-1)
         d /= np.linalg.norm(d, axis=-1, keepdims=True)
         up = d[..., 1:2]
         ground, zenith = np.array([0.25, 0.2, 0.15]), np.array([0.95, 0.95, 1.0])

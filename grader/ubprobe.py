@@ -70,7 +70,8 @@ _TOKEN_RE = re.compile(
 
 def tokens(text: str) -> list[tuple[str, str]]:
     """(kind, text) pairs that concatenate back to ``text`` exactly."""
-    return [(m.lastgroup, m.group()) for m in _TOKEN_RE.finditer(text)]
+    # every alternative of the pattern is a named group, so lastgroup is never None here
+    return [(m.lastgroup or "", m.group()) for m in _TOKEN_RE.finditer(text)]
 
 
 def _next_code(toks, i):

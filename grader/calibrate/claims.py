@@ -12,7 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from ..scene import SceneError, _Checker, load_yaml, text
+from ..scene import SceneError, _Checker, _Map, load_yaml, text
 
 CLAIMS_FILE = "claims.yaml"
 
@@ -36,10 +36,10 @@ def load_claims(path: Path) -> list[Claim]:
     out = []
     for i, raw in enumerate(doc["claims"]):
         where = f"claims[{i}]"
-        if not isinstance(raw, dict):
+        if not isinstance(raw, _Map):  # the loader builds every mapping as a _Map
             raise SceneError(f"{path}:{c.line_of(doc, 'claims')}: {where}: expected a mapping")
         c.no_unknown(raw, {"words", "mistakes"}, where)
-        words, mistakes = raw.get("words"), raw.get("mistakes")
+        words, mistakes = raw.get("words", []), raw.get("mistakes", [])
         for key, value in (("words", words), ("mistakes", mistakes)):
             if not isinstance(value, list) or not value:
                 c.fail(f"{where}.{key}", getattr(raw, "line", 0), "expected a non-empty list")

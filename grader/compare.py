@@ -186,7 +186,9 @@ def _moments(x: np.ndarray, y: np.ndarray | None, terms: str) -> np.ndarray:
     k = 3 * len(names)
     # the products, planar, at the centre of a buffer padded along w
     first, inner = _padded((h, k, w), 2)
-    source = {"x": x.transpose(0, 2, 1), "y": None if y is None else y.transpose(0, 2, 1)}
+    source = {"x": x.transpose(0, 2, 1)}
+    if y is not None:
+        source["y"] = y.transpose(0, 2, 1)
     for i, name in enumerate(names):
         out = inner[:, 3 * i:3 * i + 3]
         if len(name) == 1:

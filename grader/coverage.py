@@ -133,8 +133,9 @@ def pixel_configurations(scene: Scene, g: Geometry) -> dict:
     n, p = g.normal, g.epos
     v = -p / np.linalg.norm(p, axis=1, keepdims=True)
     none = np.zeros(len(p), bool)
-    out = {"unlit_side": none.copy(), "light_behind": none.copy(), "close_light": none.copy(),
-           "directional_light": none.copy(), "point_light": none.copy()}
+    out: dict[str, np.ndarray] = {"unlit_side": none.copy(), "light_behind": none.copy(),
+                                  "close_light": none.copy(), "directional_light": none.copy(),
+                                  "point_light": none.copy()}
     view = scene.view_matrix
     behind = behind_threshold(scene)
     with np.errstate(invalid="ignore", divide="ignore"):
@@ -171,7 +172,7 @@ def scene_shares(scene: Scene, mesh, clipped: float | None = None) -> dict:
     g = geometry(scene, mesh)
     count = len(g.epos)
     masks = pixel_configurations(scene, g)
-    shares = {name: (float(masks[name].sum()) / count if count else 0.0) for name in masks}
+    shares: dict[str, float | None] = {name: (float(masks[name].sum()) / count if count else 0.0) for name in masks}
     shares["clipped_sum"] = clipped
     return {"visible_pixels": count, "shares": {name: shares.get(name) for name in NAMES}}
 

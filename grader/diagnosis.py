@@ -126,7 +126,7 @@ class MistakeStore:
 
     def __init__(self, root: Path = MISTAKES_DIR):
         self.root = Path(root)
-        self._manifest = None
+        self._manifest: dict | None = None
         self._scenes: dict = {}  # (assignment, scene) -> [(case, hint, _Prepared)]
         self.digest = ""  # of the manifest: a cached grade with other hints is not reused
 

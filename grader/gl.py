@@ -15,11 +15,15 @@ from __future__ import annotations
 import os
 import time
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, cast
 
 import numpy as np
 
 from .meshes import Mesh
 from .planner import Plan, mesh_stream
+
+if TYPE_CHECKING:  # imported where a context is opened: importing the grader needs no GL
+    import moderngl
 
 GL_SRGB8_ALPHA8 = 0x8C43  # a texture declared srgb: true is decoded to linear when sampled
 
@@ -56,7 +60,7 @@ class Frame:
 class Program:
     """A linked student program plus what its compiler kept."""
 
-    gl_program: object
+    gl_program: moderngl.Program
     uniforms: dict  # name -> (gl_type, array_length)
     attributes: dict  # name -> gl_type (vertex inputs the linker kept)
     build_seconds: float
@@ -92,9 +96,10 @@ class Renderer:
         self.max_samples = int(self.ctx.max_samples)
         self._meshes: dict[str, tuple] = {}  # mesh key -> (buffers, index buffer, count)
         self._framebuffers: dict[tuple, tuple] = {}  # (w, h, samples, colour dtype) -> fbo(s)
-        self._vaos: dict[tuple, object] = {}
-        self._textures: dict[str, object] = {}  # Texture.digest -> GL texture, uploaded once per context
-        self._pending = None  # the PendingRender in flight (submit), at most one
+        self._vaos: dict[tuple, moderngl.VertexArray] = {}
+        # Texture.digest -> GL texture, uploaded once per context
+        self._textures: dict[str, moderngl.Texture | moderngl.TextureCube] = {}
+        self._pending: PendingRender | None = None  # the one in flight (submit), at most one
         # what was allocated or uploaded, and what a plan or cache let us skip (the bench reads it)
         self.stats = {"mesh_uploads": 0, "stream_uploads": 0, "vertex_arrays": 0, "framebuffers": 0,
                       "uniform_writes": 0, "uniform_writes_skipped": 0, "texture_uploads": 0}
@@ -225,7 +230,8 @@ class Renderer:
             if program.uploaded.get(name) == raw:
                 self.stats["uniform_writes_skipped"] += 1
                 continue  # the program keeps its uniform values between draws
-            prog[name].write(raw)
+            # a name in program.uniforms is a Uniform (build() kept only those): a member has write()
+            cast("moderngl.Uniform", prog[name]).write(raw)
             program.uploaded[name] = raw
             self.stats["uniform_writes"] += 1
 
@@ -268,7 +274,7 @@ class Renderer:
             self._texture(texture).use(location=unit)
             raw = np.int32(unit).tobytes()
             if program.uploaded.get(name) != raw:
-                program.gl_program[name].write(raw)
+                cast("moderngl.Uniform", program.gl_program[name]).write(raw)  # a sampler uniform
                 program.uploaded[name] = raw
 
         t0 = time.perf_counter()
@@ -302,6 +308,7 @@ class Renderer:
             if pending is not self._pending:
                 raise RuntimeError("collect() of a render that was never submitted here")
             self.settle()
+        assert pending.frame is not None  # settle() read it back
         return pending.frame
 
     def _read_back(self, p: PendingRender) -> Frame:
@@ -311,6 +318,7 @@ class Renderer:
         ctx.finish()
         t1 = time.perf_counter()
         single = p.single
+        color: np.ndarray
         if p.color_dtype == "f1":  # read the bytes: Mesa's byte-to-float conversion on read is slower (bench)
             color = np.frombuffer(single.read(components=4, dtype="f1"), dtype=np.uint8)
             color = color.reshape(height, width, 4)[::-1, :, :3].astype(np.float32) / np.float32(255.0)
@@ -334,11 +342,11 @@ class Renderer:
 class PendingRender:
     """A draw :meth:`Renderer.submit` flushed to the driver and :meth:`Renderer.collect` reads back."""
 
-    single: object  # the single-sample framebuffer read back (the MSAA target is resolved into it)
+    single: moderngl.Framebuffer  # the single-sample framebuffer read back (the MSAA target is resolved into it)
     multisampled: bool
-    vao: object
+    vao: moderngl.VertexArray
     count: int
-    background: tuple
+    background: tuple[float, float, float]
     color_dtype: str
     size: tuple
     submit_seconds: float

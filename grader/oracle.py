@@ -47,7 +47,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import ndimage
 
-from .scene import Scene
+from .scene import Material, Scene
 
 DEPTH_BITS = 24  # moderngl's depth_renderbuffer is GL_DEPTH_COMPONENT24
 MAX_CANDIDATES = 1_000_000  # candidate fragments per chunk: ~150 MB peak at ~150 B each
@@ -99,7 +99,7 @@ def clip_near(clip: np.ndarray, attrs: np.ndarray, order: np.ndarray, planes=_NE
     d = np.stack([distance(clip, p) for p in planes], axis=-1)  # (t, 3, planes)
     inside = d >= 0
     keep = inside.all(axis=(1, 2))
-    outside_one_plane = (~inside).all(axis=1).any(axis=1)  # wholly outside some plane: nothing to draw
+    outside_one_plane = np.all(~inside, axis=1).any(axis=1)  # wholly outside some plane: nothing to draw
     partial = np.nonzero(~keep & ~outside_one_plane)[0]
     out_c, out_a, out_o = [clip[keep]], [attrs[keep]], [order[keep]]
     for t in partial:  # rare (triangles reaching behind the camera or out of the viewport): a plain loop is clear
@@ -272,6 +272,13 @@ def _dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.einsum("...i,...i->...", a, b)
 
 
+def _shininess(material: Material) -> float:
+    """The material's specular exponent: the models with a highlight read it, and the assignment's
+    lighting model makes it a required material field, so a loaded scene has it."""
+    assert material.shininess is not None
+    return float(material.shininess)
+
+
 def _lights(scene: Scene):
     return [tuple(np.asarray(v, np.float64) for v in (li.position, li.Ia, li.Id, li.Is)) for li in scene.lights]
 
@@ -317,7 +324,7 @@ def shade(scene: Scene, epos: np.ndarray, enorm: np.ndarray, pow_error: int = 0)
     view = scene.view_matrix
     m = scene.material
     ka, kd, ks = (np.asarray(x, np.float64)[:3] for x in (m.Ka, m.Kd, m.Ks))
-    s = float(m.shininess)
+    s = _shininess(m)
     n = _normalize(enorm)
     v = _normalize(-epos)
     color = np.zeros(epos.shape)
@@ -420,6 +427,7 @@ class Fragments:
         """``texture(sampler2D, uv)`` (n, 4) with these fragments' derivatives (uv defaults to theirs;
         derivatives only apply to the fragments' own uv: another lookup is taken at level 0)."""
         if uv is None:
+            assert self.uv is not None  # a textured model's fragments carry their uv
             return sample_2d(texture, self.uv, self.duv_dx, self.duv_dy, exact=self.exact)
         return sample_2d(texture, uv, exact=self.exact)
 
@@ -620,7 +628,7 @@ def _texture_mapping(scene: Scene, f: Fragments, pow_error: int):
     color = np.zeros(f.epos.shape)
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
         for l, n, v, h, ia, id_, is_ in _light_vectors(scene, f):
-            lobe = spec_pow(np.maximum(_dot(n, h), 0.0), float(m.shininess), pow_error)
+            lobe = spec_pow(np.maximum(_dot(n, h), 0.0), _shininess(m), pow_error)
             color += ka * ia * d + np.maximum(kd * d * id_ * _dot(l, n)[:, None], 0.0) + ks * s * is_ * lobe[:, None]
     label = _nearest_label(diffuse_map, f.uv) * (1 << 31) + _nearest_label(specular_map, f.uv)
     return color, label
@@ -639,7 +647,7 @@ def _toon_ramp(scene: Scene, f: Fragments, pow_error: int):
             u = np.nan_to_num(np.maximum(_dot(l, n), 0.0))
             uv = np.stack([u, np.full(len(u), 0.5)], axis=1)
             band = f.sample(ramp, uv)[:, :3]  # no derivatives: the ramp has no mipmaps
-            lobe = spec_pow(np.maximum(_dot(n, h), 0.0), float(m.shininess), pow_error)
+            lobe = spec_pow(np.maximum(_dot(n, h), 0.0), _shininess(m), pow_error)
             highlight = (lobe >= 0.5).astype(np.float64)  # step(0.5, x) = x < 0.5 ? 0 : 1
             color += ka * ia + kd * id_ * band + ks * is_ * highlight[:, None]
             # the ramp colour read and the step, per light (int64 arithmetic wraps: a collision needs 2^63 luck)
@@ -668,7 +676,7 @@ def attenuated_spotlights(scene: Scene, f: Fragments, pow_error: int = 0):
     view = scene.view_matrix
     m = scene.material
     ka, kd, ks = (np.asarray(x, np.float64)[:3] for x in (m.Ka, m.Kd, m.Ks))
-    shininess = float(m.shininess)
+    shininess = _shininess(m)
     epos = f.epos
     n = _normalize(f.enorm)
     v = _normalize(-epos)
@@ -688,6 +696,7 @@ def attenuated_spotlights(scene: Scene, f: Fragments, pow_error: int = 0):
             l = to_light / d[:, None]
             att = 1.0 / (kc + kl * d + kq * d * d)
             cutoff = float(np.asarray(fields["spot_cutoff"], np.float64).reshape(-1)[0])
+            spot: np.ndarray
             if cutoff == 180.0:
                 spot = np.ones(len(epos))
             else:

@@ -56,8 +56,8 @@ DEPRECATED_FUNCTIONS = ("texture1D", "texture2D", "texture3D", "textureCube", "s
 
 @dataclass
 class Result:
-    warnings: list = field(default_factory=list)  # Diagnostic, severity "warning"
-    errors: list = field(default_factory=list)  # Diagnostic, severity "error" (strict: true)
+    warnings: list[Diagnostic] = field(default_factory=list)  # severity "warning"
+    errors: list[Diagnostic] = field(default_factory=list)  # severity "error" (strict: true)
     checked: bool = False
     note: str = ""  # why it was not checked
 
@@ -108,11 +108,13 @@ class _Run:
     def __init__(self, stages: tuple):
         import tempfile
 
-        argv, extra = validator()
+        found = validator()
+        assert found is not None  # start() runs it only where there is one
+        argv, extra = found
         self.stages = stages
         self.tmp = tempfile.mkdtemp(prefix="grader-glslang-")
-        self.files = []
-        self.proc = None
+        self.files: list[tuple[str, str]] = []
+        self.proc: subprocess.Popen[bytes] | None = None
         try:
             for stage, text in stages:
                 name = f"shader.{STAGES[stage]}"  # the suffix tells glslang the stage
@@ -129,6 +131,7 @@ class _Run:
 
     def outputs(self) -> dict:
         """{stage: (info log, parse tree)}, waiting for the validator at most until its deadline."""
+        assert self.proc is not None  # started in __init__, which raised otherwise
         try:
             code = self.proc.wait(max(0.0, self.deadline - time.monotonic()))
             text = Path(self.tmp, "out.txt").read_text(errors="replace")
@@ -147,7 +150,8 @@ class _Run:
 
 
 def _split(stdout: str, files: list) -> dict:
-    blocks, current = {}, None
+    blocks: dict[str, list[str]] = {}
+    current = None
     for raw in stdout.splitlines():  # each file's part starts with a line holding its name
         named = next((stage for stage, n in files if raw.strip() == n), None)
         if named is not None:
@@ -215,6 +219,7 @@ class Pending:
     def result(self) -> Result:
         if self._ready is None:
             run, self._run = self._run, None
+            assert run is not None  # a Pending holds its run or its result
             try:
                 outputs = run.outputs()
             except (OSError, subprocess.SubprocessError, RuntimeError) as exc:

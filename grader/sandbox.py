@@ -28,7 +28,11 @@ import time
 import traceback
 import weakref
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from multiprocessing.connection import Connection
+    from multiprocessing.process import BaseProcess
 
 DEFAULT_TIMEOUT_S = 30.0  # per assignment; PrairieLearn's default for a whole job is 30 s
 # address space, not resident memory: a worker peaks at 0.96 GB of mappings with 2 llvmpipe threads
@@ -52,7 +56,7 @@ class JobResult:
 class WorkerState:
     """What a worker keeps between jobs: one renderer (created on first use) and caches."""
 
-    def __init__(self):
+    def __init__(self) -> None:
         self._renderer = None
         self.cache: dict = {}
 
@@ -193,11 +197,11 @@ class Worker:
         self.recycle_after = recycle_after
         self.warm_up = warm_up or ("grader.jobs.renderer_info", {})
         self.quiet = (not os.environ.get("GRADER_DEBUG")) if quiet is None else quiet
-        self._process = None
-        self._conn = None
-        self._tmp = None
+        self._process: BaseProcess | None = None
+        self._conn: Connection | None = None
+        self._tmp: str | None = None
         self._jobs = 0
-        self.pid = None
+        self.pid: int | None = None
 
     def start(self) -> None:
         # workers are the parallelism: one BLAS thread each (the SSIM window's GEMMs are small,
@@ -247,7 +251,7 @@ class Worker:
         self._process = self._conn = self._tmp = None
 
     def close(self) -> None:
-        if self.alive():
+        if self.alive() and self._conn is not None and self._process is not None:
             try:
                 self._conn.send(None)
                 self._process.join(2)
@@ -283,13 +287,17 @@ class Worker:
         self._jobs += 1
         start = time.monotonic()
         stage = "starting"
+        conn, process = self._conn, self._process
+        assert conn is not None and process is not None  # prepare() started the worker
         try:
-            self._conn.send((target, kwargs))
+            conn.send((target, kwargs))
         except (OSError, BrokenPipeError):
             self.kill()
             return JobResult("crashed", detail="the worker was gone", stage=stage)
         deadline = start + timeout
-        stage_deadline, stage_limit, events = None, None, []
+        stage_deadline: float | None = None
+        stage_limit: float | None = None
+        events: list[Any] = []  # the jobs' progress data
         while True:
             now = time.monotonic()
             ends = deadline if stage_deadline is None else min(deadline, stage_deadline)
@@ -297,19 +305,19 @@ class Worker:
             if left <= 0 and not self._pending():  # a message that arrived in time still counts
                 self.kill()
                 fired = stage_limit if stage_deadline is not None and stage_deadline <= deadline else None
-                limit = fired if fired is not None else timeout
-                return JobResult("timed_out", detail=f"timed out after {limit:g} s", stage=stage,
+                overran = fired if fired is not None else timeout
+                return JobResult("timed_out", detail=f"timed out after {overran:g} s", stage=stage,
                                  seconds=now - start, events=events, stage_limit=fired)
             try:
-                ready = self._conn.poll(max(0.0, min(left, 0.5)))
+                ready = conn.poll(max(0.0, min(left, 0.5)))
             except (OSError, EOFError):
                 ready = False
             if not ready:
-                if not self._process.is_alive():
+                if not process.is_alive():
                     return self._crashed(stage, start, events)
                 continue
             try:
-                kind, payload = self._conn.recv()
+                kind, payload = conn.recv()
             except (EOFError, OSError):
                 return self._crashed(stage, start, events)
             if kind == "stage":
@@ -331,13 +339,15 @@ class Worker:
 
     def _pending(self) -> bool:
         try:
-            return bool(self._conn.poll(0))
+            return self._conn is not None and bool(self._conn.poll(0))
         except (OSError, EOFError):
             return False
 
     def _crashed(self, stage: str, start: float, events=None) -> JobResult:
-        self._process.join(5)
-        code = self._process.exitcode
+        process = self._process
+        assert process is not None  # a job's worker: started, not yet killed
+        process.join(5)
+        code = process.exitcode
         self.kill()
         return JobResult("crashed", detail=describe_signal(code), stage=stage, seconds=time.monotonic() - start,
                          events=events or [])

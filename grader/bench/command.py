@@ -17,6 +17,7 @@ import tempfile
 import time
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from ..corpus import CORPUS_DIR
 from ..paths import SOLUTIONS_DIR
@@ -174,10 +175,12 @@ def loglog_slope(xs, ys) -> float:
 
 def run_sweep(call, profile: Profile, corpus: Path, log) -> tuple[list, dict]:
     configs = sweep_configs(profile.name)
-    per_config = {c["name"]: {"compile": [], "first_draw": [], "draw": [], "readback": [], "compare": [],
-                              "mistakes_passed": 0, "correct_failed": 0, "cases": 0, "ssim_dev": []}
-                  for c in configs}
-    info = {"cases": 0, "corpus": str(corpus), "corpus_found": False}
+    # per configuration: the lists of seconds and SSIM deviations, and the counts
+    per_config: dict[str, dict[str, Any]] = {
+        c["name"]: {"compile": [], "first_draw": [], "draw": [], "readback": [], "compare": [],
+                    "mistakes_passed": 0, "correct_failed": 0, "cases": 0, "ssim_dev": []}
+        for c in configs}
+    info: dict[str, Any] = {"cases": 0, "corpus": str(corpus), "corpus_found": False}
     first = True  # --quick runs its heavy configurations on the first case only
     for assignment in profile.assignments:
         cases = pick(load_cases(corpus, assignment), profile.cases_per_assignment)
@@ -244,12 +247,13 @@ def run_sweep(call, profile: Profile, corpus: Path, log) -> tuple[list, dict]:
 
 def run_ratio(call, profile: Profile, log) -> dict:
     """The shipped path against the straightforward loop, full reference submission, alternating."""
-    fast, parts = [], {}
+    fast: list[float] = []
+    parts: dict[str, float] = {}
     scenes = 0
     flags = {"naive": {}, "naive_but_compile_once": {"compile_per_scene": False},
              "naive_but_mesh_once": {"upload_per_scene": False},
              "naive_but_region": {"full_frame": False}, "naive_but_our_ssim": {"use_skimage": False}}
-    times = {k: [] for k in flags}
+    times: dict[str, list[float]] = {k: [] for k in flags}
     log("reference submission: warm-up pass (references loaded, meshes built, shaders in Mesa's cache)")
     for assignment in profile.assignments:
         src = solution_sources(assignment)
@@ -388,6 +392,7 @@ def run_worker_skips(runner, profile: Profile, corpus: Path, log) -> list:
     rows = [tuple(r) for r in runner("skip_savings", assignment=assignment, student=student,
                                    repeats=3 if profile.name == "smoke" else 7)]
     # a program that does not build: nothing is rendered
+    assert student.fragment is not None  # both ways above read both files
     broken = Sources(student.vertex, student.fragment + b"\nthis is not glsl;\n")
     t_broken = _med([runner("compile_error_grade", assignment=assignment, sources=broken)["seconds"]
                      for _ in range(3)])

@@ -11,6 +11,7 @@ import dataclasses
 import statistics
 import time
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -35,7 +36,7 @@ def _median(xs):
 
 def at_resolution(scene, size: int | None, msaa: int | None = None):
     """The scene drawn at size x size (same camera; square scenes keep their aspect) and MSAA."""
-    changes = {}
+    changes: dict[str, Any] = {}
     if size is not None and tuple(scene.resolution) != (size, size):
         changes["resolution"] = (int(size), int(size))
     if msaa is not None and msaa != scene.msaa:
@@ -150,7 +151,7 @@ def sweep_case(state, progress, assignment: str, vertex: str, fragment: str, con
     except BuildError as exc:
         return {"build_error": exc.log[:300]}
     compile_s = time.perf_counter() - t0
-    out = {"compile": compile_s, "configs": {}, "truth": {}}
+    out: dict[str, Any] = {"compile": compile_s, "configs": {}, "truth": {}}
     try:
         first = scenes[0]
         t0 = time.perf_counter()
@@ -480,7 +481,8 @@ def texture_cost(state, progress, textured: str, plain: str, repeats: int = 9) -
     plain_scene = dataclasses.replace(pa.scenes[0].renders[0], mesh=tex_scene.mesh, transform=tex_scene.transform,
                                       camera=tex_scene.camera, resolution=tex_scene.resolution, msaa=tex_scene.msaa,
                                       background=tex_scene.background)
-    sources = Sources(*((Path(SOLUTIONS_DIR) / textured / f).read_bytes() for f in ("shader.vert", "shader.frag")))
+    folder = Path(SOLUTIONS_DIR) / textured
+    sources = Sources((folder / "shader.vert").read_bytes(), (folder / "shader.frag").read_bytes())
     store = store_for(state)
     gradings = []
     for _ in range(2):
@@ -491,7 +493,8 @@ def texture_cost(state, progress, textured: str, plain: str, repeats: int = 9) -
     uploads_before = r.stats["texture_uploads"]
     progs = {"textured": (_solution_program(state, textured), tex_scene),
              "plain": (_solution_program(state, plain), plain_scene)}
-    refs, times = {}, {k: {"render": [], "total": []} for k in progs}
+    refs = {}
+    times: dict[str, dict[str, list[float]]] = {k: {"render": [], "total": []} for k in progs}
     for k, (prog, scene) in progs.items():
         frame = _draw(r, prog, scene, float_target=False)
         image, coverage = cmp.quantize(frame.color), frame.coverage
@@ -508,9 +511,9 @@ def texture_cost(state, progress, textured: str, plain: str, repeats: int = 9) -
             times[k]["render"].append(t1 - t0)
             times[k]["total"].append(t2 - t0)
     uploads_timing = r.stats["texture_uploads"] - uploads_before
-    out = {k: {"assignment": (textured if k == "textured" else plain), "scene": tex_scene.label,
-               "resolution": list(tex_scene.resolution), "render_s": _median(v["render"]),
-               "total_s": _median(v["total"])} for k, v in times.items()}
+    out: dict[str, Any] = {k: {"assignment": (textured if k == "textured" else plain), "scene": tex_scene.label,
+                               "resolution": list(tex_scene.resolution), "render_s": _median(v["render"]),
+                               "total_s": _median(v["total"])} for k, v in times.items()}
     out.update(repeats=repeats, uploads_timing=uploads_timing, distinct_textures=len(_sampled_textures(ta)),
                scenes=sum(len(s.renders) for s in ta.scenes), uploads_first=gradings[0]["uploads"],
                uploads_second=gradings[1]["uploads"], solution_passed=all(g["passed"] for g in gradings),

@@ -77,7 +77,9 @@ def save_to_file_latency(work: Path, assignment: str = "blinn_phong", saves: int
     proc = subprocess.Popen([sys.executable, "-m", "grader", "watch", str(folder), "--assignment", assignment,
                              "--json", str(target)], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
                             text=True, env=env, start_new_session=True)
-    latencies, passing, failing = [], [], []
+    latencies: list[float] = []
+    passing: list[float] = []
+    failing: list[float] = []
     try:
         _wait_for_run(target, 1, proc)
         time.sleep(0.5)  # the watcher is installed after the first grade

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import sys
 from pathlib import Path
+from typing import Any
 
 from ..atomic import write_json
 from ..paths import ASSIGNMENTS_DIR
@@ -19,7 +20,8 @@ DEFAULT_TIMEOUT_S = 120.0  # six scenes x ~40 renders: 1.2-1.9 s measured (docs/
 def stress_folder(path: Path, assignment: str, timeout: float = DEFAULT_TIMEOUT_S, worker: Worker | None = None,
                   assignments_dir: Path = ASSIGNMENTS_DIR) -> dict:
     """The findings document for one assignment of a submission; ``errors`` set when nothing ran."""
-    doc = {"assignment": assignment, "findings": [], "errors": [], "warnings": [], "scenes": [], "renderer": ""}
+    doc: dict[str, Any] = {"assignment": assignment, "findings": [], "errors": [], "warnings": [], "scenes": [],
+                           "renderer": ""}
     try:
         entries = locate(Path(path), assignment_names(assignments_dir), assignment)
     except (SubmissionError, SceneError) as exc:

@@ -112,6 +112,7 @@ def stress(state, progress, assignment: str, sources: Sources, assignments_dir=A
     if program is None:
         return {"findings": [], "scenes": [], "errors": [e.text for e in doc_or_warnings.errors],
                 "renderer": renderer.renderer}
+    assert sources.vertex is not None and sources.fragment is not None  # build_program refuses a missing file
     probed = None
     errors = []
     try:

@@ -30,6 +30,7 @@ import sys
 from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -276,7 +277,7 @@ def cross_mesa(worker, other_worker, assignment: str, sources: dict) -> dict:
 
 def summarise(results: list) -> list[dict]:
     """Per (perturbation): worst expected-pass render and best-scoring mistake, over all scenes."""
-    rows = {}
+    rows: dict[str, dict[str, Any]] = {}
     for r in results:
         row = rows.setdefault(r["perturbation"], {"perturbation": r["perturbation"], "correct_renders": 0,
                                                   "correct_failed": 0, "correct_without_margin": 0,
@@ -297,7 +298,8 @@ def summarise(results: list) -> list[dict]:
             row["mistake_renders"] += 1
     # best-scoring mistake: per mistake, the largest failing fraction over scenes (what catches it);
     # then the mistake whose largest is smallest (the hardest to catch)
-    per_mistake, caught = {}, {}
+    per_mistake: dict[tuple[str, str], dict[str, Any]] = {}
+    caught: dict[tuple[str, str], bool] = {}
     for r in results:
         if r["expect"] == "fail":
             k = (r["perturbation"], r["variant"])
@@ -395,7 +397,7 @@ def main(argv=None) -> int:
             return 2
     worker = start_worker()
     other = start_worker(other_env) if other_env else None
-    doc = {"assignments": {}}
+    doc: dict[str, Any] = {"assignments": {}}
     bad = 0
     try:
         for n in names:

@@ -138,9 +138,10 @@ def run(args) -> int:
             cases = corpora[a.name]
             keep = [c.name for c in cases if args.write_mistakes and not c.correct and c.hint]
             jobs = [(c.name, Sources(c.vertex, c.fragment)) for c in cases]
-            if templates[a.name] is not None:  # graded beside the corpus, kept out of the margins
+            template = templates[a.name]
+            if template is not None:  # graded beside the corpus, kept out of the margins
                 keep.append(TEMPLATE)
-                jobs.append((TEMPLATE, Sources(templates[a.name].vertex, templates[a.name].fragment)))
+                jobs.append((TEMPLATE, Sources(template.vertex, template.fragment)))
             result = worker.call("grader.calibrate.jobs.score_cases", timeout=600, assignment=a.name,
                                  cases=jobs, keep_images=keep)
             if result.status != "ok":

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import hashlib
+from typing import Any
 
 import numpy as np
 
@@ -44,10 +45,11 @@ def score_cases(state, progress, assignment: str, cases: list, keep_images=(), a
         keep = name in keep_images
         outcome = grade_assignment(state.renderer, a, sources, store, keep_images=keep)
         result = outcome.result
-        entry = {"status": result.status.value, "errors": [e.text for e in result.errors[:3]],
-                 "scenes": {s.name: {"ssim": s.ssim, "failing_fraction": s.failing_fraction, "passed": s.passed,
-                                     "nonfinite_pixels": s.nonfinite_pixels, "variant": s.variant}
-                            for s in result.scenes}}
+        entry: dict[str, Any] = {"status": result.status.value, "errors": [e.text for e in result.errors[:3]],
+                                 "scenes": {s.name: {"ssim": s.ssim, "failing_fraction": s.failing_fraction,
+                                                     "passed": s.passed, "nonfinite_pixels": s.nonfinite_pixels,
+                                                     "variant": s.variant}
+                                            for s in result.scenes}}
         if keep:  # by render: a scene, or each frame (scene@k) of an animated one
             entry["images"] = {n: to_rgba8(im.image, im.coverage) for n, im in outcome.images.items()}
         out[name] = entry

@@ -21,7 +21,8 @@ def analyse(assignment, cases, results: dict) -> dict:
     """``cases``: corpus Cases; ``results``: score_cases()'s ``cases`` value. Returns a JSON-able report."""
     correct = [c for c in cases if c.correct]
     mistakes = [c for c in cases if not c.correct]
-    scenes_out, caught_by = [], {c.name: [] for c in mistakes}
+    scenes_out = []
+    caught_by: dict[str, list[str]] = {c.name: [] for c in mistakes}
     broken = [c.name for c in cases if results[c.name]["status"] not in ("passed", "failed")]
     for scene in assignment.scenes:
         def metrics(group):

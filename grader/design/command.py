@@ -109,7 +109,8 @@ class _Design:
     def draw(self, count: int) -> list:
         """``count`` new candidates drawn from the ranges (a quarter of them back-lit)."""
         directions = getattr(self.model, "light_directions", ()) if self.model else ()
-        names, tries = [], 0
+        names: list[str] = []
+        tries = 0
         while len(names) < count:
             tries += 1
             if tries > 3 * count + 10:
@@ -136,7 +137,8 @@ class _Design:
         if not parents:
             return self.draw(count)
         directions = getattr(self.model, "light_directions", ()) if self.model else ()
-        names, tries = [], 0
+        names: list[str] = []
+        tries = 0
         while len(names) < count and tries < 3 * count + 10:
             parent = parents[tries % len(parents)]
             tries += 1

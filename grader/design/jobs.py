@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import dataclasses
 import hashlib
+from typing import Any
 
 import numpy as np
 
@@ -69,9 +70,9 @@ def evaluate(state, progress, assignment: str, assignment_text: str, cases: list
         nonfinite = int((cmp.nonfinite_pixels(frame.color) & frame.coverage).sum())
         covered = int(frame.coverage.sum())
         over = (np.nan_to_num(frame.color, nan=0.0).max(axis=2) > CLIPPED_ABOVE) & frame.coverage
-        entry = {"problems": reference_problems(sc, frame.coverage, nonfinite),
-                 "coverage": float(frame.coverage.mean()), "clipped": float(over.sum()) / covered if covered else 0.0,
-                 "cases": {}}
+        entry: dict[str, Any] = {"problems": reference_problems(sc, frame.coverage, nonfinite),
+                                 "coverage": float(frame.coverage.mean()),
+                                 "clipped": float(over.sum()) / covered if covered else 0.0, "cases": {}}
         refs = [(cmp.quantize(frame.color), frame.coverage)]
         for variant in variant_names(a):  # a case passes when it matches the model's render or a variant's
             vf = render_scene(r, programs[f"variant:{variant}"], sc)
@@ -95,6 +96,7 @@ def evaluate(state, progress, assignment: str, assignment_text: str, cases: list
                         res = this
                     if res.passed:
                         break
+                assert res is not None  # refs holds the model's render at least
                 entry["cases"][name] = {"failing_fraction": round(res.failing_fraction, 6),
                                         "ssim": round(res.ssim, 6), "passed": bool(res.passed and bad == 0),
                                         "nonfinite": bad}

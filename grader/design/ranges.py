@@ -16,6 +16,7 @@ from __future__ import annotations
 import json
 import math
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -45,7 +46,7 @@ def read_ranges(c, v, line, base) -> dict:
     """The ``design:`` key, checked (SceneError naming file:line); {name: value} of what it gives."""
     mapping(c, v, "design", line)
     c.no_unknown(v, DESIGN_KEYS, "design")
-    out = {}
+    out: dict[str, Any] = {}
     if "meshes" in v:
         meshes = v["meshes"]
         if not isinstance(meshes, list) or not meshes:
@@ -93,14 +94,14 @@ class Ranges:
     """The search space: what a candidate scene may be (derived, then the ``design:`` key's values over them)."""
 
     meshes: tuple  # ((raw mesh mapping, MeshSpec), ...)
-    fov_y: tuple
-    framing: tuple
+    fov_y: tuple[float, float]
+    framing: tuple[float, float]
     light_kinds: tuple
-    light_distance: tuple  # point lights: distance from the object's centre, in bounding radii
-    direction_length: tuple  # directional lights: the length of the xyz written
-    scale: tuple | None  # per axis, for non-uniform scales; None: the templates' own scale only
-    material: dict  # field -> (low, high): a number, or every channel of a colour
-    lights: dict  # Ia / Id / Is -> (low, high) per channel
+    light_distance: tuple[float, float]  # point lights: distance from the object's centre, in bounding radii
+    direction_length: tuple[float, float]  # directional lights: the length of the xyz written
+    scale: tuple[float, float] | None  # per axis, for non-uniform scales; None: the templates' own scale only
+    material: dict[str, tuple[float, float]]  # field -> (low, high): a number, or every channel of a colour
+    lights: dict[str, tuple[float, float]]  # Ia / Id / Is -> (low, high) per channel
     uniforms: dict  # per-scene uniform -> the values the scenes give it
     search_resolution: tuple
     templates: tuple  # (raw scene mapping as written, merged with defaults, Scene) of each still scene
@@ -166,9 +167,12 @@ def derive(assignment, doc: dict, positions_of, light_kinds: dict, explicit: dic
     explicit = explicit or {}
     defaults = _plain(doc.get("defaults") or {})
     raw_scenes = [_plain(s) for s in doc["scenes"]]
-    templates, meshes, fovs, frames, scales, distances, lengths = [], {}, [], [], [], [], []
+    templates, fovs, frames, scales, distances, lengths = [], [], [], [], [], []
+    meshes: dict[str, tuple] = {}  # the mesh as written, as JSON -> (as written, MeshSpec)
     non_uniform = False
-    material, lights, uniforms = {}, {}, {}
+    material: dict[str, list[float]] = {}
+    lights: dict[str, list[float]] = {}
+    uniforms: dict[str, set] = {}
     for raw, scene in zip(raw_scenes, assignment.scenes):
         merged = _merge(defaults, raw)
         if scene.frames:  # an animation is no template: its frames differ from its keys

@@ -44,7 +44,7 @@ def select(results: dict, eligible, mistakes) -> Selection:
     catchable = [m for m in mistakes if best[m] is not None]
     if not catchable:
         return Selection((), None, uncatchable, {})
-    level = min(best[m] for m in catchable)
+    level = min(v for v in best.values() if v is not None)  # the catchable mistakes' best
 
     def covers(k, open_):
         return [m for m in open_ if m in results[k] and results[k][m][1] and results[k][m][0] >= level]

@@ -14,6 +14,7 @@ import sys
 import tempfile
 import zipfile
 from pathlib import Path
+from typing import Any
 
 from .. import __version__
 from ..paths import ASSIGNMENTS_DIR, HOME, IMAGES_DIR, MISTAKES_DIR, SOLUTIONS_DIR, TEMPLATE_DIR
@@ -47,7 +48,7 @@ def package_files(student: bool = False) -> list[tuple[str, bytes, bool]]:
 
 
 def tree_files(root: Path, under: str, skip=lambda p: False) -> list[tuple[str, bytes, bool]]:
-    files = []
+    files: list[tuple[str, bytes, bool]] = []
     if not root.is_dir():
         return files
     for path in sorted(root.rglob("*")):
@@ -123,7 +124,8 @@ def mistake_files(assignments: list[str], with_hidden: bool) -> list[tuple[str, 
         return []  # no store: no hints, grading is unaffected
     hidden = {(name, r.label) for name in assignments for sc in load_assignment(name, ASSIGNMENTS_DIR).scenes
               if sc.hidden for r in sc.renders}
-    files, kept = [], {}
+    files: list[tuple[str, bytes, bool]] = []
+    kept: dict[str, dict[str, Any]] = {}  # assignment -> case -> its manifest entry, with the scenes kept
     for name, cases in manifest.get("assignments", {}).items():
         if name not in assignments:
             continue

@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import sys
 from importlib import metadata
+from typing import Any
 
 import numpy as np
 
@@ -21,7 +22,7 @@ def package_versions() -> dict:
     """The installed versions of the grader's own dependencies (from its metadata: pyproject.toml's list)."""
     import re
 
-    out = {}
+    out: dict[str, str | None] = {}
     for requirement in metadata.requires("shader-grader") or []:
         if "extra ==" in requirement:
             continue
@@ -68,7 +69,8 @@ def build(worker, assignments, handouts: bool) -> int:
     refused, built = 0, []
     for a in assignments:
         renders = [r for s in a.scenes for r in s.renders]
-        values, problems = {}, {}  # problem -> the scenes that have it (an unused uniform concerns them all)
+        values: dict[str | None, Any] = {}  # variant (None: the model) -> its renders
+        problems: dict[str, list[str]] = {}  # problem -> the scenes that have it (an unused uniform concerns them all)
         for variant in _solutions(a):
             if variant is not None and not solution_files(SOLUTIONS_DIR, a.name, variant)[1].is_file():
                 problems.setdefault(f"the accepted variant {variant} has no solution: write "

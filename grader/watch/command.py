@@ -15,6 +15,7 @@ import signal
 import sys
 import time
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from ..atomic import write_json
 from ..result import Message, Status
@@ -23,6 +24,9 @@ from ..sandbox import Worker
 from ..scene import SceneError, assignment_names
 from ..submission import SHADER_FILES, SubmissionError, locate
 from ..terminal import print_table
+
+if TYPE_CHECKING:
+    from .live import LiveReport
 
 EXIT_STOPPED, EXIT_UNUSABLE = 0, 2
 STEP_MS = 10  # quiet time after a change before grading: an editor's write-and-rename is one save (docs/performance.md)
@@ -52,7 +56,7 @@ class WatchSession:
         self.document = new_result()
         self.images: dict = {}  # assignment -> scene -> SceneImages, for the report
         self.runs = 0
-        self.live = None
+        self.live: LiveReport | None = None
         self.view = None  # as --view is read by grader check: the bundle's default
 
     # --- the loop's steps -----------------------------------------------------------------------

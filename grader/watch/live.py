@@ -82,8 +82,8 @@ class LiveReport:
 
     @property
     def url(self) -> str:
-        host, port = self._server.server_address[:2]
-        return f"http://{host}:{port}/"
+        host, port = self._server.server_address[:2]  # the address bound above: a str, not bytes
+        return f"http://{host!s}:{port}/"
 
     def script(self) -> str:
         return RELOAD_SCRIPT % (self.generation, GENERATION_PATH, POLL_MS, POLL_MS)

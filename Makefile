@@ -26,11 +26,14 @@ demo: $(STAMP)
 	if [ $$status -eq 1 ]; then echo "== demo 2 of 2: exit status 1, as expected (the shaders are wrong on purpose)"; \
 	else echo "== demo 2 of 2: exit status $$status, expected 1"; exit 1; fi
 
-# two processes, each given whole test files (a file's module fixtures are built once): 6 min 25 s
+# mypy first, over grader/ as pyproject.toml's [tool.mypy] says (9 s cold, under 1 s from its cache):
+# a type error fails the build before the suite starts.
+# Then two processes, each given whole test files (a file's module fixtures are built once): 6 min 25 s
 # against 9 min 45 s in one on this 2-core machine (docs/performance.md, "The test suite");
 # PYTEST_PARALLEL= runs it in one
 PYTEST_PARALLEL ?= -n 2 --dist loadfile
 test: $(STAMP)
+	$(BIN)/mypy
 	$(BIN)/python -m pytest $(PYTEST_PARALLEL)
 
 # the oldest and newest supported Pythons (requires-python >= 3.10; 3.13 the newest the pins have wheels
@@ -55,4 +58,4 @@ clean-machine-test: $(STAMP)
 	bash scripts/clean_machine_test.sh
 
 clean:
-	rm -rf $(VENV) .venv-3.* build *.egg-info
+	rm -rf $(VENV) .venv-3.* build *.egg-info .mypy_cache

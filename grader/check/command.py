@@ -7,7 +7,7 @@ from pathlib import Path
 
 from ..atomic import write_json
 from ..errors import report_internal_error
-from ..result import SubmissionResult, student_view
+from ..result import Message, SubmissionResult, student_view
 from ..runner import Options, grade_folder, new_result
 from ..scene import SceneError
 from ..submission import SubmissionError
@@ -84,7 +84,7 @@ def run(args) -> int:
     except (SubmissionError, SceneError) as exc:
         print(f"grader: {exc}", file=sys.stderr)
         document = new_result()
-        document.errors = [str(exc)]
+        document.errors = [Message.error(str(exc))]
         if path.exists():
             write_document(args, document)
         write_platform_files(args, document)
@@ -95,7 +95,7 @@ def run(args) -> int:
         return EXIT_UNUSABLE
     document = graded.result
     if graded.unavailable:
-        document.errors = [graded.unavailable]
+        document.errors = [Message.error(graded.unavailable)]
     # the files first: a printer or a report that fails never loses the document or the platform's file
     write_platform_files(args, document, graded.images)
     if view_of(args) == "student":

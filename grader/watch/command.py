@@ -15,15 +15,19 @@ import signal
 import sys
 import time
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from ..atomic import write_json
 from ..errors import report_internal_error
-from ..result import Status
+from ..result import Message, Status
 from ..runner import Options, grade_entries, new_result
 from ..sandbox import Worker
 from ..scene import SceneError, assignment_names
 from ..submission import SHADER_FILES, SubmissionError, locate
 from ..terminal import print_table
+
+if TYPE_CHECKING:
+    from .live import LiveReport
 
 EXIT_STOPPED, EXIT_UNUSABLE = 0, 2
 STEP_MS = 10  # quiet time after a change before grading: an editor's write-and-rename is one save (docs/performance.md)
@@ -53,7 +57,7 @@ class WatchSession:
         self.document = new_result()
         self.images: dict = {}  # assignment -> scene -> SceneImages, for the report
         self.runs = 0
-        self.live = None
+        self.live: LiveReport | None = None
         self.view = None  # as --view is read by grader check: the bundle's default
 
     # --- the loop's steps -----------------------------------------------------------------------
@@ -107,7 +111,7 @@ class WatchSession:
             entries = locate(self.path, self.names, self.only)
         except SubmissionError as exc:
             self.document = new_result(self.document.renderer)
-            self.document.errors = [str(exc)]
+            self.document.errors = [Message.error(str(exc))]
             self.document.watch = {"run": self.runs, "changed": changed}
             self._publish(time.perf_counter() - t0, error=str(exc))
             return

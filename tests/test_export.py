@@ -118,6 +118,8 @@ def test_gradescope_bundle_layout(gradescope_bundle):
     packages = (source / "system-packages.txt").read_text().split()
     assert all(p in packages for p in ("libegl1", "libegl-mesa0", "libgl1-mesa-dri", "libgl1"))
     assert "requirements.txt" in setup and "moderngl==5.13.0" in (source / "requirements.txt").read_text()
+    pins = [line for line in (source / "requirements.txt").read_text().splitlines() if not line.startswith("#")]
+    assert not [p for p in pins if p.startswith(("scikit-image", "matplotlib"))], pins  # the bench extra's only
     assert setup.rstrip().endswith("grader reference verify")
     readme = (source / "README.md").read_text()
     assert "Gradescope setting" in readme and "MB" in readme and "Autograder timeout" in readme

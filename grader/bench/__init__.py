@@ -18,10 +18,12 @@ slope) and what each skip saves, measured with and without it.
 
 Writes DIR/bench.csv (one row per configuration), DIR/bench.png, DIR/summary.md,
 DIR/scaling.csv, DIR/skips.csv. --quick: fewer configurations and corpus cases (about
-7 minutes on 2 cores). All rendering happens in sandboxed workers.
+7 minutes on 2 cores). All rendering happens in sandboxed workers. Needs the bench extra
+(scikit-image, matplotlib: pip install -e '.[bench]'), which grading never imports.
+Figures and how they were measured: docs/performance.md.
 
-exit status: 0 done (summary.md says which targets held), 2 the bench could not run (no
-OpenGL context, a worker failed, DIR not writable)."""
+exit status: 0 done (summary.md says which targets held), 2 the bench could not run (the
+bench extra missing, no OpenGL context, a worker failed, DIR not writable)."""
 
 
 def configure(p):

@@ -24,6 +24,9 @@ from ..paths import SOLUTIONS_DIR
 from .report import write_outputs
 
 EXIT_OK, EXIT_UNUSABLE = 0, 2
+# pyproject.toml's bench extra, imported only inside the bench's functions: requirements.txt (a grading
+# image's dependencies) lacks them, so grading never needs them (tests/test_bench_dependencies.py)
+BENCH_EXTRA = {"skimage": "scikit-image", "matplotlib": "matplotlib"}
 DEFAULT = "default_256_msaa0_ours_region"
 WATCH_SAVES = {"smoke": 3, "quick": 9, "full": 15}  # timed saves, alternating a passing and a failing version
 
@@ -428,9 +431,21 @@ def run_texture_cost(runner, profile: Profile, log) -> dict | None:
     return runner("texture_cost", textured=textured, plain=plain, repeats=5 if profile.name == "smoke" else 15)
 
 
+def missing_extra() -> list[str]:
+    """The bench extra's packages this Python cannot import (a grading image has none of them)."""
+    import importlib.util
+
+    return [package for module, package in BENCH_EXTRA.items() if importlib.util.find_spec(module) is None]
+
+
 def run(args) -> int:
     from ..scene import assignment_names
 
+    missing = missing_extra()
+    if missing:
+        print(f"grader bench: needs the bench extra ({', '.join(missing)} not installed): "
+              f"pip install -e '.[bench]' (make bench does)", file=sys.stderr)
+        return EXIT_UNUSABLE
     profile = profile_for("smoke" if args.smoke else "quick" if args.quick else "full", tuple(assignment_names()))
     out = Path(args.out)
     corpus = Path(args.corpus) if args.corpus else CORPUS_DIR

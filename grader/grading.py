@@ -4,7 +4,7 @@ This module performs no file I/O of its own: the shader bytes arrive as argument
 at the edge by :mod:`grader.submission`), references come from a
 :class:`grader.refstore.ReferenceStore`, and GL is reached only through a
 :class:`grader.gl.Renderer`. The result is the ``assignments[]`` entry of the result
-document (README, "The result document").
+document (docs/architecture.md, "The result document").
 """
 
 from __future__ import annotations

@@ -2,8 +2,8 @@
 
 Grading builds these objects; every writer (the terminal table, the HTML report,
 Gradescope, PrairieLearn, JUnit, the gradebook, ``grader watch``, the student view) reads
-their fields. The JSON document (README, "The result document") is written by one
-serialiser, :meth:`SubmissionResult.to_json`, and read back by one reader,
+their fields. The JSON document (docs/architecture.md, "The result document") is written
+by one serialiser, :meth:`SubmissionResult.to_json`, and read back by one reader,
 :meth:`SubmissionResult.from_json` (``grader grade`` resumes from ``result.json``, the
 document cache stores it). Nothing parses a message: a scene's ``message`` is built from
 its :class:`Reason` list, what it tests and its :class:`Hint`, and kept as a field only

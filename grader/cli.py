@@ -34,7 +34,10 @@ def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="grader",
         description="Grade GLSL shaders against reference renders: the assignments of a course folder "
-                    "(GRADER_HOME; the lecture's Blinn-Phong, Phong, cel and several-lights course by default).",
+                    "(GRADER_HOME; by default the lighting course of the grader's repository).",
+        epilog="grader VERB --help describes a verb's flags and exit status. In the grader's repository: "
+               "docs/cli.md (every verb, exit statuses, environment), docs/architecture.md (the --json "
+               "result document), docs/assignments.md (writing a course).",
     )
     parser.add_argument("--version", action="version", version=f"grader {__version__}")
     sub = parser.add_subparsers(dest="verb", metavar="VERB")

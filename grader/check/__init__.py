@@ -2,10 +2,10 @@
 
 HELP = "grade one submission folder and print a verdict per scene"
 DESCRIPTION = """\
-Grade one submission: PATH holds one folder per assignment of the course (here: blinn_phong/,
-phong/, cel/, multi_light/; GRADER_HOME names another course), each with shader.vert and
-shader.frag (one wrapping folder, e.g. an unzipped my-shaders/, is looked through); an absent
-assignment is graded "not submitted", 0 points.
+Grade one submission: PATH holds one folder per assignment of the course (e.g. blinn_phong/,
+phong/, cel/; GRADER_HOME names another course), each with shader.vert and shader.frag (one
+wrapping folder, e.g. an unzipped my-shaders/, is looked through); an absent assignment is
+graded "not submitted", 0 points.
 With --assignment NAME, PATH may hold shader.vert and shader.frag itself.
 
 Each scene's render has a time limit: max(0.5 s, 100 x the reference solution's own render
@@ -14,7 +14,10 @@ that scene.
 
 exit status: 0 every assignment passed, 1 at least one did not (wrong images, compile
 errors, missing files, crashes, timeouts, not submitted), 2 nothing could be graded (no
-such folder, unknown assignment, no OpenGL context)."""
+such folder, unknown assignment, no OpenGL context).
+
+The --json document: docs/architecture.md, "The result document"; the --report page:
+docs/report.md; the platforms' files: docs/batch-grading.md."""
 
 
 def configure(p):

@@ -8,7 +8,15 @@ build   render every scene with reference/solutions/<assignment>/, write
         assignments/<assignment>.md generated from the same YAML the grader reads.
 verify  render afresh and compare with the stored images: exit 0 when every image is
         current (hashes match) and the fresh render passes the scene's own rule against
-        it; prints the largest difference in 1/255 per scene."""
+        it; prints the largest difference in 1/255 per scene.
+
+build refuses an assignment whose reference must not be graded against (covers almost
+nothing, holds NaN or Inf, or comes from a solution that leaves a declared uniform or
+attribute unused): nothing of it is written (docs/assignments.md, "Reference safety").
+
+exit status: 0 every reference written / every image current and passing, 1 an assignment
+refused / an image stale, refused or different, 2 an unknown assignment or a YAML that
+cannot be read."""
 
 
 def configure(p):

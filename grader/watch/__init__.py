@@ -11,7 +11,10 @@ file is saved; a shader that crashes or hangs the worker is a graded failure, an
 worker is started for the next save. Ctrl-C stops the watch and every process it started.
 
 exit status: 0 stopped with Ctrl-C (or SIGTERM), 2 PATH cannot be watched (no such
-folder, unknown assignment, no OpenGL context)."""
+folder, unknown assignment, no OpenGL context).
+
+The --json document: docs/architecture.md, "The result document" (its "watch" field says
+which save it answers); the report: docs/report.md, "Under grader watch"."""
 
 
 def configure(p):

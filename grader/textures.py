@@ -15,8 +15,8 @@ bands along u: a toon ramp), ``gradient`` (linear between colours along u or v),
 ``sky`` (a gradient from ground to zenith with a distinct hue on every face, so a wrong
 lookup direction shows). Pure: no GL; :mod:`grader.gl` uploads what :class:`Texture`
 holds, once per worker (keyed by :attr:`Texture.digest`), and the oracle samples the same
-pixels. The digest covers the declaration (the PNG files' bytes, or the procedural
-parameters) and every setting, so it enters the reference hash and the cache keys.
+pixels. Its identity (:meth:`Texture.canonical`: the PNG files' bytes, or the procedural
+parameters, and every setting) enters the reference hash and the cache keys.
 """
 
 from __future__ import annotations
@@ -55,14 +55,10 @@ class Texture:
 
     @property
     def digest(self) -> str:
-        """The texture's identity: its settings and its declaration, never pixels computed from floats
-        (a procedural texture's last bits may differ between CPUs, as numpy's kernels do)."""
+        """The pixels and settings: what a worker uploads and samples once (its in-process caches' key)."""
         h = hashlib.sha256(json.dumps([self.kind, self.wrap, self.filter, self.mipmaps, self.srgb,
                                        list(self.pixels.shape)]).encode())
-        if self.declared:
-            h.update(b"declared:" + self.declared.encode())
-        else:
-            h.update(np.ascontiguousarray(self.pixels).tobytes())
+        h.update(np.ascontiguousarray(self.pixels).tobytes())
         return h.hexdigest()
 
     def describe(self) -> str:
@@ -72,7 +68,13 @@ class Texture:
         return f"{self.source} ({size}, {', '.join(flags)})"
 
     def canonical(self) -> dict:
-        return {"kind": self.kind, "digest": self.digest}
+        """The texture's identity (a scene's reference hash): its settings and its declaration, never pixels
+        computed from floats (a procedural texture's last bits may differ between CPUs, as numpy's kernels do);
+        pixels made in code are their own identity."""
+        if not self.declared:
+            return {"kind": self.kind, "digest": self.digest}
+        return {"kind": self.kind, "declared": self.declared, "wrap": self.wrap, "filter": self.filter,
+                "mipmaps": self.mipmaps, "srgb": self.srgb}
 
 
 def read_png(path: Path) -> np.ndarray:

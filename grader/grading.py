@@ -9,7 +9,6 @@ document (README, "The result document").
 
 from __future__ import annotations
 
-import math
 import re
 import time
 from collections.abc import Iterable
@@ -24,7 +23,8 @@ from .draw import render_scene, submit_scene
 from .gl import BuildError, PendingRender, Program, Renderer
 from .interface import STREAM_TYPES, STREAMS, Interface, type_name
 from .refstore import UnusableReference
-from .result import AssignmentResult, FrameResult, Limits, Message, Reason, SceneResult, Status
+from .result import AssignmentResult, FrameResult, Limits, Message, Reason, SceneResult, Status, Verdict
+from .rule import Rule
 from .scene import MODEL, Assignment, Scene
 
 @dataclass
@@ -259,48 +259,23 @@ def start_program(renderer: Renderer, assignment: Assignment, sources: Sources):
 
 
 def score_scene(scene: Scene, results: list) -> SceneResult:
-    """Points and reasons of one scene from its renders' comparisons (the scene's YAML rule).
+    """Points and reasons of one scene from its renders' comparisons, as the scene's rule judges them
+    (:class:`grader.rule.Rule`).
 
-    ``results``: [(Comparison, NaN/Inf pixel count)], one per render: a still scene has one, an
-    animated scene one per frame, and passes when at least ``frames_to_pass`` of them do.
+    ``results``: [(comparison, NaN/Inf pixel count)], one per render: a still scene has one, an
+    animated scene one per frame. The numbers kept are the worst over the renders.
     """
+    rule = Rule.of(scene)
+    metrics, nonfinite = [r for r, _ in results], [n for _, n in results]
     out = scene_stub(scene, "match", "")
-    frames = [FrameResult(k, bool(r.passed and nonfinite == 0), round(r.ssim, 6), round(r.failing_fraction, 6),
-                          nonfinite) for k, (r, nonfinite) in enumerate(results)]
-    worst_ssim = min(r.ssim for r, _ in results)
-    worst_fraction = max(r.failing_fraction for r, _ in results)
-    nonfinite = sum(n for _, n in results)
-    out.ssim, out.failing_fraction, out.nonfinite_pixels = round(worst_ssim, 6), round(worst_fraction, 6), nonfinite
-    t = scene.thresholds
+    out.ssim = round(min(r.ssim for r in metrics), 6)
+    out.failing_fraction = round(max(r.failing_fraction for r in metrics), 6)
+    out.nonfinite_pixels = sum(nonfinite)
     if scene.frames:
-        out.frames = frames
-        failing = [f for f in frames if not f.passed]
-        passed = len(frames) - len(failing) >= scene.frames_to_pass * len(frames) - 1e-9
-    else:
-        failing = [] if frames[0].passed else frames
-        passed = frames[0].passed
-    if passed:
-        out.passed, out.points = True, float(scene.points)
-        out.reasons = [Reason.match(worst_ssim, worst_fraction)]
-        return out
-    reasons = []
-    if scene.frames:
-        need = ("all" if scene.frames_to_pass >= 1
-                else f"at least {math.ceil(scene.frames_to_pass * len(frames) - 1e-9)}")
-        reasons.append(Reason("frames", f"frame{'s' if len(failing) != 1 else ''} "
-                                        f"{', '.join(str(f.index) for f in failing)} of {len(frames)} fail "
-                                        f"({need} must pass)", float(len(failing)), float(len(frames))))
-    if nonfinite:
-        reasons.append(Reason.nonfinite(nonfinite))
-    if worst_fraction > t.max_failing_fraction:
-        reasons.append(Reason.gate(worst_fraction, t.max_failing_fraction))
-    if worst_ssim < t.min_ssim:
-        reasons.append(Reason.ssim(worst_ssim, t.min_ssim))
-    p = scene.partial
-    if p and nonfinite == 0 and worst_fraction <= p.max_failing_fraction and worst_ssim >= t.min_ssim:
-        out.points = round(scene.points * p.fraction, 6)
-        reasons.append(Reason.partial(p.fraction))
-    out.reasons = reasons
+        out.frames = [FrameResult(k, rule.passes(r, n), round(r.ssim, 6), round(r.failing_fraction, 6), n)
+                      for k, (r, n) in enumerate(results)]
+    verdict, out.reasons = rule.judge(metrics, nonfinite)
+    out.passed, out.points = verdict is Verdict.PASS, rule.points(verdict, scene.points)
     return out
 
 

@@ -11,13 +11,15 @@ because the document has always carried it.
 
 Statuses are ordered by severity, as piglit orders its results (framework/status.py):
 ``Status.worst`` is the status a gradebook row shows for a student with several
-assignments, and :class:`Verdict` is decided for a scene in one place, here.
+assignments. Whether a compared scene passes, earns partial credit or fails is decided by
+:class:`grader.rule.Rule` alone; the :class:`Verdict` every output shows is read off its
+result in one place, :meth:`SceneResult.verdict`.
 """
 
 from __future__ import annotations
 
 import enum
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING, Any
 
@@ -138,6 +140,13 @@ class Reason:
     @classmethod
     def partial(cls, fraction: float) -> "Reason":
         return cls("partial", f"close: {fraction:.0%} of the points", fraction)
+
+    @classmethod
+    def frames(cls, failing: Sequence[int], total: int, at_least: int | None = None) -> "Reason":
+        """An animation's failing frames (their indices) of ``total``; ``at_least`` must pass (None: all)."""
+        need = "all" if at_least is None else f"at least {at_least}"
+        return cls("frames", f"frame{'s' if len(failing) != 1 else ''} {', '.join(str(k) for k in failing)} of "
+                             f"{total} fail ({need} must pass)", float(len(failing)), float(total))
 
 
 @dataclass(frozen=True)

@@ -1,4 +1,4 @@
-"""Comparing a student's render with the reference: SSIM, the tolerance gate, the verdict.
+"""Comparing a student's render with the reference: SSIM and the tolerance gate, as numbers.
 
 Images are float arrays of shape (h, w, 3) in [0, 1], already quantised to 8 bits (what a
 screen shows); coverage masks are (h, w) bool. Only the object's region is compared: the
@@ -8,7 +8,8 @@ SSIM is the score a student sees, but a threshold on it cannot decide pass/fail:
 half-pixel raster shift of a correct shader scores 0.980 while a 25 % shininess mistake
 scores 0.992 (measured on a UV sphere; docs/accuracy.md). The decision is the shift-tolerant tolerance gate
 (Filament imagediff's maxAbsDiff + shiftRadius + maxFailingPixelsFraction, dEQP's
-threshold-with-position-deviation compare), with an SSIM floor beside it.
+threshold-with-position-deviation compare), with an SSIM floor beside it. This module only
+measures (:func:`compare` returns metrics); :class:`grader.rule.Rule` decides.
 """
 
 from __future__ import annotations
@@ -392,32 +393,46 @@ def _codes(image: np.ndarray) -> np.ndarray:
 
 @dataclass(frozen=True)
 class Comparison:
-    ssim: float
-    failing_fraction: float
-    failing_count: int
+    """What :func:`compare` measured: the numbers :class:`grader.rule.Rule` judges, and the masks behind them."""
+
+    ssim: float  # mean SSIM over the region
+    failing_fraction: float  # failing_count / region_pixels (0 for an empty region)
+    failing_count: int  # region pixels the tolerance gate rejects
     region_pixels: int
-    passed: bool
-    reason: str  # empty when passed
     failing: np.ndarray  # (h, w) bool, inside the region
     region: np.ndarray  # (h, w) bool
 
 
 def compare(image: np.ndarray, coverage: np.ndarray, reference: np.ndarray, reference_coverage: np.ndarray,
             thresholds: Thresholds, stats=None) -> Comparison:
-    """Score one render against its reference and decide pass/fail by the scene's rule.
+    """Measure one render against its reference: SSIM and the tolerance gate over the object region.
 
-    Both images must already be quantised to 8 bits (:func:`quantize`, or read from an
-    8-bit PNG): the gate runs on their 8-bit codes. ``stats`` (:func:`reference_stats` of
-    the same reference, or a callable returning them on demand, called only when the
-    crops differ) skips refiltering the reference and, made with the scene's thresholds,
-    rebuilding its gate bounds; the result is the same to rounding.
+    Parameters
+    ----------
+    image, reference : ndarray
+        (h, w, 3) float images, both already quantised to 8 bits (:func:`quantize`, or read from
+        an 8-bit PNG): the gate runs on their 8-bit codes.
+    coverage, reference_coverage : ndarray
+        (h, w) bool: where each image shows the object; the region compared is their union, dilated.
+    thresholds : Thresholds
+        The gate's ``tolerance`` and ``shift_radius``; its limits are the rule's
+        (:class:`grader.rule.Rule`), not read here.
+    stats : ReferenceStats or callable, optional
+        :func:`reference_stats` of the same reference, or a callable returning them on demand
+        (called only when the crops differ): skips refiltering the reference and, made with the
+        scene's thresholds, rebuilding its gate bounds; the result is the same to rounding.
+
+    Returns
+    -------
+    Comparison
+        Metrics only: SSIM, the failing fraction and count, the region's size, and both masks.
     """
     region = object_region(coverage, reference_coverage)
     n = int(np.count_nonzero(region))
     if n == 0:
         # neither image shows the object: nothing to compare, identical by definition
         empty = np.zeros_like(region)
-        return Comparison(1.0, 0.0, 0, 0, True, "", empty, region)
+        return Comparison(1.0, 0.0, 0, 0, empty, region)
     rows, cols = _bbox(region, max(_SSIM_PAD, thresholds.shift_radius))
     a = _check_image("image", image)[rows, cols]
     b = _check_image("reference", reference)[rows, cols]
@@ -428,7 +443,7 @@ def compare(image: np.ndarray, coverage: np.ndarray, reference: np.ndarray, refe
         # identical crops: every window is identical, so SSIM is exactly 1 and no pixel
         # fails; a re-graded solution or a student whose render matches exactly skips the filters
         empty = np.zeros_like(region)
-        return Comparison(1.0, 0.0, 0, n, True, "", empty, region)
+        return Comparison(1.0, 0.0, 0, n, empty, region)
     if callable(stats):  # computed only when the crops differ
         stats = stats()
     radius, t = thresholds.shift_radius, int(thresholds.tolerance)
@@ -443,16 +458,7 @@ def compare(image: np.ndarray, coverage: np.ndarray, reference: np.ndarray, refe
     count = int(np.count_nonzero(fail))
     fraction = count / n
     score = _region_ssim(a, b, r, differs, (rows.start, cols.start), stats)
-    from .numbers import beside
-
-    reasons = []
-    if fraction > thresholds.max_failing_fraction:
-        shown, limit = beside(fraction, thresholds.max_failing_fraction, 1, 100)
-        reasons.append(f"{shown} % of the object's pixels differ from the reference (allowed {limit} %)")
-    if score < thresholds.min_ssim:
-        shown, limit = beside(score, thresholds.min_ssim, 3)
-        reasons.append(f"SSIM {shown} is below {limit}")
-    return Comparison(score, fraction, count, n, not reasons, "; ".join(reasons), fail, region)
+    return Comparison(score, fraction, count, n, fail, region)
 
 
 # rows filtered at once: a band's float64 planes stay near 32 MB (15 planes of 8 bytes), so a

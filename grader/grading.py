@@ -293,7 +293,8 @@ class Compared(NamedTuple):
 
 def compare_renders(scene: Scene, drawn: list, refs: list, references, variant: str | None = None) -> list:
     """Each render of ``scene`` (``drawn``, one per frame) against its reference in ``refs`` (the
-    model's, or the accepted ``variant``'s) under the scene's rule: [:class:`Compared`]."""
+    model's, or the accepted ``variant``'s) with the scene's gate: [:class:`Compared`], measured, not
+    judged (:func:`score_compared` judges)."""
     compared = []
     for render, frame, (ref_image, ref_coverage) in zip(scene.renders, drawn, refs):
         nonfinite_mask = cmp.nonfinite_pixels(frame.color) & frame.coverage

@@ -7,13 +7,12 @@ what it holds) can never drift from what the grader binds and uploads.
 
 from __future__ import annotations
 
-import math
-
 from pathlib import Path
 
 from .atomic import write_text
 from .interface import STREAMS, describe_value
 from .lighting import model
+from .rule import Rule
 from .scene import Assignment
 
 STREAM_DOCS = {
@@ -134,7 +133,7 @@ def _animation_lines(s) -> list[str]:
     if not s.frames:
         return []
     n = len(s.frames)
-    need = math.ceil(s.frames_to_pass * n - 1e-9)
+    need = Rule.of(s).frames_needed(n)
     rule = "every frame must pass" if need >= n else f"at least {need} of them must pass"
     out = [f"- animation: {n} frames drawn by the same shader, each graded against its own reference; {rule}"]
     for k in range(len(s.lights)):

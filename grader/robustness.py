@@ -136,6 +136,7 @@ def simulate(state, progress, assignment: str, sources: dict, perturbations=None
     from .draw import render_scene
     from .grading import Sources, build_program
     from .jobs import assignment_for, store_for
+    from .rule import Rule
     from .scene import variant_names
 
     a = assignment_for(state, assignment, assignments_dir)
@@ -171,17 +172,18 @@ def simulate(state, progress, assignment: str, sources: dict, perturbations=None
                         ref, ref_cov = store.get(scene)
                     nonfinite = int((cmp.nonfinite_pixels(frame.color) & frame.coverage).sum())
                     image = cmp.quantize(frame.color)
+                    rule = Rule.of(scene)
                     r = cmp.compare(image, frame.coverage, ref, ref_cov, scene.thresholds)
                     # an accepted variant's stored image, where the model's match is not exact (as grading does)
-                    for name in variant_names(a) if not (r.passed and not r.failing_fraction) else ():
+                    for name in variant_names(a) if not (rule.passes(r) and not r.failing_fraction) else ():
                         v_ref, v_cov = store.get(scene, name)
                         v = cmp.compare(image, frame.coverage, v_ref, v_cov, scene.thresholds)
-                        if (v.passed, -v.failing_fraction) > (r.passed, -r.failing_fraction):
+                        if (rule.passes(v), -v.failing_fraction) > (rule.passes(r), -r.failing_fraction):
                             r = v
                     results.append({
                         "variant": variant, "expect": expect, "perturbation": p.name, "scene": scene.label,
                         "ssim": round(r.ssim, 6), "failing_fraction": round(r.failing_fraction, 6),
-                        "passed": bool(r.passed and nonfinite == 0),
+                        "passed": rule.passes(r, nonfinite),
                         "margin_ok": bool(nonfinite == 0 and margin_ok(scene, r.ssim, r.failing_fraction)),
                     })
         finally:

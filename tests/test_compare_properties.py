@@ -1,7 +1,7 @@
 """Property tests of grader/compare.py: the grader's own numerics must never be the problem.
 
 Hypothesis draws images, coverages and thresholds; every property is one the verdict
-relies on: identical images score 1 and pass, the gate and SSIM are symmetric, scores
+relies on: identical images score 1 and pass (grader/rule.py judges), the gate and SSIM are symmetric, scores
 stay in [-1, 1] and are never NaN (constant images, all background, a one-pixel object,
 NaN and Inf renders after quantisation, images smaller than the 11 x 11 window), the SSIM
 map is scikit-image's, and more noise never scores better.
@@ -18,6 +18,7 @@ from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
 from grader import compare as cmp
+from grader.rule import Rule
 from grader.scene import Thresholds
 
 # local settings, not a global profile: other modules keep their own. Derandomized so the
@@ -60,7 +61,7 @@ def test_identical_images_score_one_and_pass(ic, th):
     assert result.failing_count == 0
     assert result.ssim == pytest.approx(1.0, abs=1e-5)
     if th.min_ssim <= 0.99999:
-        assert result.passed
+        assert Rule.of_thresholds(th).passes(result)
 
 
 @examples
@@ -72,7 +73,7 @@ def test_compare_is_symmetric_and_in_range(pair, th):
     _finite_in_range(ab)
     assert np.array_equal(ab.failing, ba.failing)
     assert ab.ssim == pytest.approx(ba.ssim, abs=1e-6)
-    assert ab.passed == ba.passed
+    assert Rule.of_thresholds(th).passes(ab) == Rule.of_thresholds(th).passes(ba)
 
 
 @examples
@@ -159,7 +160,8 @@ def test_all_background_is_identical_by_definition(pair, th):
     (a, ca), (b, cb) = pair
     empty = np.zeros_like(ca)
     result = cmp.compare(a, empty, b, empty, th)
-    assert result.passed and result.ssim == 1.0 and result.region_pixels == 0
+    assert Rule.of_thresholds(th).passes(result) and result.ssim == 1.0 and result.region_pixels == 0
+    assert result.failing_fraction == 0.0 and result.failing_count == 0
 
 
 @examples
@@ -171,7 +173,7 @@ def test_one_pixel_object(ic, data):
     cov[data.draw(st.integers(0, h - 1)), data.draw(st.integers(0, w - 1))] = True
     other = image[::-1, ::-1].copy()
     _finite_in_range(cmp.compare(image, cov, other, cov, THRESHOLDS))
-    assert cmp.compare(image, cov, image, cov, THRESHOLDS).passed
+    assert Rule.of_thresholds(THRESHOLDS).passes(cmp.compare(image, cov, image, cov, THRESHOLDS))
 
 
 @pytest.mark.parametrize("shape", [(1, 1), (2, 2), (1, 7), (5, 3), (10, 10)])

@@ -180,6 +180,7 @@ def test_shift_of_half_a_pixel_passes_while_a_small_shininess_mistake_fails():
 
     from grader import compare as cmp
     from grader.jobs import render_with_solution
+    from grader.rule import Rule
     from grader.sandbox import _INLINE_STATE as state
     from grader.sandbox import run_inline
 
@@ -201,5 +202,6 @@ def test_shift_of_half_a_pixel_passes_while_a_small_shininess_mistake_fails():
     wrong, wrong_cov = render(scene, shininess_factor=0.75)
     r_shift = cmp.compare(shifted, shifted_cov, ref, ref_cov, scene.thresholds)
     r_wrong = cmp.compare(wrong, wrong_cov, ref, ref_cov, scene.thresholds)
-    assert r_shift.passed and not r_wrong.passed
+    rule = Rule.of(scene)
+    assert rule.passes(r_shift) and not rule.passes(r_wrong)
     assert np.isfinite([r_shift.ssim, r_wrong.ssim]).all()

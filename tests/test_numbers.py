@@ -8,6 +8,7 @@ from hypothesis import given, strategies as st
 
 from grader import compare as cmp
 from grader.numbers import beside
+from grader.rule import Rule
 from grader.scene import Thresholds
 
 
@@ -24,7 +25,7 @@ def test_order_survives_formatting(value, limit, digits):
         assert (float(v) < float(lim)) == (value < limit) and (float(v) > float(lim)) == (value > limit)
 
 
-def test_compare_reason_for_a_near_miss():
+def test_the_reason_for_a_near_miss():
     """SSIM just under a floor that 3 decimals would round it onto: the old "0.900 is below 0.900"."""
     ref = np.full((64, 64, 3), 0.5, np.float32)
     cov = np.zeros((64, 64), bool)
@@ -39,11 +40,11 @@ def test_compare_reason_for_a_near_miss():
             break
     floor = float(f"{score:.3f}")
     assert floor > score
-    r = cmp.compare(img, cov, ref, cov, Thresholds(tolerance=255, shift_radius=1, max_failing_fraction=1.0,
-                                                   min_ssim=floor))
-    assert not r.passed
-    said, limit = r.reason.removeprefix("SSIM ").split(" is below ")
-    assert float(said) < float(limit), r.reason
+    th = Thresholds(tolerance=255, shift_radius=1, max_failing_fraction=1.0, min_ssim=floor)
+    verdict, reasons = Rule.of_thresholds(th).judge([cmp.compare(img, cov, ref, cov, th)])
+    assert verdict.value == "fail" and [r.kind for r in reasons] == ["ssim"]
+    said, limit = reasons[0].text.removeprefix("SSIM ").split(" is below ")
+    assert float(said) < float(limit), reasons[0].text
 
 
 @pytest.mark.parametrize("fraction", [0.01004, 0.0104, 0.0125])

@@ -13,10 +13,11 @@ import math
 import numpy as np
 import pytest
 
+from grader import compare as cmp
 from grader.grading import score_scene
 from grader.result import Verdict
 from grader.rule import Rule, Scores
-from grader.scene import PartialCredit, load_assignment
+from grader.scene import PartialCredit, Thresholds, load_assignment
 
 LIMIT, FLOOR = 0.01, 0.9
 RULE = Rule(LIMIT, FLOOR)
@@ -131,3 +132,12 @@ def test_grading_scores_a_scene_by_the_rule():
         assert scored.passed == (verdict is Verdict.PASS)
         assert [f.passed for f in scored.frames] == [rule.passes(m) for m in metrics]
 
+
+def test_compare_returns_metrics_only():
+    """The comparison measures; it carries no verdict and no sentence the rule could disagree with."""
+    image = cmp.quantize(np.full((16, 16, 3), 0.5, np.float32))
+    cov = np.ones((16, 16), bool)
+    r = cmp.compare(image, cov, image, cov, Thresholds(3, 1, 0.0, 1.0))
+    assert not hasattr(r, "passed") and not hasattr(r, "reason")
+    assert (r.ssim, r.failing_fraction, r.failing_count, r.region_pixels) == (1.0, 0.0, 0, 256)
+    assert Rule.of_thresholds(Thresholds(3, 1, 0.0, 1.0)).passes(r)  # both limits met exactly

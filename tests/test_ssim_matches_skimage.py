@@ -18,6 +18,7 @@ from skimage.metrics import structural_similarity as sk_ssim
 
 from grader import compare as cmp
 from grader.images import read_reference_png
+from grader.rule import Rule
 from grader.scene import Thresholds
 
 IMAGES = Path(__file__).resolve().parent.parent / "reference" / "images"
@@ -80,7 +81,8 @@ def test_region_score_equals_skimage_on_the_same_region(name, img, ref, cov, img
     cached = cmp.compare(img, img_cov, ref, cov, th, stats=cmp.reference_stats(ref))
     assert abs(plain.ssim - expected) <= 1e-12
     assert abs(cached.ssim - expected) <= 1e-12
-    assert cached.failing_count == plain.failing_count and cached.passed == plain.passed
+    assert cached.failing_count == plain.failing_count
+    assert Rule.of_thresholds(th).passes(cached) == Rule.of_thresholds(th).passes(plain)
 
 
 def test_mean_over_uncropped_region_equals_skimage_mssim():
@@ -135,9 +137,10 @@ def test_fast_region_equals_binary_dilation(margin):
 def test_identical_crops_shortcut_equals_the_filters():
     """compare() skips the filters when the crops are identical; the full computation agrees exactly."""
     _, _, ref, cov, _ = CASES[0]
-    result = cmp.compare(ref, cov, ref, cov, Thresholds(3, 1, 0.01, 0.9))
+    th = Thresholds(3, 1, 0.01, 0.9)
+    result = cmp.compare(ref, cov, ref, cov, th)
     region = cmp.object_region(cov, cov)
-    assert result.ssim == 1.0 and result.failing_count == 0 and result.passed
+    assert result.ssim == 1.0 and result.failing_count == 0 and Rule.of_thresholds(th).passes(result)
     assert cmp.structural_similarity(ref, ref, region) == 1.0
     assert not cmp.failing_pixels(ref, ref, shift_radius=1, tolerance=0.0).any()
     _, sk_map = sk_ssim(ref, ref, full=True, **SK)

@@ -23,6 +23,7 @@ from ..jobs import assignment_for, store_for
 from ..paths import SOLUTIONS_DIR
 from ..refstore import ReferenceStore
 from ..planner import plan_scene
+from ..rule import Rule, Scores
 from ..scene import MeshSpec, variant_names
 
 TRUTH_MAX_SIZE = 2048  # the largest supersampled render (a 2048^2 float readback is 64 MB)
@@ -93,8 +94,8 @@ def _render_downsampled(renderer, program, scene, factor: int):
     return cmp.quantize(color), coverage
 
 
-def compare_config(config: dict, image, coverage, ref, ref_cov, thresholds, stats=None):
-    """(ssim, failing_fraction, passed) under a bench configuration's comparison.
+def compare_config(config: dict, image, coverage, ref, ref_cov, thresholds, stats=None) -> Scores:
+    """(ssim, failing_fraction) under a bench configuration's comparison, for the scene's Rule to judge.
 
     ``impl`` ours | skimage; ``region`` True (object region) | False (full frame);
     ``window`` gauss11 (sigma 1.5, what we ship) | uniform7 (scikit-image's default).
@@ -103,14 +104,14 @@ def compare_config(config: dict, image, coverage, ref, ref_cov, thresholds, stat
     """
     if config["impl"] == "ours" and config["region"] and config["window"] == "gauss11":
         r = cmp.compare(image, coverage, ref, ref_cov, thresholds, stats=stats)
-        return r.ssim, r.failing_fraction, r.passed
+        return Scores(r.ssim, r.failing_fraction)
     if config["region"]:
         region = cmp.object_region(coverage, ref_cov)
     else:
         region = np.ones(coverage.shape, bool)
     n = int(np.count_nonzero(region))
     if n == 0:
-        return 1.0, 0.0, True
+        return Scores(1.0, 0.0)
     rows, cols = cmp._bbox(region, max(5, thresholds.shift_radius))
     a, b, rr = image[rows, cols], ref[rows, cols], region[rows, cols]
     failing = cmp.failing_pixels(a, b, shift_radius=thresholds.shift_radius, tolerance=thresholds.tolerance / 255.0)
@@ -126,8 +127,7 @@ def compare_config(config: dict, image, coverage, ref, ref_cov, thresholds, stat
             ssim = float(smap.mean(axis=2)[rr].mean())
         else:
             ssim = float(sk(image, ref, channel_axis=-1, **kw))
-    passed = fraction <= thresholds.max_failing_fraction and ssim >= thresholds.min_ssim
-    return ssim, fraction, passed
+    return Scores(ssim, fraction)
 
 
 def sweep_case(state, progress, assignment: str, vertex: str, fragment: str, configs: list, repeats: int = 1,
@@ -172,7 +172,8 @@ def sweep_case(state, progress, assignment: str, vertex: str, fragment: str, con
                     ref, ref_cov, _ = _reference(state, sc, factor)
                     img, cov = _render_downsampled(r, program, sc, factor)
                     res = cmp.compare(img, cov, ref, ref_cov, sc.thresholds)
-                    out["truth"][key][scene.name] = {"ssim": res.ssim, "passed": res.passed, "factor": factor}
+                    out["truth"][key][scene.name] = {"ssim": res.ssim, "passed": Rule.of(sc).passes(res),
+                                                     "factor": factor}
             return out["truth"][key]
 
         for config in configs:
@@ -189,11 +190,11 @@ def sweep_case(state, progress, assignment: str, vertex: str, fragment: str, con
                     reads.append(frame.timings["readback"])
                     t0 = time.perf_counter()
                     image = cmp.quantize(frame.color)
-                    ssim, fraction, passed = compare_config(config, image, frame.coverage, ref, ref_cov,
-                                                            sc.thresholds, stats)
+                    scores = compare_config(config, image, frame.coverage, ref, ref_cov, sc.thresholds, stats)
                     nonfinite = int(np.count_nonzero(cmp.nonfinite_pixels(frame.color) & frame.coverage))
                     compares.append(time.perf_counter() - t0)
-                rows[scene.name] = {"ssim": ssim, "failing_fraction": fraction, "passed": passed and not nonfinite,
+                rows[scene.name] = {"ssim": scores.ssim, "failing_fraction": scores.failing_fraction,
+                                    "passed": Rule.of(sc).passes(scores, nonfinite),
                                     "draw": _median(draws), "readback": _median(reads), "compare": _median(compares),
                                     "truth_ssim": truth[scene.name]["ssim"] if scene.name in truth else None}
             out["configs"][config["name"]] = rows
@@ -239,8 +240,8 @@ def naive_grade(state, progress, assignment: str, sources: Sources, compile_per_
             t0 = time.perf_counter()
             image = cmp.quantize(frame.color)
             ref, ref_cov = store.get(scene)
-            ssim, fraction, passed = compare_config(config, image, frame.coverage, ref, ref_cov, scene.thresholds)
-            verdicts[scene.name] = passed
+            scores = compare_config(config, image, frame.coverage, ref, ref_cov, scene.thresholds)
+            verdicts[scene.name] = Rule.of(scene).passes(scores)  # a naive grader looks for no NaN
             phases["compare"] += time.perf_counter() - t0
     finally:
         if program is not None:

@@ -13,6 +13,7 @@ import sys
 
 from .. import compare as cmp
 from ..refstore import MissingReference, ReferenceStore
+from ..rule import Rule
 
 
 def measure(assignment, cases: dict, store: ReferenceStore | None = None) -> list:
@@ -32,7 +33,7 @@ def measure(assignment, cases: dict, store: ReferenceStore | None = None) -> lis
                 entry["missing"].append(scene.label)
                 continue
             result = cmp.compare(image, coverage, model, model_cov, scene.thresholds)
-            if result.passed:
+            if Rule.of(scene).passes(result):
                 entry["same"].append(scene.label)
             else:
                 entry["differs"][scene.label] = round(result.failing_fraction, 6)

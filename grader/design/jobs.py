@@ -1,7 +1,7 @@
 """Worker side of ``grader design``: render candidate scenes small with the solution and every corpus case.
 
 Every GL call happens here, through :func:`grader.draw.render_scene` (the path grading uses) and the
-comparison grading uses (:func:`grader.compare.compare` under the scene's own thresholds), on
+comparison grading uses (:func:`grader.compare.compare`, judged by the scene's own :class:`grader.rule.Rule`), on
 low-resolution copies of the candidates (:func:`at_resolution`, the bench's resize for any aspect). Programs are
 built once per worker and kept across batches. Each candidate's numbers are streamed as they are made
 (``progress(data=...)``), so a batch cut short by a crash or a timeout keeps what it finished.
@@ -22,6 +22,7 @@ from ..draw import render_scene
 from ..grading import build_program
 from ..jobs import solution_program
 from ..refstore import reference_problems
+from ..rule import Rule
 from ..scene import variant_names
 
 
@@ -81,6 +82,7 @@ def evaluate(state, progress, assignment: str, assignment_text: str, cases: list
                                   for p in reference_problems(sc, vf.coverage, v_bad)]
             refs.append((cmp.quantize(vf.color), vf.coverage))
         if not entry["problems"]:
+            rule = Rule.of(sc)
             stats = [cmp.reference_stats(ref, sc.thresholds) for ref, _ in refs]
             for name, _ in cases:
                 program = programs[name]
@@ -92,13 +94,14 @@ def evaluate(state, progress, assignment: str, assignment_text: str, cases: list
                 res = None
                 for (ref, ref_cov), st in zip(refs, stats):
                     this = cmp.compare(image, f.coverage, ref, ref_cov, sc.thresholds, stats=st)
-                    if res is None or (this.passed, -this.failing_fraction) > (res.passed, -res.failing_fraction):
+                    if res is None or (rule.passes(this), -this.failing_fraction) > (rule.passes(res),
+                                                                                     -res.failing_fraction):
                         res = this
-                    if res.passed:
+                    if rule.passes(res):
                         break
                 assert res is not None  # refs holds the model's render at least
                 entry["cases"][name] = {"failing_fraction": round(res.failing_fraction, 6),
-                                        "ssim": round(res.ssim, 6), "passed": bool(res.passed and bad == 0),
+                                        "ssim": round(res.ssim, 6), "passed": rule.passes(res, bad),
                                         "nonfinite": bad}
         out[scene.name] = entry
         progress(f"design: candidate {scene.name} done", data={scene.name: entry})

@@ -145,6 +145,7 @@ def _note_stale_mistakes(assignments, root=None) -> None:
 
 def verify(worker, assignments) -> int:
     from ..compare import compare
+    from ..rule import Rule
 
     manifest = load_manifest()
     bad = 0
@@ -179,8 +180,9 @@ def verify(worker, assignments) -> int:
                 result = compare(fresh["image"], fresh["coverage"], stored, stored_cov, scene.thresholds)
                 diff = np.abs(fresh["image"] - stored).max() * 255
                 exact = diff == 0 and np.array_equal(fresh["coverage"], stored_cov)
-                verdict = "OK" if result.passed else "DIFFERS"
-                bad += not result.passed
+                same = Rule.of(scene).passes(result)
+                verdict = "OK" if same else "DIFFERS"
+                bad += not same
                 print(f"{verdict:6} {label}: {'bit-exact' if exact else f'max diff {diff:.0f}/255'}, "
                       f"SSIM {result.ssim:.5f}, {100 * result.failing_fraction:.3f} % outside tolerance")
     print(f"fresh render by: {renderer}")

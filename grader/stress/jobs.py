@@ -16,6 +16,8 @@ from ..draw import mesh_for, render_scene
 from ..grading import Sources, build_program
 from ..jobs import assignment_for
 from ..paths import ASSIGNMENTS_DIR
+from ..result import Verdict
+from ..rule import Rule
 from . import scenes as sc
 
 # A pixel is "far" outside [0, 1] when a channel is below -0.01 or above the scene's
@@ -81,10 +83,12 @@ def continuity_findings(name: str, what: str, a, b) -> list[dict]:
 def scale_findings(name: str, base_scene, base_frame, frame) -> list[dict]:
     result = cmp.compare(cmp.quantize(frame.color), frame.coverage, cmp.quantize(base_frame.color),
                          base_frame.coverage, base_scene.thresholds)
-    if result.passed:
+    verdict, reasons = Rule.of_thresholds(base_scene.thresholds).judge([result])  # one render, no partial credit
+    if verdict is Verdict.PASS:
         return []
+    why = "; ".join(r.text for r in reasons)
     return [_finding(name, "scale_dependence",
-                     f"scaling the whole scene changes the image: {result.reason} (the lighting model has no "
+                     f"scaling the whole scene changes the image: {why} (the lighting model has no "
                      f"attenuation, so a correct shader renders the same picture at any scale)",
                      pixels=result.failing_count)]
 

@@ -95,8 +95,8 @@ class Rule:
     def frames_needed(self, frames: int) -> int:
         """How many of an animation's ``frames`` must pass: ceil(frames_to_pass × frames).
 
-        The 1e-9 keeps a product that rounding put just above a whole number on it (0.7 × 10 is
-        7.000000000000001 in binary, and 7 frames of 10 must be enough).
+        The 1e-9 keeps a product that rounding put just above a whole number on it (0.28 × 25 is
+        7.000000000000001 in binary, and 7 frames of 25 must be enough).
         """
         share = 1.0 if self.frames_to_pass is None else self.frames_to_pass
         return math.ceil(share * frames - 1e-9)

@@ -71,7 +71,8 @@ def test_a_pass_reads_the_worst_numbers():
 
 
 @pytest.mark.parametrize("share, frames, needed", [(1.0, 8, 8), (0.875, 16, 14), (0.7, 10, 7), (0.5, 3, 2),
-                                                   (0.99, 10, 10), (0.1, 4, 1)])
+                                                   (0.99, 10, 10), (0.1, 4, 1),
+                                                   (0.28, 25, 7)])  # 0.28 × 25 is 7.000000000000001
 def test_an_animation_needs_ceil_of_its_share_of_frames(share, frames, needed):
     rule = Rule(LIMIT, FLOOR, frames_to_pass=share)
     assert rule.frames_needed(frames) == needed == math.ceil(round(share * frames, 9))

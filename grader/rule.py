@@ -79,6 +79,14 @@ class Rule:
         """The rule of one render under ``thresholds`` (with partial credit and a frames rule if given)."""
         return cls(thresholds.max_failing_fraction, thresholds.min_ssim, partial, frames_to_pass)
 
+    def within_gate(self, failing_fraction: float) -> bool:
+        """Whether a failing fraction is within the limit (inclusive): one of :meth:`passes`' conditions."""
+        return failing_fraction <= self.max_failing_fraction
+
+    def above_floor(self, ssim: float) -> bool:
+        """Whether an SSIM meets the floor (inclusive): one of :meth:`passes`' conditions."""
+        return ssim >= self.min_ssim
+
     def passes(self, metrics: Metrics, nonfinite_pixels: int = 0) -> bool:
         """Whether one render passes: no NaN/Inf pixel, the failing fraction and SSIM within their limits.
 
@@ -89,8 +97,8 @@ class Rule:
         nonfinite_pixels : int
             How many of the render's covered pixels are NaN or Inf.
         """
-        return bool(nonfinite_pixels == 0 and metrics.failing_fraction <= self.max_failing_fraction
-                    and metrics.ssim >= self.min_ssim)
+        return bool(nonfinite_pixels == 0 and self.within_gate(metrics.failing_fraction)
+                    and self.above_floor(metrics.ssim))
 
     def frames_needed(self, frames: int) -> int:
         """How many of an animation's ``frames`` must pass: ceil(frames_to_pass × frames).
@@ -137,12 +145,12 @@ class Rule:
             reasons.append(Reason.frames(failing, n, None if self.frames_to_pass >= 1 else self.frames_needed(n)))
         if bad:
             reasons.append(Reason.nonfinite(bad))
-        if worst_fraction > self.max_failing_fraction:
+        if not self.within_gate(worst_fraction):
             reasons.append(Reason.gate(worst_fraction, self.max_failing_fraction))
-        if worst_ssim < self.min_ssim:
+        if not self.above_floor(worst_ssim):
             reasons.append(Reason.ssim(worst_ssim, self.min_ssim))
         p = self.partial
-        if p is not None and bad == 0 and worst_fraction <= p.max_failing_fraction and worst_ssim >= self.min_ssim:
+        if p is not None and bad == 0 and worst_fraction <= p.max_failing_fraction and self.above_floor(worst_ssim):
             reasons.append(Reason.partial(p.fraction))
             return (Verdict.PARTIAL if p.fraction > 0 else Verdict.FAIL), reasons
         return Verdict.FAIL, reasons

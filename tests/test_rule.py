@@ -26,16 +26,16 @@ above, below = (lambda x: np.nextafter(x, 2.0)), (lambda x: np.nextafter(x, -2.0
 
 
 def test_a_failing_fraction_exactly_at_the_limit_passes_and_just_above_fails():
-    assert RULE.passes(Scores(1.0, LIMIT))
-    assert not RULE.passes(Scores(1.0, above(LIMIT)))
+    assert RULE.passes(Scores(1.0, LIMIT)) and RULE.within_gate(LIMIT)  # the report's tick is the same test
+    assert not RULE.passes(Scores(1.0, above(LIMIT))) and not RULE.within_gate(above(LIMIT))
     verdict, reasons = RULE.judge([Scores(1.0, above(LIMIT))])
     assert verdict is Verdict.FAIL and [r.kind for r in reasons] == ["gate"]
     assert (reasons[0].value, reasons[0].limit) == (above(LIMIT), LIMIT)
 
 
 def test_ssim_exactly_at_the_floor_passes_and_just_below_fails():
-    assert RULE.passes(Scores(FLOOR, 0.0))
-    assert not RULE.passes(Scores(below(FLOOR), 0.0))
+    assert RULE.passes(Scores(FLOOR, 0.0)) and RULE.above_floor(FLOOR)
+    assert not RULE.passes(Scores(below(FLOOR), 0.0)) and not RULE.above_floor(below(FLOOR))
     verdict, reasons = RULE.judge([Scores(below(FLOOR), 0.0)])
     assert verdict is Verdict.FAIL and [r.kind for r in reasons] == ["ssim"]
     assert "is below" in reasons[0].text

@@ -11,6 +11,7 @@ import html
 
 from ..numbers import shown
 from ..result import STALE_REFERENCE_NOTE, AssignmentResult, Hint, SceneResult, Status, SubmissionResult, Verdict
+from ..rule import Rule
 from .panels import BACKGROUND, FAILING, HEAT_STOPS, HEAT_TICKS, NONFINITE, css_rgb
 from ..scene import MODEL
 
@@ -220,22 +221,23 @@ def _check(ok: bool) -> str:
 def metrics_table(scene: SceneResult, thresholds, partial, largest) -> str:
     rows = []
     ssim, frac, nonfinite = scene.ssim, scene.failing_fraction, scene.nonfinite_pixels
+    rule = None if thresholds is None else Rule.of_thresholds(thresholds)  # each tick is the rule's
     if ssim is not None:  # each number printed so that its rounding never contradicts the tick beside it
         need = "" if thresholds is None else f"at least {thresholds.min_ssim:g}"
-        ok = thresholds is None or ssim >= thresholds.min_ssim
+        ok = rule is None or rule.above_floor(ssim)
         rows.append(("SSIM", shown(ssim, None if thresholds is None else thresholds.min_ssim, 4), need, _check(ok)))
     if frac is not None:
         need = ""
         ok = True
         value = f"{100 * frac:.2f} %"
-        if thresholds is not None:
+        if rule is not None:
             need = f"at most {100 * thresholds.max_failing_fraction:.2f} %"
-            ok = frac <= thresholds.max_failing_fraction
+            ok = rule.within_gate(frac)
             value = shown(frac, thresholds.max_failing_fraction, 2, 100) + " %"
             if partial is not None:
                 need += (f"; up to {100 * partial.max_failing_fraction:.2f} % earns {partial.fraction:.0%} "
                          f"of the points")
-                if frac > thresholds.max_failing_fraction:
+                if not ok:
                     value = shown(frac, partial.max_failing_fraction, 2, 100) + " %"
         rows.append(("pixels rejected by the gate", value, need, _check(ok)))
     if nonfinite is not None:

@@ -396,14 +396,7 @@ def discontinuities(triangle: np.ndarray, label: np.ndarray, welded: np.ndarray)
 
 # GL's texture sampling, with llvmpipe's implementation choices where the specification leaves them
 # open (grader/sampling.py; figures in docs/accuracy.md, "Texture sampling")
-from .sampling import _fetch, levels as _sampling_levels  # noqa: E402
-from .sampling import linear_to_srgb, sample_2d, sample_cube, srgb_to_linear, texel_label  # noqa: E402,F401
-
-
-def _levels(texture) -> list:
-    """The texture's levels as float64 arrays in GL's memory order, sRGB decoded (grader.sampling's chain),
-    for the models below that filter level 0 themselves (normal and environment maps)."""
-    return _sampling_levels(texture).values
+from .sampling import sample_2d, sample_cube, texel_label, undecided as sampling_undecided  # noqa: E402
 
 
 # --------------------------------------------------------------------------- the entry points
@@ -729,77 +722,6 @@ def _only_texture(scene: Scene, kind: str):
     return found[0]
 
 
-SUBTEXEL_BITS = 8  # the filter weights' fractional bits (llvmpipe; NVIDIA documents the same for CUDA textures)
-_ONE = 1 << SUBTEXEL_BITS
-UNDECIDED = 0.06  # of a 1/256 texel: how near a rounding boundary GL's float32 coordinate may fall on either side
-
-
-def _fixed_lerp(a, b, w):
-    """a + (b - a)·w/256 on 8-bit codes, rounded to the nearest code (halves up), as llvmpipe's filter does."""
-    return np.floor((a * _ONE + (b - a) * w) / _ONE + 0.5)
-
-
-def _fixed_coordinate(x: np.ndarray, size: int):
-    """The 1/256-texel fixed-point coordinate GL's filter uses (rint of the float32 product, minus half a
-    texel), and the other rounding where the coordinate lies within UNDECIDED of the boundary."""
-    f = np.asarray(x, np.float32) * np.float32(size * _ONE)
-    fixed = np.rint(f).astype(np.int64)
-    frac = f.astype(np.float64) - np.floor(f)
-    other = np.where(f > fixed, fixed + 1, fixed - 1)  # rint rounds halves to even: compare with its result
-    half = _ONE // 2
-    return fixed - half, np.where(np.abs(frac - 0.5) < UNDECIDED, other - half, fixed - half)
-
-
-def _bilinear_fixed(codes, s, t, wrap):
-    i0, j0 = s >> SUBTEXEL_BITS, t >> SUBTEXEL_BITS
-    a, b = (s & (_ONE - 1))[:, None].astype(np.float64), (t & (_ONE - 1))[:, None].astype(np.float64)
-    top = _fixed_lerp(_fetch(codes, i0, j0, wrap), _fetch(codes, i0 + 1, j0, wrap), a)
-    bottom = _fixed_lerp(_fetch(codes, i0, j0 + 1, wrap), _fetch(codes, i0 + 1, j0 + 1, wrap), a)
-    return _fixed_lerp(top, bottom, b)
-
-
-def _sample_level_fixed(codes: np.ndarray, uv: np.ndarray, wrap: str):
-    """Bilinear filtering of one 8-bit level the way fixed-point texture units do it: ((n, 4) in [0, 1],
-    (n,) bool undecided).
-
-    GL leaves the precision of filtering to the implementation (§8.14.2 gives the weights, not their
-    bits). llvmpipe quantises the texel-space coordinate to 1/256 of a texel (NVIDIA's texture units
-    keep the same 8 fractional bits in their weights: CUDA C Programming Guide, "Texture Fetching") and
-    keeps the texture's 8 bits through the lerps: s = rint(u·w·256) − 128 in float32, i0 = s >> 8,
-    weight = s & 255; a lerp along u in each row, rounded to the nearest code, then one along v, rounded
-    again. Measured against llvmpipe (Mesa 22.3.6) on 65,536 random coordinates over random texels:
-    identical in every channel; the exact-weight formula (:func:`_sample_level`) is off by up to 1.45
-    codes there. A normal map's texel goes through specular exponents, so that code matters (the exact
-    formula put 374-515 interior pixels of the normal-mapping scenes over 2/255, up to 6.9/255).
-
-    ``undecided`` marks fragments whose coordinate lies so near a rounding boundary (UNDECIDED) that
-    GL's own float32 interpolation may round it the other way, and where that would change the result:
-    one code there is not an error of either side (measured: the mismatching samples of the shipped
-    scenes lie within 0.04 of a boundary).
-    """
-    h, w = codes.shape[:2]
-    s, s2 = _fixed_coordinate(uv[:, 0], w)
-    t, t2 = _fixed_coordinate(uv[:, 1], h)
-    out = _bilinear_fixed(codes, s, t, wrap)
-    undecided = np.zeros(len(s), bool)
-    near = (s2 != s) | (t2 != t)
-    if near.any():
-        k = np.nonzero(near)[0]
-        for ss, tt in ((s2[k], t[k]), (s[k], t2[k]), (s2[k], t2[k])):
-            undecided[k] |= (_bilinear_fixed(codes, ss, tt, wrap) != out[k]).any(axis=1)
-    return out / 255.0, undecided
-
-
-def sample_2d_fixed(texture, uv: np.ndarray):
-    """``texture(sampler2D, uv)`` with fixed-point filtering (:func:`_sample_level_fixed`) on level 0, and
-    the undecided fragments: for 8-bit linear textures without mipmaps; anything else is sampled by
-    :func:`sample_2d`'s rules (and nothing is undecided)."""
-    uv = np.asarray(uv, np.float64)
-    if texture.mipmaps or texture.srgb or texture.filter != "linear" or texture.kind != "2d":
-        return sample_2d(texture, uv), np.zeros(len(uv), bool)
-    return _sample_level_fixed(np.asarray(texture.pixels[::-1], np.float64), uv, texture.wrap)
-
-
 def perturbed_normal(scene: Scene, f: Fragments):
     """The normal-mapped eye-space normal (n, 3) and its undecided fragments (n,): the map's texel remapped
     to [-1, 1] and carried from tangent space by the fragment's TBN basis (N normalised, T made
@@ -811,8 +733,9 @@ def perturbed_normal(scene: Scene, f: Fragments):
         t = f.etangent[:, :3]
         T = _normalize(t - N * _dot(N, t)[:, None])
         B = f.etangent[:, 3:4] * np.cross(N, T)
-        m, undecided = sample_2d_fixed(_only_texture(scene, "2d"), f.uv)
-        m = m[:, :3] * 2.0 - 1.0
+        texture = _only_texture(scene, "2d")
+        m = sample_2d(texture, f.uv)[:, :3] * 2.0 - 1.0  # level 0: every scene magnifies its normal map
+        undecided = sampling_undecided(texture, f.uv)
         return _normalize(T * m[:, 0:1] + B * m[:, 1:2] + N * m[:, 2:3]), undecided
 
 
@@ -823,87 +746,6 @@ def _bump_mapping(scene: Scene, f: Fragments, pow_error: int):
 
 
 SHADERS["bump_mapping"] = _bump_mapping
-
-
-def _cube_faces(r: np.ndarray):
-    """GL 4.5 table 8.19: per direction the face index (+x −x +y −y +z −z) and its (s, t) in [0, 1]."""
-    ax = np.abs(r)
-    # the major axis: z on ties with x or y, then y over x (what llvmpipe does; ties are measure zero)
-    face_axis = np.where((ax[:, 2] >= ax[:, 0]) & (ax[:, 2] >= ax[:, 1]), 2, np.where(ax[:, 1] >= ax[:, 0], 1, 0))
-    x, y, z = r[:, 0], r[:, 1], r[:, 2]
-    face = np.where(face_axis == 0, np.where(x >= 0, 0, 1), np.where(face_axis == 1, np.where(y >= 0, 2, 3),
-                                                                     np.where(z >= 0, 4, 5)))
-    sc = np.choose(face, [-z, z, x, x, x, -x])
-    tc = np.choose(face, [-y, -y, z, -z, -y, -y])
-    ma = np.choose(face, [x, x, y, y, z, z])
-    with np.errstate(invalid="ignore", divide="ignore"):
-        st = np.stack([(sc / np.abs(ma) + 1) / 2, (tc / np.abs(ma) + 1) / 2], axis=1)
-    return face, st
-
-
-# each face's (s, t) -> direction with |major axis| = 1: the inverse of table 8.19
-_FACE_BASIS = {0: lambda sc, tc: (np.ones_like(sc), -tc, -sc), 1: lambda sc, tc: (-np.ones_like(sc), -tc, sc),
-               2: lambda sc, tc: (sc, np.ones_like(sc), tc), 3: lambda sc, tc: (sc, -np.ones_like(sc), -tc),
-               4: lambda sc, tc: (sc, -tc, np.ones_like(sc)), 5: lambda sc, tc: (-sc, -tc, -np.ones_like(sc))}
-
-
-def _cube_texel(level: np.ndarray, face: np.ndarray, i: np.ndarray, j: np.ndarray) -> np.ndarray:
-    """Texel (i, j) of ``face`` where the face is extended past its edges (seamless filtering, §8.14.1): a
-    texel off one edge is the adjacent face's edge texel the same texel-centre direction lands on; one off
-    a corner, where no face continues both ways, is the average of the three texels that meet there."""
-    size = level.shape[1]
-    out_i, out_j = (i < 0) | (i >= size), (j < 0) | (j >= size)
-    inside = ~out_i & ~out_j
-    texel = np.zeros((len(face), level.shape[-1]))
-    texel[inside] = level[face[inside], j[inside], i[inside]]
-
-    def across(sel, ii, jj):
-        # the centre of texel (ii, jj) on the extended face, as a direction, looked up on the face it falls on
-        sc, tc = (2.0 * (ii + 0.5) / size - 1.0), (2.0 * (jj + 0.5) / size - 1.0)
-        d = np.zeros((int(sel.sum()), 3))
-        for f in range(6):
-            k = face[sel] == f
-            if k.any():
-                d[k] = np.stack(_FACE_BASIS[f](sc[k], tc[k]), axis=1)
-        g, st = _cube_faces(d)
-        gi = np.clip(np.floor(st[:, 0] * size).astype(np.int64), 0, size - 1)
-        gj = np.clip(np.floor(st[:, 1] * size).astype(np.int64), 0, size - 1)
-        return level[g, gj, gi]
-
-    edge = out_i ^ out_j
-    if edge.any():
-        texel[edge] = across(edge, i[edge], j[edge])
-    corner = out_i & out_j
-    if corner.any():
-        ci, cj = np.clip(i[corner], 0, size - 1), np.clip(j[corner], 0, size - 1)
-        own = level[face[corner], cj, ci]
-        texel[corner] = (own + across(corner, i[corner], cj) + across(corner, ci, j[corner])) / 3.0
-    return texel
-
-
-def sample_cube_seamless(texture, direction: np.ndarray) -> np.ndarray:
-    """``texture(samplerCube, r)`` per fragment, (n, 4), level 0, with seamless filtering (GL 4.5 §8.14.1):
-    moderngl enables GL_TEXTURE_CUBE_MAP_SEAMLESS in every context it creates, so a bilinear footprint
-    that crosses a face's edge takes its texels from the neighbouring face (:func:`_cube_texel`) instead
-    of clamping. Filtering in float (llvmpipe filters cube maps in float: measured identical to 1e-4 of a
-    code away from edges); nearest filtering never leaves the face."""
-    level = _levels(texture)[0]  # (6, s, s, 4)
-    r = np.asarray(direction, np.float64)
-    face, st = _cube_faces(r)
-    size = level.shape[1]
-    if texture.filter == "nearest":
-        i = np.clip(np.floor(st[:, 0] * size).astype(np.int64), 0, size - 1)
-        j = np.clip(np.floor(st[:, 1] * size).astype(np.int64), 0, size - 1)
-        return level[face, j, i]
-    u, v = st[:, 0] * size - 0.5, st[:, 1] * size - 0.5
-    finite = np.isfinite(u) & np.isfinite(v)
-    u, v = np.where(finite, u, 0.0), np.where(finite, v, 0.0)
-    i0, j0 = np.floor(u).astype(np.int64), np.floor(v).astype(np.int64)
-    a, b = (u - i0)[:, None], (v - j0)[:, None]
-    out = ((1 - a) * (1 - b) * _cube_texel(level, face, i0, j0) + a * (1 - b) * _cube_texel(level, face, i0 + 1, j0)
-           + (1 - a) * b * _cube_texel(level, face, i0, j0 + 1) + a * b * _cube_texel(level, face, i0 + 1, j0 + 1))
-    out[~finite] = np.nan
-    return out
 
 
 def reflection_world(scene: Scene, epos: np.ndarray, n: np.ndarray) -> np.ndarray:
@@ -918,7 +760,7 @@ def _environment_map(scene: Scene, f: Fragments, pow_error: int):
     with np.errstate(invalid="ignore", divide="ignore"):
         n = _normalize(f.enorm)
         phong, _ = shade(scene, f.epos, n, pow_error)
-        env = sample_cube_seamless(_only_texture(scene, "cube"), reflection_world(scene, f.epos, n))
+        env = sample_cube(_only_texture(scene, "cube"), reflection_world(scene, f.epos, n))
     rho = float(np.ravel(dict(scene.material.extra)["reflectivity"])[0])
     return (1.0 - rho) * phong + rho * env[:, :3], np.zeros(len(phong), np.int64)
 

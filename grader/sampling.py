@@ -12,9 +12,12 @@ bit on the texture fetch (docs/accuracy.md, "Texture sampling"). Both are here:
 ``exact=False`` (the default, what the oracle uses), measured against llvmpipe (Mesa 22.3.6) with
 a shader that samples a random texture at coordinates computed from ``gl_FragCoord``:
 
-* 8-bit textures (not sRGB) filter in fixed point: the coordinate is rounded to 1/256 of a texel,
-  the weights have 8 bits and each lerp rounds, ``a + ((b - a)·w + 128) >> 8`` (0 of 327,680
-  values differ, magnified and minified, repeat and clamp, power-of-two or not);
+* 8-bit textures (not sRGB) filter in fixed point: the coordinate is rounded to 1/256 of a texel
+  (rint of the float32 product u·size·256: GL's coordinate is float32), the weights have 8 bits and
+  each lerp rounds, ``a + ((b - a)·w + 128) >> 8`` (0 of 327,680 values differ, magnified and
+  minified, repeat and clamp, power-of-two or not); :func:`undecided` marks the lookups whose
+  coordinate lies so near a rounding boundary that GL's own float32 interpolation may round it
+  the other way, and where that would change the result;
 * the level of detail is one value per 2×2 quad (window coordinates, the quad's origin at even x
   and y): ∂uv/∂x = uv(x0 + 1, y0) − uv(x0, y0), ∂uv/∂y = uv(x0, y0 + 1) − uv(x0, y0) (the caller
   passes them; :func:`grader.oracle.render` does); ρ² = max(|∂uv/∂x|², |∂uv/∂y|²) in texels
@@ -86,15 +89,44 @@ def _nearest(level: np.ndarray, uv: np.ndarray, wrap: str) -> np.ndarray:
     return _fetch(level, np.floor(uv[:, 0] * w).astype(np.int64), np.floor(uv[:, 1] * h).astype(np.int64), wrap)
 
 
-def _bilinear_fixed(codes: np.ndarray, uv: np.ndarray, wrap: str) -> np.ndarray:
-    """Bilinear filtering of 8-bit codes in 8.8 fixed point (llvmpipe's AoS path): int64 codes."""
-    h, w = codes.shape[:2]
-    s = np.rint(uv[:, 0] * (w * 256.0)).astype(np.int64) - 128
-    t = np.rint(uv[:, 1] * (h * 256.0)).astype(np.int64) - 128
-    i0, j0, fs, ft = s >> 8, t >> 8, s & 255, t & 255
+SUBTEXEL_BITS = 8  # the filter weights' fractional bits (llvmpipe; NVIDIA documents the same for CUDA textures)
+_ONE = 1 << SUBTEXEL_BITS
+_HALF = _ONE // 2  # half a texel: texel centres lie at half-integers
+UNDECIDED = 0.06  # of a 1/256 texel: how near a rounding boundary GL's float32 coordinate may fall on either side
+
+
+def _scaled(x: np.ndarray, size: int) -> np.ndarray:
+    """The coordinate in 1/256 texels, as GL's filter computes it: the float32 product (GL's coordinate is float32)."""
+    return np.asarray(x, np.float32) * np.float32(size * _ONE)
+
+
+def _fixed(f: np.ndarray) -> np.ndarray:
+    """The 1/256-texel fixed-point coordinate the filter uses, minus half a texel: rint of the scaled coordinate."""
+    return np.rint(f).astype(np.int64) - _HALF
+
+
+def _other_rounding(f: np.ndarray) -> np.ndarray:
+    """The other rounding of the scaled coordinate where it lies within UNDECIDED of a rounding boundary
+    (elsewhere :func:`_fixed`'s own)."""
+    fixed = np.rint(f).astype(np.int64)
+    frac = f.astype(np.float64) - np.floor(f)
+    other = np.where(f > fixed, fixed + 1, fixed - 1)  # rint rounds halves to even: compare with its result
+    return np.where(np.abs(frac - 0.5) < UNDECIDED, other - _HALF, fixed - _HALF)
+
+
+def _filter_fixed(codes: np.ndarray, s: np.ndarray, t: np.ndarray, wrap: str) -> np.ndarray:
+    """Bilinear filtering of 8-bit codes at fixed-point coordinates (s, t): int64 codes, a lerp along u in
+    each row rounded to the nearest code, then one along v, rounded again."""
+    i0, j0, fs, ft = s >> SUBTEXEL_BITS, t >> SUBTEXEL_BITS, s & (_ONE - 1), t & (_ONE - 1)
     bottom = _lerp8(_fetch(codes, i0, j0, wrap), _fetch(codes, i0 + 1, j0, wrap), fs)
     top = _lerp8(_fetch(codes, i0, j0 + 1, wrap), _fetch(codes, i0 + 1, j0 + 1, wrap), fs)
     return _lerp8(bottom, top, ft)
+
+
+def _bilinear_fixed(codes: np.ndarray, uv: np.ndarray, wrap: str) -> np.ndarray:
+    """Bilinear filtering of 8-bit codes in 8.8 fixed point (llvmpipe's AoS path): int64 codes."""
+    h, w = codes.shape[:2]
+    return _filter_fixed(codes, _fixed(_scaled(uv[:, 0], w)), _fixed(_scaled(uv[:, 1], h)), wrap)
 
 
 def _bilinear_float(values: np.ndarray, uv: np.ndarray, wrap: str) -> np.ndarray:
@@ -222,7 +254,6 @@ def sample_2d(texture, uv: np.ndarray, duv_dx: np.ndarray | None = None, duv_dy:
     lv = levels(texture)
     uv = np.asarray(uv, np.float64).reshape(-1, 2)
     fixed = not (exact or texture.srgb)  # llvmpipe's 8-bit path: plain 8-bit texels, repeat or clamp
-    scale = 1.0 / 255.0 if fixed else 1.0
     out = _one_level(lv, 0, uv, texture.filter, texture.wrap, fixed).astype(np.float64)
     if len(lv.codes) > 1 and duv_dx is not None and duv_dy is not None:
         top = len(lv.codes) - 1
@@ -256,7 +287,35 @@ def sample_2d(texture, uv: np.ndarray, duv_dx: np.ndarray | None = None, duv_dy:
                 else:
                     res[sel] = lo + (hi - lo) * frac[sel][:, None]
         out[minify] = res
-    return out * scale
+    return out / 255.0 if fixed else out  # GL's unorm conversion c / 255, correctly rounded
+
+
+def undecided(texture, uv: np.ndarray) -> np.ndarray:
+    """(n,) bool: the fragments whose level-0 lookup (:func:`sample_2d` without derivatives) GL's own
+    float32 interpolation may round to the neighbouring 1/256 texel, where that changes the result.
+
+    The filter's coordinate is rounded to 1/256 of a texel (module docstring); where the scaled
+    coordinate lies within UNDECIDED of the boundary between two roundings, the oracle's float64
+    coordinate and GL's float32 one may fall on either side, so one code there is not an error of
+    either side (measured: the mismatching samples of the shipped normal-mapping scenes lie within
+    0.04 of a boundary). Only the fixed-point bilinear filter is concerned: nothing is undecided for
+    an sRGB or a nearest-filtered texture (its jumps are labelled by :func:`texel_label`).
+    """
+    uv = np.asarray(uv, np.float64).reshape(-1, 2)
+    out = np.zeros(len(uv), bool)
+    if texture.kind != "2d" or texture.srgb or texture.filter != "linear":
+        return out
+    codes = levels(texture).codes[0]
+    h, w = codes.shape[:2]
+    fs, ft = _scaled(uv[:, 0], w), _scaled(uv[:, 1], h)
+    s, t, s2, t2 = _fixed(fs), _fixed(ft), _other_rounding(fs), _other_rounding(ft)
+    near = np.nonzero((s2 != s) | (t2 != t))[0]
+    if len(near):
+        s, t, s2, t2 = s[near], t[near], s2[near], t2[near]
+        decided = _filter_fixed(codes, s, t, texture.wrap)
+        for ss, tt in ((s2, t), (s, t2), (s2, t2)):
+            out[near] |= (_filter_fixed(codes, ss, tt, texture.wrap) != decided).any(axis=1)
+    return out
 
 
 def texel_index(texture, uv: np.ndarray) -> np.ndarray:
@@ -290,9 +349,10 @@ _FACE_DIRECTION = {0: lambda s, t: (1.0 + 0 * s, -t, -s), 1: lambda s, t: (-1.0 
                    4: lambda s, t: (s, -t, 1.0 + 0 * s), 5: lambda s, t: (-s, -t, -1.0 + 0 * s)}
 
 
-def _select_face(r: np.ndarray):
+def select_face(r: np.ndarray):
     """(face (n,), s (n,), t (n,)) in [0, 1] for directions r (n, 3): the major axis, z on ties with
-    x or y, then y over x (what llvmpipe does; ties are of measure zero)."""
+    x or y, then y over x (what llvmpipe does; ties are of measure zero); NaN (s, t) for a zero or
+    non-finite direction."""
     ax = np.abs(r)
     axis = np.where((ax[:, 2] >= ax[:, 0]) & (ax[:, 2] >= ax[:, 1]), 2, np.where(ax[:, 1] >= ax[:, 0], 1, 0))
     positive = r[np.arange(len(r)), axis] >= 0
@@ -302,7 +362,8 @@ def _select_face(r: np.ndarray):
         sel = face == f
         if sel.any():
             sc, tc, ma = _FACE_COORDS[f](r[sel, 0], r[sel, 1], r[sel, 2])
-            s[sel], t[sel] = (sc / np.abs(ma) + 1) / 2, (tc / np.abs(ma) + 1) / 2
+            with np.errstate(invalid="ignore", divide="ignore"):
+                s[sel], t[sel] = (sc / np.abs(ma) + 1) / 2, (tc / np.abs(ma) + 1) / 2
     return face, s, t
 
 
@@ -335,7 +396,7 @@ def _across_edge(values: np.ndarray, face: np.ndarray, i: np.ndarray, j: np.ndar
         sel = face == f
         if sel.any():
             r[sel] = np.stack(_FACE_DIRECTION[f](s[sel], t[sel]), axis=1)
-    nface, ns, nt = _select_face(r)
+    nface, ns, nt = select_face(r)
     ni = np.clip(np.floor(ns * size).astype(np.int64), 0, size - 1)
     nj = np.clip(np.floor(nt * size).astype(np.int64), 0, size - 1)
     return values[nface, nj, ni]
@@ -347,20 +408,27 @@ def sample_cube(texture, direction: np.ndarray, exact: bool = False) -> np.ndarr
 
     llvmpipe filters cube maps in float (not the 8-bit path), so ``exact`` changes nothing here; a
     cube map's mipmaps are not sampled (the level of detail of a cube lookup is not modelled: use
-    cube maps where they are magnified)."""
+    cube maps where they are magnified). A zero or non-finite direction (a degenerate normal) gives
+    NaN, which the oracle's comparison treats as black."""
     del exact
     lv = levels(texture)
     values = lv.values[0]  # (6, size, size, 4)
     size = values.shape[1]
     r = np.asarray(direction, np.float64).reshape(-1, 3)
-    face, s, t = _select_face(r)
+    face, s, t = select_face(r)
+    finite = np.isfinite(s) & np.isfinite(t)
+    s, t = np.where(finite, s, 0.5), np.where(finite, t, 0.5)
     if texture.filter == "nearest":
         i = np.clip(np.floor(s * size).astype(np.int64), 0, size - 1)
         j = np.clip(np.floor(t * size).astype(np.int64), 0, size - 1)
-        return values[face, j, i]
-    u, v = s * size - 0.5, t * size - 0.5
-    i0, j0 = np.floor(u).astype(np.int64), np.floor(v).astype(np.int64)
-    a, b = (u - i0)[:, None], (v - j0)[:, None]
-    return ((1 - a) * (1 - b) * _cube_texel(values, face, i0, j0) + a * (1 - b) * _cube_texel(values, face, i0 + 1, j0)
-            + (1 - a) * b * _cube_texel(values, face, i0, j0 + 1)
-            + a * b * _cube_texel(values, face, i0 + 1, j0 + 1))
+        out = values[face, j, i]
+    else:
+        u, v = s * size - 0.5, t * size - 0.5
+        i0, j0 = np.floor(u).astype(np.int64), np.floor(v).astype(np.int64)
+        a, b = (u - i0)[:, None], (v - j0)[:, None]
+        out = ((1 - a) * (1 - b) * _cube_texel(values, face, i0, j0)
+               + a * (1 - b) * _cube_texel(values, face, i0 + 1, j0)
+               + (1 - a) * b * _cube_texel(values, face, i0, j0 + 1)
+               + a * b * _cube_texel(values, face, i0 + 1, j0 + 1))
+    out[~finite] = np.nan
+    return out

@@ -1,4 +1,4 @@
-"""The oracle samples textures as GL does (grader/oracle.py): fixed-point 2D filtering, seamless cube maps.
+"""The oracle samples textures as GL does (grader/sampling.py): fixed-point 2D filtering, seamless cube maps.
 
 A probe course in a temporary folder draws random textures magnified and minified, its
 "solution" writing the sampled texel itself; the worker renders it in float (no 8-bit
@@ -14,7 +14,7 @@ import pytest
 from PIL import Image
 from scipy import ndimage
 
-from grader import oracle
+from grader import oracle, sampling
 from grader.scene import load_assignment
 
 LIGHT = "light: {position: [0.0, 0.0, 1.0, 0.0], Ia: [0.1, 0.1, 0.1], Id: [0.5, 0.5, 0.5], Is: [0.5, 0.5, 0.5]}"
@@ -138,12 +138,12 @@ def test_2d_filtering_is_fixed_point_with_8_bit_weights(worker, tmp_path, monkey
     _llvmpipe(renderer)
     a = load_assignment("probe_2d", root / "assignments")
 
-    def fixed(scene, f, pow_error):
-        rgba, undecided = oracle.sample_2d_fixed(oracle._only_texture(scene, "2d"), f.uv)
-        return rgba[:, :3], undecided.astype(np.int64)
+    def fixed(scene, f, pow_error):  # the normal-mapping model's lookup: level 0, undecided fragments labelled
+        texture = oracle._only_texture(scene, "2d")
+        return sampling.sample_2d(texture, f.uv)[:, :3], sampling.undecided(texture, f.uv).astype(np.int64)
 
     def exact(scene, f, pow_error):  # the specification's real-valued weights (sample_2d itself is fixed point now)
-        return (oracle.sample_2d(oracle._only_texture(scene, "2d"), f.uv, exact=True)[:, :3],
+        return (sampling.sample_2d(oracle._only_texture(scene, "2d"), f.uv, exact=True)[:, :3],
                 np.zeros(len(f.uv), np.int64))
 
     for scene in a.scenes:
@@ -169,11 +169,11 @@ def test_cube_maps_filter_across_face_edges(worker, tmp_path, monkeypatch):
     def seamless(scene, f, pow_error):
         # the world-space normal: the view's rotation undone (the model matrix is the identity)
         d = f.enorm @ np.asarray(scene.view_matrix, np.float64)[:3, :3]
-        _, st = oracle._cube_faces(d)
-        off = (st * 8 - 0.5 < 0) | (st * 8 - 0.5 > 7)
+        _, s, t = sampling.select_face(d)
+        off = (np.c_[s, t] * 8 - 0.5 < 0) | (np.c_[s, t] * 8 - 0.5 > 7)
         seen["seams"] += int(off.any(axis=1).sum())
         seen["corners"] += int(off.all(axis=1).sum())
-        return oracle.sample_cube(oracle._only_texture(scene, "cube"), d)[:, :3], np.zeros(len(d), np.int64)
+        return sampling.sample_cube(oracle._only_texture(scene, "cube"), d)[:, :3], np.zeros(len(d), np.int64)
 
     for scene in a.scenes:
         color, coverage = references[scene.name]

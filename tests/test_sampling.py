@@ -205,6 +205,28 @@ def test_generated_mipmaps_average_each_2x2_block():
     assert level1[0, 1, 0] == 0 and len(sampling.levels(t).codes) == 3
 
 
+def test_undecided_marks_only_coordinates_a_float32_rounding_can_move():
+    """A coordinate half a 1/256 texel from a rounding boundary is decided; one on the boundary is undecided
+    where the two roundings filter to different codes, and decided where the texels agree."""
+    pixels = np.zeros((1, 4, 4), np.uint8)
+    pixels[..., 3] = 255
+    pixels[0, :, 0] = [0, 255, 255, 255]  # PNG row: texels 0 and 1 differ, 1..3 agree
+    t = Texture("2d", pixels)
+    # u·4·256 = 128 + 129.5: along texel 0 -> 1 on the boundary between weights 129 and 130 (codes 128 and 129)
+    on_boundary, off_boundary, flat = (128 + 129.5) / 1024, (128 + 129.25) / 1024, (512 + 129.5) / 1024
+    uv = np.array([[on_boundary, 0.5], [off_boundary, 0.5], [flat, 0.5]])
+    assert sampling.undecided(t, uv).tolist() == [True, False, False]
+    assert not sampling.undecided(Texture("2d", pixels, filter="nearest"), uv).any()
+
+
+def test_a_degenerate_cube_direction_samples_nan_quietly():
+    faces = np.full((6, 2, 2, 4), 200, np.uint8)
+    t = Texture("cube", faces)
+    with np.errstate(all="raise"):
+        out = sampling.sample_cube(t, np.array([[0.0, 0.0, 0.0], [np.nan, 0.0, 1.0], [0.0, 0.0, 1.0]]))
+    assert np.isnan(out[:2]).all() and np.allclose(out[2], 200 / 255)
+
+
 def test_a_texture_with_replaced_pixels_is_sampled_from_its_own_texels():
     """The levels cache is keyed by the texels, not the declaration: the oracle tests' wrong maps (the same
     declaration, other pixels) must not read the original's levels."""

@@ -8,7 +8,7 @@ pixels each configuration holds, and calls a configuration no scene of an assign
 *hole* (docs/accuracy.md, "Coverage").
 
 Everything is geometry, independent of the lighting model and of the GLSL names: the float64
-oracle's rasteriser (:mod:`grader.oracle`) gives the visible triangle and the eye-space position
+oracle's rasteriser (:mod:`grader.oracle.raster`) gives the visible triangle and the eye-space position
 and normal of every covered pixel, the scene's lights (world space, moved to eye space by the
 view matrix) give l, the camera gives v. The one configuration geometry cannot tell, a sum clipped
 above 1, is the reference solution's own unclamped output, measured in GL by the caller and passed
@@ -24,7 +24,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from .oracle import clip_near, rasterize, vertex_stage
+from .oracle.raster import clip_near, rasterize, vertex_stage
 from .scene import Scene
 
 # Thresholds (docs/accuracy.md, "Coverage", has the figures behind each).

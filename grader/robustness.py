@@ -10,7 +10,7 @@ stored references with the scenes' own thresholds:
 ``jitter``     the projection moved by a sub-pixel translation (up to ±0.5 px each way);
 ``msaa``       multisampling toggled (4 samples when the scene has none, off otherwise);
 ``fp16``       a half-float colour target instead of float32;
-``oracle``     references from another implementation altogether: grader/oracle.py's
+``oracle``     references from another implementation altogether: grader/oracle/'s
                float64 NumPy render (quantised to 8 bits) instead of the GL image, also
                with pow() at the worst precision GLSL 4.60 §4.7.1 allows a driver;
 ``mesa``       (:func:`cross_mesa`) the same grading in a worker that loads a second Mesa
@@ -47,7 +47,7 @@ class Perturbation:
     msaa_toggle: bool = False
     color_dtype: str = "f4"
     oracle_reference: bool = False
-    pow_error: int = 0  # with oracle_reference: pow() at the edge of GLSL's precision (oracle.spec_pow)
+    pow_error: int = 0  # with oracle_reference: pow() at the edge of GLSL's precision (grader.oracle.spec_pow)
 
 
 PERTURBATIONS = (

@@ -59,7 +59,7 @@ def test_student_bundle_has_what_a_student_needs_and_nothing_else(student_bundle
         if path.is_file():
             assert path.read_bytes() != solution_text, path
     assert not list(b.rglob("__pycache__"))
-    assert not (b / "grader" / "oracle.py").exists()  # the lighting models in NumPy: an answer key
+    assert not (b / "grader" / "oracle").exists()  # the lighting models in NumPy: an answer key
     mistakes = json.loads((b / "reference" / "mistakes" / "manifest.json").read_text())["assignments"]
     shown = {sc for cases in mistakes.values() for case in cases.values() for sc in case["scenes"]}
     assert shown and not any(sc.startswith("hidden") for sc in shown)

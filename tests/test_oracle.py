@@ -1,4 +1,4 @@
-"""The stored GL reference images agree with the independent float64 oracle (grader/oracle.py).
+"""The stored GL reference images agree with the independent float64 oracle (grader/oracle/).
 
 Covered interior pixels must be within 2/255 (8-bit rounding alone is 0.5/255); pixels at
 silhouettes, occlusion contours and cel band edges are judged shift-tolerantly (radius 1,
@@ -96,6 +96,28 @@ def test_the_oracle_check_fails_for_a_shifted_raster():
     p[0, 2] -= 2 * 2.0 / scene.resolution[0]  # two pixels to the right, in NDC
     ag = oracle.agreement(image, coverage, oracle.render(scene, projection_matrix=p))
     assert ag.edge_failing > 50 and not ag.passed(), ag
+
+
+def test_every_lighting_model_is_one_module_registered_once():
+    """grader/oracle/models/<model>.py per lighting model the grader knows by name, each its own shade():
+    the registry is built once from the modules, and the rasteriser knows no lighting model."""
+    import ast
+    from pathlib import Path
+
+    from grader.lighting import MODELS
+
+    folder = Path(oracle.__file__).parent
+    modules = {p.stem for p in (folder / "models").glob("*.py")} - {"__init__", "common"}
+    assert modules == set(oracle.SHADERS) == set(MODELS)
+    for name, shade in oracle.SHADERS.items():
+        assert shade.__module__ in (f"grader.oracle.models.{name}", "grader.oracle.models.blinn_phong"), name
+    registry = ast.parse((folder / "models" / "__init__.py").read_text())
+    assigned = [t.id for n in ast.walk(registry) if isinstance(n, (ast.Assign, ast.AnnAssign))
+                for t in (n.targets if isinstance(n, ast.Assign) else [n.target]) if isinstance(t, ast.Name)]
+    assert assigned.count("SHADERS") == 1 and assigned.count("SHADED") == 1
+    raster = ast.parse((folder / "raster.py").read_text())
+    imported = {n.module for n in ast.walk(raster) if isinstance(n, ast.ImportFrom)}
+    assert not any(m and "models" in m for m in imported), imported
 
 
 def test_rasterizer_conventions_on_a_known_triangle():

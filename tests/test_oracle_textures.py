@@ -15,6 +15,7 @@ from PIL import Image
 from scipy import ndimage
 
 from grader import oracle, sampling
+from grader.oracle.models.common import only_texture
 from grader.scene import load_assignment
 
 LIGHT = "light: {position: [0.0, 0.0, 1.0, 0.0], Ia: [0.1, 0.1, 0.1], Id: [0.5, 0.5, 0.5], Is: [0.5, 0.5, 0.5]}"
@@ -139,11 +140,11 @@ def test_2d_filtering_is_fixed_point_with_8_bit_weights(worker, tmp_path, monkey
     a = load_assignment("probe_2d", root / "assignments")
 
     def fixed(scene, f, pow_error):  # the normal-mapping model's lookup: level 0, undecided fragments labelled
-        texture = oracle._only_texture(scene, "2d")
+        texture = only_texture(scene, "2d")
         return sampling.sample_2d(texture, f.uv)[:, :3], sampling.undecided(texture, f.uv).astype(np.int64)
 
     def exact(scene, f, pow_error):  # the specification's real-valued weights (sample_2d itself is fixed point now)
-        return (sampling.sample_2d(oracle._only_texture(scene, "2d"), f.uv, exact=True)[:, :3],
+        return (sampling.sample_2d(only_texture(scene, "2d"), f.uv, exact=True)[:, :3],
                 np.zeros(len(f.uv), np.int64))
 
     for scene in a.scenes:
@@ -173,7 +174,7 @@ def test_cube_maps_filter_across_face_edges(worker, tmp_path, monkeypatch):
         off = (np.c_[s, t] * 8 - 0.5 < 0) | (np.c_[s, t] * 8 - 0.5 > 7)
         seen["seams"] += int(off.any(axis=1).sum())
         seen["corners"] += int(off.all(axis=1).sum())
-        return sampling.sample_cube(oracle._only_texture(scene, "cube"), d)[:, :3], np.zeros(len(d), np.int64)
+        return sampling.sample_cube(only_texture(scene, "cube"), d)[:, :3], np.zeros(len(d), np.int64)
 
     for scene in a.scenes:
         color, coverage = references[scene.name]

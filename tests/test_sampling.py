@@ -15,6 +15,7 @@ from PIL import Image
 from scipy import ndimage
 
 from grader import oracle, sampling
+from grader.oracle.models.common import normalize
 from grader.scene import load_assignment
 from grader.textures import Texture
 
@@ -182,7 +183,7 @@ def test_seamless_cube_map_filtering_matches(worker, tmp_path, monkeypatch):
     renders = _gl_renders(worker, tmp_path)
 
     def sample(scene, f):
-        return sampling.sample_cube(dict(scene.textures)["diffuse"], oracle._normalize(f.enorm))[:, :3]
+        return sampling.sample_cube(dict(scene.textures)["diffuse"], normalize(f.enorm))[:, :3]
 
     for name, d in _differences(assignment, renders, monkeypatch, sample).items():
         print(f"{name}: worst {d.max():.4f}/255 over {d.size} px")

@@ -32,7 +32,7 @@ class ExportError(Exception):
 
 
 # never in a student bundle: the lighting models written out in NumPy are an answer key
-INSTRUCTOR_ONLY = {"grader/oracle.py"}
+INSTRUCTOR_ONLY = ("grader/oracle/",)
 
 
 def package_files(student: bool = False) -> list[tuple[str, bytes, bool]]:
@@ -41,7 +41,7 @@ def package_files(student: bool = False) -> list[tuple[str, bytes, bool]]:
     for path in sorted(PACKAGE_DIR.rglob("*.py")):
         if "__pycache__" in path.parts:
             continue
-        if student and f"grader/{path.relative_to(PACKAGE_DIR).as_posix()}" in INSTRUCTOR_ONLY:
+        if student and f"grader/{path.relative_to(PACKAGE_DIR).as_posix()}".startswith(INSTRUCTOR_ONLY):
             continue
         files.append((f"grader/{path.relative_to(PACKAGE_DIR).as_posix()}", path.read_bytes(), False))
     return files

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import importlib.util
 import sys
 
 from . import __version__
@@ -39,6 +40,10 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"grader {__version__}")
     sub = parser.add_subparsers(dest="verb", metavar="VERB")
     for verb, module in VERBS.items():
+        # a verb's work is grader/<verb>/command.py: a student bundle leaves out the instructor's that import the
+        # oracle (calibrate, design: grader/export/command.py INSTRUCTOR_ONLY), so it offers the others
+        if importlib.util.find_spec(f"{module}.command") is None:
+            continue
         mod = importlib.import_module(module)
         p = sub.add_parser(verb, help=mod.HELP, description=mod.DESCRIPTION,
                            formatter_class=argparse.RawDescriptionHelpFormatter)

@@ -66,6 +66,102 @@ def test_student_bundle_has_what_a_student_needs_and_nothing_else(student_bundle
     assert not list((b / "reference" / "mistakes").rglob("hidden*.png"))
 
 
+def _module_name(bundle: Path, path: Path) -> str:
+    parts = list(path.relative_to(bundle).with_suffix("").parts)
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
+def _grader_references(bundle: Path, path: Path):
+    """(line, module name, how) of every reference to a grader module in one shipped file: each import
+    statement anywhere (top level, in a function, under a condition), and each string naming one (a worker
+    job "grader.jobs.grade", importlib's argument), whether it names a module or an attribute of one."""
+    import ast
+
+    name = _module_name(bundle, path)
+    package = name if path.name == "__init__.py" else name.rpartition(".")[0]
+    for node in ast.walk(ast.parse(path.read_text(), str(path))):
+        if isinstance(node, ast.Import):
+            for alias in node.names:
+                yield node.lineno, alias.name, "import"
+        elif isinstance(node, ast.ImportFrom):
+            base = node.module or ""
+            if node.level:
+                up = package.split(".")
+                up = up[:len(up) - (node.level - 1)]
+                base = ".".join(up + ([node.module] if node.module else []))
+            yield node.lineno, base, "import"
+            for alias in node.names:  # from . import oracle: the name may be a module
+                yield node.lineno, f"{base}.{alias.name}", "import-name"
+        elif isinstance(node, ast.Constant) and isinstance(node.value, str) and node.value.startswith("grader."):
+            if all(part.isidentifier() for part in node.value.split(".")):
+                yield node.lineno, node.value, "string"
+
+
+def test_no_module_of_the_student_bundle_imports_the_oracle(student_bundle):
+    """The bundle leaves out the oracle (an answer key) and every instructor's module that imports it, and
+    what it ships stands without them: no import of a shipped module, at the top or deferred into a
+    function, nor a worker job it names, reaches a module the bundle lacks."""
+    from grader.export.command import INSTRUCTOR_ONLY, instructor_only
+
+    b = student_bundle
+    source = ROOT / "grader"
+    left_out = sorted(p.relative_to(source).as_posix() for p in source.rglob("*.py")
+                      if "__pycache__" not in p.parts and instructor_only(p.relative_to(source).as_posix()))
+    assert any(p.startswith("oracle/models/") for p in left_out) and "oracle/raster.py" in left_out
+    for prefix in INSTRUCTOR_ONLY:  # each entry still names something (a rename would quietly ship it)
+        assert any(p.startswith(prefix) for p in left_out), prefix
+    assert not [p for p in left_out if (b / "grader" / p).exists()]
+    shipped = {_module_name(b, p): p for p in (b / "grader").rglob("*.py")}
+    assert not any(m == "grader.oracle" or m.startswith("grader.oracle.") for m in shipped)
+    assert {"grader.cli", "grader.check", "grader.grading", "grader.sampling"} <= set(shipped)
+
+    import grader.cli
+
+    # a verb's argparse module imports its command when the verb runs; the CLI offers no verb whose command
+    # is absent (the next test runs the bundle's grader --help and its calibrate)
+    hidden_verbs = {f"{m}.command" for m in grader.cli.VERBS.values() if f"{m}.command" not in shipped}
+    assert hidden_verbs == {"grader.calibrate.command", "grader.design.command"}
+    problems = []
+    for module, path in sorted(shipped.items()):
+        for line, name, how in _grader_references(b, path):
+            if name != "grader" and not name.startswith("grader."):
+                continue
+            if name.startswith("grader.oracle") and name.split(".")[1] == "oracle":
+                problems.append(f"{path.relative_to(b)}:{line}: imports {name}")
+            elif how == "import" and name not in shipped and not (name in hidden_verbs and path.name == "__init__.py"
+                                                                  and name == f"{module}.command"):
+                problems.append(f"{path.relative_to(b)}:{line}: imports {name}, which the bundle lacks")
+            elif how == "string" and name not in shipped and name.rpartition(".")[0] not in shipped:
+                problems.append(f"{path.relative_to(b)}:{line}: names {name!r}, which the bundle lacks")
+    assert not problems, "\n".join(problems)
+
+
+def test_every_module_of_the_student_bundle_imports_without_the_oracle(student_bundle):
+    """Import every shipped module from the bundle alone (this checkout off the path): none needs what the
+    bundle leaves out, and the oracle is not there to be found; the CLI offers the student's verbs."""
+    b = student_bundle
+    modules = sorted(_module_name(b, p) for p in (b / "grader").rglob("*.py") if p.name != "__main__.py")
+    # the venv's editable install of a checkout answers for any grader.* module the bundle lacks: off the path
+    script = ("import importlib, importlib.util, sys\n"
+              "sys.meta_path[:] = [f for f in sys.meta_path if 'editable' not in getattr(f, '__module__', '').lower()]\n"
+              f"for name in {modules!r}:\n"
+              "    importlib.import_module(name)\n"
+              "assert importlib.util.find_spec('grader.oracle') is None\n"
+              "assert not [m for m in sys.modules if m.startswith('grader.oracle')]\n"
+              "print(len(sys.modules))\n")
+    import subprocess
+
+    proc = subprocess.run([sys.executable, "-c", script], cwd=b, env=bundle_env(b), capture_output=True, text=True,
+                          timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    help_text = run_cli("--help", cwd=b, env=bundle_env(b))
+    assert help_text.returncode == 0, help_text.stderr
+    assert "check" in help_text.stdout and "watch" in help_text.stdout
+    assert "calibrate" not in help_text.stdout and "design" not in help_text.stdout  # they need the oracle
+    refused = run_cli("calibrate", cwd=b, env=bundle_env(b))
+    assert refused.returncode == 2 and "invalid choice" in refused.stderr and "Traceback" not in refused.stderr
+
+
 def test_student_bundle_grades_visible_scenes_and_defers_hidden_ones(student_bundle, tmp_path):
     sub = tmp_path / "sub"
     copy_solution("blinn_phong", sub / "blinn_phong")

@@ -31,8 +31,19 @@ class ExportError(Exception):
     pass
 
 
-# never in a student bundle: the lighting models written out in NumPy are an answer key
-INSTRUCTOR_ONLY = ("grader/oracle/",)
+# never in a student bundle (paths under grader/): the oracle, whose lighting models written out in NumPy are an
+# answer key, and every module that imports it, directly or through another: calibrate's coverage rasterises
+# with the oracle's pipeline (coverage.py; calibrate's and design's command and jobs through it), robustness
+# renders the oracle's references. Their verbs' argparse modules stay (grader/cli.py offers a verb only where
+# its command module is present) and so do the pure helpers the scene reader uses (design/ranges.py).
+# tests/test_export.py walks every import of the bundle's modules: none reaches a module the bundle lacks.
+INSTRUCTOR_ONLY = ("oracle/", "coverage.py", "robustness.py", "calibrate/command.py", "calibrate/coverage.py",
+                   "calibrate/jobs.py", "design/command.py", "design/jobs.py")
+
+
+def instructor_only(relative: str) -> bool:
+    """Whether a file of the package (its path under grader/) stays out of a student bundle."""
+    return relative.startswith(INSTRUCTOR_ONLY)
 
 
 def package_files(student: bool = False) -> list[tuple[str, bytes, bool]]:
@@ -41,7 +52,7 @@ def package_files(student: bool = False) -> list[tuple[str, bytes, bool]]:
     for path in sorted(PACKAGE_DIR.rglob("*.py")):
         if "__pycache__" in path.parts:
             continue
-        if student and f"grader/{path.relative_to(PACKAGE_DIR).as_posix()}".startswith(INSTRUCTOR_ONLY):
+        if student and instructor_only(path.relative_to(PACKAGE_DIR).as_posix()):
             continue
         files.append((f"grader/{path.relative_to(PACKAGE_DIR).as_posix()}", path.read_bytes(), False))
     return files

@@ -47,8 +47,6 @@ read to know what to measure; nothing is copied).
 
 from __future__ import annotations
 
-import hashlib
-
 import numpy as np
 
 _F32 = np.float32
@@ -187,12 +185,9 @@ _LEVELS: dict = {}
 def levels(texture) -> _Levels:
     """The texture's mipmap chain (only level 0 without ``mipmaps``), built once per texture.
 
-    Keyed by what the chain is made of (the texels and the flags that shape it), not by
-    :attr:`Texture.digest`, which names a declared texture by its declaration: a texture whose
-    pixels were replaced in code (the oracle tests' wrong maps) must not read the original's levels."""
-    pixels = np.ascontiguousarray(texture.pixels)
-    key = (texture.kind, bool(texture.mipmaps), bool(texture.srgb), pixels.shape, pixels.dtype.str,
-           hashlib.blake2b(pixels.data, digest_size=16).digest())
+    Keyed by :attr:`Texture.digest` (the texels and settings), so a texture whose pixels were replaced
+    in code (the oracle tests' wrong maps) never reads the original's levels."""
+    key = texture.digest
     if key not in _LEVELS:
         if len(_LEVELS) > 64:  # a long run over many courses: keep memory bounded
             _LEVELS.clear()

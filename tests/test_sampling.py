@@ -229,13 +229,14 @@ def test_a_degenerate_cube_direction_samples_nan_quietly():
 
 
 def test_a_texture_with_replaced_pixels_is_sampled_from_its_own_texels():
-    """The levels cache is keyed by the texels, not the declaration: the oracle tests' wrong maps (the same
-    declaration, other pixels) must not read the original's levels."""
+    """The levels cache is keyed by the texels (Texture.digest), not the declaration (Texture.canonical, the
+    scene's identity): the oracle tests' wrong maps (the same declaration, other pixels) must not read the
+    original's levels."""
     from dataclasses import replace
 
     pixels = np.full((2, 2, 4), 255, np.uint8)
     original = Texture("2d", pixels, declared="sha256:same-file")
     changed = replace(original, pixels=255 - pixels)
-    assert original.digest == changed.digest
+    assert original.canonical() == changed.canonical() and original.digest != changed.digest
     uv = np.array([[0.5, 0.5]])
     assert sampling.sample_2d(original, uv)[0, 0] == 1.0 and sampling.sample_2d(changed, uv)[0, 0] == 0.0

@@ -24,7 +24,7 @@ from .draw import render_scene, submit_scene
 from .gl import BuildError, PendingRender, Program, Renderer
 from .interface import STREAM_TYPES, STREAMS, Interface, type_name
 from .refstore import UnusableReference
-from .result import AssignmentResult, FrameResult, Limits, Message, Reason, SceneResult, Status
+from .result import AssignmentResult, FrameResult, Limits, Message, Reason, ReasonKind, SceneResult, Status
 from .scene import MODEL, Assignment, Scene
 
 @dataclass
@@ -63,19 +63,19 @@ def scene_limits(scene: Scene) -> Limits:
     return Limits(t.max_failing_fraction, t.min_ssim, p.max_failing_fraction if p else None)
 
 
-def scene_stub(scene: Scene, kind: str, why: str) -> SceneResult:
+def scene_stub(scene: Scene, kind: ReasonKind, why: str) -> SceneResult:
     """A scene that was not compared (a :class:`grader.result.Reason` of ``kind`` says why)."""
     return SceneResult(name=scene.name, max_points=scene.points, resolution=tuple(scene.resolution),
                        tests=scene.tests, hidden=scene.hidden, reasons=[Reason(kind, why)], limits=scene_limits(scene))
 
 
-def failed_before_rendering(assignment: Assignment, status: str, errors: Iterable[Message | glsl.Diagnostic],
+def failed_before_rendering(assignment: Assignment, status: Status, errors: Iterable[Message | glsl.Diagnostic],
                             warnings: Iterable[Message | glsl.Diagnostic] = (),
                             diagnostics: Iterable[glsl.Diagnostic] = (),
                             why: str = "not rendered: the program did not build",
-                            kind: str = "not_rendered") -> AssignmentResult:
+                            kind: ReasonKind = ReasonKind.NOT_RENDERED) -> AssignmentResult:
     """The result of an assignment none of whose scenes could be rendered."""
-    return AssignmentResult(assignment.name, Status(status), float(assignment.max_score),
+    return AssignmentResult(assignment.name, status, float(assignment.max_score),
                             [scene_stub(s, kind, why) for s in assignment.scenes], [Message.of(e) for e in errors],
                             [Message.of(w) for w in warnings], [d.to_json() for d in diagnostics])
 
@@ -214,7 +214,7 @@ def start_program(renderer: Renderer, assignment: Assignment, sources: Sources):
     errors, so it is waited for here, before anything is drawn."""
     if sources.problems or sources.vertex is None or sources.fragment is None:
         problems = [Message.error(p) for p in sources.problems or ["shader files missing"]]
-        return None, failed_before_rendering(assignment, "missing", problems,
+        return None, failed_before_rendering(assignment, Status.MISSING, problems,
                                              why="not rendered: a shader file is missing"), None
     diagnostics, warnings, texts = [], [], {}
     names = {"vertex": sources.vertex_name, "fragment": sources.fragment_name}
@@ -225,7 +225,7 @@ def start_program(renderer: Renderer, assignment: Assignment, sources: Sources):
         except glsl.SourceError as exc:
             diagnostics += exc.diagnostics
     if diagnostics:
-        return None, failed_before_rendering(assignment, "compile_error", diagnostics, warnings, diagnostics), None
+        return None, failed_before_rendering(assignment, Status.COMPILE_ERROR, diagnostics, warnings, diagnostics), None
     strict = getattr(assignment, "strict", False)
     pending = portability.start(texts, names, strict=strict)  # beside the driver's compile and the renders
     try:
@@ -240,7 +240,7 @@ def start_program(renderer: Renderer, assignment: Assignment, sources: Sources):
             lines = texts[exc.stage].count("\n") + 1
             diagnostics = glsl.driver_messages(exc.log, name, source_lines=lines, source=texts[exc.stage])
         errors = [d for d in diagnostics if d.severity == "error"] or diagnostics
-        return None, failed_before_rendering(assignment, "compile_error", errors, warnings, diagnostics), None
+        return None, failed_before_rendering(assignment, Status.COMPILE_ERROR, errors, warnings, diagnostics), None
     except BaseException:
         pending.close()
         raise
@@ -254,7 +254,7 @@ def start_program(renderer: Renderer, assignment: Assignment, sources: Sources):
         pending = portability.nothing()  # its findings are in
     if errors:
         renderer.release(program)
-        return None, failed_before_rendering(assignment, "compile_error", errors, warnings, errors), None
+        return None, failed_before_rendering(assignment, Status.COMPILE_ERROR, errors, warnings, errors), None
     return program, warnings, pending
 
 
@@ -264,7 +264,7 @@ def score_scene(scene: Scene, results: list) -> SceneResult:
     ``results``: [(Comparison, NaN/Inf pixel count)], one per render: a still scene has one, an
     animated scene one per frame, and passes when at least ``frames_to_pass`` of them do.
     """
-    out = scene_stub(scene, "match", "")
+    out = scene_stub(scene, ReasonKind.MATCH, "")
     frames = [FrameResult(k, bool(r.passed and nonfinite == 0), round(r.ssim, 6), round(r.failing_fraction, 6),
                           nonfinite) for k, (r, nonfinite) in enumerate(results)]
     worst_ssim = min(r.ssim for r, _ in results)
@@ -287,7 +287,7 @@ def score_scene(scene: Scene, results: list) -> SceneResult:
     if scene.frames:
         need = ("all" if scene.frames_to_pass >= 1
                 else f"at least {math.ceil(scene.frames_to_pass * len(frames) - 1e-9)}")
-        reasons.append(Reason("frames", f"frame{'s' if len(failing) != 1 else ''} "
+        reasons.append(Reason(ReasonKind.FRAMES, f"frame{'s' if len(failing) != 1 else ''} "
                                         f"{', '.join(str(f.index) for f in failing)} of {len(frames)} fail "
                                         f"({need} must pass)", float(len(failing)), float(len(frames))))
     if nonfinite:
@@ -406,7 +406,7 @@ def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Source
             try:
                 refs = [references.get(r) for r in scene.renders]
             except LookupError as exc:  # a student bundle ships no hidden references and no solutions
-                kind = "unusable_reference" if isinstance(exc, UnusableReference) else "no_reference"
+                kind = ReasonKind.UNUSABLE_REFERENCE if isinstance(exc, UnusableReference) else ReasonKind.NO_REFERENCE
                 stub = scene_stub(scene, kind, str(exc).strip("'\""))
                 stub.graded = False
                 scenes.append(stub)

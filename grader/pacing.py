@@ -151,7 +151,7 @@ class Attempts:
 
 def timed_out_scene(stub: SceneResult, event: dict[str, Any], tries: int) -> SceneResult:
     """The scene's result after its render overran its limit: 0 points, the limit as data."""
-    from .result import Reason, TimeLimit
+    from .result import Reason, ReasonKind, TimeLimit
 
     limit, reference = event["limit_s"], event.get("reference_s")
     if reference is not None:
@@ -160,7 +160,7 @@ def timed_out_scene(stub: SceneResult, event: dict[str, Any], tries: int) -> Sce
         why = f"{limit:.2g} s"
     again = " (tried twice)" if tries > 1 else ""
     return replace(stub, passed=False, points=0.0, time_limit=TimeLimit(limit, reference, tries),
-                   reasons=[Reason("timed_out", f"did not finish rendering within its limit of {why}{again}: an "
+                   reasons=[Reason(ReasonKind.TIMED_OUT, f"did not finish rendering within its limit of {why}{again}: an "
                                                 f"endless or very long loop?", limit, reference)])
 
 
@@ -170,7 +170,7 @@ def assemble(assignment: Assignment, base: AssignmentResult | None, attempts: At
     from .grading import failed_before_rendering
     from .result import Message, Status
 
-    out = replace(base) if base is not None else failed_before_rendering(assignment, "failed", [])
+    out = replace(base) if base is not None else failed_before_rendering(assignment, Status.FAILED, [])
     own = {s.name: s for s in (base.scenes if base is not None else [])}
     scenes = []
     for stub in stubs:
@@ -248,8 +248,9 @@ def grade_with_limits(worker, assignment, kwargs: dict, timeout: float, limits: 
 
 def _stubs(assignment: Assignment) -> list[SceneResult]:
     from .grading import failed_before_rendering
+    from .result import Status
 
-    return failed_before_rendering(assignment, "failed", [], why="not rendered").scenes
+    return failed_before_rendering(assignment, Status.FAILED, [], why="not rendered").scenes
 
 
 __all__ = ["FLOOR_S", "FACTOR", "UNMEASURED_LIMIT_S", "scene_limit", "reference_seconds", "SceneWatch", "Limits",

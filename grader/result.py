@@ -58,9 +58,15 @@ class Status(str, enum.Enum):
         """The grading machine's failure (no OpenGL, the grader's own error): never the student's grade."""
         return self is Status.ERROR
 
+    @property
+    def student_words(self) -> str:
+        """The words said of a student over all their assignments (``grader grade``'s summary): a
+        student whose worst status is not_submitted submitted some assignments, not all."""
+        return "incomplete (not everything submitted)" if self is Status.NOT_SUBMITTED else self.words
+
     @classmethod
-    def worst(cls, statuses: Iterable[Status | str]) -> "Status":
-        return max((cls(s) for s in statuses), key=lambda s: s.severity, default=cls.PASSED)
+    def worst(cls, statuses: Iterable[Status]) -> "Status":
+        return max(statuses, key=lambda s: s.severity, default=cls.PASSED)
 
 
 _SEVERITY = [Status.PASSED, Status.NOT_SUBMITTED, Status.FAILED, Status.MISSING, Status.COMPILE_ERROR, Status.ERROR,
@@ -68,6 +74,22 @@ _SEVERITY = [Status.PASSED, Status.NOT_SUBMITTED, Status.FAILED, Status.MISSING,
 _WORDS = {Status.PASSED: "passed", Status.NOT_SUBMITTED: "not submitted", Status.FAILED: "failed",
           Status.MISSING: "missing files", Status.COMPILE_ERROR: "compile error", Status.ERROR: "grader error",
           Status.TIMED_OUT: "timed out", Status.CRASHED: "crashed"}
+
+
+class Ungraded(str, enum.Enum):
+    """A gradebook row with no grade at all (``grader grade``'s ``status`` column where no
+    :class:`Status` applies); the string is the CSV's value."""
+
+    UNUSABLE = "unusable"  # the student's folder held nothing gradable (a file, a link, no assignment folder)
+    NOT_GRADED = "not_graded"  # not graded yet (a worker that did not start, the grader's own error): rerun
+
+    @property
+    def words(self) -> str:
+        return {Ungraded.UNUSABLE: "unusable folder", Ungraded.NOT_GRADED: "not graded"}[self]
+
+    @property
+    def student_words(self) -> str:
+        return self.words
 
 
 class Verdict(str, enum.Enum):
@@ -83,61 +105,96 @@ class Verdict(str, enum.Enum):
 
     @property
     def words(self) -> str:
-        return {Verdict.PASS: "pass", Verdict.PARTIAL: "partial", Verdict.FAIL: "fail",
-                Verdict.TIMED_OUT: "timed out", Verdict.NOT_RENDERED: "not rendered",
-                Verdict.NOT_GRADED: "not graded", Verdict.PENDING: "after the deadline"}[self]
+        """The short word (the terminal table's verdict column)."""
+        return _VERDICT_WORDS[self][0]
+
+    @property
+    def label(self) -> str:
+        """The long words (the HTML report's badge)."""
+        return _VERDICT_WORDS[self][1]
+
+    @property
+    def outcome(self) -> str | None:
+        """The test status a platform's file gives the scene (PrairieLearn's ``tests[].status``), or
+        None where nothing was rendered: the assignment's status (compile_error, missing, ...) says why."""
+        return _VERDICT_WORDS[self][2]
+
+
+# what each output calls a verdict, in one place: (terminal, report, platform test status). A scene that
+# was not rendered failed, in words; its assignment's errors say why.
+_VERDICT_WORDS: dict[Verdict, tuple[str, str, str | None]] = {
+    Verdict.PASS: ("pass", "passed", Status.PASSED.value),
+    Verdict.PARTIAL: ("partial", "partial credit", Verdict.PARTIAL.value),
+    Verdict.FAIL: ("fail", "failed", Status.FAILED.value),
+    Verdict.TIMED_OUT: ("timed out", "timed out", Verdict.TIMED_OUT.value),
+    Verdict.NOT_RENDERED: ("fail", "failed", None),
+    Verdict.NOT_GRADED: ("not graded", "not graded", Verdict.NOT_GRADED.value),
+    Verdict.PENDING: ("after the deadline", "after the deadline", "hidden"),
+}
+
+
+class ReasonKind(str, enum.Enum):
+    """What a :class:`Reason` says; the string is the JSON value (``reasons[].kind``)."""
+
+    MATCH = "match"  # passed
+    GATE = "gate"  # failing fraction over the limit
+    SSIM = "ssim"  # below the floor
+    NONFINITE = "nonfinite"  # NaN/Inf pixels
+    PARTIAL = "partial"  # partial credit
+    FRAMES = "frames"  # an animation's failing frames
+    NOT_RENDERED = "not_rendered"  # the assignment stopped before rendering
+    NOT_SUBMITTED = "not_submitted"
+    NO_REFERENCE = "no_reference"  # this run has no reference for the scene (a student bundle's hidden scene)
+    UNUSABLE_REFERENCE = "unusable_reference"  # the stored reference is broken: the instructor's to fix
+    TIMED_OUT = "timed_out"  # the scene's render overran its limit
+    WITHHELD = "withheld"  # a hidden scene in the student view
+    MESSAGE = "message"  # read from a document written before reasons were data: its message's words
 
 
 # --------------------------------------------------------------------------- reasons and hints
 
 @dataclass(frozen=True)
 class Reason:
-    """Why a scene is where it is: a kind, the numbers, and the sentence a person reads.
+    """Why a scene is where it is: a :class:`ReasonKind`, the numbers, and the sentence a person reads."""
 
-    Kinds: ``match`` (passed), ``gate`` (failing fraction over the limit), ``ssim`` (below
-    the floor), ``nonfinite`` (NaN/Inf pixels), ``partial`` (partial credit), ``frames`` (an
-    animation's failing frames), ``not_rendered``, ``not_submitted``, ``no_reference``,
-    ``unusable_reference``, ``timed_out``, ``withheld`` (a hidden scene in the student view).
-    """
-
-    kind: str
+    kind: ReasonKind
     text: str
     value: float | None = None
     limit: float | None = None
 
     def to_json(self) -> dict[str, Any]:
-        return {"kind": self.kind, "value": self.value, "limit": self.limit, "text": self.text}
+        return {"kind": self.kind.value, "value": self.value, "limit": self.limit, "text": self.text}
 
     @classmethod
     def from_json(cls, d: dict[str, Any]) -> "Reason":
-        return cls(d["kind"], d.get("text", ""), d.get("value"), d.get("limit"))
+        return cls(ReasonKind(d["kind"]), d.get("text", ""), d.get("value"), d.get("limit"))
 
     # the sentences, in one place
     @classmethod
     def gate(cls, fraction: float, limit: float) -> "Reason":
         shown, allowed = beside(fraction, limit, 1, 100)
-        return cls("gate", f"{shown} % of the object's pixels differ from the reference (allowed {allowed} %)",
+        return cls(ReasonKind.GATE, f"{shown} % of the object's pixels differ from the reference (allowed {allowed} %)",
                    fraction, limit)
 
     @classmethod
     def ssim(cls, value: float, floor: float) -> "Reason":
         shown, limit = beside(value, floor, 3)
-        return cls("ssim", f"SSIM {shown} is below {limit}", value, floor)
+        return cls(ReasonKind.SSIM, f"SSIM {shown} is below {limit}", value, floor)
 
     @classmethod
     def match(cls, ssim: float, fraction: float) -> "Reason":
-        return cls("match", f"matches the reference (SSIM {ssim:.4f}, {100 * fraction:.2f} % of pixels outside "
-                            f"tolerance)", fraction)
+        return cls(ReasonKind.MATCH, f"matches the reference (SSIM {ssim:.4f}, {100 * fraction:.2f} % of pixels "
+                                     f"outside tolerance)", fraction)
 
     @classmethod
     def nonfinite(cls, pixels: int) -> "Reason":
-        return cls("nonfinite", f"{pixels} pixel{'s' if pixels != 1 else ''} of the render are NaN or Inf "
-                                f"(undefined maths, e.g. pow() of a negative base or normalize() of a zero vector)",
-                   float(pixels), 0.0)
+        return cls(ReasonKind.NONFINITE, f"{pixels} pixel{'s' if pixels != 1 else ''} of the render are NaN or "
+                                         f"Inf (undefined maths, e.g. pow() of a negative base or normalize() of a "
+                                         f"zero vector)", float(pixels), 0.0)
 
     @classmethod
     def partial(cls, fraction: float) -> "Reason":
-        return cls("partial", f"close: {fraction:.0%} of the points", fraction)
+        return cls(ReasonKind.PARTIAL, f"close: {fraction:.0%} of the points", fraction)
 
 
 @dataclass(frozen=True)
@@ -367,7 +424,7 @@ class SceneResult:
             time_limit = TimeLimit(d.get("time_limit_s") or 0.0, d.get("reference_seconds"), 1)
         reasons = [Reason.from_json(r) for r in d.get("reasons", [])]
         if not reasons and d.get("message"):  # a document from before reasons were data: keep its words
-            reasons = [Reason("message", d["message"].split(". This scene tests:")[0])]
+            reasons = [Reason(ReasonKind.MESSAGE, d["message"].split(". This scene tests:")[0])]
         resolution = d.get("resolution")
         return cls(name=d["name"], max_points=d["max_points"], resolution=None if resolution is None else tuple(resolution),
                    tests=d.get("tests") or "", hidden=bool(d.get("hidden")), passed=d.get("passed"),
@@ -433,7 +490,7 @@ class AssignmentResult:
 
     @classmethod
     def from_json(cls, d: dict[str, Any]) -> "AssignmentResult":
-        status = Status(d.get("status") or ("passed" if d.get("passed") else "failed"))
+        status = Status(d.get("status") or (Status.PASSED if d.get("passed") else Status.FAILED))
         scenes = [SceneResult.from_json(s) for s in d.get("scenes", [])]
         diagnostics = list(d.get("diagnostics", []))
         a = cls(name=d["name"], status=status, max_score=d.get("max_score", 0.0), scenes=scenes,
@@ -524,9 +581,9 @@ def student_view(result: SubmissionResult) -> SubmissionResult:
             continue
         visible = [s for s in a.scenes if not s.hidden]
         scenes = [replace(s, passed=None, points=None, ssim=None, failing_fraction=None, nonfinite_pixels=None,
-                          tests=None, resolution=None, reasons=[Reason("withheld", HIDDEN_PENDING)], hint=None,
-                          time_limit=None, frames=[], variant=None, stale_reference=False) if s.hidden else s
-                  for s in a.scenes]
+                          tests=None, resolution=None, reasons=[Reason(ReasonKind.WITHHELD, HIDDEN_PENDING)],
+                          hint=None, time_limit=None, frames=[], variant=None, stale_reference=False)
+                  if s.hidden else s for s in a.scenes]
         status = a.status
         if status.rendered:
             graded = [s for s in visible if s.graded]

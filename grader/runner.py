@@ -13,7 +13,7 @@ from pathlib import Path
 from . import __version__
 from .errors import write_log
 from .grading import failed_before_rendering
-from .result import AssignmentResult, Message, Status, SubmissionResult
+from .result import AssignmentResult, Message, ReasonKind, Status, SubmissionResult
 from .paths import ASSIGNMENTS_DIR, IMAGES_DIR, SOLUTIONS_DIR
 from .pacing import FACTOR, FLOOR_S, Limits, grade_with_limits
 from .sandbox import DEFAULT_TIMEOUT_S, Worker
@@ -47,28 +47,30 @@ def new_result(renderer: str = "") -> SubmissionResult:
     return SubmissionResult(__version__, renderer, platform.python_version())
 
 
-def _failure(assignment, status: str, message: str) -> AssignmentResult:
+def _failure(assignment, status: Status, message: str) -> AssignmentResult:
     return failed_before_rendering(assignment, status, [Message.error(message)], why=f"not rendered: {message}")
 
 
-def explain_failure(result, assignment_name: str) -> tuple[str, str]:
-    """(status, message) for a job that did not return: a crash or a timeout, in words."""
+def explain_failure(result, assignment_name: str) -> tuple[Status, str]:
+    """(status, message) for a job that did not return: a crash or a timeout, in words. ``result`` is
+    the job's :class:`grader.sandbox.JobResult`, whose ``status`` is the job's (ok, timed_out, crashed,
+    error, unavailable), not yet an assignment's."""
     stage = result.stage or "starting"
     if result.status == "timed_out":
         where = "compiling the shaders" if stage == "compiling" else stage
-        return "timed_out", (f"{result.detail} while {where}: the grader stopped it (an endless loop, or a "
-                             f"shader too large for the compiler?)")
+        return Status.TIMED_OUT, (f"{result.detail} while {where}: the grader stopped it (an endless loop, or a "
+                                    f"shader too large for the compiler?)")
     if result.status == "crashed":
         if stage == "compiling":
-            return "crashed", f"the shader compiler crashed ({result.detail}) on this program"
-        return "crashed", f"the renderer crashed ({result.detail}) while {stage}"
+            return Status.CRASHED, f"the shader compiler crashed ({result.detail}) on this program"
+        return Status.CRASHED, f"the renderer crashed ({result.detail}) while {stage}"
     # the grader's own failure, not the student's (grader/formats: an infrastructure failure); its
     # traceback is kept in a log for whoever maintains the grader
     detail = result.detail.splitlines()[0] if result.detail else ""
     if result.status == "error" and result.reported:
-        return "error", f"{detail} (while {stage})"
+        return Status.ERROR, f"{detail} (while {stage})"
     log = write_log(result.traceback or result.detail, f"grading {assignment_name}, {stage}")
-    return "error", f"internal grader error while {stage}: {detail}" + (f" (details: {log})" if log else "")
+    return Status.ERROR, f"internal grader error while {stage}: {detail}" + (f" (details: {log})" if log else "")
 
 
 def grade_entries(worker: Worker, entries, options: Options, document: SubmissionResult) -> Graded:
@@ -90,7 +92,7 @@ def grade_entries(worker: Worker, entries, options: Options, document: Submissio
                 graded.images[entry.assignment] = result.value["images"]
         elif result.status == "unavailable":
             graded.unavailable = result.detail
-            doc = _failure(assignment, "error", result.detail)
+            doc = _failure(assignment, Status.ERROR, result.detail)
         else:  # the worker never returned: the parent builds the result from the YAML itself
             status, message = explain_failure(result, entry.assignment)
             doc = _failure(assignment, status, message)
@@ -152,10 +154,10 @@ def add_not_submitted(document: SubmissionResult, known: list[str], options: Opt
             out.append(graded[name])
             continue
         out.append(failed_before_rendering(
-            loaded_assignment(name, options.assignments_dir), Status.NOT_SUBMITTED.value,
-            [Message.error(f"not submitted (expected a folder {name}/ with shader.vert and shader.frag)")],
-            why="not submitted",
-            kind="not_submitted"))
+            loaded_assignment(name, options.assignments_dir), Status.NOT_SUBMITTED,
+            [Message.error(f"{Status.NOT_SUBMITTED.words} (expected a folder {name}/ with shader.vert and "
+                           f"shader.frag)")],
+            why=Status.NOT_SUBMITTED.words, kind=ReasonKind.NOT_SUBMITTED))
     document.assignments = out
 
 

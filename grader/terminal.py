@@ -63,14 +63,15 @@ def print_table(result: SubmissionResult, stream=None, report=None) -> None:
     errors, notes = [], []  # errors first: a compile error explains every scene below it
     for a in result.assignments:
         if a.status is Status.NOT_SUBMITTED:  # one row, not one per scene
-            rows.append((a.name, "(not submitted)", "", "", f"{a.score:g}/{a.shown_max_score:g}", "NOT SUBMITTED"))
+            words = Status.NOT_SUBMITTED.words
+            rows.append((a.name, f"({words})", "", "", f"{a.score:g}/{a.shown_max_score:g}", words.upper()))
             kinds.append("fail")
             errors += [("error:", "fail", text) for _, text in error_lines(a)]
             continue
         hinted = _shared_hints(a)
         for s in a.scenes:
             verdict = s.verdict(a.status)
-            words = "fail" if verdict is Verdict.NOT_RENDERED else verdict.words
+            words = verdict.words
             kind = _KIND.get(verdict, "fail" if verdict in (Verdict.NOT_RENDERED, Verdict.TIMED_OUT) else "dim")
             if s.hidden:  # name and outcome only
                 rows.append((a.name, s.name, "", "", "", f"{words} (hidden)"))
@@ -95,8 +96,7 @@ def print_table(result: SubmissionResult, stream=None, report=None) -> None:
             errors.append(("note:", "dim", f"{a.name}: the stored reference images of {', '.join(stale)} are out of "
                                            f"date (the scene or the solution changed since 'grader reference "
                                            f"build'): graded against the solution rendered now"))
-        rows.append((a.name, "(total)", "", "", f"{a.score:g}/{a.shown_max_score:g}",
-                     "PASSED" if a.passed else a.status.words.upper()))
+        rows.append((a.name, "(total)", "", "", f"{a.score:g}/{a.shown_max_score:g}", a.status.words.upper()))
         kinds.append("pass" if a.passed else "fail")
         errors += [(f"{kind}:", "fail" if kind == "error" else "dim", text) for kind, text in error_lines(a)]
     notes = errors + notes
@@ -117,7 +117,8 @@ def print_table(result: SubmissionResult, stream=None, report=None) -> None:
     later = any(a.hidden_scenes for a in result.assignments)
     print(file=stream)
     print(f"total {result.score:g}/{result.max_score:g} points{' on the visible scenes' if later else ''}; {passed} of "
-          f"{len(result.assignments)} assignment(s) passed{f', {missing} not submitted' if missing else ''} "
+          f"{len(result.assignments)} assignment(s) passed"
+          f"{f', {missing} {Status.NOT_SUBMITTED.words}' if missing else ''} "
           f"({result.renderer or 'renderer unknown'})", file=stream)
     if later:
         print(HIDDEN_NOTE, file=stream)

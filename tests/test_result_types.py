@@ -34,3 +34,22 @@ def test_a_submissions_errors_are_messages_and_their_json_is_unchanged():
     result = SubmissionResult.from_json(doc)
     assert result.errors == [Message.error("no folder")]
     assert result.to_json() == doc
+
+
+# --------------------------------------------------------------------------- one vocabulary
+
+def test_the_vocabularies_json_values_are_the_documented_ones():
+    from grader.result import ReasonKind, Status, Ungraded, Verdict
+
+    assert [s.value for s in Status] == ["passed", "not_submitted", "failed", "missing", "compile_error", "error",
+                                         "timed_out", "crashed"]
+    assert [u.value for u in Ungraded] == ["unusable", "not_graded"]
+    assert [v.value for v in Verdict] == ["pass", "partial", "fail", "timed_out", "not_rendered", "not_graded",
+                                          "pending"]
+    assert {k.value for k in ReasonKind} == {"match", "gate", "ssim", "nonfinite", "partial", "frames",
+                                             "not_rendered", "not_submitted", "no_reference", "unusable_reference",
+                                             "timed_out", "withheld", "message"}
+    for v in Verdict:  # every output has its word for every verdict
+        assert v.words and v.label and (v.outcome or v is Verdict.NOT_RENDERED)
+    assert {s.words for s in Status} | {u.words for u in Ungraded} >= {"grader error", "missing files",
+                                                                       "unusable folder", "not graded"}

@@ -8,6 +8,8 @@ passes every scene and every mistake fails at least one.
 
 from __future__ import annotations
 
+from ..result import Status
+
 
 def _pick(items, key, best):
     """(value, case) of the min/max of key over items [(case, metrics)], or (None, None)."""
@@ -23,11 +25,11 @@ def analyse(assignment, cases, results: dict) -> dict:
     mistakes = [c for c in cases if not c.correct]
     scenes_out = []
     caught_by: dict[str, list[str]] = {c.name: [] for c in mistakes}
-    broken = [c.name for c in cases if results[c.name]["status"] not in ("passed", "failed")]
+    broken = [c.name for c in cases if not Status(results[c.name]["status"]).rendered]
     for scene in assignment.scenes:
         def metrics(group):
             return [(c.name, results[c.name]["scenes"][scene.name]) for c in group
-                    if results[c.name]["status"] in ("passed", "failed")]
+                    if Status(results[c.name]["status"]).rendered]
 
         cm, mm = metrics(correct), metrics(mistakes)
         caught = [name for name, m in mm if not m["passed"]]
@@ -62,7 +64,7 @@ def analyse(assignment, cases, results: dict) -> dict:
                              "failing_fraction": per[strongest]["failing_fraction"] if strongest else None,
                              "min_ssim": min((m["ssim"] for m in per.values() if m["ssim"] is not None),
                                              default=None)})
-    graded = [m for m in mistakes_out if m["status"] in ("passed", "failed")]
+    graded = [m for m in mistakes_out if Status(m["status"]).rendered]
     worst_ff = max(((s["correct_worst"]["failing_fraction"][0] or 0.0) for s in scenes_out), default=0.0)
     worst_ssim = min(((s["correct_worst"]["ssim"][0] if s["correct_worst"]["ssim"][0] is not None else 1.0)
                       for s in scenes_out), default=1.0)
@@ -71,7 +73,7 @@ def analyse(assignment, cases, results: dict) -> dict:
     thr_ff = min(s["thresholds"]["max_failing_fraction"] for s in scenes_out)
     thr_ssim = max(s["thresholds"]["min_ssim"] for s in scenes_out)
     correct_failures = [(n, s["name"]) for s in scenes_out for n in s["correct_failures"]]
-    uncaught = [m["name"] for m in mistakes_out if not m["caught_by"] and m["status"] in ("passed", "failed")]
+    uncaught = [m["name"] for m in mistakes_out if not m["caught_by"] and Status(m["status"]).rendered]
     return {
         "assignment": assignment.name,
         "correct_variants": [c.name for c in correct],

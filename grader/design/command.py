@@ -19,6 +19,7 @@ from ..coverage import LABELS, NAMES, SHOWN_SHARE, light_kinds, not_applicable, 
 from ..grading import Sources
 from ..lighting import model as lighting_model
 from ..paths import ASSIGNMENTS_DIR
+from ..result import Status
 from ..robustness import MARGIN_SHARE, SSIM_MARGIN
 from ..sandbox import Worker
 from ..scene import SceneError, _Checker, load_assignment, load_yaml, parse_assignment
@@ -196,7 +197,7 @@ class _Design:
                                                     "ssim": r["scenes"][n]["ssim"], "passed": r["scenes"][n]["passed"],
                                                     "nonfinite": r["scenes"][n]["nonfinite_pixels"]}
                                                 for c, r in cases.items()
-                                                if r["status"] in ("passed", "failed") and n in r["scenes"]}}
+                                                if Status(r["status"]).rendered and n in r["scenes"]}}
         return out
 
     def numbers(self, name):

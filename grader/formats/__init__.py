@@ -22,7 +22,7 @@ from __future__ import annotations
 import os
 
 from ..paths import SOLUTIONS_DIR
-from ..result import HIDDEN_NOTE, HIDDEN_PENDING, SubmissionResult, Verdict, student_view
+from ..result import HIDDEN_NOTE, HIDDEN_PENDING, SubmissionResult, student_view
 
 __all__ = ["HIDDEN_NOTE", "HIDDEN_PENDING", "INFRASTRUCTURE_MESSAGE", "default_view", "infrastructure_failure",
            "publish", "scene_outcome", "student_view", "summary_text"]
@@ -58,12 +58,11 @@ def infrastructure_failure(result: SubmissionResult) -> str | None:
 
 
 def scene_outcome(assignment, scene) -> str:
-    """One test's status word: passed | partial | failed | timed_out | not_graded | hidden, or the
-    assignment's status (compile_error, missing, not_submitted, crashed, ...) where nothing was rendered."""
-    verdict = scene.verdict(assignment.status)
-    return {Verdict.PASS: "passed", Verdict.PARTIAL: "partial", Verdict.FAIL: "failed",
-            Verdict.TIMED_OUT: "timed_out", Verdict.NOT_GRADED: "not_graded",
-            Verdict.PENDING: "hidden"}.get(verdict, assignment.status.value)
+    """One test's status word (:attr:`grader.result.Verdict.outcome`): passed | partial | failed | timed_out |
+    not_graded | hidden, or the assignment's status (compile_error, missing, not_submitted, crashed, ...)
+    where nothing was rendered."""
+    outcome = scene.verdict(assignment.status).outcome
+    return assignment.status.value if outcome is None else outcome
 
 
 def summary_text(result: SubmissionResult) -> str:

@@ -17,10 +17,13 @@ from pathlib import Path
 from . import INFRASTRUCTURE_MESSAGE, infrastructure_failure, publish, student_view, summary_text
 from ..result import AssignmentResult, SceneResult, Status, SubmissionResult
 
+# a test's status in Gradescope's own vocabulary (its specification), not grader.result.Status
+GRADESCOPE_PASSED, GRADESCOPE_FAILED = "passed", "failed"
+
 
 def test_output(assignment: AssignmentResult, scene: SceneResult) -> str:
     if assignment.status is Status.NOT_SUBMITTED:
-        return "not submitted"
+        return Status.NOT_SUBMITTED.words
     parts = [scene.message]  # the message already names SSIM and the gate's fraction
     if not scene.rendered and not assignment.status.rendered and not scene.timed_out and not scene.hidden:
         parts += [e.text for e in assignment.errors[:5]]
@@ -35,7 +38,7 @@ def failure_results(details: str) -> dict:
         "output": INFRASTRUCTURE_MESSAGE,
         "visibility": "visible",
         "stdout_visibility": "hidden",
-        "tests": [{"name": "autograder failure (staff only)", "score": 0.0, "max_score": 0.0, "status": "failed",
+        "tests": [{"name": "autograder failure (staff only)", "score": 0.0, "max_score": 0.0, "status": GRADESCOPE_FAILED,
                    "output": details[:20_000], "visibility": "hidden"}],
     }
 
@@ -53,7 +56,7 @@ def results(result: SubmissionResult) -> dict:
                 "name": f"{a.name} / {s.name}",
                 "score": float(s.points or 0.0),  # None only in the student view, never written here
                 "max_score": float(s.max_points),
-                "status": "passed" if s.passed else "failed",
+                "status": GRADESCOPE_PASSED if s.passed else GRADESCOPE_FAILED,
                 "output": test_output(a, s),
                 "visibility": "after_due_date" if s.hidden else "visible",
             })

@@ -14,7 +14,7 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 from . import publish
-from ..result import Status, SubmissionResult, Verdict
+from ..result import Status, SubmissionResult, Ungraded, Verdict
 
 
 def _clean(text: str) -> str:
@@ -31,7 +31,7 @@ def tree(result: SubmissionResult) -> ET.Element:
                               skipped="0", time="0")
         case = ET.SubElement(suite, "testcase", classname="submission", name="submission", time="0")
         message = "; ".join(e.text for e in result.errors)
-        ET.SubElement(case, "error", message=_clean(message), type="unusable").text = _clean(message)
+        ET.SubElement(case, "error", message=_clean(message), type=Ungraded.UNUSABLE.value).text = _clean(message)
         totals["tests"] += 1
         totals["errors"] += 1
     for a in result.assignments:
@@ -51,11 +51,12 @@ def tree(result: SubmissionResult) -> ET.Element:
             elif verdict is Verdict.PASS:
                 pass
             elif a.status is Status.NOT_SUBMITTED:
-                ET.SubElement(case, "failure", message="not submitted", type=Status.NOT_SUBMITTED.value).text = (
-                    f"not submitted\npoints 0/{s.max_points:g}")
+                words = Status.NOT_SUBMITTED.words
+                ET.SubElement(case, "failure", message=words, type=Status.NOT_SUBMITTED.value).text = (
+                    f"{words}\npoints 0/{s.max_points:g}")
                 counts["failures"] += 1
             elif verdict is Verdict.TIMED_OUT:
-                ET.SubElement(case, "error", message=message, type="timed_out").text = message
+                ET.SubElement(case, "error", message=message, type=Verdict.TIMED_OUT.value).text = message
                 counts["errors"] += 1
             elif verdict is Verdict.NOT_RENDERED:
                 details = "\n".join(_clean(e.text) for e in a.errors) or message
@@ -63,7 +64,7 @@ def tree(result: SubmissionResult) -> ET.Element:
                 counts["errors"] += 1
             else:
                 ET.SubElement(case, "failure", message=message,
-                              type="partial" if verdict is Verdict.PARTIAL else "mismatch").text = (
+                              type=Verdict.PARTIAL.value if verdict is Verdict.PARTIAL else "mismatch").text = (
                     f"{message}\npoints {s.points:g}/{s.max_points:g}")
                 counts["failures"] += 1
             if s.hidden:

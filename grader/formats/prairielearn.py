@@ -92,7 +92,7 @@ def results(result: SubmissionResult, images: dict | None = None) -> dict:
                 else:
                     skipped_images += 1
             if a.status is Status.NOT_SUBMITTED:
-                test["message"], test["output"] = "not submitted", ""
+                test["message"], test["output"] = Status.NOT_SUBMITTED.words, ""
             test["status"] = scene_outcome(a, s)
             tests.append(test)
     visible = student_view(result)

@@ -33,7 +33,7 @@ from pathlib import Path
 from .. import __version__
 from ..archive import ArchiveError, extract, is_archive
 from ..atomic import write_text
-from ..result import Message, Status, SubmissionResult
+from ..result import Message, Status, SubmissionResult, Ungraded
 from ..runner import Options, grade_folder, new_result
 from ..scene import SceneError, assignment_names, load_assignment
 from ..submission import SubmissionError
@@ -46,10 +46,11 @@ UNPACKED = ".submissions"  # archives are unpacked here, one folder per archive 
 # glsl.MAX_SOURCE_BYTES (256 KiB) by its size, so their bytes decide nothing (and a clock never decides identity)
 HASH_FILE_LIMIT = 1 << 20
 HASH_ENTRY_LIMIT = 5000  # entries per student folder that take part in the hash
-SUMMARY = (("passed", "passed"), ("failed", "failed"), ("compile_error", "compile error"), ("crashed", "crashed"),
-           ("timed_out", "timed out"), ("missing", "missing files"), ("error", "grader error"),
-           ("not_submitted", "incomplete (not everything submitted)"), ("unusable", "unusable folder"),
-           ("not_graded", "not graded"))
+# the class summary's order (grader grade's closing lines, grader merge's), and the counts it always shows
+SUMMARY_ORDER: tuple[Status | Ungraded, ...] = (
+    Status.PASSED, Status.FAILED, Status.COMPILE_ERROR, Status.CRASHED, Status.TIMED_OUT, Status.MISSING,
+    Status.ERROR, Status.NOT_SUBMITTED, Ungraded.UNUSABLE, Ungraded.NOT_GRADED)
+ALWAYS_COUNTED = (Status.PASSED, Status.FAILED, Status.COMPILE_ERROR, Status.CRASHED, Status.TIMED_OUT)
 
 
 class BatchError(Exception):
@@ -216,13 +217,25 @@ def read_result(out: Path, student: Student) -> SubmissionResult | None:
         return None
 
 
-def student_status(result: SubmissionResult | None) -> str:
-    """The gradebook's status: the most severe of the student's assignments (grader.result.Status)."""
+def student_status(result: SubmissionResult | None) -> Status | Ungraded:
+    """The gradebook's status: the most severe of the student's assignments (grader.result.Status), or
+    why the row has no grade."""
     if result is None:
-        return "not_graded"
+        return Ungraded.NOT_GRADED
     if not result.assignments:
-        return "unusable"
-    return result.status.value
+        return Ungraded.UNUSABLE
+    return result.status
+
+
+def status_counts(students, results: dict, always=ALWAYS_COUNTED) -> str:
+    """The students counted by status, in :data:`SUMMARY_ORDER` and in words ("1 passed, 2 failed, ..."):
+    each status a student has, and those in ``always`` (0 or not)."""
+    counts: dict[Status | Ungraded, int] = {}
+    for st in students:
+        status = student_status(results.get(st.safe))
+        counts[status] = counts.get(status, 0) + 1
+    shown = set(always)
+    return ", ".join(f"{counts.get(k, 0)} {k.student_words}" for k in SUMMARY_ORDER if counts.get(k, 0) or k in shown)
 
 
 # --- shards: a class graded on several machines (grader merge builds the one gradebook) -------------------
@@ -290,7 +303,7 @@ def gradebook(students: list[Student], results: dict, columns: list[str]) -> str
         scores = {a.name: a.score for a in assignments}
         missing = [a.name for a in assignments if a.status is Status.NOT_SUBMITTED]
         w.writerow([_cell(st.id), *[_number(scores[c]) if c in scores else "" for c in columns],
-                    _number(sum(scores.values())), student_status(result), " ".join(missing)])
+                    _number(sum(scores.values())), student_status(result).value, " ".join(missing)])
     return buf.getvalue()
 
 
@@ -489,7 +502,7 @@ def _grade_class(root: Path, out: Path, only, columns, options: Options, jobs: i
                 results[st.safe] = result
             else:
                 problems[st.id] = problem
-        progress.step(st, student_status(result), time.monotonic() - t0)
+        progress.step(st, student_status(result).value, time.monotonic() - t0)
 
     interrupted = False
     pool = ThreadPoolExecutor(max_workers=max(1, min(jobs, len(todo))), thread_name_prefix="grade")
@@ -525,13 +538,7 @@ def _grade_class(root: Path, out: Path, only, columns, options: Options, jobs: i
 
 
 def summary(students, results: dict, graded: int, seconds: float, jobs: int) -> str:
-    counts: dict[str, int] = {}
-    for st in students:
-        status = student_status(results.get(st.safe))
-        counts[status] = counts.get(status, 0) + 1
-    parts = [f"{counts.get(k, 0)} {label}" for k, label in SUMMARY
-             if counts.get(k, 0) or k in ("passed", "failed", "compile_error", "crashed", "timed_out")]
     kept = len(students) - graded
     rate = f", {seconds / graded:.2f} s per student with --jobs {jobs}" if graded else ""
-    return (f"{len(students)} students: {', '.join(parts)}\n"
+    return (f"{len(students)} students: {status_counts(students, results)}\n"
             f"graded {graded}, kept {kept} unchanged, in {seconds:.1f} s{rate}")

@@ -12,7 +12,7 @@ import sys
 from pathlib import Path
 
 from ..atomic import write_bytes, write_text
-from ..grade.command import GRADEBOOK, RESULT, SHARD_FILE, Student, gradebook, read_result, student_status
+from ..grade.command import GRADEBOOK, RESULT, SHARD_FILE, Student, gradebook, read_result, status_counts
 
 EXIT_MERGED, EXIT_INCOMPLETE, EXIT_REFUSED = 0, 1, 2
 AGREE = ("of", "class", "class_size", "data_hash", "columns", "assignment", "grader_version")
@@ -90,12 +90,7 @@ def _run(args) -> int:
         if st.safe in results:
             write_bytes(out / st.safe / RESULT, (st.path / RESULT).read_bytes())
     write_text(out / GRADEBOOK, gradebook(students, results, columns))
-    counts: dict[str, int] = {}
-    for st in students:
-        status = student_status(results.get(st.safe))
-        counts[status] = counts.get(status, 0) + 1
-    print(f"merged {len(shards)} shards: {len(students)} students ("
-          + ", ".join(f"{v} {k.replace('_', ' ')}" for k, v in sorted(counts.items())) + ")")
+    print(f"merged {len(shards)} shards: {len(students)} students ({status_counts(students, results, always=())})")
     for sid in absent:
         print(f"  no result yet: {sid} (rerun its shard, then merge again)")
     print(f"gradebook: {out / GRADEBOOK}")

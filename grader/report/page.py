@@ -14,9 +14,6 @@ from ..result import STALE_REFERENCE_NOTE, AssignmentResult, Hint, SceneResult, 
 from .panels import BACKGROUND, FAILING, HEAT_STOPS, HEAT_TICKS, NONFINITE, css_rgb
 from ..scene import MODEL
 
-STATUS_WORDS = {"passed": "passed", "failed": "failed", "compile_error": "compile error", "missing": "missing files",
-                "crashed": "crashed", "timed_out": "timed out", "error": "not graded", "not_submitted": "not submitted"}
-
 CSS = """
 :root { --pass: #1a7f37; --fail: #cf222e; --part: #9a6700; --muted: #57606a; --line: #d0d7de; }
 * { box-sizing: border-box; }
@@ -103,9 +100,6 @@ def esc(value) -> str:
 
 _CLASS = {Verdict.PASS: "pass", Verdict.PARTIAL: "part", Verdict.FAIL: "fail", Verdict.TIMED_OUT: "fail",
           Verdict.NOT_RENDERED: "fail", Verdict.NOT_GRADED: "skip", Verdict.PENDING: "skip"}
-_VERDICT_WORDS = {Verdict.PASS: "passed", Verdict.PARTIAL: "partial credit", Verdict.FAIL: "failed",
-                  Verdict.TIMED_OUT: "timed out", Verdict.NOT_RENDERED: "failed", Verdict.NOT_GRADED: "not graded",
-                  Verdict.PENDING: "after the deadline"}
 
 
 def scene_class(assignment: AssignmentResult, scene: SceneResult) -> str:
@@ -282,7 +276,7 @@ def scene_block(assignment: AssignmentResult, scene: SceneResult, info: dict) ->
     ident = anchor(assignment.name, scene.name)
     if scene.hidden:  # name and outcome only: no picture, number or sentence that gives it away
         return (f'<div class="hidden-scene" id="{ident}"><h3 style="display:inline">{esc(scene.name)}</h3> '
-                f'{_badge(kind, _VERDICT_WORDS[verdict])} <span class="muted">hidden scene: '
+                f'{_badge(kind, verdict.label)} <span class="muted">hidden scene: '
                 f'{"graded after the deadline" if verdict is Verdict.PENDING else "only its outcome is shown"}'
                 f'</span></div>')
     files = info.get("files") or {}
@@ -300,7 +294,7 @@ def scene_block(assignment: AssignmentResult, scene: SceneResult, info: dict) ->
     if scene.variant not in (None, MODEL):
         brief.append(f"{'matched' if scene.passed else 'closest to'} the accepted variant {scene.variant}")
     out = [f'<details class="scene {kind}" id="{ident}"{" open" if kind != "pass" and ssim is not None else ""}>',
-           f'<summary><h3>{esc(scene.name)}</h3>{_badge(kind, _VERDICT_WORDS[verdict])} '
+           f'<summary><h3>{esc(scene.name)}</h3>{_badge(kind, verdict.label)} '
            f'<span class="muted">{esc(" · ".join(brief))}</span></summary><div class="scene-body">']
     if scene.tests:
         out.append(f'<p><b>What it tests:</b> {esc(scene.tests)}</p>')

@@ -5,13 +5,17 @@ Gradescope, PrairieLearn, JUnit, the gradebook, ``grader watch``, the student vi
 their fields. The JSON document (README, "The result document") is written by one
 serialiser, :meth:`SubmissionResult.to_json`, and read back by one reader,
 :meth:`SubmissionResult.from_json` (``grader grade`` resumes from ``result.json``, the
-document cache stores it). Nothing parses a message: a scene's ``message`` is built from
-its :class:`Reason` list, what it tests and its :class:`Hint`, and kept as a field only
-because the document has always carried it.
+document cache stores it), and ``from_json(to_json(x)) == x`` field by field. Nothing parses a
+message: a scene's ``message`` is built from its :class:`Reason` list, what it tests and its
+:class:`Hint`, and kept as a field only because the document has always carried it; an error's
+location is stored beside its text (``located``), never recovered from it.
 
-Statuses are ordered by severity, as piglit orders its results (framework/status.py):
-``Status.worst`` is the status a gradebook row shows for a student with several
-assignments, and :class:`Verdict` is decided for a scene in one place, here.
+One vocabulary, here and nowhere else: :class:`Status` (an assignment's), :class:`Ungraded` (a
+gradebook row with no grade), :class:`Verdict` (a scene's outcome) and :class:`ReasonKind`, each
+value the JSON's string and each with the words every output prints. Statuses are ordered by
+severity, as piglit orders its results (framework/status.py): ``Status.worst`` is the status a
+gradebook row shows for a student with several assignments, and the verdict is decided for a scene
+in one place, :meth:`SceneResult.verdict`. The student view is a function, :func:`student_view`.
 """
 
 from __future__ import annotations
@@ -263,11 +267,18 @@ class FrameResult:
 
 @dataclass(frozen=True)
 class TimeLimit:
-    """A scene whose render overran its limit (grader/pacing.py)."""
+    """A scene whose render overran its limit (grader/pacing.py): the limit, the reference solution's
+    time it followed from (None: not measured), and how many renders overran (2: retried in a fresh
+    worker). Kept at the precision the document writes (0.1 ms, 1 µs), so reading it back gives it again."""
 
     limit_s: float
     reference_s: float | None
     tries: int
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "limit_s", round(self.limit_s, 4))
+        if self.reference_s is not None:
+            object.__setattr__(self, "reference_s", round(self.reference_s, 6))
 
 
 @dataclass(frozen=True)
@@ -310,21 +321,23 @@ class Message:
         return self.text
 
 
-def _messages(texts: Iterable[str], diagnostics: Iterable[dict[str, Any]], severity: str) -> list[Message]:
-    """The reader's side: a stored document keeps its messages as text and the located ones again
-    under ``diagnostics``; each text gets its location back from the diagnostic it was written from."""
-    located: dict[str, dict[str, Any]] = {}
-    for d in diagnostics:
-        where = f"{d.get('file')}:{d['line']}" if d.get("line") else d.get("file", "")
-        tag = "" if d.get("severity") == "error" else "warning: "
-        located.setdefault(f"{where}: {tag}{d.get('message', '')}", d)
-    out = []
-    for text in texts:
-        found = located.get(text)
-        out.append(Message(text, found.get("file"), found.get("line"), found.get("column"),
-                           found.get("severity", severity), found.get("message", ""))
-                   if found else Message(text, severity=severity, message=text))
-    return out
+def _located(messages: list[Message], severity: str) -> list[dict[str, Any] | None] | None:
+    """The document's side of a list of messages beyond their texts: for each, None when it is a plain
+    sentence (``Message.error``/``Message.warning``), else its located fields; None when all are plain."""
+    out: list[dict[str, Any] | None] = [
+        None if m == Message(m.text, severity=severity, message=m.text) else
+        {"file": m.file, "line": m.line, "column": m.column, "severity": m.severity, "message": m.message}
+        for m in messages]
+    return out if any(x is not None for x in out) else None
+
+
+def _messages(texts: list[str], located: list[dict[str, Any] | None] | None, severity: str) -> list[Message]:
+    """The reader's side: each text with its located fields (``located``, parallel to ``texts``), or a
+    plain sentence. Nothing is matched by text: a document without ``located`` has plain sentences."""
+    found = located if located is not None and len(located) == len(texts) else [None] * len(texts)
+    return [Message(text, f.get("file"), f.get("line"), f.get("column"), f.get("severity", severity),
+                    f.get("message", "")) if f else Message(text, severity=severity, message=text)
+            for text, f in zip(texts, found)]
 
 
 # --------------------------------------------------------------------------- scenes
@@ -405,9 +418,8 @@ class SceneResult:
         if not self.graded:
             d["graded"] = False
         if self.time_limit is not None:
-            d.update(timed_out=True, time_limit_s=round(self.time_limit.limit_s, 4),
-                     reference_seconds=None if self.time_limit.reference_s is None
-                     else round(self.time_limit.reference_s, 6))
+            d.update(timed_out=True, time_limit_s=self.time_limit.limit_s,
+                     reference_seconds=self.time_limit.reference_s, time_limit_tries=self.time_limit.tries)
         if self.frames:
             d["frames"] = [f.to_json() for f in self.frames]
         if self.variant is not None:
@@ -420,14 +432,16 @@ class SceneResult:
     @classmethod
     def from_json(cls, d: dict[str, Any]) -> "SceneResult":
         time_limit = None
-        if d.get("timed_out"):
-            time_limit = TimeLimit(d.get("time_limit_s") or 0.0, d.get("reference_seconds"), 1)
+        if d.get("timed_out"):  # a document from before time_limit_tries: one try
+            time_limit = TimeLimit(d.get("time_limit_s") or 0.0, d.get("reference_seconds"),
+                                   d.get("time_limit_tries", 1))
         reasons = [Reason.from_json(r) for r in d.get("reasons", [])]
-        if not reasons and d.get("message"):  # a document from before reasons were data: keep its words
+        if "reasons" not in d and d.get("message"):  # a document from before reasons were data: keep its words
             reasons = [Reason(ReasonKind.MESSAGE, d["message"].split(". This scene tests:")[0])]
         resolution = d.get("resolution")
-        return cls(name=d["name"], max_points=d["max_points"], resolution=None if resolution is None else tuple(resolution),
-                   tests=d.get("tests") or "", hidden=bool(d.get("hidden")), passed=d.get("passed"),
+        return cls(name=d["name"], max_points=d["max_points"],
+                   resolution=None if resolution is None else tuple(resolution),
+                   tests=d.get("tests", ""), hidden=bool(d.get("hidden")), passed=d.get("passed"),
                    points=d.get("points"), ssim=d.get("ssim"), failing_fraction=d.get("failing_fraction"),
                    nonfinite_pixels=d.get("nonfinite_pixels"), reasons=reasons, hint=Hint.from_json(d.get("hint")),
                    limits=Limits.from_json(d.get("limits")), graded=d.get("graded", True), time_limit=time_limit,
@@ -486,17 +500,20 @@ class AssignmentResult:
             d["stage"] = self.stage
         if self.hidden_scenes is not None:
             d["hidden_scenes"] = self.hidden_scenes
+        errors, warnings = _located(self.errors, "error"), _located(self.warnings, "warning")
+        if errors is not None or warnings is not None:
+            d["located"] = {"errors": errors, "warnings": warnings}
         return d
 
     @classmethod
     def from_json(cls, d: dict[str, Any]) -> "AssignmentResult":
         status = Status(d.get("status") or (Status.PASSED if d.get("passed") else Status.FAILED))
         scenes = [SceneResult.from_json(s) for s in d.get("scenes", [])]
-        diagnostics = list(d.get("diagnostics", []))
+        located = d.get("located") or {}
         a = cls(name=d["name"], status=status, max_score=d.get("max_score", 0.0), scenes=scenes,
-                errors=_messages(d.get("errors", []), diagnostics, "error"),
-                warnings=_messages(d.get("warnings", []), diagnostics, "warning"),
-                diagnostics=diagnostics, timings=d.get("timings"), seconds=d.get("seconds"),
+                errors=_messages(d.get("errors", []), located.get("errors"), "error"),
+                warnings=_messages(d.get("warnings", []), located.get("warnings"), "warning"),
+                diagnostics=list(d.get("diagnostics", [])), timings=d.get("timings"), seconds=d.get("seconds"),
                 stage=d.get("stage"), hidden_scenes=d.get("hidden_scenes"))
         if round(float(sum(s.points or 0.0 for s in scenes)), 6) != d.get("score", a.score):
             a.score_override = d.get("score")
@@ -551,6 +568,9 @@ class SubmissionResult:
             d["student"] = self.student
         if self.content_hash is not None:
             d["content_hash"] = self.content_hash
+        errors = _located(self.errors, "error")
+        if errors is not None:
+            d["located"] = {"errors": errors}
         return d
 
     @classmethod
@@ -558,7 +578,7 @@ class SubmissionResult:
         return cls(grader_version=d.get("grader_version", ""), renderer=d.get("renderer", ""),
                    python=d.get("python", ""), assignments=[AssignmentResult.from_json(a) for a in
                                                            d.get("assignments", [])],
-                   errors=[Message.error(e) for e in d.get("errors", [])],
+                   errors=_messages(d.get("errors", []), (d.get("located") or {}).get("errors"), "error"),
                    infrastructure_error=d.get("infrastructure_error"), view=d.get("view"), watch=d.get("watch"),
                    student=d.get("student"), content_hash=d.get("content_hash"))
 

@@ -226,7 +226,10 @@ def _doc():
         "name": "phong", "passed": False, "status": "compile_error", "score": 0.0, "max_score": 2.0,
         "errors": ["phong/shader.frag:7: `x' undeclared"], "warnings": [],
         "diagnostics": [{"file": "phong/shader.frag", "line": 7, "column": 3, "severity": "error",
-                         "message": "`x' undeclared"}], "scenes": [scene, hidden]}]}
+                         "message": "`x' undeclared"}], "scenes": [scene, hidden],
+        # where the error is, stored beside its text (the reader matches no text against diagnostics)
+        "located": {"errors": [{"file": "phong/shader.frag", "line": 7, "column": 3, "severity": "error",
+                                "message": "`x' undeclared"}], "warnings": None}}]}
 
 
 def test_terminal_view(monkeypatch):

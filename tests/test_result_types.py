@@ -36,6 +36,146 @@ def test_a_submissions_errors_are_messages_and_their_json_is_unchanged():
     assert result.to_json() == doc
 
 
+# --------------------------------------------------------------------------- the round trip, field by field
+
+def assert_same(got, want, where="result"):
+    """``got`` equals ``want`` field by field, with the same types (a tuple stays a tuple, an enum an
+    enum), naming the first field that differs."""
+    import dataclasses
+
+    assert type(got) is type(want), f"{where}: {type(got).__name__} != {type(want).__name__}"
+    if dataclasses.is_dataclass(want):
+        for f in dataclasses.fields(want):
+            assert_same(getattr(got, f.name), getattr(want, f.name), f"{where}.{f.name}")
+    elif isinstance(want, (list, tuple)):
+        assert len(got) == len(want), f"{where}: {len(got)} items != {len(want)}"
+        for i, (g, w) in enumerate(zip(got, want)):
+            assert_same(g, w, f"{where}[{i}]")
+    elif isinstance(want, dict):
+        assert got.keys() == want.keys(), f"{where}: keys {sorted(got)} != {sorted(want)}"
+        for k in want:
+            assert_same(got[k], want[k], f"{where}[{k!r}]")
+    else:
+        assert got == want, f"{where}: {got!r} != {want!r}"
+
+
+def read_back(result):
+    """Through the JSON text, as result.json and the document cache keep it."""
+    import json
+
+    return type(result).from_json(json.loads(json.dumps(result.to_json())))
+
+
+def rich_result():
+    """One of everything a document carries: a timed-out scene (retried), located compile errors and
+    portability warnings, an animation's frames, a variant, hints, partial credit, a stale reference,
+    hidden scenes, a scene with no reference, every status."""
+    from grader.glsl import Diagnostic
+    from grader.result import (AssignmentResult, FrameResult, Hint, Limits, Reason, ReasonKind, SceneResult,
+                               Status, TimeLimit)
+
+    limits = Limits(0.01, 0.9, 0.04)
+    hint = Hint("mistake", "world_space_light", "looks like the light was left in world space", 0.004, 0.21)
+
+    def scene(name, **kw):
+        return SceneResult(name=name, max_points=kw.pop("max_points", 2.0), resolution=(256, 192),
+                           tests=f"what {name} tests", limits=limits, **kw)
+
+    graded = AssignmentResult("blinn_phong", Status.TIMED_OUT, 11.0, [
+        scene("passing", passed=True, points=2.0, ssim=1.0, failing_fraction=0.0, nonfinite_pixels=0,
+              reasons=[Reason.match(1.0, 0.0)]),
+        scene("partial", points=1.0, ssim=0.951234, failing_fraction=0.023, nonfinite_pixels=0, hint=hint,
+              reasons=[Reason.gate(0.023, 0.01), Reason.partial(0.5)], stale_reference=True),
+        scene("variant", passed=True, points=1.0, max_points=1.0, ssim=0.999, failing_fraction=0.0,
+              nonfinite_pixels=0, reasons=[Reason.match(0.999, 0.0)], variant="gated_specular"),
+        scene("animated", ssim=0.8, failing_fraction=0.3, nonfinite_pixels=3,
+              frames=[FrameResult(0, True, 1.0, 0.0, 0), FrameResult(1, False, 0.8, 0.3, 3)],
+              reasons=[Reason(ReasonKind.FRAMES, "frame 1 of 2 fails (all must pass)", 1.0, 2.0),
+                       Reason.nonfinite(3), Reason.ssim(0.8, 0.9)]),
+        scene("slow", time_limit=TimeLimit(0.73125, 0.0073125, 2),
+              reasons=[Reason(ReasonKind.TIMED_OUT, "did not finish rendering (tried twice)", 0.73125, 0.0073125)]),
+        scene("hidden_scene", hidden=True, points=0.0, ssim=0.5, failing_fraction=0.6, nonfinite_pixels=0,
+              max_points=1.0, reasons=[Reason.gate(0.6, 0.01)], hint=hint),
+        scene("no_reference", graded=False, max_points=1.0,
+              reasons=[Reason(ReasonKind.NO_REFERENCE, "no reference image for it here")]),
+    ], errors=[Message.error("scene slow did not finish rendering within its time limit")],
+        warnings=[Message.of(Diagnostic("blinn_phong/shader.frag", 12, "warning", "'texture2D' is deprecated", 7)),
+                  Message.warning("scene variant: the accepted variant other was not compared")],
+        diagnostics=[{"file": "blinn_phong/shader.frag", "line": 12, "column": 7, "severity": "warning",
+                      "message": "'texture2D' is deprecated"}],
+        timings={"build": 0.01, "render": 0.2, "compare": 0.05, "total": 0.3}, seconds=1.234)
+    located = [Diagnostic("phong/shader.frag", 9, "error", "syntax error, unexpected '}'", 1),
+               Diagnostic("phong/shader.frag", None, "error", "link failed"),
+               Diagnostic("phong/shader.vert", 3, "warning", "listed as an error: the driver named none")]
+    compile_error = AssignmentResult("phong", Status.COMPILE_ERROR, 4.0,
+                                     [scene("rotated", reasons=[Reason(ReasonKind.NOT_RENDERED, "not rendered")]),
+                                      scene("hidden_too", hidden=True, max_points=2.0,
+                                            reasons=[Reason(ReasonKind.NOT_RENDERED, "not rendered")])],
+                                     errors=[Message.of(d) for d in located],
+                                     warnings=[Message.of(Diagnostic("phong/shader.frag", 2, "warning",
+                                                                     "non-ASCII character in a comment", 4))],
+                                     diagnostics=[d.to_json() for d in located], stage="compiling")
+    others = [AssignmentResult(name, status, 1.0, [scene("only", max_points=1.0, reasons=[Reason(kind, why)])],
+                               errors=[Message.error(why)], stage="rendering scene only" if kill else None,
+                               seconds=0.5)
+              for name, status, kind, why, kill in [
+                  ("cel", Status.NOT_SUBMITTED, ReasonKind.NOT_SUBMITTED, "not submitted", False),
+                  ("multi_light", Status.CRASHED, ReasonKind.NOT_RENDERED, "the renderer crashed", True),
+                  ("attenuation", Status.MISSING, ReasonKind.NOT_RENDERED, "shader.frag: missing", False),
+                  ("toon_ramp", Status.ERROR, ReasonKind.UNUSABLE_REFERENCE, "the stored reference is NaN", False)]]
+    return SubmissionResult("1.2.3", "llvmpipe", "3.10.12", [graded, compile_error, *others],
+                            watch={"run": 3, "changed": ["blinn_phong/shader.frag"], "graded": ["blinn_phong"]},
+                            student="alice", content_hash="ab" * 32)
+
+
+def test_the_round_trip_is_lossless_field_by_field():
+    result = rich_result()
+    assert_same(read_back(result), result)
+    for a in result.assignments:
+        assert_same(read_back(a), a, a.name)
+        for s in a.scenes:
+            assert_same(read_back(s), s, f"{a.name}/{s.name}")
+
+
+def test_a_failed_submission_and_an_infrastructure_error_read_back():
+    from grader.result import Message as M
+
+    nothing = SubmissionResult("v", errors=[M.error("no folder"), M("located: here", "f", 3, None, "error", "here")])
+    assert_same(read_back(nothing), nothing)
+    broken = SubmissionResult("v", infrastructure_error={"kind": "no_opengl", "message": "no EGL"})
+    assert_same(read_back(broken), broken)
+
+
+def test_a_timed_out_scenes_tries_survive_the_document():
+    assignment = load_assignment("blinn_phong")
+    stubs = _stubs(assignment)
+    attempts = Attempts()
+    attempts.timed_out[stubs[0].name] = ({"limit_s": 0.987654321, "reference_s": 0.00987654321}, 2)
+    result = assemble(assignment, None, attempts, stubs)
+    doc = result.to_json()["scenes"][0]
+    assert (doc["timed_out"], doc["time_limit_s"], doc["reference_seconds"], doc["time_limit_tries"]) == \
+        (True, 0.9877, 0.009877, 2)
+    assert_same(read_back(result), result)
+    assert read_back(result).scenes[0].time_limit.tries == 2
+
+
+def test_locations_are_stored_never_matched_from_the_text():
+    """Two errors with the same text, one located: each gets back what it had (matching by text gave
+    the second the first's location)."""
+    from grader.result import AssignmentResult, Status
+
+    text = "shader.frag:3: error"
+    a = AssignmentResult("x", Status.COMPILE_ERROR, 1.0, errors=[Message(text, "shader.frag", 3, 5, "error", "error"),
+                                                                 Message.error(text)])
+    doc = a.to_json()
+    assert doc["errors"] == [text, text]  # the documented field is unchanged
+    assert doc["located"] == {"errors": [{"file": "shader.frag", "line": 3, "column": 5, "severity": "error",
+                                          "message": "error"}, None], "warnings": None}
+    assert_same(read_back(a), a)
+    plain = AssignmentResult("x", Status.FAILED, 1.0, errors=[Message.error("plain")])
+    assert "located" not in plain.to_json()  # nothing to add: the document is as it was
+
+
 # --------------------------------------------------------------------------- one vocabulary
 
 def test_the_vocabularies_json_values_are_the_documented_ones():

@@ -464,18 +464,12 @@ class AssignmentResult:
     seconds: float | None = None  # the job's wall time, as the parent saw it
     stage: str | None = None  # where a crashed or hung job stopped
     hidden_scenes: int | None = None  # the student view: how many scenes are graded after the deadline
-    score_override: float | None = None  # the student view's visible-only score
-    max_score_override: float | None = None
 
     @property
     def score(self) -> float:
-        if self.score_override is not None:
-            return self.score_override
+        """The sum of its scenes' points (a withheld scene's are None: the student view's score is the
+        visible scenes')."""
         return round(float(sum(s.points or 0.0 for s in self.scenes)), 6)
-
-    @property
-    def shown_max_score(self) -> float:
-        return self.max_score_override if self.max_score_override is not None else self.max_score
 
     @property
     def passed(self) -> bool:
@@ -489,7 +483,7 @@ class AssignmentResult:
 
     def to_json(self) -> dict[str, Any]:
         d: dict[str, Any] = {"name": self.name, "passed": self.passed, "status": self.status.value, "score": self.score,
-             "max_score": float(self.shown_max_score), "errors": [str(e) for e in self.errors],
+             "max_score": float(self.max_score), "errors": [str(e) for e in self.errors],
              "warnings": [str(w) for w in self.warnings], "diagnostics": list(self.diagnostics),
              "scenes": [s.to_json() for s in self.scenes]}
         if self.timings is not None:
@@ -508,16 +502,13 @@ class AssignmentResult:
     @classmethod
     def from_json(cls, d: dict[str, Any]) -> "AssignmentResult":
         status = Status(d.get("status") or (Status.PASSED if d.get("passed") else Status.FAILED))
-        scenes = [SceneResult.from_json(s) for s in d.get("scenes", [])]
         located = d.get("located") or {}
-        a = cls(name=d["name"], status=status, max_score=d.get("max_score", 0.0), scenes=scenes,
-                errors=_messages(d.get("errors", []), located.get("errors"), "error"),
-                warnings=_messages(d.get("warnings", []), located.get("warnings"), "warning"),
-                diagnostics=list(d.get("diagnostics", [])), timings=d.get("timings"), seconds=d.get("seconds"),
-                stage=d.get("stage"), hidden_scenes=d.get("hidden_scenes"))
-        if round(float(sum(s.points or 0.0 for s in scenes)), 6) != d.get("score", a.score):
-            a.score_override = d.get("score")
-        return a
+        return cls(name=d["name"], status=status, max_score=d.get("max_score", 0.0),
+                   scenes=[SceneResult.from_json(s) for s in d.get("scenes", [])],
+                   errors=_messages(d.get("errors", []), located.get("errors"), "error"),
+                   warnings=_messages(d.get("warnings", []), located.get("warnings"), "warning"),
+                   diagnostics=list(d.get("diagnostics", [])), timings=d.get("timings"), seconds=d.get("seconds"),
+                   stage=d.get("stage"), hidden_scenes=d.get("hidden_scenes"))
 
 
 # --------------------------------------------------------------------------- submissions
@@ -541,7 +532,7 @@ class SubmissionResult:
 
     @property
     def max_score(self) -> float:
-        return sum(a.shown_max_score for a in self.assignments)
+        return sum(a.max_score for a in self.assignments)
 
     @property
     def status(self) -> Status:
@@ -591,8 +582,10 @@ HIDDEN_NOTE = "hidden scenes are graded after the deadline"
 
 def student_view(result: SubmissionResult) -> SubmissionResult:
     """The result as a student may see it before the deadline: hidden scenes reduced to their name and
-    points available, and every assignment's score, max_score and status over its visible scenes only
-    (with ``hidden_scenes``: how many are graded later), so no total gives them away."""
+    points available (their points, values and reasons withheld), and every assignment's status and
+    ``max_score`` over its visible scenes only (with ``hidden_scenes``: how many are graded later), so
+    no total gives them away. Its ``score`` is, as always, the sum of its scenes' points: the visible
+    scenes', a withheld scene having none."""
     out = replace(result, assignments=[], view="student")
     for a in result.assignments:
         hidden = [s for s in a.scenes if s.hidden]
@@ -609,6 +602,5 @@ def student_view(result: SubmissionResult) -> SubmissionResult:
             graded = [s for s in visible if s.graded]
             status = Status.PASSED if graded and all(s.passed for s in graded) else Status.FAILED
         out.assignments.append(replace(a, scenes=scenes, status=status, hidden_scenes=len(hidden),
-                                       score_override=round(float(sum(s.points or 0 for s in visible)), 6),
-                                       max_score_override=float(sum(s.max_points for s in visible))))
+                                       max_score=float(sum(s.max_points for s in visible))))
     return out

@@ -64,7 +64,7 @@ def print_table(result: SubmissionResult, stream=None, report=None) -> None:
     for a in result.assignments:
         if a.status is Status.NOT_SUBMITTED:  # one row, not one per scene
             words = Status.NOT_SUBMITTED.words
-            rows.append((a.name, f"({words})", "", "", f"{a.score:g}/{a.shown_max_score:g}", words.upper()))
+            rows.append((a.name, f"({words})", "", "", f"{a.score:g}/{a.max_score:g}", words.upper()))
             kinds.append("fail")
             errors += [("error:", "fail", text) for _, text in error_lines(a)]
             continue
@@ -96,7 +96,7 @@ def print_table(result: SubmissionResult, stream=None, report=None) -> None:
             errors.append(("note:", "dim", f"{a.name}: the stored reference images of {', '.join(stale)} are out of "
                                            f"date (the scene or the solution changed since 'grader reference "
                                            f"build'): graded against the solution rendered now"))
-        rows.append((a.name, "(total)", "", "", f"{a.score:g}/{a.shown_max_score:g}", a.status.words.upper()))
+        rows.append((a.name, "(total)", "", "", f"{a.score:g}/{a.max_score:g}", a.status.words.upper()))
         kinds.append("pass" if a.passed else "fail")
         errors += [(f"{kind}:", "fail" if kind == "error" else "dim", text) for kind, text in error_lines(a)]
     notes = errors + notes

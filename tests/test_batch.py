@@ -264,8 +264,10 @@ def test_gradebook_cells_cannot_become_spreadsheet_formulas():
     st = Student("=HYPERLINK(1)", "=HYPERLINK(1)", "x", Path("."))
     from grader.result import SubmissionResult
 
+    # an assignment's score is the sum of its scenes' points (grader.result), never a number read on its own
+    scene = {"name": "s", "passed": False, "points": 2.5, "max_points": 11.0, "ssim": 0.9, "resolution": [8, 8]}
     doc = SubmissionResult.from_json({"assignments": [{"name": "phong", "score": 2.5, "status": "failed",
-                                                       "passed": False, "max_score": 11.0, "scenes": []}]})
+                                                       "passed": False, "max_score": 11.0, "scenes": [scene]}]})
     book = list(csv.reader(io.StringIO(gradebook([st], {"x": doc}, ["blinn_phong", "phong"]))))
     assert book[1] == ["'=HYPERLINK(1)", "", "2.5", "2.5", "failed", ""]
 

@@ -137,6 +137,14 @@ def test_the_round_trip_is_lossless_field_by_field():
             assert_same(read_back(s), s, f"{a.name}/{s.name}")
 
 
+def test_the_student_views_round_trip_is_lossless():
+    from grader.result import student_view
+
+    view = student_view(rich_result())
+    assert view.assignments[0].scenes[5].tests is None  # withheld, not ""
+    assert_same(read_back(view), view, "view")
+
+
 def test_a_failed_submission_and_an_infrastructure_error_read_back():
     from grader.result import Message as M
 
@@ -193,3 +201,19 @@ def test_the_vocabularies_json_values_are_the_documented_ones():
         assert v.words and v.label and (v.outcome or v is Verdict.NOT_RENDERED)
     assert {s.words for s in Status} | {u.words for u in Ungraded} >= {"grader error", "missing files",
                                                                        "unusable folder", "not graded"}
+
+
+def test_the_student_view_is_a_function_not_a_field():
+    import dataclasses
+
+    from grader.result import AssignmentResult, student_view
+
+    assert not {f.name for f in dataclasses.fields(AssignmentResult)} & {"score_override", "max_score_override"}
+    original = rich_result()
+    view = student_view(original)
+    for a, v in zip(original.assignments, view.assignments):
+        visible = [s for s in a.scenes if not s.hidden]
+        assert v.score == round(sum(s.points or 0 for s in visible), 6)  # the sum of its scenes' points
+        assert v.max_score == sum(s.max_points for s in visible)
+        assert v.hidden_scenes == (len(a.scenes) - len(visible) or None)  # only where some are hidden
+    assert original.assignments[0].max_score == 11.0  # the original is untouched

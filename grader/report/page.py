@@ -334,7 +334,7 @@ def scene_block(assignment: AssignmentResult, scene: SceneResult, info: dict) ->
 def assignment_block(a: AssignmentResult, scene_info: dict, sources: dict) -> str:
     kind = "pass" if a.passed else "fail"
     out = [f'<section class="assignment" id="{anchor(a.name)}"><h2>{esc(a.name)} {_badge(kind, a.status.words)} '
-           f'<span class="muted">{_points(a.score, a.shown_max_score)} points</span></h2>']
+           f'<span class="muted">{_points(a.score, a.max_score)} points</span></h2>']
     if a.errors:
         items = "".join(f"<li><code>{esc(e.text)}</code></li>" for e in a.errors)
         out.append(f'<div class="errors"><b>{"Error" if len(a.errors) == 1 else "Errors"}</b><ul>{items}</ul></div>')
@@ -365,7 +365,7 @@ def summary_table(result: SubmissionResult) -> str:
                         f'{_MARKS[scene_class(a, s)]} {esc(s.name)}</a>' for s in a.scenes)
         chips = f'<div class="chips">{chips}</div>'  # they wrap onto more lines on a narrow screen
         rows.append(f'<tr><td><a href="#{anchor(a.name)}">{esc(a.name)}</a></td><td>{_badge(kind, a.status.words)}'
-                    f'</td><td>{_points(a.score, a.shown_max_score)}</td><td>{chips}</td></tr>')
+                    f'</td><td>{_points(a.score, a.max_score)}</td><td>{chips}</td></tr>')
     if not rows:
         return ""
     return ('<table class="summary"><tr><th>assignment</th><th>result</th><th>points</th><th>scenes</th></tr>'

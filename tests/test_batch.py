@@ -246,7 +246,7 @@ def test_hostile_archive_and_missing_folder_are_clear_messages(tmp_path):
 
 
 def test_student_ids_are_sanitised_and_unique():
-    from grader.grade.command import safe_id
+    from grader.grade.gradebook import safe_id
 
     assert safe_id("alice") == "alice"
     hostile = ["../../etc", "a/b", ".hidden", "-rf", "Zoë", "a b", "x" * 300, ""]
@@ -259,7 +259,7 @@ def test_student_ids_are_sanitised_and_unique():
 
 
 def test_gradebook_cells_cannot_become_spreadsheet_formulas():
-    from grader.grade.command import Student, gradebook
+    from grader.grade.gradebook import Student, gradebook
 
     st = Student("=HYPERLINK(1)", "=HYPERLINK(1)", "x", Path("."))
     from grader.result import SubmissionResult
@@ -273,7 +273,8 @@ def test_gradebook_cells_cannot_become_spreadsheet_formulas():
 
 
 def test_progress_bar_on_a_terminal_shows_counts_and_eta():
-    from grader.grade.command import Progress, Student
+    from grader.grade.command import Progress
+    from grader.grade.gradebook import Student
 
     class Tty(io.StringIO):
         def isatty(self):

@@ -210,7 +210,7 @@ def test_verify_is_clean_with_another_cpu_kernel():
 
 def test_a_students_hash_is_their_bytes_not_the_clock(tmp_path):
     """grader grade's "is this result current": a touched file is the same submission, an edited one is not."""
-    from grader.grade.command import HASH_FILE_LIMIT, student_hash
+    from grader.grade.gradebook import HASH_FILE_LIMIT, student_hash
 
     folder = tmp_path / "alice" / "blinn_phong"
     folder.mkdir(parents=True)

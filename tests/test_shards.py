@@ -84,7 +84,7 @@ def test_each_student_is_in_exactly_one_shard(klass, shards):
 
 
 def test_the_shard_of_a_student_does_not_depend_on_the_rest_of_the_class():
-    from grader.grade.command import shard_of
+    from grader.grade.gradebook import shard_of
 
     assert [shard_of(n, 3) for n in ("alice", "bob", "carol")] == [shard_of(n, 3) for n in ("alice", "bob", "carol")]
     spread = {shard_of(f"student{i}", 3) for i in range(60)}

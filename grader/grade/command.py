@@ -6,7 +6,9 @@ and grades.csv is regenerated from those files (atomically) at the end of every 
 killed at any moment leaves each result either absent or complete, so a rerun grades the
 absent ones and rewrites the gradebook: no row can be lost or doubled. Whether a stored
 result is current is decided by ``content_hash``, a hash of the student's files, the
-assignments' data and the options, stored in the result itself.
+assignments' data and the options, stored in the result itself. The ids, the hashes, the CSV
+and the shard manifest are grader/grade/gradebook.py's (``grader merge`` shares them); the run
+itself is a :class:`ClassRun`.
 
 The parent creates no GL context: each of the ``--jobs`` threads drives its own
 :class:`grader.sandbox.Worker` (a spawn'd child), reused across students and recycled after
@@ -15,144 +17,39 @@ The parent creates no GL context: each of the ``--jobs`` threads drives its own
 
 from __future__ import annotations
 
-import csv
 import hashlib
-import io
 import json
 import os
-import re
 import shutil
-import stat
 import sys
 import threading
 import time
 from concurrent.futures import ThreadPoolExecutor, wait
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from .. import __version__
 from ..archive import ArchiveError, extract, is_archive
 from ..atomic import write_text
-from ..result import Message, Status, SubmissionResult, Ungraded
+from ..result import Message, SubmissionResult
 from ..runner import Options, grade_folder, new_result
 from ..scene import SceneError, assignment_names, load_assignment
 from ..submission import SubmissionError
+from .gradebook import (GRADEBOOK, RESULT, SHARD_FILE, Student, content_hash, data_hash, gradebook, list_students,
+                        read_result, shard_manifest, shard_of, status_counts, student_status)
+
+if TYPE_CHECKING:
+    from ..sandbox import Worker
 
 EXIT_COMPLETE, EXIT_INCOMPLETE, EXIT_UNUSABLE = 0, 1, 2
-RESULT = "result.json"
-GRADEBOOK = "grades.csv"
 UNPACKED = ".submissions"  # archives are unpacked here, one folder per archive content hash
-# files larger than this are hashed by their size alone: the grader refuses any source over
-# glsl.MAX_SOURCE_BYTES (256 KiB) by its size, so their bytes decide nothing (and a clock never decides identity)
-HASH_FILE_LIMIT = 1 << 20
-HASH_ENTRY_LIMIT = 5000  # entries per student folder that take part in the hash
-# the class summary's order (grader grade's closing lines, grader merge's), and the counts it always shows
-SUMMARY_ORDER: tuple[Status | Ungraded, ...] = (
-    Status.PASSED, Status.FAILED, Status.COMPILE_ERROR, Status.CRASHED, Status.TIMED_OUT, Status.MISSING,
-    Status.ERROR, Status.NOT_SUBMITTED, Ungraded.UNUSABLE, Ungraded.NOT_GRADED)
-ALWAYS_COUNTED = (Status.PASSED, Status.FAILED, Status.COMPILE_ERROR, Status.CRASHED, Status.TIMED_OUT)
 
 
 class BatchError(Exception):
     """Nothing can be graded (exit status 2)."""
 
 
-# --- naming and hashing -----------------------------------------------------------------------------------
-
-_UNSAFE = re.compile(r"[^A-Za-z0-9._@+-]")
-
-
-def display_id(raw: str) -> str:
-    """The folder name as text (an undecodable byte becomes U+FFFD)."""
-    return raw.encode("utf-8", "surrogateescape").decode("utf-8", "replace")
-
-
-def safe_id(raw: str) -> str:
-    """A file name for a student id: [A-Za-z0-9._@+-] only, no leading dot or dash, at most 100 characters.
-    An id that had to change gets a short hash of the original, so two ids never share a folder."""
-    safe = _UNSAFE.sub("_", raw).lstrip(".-")[:100]
-    if safe != raw or not safe:
-        digest = hashlib.sha256(raw.encode("utf-8", "surrogateescape")).hexdigest()[:8]
-        safe = f"{safe or 'student'}-{digest}"
-    return safe
-
-
-def _hash_file(h, path: Path, st: os.stat_result) -> None:
-    if st.st_size > HASH_FILE_LIMIT:
-        h.update(f"big:{st.st_size}".encode())
-        return
-    flags = os.O_RDONLY | getattr(os, "O_NOFOLLOW", 0) | getattr(os, "O_NONBLOCK", 0)
-    try:
-        fd = os.open(path, flags)
-    except OSError as exc:
-        h.update(f"unreadable:{exc.errno}".encode())
-        return
-    with os.fdopen(fd, "rb") as f:
-        h.update(f.read(HASH_FILE_LIMIT + 1))
-
-
-def student_hash(path: Path) -> str:
-    """A hash of what a student submitted: names, kinds and contents, never following a link."""
-    h = hashlib.sha256()
-    entries = 0
-
-    def visit(p: Path, rel: str) -> None:
-        nonlocal entries
-        entries += 1
-        if entries > HASH_ENTRY_LIMIT:
-            return
-        try:
-            st = os.lstat(p)
-        except OSError as exc:
-            h.update(f"{rel}\0gone:{exc.errno}\0".encode("utf-8", "surrogateescape"))
-            return
-        kind = stat.S_IFMT(st.st_mode)
-        h.update(f"{rel}\0{kind}\0".encode("utf-8", "surrogateescape"))
-        if stat.S_ISLNK(st.st_mode):
-            h.update(os.readlink(p).encode("utf-8", "surrogateescape"))
-        elif stat.S_ISREG(st.st_mode):
-            _hash_file(h, p, st)
-        elif stat.S_ISDIR(st.st_mode):
-            try:
-                names = sorted(os.listdir(p))
-            except OSError:
-                names = []
-            for name in names:
-                visit(p / name, f"{rel}/{name}")
-        h.update(b"\1")
-
-    visit(path, ".")
-    return h.hexdigest()
-
-
-def data_hash(options: Options, columns: list[str], only: str | None) -> str:
-    """What else decides a grade: each graded assignment's course data (grader.cache.assignment_digest:
-    the grader's version and code, the YAML, the renders and their references, the hint store, the
-    one definition the document cache uses too) and the options (time limits, --assignment)."""
-    from ..cache import assignment_digest
-    from ..diagnosis import MistakeStore
-    from ..refstore import ReferenceStore
-
-    store = ReferenceStore(Path(options.images_dir), Path(options.solutions_dir))
-    mistakes = MistakeStore()
-    digest = mistakes.digest if mistakes.manifest else ""
-    h = hashlib.sha256(f"{options.timeout!r}\0{options.scene_floor_s!r}\0{options.scene_factor!r}\0"
-                       f"{only or ''}\0".encode())
-    for name in columns:
-        h.update(assignment_digest(load_assignment(name, options.assignments_dir), store, digest).encode())
-    return h.hexdigest()
-
-
-# --- the class --------------------------------------------------------------------------------------------
-
-@dataclass
-class Student:
-    raw: str  # the folder name as found
-    id: str  # display form (grades.csv, result.json)
-    safe: str  # folder name under --out
-    path: Path
-    content_hash: str = ""
-
+# --- the class folder -------------------------------------------------------------------------------------
 
 def _unpack(archive: Path, out: Path) -> Path:
     """Unpack (once per archive content) into DIR/.submissions/<hash>/ and return the class folder in it."""
@@ -187,61 +84,7 @@ def class_root(folder: Path) -> Path:
     return folder
 
 
-def list_students(root: Path, out: Path) -> list[Student]:
-    """Every entry of the class folder is a student (names starting with '.' are skipped), a file or a
-    link included: those become graded failure rows."""
-    students, seen = [], set()
-    out_resolved = out.resolve()
-    for entry in sorted(os.listdir(root)):
-        path = root / entry
-        if entry.startswith(".") or entry == "__MACOSX":
-            continue
-        if not path.is_symlink() and path.resolve() == out_resolved:
-            continue
-        safe = safe_id(entry)
-        if safe.lower() in seen:  # case-insensitive file systems
-            safe = f"{safe}-{hashlib.sha256(entry.encode('utf-8', 'surrogateescape')).hexdigest()[:8]}"
-        seen.add(safe.lower())
-        students.append(Student(entry, display_id(entry), safe, path))
-    return students
-
-
-def read_result(out: Path, student: Student) -> SubmissionResult | None:
-    """The stored result of a student (the one reader, grader.result), or None when absent or unreadable."""
-    try:
-        doc = json.loads((out / student.safe / RESULT).read_text())
-        if not isinstance(doc, dict) or not isinstance(doc.get("assignments"), list):
-            return None
-        return SubmissionResult.from_json(doc)
-    except (OSError, ValueError, KeyError, TypeError):
-        return None
-
-
-def student_status(result: SubmissionResult | None) -> Status | Ungraded:
-    """The gradebook's status: the most severe of the student's assignments (grader.result.Status), or
-    why the row has no grade."""
-    if result is None:
-        return Ungraded.NOT_GRADED
-    if not result.assignments:
-        return Ungraded.UNUSABLE
-    return result.status
-
-
-def status_counts(students, results: dict, always=ALWAYS_COUNTED) -> str:
-    """The students counted by status, in :data:`SUMMARY_ORDER` and in words ("1 passed, 2 failed, ..."):
-    each status a student has, and those in ``always`` (0 or not)."""
-    counts: dict[Status | Ungraded, int] = {}
-    for st in students:
-        status = student_status(results.get(st.safe))
-        counts[status] = counts.get(status, 0) + 1
-    shown = set(always)
-    return ", ".join(f"{counts.get(k, 0)} {k.student_words}" for k in SUMMARY_ORDER if counts.get(k, 0) or k in shown)
-
-
 # --- shards: a class graded on several machines (grader merge builds the one gradebook) -------------------
-
-SHARD_FILE = "shard.json"
-
 
 def parse_shard(text: str) -> tuple[int, int]:
     """'I/N' -> (I, N) with 1 <= I <= N (1-based, like a Slurm array 1-N; Kubernetes' 0-based
@@ -253,58 +96,6 @@ def parse_shard(text: str) -> tuple[int, int]:
     if not (n >= 1 and 1 <= i <= n):
         raise BatchError(f"--shard {text!r}: I must be between 1 and N (shards are numbered from 1)")
     return i, n
-
-
-def shard_of(raw: str, n: int) -> int:
-    """Which of n shards (1..n) a student belongs to: a hash of the folder name, so it does not
-    depend on which other students are there, on the machine or on the order of listing."""
-    digest = hashlib.sha256(raw.encode("utf-8", "surrogateescape")).digest()
-    return int.from_bytes(digest[:8], "big") % n + 1
-
-
-def class_hash(students) -> str:
-    """The class as every shard must have seen it: all folder names."""
-    h = hashlib.sha256()
-    for st in students:
-        h.update(st.raw.encode("utf-8", "surrogateescape") + b"\0")
-    return h.hexdigest()
-
-
-def shard_manifest(shard, everyone, students, results: dict, columns, shared: str, only) -> str:
-    return json.dumps({
-        "shard": shard[0], "of": shard[1], "class": class_hash(everyone), "class_size": len(everyone),
-        "data_hash": shared, "columns": columns, "assignment": only, "grader_version": __version__,
-        # raw: the folder name as Python sees it (json keeps lone surrogates), so merge sorts as one run does
-        "students": [{"raw": st.raw, "id": st.id, "safe": st.safe, "graded": st.safe in results}
-                     for st in students],
-    }, indent=2) + "\n"
-
-
-# --- the gradebook ----------------------------------------------------------------------------------------
-
-def _cell(text: str) -> str:
-    """A spreadsheet runs a cell starting with = + - @ as a formula (CSV injection): quote it."""
-    return "'" + text if text[:1] in ("=", "+", "-", "@", "\t", "\r") else text
-
-
-def _number(x: float) -> str:
-    return f"{round(float(x), 6):g}"
-
-
-def gradebook(students: list[Student], results: dict, columns: list[str]) -> str:
-    """One row per student. A graded student's assignment that is absent scores 0 and is named in
-    not_submitted; an unusable folder or an ungraded student has empty cells (no grade at all)."""
-    buf = io.StringIO()
-    w = csv.writer(buf, lineterminator="\n")
-    w.writerow(["student", *columns, "total", "status", "not_submitted"])
-    for st in students:
-        result = results.get(st.safe)
-        assignments = result.assignments if result is not None else []
-        scores = {a.name: a.score for a in assignments}
-        missing = [a.name for a in assignments if a.status is Status.NOT_SUBMITTED]
-        w.writerow([_cell(st.id), *[_number(scores[c]) if c in scores else "" for c in columns],
-                    _number(sum(scores.values())), student_status(result).value, " ".join(missing)])
-    return buf.getvalue()
 
 
 # --- progress ---------------------------------------------------------------------------------------------
@@ -430,12 +221,10 @@ def _run(args) -> int:
             root = source
         else:
             raise BatchError(f"{source}: not a folder or an archive")
-        return _grade_class(root, out, args.assignment, columns, options, jobs, args.force,
-                            parse_shard(args.shard) if getattr(args, "shard", None) else None)
+        shard = parse_shard(args.shard) if getattr(args, "shard", None) else None
+        return ClassRun(root, out, args.assignment, columns, options, jobs, args.force, shard).run()
     finally:
         lock.close()
-
-
 
 
 def _remove_leftovers(out: Path) -> None:
@@ -447,97 +236,145 @@ def _remove_leftovers(out: Path) -> None:
             pass
 
 
-def _grade_class(root: Path, out: Path, only, columns, options: Options, jobs: int, force: bool,
-                 shard: tuple[int, int] | None = None) -> int:
-    started = time.monotonic()
-    _remove_leftovers(out)
-    everyone = list_students(root, out)  # names under --out are decided on the whole class, shard or not
-    students = [st for st in everyone if shard is None or shard_of(st.raw, shard[1]) == shard[0]]
-    shared = data_hash(options, columns, only)
-    results, todo = {}, []
-    for st in students:
-        st.content_hash = hashlib.sha256(f"{shared}:{student_hash(st.path)}".encode()).hexdigest()
-        stored = None if force else read_result(out, st)
-        if stored is not None and stored.content_hash == st.content_hash and stored.student == st.id:
-            results[st.safe] = stored
-        else:
-            todo.append(st)
-    progress = Progress(len(todo), len(students) - len(todo))
-    problems: dict[str, str] = {}
-    abort = threading.Event()
-    reasons: list[str] = []
-    local = threading.local()  # one isolated worker per pool thread, kept for its students
-    workers, lock = [], threading.Lock()
+@dataclass
+class ClassRun:
+    """One ``grader grade`` run over a class folder: what it was given, then its state as the steps of
+    :meth:`run` fill it in. The pool's threads share ``results``, ``problems`` and ``workers`` under
+    ``lock``; ``abort`` keeps the students not started yet from starting (the grading machine cannot
+    grade, Ctrl-C)."""
 
-    def worker_of_thread():
+    root: Path  # the class folder (an archive's, unpacked)
+    out: Path
+    only: str | None  # --assignment
+    columns: list[str]  # the gradebook's assignment columns
+    options: Options
+    jobs: int
+    force: bool = False
+    shard: tuple[int, int] | None = None  # (I, N) of --shard I/N
+
+    started: float = field(default_factory=time.monotonic)
+    everyone: list[Student] = field(default_factory=list)  # the whole class: names under --out are decided on it
+    students: list[Student] = field(default_factory=list)  # this run's: its shard's, or everyone
+    shared: str = ""  # data_hash: the course data and options, part of every student's content_hash
+    results: dict[str, SubmissionResult] = field(default_factory=dict)  # safe id -> kept or graded result
+    todo: list[Student] = field(default_factory=list)  # the students with no current result
+    problems: dict[str, str] = field(default_factory=dict)  # id -> why not graded now (retried on the next run)
+    stopped: list[str] = field(default_factory=list)  # why the run stopped early: the grading machine, Ctrl-C
+    interrupted: bool = False  # Ctrl-C
+    abort: threading.Event = field(default_factory=threading.Event)
+    lock: threading.Lock = field(default_factory=threading.Lock)
+    local: threading.local = field(default_factory=threading.local)  # one isolated worker per pool thread
+    workers: list[Worker] = field(default_factory=list)  # every one started, closed at the end
+    progress: Progress | None = None
+
+    def run(self) -> int:
+        """List the class, keep what is current, grade the rest, write the gradebook: the exit status."""
+        _remove_leftovers(self.out)
+        self.list_class()
+        self.keep_current()
+        self.grade_todo()
+        self.write_gradebook()
+        return self.finish()
+
+    def list_class(self) -> None:
+        self.everyone = list_students(self.root, self.out)  # names under --out: on the whole class, shard or not
+        self.students = [st for st in self.everyone
+                         if self.shard is None or shard_of(st.raw, self.shard[1]) == self.shard[0]]
+
+    def keep_current(self) -> None:
+        """Each student's stored result is kept when its content_hash is current; the others are to do."""
+        self.shared = data_hash(self.options, self.columns, self.only)
+        for st in self.students:
+            st.content_hash = content_hash(self.shared, st)
+            stored = None if self.force else read_result(self.out, st)
+            if stored is not None and stored.content_hash == st.content_hash and stored.student == st.id:
+                self.results[st.safe] = stored
+            else:
+                self.todo.append(st)
+        self.progress = Progress(len(self.todo), len(self.students) - len(self.todo))
+
+    def worker(self) -> Worker:
+        """This pool thread's worker, kept for its students (started on its first)."""
         from ..sandbox import Worker, render_threads_for
 
-        if not hasattr(local, "worker"):
+        if not hasattr(self.local, "worker"):
             # a fresh (or recycled) worker is warmed before its first student: meshes, references, hints
-            local.worker = Worker(render_threads=render_threads_for(jobs), warm_up=(
-                "grader.jobs.warm", {"assignments": columns, "assignments_dir": options.assignments_dir,
-                                     "images_dir": options.images_dir, "solutions_dir": options.solutions_dir}))
-            with lock:
-                workers.append(local.worker)
-        return local.worker
+            self.local.worker = Worker(render_threads=render_threads_for(self.jobs), warm_up=(
+                "grader.jobs.warm", {"assignments": self.columns, "assignments_dir": self.options.assignments_dir,
+                                     "images_dir": self.options.images_dir,
+                                     "solutions_dir": self.options.solutions_dir}))
+            with self.lock:
+                self.workers.append(self.local.worker)
+        return self.local.worker
 
-    def grade_student(st: Student) -> None:
-        if abort.is_set():
+    def grade_student(self, st: Student) -> None:
+        """Grade one student in this thread's worker and store the result at once (a pool task)."""
+        if self.abort.is_set():
             return
         t0 = time.monotonic()
         try:
             # a scene that overran its time limit is retried inside (grader/pacing.py)
-            result, problem = grade_one(st, only, options, worker_of_thread())
+            result, problem = grade_one(st, self.only, self.options, self.worker())
         except _Abort as exc:
-            reasons.append(str(exc))
-            abort.set()
+            self.stopped.append(str(exc))
+            self.abort.set()
             return
         except Exception as exc:  # a grader bug must not stop the class: record, retry next run
             result, problem = None, f"internal grader error: {type(exc).__name__}: {exc}"
         if result is not None:
             result.student, result.content_hash = st.id, st.content_hash
-            write_text(out / st.safe / RESULT, json.dumps(result.to_json(), indent=2) + "\n")
-        with lock:
+            write_text(self.out / st.safe / RESULT, json.dumps(result.to_json(), indent=2) + "\n")
+        with self.lock:
             if result is not None:
-                results[st.safe] = result
+                self.results[st.safe] = result
             else:
-                problems[st.id] = problem
-        progress.step(st, student_status(result).value, time.monotonic() - t0)
+                self.problems[st.id] = problem
+        assert self.progress is not None  # keep_current made it
+        self.progress.step(st, student_status(result).value, time.monotonic() - t0)
 
-    interrupted = False
-    pool = ThreadPoolExecutor(max_workers=max(1, min(jobs, len(todo))), thread_name_prefix="grade")
-    try:
-        futures = [pool.submit(grade_student, st) for st in todo]
-        for future in futures:
-            while not future.done():  # a short wait keeps Ctrl-C responsive
-                wait([future], timeout=0.2)
-    except KeyboardInterrupt:  # workers die with us (PR_SET_PDEATHSIG); results so far are kept
-        interrupted = True
-        abort.set()
-        reasons.append("interrupted")
-    finally:
-        pool.shutdown(wait=not interrupted, cancel_futures=True)
-        for w in workers:
-            w.close()
-    progress.finish()
-    write_text(out / GRADEBOOK, gradebook(students, results, columns))
-    if shard is not None:
-        write_text(out / SHARD_FILE, shard_manifest(shard, everyone, students, results, columns, shared, only))
-    if interrupted:
-        print(f"interrupted: {len(results)} of {len(students)} results kept; run the same command again to finish",
-              file=sys.stderr)
-        return 130
-    if reasons:
-        print(f"grader: {reasons[0]}", file=sys.stderr)
-        return EXIT_UNUSABLE
-    print(summary(students, results, len(todo), time.monotonic() - started, jobs))
-    for sid, problem in sorted(problems.items()):
-        print(f"  not graded: {sid}: {problem} (run again to retry)")
-    print(f"gradebook: {out / GRADEBOOK}")
-    return EXIT_INCOMPLETE if problems else EXIT_COMPLETE
+    def grade_todo(self) -> None:
+        """The students to do, in --jobs threads; Ctrl-C stops the run and keeps the results so far."""
+        pool = ThreadPoolExecutor(max_workers=max(1, min(self.jobs, len(self.todo))), thread_name_prefix="grade")
+        try:
+            futures = [pool.submit(self.grade_student, st) for st in self.todo]
+            for future in futures:
+                while not future.done():  # a short wait keeps Ctrl-C responsive
+                    wait([future], timeout=0.2)
+        except KeyboardInterrupt:  # workers die with us (PR_SET_PDEATHSIG); results so far are kept
+            self.interrupted = True
+            self.abort.set()
+            self.stopped.append("interrupted")
+        finally:
+            pool.shutdown(wait=not self.interrupted, cancel_futures=True)
+            for w in self.workers:
+                w.close()
+        if self.progress is not None:
+            self.progress.finish()
+
+    def write_gradebook(self) -> None:
+        write_text(self.out / GRADEBOOK, gradebook(self.students, self.results, self.columns))
+        if self.shard is not None:
+            write_text(self.out / SHARD_FILE, shard_manifest(self.shard, self.everyone, self.students, self.results,
+                                                             self.columns, self.shared, self.only))
+
+    def finish(self) -> int:
+        """What the run says at its end, and its exit status."""
+        if self.interrupted:
+            print(f"interrupted: {len(self.results)} of {len(self.students)} results kept; run the same command "
+                  f"again to finish", file=sys.stderr)
+            return 130
+        if self.stopped:
+            print(f"grader: {self.stopped[0]}", file=sys.stderr)
+            return EXIT_UNUSABLE
+        print(summary(self.students, self.results, len(self.todo), time.monotonic() - self.started, self.jobs))
+        for sid, problem in sorted(self.problems.items()):
+            print(f"  not graded: {sid}: {problem} (run again to retry)")
+        print(f"gradebook: {self.out / GRADEBOOK}")
+        return EXIT_INCOMPLETE if self.problems else EXIT_COMPLETE
 
 
-def summary(students, results: dict, graded: int, seconds: float, jobs: int) -> str:
+def summary(students: list[Student], results: dict[str, SubmissionResult], graded: int, seconds: float,
+            jobs: int) -> str:
     kept = len(students) - graded
     rate = f", {seconds / graded:.2f} s per student with --jobs {jobs}" if graded else ""
     return (f"{len(students)} students: {status_counts(students, results)}\n"

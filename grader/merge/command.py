@@ -1,6 +1,6 @@
 """The merge verb's work: check the shards belong together, copy their results, write the gradebook.
 
-The gradebook is built by the same function as ``grader grade``'s (grader/grade/command.py
+The gradebook is built by the same function as ``grader grade``'s (grader/grade/gradebook.py
 ``gradebook``), over the students in the order one run lists them (sorted folder names), so three
 shards merged give byte for byte the grades.csv of one run.
 """
@@ -12,10 +12,10 @@ import sys
 from pathlib import Path
 
 from ..atomic import write_bytes, write_text
-from ..grade.command import GRADEBOOK, RESULT, SHARD_FILE, Student, gradebook, read_result, status_counts
+from ..grade.gradebook import (GRADEBOOK, RESULT, SHARD_AGREE, SHARD_FILE, gradebook, read_result, shard_students,
+                               status_counts)
 
 EXIT_MERGED, EXIT_INCOMPLETE, EXIT_REFUSED = 0, 1, 2
-AGREE = ("of", "class", "class_size", "data_hash", "columns", "assignment", "grader_version")
 
 
 class MergeError(Exception):
@@ -29,7 +29,7 @@ def read_shard(folder: Path) -> dict:
         raise MergeError(f"{folder}: no {SHARD_FILE} (is it the --out of 'grader grade --shard I/N'?)") from None
     except (OSError, ValueError) as exc:
         raise MergeError(f"{folder}/{SHARD_FILE}: unreadable ({exc})") from None
-    if not isinstance(manifest, dict) or not all(k in manifest for k in ("shard", "students", *AGREE)):
+    if not isinstance(manifest, dict) or not all(k in manifest for k in ("shard", "students", *SHARD_AGREE)):
         raise MergeError(f"{folder}/{SHARD_FILE}: not a shard manifest")
     return manifest
 
@@ -37,7 +37,7 @@ def read_shard(folder: Path) -> dict:
 def check_together(shards: list[tuple[Path, dict]]) -> None:
     first_dir, first = shards[0]
     for folder, m in shards[1:]:
-        for key in AGREE:
+        for key in SHARD_AGREE:
             if m[key] != first[key]:
                 what = {"class": "a different class (other student folders)", "data_hash":
                         "different grader data (assignments, references, solutions, options or code)"}.get(key, key)
@@ -76,8 +76,7 @@ def _run(args) -> int:
     columns = shards[0][1]["columns"]
     students, results, absent = [], {}, []
     for folder, m in shards:
-        for entry in m["students"]:
-            st = Student(entry["raw"], entry["id"], entry["safe"], folder / entry["safe"])
+        for st in shard_students(folder, m):
             students.append(st)
             doc = read_result(folder, st)
             if doc is None:

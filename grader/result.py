@@ -5,15 +5,19 @@ Gradescope, PrairieLearn, JUnit, the gradebook, ``grader watch``, the student vi
 their fields. The JSON document (docs/architecture.md, "The result document") is written
 by one serialiser, :meth:`SubmissionResult.to_json`, and read back by one reader,
 :meth:`SubmissionResult.from_json` (``grader grade`` resumes from ``result.json``, the
-document cache stores it). Nothing parses a message: a scene's ``message`` is built from
-its :class:`Reason` list, what it tests and its :class:`Hint`, and kept as a field only
-because the document has always carried it.
+document cache stores it), and ``from_json(to_json(x)) == x`` field by field. Nothing parses a
+message: a scene's ``message`` is built from its :class:`Reason` list, what it tests and its
+:class:`Hint`, and kept as a field only because the document has always carried it; an error's
+location is stored beside its text (``located``), never recovered from it.
 
-Statuses are ordered by severity, as piglit orders its results (framework/status.py):
-``Status.worst`` is the status a gradebook row shows for a student with several
-assignments. Whether a compared scene passes, earns partial credit or fails is decided by
-:class:`grader.rule.Rule` alone; the :class:`Verdict` every output shows is read off its
-result in one place, :meth:`SceneResult.verdict`.
+One vocabulary, here and nowhere else: :class:`Status` (an assignment's), :class:`Ungraded` (a
+gradebook row with no grade), :class:`Verdict` (a scene's outcome) and :class:`ReasonKind`, each
+value the JSON's string and each with the words every output prints. Statuses are ordered by
+severity, as piglit orders its results (framework/status.py): ``Status.worst`` is the status a
+gradebook row shows for a student with several assignments. Whether a compared scene passes, earns
+partial credit or fails is decided by :class:`grader.rule.Rule` alone; the :class:`Verdict` every
+output shows is read off its result in one place, :meth:`SceneResult.verdict`. The student view is
+a function, :func:`student_view`.
 """
 
 from __future__ import annotations
@@ -60,9 +64,15 @@ class Status(str, enum.Enum):
         """The grading machine's failure (no OpenGL, the grader's own error): never the student's grade."""
         return self is Status.ERROR
 
+    @property
+    def student_words(self) -> str:
+        """The words said of a student over all their assignments (``grader grade``'s summary): a
+        student whose worst status is not_submitted submitted some assignments, not all."""
+        return "incomplete (not everything submitted)" if self is Status.NOT_SUBMITTED else self.words
+
     @classmethod
-    def worst(cls, statuses: Iterable[Status | str]) -> "Status":
-        return max((cls(s) for s in statuses), key=lambda s: s.severity, default=cls.PASSED)
+    def worst(cls, statuses: Iterable[Status]) -> "Status":
+        return max(statuses, key=lambda s: s.severity, default=cls.PASSED)
 
 
 _SEVERITY = [Status.PASSED, Status.NOT_SUBMITTED, Status.FAILED, Status.MISSING, Status.COMPILE_ERROR, Status.ERROR,
@@ -70,6 +80,22 @@ _SEVERITY = [Status.PASSED, Status.NOT_SUBMITTED, Status.FAILED, Status.MISSING,
 _WORDS = {Status.PASSED: "passed", Status.NOT_SUBMITTED: "not submitted", Status.FAILED: "failed",
           Status.MISSING: "missing files", Status.COMPILE_ERROR: "compile error", Status.ERROR: "grader error",
           Status.TIMED_OUT: "timed out", Status.CRASHED: "crashed"}
+
+
+class Ungraded(str, enum.Enum):
+    """A gradebook row with no grade at all (``grader grade``'s ``status`` column where no
+    :class:`Status` applies); the string is the CSV's value."""
+
+    UNUSABLE = "unusable"  # the student's folder held nothing gradable (a file, a link, no assignment folder)
+    NOT_GRADED = "not_graded"  # not graded yet (a worker that did not start, the grader's own error): rerun
+
+    @property
+    def words(self) -> str:
+        return {Ungraded.UNUSABLE: "unusable folder", Ungraded.NOT_GRADED: "not graded"}[self]
+
+    @property
+    def student_words(self) -> str:
+        return self.words
 
 
 class Verdict(str, enum.Enum):
@@ -85,67 +111,102 @@ class Verdict(str, enum.Enum):
 
     @property
     def words(self) -> str:
-        return {Verdict.PASS: "pass", Verdict.PARTIAL: "partial", Verdict.FAIL: "fail",
-                Verdict.TIMED_OUT: "timed out", Verdict.NOT_RENDERED: "not rendered",
-                Verdict.NOT_GRADED: "not graded", Verdict.PENDING: "after the deadline"}[self]
+        """The short word (the terminal table's verdict column)."""
+        return _VERDICT_WORDS[self][0]
+
+    @property
+    def label(self) -> str:
+        """The long words (the HTML report's badge)."""
+        return _VERDICT_WORDS[self][1]
+
+    @property
+    def outcome(self) -> str | None:
+        """The test status a platform's file gives the scene (PrairieLearn's ``tests[].status``), or
+        None where nothing was rendered: the assignment's status (compile_error, missing, ...) says why."""
+        return _VERDICT_WORDS[self][2]
+
+
+# what each output calls a verdict, in one place: (terminal, report, platform test status). A scene that
+# was not rendered failed, in words; its assignment's errors say why.
+_VERDICT_WORDS: dict[Verdict, tuple[str, str, str | None]] = {
+    Verdict.PASS: ("pass", "passed", Status.PASSED.value),
+    Verdict.PARTIAL: ("partial", "partial credit", Verdict.PARTIAL.value),
+    Verdict.FAIL: ("fail", "failed", Status.FAILED.value),
+    Verdict.TIMED_OUT: ("timed out", "timed out", Verdict.TIMED_OUT.value),
+    Verdict.NOT_RENDERED: ("fail", "failed", None),
+    Verdict.NOT_GRADED: ("not graded", "not graded", Verdict.NOT_GRADED.value),
+    Verdict.PENDING: ("after the deadline", "after the deadline", "hidden"),
+}
+
+
+class ReasonKind(str, enum.Enum):
+    """What a :class:`Reason` says; the string is the JSON value (``reasons[].kind``)."""
+
+    MATCH = "match"  # passed
+    GATE = "gate"  # failing fraction over the limit
+    SSIM = "ssim"  # below the floor
+    NONFINITE = "nonfinite"  # NaN/Inf pixels
+    PARTIAL = "partial"  # partial credit
+    FRAMES = "frames"  # an animation's failing frames
+    NOT_RENDERED = "not_rendered"  # the assignment stopped before rendering
+    NOT_SUBMITTED = "not_submitted"
+    NO_REFERENCE = "no_reference"  # this run has no reference for the scene (a student bundle's hidden scene)
+    UNUSABLE_REFERENCE = "unusable_reference"  # the stored reference is broken: the instructor's to fix
+    TIMED_OUT = "timed_out"  # the scene's render overran its limit
+    WITHHELD = "withheld"  # a hidden scene in the student view
+    MESSAGE = "message"  # read from a document written before reasons were data: its message's words
 
 
 # --------------------------------------------------------------------------- reasons and hints
 
 @dataclass(frozen=True)
 class Reason:
-    """Why a scene is where it is: a kind, the numbers, and the sentence a person reads.
+    """Why a scene is where it is: a :class:`ReasonKind`, the numbers, and the sentence a person reads."""
 
-    Kinds: ``match`` (passed), ``gate`` (failing fraction over the limit), ``ssim`` (below
-    the floor), ``nonfinite`` (NaN/Inf pixels), ``partial`` (partial credit), ``frames`` (an
-    animation's failing frames), ``not_rendered``, ``not_submitted``, ``no_reference``,
-    ``unusable_reference``, ``timed_out``, ``withheld`` (a hidden scene in the student view).
-    """
-
-    kind: str
+    kind: ReasonKind
     text: str
     value: float | None = None
     limit: float | None = None
 
     def to_json(self) -> dict[str, Any]:
-        return {"kind": self.kind, "value": self.value, "limit": self.limit, "text": self.text}
+        return {"kind": self.kind.value, "value": self.value, "limit": self.limit, "text": self.text}
 
     @classmethod
     def from_json(cls, d: dict[str, Any]) -> "Reason":
-        return cls(d["kind"], d.get("text", ""), d.get("value"), d.get("limit"))
+        return cls(ReasonKind(d["kind"]), d.get("text", ""), d.get("value"), d.get("limit"))
 
     # the sentences, in one place
     @classmethod
     def gate(cls, fraction: float, limit: float) -> "Reason":
         shown, allowed = beside(fraction, limit, 1, 100)
-        return cls("gate", f"{shown} % of the object's pixels differ from the reference (allowed {allowed} %)",
+        return cls(ReasonKind.GATE, f"{shown} % of the object's pixels differ from the reference (allowed {allowed} %)",
                    fraction, limit)
 
     @classmethod
     def ssim(cls, value: float, floor: float) -> "Reason":
         shown, limit = beside(value, floor, 3)
-        return cls("ssim", f"SSIM {shown} is below {limit}", value, floor)
+        return cls(ReasonKind.SSIM, f"SSIM {shown} is below {limit}", value, floor)
 
     @classmethod
     def match(cls, ssim: float, fraction: float) -> "Reason":
-        return cls("match", f"matches the reference (SSIM {ssim:.4f}, {100 * fraction:.2f} % of pixels outside "
-                            f"tolerance)", fraction)
+        return cls(ReasonKind.MATCH, f"matches the reference (SSIM {ssim:.4f}, {100 * fraction:.2f} % of pixels "
+                                     f"outside tolerance)", fraction)
 
     @classmethod
     def nonfinite(cls, pixels: int) -> "Reason":
-        return cls("nonfinite", f"{pixels} pixel{'s' if pixels != 1 else ''} of the render are NaN or Inf "
-                                f"(undefined maths, e.g. pow() of a negative base or normalize() of a zero vector)",
-                   float(pixels), 0.0)
+        return cls(ReasonKind.NONFINITE, f"{pixels} pixel{'s' if pixels != 1 else ''} of the render are NaN or "
+                                         f"Inf (undefined maths, e.g. pow() of a negative base or normalize() of a "
+                                         f"zero vector)", float(pixels), 0.0)
 
     @classmethod
     def partial(cls, fraction: float) -> "Reason":
-        return cls("partial", f"close: {fraction:.0%} of the points", fraction)
+        return cls(ReasonKind.PARTIAL, f"close: {fraction:.0%} of the points", fraction)
 
     @classmethod
     def frames(cls, failing: Sequence[int], total: int, at_least: int | None = None) -> "Reason":
         """An animation's failing frames (their indices) of ``total``; ``at_least`` must pass (None: all)."""
         need = "all" if at_least is None else f"at least {at_least}"
-        return cls("frames", f"frame{'s' if len(failing) != 1 else ''} {', '.join(str(k) for k in failing)} of "
+        return cls(ReasonKind.FRAMES, f"frame{'s' if len(failing) != 1 else ''} {', '.join(str(k) for k in failing)} of "
                              f"{total} fail ({need} must pass)", float(len(failing)), float(total))
 
 
@@ -215,11 +276,18 @@ class FrameResult:
 
 @dataclass(frozen=True)
 class TimeLimit:
-    """A scene whose render overran its limit (grader/pacing.py)."""
+    """A scene whose render overran its limit (grader/pacing.py): the limit, the reference solution's
+    time it followed from (None: not measured), and how many renders overran (2: retried in a fresh
+    worker). Kept at the precision the document writes (0.1 ms, 1 µs), so reading it back gives it again."""
 
     limit_s: float
     reference_s: float | None
     tries: int
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "limit_s", round(self.limit_s, 4))
+        if self.reference_s is not None:
+            object.__setattr__(self, "reference_s", round(self.reference_s, 6))
 
 
 @dataclass(frozen=True)
@@ -262,21 +330,23 @@ class Message:
         return self.text
 
 
-def _messages(texts: Iterable[str], diagnostics: Iterable[dict[str, Any]], severity: str) -> list[Message]:
-    """The reader's side: a stored document keeps its messages as text and the located ones again
-    under ``diagnostics``; each text gets its location back from the diagnostic it was written from."""
-    located: dict[str, dict[str, Any]] = {}
-    for d in diagnostics:
-        where = f"{d.get('file')}:{d['line']}" if d.get("line") else d.get("file", "")
-        tag = "" if d.get("severity") == "error" else "warning: "
-        located.setdefault(f"{where}: {tag}{d.get('message', '')}", d)
-    out = []
-    for text in texts:
-        found = located.get(text)
-        out.append(Message(text, found.get("file"), found.get("line"), found.get("column"),
-                           found.get("severity", severity), found.get("message", ""))
-                   if found else Message(text, severity=severity, message=text))
-    return out
+def _located(messages: list[Message], severity: str) -> list[dict[str, Any] | None] | None:
+    """The document's side of a list of messages beyond their texts: for each, None when it is a plain
+    sentence (``Message.error``/``Message.warning``), else its located fields; None when all are plain."""
+    out: list[dict[str, Any] | None] = [
+        None if m == Message(m.text, severity=severity, message=m.text) else
+        {"file": m.file, "line": m.line, "column": m.column, "severity": m.severity, "message": m.message}
+        for m in messages]
+    return out if any(x is not None for x in out) else None
+
+
+def _messages(texts: list[str], located: list[dict[str, Any] | None] | None, severity: str) -> list[Message]:
+    """The reader's side: each text with its located fields (``located``, parallel to ``texts``), or a
+    plain sentence. Nothing is matched by text: a document without ``located`` has plain sentences."""
+    found = located if located is not None and len(located) == len(texts) else [None] * len(texts)
+    return [Message(text, f.get("file"), f.get("line"), f.get("column"), f.get("severity", severity),
+                    f.get("message", "")) if f else Message(text, severity=severity, message=text)
+            for text, f in zip(texts, found)]
 
 
 # --------------------------------------------------------------------------- scenes
@@ -357,9 +427,8 @@ class SceneResult:
         if not self.graded:
             d["graded"] = False
         if self.time_limit is not None:
-            d.update(timed_out=True, time_limit_s=round(self.time_limit.limit_s, 4),
-                     reference_seconds=None if self.time_limit.reference_s is None
-                     else round(self.time_limit.reference_s, 6))
+            d.update(timed_out=True, time_limit_s=self.time_limit.limit_s,
+                     reference_seconds=self.time_limit.reference_s, time_limit_tries=self.time_limit.tries)
         if self.frames:
             d["frames"] = [f.to_json() for f in self.frames]
         if self.variant is not None:
@@ -372,14 +441,16 @@ class SceneResult:
     @classmethod
     def from_json(cls, d: dict[str, Any]) -> "SceneResult":
         time_limit = None
-        if d.get("timed_out"):
-            time_limit = TimeLimit(d.get("time_limit_s") or 0.0, d.get("reference_seconds"), 1)
+        if d.get("timed_out"):  # a document from before time_limit_tries: one try
+            time_limit = TimeLimit(d.get("time_limit_s") or 0.0, d.get("reference_seconds"),
+                                   d.get("time_limit_tries", 1))
         reasons = [Reason.from_json(r) for r in d.get("reasons", [])]
-        if not reasons and d.get("message"):  # a document from before reasons were data: keep its words
-            reasons = [Reason("message", d["message"].split(". This scene tests:")[0])]
+        if "reasons" not in d and d.get("message"):  # a document from before reasons were data: keep its words
+            reasons = [Reason(ReasonKind.MESSAGE, d["message"].split(". This scene tests:")[0])]
         resolution = d.get("resolution")
-        return cls(name=d["name"], max_points=d["max_points"], resolution=None if resolution is None else tuple(resolution),
-                   tests=d.get("tests") or "", hidden=bool(d.get("hidden")), passed=d.get("passed"),
+        return cls(name=d["name"], max_points=d["max_points"],
+                   resolution=None if resolution is None else tuple(resolution),
+                   tests=d.get("tests", ""), hidden=bool(d.get("hidden")), passed=d.get("passed"),
                    points=d.get("points"), ssim=d.get("ssim"), failing_fraction=d.get("failing_fraction"),
                    nonfinite_pixels=d.get("nonfinite_pixels"), reasons=reasons, hint=Hint.from_json(d.get("hint")),
                    limits=Limits.from_json(d.get("limits")), graded=d.get("graded", True), time_limit=time_limit,
@@ -402,18 +473,12 @@ class AssignmentResult:
     seconds: float | None = None  # the job's wall time, as the parent saw it
     stage: str | None = None  # where a crashed or hung job stopped
     hidden_scenes: int | None = None  # the student view: how many scenes are graded after the deadline
-    score_override: float | None = None  # the student view's visible-only score
-    max_score_override: float | None = None
 
     @property
     def score(self) -> float:
-        if self.score_override is not None:
-            return self.score_override
+        """The sum of its scenes' points (a withheld scene's are None: the student view's score is the
+        visible scenes')."""
         return round(float(sum(s.points or 0.0 for s in self.scenes)), 6)
-
-    @property
-    def shown_max_score(self) -> float:
-        return self.max_score_override if self.max_score_override is not None else self.max_score
 
     @property
     def passed(self) -> bool:
@@ -427,7 +492,7 @@ class AssignmentResult:
 
     def to_json(self) -> dict[str, Any]:
         d: dict[str, Any] = {"name": self.name, "passed": self.passed, "status": self.status.value, "score": self.score,
-             "max_score": float(self.shown_max_score), "errors": [str(e) for e in self.errors],
+             "max_score": float(self.max_score), "errors": [str(e) for e in self.errors],
              "warnings": [str(w) for w in self.warnings], "diagnostics": list(self.diagnostics),
              "scenes": [s.to_json() for s in self.scenes]}
         if self.timings is not None:
@@ -438,21 +503,21 @@ class AssignmentResult:
             d["stage"] = self.stage
         if self.hidden_scenes is not None:
             d["hidden_scenes"] = self.hidden_scenes
+        errors, warnings = _located(self.errors, "error"), _located(self.warnings, "warning")
+        if errors is not None or warnings is not None:
+            d["located"] = {"errors": errors, "warnings": warnings}
         return d
 
     @classmethod
     def from_json(cls, d: dict[str, Any]) -> "AssignmentResult":
-        status = Status(d.get("status") or ("passed" if d.get("passed") else "failed"))
-        scenes = [SceneResult.from_json(s) for s in d.get("scenes", [])]
-        diagnostics = list(d.get("diagnostics", []))
-        a = cls(name=d["name"], status=status, max_score=d.get("max_score", 0.0), scenes=scenes,
-                errors=_messages(d.get("errors", []), diagnostics, "error"),
-                warnings=_messages(d.get("warnings", []), diagnostics, "warning"),
-                diagnostics=diagnostics, timings=d.get("timings"), seconds=d.get("seconds"),
-                stage=d.get("stage"), hidden_scenes=d.get("hidden_scenes"))
-        if round(float(sum(s.points or 0.0 for s in scenes)), 6) != d.get("score", a.score):
-            a.score_override = d.get("score")
-        return a
+        status = Status(d.get("status") or (Status.PASSED if d.get("passed") else Status.FAILED))
+        located = d.get("located") or {}
+        return cls(name=d["name"], status=status, max_score=d.get("max_score", 0.0),
+                   scenes=[SceneResult.from_json(s) for s in d.get("scenes", [])],
+                   errors=_messages(d.get("errors", []), located.get("errors"), "error"),
+                   warnings=_messages(d.get("warnings", []), located.get("warnings"), "warning"),
+                   diagnostics=list(d.get("diagnostics", [])), timings=d.get("timings"), seconds=d.get("seconds"),
+                   stage=d.get("stage"), hidden_scenes=d.get("hidden_scenes"))
 
 
 # --------------------------------------------------------------------------- submissions
@@ -476,7 +541,7 @@ class SubmissionResult:
 
     @property
     def max_score(self) -> float:
-        return sum(a.shown_max_score for a in self.assignments)
+        return sum(a.max_score for a in self.assignments)
 
     @property
     def status(self) -> Status:
@@ -503,6 +568,9 @@ class SubmissionResult:
             d["student"] = self.student
         if self.content_hash is not None:
             d["content_hash"] = self.content_hash
+        errors = _located(self.errors, "error")
+        if errors is not None:
+            d["located"] = {"errors": errors}
         return d
 
     @classmethod
@@ -510,7 +578,7 @@ class SubmissionResult:
         return cls(grader_version=d.get("grader_version", ""), renderer=d.get("renderer", ""),
                    python=d.get("python", ""), assignments=[AssignmentResult.from_json(a) for a in
                                                            d.get("assignments", [])],
-                   errors=[Message.error(e) for e in d.get("errors", [])],
+                   errors=_messages(d.get("errors", []), (d.get("located") or {}).get("errors"), "error"),
                    infrastructure_error=d.get("infrastructure_error"), view=d.get("view"), watch=d.get("watch"),
                    student=d.get("student"), content_hash=d.get("content_hash"))
 
@@ -523,8 +591,10 @@ HIDDEN_NOTE = "hidden scenes are graded after the deadline"
 
 def student_view(result: SubmissionResult) -> SubmissionResult:
     """The result as a student may see it before the deadline: hidden scenes reduced to their name and
-    points available, and every assignment's score, max_score and status over its visible scenes only
-    (with ``hidden_scenes``: how many are graded later), so no total gives them away."""
+    points available (their points, values and reasons withheld), and every assignment's status and
+    ``max_score`` over its visible scenes only (with ``hidden_scenes``: how many are graded later), so
+    no total gives them away. Its ``score`` is, as always, the sum of its scenes' points: the visible
+    scenes', a withheld scene having none."""
     out = replace(result, assignments=[], view="student")
     for a in result.assignments:
         hidden = [s for s in a.scenes if s.hidden]
@@ -533,14 +603,13 @@ def student_view(result: SubmissionResult) -> SubmissionResult:
             continue
         visible = [s for s in a.scenes if not s.hidden]
         scenes = [replace(s, passed=None, points=None, ssim=None, failing_fraction=None, nonfinite_pixels=None,
-                          tests=None, resolution=None, reasons=[Reason("withheld", HIDDEN_PENDING)], hint=None,
-                          time_limit=None, frames=[], variant=None, stale_reference=False) if s.hidden else s
-                  for s in a.scenes]
+                          tests=None, resolution=None, reasons=[Reason(ReasonKind.WITHHELD, HIDDEN_PENDING)],
+                          hint=None, time_limit=None, frames=[], variant=None, stale_reference=False)
+                  if s.hidden else s for s in a.scenes]
         status = a.status
         if status.rendered:
             graded = [s for s in visible if s.graded]
             status = Status.PASSED if graded and all(s.passed for s in graded) else Status.FAILED
         out.assignments.append(replace(a, scenes=scenes, status=status, hidden_scenes=len(hidden),
-                                       score_override=round(float(sum(s.points or 0 for s in visible)), 6),
-                                       max_score_override=float(sum(s.max_points for s in visible))))
+                                       max_score=float(sum(s.max_points for s in visible))))
     return out

@@ -246,7 +246,7 @@ def test_hostile_archive_and_missing_folder_are_clear_messages(tmp_path):
 
 
 def test_student_ids_are_sanitised_and_unique():
-    from grader.grade.command import safe_id
+    from grader.grade.gradebook import safe_id
 
     assert safe_id("alice") == "alice"
     hostile = ["../../etc", "a/b", ".hidden", "-rf", "Zoë", "a b", "x" * 300, ""]
@@ -259,19 +259,22 @@ def test_student_ids_are_sanitised_and_unique():
 
 
 def test_gradebook_cells_cannot_become_spreadsheet_formulas():
-    from grader.grade.command import Student, gradebook
+    from grader.grade.gradebook import Student, gradebook
 
     st = Student("=HYPERLINK(1)", "=HYPERLINK(1)", "x", Path("."))
     from grader.result import SubmissionResult
 
+    # an assignment's score is the sum of its scenes' points (grader.result), never a number read on its own
+    scene = {"name": "s", "passed": False, "points": 2.5, "max_points": 11.0, "ssim": 0.9, "resolution": [8, 8]}
     doc = SubmissionResult.from_json({"assignments": [{"name": "phong", "score": 2.5, "status": "failed",
-                                                       "passed": False, "max_score": 11.0, "scenes": []}]})
+                                                       "passed": False, "max_score": 11.0, "scenes": [scene]}]})
     book = list(csv.reader(io.StringIO(gradebook([st], {"x": doc}, ["blinn_phong", "phong"]))))
     assert book[1] == ["'=HYPERLINK(1)", "", "2.5", "2.5", "failed", ""]
 
 
 def test_progress_bar_on_a_terminal_shows_counts_and_eta():
-    from grader.grade.command import Progress, Student
+    from grader.grade.command import Progress
+    from grader.grade.gradebook import Student
 
     class Tty(io.StringIO):
         def isatty(self):

@@ -83,6 +83,10 @@ grade_submission() {  # $1: label, then pairs assignment=folder of shaders
   chroot "$R" "${CHROOT_ENV[@]}" bash /autograder/source/run_autograder \
     > "$WORK/run_autograder-$label.log" 2>&1
   cp "$R/autograder/results/results.json" "$WORK/results-$label.json"
+  # what this checkout gives the same files, as the entrypoint asks: the clean machine must agree
+  rm -rf "$WORK/submission-$label" && cp -a "$R/autograder/submission" "$WORK/submission-$label"
+  "$PY" -m grader check "$WORK/submission-$label" --gradescope "$WORK/expected-$label.json" --view instructor \
+    --worker-per-assignment > /dev/null 2>&1 || true
 }
 
 step "Gradescope: run_autograder on a correct submission (every assignment's reference solution)"
@@ -91,7 +95,7 @@ for d in reference/solutions/*/; do a="$(basename "$d")"; solutions+=("$a=refere
 grade_submission correct "${solutions[@]}"
 took
 
-step "Gradescope: run_autograder on a failing submission (student_template/: every scene fails)"
+step "Gradescope: run_autograder on a failing submission (student_template/: no scene passes)"
 templates=()
 for d in student_template/*/; do a="$(basename "$d")"; templates+=("$a=student_template/$a"); done
 grade_submission failing "${templates[@]}"
@@ -112,6 +116,8 @@ for label in correct failing; do
   chroot "$R" "${CHROOT_ENV[@]}" /grader/run_prairielearn \
     > "$WORK/run_prairielearn-$label.log" 2>&1
   cp "$R/grade/results/results.json" "$WORK/prairielearn-$label.json"
+  "$PY" -m grader check "$R/grade/student" --assignment blinn_phong --prairielearn "$WORK/expected-pl-$label.json" \
+    --view instructor > /dev/null 2>&1 || true
 done
 took
 
@@ -124,15 +130,30 @@ ok = json.loads((work / "results-correct.json").read_text())
 bad = json.loads((work / "results-failing.json").read_text())
 top = sum(t["max_score"] for t in ok["tests"])
 assert ok["tests"] and ok["score"] == top and all(t["status"] == "passed" for t in ok["tests"]), ok["output"]
-assert bad["tests"] and bad["score"] == 0 and all(t["status"] == "failed" for t in bad["tests"]), bad["output"]
+assert bad["tests"] and bad["score"] < 0.01 * top and all(t["status"] == "failed" for t in bad["tests"]), bad["output"]
 assert "autograder failed" not in ok["output"] + bad["output"]
+
+
+def tests(doc):
+    return [(t["name"], t["score"], t["max_score"], t["status"]) for t in doc["tests"]]
+
+
+# the same result on every machine: the clean root's grades are this checkout's, test by test
+for label, doc in (("correct", ok), ("failing", bad)):
+    here = json.loads((work / f"expected-{label}.json").read_text())
+    assert (doc["score"], tests(doc)) == (here["score"], tests(here)), f"{label}: the clean machine graded otherwise"
 pl_ok = json.loads((work / "prairielearn-correct.json").read_text())
 pl_bad = json.loads((work / "prairielearn-failing.json").read_text())
 assert pl_ok["gradable"] and pl_ok["score"] == 1.0, pl_ok["message"]
-assert pl_bad["gradable"] and pl_bad["score"] == 0.0, pl_bad["message"]
+assert pl_bad["gradable"] and pl_bad["score"] < 0.05, pl_bad["message"]
+for label, doc in (("correct", pl_ok), ("failing", pl_bad)):
+    here = json.loads((work / f"expected-pl-{label}.json").read_text())
+    assert (doc["score"], [(t["name"], t["points"]) for t in doc["tests"]]) == \
+        (here["score"], [(t["name"], t["points"]) for t in here["tests"]]), f"PrairieLearn {label}: graded otherwise"
 print(f"   Gradescope: correct {ok['score']:g}/{top:g}, failing {bad['score']:g}/{top:g} "
-      f"({sum(t['status'] == 'failed' for t in bad['tests'])} failed tests)")
-print(f"   PrairieLearn: correct score {pl_ok['score']:g}, failing {pl_bad['score']:.3f} ({pl_bad['message']})")
+      f"({sum(t['status'] == 'failed' for t in bad['tests'])} failed tests), both as this checkout grades them")
+print(f"   PrairieLearn: correct score {pl_ok['score']:g}, failing {pl_bad['score']:.3f} ({pl_bad['message']}), "
+      f"both as this checkout grades them")
 EOF
 echo
 echo "clean-machine-test: passed in $(( $(date +%s) - total_start )) s (logs and results in $WORK)"

@@ -92,15 +92,10 @@ def test_grade_and_export_with_a_stale_reference(stale_course, tmp_path):
 def test_watch_notes_the_stale_scene(stale_course, tmp_path, monkeypatch):
     monkeypatch.setenv("GRADER_HOME", str(stale_course))
     folder = copy_solution("blinn_phong", tmp_path / "mine")
-    w = Watch(folder, tmp_path / "result.json", "--report", tmp_path / "report")
-    try:
+    with Watch(folder, tmp_path / "result.json", "--report", tmp_path / "report") as w:
         (a,) = w.document(1)["assignments"]
         assert [s["name"] for s in a["scenes"] if s.get("stale_reference")] == [STALE_SCENE]
         assert a["passed"]
-    finally:
-        if w.proc.poll() is None:
-            assert w.interrupt() == 0
-        w.finish()
     assert "Traceback" not in w.stdout + w.stderr
 
 
@@ -117,8 +112,7 @@ def test_watch_survives_a_shader_that_never_finishes(tmp_path):
     good = (folder / "shader.frag").read_text()
     looping = endless_loop(good)
     assert looping != good
-    w = Watch(folder, tmp_path / "result.json")
-    try:
+    with Watch(folder, tmp_path / "result.json") as w:
         assert w.document(1)["assignments"][0]["passed"]
         save(folder / "shader.frag", looping)
         (a,) = w.document(2)["assignments"]
@@ -126,10 +120,6 @@ def test_watch_survives_a_shader_that_never_finishes(tmp_path):
         save(folder / "shader.frag", good)
         (a,) = w.document(3)["assignments"]
         assert a["status"] == "passed"
-    finally:
-        if w.proc.poll() is None:
-            assert w.interrupt() == 0
-        w.finish()
     assert "Traceback" not in w.stdout + w.stderr and "internal error" not in w.stdout + w.stderr
 
 

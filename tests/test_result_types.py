@@ -16,12 +16,17 @@ from grader.scene import load_assignment
 from grader.terminal import error_lines, print_table
 
 
-def test_a_timed_out_scene_is_a_message_the_table_prints():
+def _timed_out_first_scene(limit_s: float, reference_s: float, tries: int = 2):
+    """blinn_phong assembled as the parent assembles it when its first scene overran its limit."""
     assignment = load_assignment("blinn_phong")
     stubs = _stubs(assignment)
     attempts = Attempts()
-    attempts.timed_out[stubs[0].name] = ({"limit_s": 1.0, "reference_s": 0.01}, 2)
-    result = assemble(assignment, None, attempts, stubs)
+    attempts.timed_out[stubs[0].name] = ({"limit_s": limit_s, "reference_s": reference_s}, tries)
+    return assemble(assignment, None, attempts, stubs)
+
+
+def test_a_timed_out_scene_is_a_message_the_table_prints():
+    result = _timed_out_first_scene(1.0, 0.01)
     assert result.errors and all(isinstance(m, Message) for m in result.errors + result.warnings)
     assert [kind for kind, _ in error_lines(result)] == ["error"]
     buf = io.StringIO()
@@ -155,11 +160,7 @@ def test_a_failed_submission_and_an_infrastructure_error_read_back():
 
 
 def test_a_timed_out_scenes_tries_survive_the_document():
-    assignment = load_assignment("blinn_phong")
-    stubs = _stubs(assignment)
-    attempts = Attempts()
-    attempts.timed_out[stubs[0].name] = ({"limit_s": 0.987654321, "reference_s": 0.00987654321}, 2)
-    result = assemble(assignment, None, attempts, stubs)
+    result = _timed_out_first_scene(0.987654321, 0.00987654321)
     doc = result.to_json()["scenes"][0]
     assert (doc["timed_out"], doc["time_limit_s"], doc["reference_seconds"], doc["time_limit_tries"]) == \
         (True, 0.9877, 0.009877, 2)

@@ -85,6 +85,15 @@ class Watch:
         os.killpg(self.proc.pid, signal.SIGINT)  # what Ctrl-C sends: the whole foreground group
         return self.proc.wait(60)
 
+    def __enter__(self) -> "Watch":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        """Ctrl-C where it still runs (it must stop cleanly, exit 0); the output stays readable."""
+        if self.proc.poll() is None:
+            assert self.interrupt() == 0
+        self.finish()
+
     def finish(self) -> str:
         if self.proc.poll() is None:
             os.killpg(self.proc.pid, signal.SIGKILL)
@@ -161,8 +170,7 @@ def test_each_save_is_graded_and_ctrl_c_leaves_no_process(folder, tmp_path):
 
 def test_live_report_reloads_after_a_save(folder, tmp_path):
     report = tmp_path / "report"
-    w = Watch(folder, tmp_path / "result.json", "--report", report)
-    try:
+    with Watch(folder, tmp_path / "result.json", "--report", report) as w:
         w.document(1)
         wait_for(lambda: "run 1 (start)" in w.stdout)  # the address is printed with the first table
         text = w.stdout
@@ -186,15 +194,10 @@ def test_live_report_reloads_after_a_save(folder, tmp_path):
         assert "failed" in get("")[0]
         with pytest.raises(urllib.error.HTTPError):
             get("../result.json")  # only the report folder is served
-    finally:
-        if w.proc.poll() is None:
-            assert w.interrupt() == 0
-        w.finish()
 
 
 def test_a_hung_worker_is_replaced(folder, tmp_path):
-    w = Watch(folder, tmp_path / "result.json", "--timeout", "3")
-    try:
+    with Watch(folder, tmp_path / "result.json", "--timeout", "3") as w:
         w.document(1)
         save(folder / "shader.frag", macro_bomb())  # hangs Mesa's preprocessor: the worker is killed
         (a,) = w.document(2)["assignments"]
@@ -203,10 +206,6 @@ def test_a_hung_worker_is_replaced(folder, tmp_path):
         save(folder / "shader.frag", FRAG)
         (a,) = w.document(3)["assignments"]
         assert a["status"] == "passed"
-    finally:
-        if w.proc.poll() is None:
-            assert w.interrupt() == 0
-        w.finish()
 
 
 def test_unusable_path_exits_2(tmp_path):

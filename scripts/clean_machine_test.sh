@@ -12,7 +12,17 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 HOME_DIR="$(pwd)"
 WORK="${CLEAN_MACHINE_DIR:-$HOME_DIR/build/clean-machine}"
-MIRROR="${DEBIAN_MIRROR:-http://deb.debian.org/debian}"
+# the Debian mirror: DEBIAN_MIRROR, else the one this machine's own apt uses for Debian's main archive
+# (deb822 "URIs:" or one-line "deb URL suite" entries); nothing is assumed about the network
+host_mirror() {
+  local f
+  for f in /etc/apt/sources.list /etc/apt/sources.list.d/*.sources /etc/apt/sources.list.d/*.list; do
+    [ -f "$f" ] || continue
+    sed -nE -e 's/^URIs:[[:space:]]*([^[:space:]]+).*/\1/p' -e 's/^deb[[:space:]]+(\[[^]]*\][[:space:]]+)?([^[:space:]]+).*/\2/p' "$f"
+  done | grep -E '/debian/?$' | head -n 1 || true
+}
+MIRROR="${DEBIAN_MIRROR:-$(host_mirror)}"
+[ -n "$MIRROR" ] || { echo "clean-machine-test: no Debian mirror in this machine's apt sources: set DEBIAN_MIRROR=URL" >&2; exit 2; }
 PY="$HOME_DIR/.venv/bin/python"
 R="$WORK/root"
 

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .scene import Thresholds
+from .course.model import Thresholds
 
 SSIM_SIGMA = 1.5
 SSIM_TRUNCATE = 3.5  # scikit-image's: an 11x11 Gaussian window at sigma 1.5

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from .paths import CORPUS_DIR
-from .scene import SceneError, _Checker, _Map, load_yaml, text
+from .course.yamlcheck import Checker, Map, SceneError, load_yaml, text
 
 FAMILIES: tuple[str, ...] = ("model", "space", "normalisation", "light_kind", "material", "quantisation",
                              "accumulation")
@@ -66,8 +66,8 @@ def load_case(folder: Path, assignment: str) -> Case:
         raise CorpusError(f"{meta}: missing (every case needs description and expect)")
     try:
         doc = load_yaml(meta)
-        c = _Checker(meta)
-        if not isinstance(doc, _Map):  # the loader builds every mapping as a _Map
+        c = Checker(meta)
+        if not isinstance(doc, Map):  # the loader builds every mapping as a Map
             raise SceneError(f"{meta}:1: expected a mapping")
         c.no_unknown(doc, {"description", "expect", "family", "hint"}, "")
         description = c.get(doc, "description", "", text)
@@ -140,7 +140,7 @@ def load_template(assignment: str, root: Path = CORPUS_DIR, templates: Path | No
         return None
     try:
         doc = load_yaml(meta)
-        c = _Checker(meta)
+        c = Checker(meta)
         if not isinstance(doc, dict):
             raise SceneError(f"{meta}:1: expected a mapping")
         c.no_unknown(doc, {"hint"}, "")

@@ -25,7 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from .oracle.raster import clip_near, rasterize, vertex_stage
-from .scene import Scene
+from .course.model import Scene
 
 # Thresholds (docs/accuracy.md, "Coverage", has the figures behind each).
 SHOWN_SHARE = 2.0  # × max_failing_fraction: the share of visible pixels a configuration must hold on

@@ -11,7 +11,7 @@ from __future__ import annotations
 from .gl import Frame, PendingRender, Program, Renderer
 from .meshes import Mesh
 from .planner import plan_scene
-from .scene import Scene
+from .course.model import Scene
 
 _MESHES: dict = {}
 

@@ -25,7 +25,7 @@ from .interface import STREAM_TYPES, STREAMS, Interface, type_name
 from .refstore import UnusableReference
 from .result import AssignmentResult, FrameResult, Limits, Message, Reason, ReasonKind, SceneResult, Status, Verdict
 from .rule import Rule
-from .scene import MODEL, Assignment, Scene
+from .course.model import Assignment, MODEL, Scene
 
 @dataclass
 class Sources:

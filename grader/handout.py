@@ -13,7 +13,7 @@ from .atomic import write_text
 from .interface import STREAMS, describe_value
 from .lighting import model
 from .rule import Rule
-from .scene import Assignment
+from .course.model import Assignment
 
 STREAM_DOCS = {
     "position": "the vertex position in object space",

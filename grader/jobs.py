@@ -14,7 +14,8 @@ from .gl import BuildError
 from .paths import ASSIGNMENTS_DIR, IMAGES_DIR, SOLUTIONS_DIR
 from .cache import DocCache, enabled as cache_enabled, grading_key
 from .refstore import ReferenceStore, UnusableReference, reference_label, reference_problems, solution_files
-from .scene import Scene, load_assignment, variant_names
+from .course.model import Scene, variant_names
+from .course.parse import load_assignment
 
 
 def assignment_for(state, name: str, assignments_dir=ASSIGNMENTS_DIR):

@@ -37,7 +37,7 @@ from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
     from .result import AssignmentResult, SceneResult
-    from .scene import Assignment
+    from .course.model import Assignment
 
 FLOOR_S = 0.5  # covers a student program's JIT at its first draw (~40 ms here) and scheduling stalls
 FACTOR = 100.0  # a correct but slower shader (loops, branches) stays far below it; a runaway loop is ~1000x

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 from .interface import STREAMS
 from .meshes import Mesh
-from .scene import Scene
+from .course.model import Scene
 
 
 @dataclass(frozen=True)

@@ -18,7 +18,7 @@ import numpy as np
 
 from .images import read_reference_png
 from .paths import IMAGES_DIR, MANIFEST, SOLUTIONS_DIR
-from .scene import Scene
+from .course.model import Scene
 
 
 
@@ -112,7 +112,7 @@ def load_manifest(images_dir: Path = IMAGES_DIR) -> dict:
 
 class ReferenceStore:
     """``get(scene, variant=None)`` -> (image, coverage) for the reference of a render: the model
-    solution's, or an accepted variant's (:class:`grader.scene.Variant`)."""
+    solution's, or an accepted variant's (:class:`grader.course.model.Variant`)."""
 
     def __init__(self, images_dir: Path = IMAGES_DIR, solutions_dir: Path = SOLUTIONS_DIR, render_solution=None):
         self.images_dir = Path(images_dir)

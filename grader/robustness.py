@@ -137,7 +137,7 @@ def simulate(state, progress, assignment: str, sources: dict, perturbations=None
     from .grading import Sources, build_program
     from .jobs import assignment_for, store_for
     from .rule import Rule
-    from .scene import variant_names
+    from .course.model import variant_names
 
     a = assignment_for(state, assignment, assignments_dir)
     store = store_for(state, images_dir, solutions_dir, assignments_dir)
@@ -381,7 +381,8 @@ def main(argv=None) -> int:
             return 1
         print(root)
         return 0
-    from .scene import SceneError, assignment_names, load_assignment
+    from .course.parse import assignment_names, load_assignment
+    from .course.yamlcheck import SceneError
 
     try:
         names = args.assignment or assignment_names()

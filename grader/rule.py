@@ -27,7 +27,7 @@ from typing import TYPE_CHECKING, NamedTuple, Protocol
 from .result import Reason, Verdict
 
 if TYPE_CHECKING:
-    from .scene import PartialCredit, Scene, Thresholds
+    from .course.model import PartialCredit, Scene, Thresholds
 
 
 class Metrics(Protocol):

@@ -17,7 +17,8 @@ from .result import AssignmentResult, Message, ReasonKind, Status, SubmissionRes
 from .paths import ASSIGNMENTS_DIR, IMAGES_DIR, SOLUTIONS_DIR
 from .pacing import FACTOR, FLOOR_S, Limits, grade_with_limits
 from .sandbox import DEFAULT_TIMEOUT_S, Worker
-from .scene import SceneError, assignment_names, loaded_assignment
+from .course.parse import assignment_names, loaded_assignment
+from .course.yamlcheck import SceneError
 from .submission import locate, read_sources
 
 

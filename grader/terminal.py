@@ -15,7 +15,7 @@ from dataclasses import replace
 
 from .numbers import shown
 from .result import HIDDEN_NOTE, AssignmentResult, Status, SubmissionResult, Verdict
-from .scene import MODEL
+from .course.model import MODEL
 
 _COLOURS = {"pass": "32", "fail": "31", "partial": "33", "dim": "2", "bold": "1"}
 

@@ -24,7 +24,6 @@ from __future__ import annotations
 import hashlib
 import json
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 
@@ -75,22 +74,6 @@ class Texture:
             return {"kind": self.kind, "digest": self.digest}
         return {"kind": self.kind, "declared": self.declared, "wrap": self.wrap, "filter": self.filter,
                 "mipmaps": self.mipmaps, "srgb": self.srgb}
-
-
-def read_png(path: Path) -> np.ndarray:
-    """A PNG as uint8 RGBA (h, w, 4); TextureError naming the file when it cannot be read."""
-    from PIL import Image, UnidentifiedImageError
-
-    try:
-        with Image.open(path) as im:
-            if im.format != "PNG":
-                raise TextureError(f"{path}: not a PNG file (found {im.format})")
-            w, h = im.size
-            if not (1 <= w <= MAX_TEXTURE_SIZE and 1 <= h <= MAX_TEXTURE_SIZE):
-                raise TextureError(f"{path}: {w}×{h} pixels; textures are 1 to {MAX_TEXTURE_SIZE} pixels a side")
-            return np.asarray(im.convert("RGBA"), dtype=np.uint8).copy()
-    except (OSError, UnidentifiedImageError) as exc:
-        raise TextureError(f"{path}: cannot read the image ({exc})") from None
 
 
 def _to_u8(rgb: np.ndarray) -> np.ndarray:

@@ -47,7 +47,7 @@ ORACLE_JOB = r"""
 import json, sys
 from grader import oracle
 from grader.sandbox import Worker
-from grader.scene import assignment_names, load_assignment
+from grader.course.parse import assignment_names, load_assignment
 out = {}
 with Worker() as w:
     for name in assignment_names():

@@ -31,7 +31,7 @@ os.environ["XDG_STATE_HOME"] = os.path.join(_HOME_DIRS, "state")
 ROOT = Path(__file__).resolve().parent.parent
 SOLUTIONS = ROOT / "reference" / "solutions"
 # every assignment the repository ships, in the course's order: nothing here names them one by one
-ASSIGNMENTS = tuple(__import__("grader.scene", fromlist=["assignment_names"]).assignment_names(ROOT / "assignments"))
+ASSIGNMENTS = tuple(__import__("grader.course.parse", fromlist=["assignment_names"]).assignment_names(ROOT / "assignments"))
 
 
 @pytest.fixture(scope="session")

@@ -24,7 +24,7 @@ from grader.images import read_reference_png
 from grader.lighting import model
 from grader.paths import IMAGES_DIR
 from grader.refstore import ReferenceStore
-from grader.scene import load_assignment
+from grader.course.parse import load_assignment
 from grader.stress.command import stress_folder
 
 NAME = "attenuation"

@@ -27,7 +27,7 @@ TIMEOUT = "10"  # seconds per grading job (compiling, and the backstop of the sc
 
 def _full_marks(name: str) -> str:
     """An assignment's points when every scene passes, as the gradebook writes them (from its YAML)."""
-    from grader.scene import load_assignment
+    from grader.course.parse import load_assignment
 
     return f"{sum(s.points for s in load_assignment(name, ROOT / 'assignments').scenes):g}"
 

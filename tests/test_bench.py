@@ -125,7 +125,7 @@ def test_texture_cost_and_uploads(smoke):
 
     _, out, _ = smoke
     tex = json.loads((out / "bench.json").read_text())["meta"]["textures"]
-    from grader.scene import load_assignment
+    from grader.course.parse import load_assignment
 
     a = load_assignment(tex["textured"]["assignment"])
     assert a.scenes[0].textures and not load_assignment(tex["plain"]["assignment"]).scenes[0].textures

@@ -7,7 +7,7 @@ import json
 from conftest import run_cli
 from grader.corpus import Case
 from grader.calibrate.margins import analyse
-from grader.scene import load_assignment
+from grader.course.parse import load_assignment
 
 
 def _case(name, expect):

@@ -15,7 +15,8 @@ import pytest
 from conftest import ROOT
 from grader.calibrate.claims import Claim, check_texts, load_claims
 from grader.corpus import load_corpus
-from grader.scene import SceneError, assignment_names, load_assignment
+from grader.course.parse import assignment_names, load_assignment
+from grader.course.yamlcheck import SceneError
 
 CLAIMS = ROOT / "tests" / "corpus" / "claims.yaml"
 

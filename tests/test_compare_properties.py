@@ -19,7 +19,7 @@ from hypothesis.extra import numpy as hnp
 
 from grader import compare as cmp
 from grader.rule import Rule
-from grader.scene import Thresholds
+from grader.course.model import Thresholds
 
 # local settings, not a global profile: other modules keep their own. Derandomized so the
 # suite is reproducible; every property also passed 1,500 random examples (300 for skimage).

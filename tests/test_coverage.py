@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from grader import coverage
-from grader.scene import parse_assignment
+from grader.course.parse import parse_assignment
 
 HEAD = """assignment: probe
 title: probe

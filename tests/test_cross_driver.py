@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 
 from grader import robustness
-from grader.scene import load_assignment
+from grader.course.parse import load_assignment
 
 ASSIGNMENTS = ("blinn_phong", "phong", "cel", "multi_light", "bump_mapping", "environment_map", "texture_mapping",
                "toon_ramp")

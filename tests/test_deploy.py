@@ -17,7 +17,7 @@ import pytest
 from conftest import ROOT, run_cli, solution
 
 from grader.export.command import system_packages
-from grader.scene import load_assignment
+from grader.course.parse import load_assignment
 
 VISIBLE_PHONG = sum(not s.hidden for s in load_assignment("phong").scenes)  # the tests a student sees
 

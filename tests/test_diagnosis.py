@@ -12,7 +12,7 @@ from conftest import ROOT, solution
 from grader import compare as cmp
 from grader.diagnosis import MISTAKES_DIR, MistakeStore, choose, gate_fraction, prepare, prepared_fraction
 from grader.images import read_reference_png
-from grader.scene import assignment_names, load_assignment
+from grader.course.parse import assignment_names, load_assignment
 
 PHONG_HINT = "Phong's r·v lobe instead of Blinn-Phong's n·h"
 

@@ -9,7 +9,7 @@ import pytest
 from conftest import ASSIGNMENTS, ROOT, solution
 
 from grader.handout import render_handout
-from grader.scene import load_assignment
+from grader.course.parse import load_assignment
 
 
 def _mutate(text: str, old: str, new: str) -> str:

@@ -15,7 +15,7 @@ import pytest
 from conftest import ASSIGNMENTS, ROOT, copy_solution, run_cli, solution
 
 from grader.archive import extract
-from grader.scene import load_assignment
+from grader.course.parse import load_assignment
 
 # the course's scenes, visible and hidden: what each bundle must and must not carry
 COURSE = [load_assignment(name, ROOT / "assignments") for name in ASSIGNMENTS]

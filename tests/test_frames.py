@@ -16,7 +16,8 @@ from pathlib import Path
 import pytest
 
 from conftest import course_env, run_cli, write_files
-from grader.scene import SceneError, parse_assignment
+from grader.course.parse import parse_assignment
+from grader.course.yamlcheck import SceneError
 
 VERT = """#version 330 core
 in vec3 position;

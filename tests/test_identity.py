@@ -20,10 +20,13 @@ import pytest
 import yaml
 
 from conftest import ASSIGNMENTS, ROOT
-from grader import interface, scene as scene_module
+from grader import interface
+from grader.course import model as scene_module
 from grader.diagnosis import MistakeStore
 from grader.refstore import ReferenceStore, reference_label
-from grader.scene import parse_assignment, variant_names
+from grader.course.model import variant_names
+from grader.course.parse import parse_assignment
+from grader.course.yamlcheck import SceneError
 
 ASSIGNMENTS_DIR = ROOT / "assignments"
 # keys whose numbers decide the pass rule or the grade, not the image: they must not make a reference stale
@@ -138,7 +141,7 @@ def test_every_number_that_draws_changes_the_hash(name):
             _set(edited, where, value + 1 if isinstance(value, int) else value + 0.3125)
             try:
                 a = parse_assignment(path, yaml.safe_dump(edited, sort_keys=False))
-            except scene_module.SceneError:
+            except SceneError:
                 continue  # outside the key's range (a light's w, a colour above 100): no scene to hash
             hashes, drawn = {r.label: r.render_hash for s in a.scenes for r in s.renders}, _drawn(a)
             changed = {k for k in hashes if hashes[k] != base.get(k)}
@@ -194,7 +197,7 @@ def test_verify_is_clean_with_another_cpu_kernel():
     last bits (the references of three assignments read as stale that way before identity was declared)."""
     for coretype in ("Prescott", "Haswell"):
         env = dict(os.environ, OPENBLAS_CORETYPE=coretype)
-        code = ("from grader.scene import assignment_names, load_assignment\n"
+        code = ("from grader.course.parse import assignment_names, load_assignment\n"
                 "from grader.refstore import ReferenceStore, reference_label\n"
                 "s = ReferenceStore()\n"
                 "for n in assignment_names():\n"

@@ -14,7 +14,8 @@ from pathlib import Path
 import pytest
 
 from conftest import course_env, run_cli
-from grader.scene import SceneError, parse_assignment
+from grader.course.parse import parse_assignment
+from grader.course.yamlcheck import SceneError
 
 YAML = textwrap.dedent("""\
     assignment: toon

@@ -9,7 +9,7 @@ from hypothesis import given, strategies as st
 from grader import compare as cmp
 from grader.numbers import beside
 from grader.rule import Rule
-from grader.scene import Thresholds
+from grader.course.model import Thresholds
 
 
 def test_ssim_just_below_its_floor_is_printed_below_it():

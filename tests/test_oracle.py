@@ -17,7 +17,7 @@ from grader import oracle
 from grader.images import read_reference_png
 from grader.paths import IMAGES_DIR
 from grader.refstore import ReferenceStore
-from grader.scene import assignment_names, load_assignment
+from grader.course.parse import assignment_names, load_assignment
 
 # every render: a still scene, or each frame of an animated one (label "name@k", docs/assignments.md)
 SCENES = [(name, render.label) for name in assignment_names() for scene in load_assignment(name).scenes

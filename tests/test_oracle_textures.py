@@ -16,7 +16,7 @@ from scipy import ndimage
 
 from grader import oracle, sampling
 from grader.oracle.models.common import only_texture
-from grader.scene import load_assignment
+from grader.course.parse import load_assignment
 
 LIGHT = "light: {position: [0.0, 0.0, 1.0, 0.0], Ia: [0.1, 0.1, 0.1], Id: [0.5, 0.5, 0.5], Is: [0.5, 0.5, 0.5]}"
 MATERIAL = "material: {Ka: [0.1, 0.1, 0.1], Kd: [0.5, 0.5, 0.5], Ks: [0.5, 0.5, 0.5], shininess: 10"

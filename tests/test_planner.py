@@ -10,7 +10,7 @@ import pytest
 
 from conftest import ASSIGNMENTS, ROOT
 from grader.planner import plan_scene
-from grader.scene import load_assignment
+from grader.course.parse import load_assignment
 
 SPHERE_PROGRAM = {"model_matrix": (0x8B5C, 1), "view_matrix": (0x8B5C, 1), "projection_matrix": (0x8B5C, 1),
                   "light_position": (0x8B52, 1), "Kd": (0x8B52, 1)}

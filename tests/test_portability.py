@@ -41,7 +41,7 @@ def test_lax_shader_keeps_its_verdict_and_gets_a_warning_on_its_line(grade_folde
 
 
 def test_the_reference_solutions_are_portable():
-    from grader.scene import assignment_names
+    from grader.course.parse import assignment_names
 
     for name in assignment_names():
         vert, frag = solution(name)
@@ -99,7 +99,8 @@ def test_strict_assignment_fails_a_lax_shader(tmp_path, worker, write_submission
 
 
 def test_strict_must_be_a_boolean(tmp_path):
-    from grader.scene import SceneError, parse_assignment
+    from grader.course.parse import parse_assignment
+    from grader.course.yamlcheck import SceneError
 
     text = (ROOT / "assignments" / "blinn_phong.yaml").read_text()
     shutil.copytree(ROOT / "assignments" / "models", tmp_path / "models")

@@ -12,7 +12,7 @@ import io
 
 from grader.pacing import Attempts, _stubs, assemble
 from grader.result import Message, SubmissionResult
-from grader.scene import load_assignment
+from grader.course.parse import load_assignment
 from grader.terminal import error_lines, print_table
 
 

@@ -17,7 +17,8 @@ from grader import compare as cmp
 from grader.grading import score_scene
 from grader.result import Verdict
 from grader.rule import Rule, Scores
-from grader.scene import PartialCredit, Thresholds, load_assignment
+from grader.course.model import PartialCredit, Thresholds
+from grader.course.parse import load_assignment
 
 LIMIT, FLOOR = 0.01, 0.9
 RULE = Rule(LIMIT, FLOOR)

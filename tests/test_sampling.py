@@ -16,7 +16,7 @@ from scipy import ndimage
 
 from grader import oracle, sampling
 from grader.oracle.models.common import normalize
-from grader.scene import load_assignment
+from grader.course.parse import load_assignment
 from grader.textures import Texture
 
 VERT = """#version 330 core

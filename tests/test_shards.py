@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 
 from conftest import ASSIGNMENTS, ROOT, run_cli, solution
-from grader.scene import load_assignment
+from grader.course.parse import load_assignment
 
 FULL = f"{load_assignment('blinn_phong').max_score:g}"  # blinn_phong's points with every scene passed
 

@@ -19,7 +19,7 @@ from skimage.metrics import structural_similarity as sk_ssim
 from grader import compare as cmp
 from grader.images import read_reference_png
 from grader.rule import Rule
-from grader.scene import Thresholds
+from grader.course.model import Thresholds
 
 IMAGES = Path(__file__).resolve().parent.parent / "reference" / "images"
 PNGS = sorted(IMAGES.glob("*/*.png"))

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from conftest import ASSIGNMENTS, ROOT, SOLUTIONS, run_cli, solution
-from grader.scene import load_assignment
+from grader.course.parse import load_assignment
 from grader import ubprobe
 from grader.stress.command import stress_folder
 

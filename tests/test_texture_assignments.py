@@ -12,7 +12,7 @@ from PIL import Image
 
 from conftest import ROOT, solution
 from grader.lighting import model
-from grader.scene import load_assignment
+from grader.course.parse import load_assignment
 from grader.stress.command import stress_folder
 
 SCRIPT = ROOT / "scripts" / "make_textures.py"

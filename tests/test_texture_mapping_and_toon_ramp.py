@@ -15,7 +15,7 @@ from conftest import ROOT
 from grader import oracle, sampling
 from grader.handout import render_handout
 from grader.paths import MISTAKES_DIR
-from grader.scene import load_assignment
+from grader.course.parse import load_assignment
 from grader.textures import Texture
 
 TEXTURED = ("texture_mapping", "toon_ramp")

@@ -15,7 +15,9 @@ from pathlib import Path
 import pytest
 
 from conftest import ROOT, SOLUTIONS, run_cli
-from grader.scene import MODEL, SceneError, load_assignment, parse_assignment
+from grader.course.model import MODEL
+from grader.course.parse import load_assignment, parse_assignment
+from grader.course.yamlcheck import SceneError
 
 CORPUS = ROOT / "tests" / "corpus" / "blinn_phong"
 BACK_LIT = "light_from_behind"

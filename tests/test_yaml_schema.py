@@ -11,7 +11,9 @@ from pathlib import Path
 
 import pytest
 
-from grader.scene import SceneError, load_assignment, parse_assignment
+from grader.course.parse import load_assignment, parse_assignment
+
+from grader.course.yamlcheck import SceneError
 
 VALID = textwrap.dedent("""\
     assignment: blinn_phong
@@ -200,7 +202,7 @@ def test_a_graded_assignment_is_parsed_again_only_when_its_yaml_changed(tmp_path
     import os
     import shutil
 
-    from grader.scene import loaded_assignment
+    from grader.course.parse import loaded_assignment
 
     root = Path(__file__).resolve().parent.parent / "assignments"
     shutil.copytree(root / "models", tmp_path / "models")

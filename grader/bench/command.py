@@ -414,7 +414,7 @@ def run_texture_cost(runner, profile: Profile, log) -> dict | None:
     """A textured scene against the same scene untextured, and texture uploads counted (issue 12); in a
     fresh worker, so its first grading uploads every texture and the second shows whether they were reused.
     None where the course has no assignment with textures or none without."""
-    from ..scene import assignment_names, load_assignment
+    from ..course.parse import assignment_names, load_assignment
 
     textured = plain = None
     for name in assignment_names():
@@ -439,7 +439,7 @@ def missing_extra() -> list[str]:
 
 
 def run(args) -> int:
-    from ..scene import assignment_names
+    from ..course.parse import assignment_names
 
     missing = missing_extra()
     if missing:

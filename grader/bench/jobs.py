@@ -24,7 +24,7 @@ from ..paths import SOLUTIONS_DIR
 from ..refstore import ReferenceStore
 from ..planner import plan_scene
 from ..rule import Rule, Scores
-from ..scene import MeshSpec, variant_names
+from ..course.model import MeshSpec, variant_names
 
 TRUTH_MAX_SIZE = 2048  # the largest supersampled render (a 2048^2 float readback is 64 MB)
 SKIMAGE_GAUSS = dict(gaussian_weights=True, sigma=1.5, use_sample_covariance=False, data_range=1.0)

@@ -12,7 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from ..scene import SceneError, _Checker, _Map, load_yaml, text
+from ..course.yamlcheck import Checker, Map, SceneError, load_yaml, text
 
 CLAIMS_FILE = "claims.yaml"
 
@@ -29,14 +29,14 @@ def load_claims(path: Path) -> list[Claim]:
     if not path.is_file():
         return []
     doc = load_yaml(path)
-    c = _Checker(path)
+    c = Checker(path)
     if not isinstance(doc, dict) or not isinstance(doc.get("claims"), list):
         raise SceneError(f"{path}:1: expected 'claims:' and a list")
     c.no_unknown(doc, {"claims"}, "")
     out = []
     for i, raw in enumerate(doc["claims"]):
         where = f"claims[{i}]"
-        if not isinstance(raw, _Map):  # the loader builds every mapping as a _Map
+        if not isinstance(raw, Map):  # the loader builds every mapping as a Map
             raise SceneError(f"{path}:{c.line_of(doc, 'claims')}: {where}: expected a mapping")
         c.no_unknown(raw, {"words", "mistakes"}, where)
         words, mistakes = raw.get("words", []), raw.get("mistakes", [])

@@ -14,7 +14,8 @@ from ..grading import Sources
 from ..images import write_png
 from ..paths import MANIFEST, MISTAKES_DIR
 from ..sandbox import Worker
-from ..scene import SceneError, assignment_names, load_assignment
+from ..course.parse import assignment_names, load_assignment
+from ..course.yamlcheck import SceneError
 from ..corpus import CORPUS_DIR, CorpusError, load_corpus, load_template
 from ..diagnosis import TEMPLATE, source_hash
 from .claims import CLAIMS_FILE, check_texts, load_claims

@@ -18,7 +18,7 @@ def assignment_in(state, assignment: str, assignment_text: str | None = None):
     parsed as if they were that file: its models and textures read from the course's folder)."""
     if assignment_text is None:
         return assignment_for(state, assignment)
-    from ..scene import parse_assignment
+    from ..course.parse import parse_assignment
 
     key = ("assignment_text", assignment, hashlib.sha256(assignment_text.encode()).hexdigest())
     if key not in state.cache:

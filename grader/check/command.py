@@ -9,7 +9,7 @@ from ..atomic import write_json
 from ..errors import report_internal_error
 from ..result import Message, SubmissionResult, student_view
 from ..runner import Options, grade_folder, new_result
-from ..scene import SceneError
+from ..course.yamlcheck import SceneError
 from ..submission import SubmissionError
 from ..terminal import print_table
 

@@ -14,7 +14,7 @@ import math
 
 import numpy as np
 
-from ..scene import Transform
+from ..course.model import Transform
 from .ranges import LIGHT_COLOURS, Ranges, extent
 
 SEARCHED = ("name", "tests", "hidden", "points", "frames", "mesh", "model", "camera", "light", "lights", "material",

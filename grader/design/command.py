@@ -22,9 +22,11 @@ from ..paths import ASSIGNMENTS_DIR
 from ..result import Status
 from ..robustness import MARGIN_SHARE, SSIM_MARGIN
 from ..sandbox import Worker
-from ..scene import SceneError, _Checker, load_assignment, load_yaml, parse_assignment
+from ..course.parse import load_assignment, parse_assignment
+from ..course.design import design_of
+from ..course.yamlcheck import SceneError, load_yaml
 from .candidates import candidate, mutate
-from .ranges import _plain, derive, read_ranges
+from .ranges import _plain, derive
 from .select import select
 from .writer import assignment_text, scene_block
 
@@ -57,8 +59,7 @@ class _Design:
         self.assignment = load_assignment(self.name)
         raw = load_yaml(self.path)
         self.doc = _plain(raw)
-        explicit = read_ranges(_Checker(self.path), raw["design"], _Checker(self.path).line_of(raw, "design"),
-                               self.path.parent) if "design" in raw else {}
+        explicit = design_of(self.path, raw)
         corpus_dir = Path(args.corpus) if args.corpus else CORPUS_DIR
         self.cases = load_corpus(self.name, corpus_dir)
         self.mistakes = [c.name for c in self.cases if not c.correct]

@@ -23,7 +23,7 @@ from ..grading import build_program
 from ..jobs import solution_program
 from ..refstore import reference_problems
 from ..rule import Rule
-from ..scene import variant_names
+from ..course.model import variant_names
 
 
 def _programs(state, assignment, cases: list):

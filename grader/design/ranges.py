@@ -7,8 +7,8 @@ never do is what the search is for: lights come from every direction (behind the
 and of every kind the assignment can show (grader/coverage.py's ``light_kinds``), and point lights
 from 1.25 object radii of the centre (a quarter radius above a sphere's surface) to the farthest the
 scenes use (at least 2.5 radii). The optional top-level ``design:`` key of the assignment gives any of
-them explicitly (docs/assignments.md, "Designing scenes"); :func:`read_ranges` checks it when the file
-is read, so a typo fails every verb with its line.
+them explicitly (docs/assignments.md, "Designing scenes"); grader/course/design.py checks it when the
+file is read, so a typo fails every verb with its line.
 """
 
 from __future__ import annotations
@@ -16,61 +16,16 @@ from __future__ import annotations
 import json
 import math
 from dataclasses import dataclass, field
-from typing import Any
 
 import numpy as np
 
-from ..scene import _read_mesh, mapping, text, vec
+from ..course.design import KINDS, OUTSIDE
 
-DESIGN_KEYS = {"meshes", "fov_y", "framing", "light_kinds", "light_distance", "direction_length", "scale",
-               "material", "lights", "search_resolution"}
-KINDS = ("directional", "point")
 LIGHT_COLOURS = ("Ia", "Id", "Is")
 NEAREST_LIGHT = 1.25  # object radii from its centre: a point light's closest by default
 FARTHEST_LIGHT = 2.5  # ... and the farthest it may be at least
 DIRECTION_LENGTH = (1.0, 2.0)  # a directional light's xyz is at least this long at both ends: not normalising it shows
-OUTSIDE = 1.05  # never closer than this (radii): outside the bounding sphere, so never inside the object
 SEARCH_SIDE = 96  # pixels along the longer side while searching (docs/performance.md, "grader design")
-
-
-def _pair(lo=-math.inf, hi=math.inf):
-    def read(c, v, where, line):
-        a, b = vec((2,), lo, hi)(c, v, where, line)
-        if a > b:
-            c.fail(where, line, f"expected [low, high] with low <= high, got {v!r}")
-        return (a, b)
-    return read
-
-
-def read_ranges(c, v, line, base) -> dict:
-    """The ``design:`` key, checked (SceneError naming file:line); {name: value} of what it gives."""
-    mapping(c, v, "design", line)
-    c.no_unknown(v, DESIGN_KEYS, "design")
-    out: dict[str, Any] = {}
-    if "meshes" in v:
-        meshes = v["meshes"]
-        if not isinstance(meshes, list) or not meshes:
-            c.fail("design.meshes", c.line_of(v, "meshes"), "expected a non-empty list of meshes (as a scene's mesh:)")
-        out["meshes"] = tuple((m, _read_mesh(c, m, f"design.meshes[{i}]", c.line_of(v, "meshes"), base))
-                              for i, m in enumerate(meshes))
-    for key, lo, hi in (("fov_y", 1, 170), ("framing", 0.01, 10), ("light_distance", OUTSIDE, 1e4),
-                        ("direction_length", 1e-3, 1e3), ("scale", 1e-3, 1e3)):
-        if key in v:
-            out[key] = c.get(v, key, "design", _pair(lo, hi))
-    if "light_kinds" in v:
-        kinds = v["light_kinds"]
-        if not isinstance(kinds, list) or not kinds or any(k not in KINDS for k in kinds):
-            c.fail("design.light_kinds", c.line_of(v, "light_kinds"), f"expected a list of {' and '.join(KINDS)}")
-        out["light_kinds"] = tuple(dict.fromkeys(kinds))
-    for key in ("material", "lights"):
-        if key in v:
-            fields = c.get(v, key, "design", mapping)
-            out[key] = {text(c, name, f"design.{key}", c.line_of(fields, name)):
-                        c.get(fields, name, f"design.{key}", _pair(0, 1e6)) for name in fields}
-    if "search_resolution" in v:
-        w, h = c.get(v, "search_resolution", "design", vec((2,), 16, 1024))
-        out["search_resolution"] = (int(w), int(h))
-    return out
 
 
 # --------------------------------------------------------------------------- the object's extent

@@ -20,7 +20,9 @@ from .. import __version__
 from ..paths import ASSIGNMENTS_DIR, HOME, IMAGES_DIR, MISTAKES_DIR, SOLUTIONS_DIR, TEMPLATE_DIR
 from ..paths import MANIFEST
 from ..refstore import ReferenceStore, load_manifest, reference_label
-from ..scene import SceneError, assignment_names, load_assignment, variant_names
+from ..course.model import variant_names
+from ..course.parse import assignment_names, load_assignment
+from ..course.yamlcheck import SceneError
 
 EXIT_WRITTEN, EXIT_REFUSED = 0, 2
 MARKER = "BUNDLE.json"
@@ -35,7 +37,7 @@ class ExportError(Exception):
 # answer key, and every module that imports it, directly or through another: calibrate's coverage rasterises
 # with the oracle's pipeline (coverage.py; calibrate's and design's command and jobs through it), robustness
 # renders the oracle's references. Their verbs' argparse modules stay (grader/cli.py offers a verb only where
-# its command module is present) and so do the pure helpers the scene reader uses (design/ranges.py).
+# its command module is present), and so does every module of grader/course/ (the course reader).
 # tests/test_export.py walks every import of the bundle's modules: none reaches a module the bundle lacks.
 INSTRUCTOR_ONLY = ("oracle/", "coverage.py", "robustness.py", "calibrate/command.py", "calibrate/coverage.py",
                    "calibrate/jobs.py", "design/command.py", "design/jobs.py")

@@ -132,7 +132,7 @@ def question_files(name: str, title: str) -> list[tuple[str, bytes, bool]]:
 
 def prairielearn_questions(assignments: list[str]) -> list[tuple[str, bytes, bool]]:
     from ..paths import ASSIGNMENTS_DIR
-    from ..scene import load_assignment
+    from ..course.parse import load_assignment
 
     files = []
     for name in assignments:

@@ -33,7 +33,8 @@ from ..archive import ArchiveError, extract, is_archive
 from ..atomic import write_text
 from ..result import Message, SubmissionResult
 from ..runner import Options, grade_folder, new_result
-from ..scene import SceneError, assignment_names, load_assignment
+from ..course.parse import assignment_names, load_assignment
+from ..course.yamlcheck import SceneError
 from ..submission import SubmissionError
 from .gradebook import (GRADEBOOK, RESULT, SHARD_FILE, Student, content_hash, data_hash, gradebook, list_students,
                         read_result, shard_manifest, shard_of, status_counts, student_status)

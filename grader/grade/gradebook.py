@@ -150,7 +150,7 @@ def data_hash(options: Options, columns: list[str], only: str | None) -> str:
     from ..cache import assignment_digest
     from ..diagnosis import MistakeStore
     from ..refstore import ReferenceStore
-    from ..scene import load_assignment
+    from ..course.parse import load_assignment
 
     store = ReferenceStore(Path(options.images_dir), Path(options.solutions_dir))
     mistakes = MistakeStore()

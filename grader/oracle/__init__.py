@@ -2,7 +2,7 @@
 
 The GL reference images are renders of the reference solutions by one driver. If that
 solution or that driver is wrong, every student is graded against a wrong picture. This
-package renders the same scenes from the same data (:meth:`grader.scene.Scene.uniforms`
+package renders the same scenes from the same data (:meth:`grader.course.model.Scene.uniforms`
 and the mesh) by a different route — the fixed-function pipeline written out in float64
 (:mod:`.raster`) and the lecture's lighting models evaluated per pixel (:mod:`.models`, one
 module per model of :mod:`grader.lighting`), textures sampled by :mod:`grader.sampling` — so

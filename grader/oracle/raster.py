@@ -1,7 +1,7 @@
 """The oracle's fixed-function pipeline: the scenes rasterised in float64 NumPy, no lighting model.
 
 The pipeline the reference solutions run on GL, written out after the OpenGL 4.5 core
-specification, from the same data (:meth:`grader.scene.Scene.uniforms` and the mesh):
+specification, from the same data (:meth:`grader.course.model.Scene.uniforms` and the mesh):
 
 * vertex stage: eye-space position ``V·M·p``, eye-space normal ``(V·M)^-T n`` (3×3),
   clip position ``P·eye`` (§11.1 is the student's job; this is what the solution does);
@@ -42,7 +42,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..sampling import sample_2d
-from ..scene import Scene
+from ..course.model import Scene
 
 DEPTH_BITS = 24  # moderngl's depth_renderbuffer is GL_DEPTH_COMPONENT24
 MAX_CANDIDATES = 1_000_000  # candidate fragments per chunk: ~150 MB peak at ~150 B each

@@ -8,7 +8,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..scene import Scene
+from ..course.model import Scene
 from .models import SHADERS
 from .raster import pipeline
 

@@ -17,7 +17,9 @@ from ..paths import IMAGES_DIR, SOLUTIONS_DIR
 from ..paths import MANIFEST
 from ..refstore import load_manifest, reference_key, reference_label, solution_files, solution_hash
 from ..sandbox import Worker
-from ..scene import SceneError, assignment_names, load_assignment, variant_names
+from ..course.model import variant_names
+from ..course.parse import assignment_names, load_assignment
+from ..course.yamlcheck import SceneError
 
 def package_versions() -> dict:
     """The installed versions of the grader's own dependencies (from its metadata: pyproject.toml's list)."""

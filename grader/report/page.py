@@ -13,7 +13,7 @@ from ..numbers import shown
 from ..result import STALE_REFERENCE_NOTE, AssignmentResult, Hint, SceneResult, Status, SubmissionResult, Verdict
 from ..rule import Rule
 from .panels import BACKGROUND, FAILING, HEAT_STOPS, HEAT_TICKS, NONFINITE, css_rgb
-from ..scene import MODEL
+from ..course.model import MODEL
 
 CSS = """
 :root { --pass: #1a7f37; --fail: #cf222e; --part: #9a6700; --muted: #57606a; --line: #d0d7de; }

@@ -33,8 +33,8 @@ def _safe(name: str) -> str:
 
 
 def _scenes(name: str, assignments_dir: Path) -> dict:
-    """scene name -> its grader.scene.Scene (thresholds, textures); empty when the YAML cannot be loaded."""
-    from ..scene import loaded_assignment
+    """scene name -> its grader.course.model.Scene (thresholds, textures); empty when the YAML cannot be loaded."""
+    from ..course.parse import loaded_assignment
 
     try:
         assignment = loaded_assignment(name, Path(assignments_dir))

@@ -10,7 +10,8 @@ from ..atomic import write_json
 from ..paths import ASSIGNMENTS_DIR
 from ..runner import explain_failure
 from ..sandbox import Worker
-from ..scene import SceneError, assignment_names
+from ..course.parse import assignment_names
+from ..course.yamlcheck import SceneError
 from ..submission import SubmissionError, locate, read_sources
 
 EXIT_CLEAN, EXIT_FINDINGS, EXIT_UNUSABLE = 0, 1, 2

@@ -19,7 +19,7 @@ import numpy as np
 
 from ..meshes import Mesh
 from ..lighting import model
-from ..scene import Camera, Scene, Transform
+from ..course.model import Camera, Scene, Transform
 
 MAX_RESOLUTION = 128
 SHININESS = (0.0, 0.5, 1.0, 1e3, 1e4)

@@ -22,7 +22,8 @@ from ..errors import report_internal_error
 from ..result import Message, Status
 from ..runner import Options, grade_entries, new_result
 from ..sandbox import Worker
-from ..scene import SceneError, assignment_names
+from ..course.parse import assignment_names
+from ..course.yamlcheck import SceneError
 from ..submission import SHADER_FILES, SubmissionError, locate
 from ..terminal import print_table
 

@@ -15,7 +15,7 @@ from collections.abc import Callable
 
 import numpy as np
 
-from ...scene import Scene
+from ...course.model import Scene
 from ..raster import Fragments
 from . import (attenuation, blinn_phong, bump_mapping, cel, environment_map, moving_light, multi_light, phong,
                texture_mapping, toon_ramp)

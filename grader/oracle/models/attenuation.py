@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...scene import Scene
+from ...course.model import Scene
 from ..raster import Fragments
 from .common import colours, dot, normalize, shininess, spec_pow
 

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from ... import sampling
-from ...scene import Scene
+from ...course.model import Scene
 from ..raster import Fragments
 from .blinn_phong import lit
 from .common import dot, normalize, only_texture

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...scene import Scene
+from ...course.model import Scene
 from ..raster import Fragments
 from .common import colours, dot, light_vectors, shininess, spec_pow
 

@@ -7,7 +7,7 @@ from collections.abc import Iterator
 
 import numpy as np
 
-from ...scene import Material, Scene
+from ...course.model import Material, Scene
 
 
 def normalize(v: np.ndarray) -> np.ndarray:

@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 
 from ...sampling import sample_cube
-from ...scene import Scene
+from ...course.model import Scene
 from ..raster import Fragments
 from .blinn_phong import lit
 from .common import dot, normalize, only_texture

@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 
 from ...sampling import texel_label
-from ...scene import Scene
+from ...course.model import Scene
 from ..raster import Fragments
 from .common import colours, dot, light_vectors, scene_texture, shininess, spec_pow
 

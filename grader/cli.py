@@ -9,9 +9,15 @@ from __future__ import annotations
 import argparse
 import importlib
 import importlib.util
+import os
 import sys
+from pathlib import Path
+from typing import TYPE_CHECKING
 
 from . import __version__
+
+if TYPE_CHECKING:
+    from .course import Course
 
 # verb -> module with configure(parser) and run(args) -> exit status
 VERBS = {
@@ -29,18 +35,21 @@ VERBS = {
 }
 
 EXIT_USAGE = 2
+COURSE_HELP = ("the course folder to work on (docs/assignments.md, \"A course folder\"); default: GRADER_HOME, "
+               "else the grader's own folder (this repository, or the bundle it was exported in)")
 
 
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="grader",
         description="Grade GLSL shaders against reference renders: the assignments of a course folder "
-                    "(GRADER_HOME; by default the lighting course of the grader's repository).",
+                    "(--course DIR, or GRADER_HOME=DIR; by default the lighting course of the grader's repository).",
         epilog="grader VERB --help describes a verb's flags and exit status. In the grader's repository: "
                "docs/cli.md (every verb, exit statuses, environment), docs/architecture.md (the --json "
                "result document), docs/assignments.md (writing a course).",
     )
     parser.add_argument("--version", action="version", version=f"grader {__version__}")
+    parser.add_argument("--course", metavar="DIR", default=None, help=COURSE_HELP)
     sub = parser.add_subparsers(dest="verb", metavar="VERB")
     for verb, module in VERBS.items():
         # a verb's work is grader/<verb>/command.py: a student bundle leaves out the instructor's that import the
@@ -51,6 +60,8 @@ def build_parser() -> argparse.ArgumentParser:
         p = sub.add_parser(verb, help=mod.HELP, description=mod.DESCRIPTION,
                            formatter_class=argparse.RawDescriptionHelpFormatter)
         mod.configure(p)
+        # also after the verb (grader check --course DIR PATH); given before it, this default leaves it alone
+        p.add_argument("--course", metavar="DIR", default=argparse.SUPPRESS, help=COURSE_HELP)
         p.set_defaults(_module=module)
     return parser
 
@@ -69,6 +80,19 @@ def main(argv=None) -> int:
         sys.stdout, sys.stderr = stdout, stderr
 
 
+def resolve_course(given: str | None) -> tuple[Course, str]:
+    """The course a verb runs on, and how it was named (for a message): ``--course DIR``, else
+    ``GRADER_HOME``, else the grader's own folder. The one place that reads GRADER_HOME."""
+    from .course import Course
+
+    if given:
+        return Course(Path(given)), "--course "
+    home = os.environ.get("GRADER_HOME")
+    if home:
+        return Course(Path(home)), "GRADER_HOME="
+    return Course.builtin(), "the grader's folder "
+
+
 def _run_verb(argv) -> int:
     from .errors import ReportedError, report_internal_error
 
@@ -78,10 +102,9 @@ def _run_verb(argv) -> int:
         parser.print_help(sys.stderr)
         return EXIT_USAGE
     module = importlib.import_module(args._module)
-    if getattr(module, "NEEDS_COURSE", True):  # a mistyped GRADER_HOME stops here, before anything is written
-        from .paths import course_problem
-
-        problem = course_problem()
+    args.course, given_as = resolve_course(args.course)
+    if getattr(module, "NEEDS_COURSE", True):  # a mistyped --course or GRADER_HOME stops here, before any write
+        problem = args.course.problem(given_as)
         if problem:
             print(f"grader: {problem}", file=sys.stderr)
             return EXIT_USAGE

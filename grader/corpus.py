@@ -1,5 +1,5 @@
 """The mistake corpus on disk: <course>/corpus/<assignment>/<case>/{shader.vert, shader.frag, case.yaml}
-(tests/corpus/ in this repository; grader.paths.CORPUS_DIR).
+(tests/corpus/ in this repository: grader.course.Course.corpus_dir).
 
 One reader for everything that grades it: ``grader calibrate`` (strict: a bad case is an
 error naming its file and line), and ``grader bench`` and ``python -m grader.robustness``
@@ -17,7 +17,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from .paths import CORPUS_DIR
 from .course.yamlcheck import Checker, Map, SceneError, load_yaml, text
 
 FAMILIES: tuple[str, ...] = ("model", "space", "normalisation", "light_kind", "material", "quantisation",
@@ -89,7 +88,7 @@ def load_case(folder: Path, assignment: str) -> Case:
     return Case(assignment, folder.name, description, expect, family, hint, sources[0], sources[1], folder)
 
 
-def load_corpus(assignment: str, root: Path = CORPUS_DIR) -> list[Case]:
+def load_corpus(assignment: str, root: Path) -> list[Case]:
     """Every case of one assignment, sorted by name; CorpusError when the folder is absent or a case is bad."""
     folder = Path(root) / assignment
     if not folder.is_dir():
@@ -100,7 +99,7 @@ def load_corpus(assignment: str, root: Path = CORPUS_DIR) -> list[Case]:
     return cases
 
 
-def usable_cases(assignment: str, root: Path = CORPUS_DIR, warn=None) -> list[Case]:
+def usable_cases(assignment: str, root: Path, warn=None) -> list[Case]:
     """The readable cases of one assignment, sorted by name ([] when it has no corpus);
     ``warn(message)`` hears of each case left out and why."""
     folder = Path(root) / assignment
@@ -129,13 +128,12 @@ class Template:
     fragment: bytes
 
 
-def load_template(assignment: str, root: Path = CORPUS_DIR, templates: Path | None = None) -> Template | None:
-    """``<corpus>/<assignment>/template.yaml`` (its ``hint``) with the template's shaders; None when either
-    is absent. CorpusError for a file that is there but unreadable."""
-    from .paths import TEMPLATE_DIR
-
+def load_template(assignment: str, root: Path, templates: Path) -> Template | None:
+    """``<corpus>/<assignment>/template.yaml`` (its ``hint``) with the template's shaders from ``templates``
+    (the course's student_template/); None when either is absent. CorpusError for a file that is there
+    but unreadable."""
     meta = Path(root) / assignment / TEMPLATE_FILE
-    folder = Path(templates or TEMPLATE_DIR) / assignment
+    folder = Path(templates) / assignment
     if not meta.is_file() or not folder.is_dir():
         return None
     try:

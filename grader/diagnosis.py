@@ -29,7 +29,7 @@ from pathlib import Path
 import numpy as np
 
 from . import compare as cmp
-from .paths import MANIFEST, MISTAKES_DIR
+from .course import MANIFEST
 from .result import Hint
 
 FACTOR = 3.0  # how much better the named mistake must match than every other candidate
@@ -124,7 +124,8 @@ def prepared_fraction(a: _Prepared, b: _Prepared) -> float:
 class MistakeStore:
     """The stored mistake renders; ``match(scene, image, coverage, ref_fraction)`` -> Match or None."""
 
-    def __init__(self, root: Path = MISTAKES_DIR):
+    def __init__(self, root: Path):
+        """``root``: the course's reference/mistakes/ (grader.course.Course.mistakes_dir)."""
         self.root = Path(root)
         self._manifest: dict | None = None
         self._scenes: dict = {}  # (assignment, scene) -> [(case, hint, _Prepared)]

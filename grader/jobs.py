@@ -11,17 +11,18 @@ from .grading import Outcome, Sources, grade_assignment, unused_declarations
 from .result import AssignmentResult, Status
 from .errors import ReportedError
 from .gl import BuildError
-from .paths import ASSIGNMENTS_DIR, IMAGES_DIR, SOLUTIONS_DIR
 from .cache import DocCache, enabled as cache_enabled, grading_key
 from .refstore import ReferenceStore, UnusableReference, reference_label, reference_problems, solution_files
+from .course import Course
 from .course.model import Scene, variant_names
-from .course.parse import load_assignment
 
 
-def assignment_for(state, name: str, assignments_dir=ASSIGNMENTS_DIR):
-    key = ("assignment", name, str(assignments_dir))
+def assignment_for(state, course: Course, name: str):
+    """The worker's parse of assignment ``name`` of ``course``, kept for the worker's life (a job's
+    ``course=`` arrives as a fresh copy each call: its own cache is empty)."""
+    key = ("assignment", name, course)
     if key not in state.cache:
-        state.cache[key] = load_assignment(name, Path(assignments_dir))
+        state.cache[key] = course.load(name)
     return state.cache[key]
 
 
@@ -37,10 +38,10 @@ def _shown(path: Path) -> str:
         return str(path)
 
 
-def solution_program(renderer, assignment, solutions_dir=SOLUTIONS_DIR, variant: str | None = None):
+def solution_program(renderer, course: Course, assignment, variant: str | None = None):
     """The reference solution built (the model's, or the accepted ``variant``'s), and what of the
     declared interface it leaves unused."""
-    vertex_path, fragment_path = solution_files(solutions_dir, assignment.name, variant)
+    vertex_path, fragment_path = solution_files(course.solutions_dir, assignment.name, variant)
     which = f"the reference solution for {assignment.name}" + (f" (accepted variant {variant})" if variant else "")
     try:
         vertex = glsl.prepare_source(vertex_path.read_bytes(), _shown(vertex_path), assignment.interface.glsl)[0]
@@ -56,13 +57,13 @@ def solution_program(renderer, assignment, solutions_dir=SOLUTIONS_DIR, variant:
     return program, unused_declarations(program, assignment.interface)
 
 
-def render_with_solution(renderer, scene: Scene, assignment, solutions_dir=SOLUTIONS_DIR, built=None,
+def render_with_solution(renderer, course: Course, scene: Scene, assignment, built=None,
                          variant: str | None = None):
     """Render a scene with the reference solution (or an accepted ``variant``'s): (quantised image,
     coverage, raw frame, problems), where ``problems`` (refstore.reference_problems) say why the render
     must not be used as a reference. ``built``: a (program, unused) pair from :func:`solution_program`
     to reuse (the caller releases it)."""
-    program, unused = built or solution_program(renderer, assignment, solutions_dir, variant)
+    program, unused = built or solution_program(renderer, course, assignment, variant)
     try:
         frame = render_scene(renderer, program, scene)
     finally:
@@ -73,36 +74,37 @@ def render_with_solution(renderer, scene: Scene, assignment, solutions_dir=SOLUT
     return cmp.quantize(frame.color), frame.coverage, frame, problems
 
 
-def store_for(state, images_dir=IMAGES_DIR, solutions_dir=SOLUTIONS_DIR, assignments_dir=ASSIGNMENTS_DIR) -> ReferenceStore:
-    key = ("store", str(images_dir), str(solutions_dir))
+def store_for(state, course: Course) -> ReferenceStore:
+    """The course's reference store, one per worker: a stale reference is rendered from the solution."""
+    key = ("store", course)
     if key not in state.cache:
         def render(scene, variant=None):
-            a = assignment_for(state, scene.assignment, assignments_dir)
-            image, coverage, _, problems = render_with_solution(state.renderer, scene, a, solutions_dir,
-                                                                variant=variant)
+            a = assignment_for(state, course, scene.assignment)
+            image, coverage, _, problems = render_with_solution(state.renderer, course, scene, a, variant=variant)
             if problems:
                 raise UnusableReference(f"the reference of {reference_label(scene, variant)} is unusable: "
                                         f"{'; '.join(problems)}")
             return image, coverage
 
-        state.cache[key] = ReferenceStore(Path(images_dir), Path(solutions_dir), render)
+        state.cache[key] = ReferenceStore(course.images_dir, course.solutions_dir, render)
     return state.cache[key]
 
 
-def mistake_store(state):
+def mistake_store(state, course: Course):
     from .diagnosis import MistakeStore
 
-    if "mistakes" not in state.cache:
-        state.cache["mistakes"] = MistakeStore()
-    return state.cache["mistakes"]
+    key = ("mistakes", course)
+    if key not in state.cache:
+        state.cache[key] = MistakeStore(course.mistakes_dir)
+    return state.cache[key]
 
 
-def diagnosis_for(state, assignment: str | None = None, sources: Sources | None = None):
+def diagnosis_for(state, course: Course, assignment: str | None = None, sources: Sources | None = None):
     """The hint for a failing scene: a grader.result.Hint or None. One store per worker, read scene by
     scene as they fail; an unchanged starter template gets the template's hint in every scene."""
     from .diagnosis import hint
 
-    store = mistake_store(state)
+    store = mistake_store(state, course)
     try:
         template = store.template_match(assignment, sources) if sources is not None else None
     except Exception:
@@ -118,21 +120,20 @@ def diagnosis_for(state, assignment: str | None = None, sources: Sources | None 
     return diagnose
 
 
-def grade(state, progress, assignment: str, sources: Sources, keep_images: bool = False,
-          assignments_dir=ASSIGNMENTS_DIR, images_dir=IMAGES_DIR, solutions_dir=SOLUTIONS_DIR,
+def grade(state, progress, course: Course, assignment: str, sources: Sources, keep_images: bool = False,
           skip=(), measured: bool = False, floor_s: float | None = None, factor: float | None = None) -> dict:
     """Grade one assignment; ``skip``, ``measured``, ``floor_s`` and ``factor`` are the scene time
     limits' (grader/pacing.py: the parent leaves out the scenes it already has)."""
     from .pacing import FACTOR, FLOOR_S, SceneWatch
 
-    a = assignment_for(state, assignment, assignments_dir)
-    store = store_for(state, images_dir, solutions_dir, assignments_dir)
-    watch = SceneWatch(state, progress, a, solutions_dir, skip, measured, FLOOR_S if floor_s is None else floor_s,
+    a = assignment_for(state, course, assignment)
+    store = store_for(state, course)
+    watch = SceneWatch(state, progress, course, a, skip, measured, FLOOR_S if floor_s is None else floor_s,
                        FACTOR if factor is None else factor)
     cache, key = None, None
     if not keep_images and cache_enabled() and not skip and not measured:  # a rerun of unchanged work is free (grader/cache.py)
         cache = state.cache.setdefault("doc_cache", DocCache())
-        mistakes = mistake_store(state)  # the hints depend on the known-mistake store too
+        mistakes = mistake_store(state, course)  # the hints depend on the known-mistake store too
         key = grading_key(a, sources, store, state.renderer.renderer,
                           mistakes.digest if mistakes.manifest else "")
         doc = cache.get(key)
@@ -140,7 +141,7 @@ def grade(state, progress, assignment: str, sources: Sources, keep_images: bool 
             return {"result": AssignmentResult.from_json(doc), "images": {}, "renderer": state.renderer.renderer,
                     "cached": True}
     outcome: Outcome = grade_assignment(state.renderer, a, sources, store, keep_images=keep_images, progress=progress,
-                                        diagnose=diagnosis_for(state, a.name, sources), watch=watch)
+                                        diagnose=diagnosis_for(state, course, a.name, sources), watch=watch)
     # a scene whose stored reference is out of date says so, whichever references this worker had
     # rendered before: the same submission gets the same document (test_determinism)
     solutions = (None, *variant_names(a))
@@ -159,8 +160,7 @@ def renderer_info(state, progress) -> str:
     return state.renderer.renderer
 
 
-def warm(state, progress, assignments, assignments_dir=ASSIGNMENTS_DIR, images_dir=IMAGES_DIR,
-         solutions_dir=SOLUTIONS_DIR, hints: bool = False) -> str:
+def warm(state, progress, course: Course, assignments, hints: bool = False) -> str:
     """Open the context, build the meshes and load the references before the first student, so a
     student's wall-clock budget is not spent on the worker's cold start (grader grade).
 
@@ -168,9 +168,9 @@ def warm(state, progress, assignments, assignments_dir=ASSIGNMENTS_DIR, images_d
     accepted variants' references with their SSIM moments, which a worker otherwise loads on a
     scene's first failure: grader watch's first failing save is then as fast as the later ones."""
     renderer = state.renderer.renderer
-    store = store_for(state, images_dir, solutions_dir, assignments_dir)
+    store = store_for(state, course)
     for name in assignments:
-        a = assignment_for(state, name, assignments_dir)
+        a = assignment_for(state, course, name)
         for scene in (r for s in a.scenes for r in s.renders):
             progress(f"preparing scene {name}/{scene.label}")
             mesh_for(scene)
@@ -178,7 +178,7 @@ def warm(state, progress, assignments, assignments_dir=ASSIGNMENTS_DIR, images_d
                 store.get(scene)  # otherwise the variants' references are loaded on a scene's first mismatch
                 if hints:
                     store.stats(scene)
-                    mistake_store(state).candidates(scene)
+                    mistake_store(state, course).candidates(scene)
                     for variant in variant_names(a):  # what a failing scene compares next (grading.best_variant)
                         if not store.same_as_model(scene, variant):
                             store.stats(scene, variant)

@@ -32,7 +32,6 @@ from __future__ import annotations
 import statistics
 import time
 from dataclasses import dataclass, field, replace
-from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
@@ -53,21 +52,21 @@ def scene_limit(reference_s: float | None, floor: float = FLOOR_S, factor: float
 
 # --- the worker's side ------------------------------------------------------------------------------------
 
-def reference_seconds(state, assignment, scene, solutions_dir) -> float | None:
+def reference_seconds(state, course, assignment, scene) -> float | None:
     """The reference solution's render time for ``scene`` in this worker (median of three), or
     None where the solutions are not shipped. Cached per worker: a measuring worker is fresh."""
-    key = ("reference_seconds", scene.assignment, scene.name, str(solutions_dir))
+    key = ("reference_seconds", scene.assignment, scene.name, course)
     if key in state.cache:
         return state.cache[key]
-    program_key = ("solution_program", scene.assignment, str(solutions_dir))
+    program_key = ("solution_program", scene.assignment, course)
     if program_key not in state.cache:
-        if not (Path(solutions_dir) / scene.assignment).is_dir():
+        if not (course.solutions_dir / scene.assignment).is_dir():
             state.cache[key] = None
             return None
         from .jobs import solution_program
 
         try:
-            state.cache[program_key] = solution_program(state.renderer, assignment, solutions_dir)[0]
+            state.cache[program_key] = solution_program(state.renderer, course, assignment)[0]
         except RuntimeError:  # an unreadable or broken solution: the limit cannot follow from it
             state.cache[key] = None
             return None
@@ -88,16 +87,16 @@ class SceneWatch:
     """Handed to grader.grading.grade_assignment by the grade job: arms each scene's limit, streams
     each scored scene to the parent (progress data), and leaves out the scenes the parent has."""
 
-    def __init__(self, state, progress, assignment, solutions_dir, skip=(), measured: bool = False,
+    def __init__(self, state, progress, course, assignment, skip=(), measured: bool = False,
                  floor: float = FLOOR_S, factor: float = FACTOR):
-        self.state, self.progress, self.assignment, self.solutions_dir = state, progress, assignment, solutions_dir
+        self.state, self.progress, self.course, self.assignment = state, progress, course, assignment
         self.skip, self.measured, self.floor, self.factor = set(skip), measured, floor, factor
 
     def wanted(self, scene) -> bool:
         return scene.name not in self.skip
 
     def rendering(self, scene) -> None:
-        reference = (reference_seconds(self.state, self.assignment, scene, self.solutions_dir) if self.measured
+        reference = (reference_seconds(self.state, self.course, self.assignment, scene) if self.measured
                      else None)
         limit = scene_limit(reference, self.floor, self.factor) if self.measured else self.floor
         self.progress(f"rendering scene {scene.name}", limit=limit,

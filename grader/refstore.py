@@ -16,10 +16,9 @@ from pathlib import Path
 
 import numpy as np
 
-from .images import read_reference_png
-from .paths import IMAGES_DIR, MANIFEST, SOLUTIONS_DIR
+from .course import MANIFEST
 from .course.model import Scene
-
+from .images import read_reference_png
 
 
 class MissingReference(LookupError):
@@ -91,7 +90,7 @@ def _usable_entry(entry) -> bool:
         and not Path(entry["file"]).is_absolute() and ".." not in Path(entry["file"]).parts
 
 
-def load_manifest(images_dir: Path = IMAGES_DIR) -> dict:
+def load_manifest(images_dir: Path) -> dict:
     """The manifest, its unusable entries left out (they read as stale); a manifest that cannot be read
     is an empty one, with ``problem`` saying why (every image then reads as stale)."""
     path = Path(images_dir) / MANIFEST
@@ -114,7 +113,7 @@ class ReferenceStore:
     """``get(scene, variant=None)`` -> (image, coverage) for the reference of a render: the model
     solution's, or an accepted variant's (:class:`grader.course.model.Variant`)."""
 
-    def __init__(self, images_dir: Path = IMAGES_DIR, solutions_dir: Path = SOLUTIONS_DIR, render_solution=None):
+    def __init__(self, images_dir: Path, solutions_dir: Path, render_solution=None):
         self.images_dir = Path(images_dir)
         self.solutions_dir = Path(solutions_dir)
         self.manifest = load_manifest(self.images_dir)

@@ -34,8 +34,6 @@ from typing import Any
 
 import numpy as np
 
-from .corpus import CORPUS_DIR
-from .paths import ASSIGNMENTS_DIR, IMAGES_DIR, SOLUTIONS_DIR
 
 
 @dataclass(frozen=True)
@@ -92,14 +90,14 @@ def margin_ok(scene, ssim: float, failing_fraction: float) -> bool:
 
 # --------------------------------------------------------------------------- shaders to try
 
-def solution_sources(assignment: str, solutions_dir: Path = SOLUTIONS_DIR) -> dict:
-    folder = Path(solutions_dir) / assignment
+def solution_sources(course, assignment: str) -> dict:
+    folder = course.solutions_dir / assignment
     return {"reference solution": ((folder / "shader.vert").read_bytes(), (folder / "shader.frag").read_bytes(),
                                    "pass")}
 
 
-def corpus_sources(assignment: str, corpus_dir: Path = CORPUS_DIR) -> dict:
-    """Case name -> (vertex bytes, fragment bytes, expect) from tests/corpus/<assignment>/<case>/."""
+def corpus_sources(assignment: str, corpus_dir: Path) -> dict:
+    """Case name -> (vertex bytes, fragment bytes, expect) from <corpus_dir>/<assignment>/<case>/."""
     from .corpus import usable_cases
 
     def skipped(message: str) -> None:
@@ -121,9 +119,10 @@ def _oracle_reference(state, scene, pow_error: int = 0):
     return state.cache[key]
 
 
-def simulate(state, progress, assignment: str, sources: dict, perturbations=None, references: dict | None = None,
-             assignments_dir=ASSIGNMENTS_DIR, images_dir=IMAGES_DIR, solutions_dir=SOLUTIONS_DIR) -> dict:
-    """Worker job: grade each shader of ``sources`` under each perturbation, every scene.
+def simulate(state, progress, course, assignment: str, sources: dict, perturbations=None,
+             references: dict | None = None) -> dict:
+    """Worker job: grade each shader of ``sources`` under each perturbation, every scene of ``course``'s
+    ``assignment``.
 
     ``sources``: name -> (vertex bytes, fragment bytes, expect). ``references``: optional
     scene name -> (image, coverage) replacing the stored ones (cross-Mesa checks). A render the
@@ -139,8 +138,8 @@ def simulate(state, progress, assignment: str, sources: dict, perturbations=None
     from .rule import Rule
     from .course.model import variant_names
 
-    a = assignment_for(state, assignment, assignments_dir)
-    store = store_for(state, images_dir, solutions_dir, assignments_dir)
+    a = assignment_for(state, course, assignment)
+    store = store_for(state, course)
     renderer = state.renderer
     from .oracle import SHADED
 
@@ -191,18 +190,17 @@ def simulate(state, progress, assignment: str, sources: dict, perturbations=None
     return {"renderer": renderer.renderer, "results": results, "build_errors": build_errors}
 
 
-def render_references(state, progress, assignment: str, raw: bool = False, assignments_dir=ASSIGNMENTS_DIR,
-                      solutions_dir=SOLUTIONS_DIR) -> dict:
+def render_references(state, progress, course, assignment: str, raw: bool = False) -> dict:
     """Worker job: scene name -> (quantised image, coverage) of the reference solution on this driver;
     with ``raw`` the unquantised float32 colour instead of the 8-bit image."""
     from .jobs import assignment_for, render_with_solution, solution_program
 
-    a = assignment_for(state, assignment, assignments_dir)
+    a = assignment_for(state, course, assignment)
     out = {}
-    built = solution_program(state.renderer, a, solutions_dir)
+    built = solution_program(state.renderer, course, a)
     try:
         for scene in (r for s in a.scenes for r in s.renders):
-            image, coverage, frame, _ = render_with_solution(state.renderer, scene, a, solutions_dir, built)
+            image, coverage, frame, _ = render_with_solution(state.renderer, course, scene, a, built)
             out[scene.label] = (frame.color if raw else image, coverage)
     finally:
         state.renderer.release(built[0])
@@ -259,16 +257,16 @@ def _call(worker, target, timeout=600, **kwargs):
     return result.value
 
 
-def run(worker, assignment: str, sources: dict, perturbations=None, references=None) -> dict:
-    return _call(worker, "grader.robustness.simulate", assignment=assignment, sources=sources,
+def run(worker, course, assignment: str, sources: dict, perturbations=None, references=None) -> dict:
+    return _call(worker, "grader.robustness.simulate", course=course, assignment=assignment, sources=sources,
                  perturbations=perturbations, references=references)
 
 
-def cross_mesa(worker, other_worker, assignment: str, sources: dict) -> dict:
+def cross_mesa(worker, other_worker, course, assignment: str, sources: dict) -> dict:
     """Both directions: references of this Mesa graded on the other, and the other's references graded here."""
-    theirs = _call(other_worker, "grader.robustness.render_references", assignment=assignment)
-    on_other = run(other_worker, assignment, sources, ["none"])  # stored (this Mesa's) references
-    here = run(worker, assignment, sources, ["none"], references=theirs["references"])
+    theirs = _call(other_worker, "grader.robustness.render_references", course=course, assignment=assignment)
+    on_other = run(other_worker, course, assignment, sources, ["none"])  # stored (this Mesa's) references
+    here = run(worker, course, assignment, sources, ["none"], references=theirs["references"])
     for r in on_other["results"]:
         r["perturbation"] = "stored refs, other Mesa renders"
     for r in here["results"]:
@@ -366,7 +364,10 @@ def fetch_mesa(dest: Path, suite: str = "bookworm-backports", version: str = "25
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="python -m grader.robustness", description=__doc__.split("\n")[0])
     parser.add_argument("--assignment", action="append", help="only this assignment (repeatable)")
-    parser.add_argument("--corpus", type=Path, default=CORPUS_DIR, help="mistake corpus (default tests/corpus)")
+    parser.add_argument("--course", metavar="DIR", default=None,
+                        help="the course folder (default: GRADER_HOME, else the grader's own folder)")
+    parser.add_argument("--corpus", type=Path, default=None,
+                        help="mistake corpus (default: the course's; tests/corpus in the grader's repository)")
     parser.add_argument("--no-corpus", action="store_true", help="reference solutions only")
     parser.add_argument("--perturbation", action="append", choices=list(BY_NAME), help="default: all")
     parser.add_argument("--mesa-root", type=Path, help="an extracted second Mesa: also grade across the two")
@@ -381,13 +382,19 @@ def main(argv=None) -> int:
             return 1
         print(root)
         return 0
-    from .course.parse import assignment_names, load_assignment
+    from .cli import resolve_course
     from .course.yamlcheck import SceneError
 
+    course, given_as = resolve_course(args.course)
+    problem = course.problem(given_as)
+    if problem:
+        print(f"grader.robustness: {problem}", file=sys.stderr)
+        return 2
+    corpus = args.corpus or course.corpus_dir
     try:
-        names = args.assignment or assignment_names()
+        names = args.assignment or course.names()
         for n in names:
-            load_assignment(n)
+            course.load(n)
     except SceneError as exc:
         print(f"grader.robustness: {exc}", file=sys.stderr)
         return 2
@@ -404,14 +411,14 @@ def main(argv=None) -> int:
     bad = 0
     try:
         for n in names:
-            sources = solution_sources(n)
+            sources = solution_sources(course, n)
             if not args.no_corpus:
-                sources.update(corpus_sources(n, args.corpus))
-            out = run(worker, n, sources, args.perturbation)
+                sources.update(corpus_sources(n, corpus))
+            out = run(worker, course, n, sources, args.perturbation)
             doc["renderer"] = out["renderer"]
             results = out["results"]
             if other is not None:
-                cm = cross_mesa(worker, other, n, sources)
+                cm = cross_mesa(worker, other, course, n, sources)
                 doc["other_renderer"] = cm["renderer"]
                 results += cm["results"]
             rows = summarise(results)

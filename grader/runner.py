@@ -14,16 +14,16 @@ from . import __version__
 from .errors import write_log
 from .grading import failed_before_rendering
 from .result import AssignmentResult, Message, ReasonKind, Status, SubmissionResult
-from .paths import ASSIGNMENTS_DIR, IMAGES_DIR, SOLUTIONS_DIR
 from .pacing import FACTOR, FLOOR_S, Limits, grade_with_limits
 from .sandbox import DEFAULT_TIMEOUT_S, Worker
-from .course.parse import assignment_names, loaded_assignment
+from .course import Course
 from .course.yamlcheck import SceneError
 from .submission import locate, read_sources
 
 
 @dataclass
 class Options:
+    course: Course  # what is graded against: its assignments, references, solutions and hints
     timeout: float = DEFAULT_TIMEOUT_S  # per call of the grading job: compiling, and the backstop of the rest
     keep_images: bool = False
     scene_floor_s: float = FLOOR_S  # scene time limits (grader/pacing.py)
@@ -31,9 +31,6 @@ class Options:
     # a fresh worker for each assignment: what a worker keeps (reference stats, hint renders) then
     # never adds up across assignments; the platform entrypoints set it (docs/batch-grading.md)
     worker_per_assignment: bool = False
-    assignments_dir: Path = ASSIGNMENTS_DIR
-    images_dir: Path = IMAGES_DIR
-    solutions_dir: Path = SOLUTIONS_DIR
 
 
 @dataclass
@@ -80,10 +77,9 @@ def grade_entries(worker: Worker, entries, options: Options, document: Submissio
         if options.worker_per_assignment and i:
             worker.close()  # the next call starts a fresh one
         sources = read_sources(entry)
-        assignment = loaded_assignment(entry.assignment, options.assignments_dir)
-        kwargs = dict(assignment=entry.assignment, sources=sources, keep_images=options.keep_images,
-                      assignments_dir=options.assignments_dir, images_dir=options.images_dir,
-                      solutions_dir=options.solutions_dir)
+        assignment = options.course.load(entry.assignment)
+        kwargs = dict(course=options.course, assignment=entry.assignment, sources=sources,
+                      keep_images=options.keep_images)
         result, doc = grade_with_limits(worker, assignment, kwargs, options.timeout,
                                         Limits(options.scene_floor_s, options.scene_factor))
         if doc is not None:
@@ -110,11 +106,10 @@ def grade_entries(worker: Worker, entries, options: Options, document: Submissio
     return graded
 
 
-def grade_folder(path: Path, only: str | None = None, options: Options | None = None,
-                 worker: Worker | None = None) -> Graded:
-    """Grade a submission folder. Raises SubmissionError or SceneError when nothing can be graded."""
-    options = options or Options()
-    known = assignment_names(options.assignments_dir)
+def grade_folder(path: Path, only: str | None, options: Options, worker: Worker | None = None) -> Graded:
+    """Grade a submission folder against ``options.course``. Raises SubmissionError or SceneError when
+    nothing can be graded."""
+    known = options.course.names()
     entries = locate(Path(path), known, only, other_assignments(options, known))
     document = new_result()
     own = worker is None
@@ -139,7 +134,7 @@ def other_assignments(options: Options, known: list[str]) -> list[str]:
     import json
 
     try:
-        marker = json.loads((Path(options.assignments_dir).parent / "BUNDLE.json").read_text())
+        marker = json.loads((options.course.home / "BUNDLE.json").read_text())
     except (OSError, ValueError):
         return []
     return [n for n in marker.get("course_assignments", []) if n not in known]
@@ -155,7 +150,7 @@ def add_not_submitted(document: SubmissionResult, known: list[str], options: Opt
             out.append(graded[name])
             continue
         out.append(failed_before_rendering(
-            loaded_assignment(name, options.assignments_dir), Status.NOT_SUBMITTED,
+            options.course.load(name), Status.NOT_SUBMITTED,
             [Message.error(f"{Status.NOT_SUBMITTED.words} (expected a folder {name}/ with shader.vert and "
                            f"shader.frag)")],
             why=Status.NOT_SUBMITTED.words, kind=ReasonKind.NOT_SUBMITTED))

@@ -47,16 +47,17 @@ ORACLE_JOB = r"""
 import json, sys
 from grader import oracle
 from grader.sandbox import Worker
-from grader.course.parse import assignment_names, load_assignment
+from grader.course import Course
+course = Course.builtin()
 out = {}
 with Worker() as w:
-    for name in assignment_names():
-        r = w.call("grader.robustness.render_references", timeout=300, assignment=name)
+    for name in course.names():
+        r = w.call("grader.robustness.render_references", timeout=300, course=course, assignment=name)
         if r.status != "ok":
             out[name] = {"error": f"{r.status}: {r.detail}"}
             continue
         out["renderer"] = r.value["renderer"]
-        for scene in load_assignment(name).scenes:
+        for scene in course.load(name).scenes:
             image, coverage = r.value["references"][scene.name]
             ag = oracle.agreement(image, coverage, oracle.render(scene))
             out[f"{name}/{scene.name}"] = {**ag.__dict__, "passed": ag.passed()}

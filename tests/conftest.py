@@ -2,7 +2,9 @@
 
 ``worker`` is one spawn'd worker for the whole session (a GL context is created once);
 ``grade_folder`` grades a submission folder through it and returns the result document.
-``write_submission`` lays out shader files in a temporary submission folder.
+``write_submission`` lays out shader files in a temporary submission folder. ``COURSE`` is the
+repository's own course (grader.course.Course), which every test grades against unless it builds
+its own (``linked_course``, or a course folder of its own under tmp_path).
 """
 
 from __future__ import annotations
@@ -29,9 +31,10 @@ os.environ["XDG_CACHE_HOME"] = os.path.join(_HOME_DIRS, "cache")
 os.environ["XDG_STATE_HOME"] = os.path.join(_HOME_DIRS, "state")
 
 ROOT = Path(__file__).resolve().parent.parent
-SOLUTIONS = ROOT / "reference" / "solutions"
+COURSE = __import__("grader.course", fromlist=["Course"]).Course(ROOT)  # the repository's own course
+SOLUTIONS = COURSE.solutions_dir
 # every assignment the repository ships, in the course's order: nothing here names them one by one
-ASSIGNMENTS = tuple(__import__("grader.course.parse", fromlist=["assignment_names"]).assignment_names(ROOT / "assignments"))
+ASSIGNMENTS = tuple(COURSE.names())
 
 
 @pytest.fixture(scope="session")
@@ -48,10 +51,11 @@ def worker():
 def grade_folder(worker):
     from grader import runner
 
-    def grade(path, assignment=None, **options):
-        """The document of what the folder holds: the engine's tests grade one assignment at a time, so
-        the assignments it lacks ("not submitted", tests/test_cli.py) are left out here."""
-        document = runner.grade_folder(Path(path), assignment, runner.Options(**options), worker=worker).result.to_json()
+    def grade(path, assignment=None, course=COURSE, **options):
+        """The document of what the folder holds, graded against ``course``: the engine's tests grade one
+        assignment at a time, so the assignments it lacks ("not submitted", tests/test_cli.py) are left out here."""
+        options = runner.Options(course, **options)
+        document = runner.grade_folder(Path(path), assignment, options, worker=worker).result.to_json()
         document["assignments"] = [a for a in document["assignments"] if a.get("status") != "not_submitted"]
         return document
 
@@ -67,8 +71,25 @@ def write_files(folder: Path, files: dict) -> Path:
 
 
 def course_env(course: Path) -> dict:
-    """The environment that points every verb at the course folder ``course`` (GRADER_HOME)."""
+    """The environment that points every verb at the course folder ``course`` (GRADER_HOME, as an instructor
+    sets it; ``grader --course DIR`` is the same)."""
     return dict(os.environ, GRADER_HOME=str(course))
+
+
+def linked_course(home: Path, images: bool = True):
+    """A course folder at ``home`` (a grader.course.Course): its own ``assignments/`` where the test wrote one
+    (edited copies), else the repository's; the repository's solutions, hints, templates and, unless
+    ``images`` is false, reference images linked in."""
+    from grader.course import Course
+
+    home.mkdir(parents=True, exist_ok=True)
+    reference = home / "reference"
+    reference.mkdir(exist_ok=True)
+    parts = ["assignments", "student_template", "reference/solutions", "reference/mistakes"]
+    for part in parts + (["reference/images"] if images else []):
+        if not (home / part).exists():
+            (home / part).symlink_to(ROOT / part, target_is_directory=True)
+    return Course(home)
 
 
 def lay_out(root: Path, files: dict) -> Path:

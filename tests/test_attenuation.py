@@ -16,15 +16,12 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from conftest import ROOT, SOLUTIONS
+from conftest import COURSE, ROOT, SOLUTIONS
 from grader import oracle, robustness
 from grader.corpus import load_corpus
-from grader.diagnosis import MISTAKES_DIR
 from grader.images import read_reference_png
 from grader.lighting import model
-from grader.paths import IMAGES_DIR
 from grader.refstore import ReferenceStore
-from grader.course.parse import load_assignment
 from grader.stress.command import stress_folder
 
 NAME = "attenuation"
@@ -41,7 +38,7 @@ def _with_light_field(scene, k, field, value):
 
 
 def test_brightest_is_the_terms_for_kc_at_least_one_and_scales_with_one_over_kc():
-    scene = load_assignment(NAME).scene("two_point_lights_ambient")
+    scene = COURSE.load(NAME).scene("two_point_lights_ambient")
     m, lights = scene.material, scene.lights
     terms = sum((np.multiply(m.Ka, li.Ia) + np.multiply(m.Kd, li.Id) + np.multiply(m.Ks, li.Is))[:3] for li in lights)
     bound = model(NAME).brightest(scene)
@@ -58,14 +55,14 @@ def test_brightest_is_the_terms_for_kc_at_least_one_and_scales_with_one_over_kc(
 
 
 def _stored_reference(scene):
-    entry = ReferenceStore().stored_entry(scene)
+    entry = ReferenceStore(COURSE.images_dir, COURSE.solutions_dir).stored_entry(scene)
     assert entry is not None, f"{scene.name}: stale reference; run 'grader reference build --assignment {NAME}'"
-    return read_reference_png(IMAGES_DIR / entry["file"])
+    return read_reference_png(COURSE.images_dir / entry["file"])
 
 
 @pytest.mark.parametrize("change", ["kq", "cutoff", "exponent", "spot_direction"])
 def test_the_oracle_check_fails_for_a_wrong_attenuation_or_cone(change):
-    scene = load_assignment(NAME).scene("spotlight_floor")
+    scene = COURSE.load(NAME).scene("spotlight_floor")
     image, coverage = _stored_reference(scene)
     assert oracle.agreement(image, coverage, oracle.render(scene)).passed()
     fields = scene.lights[0].fields()
@@ -84,7 +81,7 @@ def test_the_oracle_check_fails_for_a_wrong_attenuation_or_cone(change):
 
 
 def test_the_oracle_refuses_a_directional_light():
-    scene = load_assignment(NAME).scene("point_light_falloff")
+    scene = COURSE.load(NAME).scene("point_light_falloff")
     li = scene.lights[0]
     bad = replace(scene, lights=(replace(li, position=(*li.position[:3], 0.0)),))
     with pytest.raises(ValueError, match="point lights and spotlights"):
@@ -93,8 +90,8 @@ def test_the_oracle_refuses_a_directional_light():
 
 def test_store_is_current():
     """Every stored mistake render belongs to the scene as it is now (else: grader calibrate --write-mistakes)."""
-    a = load_assignment(NAME)
-    entries = json.loads((MISTAKES_DIR / "manifest.json").read_text())["assignments"][NAME]
+    a = COURSE.load(NAME)
+    entries = json.loads((COURSE.mistakes_dir / "manifest.json").read_text())["assignments"][NAME]
     hashes = {s.name: s.render_hash for s in a.scenes}
     with_hint = {c.name for c in load_corpus(NAME, CORPUS) if c.hint}
     # and the starter template's renders (its hint: the corpus's template.yaml, grader/diagnosis.py)
@@ -102,18 +99,18 @@ def test_store_is_current():
     for case, entry in entries.items():
         for name, where in entry["scenes"].items():
             assert hashes.get(name) == where["scene_hash"], f"{case}/{name} is stale"
-            assert (MISTAKES_DIR / where["file"]).is_file()
+            assert (COURSE.mistakes_dir / where["file"]).is_file()
 
 
 def test_solution_passes_every_perturbation_with_margin(worker):
     """The hard cone edges move with the raster: the solution keeps half the failing allowance and SSIM 0.02
     above the floor under jitter, MSAA, fp16 and oracle references (measured worst: docs/accuracy.md)."""
-    result = worker.call("grader.robustness.simulate", timeout=300, assignment=NAME,
-                         sources=robustness.solution_sources(NAME))
+    result = worker.call("grader.robustness.simulate", timeout=300, course=COURSE, assignment=NAME,
+                         sources=robustness.solution_sources(COURSE, NAME))
     assert result.status == "ok", result.detail
     assert not result.value["build_errors"], result.value["build_errors"]
     rows = result.value["results"]
-    a = load_assignment(NAME)
+    a = COURSE.load(NAME)
     assert {(r["perturbation"], r["scene"]) for r in rows} == {(p.name, s.name) for p in robustness.PERTURBATIONS
                                                               for s in a.scenes}
     bad = [r for r in rows if not r["passed"]
@@ -135,7 +132,7 @@ def _mutant(tmp_path, name, old, new):
 def test_stress_holds_a_render_to_the_attenuated_bound(worker, tmp_path):
     # multiplying by kc + kl·d + kq·d² instead of dividing: brighter than any correct render can be
     folder = _mutant(tmp_path, "multiplied", "float att = 1.0 / (", "float att = (")
-    doc = stress_folder(folder, NAME, worker=worker)
+    doc = stress_folder(folder, NAME, COURSE, worker=worker)
     high = [f for f in doc["findings"] if f["kind"] == "out_of_range" and "above" in f["message"]]
     assert high, doc["findings"][:5]
     assert not any(f["kind"] == "scale_dependence" for f in doc["findings"])  # not asked of this model
@@ -144,7 +141,7 @@ def test_stress_holds_a_render_to_the_attenuated_bound(worker, tmp_path):
 def test_stress_flags_a_point_light_run_through_the_cone(worker, tmp_path):
     # spot_cutoff 180 not special-cased: pow() of the negative cosines behind the light's spot direction
     folder = _mutant(tmp_path, "cone", "    if (spot_cutoff[i] == 180.0)\n        return 1.0;\n", "")
-    doc = stress_folder(folder, NAME, worker=worker)
+    doc = stress_folder(folder, NAME, COURSE, worker=worker)
     ub = [f for f in doc["findings"] if f["kind"] == "undefined_behaviour" and f["operation"] == "pow"]
     assert ub and any("x < 0" in f["message"] for f in ub), doc["findings"][:5]
 
@@ -153,7 +150,7 @@ def test_handout_calls_each_light_what_it_is():
     """A light with spot_cutoff 180 is listed as a point light, any other as a spotlight (grader.lighting)."""
     from grader.handout import render_handout
 
-    a = load_assignment(NAME)
+    a = COURSE.load(NAME)
     text = render_handout(a)
     for s in a.scenes:
         if s.hidden:

@@ -27,9 +27,9 @@ TIMEOUT = "10"  # seconds per grading job (compiling, and the backstop of the sc
 
 def _full_marks(name: str) -> str:
     """An assignment's points when every scene passes, as the gradebook writes them (from its YAML)."""
-    from grader.course.parse import load_assignment
+    from grader.course import Course
 
-    return f"{sum(s.points for s in load_assignment(name, ROOT / 'assignments').scenes):g}"
+    return f"{sum(s.points for s in Course(ROOT).load(name).scenes):g}"
 
 
 def _put(folder: Path, vert: str, frag: str) -> None:

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import ROOT, run_cli
+from conftest import COURSE, ROOT, run_cli
 from grader.bench.command import Case, load_cases, loglog_slope, pick
 from grader.bench.report import pareto
 
@@ -125,10 +125,9 @@ def test_texture_cost_and_uploads(smoke):
 
     _, out, _ = smoke
     tex = json.loads((out / "bench.json").read_text())["meta"]["textures"]
-    from grader.course.parse import load_assignment
 
-    a = load_assignment(tex["textured"]["assignment"])
-    assert a.scenes[0].textures and not load_assignment(tex["plain"]["assignment"]).scenes[0].textures
+    a = COURSE.load(tex["textured"]["assignment"])
+    assert a.scenes[0].textures and not COURSE.load(tex["plain"]["assignment"]).scenes[0].textures
     assert tex["textured"]["resolution"] == tex["plain"]["resolution"] == list(a.scenes[0].resolution)
     for side in ("textured", "plain"):
         assert 0 < tex[side]["render_s"] < tex[side]["total_s"]  # the comparison adds to the draw

@@ -4,10 +4,9 @@ from __future__ import annotations
 
 import json
 
-from conftest import run_cli
+from conftest import COURSE, run_cli
 from grader.corpus import Case
 from grader.calibrate.margins import analyse
-from grader.course.parse import load_assignment
 
 
 def _case(name, expect):
@@ -15,7 +14,7 @@ def _case(name, expect):
 
 
 def test_flags_uncaught_mistake_and_redundant_scene():
-    a = load_assignment("cel")
+    a = COURSE.load("cel")
     s0, s1 = a.scenes[0].name, a.scenes[1].name
     cases = [_case("ok", "pass"), _case("caught", "fail"), _case("sneaky", "fail")]
 

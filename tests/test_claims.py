@@ -12,10 +12,9 @@ import json
 
 import pytest
 
-from conftest import ROOT
+from conftest import COURSE, ROOT
 from grader.calibrate.claims import Claim, check_texts, load_claims
 from grader.corpus import load_corpus
-from grader.course.parse import assignment_names, load_assignment
 from grader.course.yamlcheck import SceneError
 
 CLAIMS = ROOT / "tests" / "corpus" / "claims.yaml"
@@ -30,17 +29,17 @@ def caught_from_manifest(assignment):
             for s in assignment.scenes}
 
 
-@pytest.mark.parametrize("name", assignment_names())
+@pytest.mark.parametrize("name", COURSE.names())
 def test_every_scene_text_is_true(name):
-    a = load_assignment(name)
-    mistakes = {c.name for c in load_corpus(name) if not c.correct}
+    a = COURSE.load(name)
+    mistakes = {c.name for c in load_corpus(name, COURSE.corpus_dir) if not c.correct}
     true, wrong = check_texts(a, caught_from_manifest(a), mistakes, load_claims(CLAIMS))
     assert wrong == []
     assert len(true) >= 3  # the texts do claim things: the check has something to check
 
 
 def test_a_false_claim_is_flagged():
-    a = load_assignment("cel")
+    a = COURSE.load("cel")
     claims = [Claim(("floor() against round()",), ("round_bands",)), Claim(("band formula",), ("gouraud",))]
     caught = {s.name: set() for s in a.scenes}
     true, wrong = check_texts(a, caught, {"round_bands"}, claims)
@@ -56,11 +55,11 @@ def test_a_false_claim_is_flagged():
 
 def test_the_old_cel_text_would_be_flagged():
     """The issue's example: three_bands_point_light claimed "l computed per fragment", which no cel mistake shows."""
-    a = load_assignment("cel")
+    a = COURSE.load("cel")
     old = "Three bands under a close point light: shows floor() against round() or ceil(), and l computed per fragment."
     scene = next(s for s in a.scenes if s.name == "three_bands_point_light")
     object.__setattr__(scene, "tests", old)
-    mistakes = {c.name for c in load_corpus("cel") if not c.correct}
+    mistakes = {c.name for c in load_corpus("cel", COURSE.corpus_dir) if not c.correct}
     _, wrong = check_texts(a, caught_from_manifest(a), mistakes, load_claims(CLAIMS))
     assert [w["claim"] for w in wrong] == ["computed per fragment"]
 

@@ -16,8 +16,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from conftest import COURSE
 from grader import robustness
-from grader.course.parse import load_assignment
 
 ASSIGNMENTS = ("blinn_phong", "phong", "cel", "multi_light", "bump_mapping", "environment_map", "texture_mapping",
                "toon_ramp")
@@ -27,8 +27,8 @@ ASSIGNMENTS = ("blinn_phong", "phong", "cel", "multi_light", "bump_mapping", "en
 def simulated(worker):
     out = {}
     for name in ASSIGNMENTS:
-        result = worker.call("grader.robustness.simulate", timeout=300, assignment=name,
-                             sources=robustness.solution_sources(name))
+        result = worker.call("grader.robustness.simulate", timeout=300, course=COURSE, assignment=name,
+                             sources=robustness.solution_sources(COURSE, name))
         assert result.status == "ok", result.detail
         assert not result.value["build_errors"], result.value["build_errors"]
         out[name] = result.value["results"]
@@ -42,14 +42,14 @@ def _describe(rows):
 
 @pytest.mark.parametrize("assignment", ASSIGNMENTS)
 def test_every_perturbation_was_simulated(simulated, assignment):
-    scenes = {s.name for s in load_assignment(assignment).scenes}
+    scenes = {s.name for s in COURSE.load(assignment).scenes}
     seen = {(r["perturbation"], r["scene"]) for r in simulated[assignment]}
     assert seen == {(p.name, s) for p in robustness.PERTURBATIONS for s in scenes}
 
 
 @pytest.mark.parametrize("assignment", ASSIGNMENTS)
 def test_solution_passes_the_tolerance_gate_with_margin(simulated, assignment):
-    a = load_assignment(assignment)
+    a = COURSE.load(assignment)
     bad = [r for r in simulated[assignment]
            if r["failing_fraction"] > robustness.MARGIN_SHARE * a.scene(r["scene"]).thresholds.max_failing_fraction]
     assert not bad, _describe(bad)
@@ -57,7 +57,7 @@ def test_solution_passes_the_tolerance_gate_with_margin(simulated, assignment):
 
 # measured: a diagonal half-pixel jitter drops the cel solution's SSIM to 0.8755 (trefoil_five_bands): band edges
 # move. A floor above 0.8755 - SSIM_MARGIN fails it (cel had 0.90 until this was measured; docs/accuracy.md).
-_CEL_FLOOR_TOO_HIGH = min(s.thresholds.min_ssim for s in load_assignment("cel").scenes) > 0.8755 - robustness.SSIM_MARGIN
+_CEL_FLOOR_TOO_HIGH = min(s.thresholds.min_ssim for s in COURSE.load("cel").scenes) > 0.8755 - robustness.SSIM_MARGIN
 
 
 @pytest.mark.parametrize("assignment", [
@@ -67,7 +67,7 @@ _CEL_FLOOR_TOO_HIGH = min(s.thresholds.min_ssim for s in load_assignment("cel").
         "margin: lower it in assignments/cel.yaml (docs/accuracy.md, Cross-driver robustness)"))),
 ])
 def test_solution_stays_above_the_ssim_floor_with_margin(simulated, assignment):
-    a = load_assignment(assignment)
+    a = COURSE.load(assignment)
     bad = [r for r in simulated[assignment]
            if r["ssim"] < a.scene(r["scene"]).thresholds.min_ssim + robustness.SSIM_MARGIN or not r["passed"]]
     assert not bad, _describe(bad)
@@ -75,10 +75,10 @@ def test_solution_stays_above_the_ssim_floor_with_margin(simulated, assignment):
 
 def test_the_simulation_can_fail(worker):
     """A mistake graded the same way fails: the simulation is not passing everything."""
-    vert, frag, _ = robustness.solution_sources("blinn_phong")["reference solution"]
+    vert, frag, _ = robustness.solution_sources(COURSE, "blinn_phong")["reference solution"]
     wrong = frag.replace(b"pow(max(dot(n, h), 0.0), shininess)", b"pow(max(dot(n, h), 0.0), 0.75 * shininess)")
     assert wrong != frag
-    result = worker.call("grader.robustness.simulate", timeout=120, assignment="blinn_phong",
+    result = worker.call("grader.robustness.simulate", timeout=120, course=COURSE, assignment="blinn_phong",
                          sources={"shininess x 0.75": (vert, wrong, "fail")},
                          perturbations=["none", "jitter +0.5x+0.5y"])
     assert result.status == "ok", result.detail
@@ -86,7 +86,7 @@ def test_the_simulation_can_fail(worker):
 
 
 def test_jittered_projection_moves_the_image_by_the_given_pixels():
-    scene = load_assignment("blinn_phong").scene("smooth_cube")
+    scene = COURSE.load("blinn_phong").scene("smooth_cube")
     p = scene.projection_matrix
     q = robustness.jittered_projection(p, scene.resolution, (0.5, -0.25))
     point = np.array([0.3, -0.2, -3.0, 1.0])
@@ -104,9 +104,9 @@ def test_references_hold_across_mesa_versions(worker):
     other = robustness.start_worker(robustness.mesa_environment(Path(SECOND_MESA)))
     try:
         for name in ASSIGNMENTS:
-            out = robustness.cross_mesa(worker, other, name, robustness.solution_sources(name))
+            out = robustness.cross_mesa(worker, other, COURSE, name, robustness.solution_sources(COURSE, name))
             assert out["renderer"] != worker.call("grader.jobs.renderer_info").value
-            a = load_assignment(name)
+            a = COURSE.load(name)
             bad = [r for r in out["results"] if not r["passed"] or r["failing_fraction"] >
                    robustness.MARGIN_SHARE * a.scene(r["scene"]).thresholds.max_failing_fraction]
             assert not bad, _describe(bad)

@@ -14,12 +14,11 @@ from pathlib import Path
 
 import pytest
 
-from conftest import ROOT, run_cli, solution
+from conftest import COURSE, ROOT, run_cli, solution
 
 from grader.export.command import system_packages
-from grader.course.parse import load_assignment
 
-VISIBLE_PHONG = sum(not s.hidden for s in load_assignment("phong").scenes)  # the tests a student sees
+VISIBLE_PHONG = sum(not s.hidden for s in COURSE.load("phong").scenes)  # the tests a student sees
 
 
 def test_one_list_of_system_packages():
@@ -131,7 +130,7 @@ def test_the_platform_entrypoints_grade_each_assignment_in_a_fresh_worker(tmp_pa
 
     worker.start = counted_start
     try:
-        options = runner.Options(worker_per_assignment=True)
+        options = runner.Options(COURSE, worker_per_assignment=True)
         doc = runner.grade_folder(sub, None, options, worker=worker).result.to_json()
     finally:
         worker.close()

@@ -14,7 +14,7 @@ import shutil
 import numpy as np
 import pytest
 
-from conftest import ASSIGNMENTS, ROOT, copy_solution
+from conftest import ASSIGNMENTS, COURSE, ROOT, copy_solution, linked_course
 from grader import runner
 from grader.sandbox import Worker
 from grader.stress.command import stress_folder
@@ -42,7 +42,7 @@ def submission(tmp_path_factory):
 
 
 def _grade(worker, path):
-    return runner.grade_folder(path, None, runner.Options(keep_images=True), worker=worker)
+    return runner.grade_folder(path, None, runner.Options(COURSE, keep_images=True), worker=worker)
 
 
 def _same_images(a, b):
@@ -80,15 +80,15 @@ def test_graded_twice_and_with_one_thread(worker, submission, monkeypatch):
 
 def test_stress_findings_are_deterministic(worker):
     lecture = ROOT / "tests" / "data" / "lecture_shader"
-    a = stress_folder(lecture, "blinn_phong", worker=worker)
-    b = stress_folder(lecture, "blinn_phong", worker=worker)
+    a = stress_folder(lecture, "blinn_phong", COURSE, worker=worker)
+    b = stress_folder(lecture, "blinn_phong", COURSE, worker=worker)
     assert a["findings"] and strip_timings(a) == strip_timings(b)
 
 
 def test_stale_references_are_noted_every_time(worker, submission, tmp_path):
     """With no stored references every scene is rendered from the solution: each scene says so, and
     the note must not depend on whether this worker rendered them already (it once did)."""
-    options = runner.Options(keep_images=True, images_dir=tmp_path / "no-images")
+    options = runner.Options(linked_course(tmp_path / "no-images", images=False), keep_images=True)
     first = runner.grade_folder(submission, "blinn_phong", options, worker=worker).result.to_json()
     second = runner.grade_folder(submission, "blinn_phong", options, worker=worker).result.to_json()
     scenes = first["assignments"][0]["scenes"]

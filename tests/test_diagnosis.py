@@ -8,11 +8,10 @@ import shutil
 import numpy as np
 import pytest
 
-from conftest import ROOT, solution
+from conftest import COURSE, ROOT, solution
 from grader import compare as cmp
-from grader.diagnosis import MISTAKES_DIR, MistakeStore, choose, gate_fraction, prepare, prepared_fraction
+from grader.diagnosis import MistakeStore, choose, gate_fraction, prepare, prepared_fraction
 from grader.images import read_reference_png
-from grader.course.parse import assignment_names, load_assignment
 
 PHONG_HINT = "Phong's r·v lobe instead of Blinn-Phong's n·h"
 
@@ -72,8 +71,8 @@ def test_correct_and_unrelated_renders_get_no_hint(grade_folder, write_submissio
 
 
 def test_reference_image_matches_no_mistake():
-    a = load_assignment("blinn_phong")
-    store = MistakeStore()
+    a = COURSE.load("blinn_phong")
+    store = MistakeStore(COURSE.mistakes_dir)
     for scene in a.scenes:
         assert store.candidates(scene), f"no stored mistakes for {scene.name}: run grader calibrate --write-mistakes"
         image, coverage = read_reference_png(ROOT / "reference/images/blinn_phong" / f"{scene.name}.png")
@@ -81,12 +80,12 @@ def test_reference_image_matches_no_mistake():
 
 
 def test_stale_and_missing_stores_give_no_hint(tmp_path):
-    a = load_assignment("blinn_phong")
+    a = COURSE.load("blinn_phong")
     scene = a.scenes[0]
     assert MistakeStore(tmp_path / "nothing").candidates(scene) == []
     root = tmp_path / "mistakes"
-    shutil.copytree(MISTAKES_DIR / "blinn_phong", root / "blinn_phong")
-    manifest = json.loads((MISTAKES_DIR / "manifest.json").read_text())
+    shutil.copytree(COURSE.mistakes_dir / "blinn_phong", root / "blinn_phong")
+    manifest = json.loads((COURSE.mistakes_dir / "manifest.json").read_text())
     for entry in manifest["assignments"]["blinn_phong"].values():
         for where in entry["scenes"].values():
             where["scene_hash"] = "0" * 64  # as if the scene changed after the store was built
@@ -100,24 +99,24 @@ def test_stale_and_missing_stores_give_no_hint(tmp_path):
                                         "environment_map", "moving_light"])
 def test_store_is_current(assignment):
     """Every stored mistake render belongs to the scene as it is now (else: grader calibrate --write-mistakes)."""
-    a = load_assignment(assignment)
-    manifest = json.loads((MISTAKES_DIR / "manifest.json").read_text())
+    a = COURSE.load(assignment)
+    manifest = json.loads((COURSE.mistakes_dir / "manifest.json").read_text())
     entries = manifest["assignments"][assignment]
     hashes = {r.label: r.render_hash for s in a.scenes for r in s.renders}  # name@k for each frame
     for case, entry in entries.items():
         for name, where in entry["scenes"].items():
             assert hashes.get(name) == where["scene_hash"], f"{case}/{name} is stale"
-            assert (MISTAKES_DIR / where["file"]).is_file()
+            assert (COURSE.mistakes_dir / where["file"]).is_file()
     assert np.mean([len(e["scenes"]) for e in entries.values()]) >= 3
 
 
 def test_reference_build_notes_a_stale_store(tmp_path, capsys):
     from grader.reference.command import _note_stale_mistakes
 
-    a = load_assignment("cel")
-    _note_stale_mistakes([a])
+    a = COURSE.load("cel")
+    _note_stale_mistakes([a], COURSE.mistakes_dir)
     assert "stale" not in capsys.readouterr().out
-    manifest = json.loads((MISTAKES_DIR / "manifest.json").read_text())
+    manifest = json.loads((COURSE.mistakes_dir / "manifest.json").read_text())
     entry = next(e for e in manifest["assignments"]["cel"].values() if a.scenes[0].name in e["scenes"])
     entry["scenes"][a.scenes[0].name]["scene_hash"] = "0" * 64
     (tmp_path / "manifest.json").write_text(json.dumps(manifest))
@@ -128,12 +127,12 @@ def test_reference_build_notes_a_stale_store(tmp_path, capsys):
 
 def test_fast_gate_equals_the_scoring_gate():
     """The diagnosis's prepared gate gives compare()'s failing fraction exactly."""
-    a = load_assignment("multi_light")
-    manifest = json.loads((MISTAKES_DIR / "manifest.json").read_text())["assignments"]["multi_light"]
+    a = COURSE.load("multi_light")
+    manifest = json.loads((COURSE.mistakes_dir / "manifest.json").read_text())["assignments"]["multi_light"]
     for scene in a.scenes[:3]:
         ref, ref_cov = read_reference_png(ROOT / "reference/images/multi_light" / f"{scene.name}.png")
         files = [e["scenes"][scene.name]["file"] for e in manifest.values() if scene.name in e["scenes"]][:4]
-        renders = [(ref, ref_cov)] + [read_reference_png(MISTAKES_DIR / f) for f in files]
+        renders = [(ref, ref_cov)] + [read_reference_png(COURSE.mistakes_dir / f) for f in files]
         checked = 0
         for i, (x, cx) in enumerate(renders):
             for y, cy in renders[i + 1:]:
@@ -146,7 +145,7 @@ def test_fast_gate_equals_the_scoring_gate():
 
 
 TEMPLATE = ROOT / "student_template"
-ASSIGNMENTS = tuple(assignment_names())
+ASSIGNMENTS = tuple(COURSE.names())
 
 
 def _template(assignment):

@@ -6,10 +6,9 @@ import re
 
 import pytest
 
-from conftest import ASSIGNMENTS, ROOT, solution
+from conftest import ASSIGNMENTS, COURSE, ROOT, solution
 
 from grader.handout import render_handout
-from grader.course.parse import load_assignment
 
 
 def _mutate(text: str, old: str, new: str) -> str:
@@ -165,7 +164,7 @@ def test_template_compiles_renders_and_fails_cleanly(grade_folder, assignment):
 
 @pytest.mark.parametrize("assignment", ASSIGNMENTS)
 def test_handout_is_generated_from_the_yaml(assignment):
-    a = load_assignment(assignment)
+    a = COURSE.load(assignment)
     stored = (ROOT / "assignments" / f"{assignment}.md").read_text()
     assert stored == render_handout(a), "run 'grader reference build' to regenerate the handout"
     for name in ("model_matrix", "light_position", "shininess"):
@@ -190,12 +189,12 @@ def test_shift_of_half_a_pixel_passes_while_a_small_shininess_mistake_fails():
             p = s.projection_matrix.copy()
             p[0, 2] += 2 * jitter_px / s.resolution[0]
             s.__dict__["projection_matrix"] = p
-        image, coverage, _, problems = render_with_solution(state.renderer, s, assignment)
+        image, coverage, _, problems = render_with_solution(state.renderer, COURSE, s, assignment)
         assert problems == []
         return image, coverage
 
     assert run_inline("grader.jobs.renderer_info")
-    assignment = load_assignment("blinn_phong")
+    assignment = COURSE.load("blinn_phong")
     scene = assignment.scene("rotated_camera")
     ref, ref_cov = render(scene)
     shifted, shifted_cov = render(scene, jitter_px=0.5)

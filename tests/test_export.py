@@ -12,13 +12,12 @@ from pathlib import Path
 
 import pytest
 
-from conftest import ASSIGNMENTS, ROOT, copy_solution, run_cli, solution
+from conftest import ASSIGNMENTS, COURSE as LECTURE, ROOT, copy_solution, run_cli, solution
 
 from grader.archive import extract
-from grader.course.parse import load_assignment
 
 # the course's scenes, visible and hidden: what each bundle must and must not carry
-COURSE = [load_assignment(name, ROOT / "assignments") for name in ASSIGNMENTS]
+COURSE = [LECTURE.load(name) for name in ASSIGNMENTS]
 SCENES = [s for a in COURSE for s in a.scenes]
 VISIBLE = sum(not s.hidden for s in SCENES)
 HIDDEN = sum(s.hidden for s in SCENES)

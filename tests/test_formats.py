@@ -9,7 +9,7 @@ import xml.etree.ElementTree as ET
 
 import pytest
 
-from conftest import ASSIGNMENTS, lay_out, run_cli, solution
+from conftest import ASSIGNMENTS, COURSE, lay_out, run_cli, solution
 
 SUBMITTED = ("blinn_phong", "phong", "cel")
 ABSENT = tuple(n for n in ASSIGNMENTS if n not in SUBMITTED)
@@ -26,7 +26,7 @@ def graded(worker, tmp_path_factory):
              "phong": (solution("phong")[0], solution("phong")[1].replace("normalize(enorm)", "enorm")),
              "cel": (solution("cel")[0], solution("cel")[1].replace("void main", "void main("))}
     lay_out(root, files)
-    g = runner.grade_folder(root, None, runner.Options(keep_images=True), worker=worker)
+    g = runner.grade_folder(root, None, runner.Options(COURSE, keep_images=True), worker=worker)
     statuses = {a.name: a.status.value for a in g.result.assignments}
     assert statuses == {"blinn_phong": "passed", "phong": "failed", "cel": "compile_error",
                         **{n: "not_submitted" for n in ABSENT}}

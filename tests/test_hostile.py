@@ -13,7 +13,7 @@ import os
 
 import pytest
 
-from conftest import copy_solution, run_cli, solution
+from conftest import COURSE, copy_solution, run_cli, solution
 from grader.glsl import MAX_SOURCE_BYTES
 
 VERT, FRAG = solution("blinn_phong")
@@ -59,7 +59,7 @@ def test_macro_bomb_times_out(write_submission):
 
     with Worker() as fresh:
         doc = runner.grade_folder(write_submission({"blinn_phong": (VERT, macro_bomb())}), "blinn_phong",
-                                  runner.Options(timeout=3), worker=fresh).result.to_json()
+                                  runner.Options(COURSE, timeout=3), worker=fresh).result.to_json()
     a = _only(doc)
     _assert_clean_failure(a, "timed_out")
     # stopped by the job's own 3 s limit while compiling, and not retried (a hung compiler hangs again)

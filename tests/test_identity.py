@@ -19,7 +19,7 @@ import numpy as np
 import pytest
 import yaml
 
-from conftest import ASSIGNMENTS, ROOT
+from conftest import ASSIGNMENTS, COURSE, ROOT
 from grader import interface
 from grader.course import model as scene_module
 from grader.diagnosis import MistakeStore
@@ -80,8 +80,8 @@ def test_hashes_do_not_depend_on_computed_floats(monkeypatch):
 
 def test_stored_references_and_mistakes_stay_current_under_noise(noisy_matrices):
     """What `grader reference verify` and the hints decide: every stored image's key matches."""
-    store = ReferenceStore()
-    mistakes = MistakeStore()
+    store = ReferenceStore(COURSE.images_dir, COURSE.solutions_dir)
+    mistakes = MistakeStore(COURSE.mistakes_dir)
     stale, stale_mistakes = [], []
     for name in ASSIGNMENTS:
         a = parse_assignment(ASSIGNMENTS_DIR / f"{name}.yaml")
@@ -197,11 +197,12 @@ def test_verify_is_clean_with_another_cpu_kernel():
     last bits (the references of three assignments read as stale that way before identity was declared)."""
     for coretype in ("Prescott", "Haswell"):
         env = dict(os.environ, OPENBLAS_CORETYPE=coretype)
-        code = ("from grader.course.parse import assignment_names, load_assignment\n"
+        code = ("from grader.course import Course\n"
                 "from grader.refstore import ReferenceStore, reference_label\n"
-                "s = ReferenceStore()\n"
-                "for n in assignment_names():\n"
-                "    a = load_assignment(n)\n"
+                "c = Course.builtin()\n"
+                "s = ReferenceStore(c.images_dir, c.solutions_dir)\n"
+                "for n in c.names():\n"
+                "    a = c.load(n)\n"
                 "    for r in (r for sc in a.scenes for r in sc.renders):\n"
                 "        for v in (None, *(x.name for x in a.variants)):\n"
                 "            if s.stored_entry(r, v) is None: print('STALE', reference_label(r, v))\n")

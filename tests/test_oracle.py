@@ -13,14 +13,13 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
+from conftest import COURSE
 from grader import oracle
 from grader.images import read_reference_png
-from grader.paths import IMAGES_DIR
 from grader.refstore import ReferenceStore
-from grader.course.parse import assignment_names, load_assignment
 
 # every render: a still scene, or each frame of an animated one (label "name@k", docs/assignments.md)
-SCENES = [(name, render.label) for name in assignment_names() for scene in load_assignment(name).scenes
+SCENES = [(name, render.label) for name in COURSE.names() for scene in COURSE.load(name).scenes
           for render in scene.renders]
 _FIGURES: dict = {}
 
@@ -28,14 +27,14 @@ _FIGURES: dict = {}
 def _render(assignment, label):
     """The scene drawn under ``label``: a still scene, or frame k of an animated one ("name@k")."""
     name = label.split("@", 1)[0]
-    return next(r for r in load_assignment(assignment).scene(name).renders if r.label == label)
+    return next(r for r in COURSE.load(assignment).scene(name).renders if r.label == label)
 
 
 def _stored_reference(scene):
-    entry = ReferenceStore().stored_entry(scene)
+    entry = ReferenceStore(COURSE.images_dir, COURSE.solutions_dir).stored_entry(scene)
     assert entry is not None, (f"{scene.assignment}/{scene.name}: the stored reference is stale (the YAML or the "
                                f"solution changed); run 'grader reference build'")
-    return read_reference_png(IMAGES_DIR / entry["file"])
+    return read_reference_png(COURSE.images_dir / entry["file"])
 
 
 @pytest.mark.parametrize("assignment,scene_name", SCENES, ids=[f"{a}/{s}" for a, s in SCENES])
@@ -73,7 +72,7 @@ def test_worst_figures_over_all_scenes():
 @pytest.mark.parametrize("change", ["shininess", "Kd", "light"])
 def test_the_oracle_check_fails_for_a_wrong_scene(change):
     """A wrong material or light in what the reference shows must not pass unnoticed."""
-    scene = load_assignment("blinn_phong").scene("rotated_camera")
+    scene = COURSE.load("blinn_phong").scene("rotated_camera")
     image, coverage = _stored_reference(scene)
     m = scene.material
     if change == "shininess":  # 25 % off: SSIM alone scores this 0.992 (NOTES.md)
@@ -90,7 +89,7 @@ def test_the_oracle_check_fails_for_a_wrong_scene(change):
 
 def test_the_oracle_check_fails_for_a_shifted_raster():
     """One whole pixel of raster shift is not a sub-pixel driver difference: the edges fail."""
-    scene = load_assignment("blinn_phong").scene("smooth_cube")
+    scene = COURSE.load("blinn_phong").scene("smooth_cube")
     image, coverage = _stored_reference(scene)
     p = scene.projection_matrix.copy()
     p[0, 2] -= 2 * 2.0 / scene.resolution[0]  # two pixels to the right, in NDC
@@ -172,10 +171,10 @@ def test_float_renders_agree_with_the_oracle_far_below_one_8_bit_step(worker):
 
     worst = (0.0, "")
     worst_textured = (0.0, "")
-    for name in assignment_names():
-        result = worker.call("grader.robustness.render_references", timeout=120, assignment=name, raw=True)
+    for name in COURSE.names():
+        result = worker.call("grader.robustness.render_references", timeout=120, course=COURSE, assignment=name, raw=True)
         assert result.status == "ok", result.detail
-        for scene in (r for s in load_assignment(name).scenes for r in s.renders):
+        for scene in (r for s in COURSE.load(name).scenes for r in s.renders):
             color, coverage = result.value["references"][scene.label]
             frame = oracle.render(scene)
             eight = np.ones((3, 3), bool)
@@ -213,7 +212,7 @@ def _with_texture(scene, change):
 ])
 def test_the_oracle_check_fails_for_a_wrong_map(assignment, scene_name, change):
     """A normal map read the wrong way, a cube map with its faces mixed up or another mix must show."""
-    scene = load_assignment(assignment).scene(scene_name)
+    scene = COURSE.load(assignment).scene(scene_name)
     image, coverage = _stored_reference(scene)
     if change == "reflectivity":  # 0.65 -> 0.6
         m = scene.material
@@ -230,7 +229,7 @@ def test_the_oracle_check_fails_for_a_wrong_map(assignment, scene_name, change):
 def test_the_oracle_check_fails_for_a_frame_drawn_with_another_frames_light(frame):
     """Each frame of an animated scene is checked against its own light: frame k's reference drawn with
     frame 0's light (a reference built from a frozen light) fails."""
-    scene = load_assignment("moving_light").scene("orbit_rotated_camera")
+    scene = COURSE.load("moving_light").scene("orbit_rotated_camera")
     render = scene.renders[frame]
     image, coverage = _stored_reference(render)
     assert render.lights[0].position != scene.renders[0].lights[0].position

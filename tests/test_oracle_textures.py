@@ -16,7 +16,7 @@ from scipy import ndimage
 
 from grader import oracle, sampling
 from grader.oracle.models.common import only_texture
-from grader.course.parse import load_assignment
+from grader.course import Course
 
 LIGHT = "light: {position: [0.0, 0.0, 1.0, 0.0], Ia: [0.1, 0.1, 0.1], Id: [0.5, 0.5, 0.5], Is: [0.5, 0.5, 0.5]}"
 MATERIAL = "material: {Ka: [0.1, 0.1, 0.1], Kd: [0.5, 0.5, 0.5], Ks: [0.5, 0.5, 0.5], shininess: 10"
@@ -109,8 +109,8 @@ def _course(root, name, yaml_text, solution, images):
 
 
 def _render(worker, root, name):
-    result = worker.call("grader.robustness.render_references", timeout=120, assignment=name, raw=True,
-                         assignments_dir=root / "assignments", solutions_dir=root / "reference" / "solutions")
+    result = worker.call("grader.robustness.render_references", timeout=120, course=Course(root), assignment=name,
+                         raw=True)
     assert result.status == "ok", result.detail
     return result.value["references"], result.value["renderer"]
 
@@ -137,7 +137,7 @@ def test_2d_filtering_is_fixed_point_with_8_bit_weights(worker, tmp_path, monkey
     root = _course(tmp_path / "course", "probe_2d", PROBE_2D, SOLUTION_2D, images)
     references, renderer = _render(worker, root, "probe_2d")
     _llvmpipe(renderer)
-    a = load_assignment("probe_2d", root / "assignments")
+    a = Course(root).load("probe_2d")
 
     def fixed(scene, f, pow_error):  # the normal-mapping model's lookup: level 0, undecided fragments labelled
         texture = only_texture(scene, "2d")
@@ -164,7 +164,7 @@ def test_cube_maps_filter_across_face_edges(worker, tmp_path, monkeypatch):
              for face in ("px", "nx", "py", "ny", "pz", "nz")}
     root = _course(tmp_path / "course", "probe_cube", PROBE_CUBE, SOLUTION_CUBE, faces)
     references, _ = _render(worker, root, "probe_cube")
-    a = load_assignment("probe_cube", root / "assignments")
+    a = Course(root).load("probe_cube")
     seen = {"seams": 0, "corners": 0}
 
     def seamless(scene, f, pow_error):

@@ -8,16 +8,16 @@ import dataclasses
 import numpy as np
 import pytest
 
-from conftest import ASSIGNMENTS, ROOT
+from conftest import ASSIGNMENTS, COURSE, ROOT
 from grader.planner import plan_scene
-from grader.course.parse import load_assignment
+from grader.course import Course
 
 SPHERE_PROGRAM = {"model_matrix": (0x8B5C, 1), "view_matrix": (0x8B5C, 1), "projection_matrix": (0x8B5C, 1),
                   "light_position": (0x8B52, 1), "Kd": (0x8B52, 1)}
 
 
 def _scene(assignment="blinn_phong", index=0):
-    return load_assignment(assignment).scenes[index]
+    return COURSE.load(assignment).scenes[index]
 
 
 def test_plan_follows_the_declaration_and_the_program():
@@ -74,7 +74,7 @@ def plan_probe(state, progress, assignment: str, vertex: str, fragment: str) -> 
     from grader.jobs import assignment_for
 
     r = state.renderer
-    a = assignment_for(state, assignment)
+    a = assignment_for(state, COURSE, assignment)
     program = r.build(vertex, fragment)
     buffers, rewrites = {}, []
     try:
@@ -135,7 +135,7 @@ def test_grading_a_submission_passes_with_plans(grade_folder):
 
 @pytest.mark.parametrize("assignment", ASSIGNMENTS)
 def test_every_render_plans_its_declared_streams_and_size(assignment):
-    for render in (r for s in load_assignment(assignment).scenes for r in s.renders):
+    for render in (r for s in COURSE.load(assignment).scenes for r in s.renders):
         mesh = render.mesh.build()
         everything = {name for name, _ in render.interface.attributes}
         plan = plan_scene(render, mesh, {}, everything)
@@ -160,8 +160,8 @@ def test_cache_key_changes_with_what_decides_the_result(tmp_path):
     from grader import cache
     from grader.refstore import ReferenceStore
 
-    a = load_assignment("blinn_phong")
-    store = ReferenceStore()
+    a = COURSE.load("blinn_phong")
+    store = ReferenceStore(COURSE.images_dir, COURSE.solutions_dir)
     key = cache.grading_key(a, _sources(), store, "llvmpipe")
     assert key == cache.grading_key(a, _sources(), store, "llvmpipe")
     assert key != cache.grading_key(a, _sources(b"\n// changed\n"), store, "llvmpipe")
@@ -171,7 +171,7 @@ def test_cache_key_changes_with_what_decides_the_result(tmp_path):
     shutil.copytree(ROOT / "assignments", d)
     y = d / "blinn_phong.yaml"
     y.write_text(y.read_text().replace("max_failing_fraction: 0.01", "max_failing_fraction: 0.02", 1))
-    edited = load_assignment("blinn_phong", d)
+    edited = Course(tmp_path).load("blinn_phong")
     assert cache.grading_key(edited, _sources(), store, "llvmpipe") != key
 
 

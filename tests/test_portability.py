@@ -11,7 +11,7 @@ import shutil
 
 import pytest
 
-from conftest import ROOT, solution
+from conftest import COURSE, ROOT, linked_course, solution
 from grader import portability, runner
 
 pytestmark = pytest.mark.skipif(
@@ -41,9 +41,8 @@ def test_lax_shader_keeps_its_verdict_and_gets_a_warning_on_its_line(grade_folde
 
 
 def test_the_reference_solutions_are_portable():
-    from grader.course.parse import assignment_names
 
-    for name in assignment_names():
+    for name in COURSE.names():
         vert, frag = solution(name)
         result = portability.check({"vertex": vert, "fragment": frag}, _names())
         assert result.checked and result.warnings == [], (name, result.warnings)
@@ -88,7 +87,7 @@ def test_strict_assignment_fails_a_lax_shader(tmp_path, worker, write_submission
     shutil.copytree(ROOT / "assignments" / "models", assignments / "models")
     text = (ROOT / "assignments" / "blinn_phong.yaml").read_text()
     (assignments / "blinn_phong.yaml").write_text(text.replace("\nlighting_model:", "\nstrict: true\nlighting_model:", 1))
-    options = runner.Options(assignments_dir=assignments)
+    options = runner.Options(linked_course(tmp_path))
     lax = write_submission({"blinn_phong": (VERT, LAX_FRAG)})
     (a,) = runner.grade_folder(lax, "blinn_phong", options, worker=worker).result.to_json()["assignments"]
     assert a["status"] == "compile_error" and a["score"] == 0
@@ -127,11 +126,11 @@ def warnings_both_ways(state, progress, vertex: str, fragment: str) -> dict:
     waited for before anything is drawn), for one blinn_phong submission."""
     from grader import grading, jobs
 
-    a = jobs.assignment_for(state, "blinn_phong")
+    a = jobs.assignment_for(state, COURSE, "blinn_phong")
     sources = grading.Sources(vertex.encode(), fragment.encode())
     program, built = grading.build_program(state.renderer, a, sources)
     state.renderer.release(program)
-    graded = grading.grade_assignment(state.renderer, a, sources, jobs.store_for(state)).result
+    graded = grading.grade_assignment(state.renderer, a, sources, jobs.store_for(state, COURSE)).result
     return {"built": [str(w) for w in built], "graded": [str(w) for w in graded.warnings]}
 
 

@@ -3,7 +3,7 @@ the overlap changes when pixels are read back, never which pixels or which verdi
 
 from __future__ import annotations
 
-from conftest import solution
+from conftest import COURSE, solution
 
 
 def read_back_early_probe(state, progress) -> dict:
@@ -13,8 +13,8 @@ def read_back_early_probe(state, progress) -> dict:
     from grader.draw import render_scene, submit_scene
     from grader.jobs import assignment_for, solution_program
 
-    a = assignment_for(state, "blinn_phong")
-    program, _ = solution_program(state.renderer, a)
+    a = assignment_for(state, COURSE, "blinn_phong")
+    program, _ = solution_program(state.renderer, COURSE, a)
     first, second = a.scenes[0].renders[0], a.scenes[1].renders[0]
     try:
         alone = render_scene(state.renderer, program, first)
@@ -40,12 +40,12 @@ def grade_both_ways(state, progress, fragment: str) -> dict:
     one with every render read back at once (no overlap); their result documents."""
     from grader import draw, grading, jobs
 
-    a = jobs.assignment_for(state, "blinn_phong")
+    a = jobs.assignment_for(state, COURSE, "blinn_phong")
     vert, _ = solution("blinn_phong")
     sources = grading.Sources(vert.encode(), fragment.encode())
 
     def once():
-        doc = grading.grade_assignment(state.renderer, a, sources, jobs.store_for(state),
+        doc = grading.grade_assignment(state.renderer, a, sources, jobs.store_for(state, COURSE),
                                        diagnose=jobs.diagnosis_for(state, a.name, sources)).result.to_json()
         doc.pop("timings")
         return doc

@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from conftest import ASSIGNMENTS, run_cli, solution
+from conftest import ASSIGNMENTS, COURSE, run_cli, solution
 
 from grader import runner
 from grader.report import INDEX, ReportError, write_report
@@ -57,12 +57,12 @@ def parse(index: Path) -> _Page:
 
 
 def graded(worker, path: Path, only=None):
-    return runner.grade_folder(path, only, runner.Options(keep_images=True), worker=worker)
+    return runner.grade_folder(path, only, runner.Options(COURSE, keep_images=True), worker=worker)
 
 
 def report(tmp_path, worker, submission, only=None):
     g = graded(worker, submission, only)
-    index = write_report(tmp_path / "report", g.result, g.images, submission=submission)
+    index = write_report(tmp_path / "report", g.result, COURSE, g.images, submission=submission)
     return g, index
 
 
@@ -184,7 +184,7 @@ def test_report_folder_that_is_a_file(tmp_path):
     target = tmp_path / "taken"
     target.write_text("x")
     with pytest.raises(ReportError, match="not a folder"):
-        write_report(target, runner.new_result())
+        write_report(target, runner.new_result(), COURSE)
 
 
 def test_cli_report_for_unusable_and_failing_submissions(tmp_path, write_submission):
@@ -257,7 +257,7 @@ def test_ungraded_and_partial_scenes_on_the_page(tmp_path):
     doc = _doc()
     doc["assignments"][0]["scenes"][1].update(graded=False, passed=False)
     doc["assignments"][0]["scenes"][0].update(points=0.5)
-    html = write_report(tmp_path / "r", typed(doc)).read_text()
+    html = write_report(tmp_path / "r", typed(doc), COURSE).read_text()
     assert "not graded" in html and "partial credit" in html
     assert "secret message" not in html and "0.1235" not in html
 

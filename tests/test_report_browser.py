@@ -27,7 +27,7 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from conftest import ASSIGNMENTS, lay_out, solution
+from conftest import ASSIGNMENTS, COURSE, lay_out, solution
 
 from grader import runner
 from grader.report import write_report
@@ -158,12 +158,12 @@ def failing_report(worker, tmp_path_factory):
                                                         "void main()"))
     files["cel"] = solution("cel")
     lay_out(root, files)
-    g = runner.grade_folder(root, None, runner.Options(keep_images=True), worker=worker)
+    g = runner.grade_folder(root, None, runner.Options(COURSE, keep_images=True), worker=worker)
     statuses = {a.name: a.status.value for a in g.result.assignments}
     assert statuses == {"blinn_phong": "failed", "phong": "compile_error", "cel": "passed",
                         **{n: "not_submitted" for n in ASSIGNMENTS if n not in ("blinn_phong", "phong", "cel")}}
     assert any(s.nonfinite_pixels for s in g.result.assignments[0].scenes)
-    return write_report(root.parent / "report", g.result, g.images, submission=root)
+    return write_report(root.parent / "report", g.result, COURSE, g.images, submission=root)
 
 
 @pytest.fixture(scope="module")

@@ -10,14 +10,14 @@ from __future__ import annotations
 
 import io
 
+from conftest import COURSE
 from grader.pacing import Attempts, _stubs, assemble
 from grader.result import Message, SubmissionResult
-from grader.course.parse import load_assignment
 from grader.terminal import error_lines, print_table
 
 
 def test_a_timed_out_scene_is_a_message_the_table_prints():
-    assignment = load_assignment("blinn_phong")
+    assignment = COURSE.load("blinn_phong")
     stubs = _stubs(assignment)
     attempts = Attempts()
     attempts.timed_out[stubs[0].name] = ({"limit_s": 1.0, "reference_s": 0.01}, 2)
@@ -155,7 +155,7 @@ def test_a_failed_submission_and_an_infrastructure_error_read_back():
 
 
 def test_a_timed_out_scenes_tries_survive_the_document():
-    assignment = load_assignment("blinn_phong")
+    assignment = COURSE.load("blinn_phong")
     stubs = _stubs(assignment)
     attempts = Attempts()
     attempts.timed_out[stubs[0].name] = ({"limit_s": 0.987654321, "reference_s": 0.00987654321}, 2)

@@ -13,12 +13,12 @@ import math
 import numpy as np
 import pytest
 
+from conftest import COURSE
 from grader import compare as cmp
 from grader.grading import score_scene
 from grader.result import Verdict
 from grader.rule import Rule, Scores
 from grader.course.model import PartialCredit, Thresholds
-from grader.course.parse import load_assignment
 
 LIMIT, FLOOR = 0.01, 0.9
 RULE = Rule(LIMIT, FLOOR)
@@ -106,7 +106,7 @@ def test_a_still_rule_judges_one_render():
 
 
 def test_the_rule_of_a_scene_is_its_yaml():
-    a = load_assignment("moving_light")
+    a = COURSE.load("moving_light")
     for scene in a.scenes:
         rule = Rule.of(scene)
         t = scene.thresholds
@@ -119,7 +119,7 @@ def test_the_rule_of_a_scene_is_its_yaml():
 
 def test_grading_scores_a_scene_by_the_rule():
     """score_scene's verdict, points and reasons are the rule's, frame by frame."""
-    a = load_assignment("moving_light")
+    a = COURSE.load("moving_light")
     scene = next(s for s in a.scenes if s.frames_to_pass < 1)
     rule = Rule.of(scene)
     n, need = len(scene.frames), rule.frames_needed(len(scene.frames))

@@ -16,7 +16,7 @@ from scipy import ndimage
 
 from grader import oracle, sampling
 from grader.oracle.models.common import normalize
-from grader.course.parse import load_assignment
+from grader.course import Course
 from grader.textures import Texture
 
 VERT = """#version 330 core
@@ -90,16 +90,16 @@ def _course(root, textures: dict, frag: str, sampler: str):
         f"    {sampler}: {{type: {'samplerCube' if sampler == 'sky' else 'sampler2D'}, value: {value}}}\n"
         "defaults:\n  resolution: [128, 128]\n  camera: {target: [0, 0, 0], up: [0, 1, 0], fov_y: 40, near: 0.5, far: 30}\n"
         "scenes:\n" + "".join(scenes))
-    solution = root / "solutions" / "probe"
+    solution = root / "reference" / "solutions" / "probe"
     solution.mkdir(parents=True)
     (solution / "shader.vert").write_text(VERT)
     (solution / "shader.frag").write_text(frag)
-    return load_assignment("probe", root / "assignments")
+    return Course(root).load("probe")
 
 
 def _gl_renders(worker, root) -> dict:
-    result = worker.call("grader.robustness.render_references", timeout=300, assignment="probe", raw=True,
-                         assignments_dir=str(root / "assignments"), solutions_dir=str(root / "solutions"))
+    result = worker.call("grader.robustness.render_references", timeout=300, course=Course(root), assignment="probe",
+                         raw=True)
     assert result.status == "ok", result.detail
     return result.value["references"]
 

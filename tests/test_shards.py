@@ -11,10 +11,9 @@ from pathlib import Path
 
 import pytest
 
-from conftest import ASSIGNMENTS, ROOT, run_cli, solution
-from grader.course.parse import load_assignment
+from conftest import ASSIGNMENTS, COURSE, ROOT, run_cli, solution
 
-FULL = f"{load_assignment('blinn_phong').max_score:g}"  # blinn_phong's points with every scene passed
+FULL = f"{COURSE.load('blinn_phong').max_score:g}"  # blinn_phong's points with every scene passed
 
 
 def _put(folder: Path, vert: str, frag: str) -> None:

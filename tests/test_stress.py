@@ -13,8 +13,7 @@ import json
 import numpy as np
 import pytest
 
-from conftest import ASSIGNMENTS, ROOT, SOLUTIONS, run_cli, solution
-from grader.course.parse import load_assignment
+from conftest import ASSIGNMENTS, COURSE, ROOT, SOLUTIONS, run_cli, solution
 from grader import ubprobe
 from grader.stress.command import stress_folder
 
@@ -24,7 +23,7 @@ VERT, FRAG = solution("blinn_phong")
 
 @pytest.fixture(scope="module")
 def lecture_doc(worker):
-    return stress_folder(LECTURE, "blinn_phong", worker=worker)
+    return stress_folder(LECTURE, "blinn_phong", COURSE, worker=worker)
 
 
 def _kinds(doc):
@@ -56,13 +55,13 @@ def test_lecture_shader_passes_check_on_mesa(grade_folder):
 
 @pytest.mark.parametrize("assignment", ASSIGNMENTS)
 def test_reference_solutions_have_no_findings(worker, assignment):
-    doc = stress_folder(SOLUTIONS / assignment, assignment, worker=worker)
+    doc = stress_folder(SOLUTIONS / assignment, assignment, COURSE, worker=worker)
     assert not doc["errors"]
     assert len(doc["scenes"]) >= 60
     assert doc["findings"] == []
 
 
-VARIANTS = sorted((a, v.name) for a in ASSIGNMENTS for v in load_assignment(a).variants)
+VARIANTS = sorted((a, v.name) for a in ASSIGNMENTS for v in COURSE.load(a).variants)
 
 
 @pytest.mark.parametrize("assignment, variant", VARIANTS, ids=lambda x: str(x))
@@ -74,7 +73,7 @@ def test_accepted_variants_have_no_findings(worker, assignment, variant, tmp_pat
     for name in ("shader.vert", "shader.frag"):
         (folder / name).write_bytes(((own / name) if (own / name).is_file() else SOLUTIONS / assignment / name)
                                     .read_bytes())
-    doc = stress_folder(folder, assignment, worker=worker)
+    doc = stress_folder(folder, assignment, COURSE, worker=worker)
     assert not doc["errors"] and len(doc["scenes"]) >= 60
     assert doc["findings"] == []
 
@@ -106,7 +105,7 @@ MUTANTS = {
 
 @pytest.mark.parametrize("kind", MUTANTS)
 def test_each_kind_of_finding_fires(worker, tmp_path, kind):
-    doc = stress_folder(_mutant(tmp_path, kind, *MUTANTS[kind]), "blinn_phong", worker=worker)
+    doc = stress_folder(_mutant(tmp_path, kind, *MUTANTS[kind]), "blinn_phong", COURSE, worker=worker)
     assert kind in _kinds(doc), doc["findings"][:5]
     f = next(f for f in doc["findings"] if f["kind"] == kind)
     assert f["pixels"] > 0 and f["scene"] and f["message"]
@@ -184,7 +183,7 @@ def test_cli_exit_status_and_json(tmp_path):
 
 def test_nothing_runs_for_a_program_that_does_not_build(worker, tmp_path):
     folder = _mutant(tmp_path, "broken", ("void main()", "void main("))
-    doc = stress_folder(folder, "blinn_phong", worker=worker)
+    doc = stress_folder(folder, "blinn_phong", COURSE, worker=worker)
     assert doc["errors"] and not doc["scenes"]
     from grader.stress.command import exit_status
 
@@ -198,7 +197,7 @@ def test_probe_sees_every_operation(worker, tmp_path):
                                                        "    float extra = min(bad, 1.0) + clamp(bad, 0.0, 1.0);\n"
                                                        "    vec4 ambient"),
                      ("fragColor = vec4(", "fragColor = vec4(0.0 * (zero.x + extra) + "))
-    doc = stress_folder(folder, "blinn_phong", worker=worker)
+    doc = stress_folder(folder, "blinn_phong", COURSE, worker=worker)
     ops = {f["operation"] for f in doc["findings"] if f["kind"] == "undefined_behaviour"}
     assert {"normalize", "min", "clamp"} <= ops, ops
     zero = [f for f in doc["findings"] if f.get("operation") == "normalize" and f["scene"] == "rotated_camera"]
@@ -222,7 +221,7 @@ def test_probe_keeps_extension_directives_first(worker):
 def test_light_opposite_the_viewer_gives_h_of_zero(worker, tmp_path):
     """With v taken as (0, 0, 1) (a corpus mistake), the opposite light makes l + v exactly 0."""
     folder = _mutant(tmp_path, "v_constant", ("vec3 v = normalize(-epos);", "vec3 v = vec3(0.0, 0.0, 1.0);"))
-    doc = stress_folder(folder, "blinn_phong", worker=worker)
+    doc = stress_folder(folder, "blinn_phong", COURSE, worker=worker)
     zero = [f for f in doc["findings"] if f.get("operation") == "normalize"]
     assert zero and all(f["scene"].endswith("/light_opposite_viewer") for f in zero)
     line = next(i for i, t in enumerate((folder / "shader.frag").read_text().split("\n"), 1) if "normalize(l + v)" in t)
@@ -237,6 +236,6 @@ def test_hostile_submission_is_stopped(worker, tmp_path):
 
     folder = _mutant(tmp_path, "bomb")
     (folder / "shader.frag").write_text(macro_bomb())
-    doc = stress_folder(folder, "blinn_phong", timeout=3, worker=worker)
+    doc = stress_folder(folder, "blinn_phong", COURSE, timeout=3, worker=worker)
     assert exit_status(doc) == 2 and not doc["findings"]
     assert "timed out after 3 s" in doc["errors"][0] and "Traceback" not in json.dumps(doc)

@@ -10,9 +10,8 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from conftest import ROOT, solution
+from conftest import COURSE, ROOT, solution
 from grader.lighting import model
-from grader.course.parse import load_assignment
 from grader.stress.command import stress_folder
 
 SCRIPT = ROOT / "scripts" / "make_textures.py"
@@ -45,7 +44,7 @@ def test_committed_textures_are_what_the_script_makes():
     # every texture an assignment reads is one of them
     used = set()
     for name in ("bump_mapping", "environment_map"):
-        for scene in load_assignment(name).scenes:
+        for scene in COURSE.load(name).scenes:
             used |= {t.source for _, t in scene.textures if t.source.startswith("file")}
     assert used == {f"file textures/{rel}" for rel in made if rel.startswith("bump_mapping")}
 
@@ -100,7 +99,7 @@ def test_a_mistake_written_differently_gets_its_hint(grade_folder, tmp_path, ass
 
 
 def test_environment_bound_is_the_mix_of_the_terms_and_the_brightest_texel():
-    scene = load_assignment("environment_map").scene("smooth_cube_room")
+    scene = COURSE.load("environment_map").scene("smooth_cube_room")
     m, li = scene.material, scene.lights[0]
     rho = dict(m.extra)["reflectivity"]
     terms = (np.multiply(m.Ka, li.Ia) + np.multiply(m.Kd, li.Id) + np.multiply(m.Ks, li.Is))[:3]
@@ -114,5 +113,5 @@ def test_stress_flags_a_reflection_added_instead_of_mixed(worker, tmp_path):
     old = "fragColor = vec4(mix(phong, reflection, reflectivity), 1.0);"
     assert old in frag
     folder = _write(tmp_path, "added", vert, frag.replace(old, "fragColor = vec4(phong + reflectivity * reflection, 1.0);"))
-    doc = stress_folder(folder / "added", "environment_map", worker=worker)
+    doc = stress_folder(folder / "added", "environment_map", COURSE, worker=worker)
     assert any(f["kind"] == "out_of_range" and "brightest" in f["message"] for f in doc["findings"]), doc["findings"][:3]

@@ -11,11 +11,9 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from conftest import ROOT
+from conftest import COURSE, ROOT
 from grader import oracle, sampling
 from grader.handout import render_handout
-from grader.paths import MISTAKES_DIR
-from grader.course.parse import load_assignment
 from grader.textures import Texture
 
 TEXTURED = ("texture_mapping", "toon_ramp")
@@ -34,7 +32,7 @@ def test_committed_textures_are_what_the_script_makes(tmp_path, monkeypatch):
         committed = np.asarray(Image.open(ROOT / "assignments" / "textures" / rel))
         assert np.array_equal(np.asarray(Image.open(tmp_path / rel)), committed), f"{rel}: run {SCRIPT.name}"
     # every PNG the two assignments read is one of them
-    used = {t.source for name in TEXTURED for scene in load_assignment(name).scenes for _, t in scene.textures
+    used = {t.source for name in TEXTURED for scene in COURSE.load(name).scenes for _, t in scene.textures
             if t.source.startswith("file")}
     assert used == {f"file textures/{rel}" for rel in made}
 
@@ -42,19 +40,19 @@ def test_committed_textures_are_what_the_script_makes(tmp_path, monkeypatch):
 @pytest.mark.parametrize("assignment", TEXTURED)
 def test_mistake_store_is_current(assignment):
     """Every stored hint render belongs to the scene as it is now (else: grader calibrate --write-mistakes)."""
-    a = load_assignment(assignment)
-    entries = json.loads((MISTAKES_DIR / "manifest.json").read_text())["assignments"][assignment]
+    a = COURSE.load(assignment)
+    entries = json.loads((COURSE.mistakes_dir / "manifest.json").read_text())["assignments"][assignment]
     hashes = {s.name: s.render_hash for s in a.scenes}
     for case, entry in entries.items():
         for name, where in entry["scenes"].items():
             assert hashes.get(name) == where["scene_hash"], f"{case}/{name} is stale"
-            assert (MISTAKES_DIR / where["file"]).is_file()
+            assert (COURSE.mistakes_dir / where["file"]).is_file()
     assert len(entries) >= 10
 
 
 @pytest.mark.parametrize("assignment", TEXTURED)
 def test_handout_says_which_textures_are_srgb_and_how_they_are_bound(assignment):
-    a = load_assignment(assignment)
+    a = COURSE.load(assignment)
     text = render_handout(a)
     for scene in a.scenes:
         if scene.hidden:
@@ -68,7 +66,7 @@ def test_handout_says_which_textures_are_srgb_and_how_they_are_bound(assignment)
 
 
 def test_the_shipped_textures_are_what_the_handouts_say():
-    tm, tr = load_assignment("texture_mapping"), load_assignment("toon_ramp")
+    tm, tr = COURSE.load("texture_mapping"), COURSE.load("toon_ramp")
     assert {t.srgb for s in tm.scenes for n, t in s.textures if n == "diffuse" and t.source.startswith("file")} == {True}
     assert all(not t.srgb for s in tm.scenes for n, t in s.textures if n == "specular")
     ramps = [t for s in tr.scenes for n, t in s.textures if n == "ramp"]
@@ -81,7 +79,7 @@ def test_the_shipped_textures_are_what_the_handouts_say():
 
 
 def test_the_oracle_names_a_missing_texture():
-    scene = load_assignment("texture_mapping").scenes[0]
+    scene = COURSE.load("texture_mapping").scenes[0]
     without = dataclasses.replace(scene, textures=tuple((n, t) for n, t in scene.textures if n != "specular"))
     with pytest.raises(ValueError, match="texture named 'specular'"):
         oracle.render(without)

@@ -18,7 +18,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from conftest import ROOT, solution
+from conftest import ROOT, linked_course, solution
 
 from grader.pacing import FACTOR, FLOOR_S, scene_limit
 
@@ -64,7 +64,7 @@ def test_the_limit_is_a_multiple_of_the_reference_with_a_floor():
 def grade(worker, assignments: Path, submission: Path) -> dict:
     from grader import runner
 
-    options = runner.Options(assignments_dir=assignments)
+    options = runner.Options(linked_course(assignments.parent))
     return runner.grade_folder(submission, "blinn_phong", options, worker=worker).result.to_json()["assignments"][0]
 
 
@@ -108,7 +108,7 @@ def test_a_scene_slower_than_the_floor_passes_on_its_measured_limit(worker, thre
     from grader import runner
 
     assignments, submission = three_scenes
-    options = runner.Options(assignments_dir=assignments, scene_floor_s=0.01)
+    options = runner.Options(linked_course(assignments.parent), scene_floor_s=0.01)
     doc = runner.grade_folder(submission, "blinn_phong", options, worker=worker).result.to_json()["assignments"][0]
     scenes = {s["name"]: s for s in doc["scenes"]}
     assert scenes["rotated_camera"]["passed"] and scenes["trefoil_point_light"]["passed"]

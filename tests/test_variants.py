@@ -14,9 +14,9 @@ from pathlib import Path
 
 import pytest
 
-from conftest import ROOT, SOLUTIONS, run_cli
+from conftest import COURSE, ROOT, SOLUTIONS, run_cli
 from grader.course.model import MODEL
-from grader.course.parse import load_assignment, parse_assignment
+from grader.course.parse import parse_assignment
 from grader.course.yamlcheck import SceneError
 
 CORPUS = ROOT / "tests" / "corpus" / "blinn_phong"
@@ -30,7 +30,7 @@ def _check(folder: Path, out: Path, env=None) -> tuple[int, dict]:
 
 
 def test_blinn_phong_declares_the_gated_variant_and_ships_its_solution():
-    a = load_assignment("blinn_phong")
+    a = COURSE.load("blinn_phong")
     assert [v.name for v in a.variants] == ["gated_specular"]
     assert "l·n" in a.variant("gated_specular").description
     assert (SOLUTIONS / "blinn_phong" / "variants" / "gated_specular" / "shader.frag").is_file()

@@ -11,7 +11,8 @@ from pathlib import Path
 
 import pytest
 
-from grader.course.parse import load_assignment, parse_assignment
+from grader.course import Course
+from grader.course.parse import parse_assignment
 
 from grader.course.yamlcheck import SceneError
 
@@ -182,10 +183,11 @@ def test_python_tags_never_run(tmp_path):
 
 
 def test_file_name_must_match_the_assignment(tmp_path):
-    _write(tmp_path, VALID, name="phong")
+    (tmp_path / "assignments").mkdir()
+    _write(tmp_path / "assignments", VALID, name="phong")
     with pytest.raises(SceneError) as exc:
-        load_assignment("phong", tmp_path)
-    assert str(exc.value).startswith(f"{tmp_path / 'phong.yaml'}:1:")
+        Course(tmp_path).load("phong")
+    assert str(exc.value).startswith(f"{tmp_path / 'assignments' / 'phong.yaml'}:1:")
 
 
 def test_unreadable_file(tmp_path):
@@ -197,25 +199,24 @@ def test_unreadable_file(tmp_path):
 
 
 def test_a_graded_assignment_is_parsed_again_only_when_its_yaml_changed(tmp_path):
-    """grader grade and grader watch grade the same assignment over and over (scene.loaded_assignment):
-    an unchanged file gives the parse already made, a changed one is read again."""
+    """grader grade and grader watch grade the same assignment over and over (Course.load): an unchanged
+    file gives the parse already made, a changed one is read again."""
     import os
     import shutil
 
-    from grader.course.parse import loaded_assignment
-
     root = Path(__file__).resolve().parent.parent / "assignments"
-    shutil.copytree(root / "models", tmp_path / "models")
-    path = tmp_path / "blinn_phong.yaml"
+    shutil.copytree(root / "models", tmp_path / "assignments" / "models")
+    path = tmp_path / "assignments" / "blinn_phong.yaml"
     text = (root / "blinn_phong.yaml").read_text()
     path.write_text(text)
-    first = loaded_assignment("blinn_phong", tmp_path)
-    assert loaded_assignment("blinn_phong", tmp_path) is first
+    course = Course(tmp_path)
+    first = course.load("blinn_phong")
+    assert course.load("blinn_phong") is first
     path.write_text(text.replace("title: ", "title: Renamed ", 1))
     st = path.stat()
     os.utime(path, ns=(st.st_atime_ns, st.st_mtime_ns + 1_000_000))  # a coarse clock must not hide the edit
-    again = loaded_assignment("blinn_phong", tmp_path)
+    again = course.load("blinn_phong")
     assert again is not first and again.title.startswith("Renamed ")
     path.write_text("assignment: [")
     with pytest.raises(SceneError, match="blinn_phong.yaml"):
-        loaded_assignment("blinn_phong", tmp_path)
+        course.load("blinn_phong")

@@ -19,8 +19,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from ..corpus import CORPUS_DIR
-from ..paths import SOLUTIONS_DIR
+from ..course import Course
 from .report import write_outputs
 
 EXIT_OK, EXIT_UNUSABLE = 0, 2
@@ -68,6 +67,7 @@ def sweep_configs(profile: str) -> list:
 @dataclass
 class Profile:
     name: str
+    course: Course  # what is benched: its assignments, solutions, references (every bench job gets it)
     assignments: tuple
     cases_per_assignment: tuple  # (mistakes, correct); None = all
     repeats: int
@@ -81,13 +81,14 @@ class Profile:
     ratio_repeats: int
 
 
-def profile_for(name: str, assignments: tuple) -> Profile:
+def profile_for(name: str, course: Course) -> Profile:
     """The bench's three sizes over the course's assignments (smoke: the first one only)."""
+    assignments = tuple(course.names())
     return {
-        "smoke": Profile("smoke", assignments[:1], (1, 1), 1, 1, 2, 2, (1_000, 4_000), (64, 128), (1, 2), (2,), 1),
-        "quick": Profile("quick", assignments, (2, 1), 3, 1, 4, None, (1_000, 10_000, 100_000, 1_000_000),
+        "smoke": Profile("smoke", course, assignments[:1], (1, 1), 1, 1, 2, 2, (1_000, 4_000), (64, 128), (1, 2), (2,), 1),
+        "quick": Profile("quick", course, assignments, (2, 1), 3, 1, 4, None, (1_000, 10_000, 100_000, 1_000_000),
                          (64, 128, 256, 512, 1024), (1, 2, 4, 8, 16), (4, 8, 16, 32), 2),
-        "full": Profile("full", assignments, (None, None), 3, 1, 4, None,
+        "full": Profile("full", course, assignments, (None, None), 3, 1, 4, None,
                         (1_000, 4_000, 16_000, 64_000, 256_000, 1_000_000), (64, 128, 256, 512, 1024),
                         (1, 2, 4, 8, 16, 32), (4, 8, 16, 32), 3),
     }[name]
@@ -133,24 +134,29 @@ def pick(cases: list[Case], counts: tuple) -> list[Case]:
     return spread(mistakes, n_m) + spread(correct, n_c)
 
 
-def solution_sources(assignment: str):
+def solution_sources(course: Course, assignment: str):
     from ..grading import Sources
 
-    folder = SOLUTIONS_DIR / assignment
+    folder = course.solutions_dir / assignment
     return Sources((folder / "shader.vert").read_bytes(), (folder / "shader.frag").read_bytes())
 
 
 # --- worker calls -----------------------------------------------------------------------------------
 
 class Runner:
-    def __init__(self):
+    """Calls the bench's jobs (grader.bench.jobs.NAME, named by NAME: each gets ``course=``) and any other
+    job named by its import path, with the arguments given, in one worker."""
+
+    def __init__(self, course: Course):
         from ..sandbox import Worker
 
+        self.course = course
         self.worker = Worker(recycle_after=10 ** 6)
 
     def __call__(self, target: str, timeout: float = 900.0, **kwargs):
-        result = self.worker.call(f"grader.bench.jobs.{target}" if "." not in target else target,
-                                  timeout=timeout, **kwargs)
+        if "." not in target:
+            target, kwargs = f"grader.bench.jobs.{target}", dict(kwargs, course=self.course)
+        result = self.worker.call(target, timeout=timeout, **kwargs)
         if result.status != "ok":
             raise BenchError(f"bench job {target} {result.status}: {result.detail.strip()[:400]}")
         return result.value
@@ -191,7 +197,7 @@ def run_sweep(call, profile: Profile, corpus: Path, log) -> tuple[list, dict]:
             info["corpus_found"] = True
         else:
             # no corpus: the reference solution alone still gives timings and the SSIM error
-            src = solution_sources(assignment)
+            src = solution_sources(profile.course, assignment)
             cases = [Case(assignment, "reference_solution", True, src.vertex.decode(), src.fragment.decode())]
         for i, case in enumerate(cases):
             log(f"sweep {assignment}/{case.name} ({i + 1}/{len(cases)})")
@@ -259,14 +265,14 @@ def run_ratio(call, profile: Profile, log) -> dict:
     times: dict[str, list[float]] = {k: [] for k in flags}
     log("reference submission: warm-up pass (references loaded, meshes built, shaders in Mesa's cache)")
     for assignment in profile.assignments:
-        src = solution_sources(assignment)
+        src = solution_sources(profile.course, assignment)
         call("fast_grade", assignment=assignment, sources=src)
         call("naive_grade", assignment=assignment, sources=src)
     for rep in range(profile.ratio_repeats):
         log(f"reference submission: shipped path against the straightforward loop ({rep + 1}/{profile.ratio_repeats})")
         f_total, variant_totals = 0.0, {k: 0.0 for k in flags}
         for assignment in profile.assignments:
-            src = solution_sources(assignment)
+            src = solution_sources(profile.course, assignment)
             res = call("fast_grade", assignment=assignment, sources=src)
             f_total += res["seconds"]
             if rep == 0:
@@ -289,13 +295,13 @@ def run_ratio(call, profile: Profile, log) -> dict:
     return out
 
 
-def _write_students(root: Path, n: int, corpus: Path, assignments) -> Path:
+def _write_students(root: Path, n: int, corpus: Path, course: Course, assignments) -> Path:
     """n student folders, each holding every assignment (correct corpus variants, else the solution)."""
     variants = {}
     for a in assignments:
         ok = [c for c in load_cases(corpus, a) if c.correct]
         if not ok:
-            src = solution_sources(a)
+            src = solution_sources(course, a)
             ok = [Case(a, "solution", True, src.vertex.decode(), src.fragment.decode())]
         variants[a] = ok
     for i in range(n):
@@ -324,9 +330,9 @@ def run_jobs_curve(profile: Profile, corpus: Path, work: Path, log) -> list:
     env = dict(os.environ, GRADER_NO_CACHE="1")
 
     def grade(subs: Path, out: Path, jobs: int) -> subprocess.Popen:
-        return subprocess.Popen([sys.executable, "-m", "grader", "grade", str(subs), "--out", str(out),
-                                 "--jobs", str(jobs), "--force"], stdout=subprocess.DEVNULL,
-                                stderr=subprocess.PIPE, text=True, env=env)
+        return subprocess.Popen([sys.executable, "-m", "grader", "--course", str(profile.course.home), "grade",
+                                 str(subs), "--out", str(out), "--jobs", str(jobs), "--force"],
+                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, env=env)
 
     def timed(runs: list, curve: str, x: int, jobs: int) -> None:
         load, cpu0, t0 = os.getloadavg()[0], _children_cpu(), time.perf_counter()
@@ -341,7 +347,7 @@ def run_jobs_curve(profile: Profile, corpus: Path, work: Path, log) -> list:
             shutil.rmtree(out, ignore_errors=True)
 
     for n in profile.submissions:
-        subs = _write_students(work / f"subs{n}", n, corpus, profile.assignments)
+        subs = _write_students(work / f"subs{n}", n, corpus, profile.course, profile.assignments)
         for jobs in (1, 2):
             log(f"grader grade: {n} submissions, --jobs {jobs}")
             timed([(subs, work / f"grades{n}_{jobs}")], "submissions", n, jobs)
@@ -350,27 +356,26 @@ def run_jobs_curve(profile: Profile, corpus: Path, work: Path, log) -> list:
         log(f"two independent `grader grade --jobs 1` side by side, {half} submissions each")
         subs = work / f"subs{half}"  # written above when half is one of the counts; graded twice at once
         if not subs.is_dir():
-            _write_students(subs, half, corpus, profile.assignments)
+            _write_students(subs, half, corpus, profile.course, profile.assignments)
         timed([(subs, work / "side_out0"), (subs, work / "side_out1")], "side_by_side", 2 * half, 1)
     return rows
 
 
-def run_cache_savings(work: Path, log) -> list:
+def run_cache_savings(course: Course, work: Path, log) -> list:
     """`grader check` of the reference submission: document cache warm against off (same process costs)."""
     import json
 
     env = dict(os.environ, GRADER_CACHE_DIR=str(work / "doccache"))
     env.pop("GRADER_NO_CACHE", None)  # on for the cold and warm runs, off for the third
-    from ..paths import SOLUTIONS_DIR
-
-    submission = SOLUTIONS_DIR  # a correct submission: the solutions folder has one folder per assignment
+    submission = course.solutions_dir  # a correct submission: the solutions folder has one folder per assignment
     if not submission.is_dir():
         return []
 
     def check(extra_env, tag):
         target = work / f"check_{tag}.json"
         t0 = time.perf_counter()
-        subprocess.run([sys.executable, "-m", "grader", "check", str(submission), "--json", str(target)],
+        subprocess.run([sys.executable, "-m", "grader", "--course", str(course.home), "check", str(submission),
+                        "--json", str(target)],
                        capture_output=True, text=True, env={**env, **extra_env}, timeout=600)
         wall = time.perf_counter() - t0
         doc = json.loads(target.read_text())
@@ -390,7 +395,7 @@ def run_worker_skips(runner, profile: Profile, corpus: Path, log) -> list:
 
     assignment = profile.assignments[0]
     ok = [c for c in load_cases(corpus, assignment) if c.correct]
-    student = (Sources(ok[0].vertex.encode(), ok[0].fragment.encode()) if ok else solution_sources(assignment))
+    student = (Sources(ok[0].vertex.encode(), ok[0].fragment.encode()) if ok else solution_sources(profile.course, assignment))
     log("skips: planner, uniforms, comparison shortcuts, stored references")
     rows = [tuple(r) for r in runner("skip_savings", assignment=assignment, student=student,
                                    repeats=3 if profile.name == "smoke" else 7)]
@@ -405,7 +410,8 @@ def run_worker_skips(runner, profile: Profile, corpus: Path, log) -> list:
     missing = Sources(None, None, problems=["shader.vert: missing", "shader.frag: missing"])
     t0 = time.perf_counter()
     for _ in range(5):
-        runner.worker.call("grader.jobs.grade", timeout=60, assignment=assignment, sources=missing)
+        runner.worker.call("grader.jobs.grade", timeout=60, course=profile.course, assignment=assignment,
+                           sources=missing)
     rows.append(("absent assignment: no job sent", 0.0, (time.perf_counter() - t0) / 5, "per assignment"))
     return rows
 
@@ -414,17 +420,16 @@ def run_texture_cost(runner, profile: Profile, log) -> dict | None:
     """A textured scene against the same scene untextured, and texture uploads counted (issue 12); in a
     fresh worker, so its first grading uploads every texture and the second shows whether they were reused.
     None where the course has no assignment with textures or none without."""
-    from ..course.parse import assignment_names, load_assignment
-
+    course = profile.course
     textured = plain = None
-    for name in assignment_names():
-        a = load_assignment(name)
+    for name in course.names():
+        a = course.load(name)
         has = any(r.textures for s in a.scenes for r in s.renders)
         if has and textured is None and a.scenes[0].renders[0].textures:
             textured = name
-        elif not has and plain is None and a.lighting_model and (SOLUTIONS_DIR / name).is_dir():
+        elif not has and plain is None and a.lighting_model and (course.solutions_dir / name).is_dir():
             plain = name
-    if textured is None or plain is None or not (SOLUTIONS_DIR / textured).is_dir():
+    if textured is None or plain is None or not (course.solutions_dir / textured).is_dir():
         return None
     log(f"textures: {textured} against the same scene untextured ({plain}), uploads counted")
     runner.worker.close()  # a fresh worker: nothing uploaded yet
@@ -439,16 +444,14 @@ def missing_extra() -> list[str]:
 
 
 def run(args) -> int:
-    from ..course.parse import assignment_names
-
     missing = missing_extra()
     if missing:
         print(f"grader bench: needs the bench extra ({', '.join(missing)} not installed): "
               f"pip install -e '.[bench]' (make bench does)", file=sys.stderr)
         return EXIT_UNUSABLE
-    profile = profile_for("smoke" if args.smoke else "quick" if args.quick else "full", tuple(assignment_names()))
+    profile = profile_for("smoke" if args.smoke else "quick" if args.quick else "full", args.course)
     out = Path(args.out)
-    corpus = Path(args.corpus) if args.corpus else CORPUS_DIR
+    corpus = Path(args.corpus) if args.corpus else args.course.corpus_dir
     try:
         out.mkdir(parents=True, exist_ok=True)
         probe = out / ".bench-write-test"
@@ -491,7 +494,7 @@ def run(args) -> int:
 
 
 def _measure(profile: Profile, corpus: Path, work: Path, log):
-    runner = Runner()
+    runner = Runner(profile.course)
     try:
         renderer = runner("grader.jobs.renderer_info")
         log(f"renderer: {renderer}; profile {profile.name}; corpus {corpus}")
@@ -504,7 +507,7 @@ def _measure(profile: Profile, corpus: Path, work: Path, log):
         scaling = [{"curve": "triangles", "x": r["triangles"], "jobs": 1, "seconds": r["render_s"] + r["readback_s"]}
                    for r in runner("triangles_scaling", assignment=profile.assignments[0],
                                    counts=list(profile.triangles), repeats=profile.repeats)]
-        src = solution_sources(profile.assignments[0])
+        src = solution_sources(profile.course, profile.assignments[0])
         ok = [c for c in load_cases(corpus, profile.assignments[0]) if c.correct]
         vert, frag = (ok[0].vertex, ok[0].fragment) if ok else (src.vertex.decode(), src.fragment.decode())
         res_rows = runner("resolution_scaling", assignment=profile.assignments[0], vertex=vert, fragment=frag,
@@ -524,12 +527,13 @@ def _measure(profile: Profile, corpus: Path, work: Path, log):
     finally:
         runner.close()
     scaling += run_jobs_curve(profile, corpus, work, log)
-    skips += run_cache_savings(work, log)
+    skips += run_cache_savings(profile.course, work, log)
     from .watch import WatchBenchError, save_to_file_latency
 
     log("grader watch: save -> rewritten --json FILE")
     try:
-        watch = save_to_file_latency(work / "watch", profile.assignments[0], saves=WATCH_SAVES[profile.name],
+        watch = save_to_file_latency(work / "watch", profile.course, profile.assignments[0],
+                                     saves=WATCH_SAVES[profile.name],
                                      log=log)
     except WatchBenchError as exc:
         raise BenchError(str(exc)) from None

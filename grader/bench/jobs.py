@@ -10,7 +10,6 @@ from __future__ import annotations
 import dataclasses
 import statistics
 import time
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -20,7 +19,6 @@ from ..gl import BuildError
 from ..draw import forget_mesh, mesh_for, render_scene
 from ..grading import Sources, best_variant, build_program, compare_renders, grade_assignment, score_compared
 from ..jobs import assignment_for, store_for
-from ..paths import SOLUTIONS_DIR
 from ..refstore import ReferenceStore
 from ..planner import plan_scene
 from ..rule import Rule, Scores
@@ -49,16 +47,16 @@ def _draw(renderer, program, scene, float_target: bool = True):
     return render_scene(renderer, program, scene, detect_nonfinite=float_target)
 
 
-def _solution_program(state, assignment: str):
-    key = ("bench_solution", assignment)
+def _solution_program(state, course, assignment: str):
+    key = ("bench_solution", assignment, course)
     if key not in state.cache:
-        folder = Path(SOLUTIONS_DIR) / assignment
+        folder = course.solutions_dir / assignment
         state.cache[key] = state.renderer.build((folder / "shader.vert").read_text(),
                                                 (folder / "shader.frag").read_text())
     return state.cache[key]
 
 
-def _reference(state, scene, factor: int = 1):
+def _reference(state, course, scene, factor: int = 1):
     """The solution's render of ``scene`` (at ``factor`` x its resolution, box-downsampled), cached,
     with its compare.reference_stats when ``factor`` is 1 (as a grading worker keeps them; the
     truth renders are compared without: at 1024^2 stats take 84 MB, and a worker holding them for
@@ -67,7 +65,7 @@ def _reference(state, scene, factor: int = 1):
     if key not in state.cache:
         for old in [k for k in state.cache if k[0] == "bench_ref" and k[1] != scene.assignment]:
             del state.cache[old]
-        prog = _solution_program(state, scene.assignment)
+        prog = _solution_program(state, course, scene.assignment)
         image, coverage = _render_downsampled(state.renderer, prog, scene, factor)
         stats = cmp.reference_stats(image, scene.thresholds) if factor == 1 else None
         state.cache[key] = (image, coverage, stats)
@@ -130,7 +128,7 @@ def compare_config(config: dict, image, coverage, ref, ref_cov, thresholds, stat
     return Scores(ssim, fraction)
 
 
-def sweep_case(state, progress, assignment: str, vertex: str, fragment: str, configs: list, repeats: int = 1,
+def sweep_case(state, progress, course, assignment: str, vertex: str, fragment: str, configs: list, repeats: int = 1,
                truth_factor: int = 0, max_scenes: int | None = None) -> dict:
     """One submission (a corpus case) under every configuration: scores, verdicts and timings.
 
@@ -142,7 +140,7 @@ def sweep_case(state, progress, assignment: str, vertex: str, fragment: str, con
     from, at the configuration's own resolution.
     """
     r = state.renderer
-    a = assignment_for(state, assignment)
+    a = assignment_for(state, course, assignment)
     scenes = a.scenes[:max_scenes] if max_scenes else a.scenes
     progress(f"compiling {assignment}")
     t0 = time.perf_counter()
@@ -169,7 +167,7 @@ def sweep_case(state, progress, assignment: str, vertex: str, fragment: str, con
                 for scene in scenes:
                     progress(f"truth render {scene.name} at {size}x{size}")
                     sc = at_resolution(scene, size, 0)
-                    ref, ref_cov, _ = _reference(state, sc, factor)
+                    ref, ref_cov, _ = _reference(state, course, sc, factor)
                     img, cov = _render_downsampled(r, program, sc, factor)
                     res = cmp.compare(img, cov, ref, ref_cov, sc.thresholds)
                     out["truth"][key][scene.name] = {"ssim": res.ssim, "passed": Rule.of(sc).passes(res),
@@ -182,7 +180,7 @@ def sweep_case(state, progress, assignment: str, vertex: str, fragment: str, con
             for scene in scenes:
                 progress(f"{config['name']} {scene.name}")
                 sc = at_resolution(scene, config["resolution"], config["msaa"])
-                ref, ref_cov, stats = _reference(state, sc)
+                ref, ref_cov, stats = _reference(state, course, sc)
                 draws, reads, compares = [], [], []
                 for _ in range(max(1, config.get("repeats") or repeats)):
                     frame = _draw(r, program, sc)
@@ -203,7 +201,7 @@ def sweep_case(state, progress, assignment: str, vertex: str, fragment: str, con
     return out
 
 
-def naive_grade(state, progress, assignment: str, sources: Sources, compile_per_scene: bool = True,
+def naive_grade(state, progress, course, assignment: str, sources: Sources, compile_per_scene: bool = True,
                 upload_per_scene: bool = True, full_frame: bool = True, use_skimage: bool = True) -> dict:
     """The straightforward loop a first grader would write, for the target ratio.
 
@@ -214,8 +212,8 @@ def naive_grade(state, progress, assignment: str, sources: Sources, compile_per_
     of those choices off, so the bench can say what each optimisation saves.
     """
     r = state.renderer
-    a = assignment_for(state, assignment)
-    store = store_for(state)
+    a = assignment_for(state, course, assignment)
+    store = store_for(state, course)
     config = {"impl": "skimage" if use_skimage else "ours", "region": not full_frame, "window": "gauss11"}
     t_start = time.perf_counter()
     phases = {"compile": 0.0, "render": 0.0, "compare": 0.0, "upload": 0.0}
@@ -249,10 +247,10 @@ def naive_grade(state, progress, assignment: str, sources: Sources, compile_per_
     return {"seconds": time.perf_counter() - t_start, "phases": phases, "verdicts": verdicts}
 
 
-def fast_grade(state, progress, assignment: str, sources: Sources) -> dict:
+def fast_grade(state, progress, course, assignment: str, sources: Sources) -> dict:
     """The shipped path (grading.grade_assignment, no document cache), timed the same way."""
-    a = assignment_for(state, assignment)
-    store = store_for(state)
+    a = assignment_for(state, course, assignment)
+    store = store_for(state, course)
     t0 = time.perf_counter()
     outcome = grade_assignment(state.renderer, a, sources, store)
     seconds = time.perf_counter() - t0
@@ -276,10 +274,10 @@ class _Replicated:
         return self.store.same_as_model(self.base[scene.name], variant)
 
 
-def scenes_scaling(state, progress, assignment: str, sources: Sources, counts: list, repeats: int = 3) -> list:
+def scenes_scaling(state, progress, course, assignment: str, sources: Sources, counts: list, repeats: int = 3) -> list:
     """Grading time of one submission against the number of scenes (the assignment's scenes, repeated)."""
-    a = assignment_for(state, assignment)
-    store = store_for(state)
+    a = assignment_for(state, course, assignment)
+    store = store_for(state, course)
     rows = []
     for n in counts:
         scenes, base = [], {}
@@ -300,11 +298,11 @@ def scenes_scaling(state, progress, assignment: str, sources: Sources, counts: l
     return rows
 
 
-def triangles_scaling(state, progress, assignment: str, counts: list, size: int = 256, repeats: int = 3) -> list:
+def triangles_scaling(state, progress, course, assignment: str, counts: list, size: int = 256, repeats: int = 3) -> list:
     """Render + readback time of the solution on a UV sphere of growing triangle count."""
-    a = assignment_for(state, assignment)
+    a = assignment_for(state, course, assignment)
     base = a.scenes[0]
-    prog = _solution_program(state, assignment)
+    prog = _solution_program(state, course, assignment)
     rows = []
     for target in counts:
         # a UV sphere of s stacks and 2s slices has 2 * s * 2s triangles (poles included)
@@ -325,16 +323,16 @@ def triangles_scaling(state, progress, assignment: str, counts: list, size: int 
     return rows
 
 
-def resolution_scaling(state, progress, assignment: str, vertex: str, fragment: str, sizes: list,
+def resolution_scaling(state, progress, course, assignment: str, vertex: str, fragment: str, sizes: list,
                        repeats: int = 3) -> list:
     """Render, readback and compare time of one scene against the render resolution."""
-    a = assignment_for(state, assignment)
+    a = assignment_for(state, course, assignment)
     program = state.renderer.build(vertex, fragment)
     rows = []
     try:
         for size in sizes:
             scene = at_resolution(a.scenes[0], size, 0)
-            ref, ref_cov, stats = _reference(state, scene)
+            ref, ref_cov, stats = _reference(state, course, scene)
             _draw(state.renderer, program, scene)
             draws, reads, compares = [], [], []
             for _ in range(repeats):
@@ -352,11 +350,11 @@ def resolution_scaling(state, progress, assignment: str, vertex: str, fragment: 
     return rows
 
 
-def skip_savings(state, progress, assignment: str, student: Sources, repeats: int = 5) -> list:
+def skip_savings(state, progress, course, assignment: str, student: Sources, repeats: int = 5) -> list:
     """What each in-worker skip saves: (name, seconds with the skip, seconds without, unit)."""
     r = state.renderer
-    a = assignment_for(state, assignment)
-    store = store_for(state)
+    a = assignment_for(state, course, assignment)
+    store = store_for(state, course)
     rows = []
     program, _ = build_program(r, a, student)
     if program is None:
@@ -441,11 +439,11 @@ def skip_savings(state, progress, assignment: str, student: Sources, repeats: in
     # stored references against rendering them from the solution at grading time
     def load_all(render: bool):
         if render:  # a store with no stored images: every reference is rendered from the solution
-            s = ReferenceStore(Path(SOLUTIONS_DIR) / "__no_stored_images__", SOLUTIONS_DIR,
-                               lambda sc, variant=None: _render_downsampled(r, _solution_program(state, sc.assignment),
-                                                                            sc, 1))
+            s = ReferenceStore(course.solutions_dir / "__no_stored_images__", course.solutions_dir,
+                               lambda sc, variant=None: _render_downsampled(
+                                   r, _solution_program(state, course, sc.assignment), sc, 1))
         else:
-            s = ReferenceStore()
+            s = ReferenceStore(course.images_dir, course.solutions_dir)
         for sc in a.scenes:
             s.get(sc)
 
@@ -454,9 +452,10 @@ def skip_savings(state, progress, assignment: str, student: Sources, repeats: in
     return rows
 
 
-def compile_error_grade(state, progress, assignment: str, sources: Sources) -> dict:
+def compile_error_grade(state, progress, course, assignment: str, sources: Sources) -> dict:
     t0 = time.perf_counter()
-    outcome = grade_assignment(state.renderer, assignment_for(state, assignment), sources, store_for(state))
+    outcome = grade_assignment(state.renderer, assignment_for(state, course, assignment), sources,
+                               store_for(state, course))
     return {"seconds": time.perf_counter() - t0, "status": outcome.result.status.value}
 
 
@@ -468,7 +467,7 @@ def _sampled_textures(assignment) -> set:
     return {t.digest for s in assignment.scenes for r in s.renders for n, t in r.textures if n in names}
 
 
-def texture_cost(state, progress, textured: str, plain: str, repeats: int = 9) -> dict:
+def texture_cost(state, progress, course, textured: str, plain: str, repeats: int = 9) -> dict:
     """The first scene of ``textured`` drawn by its solution against the same scene (mesh, model, camera,
     resolution) drawn untextured by ``plain``'s solution with ``plain``'s lights and material: medians of
     render + readback and of render + readback + compare (against the render shifted by a pixel, as a
@@ -477,14 +476,14 @@ def texture_cost(state, progress, textured: str, plain: str, repeats: int = 9) -
     a texture on first use and reuses it, so the first grading uploads each distinct texture once, the
     second and the timed renders none."""
     r = state.renderer
-    ta, pa = assignment_for(state, textured), assignment_for(state, plain)
+    ta, pa = assignment_for(state, course, textured), assignment_for(state, course, plain)
     tex_scene = ta.scenes[0].renders[0]
     plain_scene = dataclasses.replace(pa.scenes[0].renders[0], mesh=tex_scene.mesh, transform=tex_scene.transform,
                                       camera=tex_scene.camera, resolution=tex_scene.resolution, msaa=tex_scene.msaa,
                                       background=tex_scene.background)
-    folder = Path(SOLUTIONS_DIR) / textured
+    folder = course.solutions_dir / textured
     sources = Sources((folder / "shader.vert").read_bytes(), (folder / "shader.frag").read_bytes())
-    store = store_for(state)
+    store = store_for(state, course)
     gradings = []
     for _ in range(2):
         before = r.stats["texture_uploads"]
@@ -492,8 +491,8 @@ def texture_cost(state, progress, textured: str, plain: str, repeats: int = 9) -
         gradings.append({"uploads": r.stats["texture_uploads"] - before,
                          "passed": all(s.passed for s in outcome.result.scenes)})
     uploads_before = r.stats["texture_uploads"]
-    progs = {"textured": (_solution_program(state, textured), tex_scene),
-             "plain": (_solution_program(state, plain), plain_scene)}
+    progs = {"textured": (_solution_program(state, course, textured), tex_scene),
+             "plain": (_solution_program(state, course, plain), plain_scene)}
     refs = {}
     times: dict[str, dict[str, list[float]]] = {k: {"render": [], "total": []} for k in progs}
     for k, (prog, scene) in progs.items():

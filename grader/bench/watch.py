@@ -20,7 +20,6 @@ import sys
 import time
 from pathlib import Path
 
-from ..paths import SOLUTIONS_DIR
 
 POLL_S = 0.002
 WAIT_S = 120.0  # for one result; a loaded machine is slow, never this slow
@@ -63,18 +62,20 @@ def _wait_for_run(target: Path, run: int, proc) -> float:
     raise WatchBenchError(f"grader watch did not write run {run} within {WAIT_S:.0f} s")
 
 
-def save_to_file_latency(work: Path, assignment: str = "blinn_phong", saves: int = 9, log=None) -> dict:
-    """Median and max seconds from a save to the rewritten FILE, over ``saves`` saves (after the first grade)."""
+def save_to_file_latency(work: Path, course, assignment: str = "blinn_phong", saves: int = 9, log=None) -> dict:
+    """Median and max seconds from a save to the rewritten FILE, over ``saves`` saves (after the first grade),
+    of `grader watch` on a solution of ``course`` (a grader.course.Course)."""
     folder = work / "watched"
     folder.mkdir(parents=True, exist_ok=True)
-    vert = (SOLUTIONS_DIR / assignment / "shader.vert").read_text()
-    frag = (SOLUTIONS_DIR / assignment / "shader.frag").read_text()
+    vert = (course.solutions_dir / assignment / "shader.vert").read_text()
+    frag = (course.solutions_dir / assignment / "shader.frag").read_text()
     wrong = frag.replace("max(dot(n, h), 0.0)", "dot(n, h)")
     (folder / "shader.vert").write_text(vert)
     (folder / "shader.frag").write_text(frag)
     target = work / "watch.json"
     env = dict(os.environ, GRADER_NO_CACHE="1")
-    proc = subprocess.Popen([sys.executable, "-m", "grader", "watch", str(folder), "--assignment", assignment,
+    proc = subprocess.Popen([sys.executable, "-m", "grader", "--course", str(course.home), "watch", str(folder),
+                             "--assignment", assignment,
                              "--json", str(target)], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
                             text=True, env=env, start_new_session=True)
     latencies: list[float] = []

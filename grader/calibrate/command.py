@@ -12,11 +12,11 @@ from ..errors import job_failure_line
 from ..atomic import write_json, write_text
 from ..grading import Sources
 from ..images import write_png
-from ..paths import MANIFEST, MISTAKES_DIR
+from ..course import MANIFEST
+from ..refstore import ReferenceStore
 from ..sandbox import Worker
-from ..course.parse import assignment_names, load_assignment
 from ..course.yamlcheck import SceneError
-from ..corpus import CORPUS_DIR, CorpusError, load_corpus, load_template
+from ..corpus import CorpusError, load_corpus, load_template
 from ..diagnosis import TEMPLATE, source_hash
 from .claims import CLAIMS_FILE, check_texts, load_claims
 from .coverage import measure as measure_coverage, print_coverage
@@ -78,9 +78,9 @@ def print_report(r: dict, out=sys.stdout) -> None:
         print(f"  TEXT of {m['scene']} is not true: {m['problem']}", file=out)
 
 
-def write_mistakes(assignment, cases, results: dict, renderer: str, root: Path = MISTAKES_DIR,
-                   template=None) -> int:
-    """Store the renders of the hinted mistakes in the scenes they fail, with a manifest entry each;
+def write_mistakes(assignment, cases, results: dict, renderer: str, root: Path, template=None) -> int:
+    """Store the renders of the hinted mistakes in the scenes they fail (under ``root``: the course's
+    reference/mistakes/), with a manifest entry each;
     and the starter template's (``template``: corpus.Template), kind "template", with its source hash."""
     manifest_path = root / MANIFEST
     manifest = json.loads(manifest_path.read_text()) if manifest_path.is_file() else {"assignments": {}}
@@ -123,13 +123,15 @@ def write_mistakes(assignment, cases, results: dict, renderer: str, root: Path =
 
 
 def run(args) -> int:
-    corpus_dir = Path(args.corpus) if args.corpus else CORPUS_DIR
+    course = args.course
+    corpus_dir = Path(args.corpus) if args.corpus else course.corpus_dir
     try:
-        names = [args.assignment] if args.assignment else assignment_names()
-        assignments = [load_assignment(n) for n in names]
+        names = [args.assignment] if args.assignment else course.names()
+        assignments = [course.load(n) for n in names]
         corpora = {a.name: load_corpus(a.name, corpus_dir) for a in assignments}
         claims = load_claims(corpus_dir / CLAIMS_FILE)
-        templates = {a.name: load_template(a.name, corpus_dir) if args.write_mistakes else None for a in assignments}
+        templates = {a.name: load_template(a.name, corpus_dir, course.template_dir) if args.write_mistakes else None
+                     for a in assignments}
     except (SceneError, CorpusError) as exc:
         print(f"grader: {exc}", file=sys.stderr)
         return 2
@@ -144,8 +146,8 @@ def run(args) -> int:
             if template is not None:  # graded beside the corpus, kept out of the margins
                 keep.append(TEMPLATE)
                 jobs.append((TEMPLATE, Sources(template.vertex, template.fragment)))
-            result = worker.call("grader.calibrate.jobs.score_cases", timeout=600, assignment=a.name,
-                                 cases=jobs, keep_images=keep)
+            result = worker.call("grader.calibrate.jobs.score_cases", timeout=600, course=course,
+                                 assignment=a.name, cases=jobs, keep_images=keep)
             if result.status != "ok":
                 print(job_failure_line(result, f"calibrating {a.name}"), file=sys.stderr)
                 return 2
@@ -163,16 +165,17 @@ def run(args) -> int:
             report["ok"] = report["ok"] and not report["text_mismatches"]
             report["renderer"] = renderer
             report["cases"] = {n: {k: v for k, v in c.items() if k != "images"} for n, c in value["cases"].items()}
-            report["coverage"] = measure_coverage(worker, a)
+            report["coverage"] = measure_coverage(worker, course, a)
             report["variants"] = measure_variants(a, {n: dict(c, expect="pass" if n in correct else "fail")
-                                                      for n, c in report["cases"].items()})
+                                                      for n, c in report["cases"].items()},
+                                                  ReferenceStore(course.images_dir, course.solutions_dir))
             print_report(report, out)
             print_variants(report["variants"], correct, out)
             print_coverage(report["coverage"], out)
             if args.write_mistakes:
                 if template_result is not None:
                     value["cases"][TEMPLATE] = template_result
-                n = write_mistakes(a, cases, value["cases"], renderer, template=templates[a.name])
+                n = write_mistakes(a, cases, value["cases"], renderer, course.mistakes_dir, template=templates[a.name])
                 print(f"  wrote {n} mistake renders under reference/mistakes/{a.name}/", file=out)
             reports.append(report)
     print(f"\nrenderer: {renderer}", file=out)

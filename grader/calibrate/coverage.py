@@ -10,11 +10,12 @@ from .. import coverage
 from ..lighting import model as lighting_model
 
 
-def measure(worker, assignment, assignment_text: str | None = None, scenes=None) -> dict:
+def measure(worker, course, assignment, assignment_text: str | None = None, scenes=None) -> dict:
     """The coverage report of ``assignment`` (its scenes named in ``scenes``, all by default). The geometry
     is pure NumPy here; only the clipped sums need the solution's render, one worker job."""
     chosen = [s for s in assignment.scenes if scenes is None or s.name in scenes]
-    result = worker.call("grader.calibrate.jobs.clipped_shares", timeout=300, assignment=assignment.name,
+    result = worker.call("grader.calibrate.jobs.clipped_shares", timeout=300, course=course,
+                         assignment=assignment.name,
                          assignment_text=assignment_text, scenes=None if scenes is None else list(scenes))
     clipped = result.value if result.status == "ok" else {}
     meshes, per_scene = {}, {}

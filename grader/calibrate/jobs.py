@@ -10,35 +10,34 @@ import numpy as np
 from ..grading import grade_assignment
 from ..images import to_rgba8
 from ..jobs import assignment_for, solution_program, store_for
-from ..paths import ASSIGNMENTS_DIR
 
 
-def assignment_in(state, assignment: str, assignment_text: str | None = None):
+def assignment_in(state, course, assignment: str, assignment_text: str | None = None):
     """The assignment as its file says, or as ``assignment_text`` says (grader design's candidate scenes,
     parsed as if they were that file: its models and textures read from the course's folder)."""
     if assignment_text is None:
-        return assignment_for(state, assignment)
+        return assignment_for(state, course, assignment)
     from ..course.parse import parse_assignment
 
     key = ("assignment_text", assignment, hashlib.sha256(assignment_text.encode()).hexdigest())
     if key not in state.cache:
         for old in [k for k in state.cache if isinstance(k, tuple) and k[:2] == ("assignment_text", assignment)]:
             del state.cache[old]  # one candidate set at a time
-        state.cache[key] = parse_assignment(ASSIGNMENTS_DIR / f"{assignment}.yaml", assignment_text)
+        state.cache[key] = parse_assignment(course.file(assignment), assignment_text)
     return state.cache[key]
 
 
-def score_cases(state, progress, assignment: str, cases: list, keep_images=(), assignment_text: str | None = None,
+def score_cases(state, progress, course, assignment: str, cases: list, keep_images=(), assignment_text: str | None = None,
                 scenes=None) -> dict:
     """``cases``: [(name, Sources)]. Returns per case the status and per scene SSIM, failing fraction, verdict;
     for the names in ``keep_images``, the RGBA8 render of every render (alpha = coverage). ``assignment_text``:
     grade the scenes of that text instead of the file's (:func:`assignment_in`); ``scenes``: only these names."""
     import dataclasses
 
-    a = assignment_in(state, assignment, assignment_text)
+    a = assignment_in(state, course, assignment, assignment_text)
     if scenes is not None:
         a = dataclasses.replace(a, scenes=tuple(s for s in a.scenes if s.name in set(scenes)))
-    store = store_for(state)
+    store = store_for(state, course)
     out = {}
     for name, sources in cases:
         progress(f"grading corpus case {assignment}/{name}")
@@ -56,14 +55,14 @@ def score_cases(state, progress, assignment: str, cases: list, keep_images=(), a
     return {"renderer": state.renderer.renderer, "stale": list(store.rendered), "cases": out}
 
 
-def clipped_shares(state, progress, assignment: str, assignment_text: str | None = None, scenes=None) -> dict:
+def clipped_shares(state, progress, course, assignment: str, assignment_text: str | None = None, scenes=None) -> dict:
     """Per render label, the share of the reference solution's covered pixels whose unclamped output
     exceeds grader.coverage.CLIPPED_ABOVE in some channel: where a sum is clipped above 1."""
     from ..coverage import CLIPPED_ABOVE
     from ..draw import render_scene
 
-    a = assignment_in(state, assignment, assignment_text)
-    program, _ = solution_program(state.renderer, a)
+    a = assignment_in(state, course, assignment, assignment_text)
+    program, _ = solution_program(state.renderer, course, a)
     out = {}
     try:
         for scene in a.scenes:

@@ -16,11 +16,11 @@ from ..refstore import MissingReference, ReferenceStore
 from ..rule import Rule
 
 
-def measure(assignment, cases: dict, store: ReferenceStore | None = None) -> list:
+def measure(assignment, cases: dict, store: ReferenceStore) -> list:
     """Per accepted variant: {"name", "description", "differs": {render label: failing fraction against the
     model's reference, where it fails the scene's rule}, "same": [labels where it passes], "matched_by":
-    {correct case: [scenes that matched this variant]}, "missing": [labels without a reference]}."""
-    store = store or ReferenceStore()
+    {correct case: [scenes that matched this variant]}, "missing": [labels without a reference]}; ``store``: the
+    course's stored references."""
     out = []
     for variant in assignment.variants:
         entry = {"name": variant.name, "description": variant.description, "differs": {}, "same": [],

@@ -57,7 +57,7 @@ def write_html_report(args, document: SubmissionResult, images: dict | None = No
     from ..report import ReportError, write_report
 
     try:
-        return write_report(Path(args.report), document, images, submission=Path(args.path))
+        return write_report(Path(args.report), document, args.course, images, submission=Path(args.path))
     except ReportError as exc:
         print(f"grader: {exc}", file=sys.stderr)
         return None
@@ -66,12 +66,12 @@ def write_html_report(args, document: SubmissionResult, images: dict | None = No
 def view_of(args) -> str:
     from ..formats import default_view
 
-    return getattr(args, "view", None) or default_view()
+    return getattr(args, "view", None) or default_view(args.course)
 
 
 def run(args) -> int:
     out = sys.stderr if args.json == "-" else sys.stdout
-    options = Options()
+    options = Options(args.course)
     options.keep_images = bool(getattr(args, "prairielearn", None) or getattr(args, "report", None))
     if args.timeout:
         options.timeout = args.timeout

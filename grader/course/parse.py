@@ -23,7 +23,6 @@ import numpy as np
 from ..interface import (MAX_COUNT, STREAMS, Interface, InterfaceError, UniformDecl, check_name,
                          normalise_version, parse_type, parse_value)
 from ..lighting import MODELS, LightingModel
-from ..paths import ASSIGNMENTS_DIR
 from .assets import read_mesh, read_textures
 from .design import read_design
 from .model import (DEFAULT_RESOLUTION, DEFAULT_THRESHOLDS, MODEL, Assignment, Camera, Frame, Light, Material,
@@ -405,16 +404,11 @@ def _check_values(c: Checker, raw, where, scene: Scene) -> None:
             c.fail(f"{where}.{key}" if key else where, line, str(exc))
 
 
-_ORDER_RE = None
+_ORDER_RE = re.compile(r"^order:\s*(-?\d+)\s*(#.*)?$", re.M)
 
 
-def _order_of(path: Path) -> int:
+def order_of(path: Path) -> int:
     """The optional top-level ``order:`` of an assignment file, read without parsing it (for listings)."""
-    import re
-
-    global _ORDER_RE
-    if _ORDER_RE is None:
-        _ORDER_RE = re.compile(r"^order:\s*(-?\d+)\s*(#.*)?$", re.M)
     try:
         m = _ORDER_RE.search(path.read_text(encoding="utf-8", errors="replace"))
     except OSError:
@@ -488,41 +482,3 @@ def _read_variants(c, raw, line) -> tuple:
             description = text(c, spec, where, at)
         out.append(Variant(name, description))
     return tuple(out)
-
-
-def assignment_names(directory: Path = ASSIGNMENTS_DIR) -> list[str]:
-    """Assignment names by each file's ``order:`` (0 where it has none), then by name."""
-    paths = sorted(Path(directory).glob("*.yaml"))
-    return [p.stem for p in sorted(paths, key=lambda p: (_order_of(p), p.stem))]
-
-
-def load_assignment(name: str, directory: Path = ASSIGNMENTS_DIR) -> Assignment:
-    path = Path(directory) / f"{name}.yaml"
-    if not path.is_file():
-        raise SceneError(f"unknown assignment {name!r} (have: {', '.join(assignment_names(directory))})")
-    a = parse_assignment(path)
-    if a.name != name:
-        raise SceneError(f"{path}:1: 'assignment: {a.name}' must match the file name '{name}'")
-    return a
-
-
-_LOADED: dict = {}  # (YAML path, mtime, size) -> Assignment
-
-
-def loaded_assignment(name: str, directory: Path = ASSIGNMENTS_DIR) -> Assignment:
-    """load_assignment(name, directory), parsed again only when its YAML file changed: a class, or a
-    watch's every save (its grading and its report), grades the same assignment over and over
-    (15-25 ms a parse for blinn_phong).
-    Only the YAML file is watched: a mesh or texture it names that changes under an unchanged YAML
-    is not read again, as a worker, which keeps its own parse (grader.jobs.assignment_for), does not."""
-    path = Path(directory) / f"{name}.yaml"
-    try:
-        st = path.stat()
-        key = (str(path.resolve()), st.st_mtime_ns, st.st_size)
-    except OSError:
-        return load_assignment(name, directory)  # says what is wrong
-    if key not in _LOADED:
-        if len(_LOADED) > 64:
-            _LOADED.clear()
-        _LOADED[key] = load_assignment(name, directory)
-    return _LOADED[key]

@@ -14,15 +14,14 @@ from ..errors import job_failure_line
 from ..atomic import write_text
 from ..calibrate.coverage import measure as measure_coverage
 from ..calibrate.margins import analyse
-from ..corpus import CORPUS_DIR, CorpusError, load_corpus
+from ..corpus import CorpusError, load_corpus
 from ..coverage import LABELS, NAMES, SHOWN_SHARE, light_kinds, not_applicable, scene_shares, shown
 from ..grading import Sources
 from ..lighting import model as lighting_model
-from ..paths import ASSIGNMENTS_DIR
 from ..result import Status
 from ..robustness import MARGIN_SHARE, SSIM_MARGIN
 from ..sandbox import Worker
-from ..course.parse import load_assignment, parse_assignment
+from ..course.parse import parse_assignment
 from ..course.design import design_of
 from ..course.yamlcheck import SceneError, load_yaml
 from .candidates import candidate, mutate
@@ -55,12 +54,13 @@ class _Design:
     def __init__(self, args, out):
         self.args, self.out = args, out
         self.name = args.assignment
-        self.path = ASSIGNMENTS_DIR / f"{self.name}.yaml"
-        self.assignment = load_assignment(self.name)
+        self.course = args.course
+        self.path = self.course.file(self.name)
+        self.assignment = self.course.load(self.name)
         raw = load_yaml(self.path)
         self.doc = _plain(raw)
         explicit = design_of(self.path, raw)
-        corpus_dir = Path(args.corpus) if args.corpus else CORPUS_DIR
+        corpus_dir = Path(args.corpus) if args.corpus else self.course.corpus_dir
         self.cases = load_corpus(self.name, corpus_dir)
         self.mistakes = [c.name for c in self.cases if not c.correct]
         self.correct = [c.name for c in self.cases if c.correct]
@@ -168,8 +168,8 @@ class _Design:
         for start in range(0, len(names), BATCH):
             batch = names[start:start + BATCH]
             result = worker.call("grader.design.jobs.evaluate", timeout=60 + 10 * len(batch) * len(self.jobs) / 10,
-                                 assignment=self.name, assignment_text=self.text(batch), cases=self.jobs,
-                                 resolution=list(self.ranges.search_resolution))
+                                 course=self.course, assignment=self.name, assignment_text=self.text(batch),
+                                 cases=self.jobs, resolution=list(self.ranges.search_resolution))
             if result.status in ("error", "unavailable") and not result.events:
                 # the solution does not build, no OpenGL, a parse the parent accepted: nothing will run
                 raise RuntimeError(f"evaluating the candidates failed: {result.detail.splitlines()[0]}")
@@ -187,8 +187,8 @@ class _Design:
 
     def confirm(self, worker, names) -> dict:
         """Each named candidate graded at its own resolution by calibrate's job: {candidate: per-case numbers}."""
-        result = worker.call("grader.calibrate.jobs.score_cases", timeout=600, assignment=self.name,
-                             cases=self.jobs, assignment_text=self.text(names))
+        result = worker.call("grader.calibrate.jobs.score_cases", timeout=600, course=self.course,
+                             assignment=self.name, cases=self.jobs, assignment_text=self.text(names))
         if result.status != "ok":
             raise RuntimeError(job_failure_line(result, f"confirming {', '.join(names)}").removeprefix("grader: "))
         cases = result.value["cases"]
@@ -327,15 +327,15 @@ def run(args) -> int:
                 d.blocks[new] = scene_block(d.candidates[new])
             # the coverage first: it gives the scenes' texts, and a text is part of what calibrate checks
             designed_only = parse_assignment(d.path, d.text(final))
-            coverage = measure_coverage(worker, designed_only, d.text(final))
+            coverage = measure_coverage(worker, d.course, designed_only, d.text(final))
             for new, scene in zip(final, designed_only.scenes):
                 rest = {k: v for k, v in d.candidates[new].items() if k not in ("name", "tests")}
                 d.candidates[new] = {"name": new, "tests": _describe(scene.mesh, coverage["scenes"][new]), **rest}
                 d.blocks[new] = scene_block(d.candidates[new])
             # the final numbers: the designed scenes and the assignment's own, graded as calibrate grades them
             both = d.text(final, own=True)
-            result = worker.call("grader.calibrate.jobs.score_cases", timeout=900, assignment=d.name, cases=d.jobs,
-                                 assignment_text=both)
+            result = worker.call("grader.calibrate.jobs.score_cases", timeout=900, course=d.course,
+                                 assignment=d.name, cases=d.jobs, assignment_text=both)
             if result.status != "ok":
                 raise RuntimeError(job_failure_line(result, "grading the designed scenes").removeprefix("grader: "))
         except (RuntimeError, SceneError) as exc:

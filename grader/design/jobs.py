@@ -26,17 +26,17 @@ from ..rule import Rule
 from ..course.model import variant_names
 
 
-def _programs(state, assignment, cases: list):
+def _programs(state, course, assignment, cases: list):
     """name -> built Program (or None: it did not build), the solution's under None's key ``""``."""
     key = ("design_programs", assignment.name)
     cache = state.cache.setdefault(key, {})
     out = {}
     if "" not in cache:
-        cache[""] = solution_program(state.renderer, assignment)[0]
+        cache[""] = solution_program(state.renderer, course, assignment)[0]
     out[""] = cache[""]
     for variant in variant_names(assignment):  # each accepted variant's solution: a reference too
         if f"variant:{variant}" not in cache:
-            cache[f"variant:{variant}"] = solution_program(state.renderer, assignment, variant=variant)[0]
+            cache[f"variant:{variant}"] = solution_program(state.renderer, course, assignment, variant=variant)[0]
         out[f"variant:{variant}"] = cache[f"variant:{variant}"]
     for name, sources in cases:
         digest = hashlib.sha256((sources.vertex or b"") + b"\0" + (sources.fragment or b"")).hexdigest()
@@ -52,7 +52,7 @@ def at_resolution(scene, resolution):
     return scene if tuple(scene.resolution) == tuple(resolution) else dataclasses.replace(scene, resolution=tuple(resolution))
 
 
-def evaluate(state, progress, assignment: str, assignment_text: str, cases: list, resolution) -> dict:
+def evaluate(state, progress, course, assignment: str, assignment_text: str, cases: list, resolution) -> dict:
     """Each scene of ``assignment_text`` at ``resolution``: the solution's render as the reference (and each
     accepted variant's, as grading has them), then every case's failing fraction, SSIM and verdict under the
     scene's rule against the closest of them.
@@ -60,8 +60,8 @@ def evaluate(state, progress, assignment: str, assignment_text: str, cases: list
     Returns {scene name: {"problems": [...], "coverage": share of the frame, "clipped": share of the covered
     pixels the solution's unclamped output puts above grader.coverage.CLIPPED_ABOVE, "cases": {case:
     {"failing_fraction", "ssim", "passed", "nonfinite"}}}}; a case that does not build is absent from "cases"."""
-    a = assignment_in(state, assignment, assignment_text)
-    programs = _programs(state, a, cases)
+    a = assignment_in(state, course, assignment, assignment_text)
+    programs = _programs(state, course, a, cases)
     r = state.renderer
     out = {}
     for scene in a.scenes:

@@ -17,12 +17,10 @@ from pathlib import Path
 from typing import Any
 
 from .. import __version__
-from ..paths import ASSIGNMENTS_DIR, HOME, IMAGES_DIR, MISTAKES_DIR, SOLUTIONS_DIR, TEMPLATE_DIR
-from ..paths import MANIFEST
-from ..refstore import ReferenceStore, load_manifest, reference_label
+from ..course import MANIFEST, Course
 from ..course.model import variant_names
-from ..course.parse import assignment_names, load_assignment
 from ..course.yamlcheck import SceneError
+from ..refstore import ReferenceStore, load_manifest, reference_label
 
 EXIT_WRITTEN, EXIT_REFUSED = 0, 2
 MARKER = "BUNDLE.json"
@@ -99,24 +97,26 @@ def project_file() -> bytes:
             f'[tool.setuptools.packages.find]\ninclude = ["grader*"]\n').encode()
 
 
-def reference_files(assignments: list[str], with_hidden: bool, allow_stale: bool) -> list[tuple[str, bytes, bool]]:
+def reference_files(course: Course, assignments: list[str], with_hidden: bool,
+                    allow_stale: bool) -> list[tuple[str, bytes, bool]]:
     """Reference PNGs and a manifest of just those; refuses when one is missing or stale (unless allowed)."""
-    store = ReferenceStore(IMAGES_DIR, SOLUTIONS_DIR)
-    manifest = load_manifest(IMAGES_DIR)
+    images = course.images_dir
+    store = ReferenceStore(images, course.solutions_dir)
+    manifest = load_manifest(images)
     kept, files, stale = {}, [], []
     for name in assignments:
-        a = load_assignment(name, ASSIGNMENTS_DIR)
+        a = course.load(name)
         for scene in (r for s in a.scenes for r in s.renders):
             if scene.hidden and not with_hidden:
                 continue
             for variant in (None, *variant_names(a)):  # the accepted variants' references travel too
                 entry = store.stored_entry(scene, variant)
                 label = reference_label(scene, variant)
-                if entry is None or not (IMAGES_DIR / entry["file"]).is_file():
+                if entry is None or not (images / entry["file"]).is_file():
                     stale.append(label)
                     continue
                 kept[label] = entry
-                files.append((f"reference/images/{entry['file']}", (IMAGES_DIR / entry["file"]).read_bytes(),
+                files.append((f"reference/images/{entry['file']}", (images / entry["file"]).read_bytes(),
                               False))
     if stale and not allow_stale:
         raise ExportError(f"the reference images of {', '.join(stale)} are missing or stale: run "
@@ -127,15 +127,15 @@ def reference_files(assignments: list[str], with_hidden: bool, allow_stale: bool
     return files
 
 
-def mistake_files(assignments: list[str], with_hidden: bool) -> list[tuple[str, bytes, bool]]:
+def mistake_files(course: Course, assignments: list[str], with_hidden: bool) -> list[tuple[str, bytes, bool]]:
     """The known-mistake renders behind the grader's hints (grader/diagnosis.py), hidden scenes' only
     for the instructor's side: a wrong render of a hidden scene would show that scene."""
-    root = MISTAKES_DIR
+    root = course.mistakes_dir
     try:
         manifest = json.loads((root / MANIFEST).read_text())
     except (OSError, ValueError):
         return []  # no store: no hints, grading is unaffected
-    hidden = {(name, r.label) for name in assignments for sc in load_assignment(name, ASSIGNMENTS_DIR).scenes
+    hidden = {(name, r.label) for name in assignments for sc in course.load(name).scenes
               if sc.hidden for r in sc.renders}
     files: list[tuple[str, bytes, bool]] = []
     kept: dict[str, dict[str, Any]] = {}  # assignment -> case -> its manifest entry, with the scenes kept
@@ -153,33 +153,33 @@ def mistake_files(assignments: list[str], with_hidden: bool) -> list[tuple[str, 
     return files
 
 
-def common_files(assignments: list[str], student: bool = False) -> list[tuple[str, bytes, bool]]:
+def common_files(course: Course, assignments: list[str], student: bool = False) -> list[tuple[str, bytes, bool]]:
     files = package_files(student)
-    files += mistake_files(assignments, with_hidden=not student)
+    files += mistake_files(course, assignments, with_hidden=not student)
     files.append(("pyproject.toml", project_file(), False))
-    readme = HOME / "README.md"  # pyproject.toml names it: the package does not install without one
+    readme = course.home / "README.md"  # pyproject.toml names it: the package does not install without one
     files.append(("README.md", readme.read_bytes() if readme.is_file() else
-                  f"# {HOME.name}\n\nA shader-grader bundle ({__version__}).\n".encode(), False))
+                  f"# {course.home.name}\n\nA shader-grader bundle ({__version__}).\n".encode(), False))
     files.append(("requirements.txt", pinned_requirements().encode(), False))
     wanted = {f"{a}.yaml" for a in assignments} | {f"{a}.md" for a in assignments}
-    files += tree_files(ASSIGNMENTS_DIR, "assignments",
-                        skip=lambda p: p.parent == ASSIGNMENTS_DIR and p.name not in wanted)
+    files += tree_files(course.assignments_dir, "assignments",
+                        skip=lambda p: p.parent == course.assignments_dir and p.name not in wanted)
     return files
 
 
-def student_bundle(assignments: list[str]) -> list[tuple[str, bytes, bool]]:
-    files = common_files(assignments, student=True)
-    files += reference_files(assignments, with_hidden=False, allow_stale=False)
-    files += tree_files(TEMPLATE_DIR, "student_template")
-    files.append((MARKER, _marker("student", None), False))
+def student_bundle(course: Course, assignments: list[str]) -> list[tuple[str, bytes, bool]]:
+    files = common_files(course, assignments, student=True)
+    files += reference_files(course, assignments, with_hidden=False, allow_stale=False)
+    files += tree_files(course.template_dir, "student_template")
+    files.append((MARKER, _marker(course, "student", None), False))
     return files
 
 
-def _marker(kind: str, assignment: str | None, solutions: bool = False) -> bytes:
+def _marker(course: Course, kind: str, assignment: str | None, solutions: bool = False) -> bytes:
     # course_assignments: a one-assignment bundle names the others, so a student who uploads another
     # lab's folder is told so (grader/runner.py other_assignments)
     return (json.dumps({"kind": kind, "grader_version": __version__, "assignment": assignment,
-                        "solutions": solutions, "course_assignments": assignment_names(ASSIGNMENTS_DIR)},
+                        "solutions": solutions, "course_assignments": course.names()},
                        indent=2) + "\n").encode()
 
 
@@ -204,40 +204,41 @@ def run_autograder_script(only: str | None) -> bytes:
     return text.replace(line, f'ASSIGNMENT="{only or ""}"', 1).encode()
 
 
-def instructor_files(assignments: list[str], allow_stale: bool, under: str = "") -> list[tuple[str, bytes, bool]]:
+def instructor_files(course: Course, assignments: list[str], allow_stale: bool,
+                     under: str = "") -> list[tuple[str, bytes, bool]]:
     """What a grading machine needs: the package, the assignments, every reference (hidden ones
     too), the solutions (setup.sh's 'grader reference verify' and the scenes' time limits render
     them), the pinned requirements, the system packages and setup.sh."""
-    files = common_files(assignments)
-    files += reference_files(assignments, with_hidden=True, allow_stale=allow_stale)
+    files = common_files(course, assignments)
+    files += reference_files(course, assignments, with_hidden=True, allow_stale=allow_stale)
     for name in assignments:
-        files += tree_files(SOLUTIONS_DIR / name, f"reference/solutions/{name}")
+        files += tree_files(course.solutions_dir / name, f"reference/solutions/{name}")
     files += [deploy_file("system-packages.txt"), deploy_file("setup.sh", executable=True)]
     return [(f"{under}{name}", data, x) for name, data, x in files]
 
 
-def gradescope_bundle(assignments: list[str], only: str | None, include_solutions: bool):
+def gradescope_bundle(course: Course, assignments: list[str], only: str | None, include_solutions: bool):
     from .platforms import gradescope_readme
 
-    files = [f for f in instructor_files(assignments, allow_stale=include_solutions) if f[0] != "README.md"]
+    files = [f for f in instructor_files(course, assignments, allow_stale=include_solutions) if f[0] != "README.md"]
     files.append(("README.md", gradescope_readme(assignments, only).encode(), False))
     files.append(("run_autograder", run_autograder_script(only), True))
-    files.append((MARKER, _marker("gradescope", only, True), False))
+    files.append((MARKER, _marker(course, "gradescope", only, True), False))
     return files
 
 
-def prairielearn_bundle(assignments: list[str], only: str | None, include_solutions: bool):
+def prairielearn_bundle(course: Course, assignments: list[str], only: str | None, include_solutions: bool):
     """DIR/image/: the Docker build context (Dockerfile, setup.sh, run_prairielearn, the grader);
     DIR/questions/<assignment>/: an example question per assignment; DIR/README.md."""
     from .platforms import prairielearn_questions, prairielearn_readme
 
-    image = [f for f in instructor_files(assignments, allow_stale=include_solutions, under="image/")
+    image = [f for f in instructor_files(course, assignments, allow_stale=include_solutions, under="image/")
              if f[0] != "image/README.md"]
     image += [deploy_file("Dockerfile", under="image/"), deploy_file("run_prairielearn", True, under="image/")]
-    image.append((f"image/{MARKER}", _marker("prairielearn", only, True), False))
-    files = image + prairielearn_questions(assignments)
+    image.append((f"image/{MARKER}", _marker(course, "prairielearn", only, True), False))
+    files = image + prairielearn_questions(course, assignments)
     files.append(("README.md", prairielearn_readme(assignments).encode(), False))
-    files.append((MARKER, _marker("prairielearn", only, True), False))
+    files.append((MARKER, _marker(course, "prairielearn", only, True), False))
     return files
 
 
@@ -288,16 +289,17 @@ def write_folder(files, target: Path) -> None:
 
 def run(args) -> int:
     try:
-        known = assignment_names(ASSIGNMENTS_DIR)
+        course = args.course
+        known = course.names()
         if args.assignment and args.assignment not in known:
             raise ExportError(f"unknown assignment {args.assignment!r} (one of: {', '.join(known)})")
         assignments = [args.assignment] if args.assignment else known
         if args.kind == "student":
-            files = student_bundle(assignments)
+            files = student_bundle(course, assignments)
         elif args.kind == "gradescope":
-            files = gradescope_bundle(assignments, args.assignment, args.include_solutions)
+            files = gradescope_bundle(course, assignments, args.assignment, args.include_solutions)
         else:
-            files = prairielearn_bundle(assignments, args.assignment, args.include_solutions)
+            files = prairielearn_bundle(course, assignments, args.assignment, args.include_solutions)
         target = Path(args.out)
         if target.suffix.lower() == ".zip" and args.kind == "prairielearn":
             raise ExportError("prairielearn: --out is a folder (a Docker build context and the example questions)")

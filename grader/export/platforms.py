@@ -130,11 +130,8 @@ def question_files(name: str, title: str) -> list[tuple[str, bytes, bool]]:
             (f"{base}/tests/assignment", f"{name}\n".encode(), False)]
 
 
-def prairielearn_questions(assignments: list[str]) -> list[tuple[str, bytes, bool]]:
-    from ..paths import ASSIGNMENTS_DIR
-    from ..course.parse import load_assignment
-
+def prairielearn_questions(course, assignments: list[str]) -> list[tuple[str, bytes, bool]]:
     files = []
     for name in assignments:
-        files += question_files(name, load_assignment(name, ASSIGNMENTS_DIR).title)
+        files += question_files(name, course.load(name).title)
     return files

@@ -21,7 +21,6 @@ from __future__ import annotations
 
 import os
 
-from ..paths import SOLUTIONS_DIR
 from ..result import HIDDEN_NOTE, HIDDEN_PENDING, SubmissionResult, student_view
 
 __all__ = ["HIDDEN_NOTE", "HIDDEN_PENDING", "INFRASTRUCTURE_MESSAGE", "default_view", "infrastructure_failure",
@@ -38,12 +37,13 @@ def publish(path, data: bytes) -> None:
     write_bytes(path, data)
 
 
-def default_view() -> str:
-    """'student' in a student bundle (no solutions shipped), 'instructor' in the course repository."""
+def default_view(course) -> str:
+    """'student' in a student bundle (no solutions shipped), 'instructor' in the course repository
+    (``course``: a grader.course.Course); GRADER_VIEW, read when asked, says otherwise."""
     forced = os.environ.get("GRADER_VIEW")
     if forced in ("student", "instructor"):
         return forced
-    return "instructor" if SOLUTIONS_DIR.is_dir() else "student"
+    return "instructor" if course.solutions_dir.is_dir() else "student"
 
 
 def infrastructure_failure(result: SubmissionResult) -> str | None:

@@ -33,7 +33,6 @@ from ..archive import ArchiveError, extract, is_archive
 from ..atomic import write_text
 from ..result import Message, SubmissionResult
 from ..runner import Options, grade_folder, new_result
-from ..course.parse import assignment_names, load_assignment
 from ..course.yamlcheck import SceneError
 from ..submission import SubmissionError
 from .gradebook import (GRADEBOOK, RESULT, SHARD_FILE, Student, content_hash, data_hash, gradebook, list_students,
@@ -52,7 +51,7 @@ class BatchError(Exception):
 
 # --- the class folder -------------------------------------------------------------------------------------
 
-def _unpack(archive: Path, out: Path) -> Path:
+def _unpack(archive: Path, out: Path, known) -> Path:
     """Unpack (once per archive content) into DIR/.submissions/<hash>/ and return the class folder in it."""
     digest = hashlib.sha256()
     with open(archive, "rb") as f:
@@ -70,13 +69,13 @@ def _unpack(archive: Path, out: Path) -> Path:
     for older in base.iterdir():  # an earlier download of the class: its results are kept, its files not
         if older != final and not older.name.startswith("."):
             shutil.rmtree(older, ignore_errors=True)
-    return class_root(final)
+    return class_root(final, known)
 
 
-def class_root(folder: Path) -> Path:
+def class_root(folder: Path, known) -> Path:
     """A zip of the class folder holds that folder (or __MACOSX beside it): descend into it, unless its
-    own children are assignment folders (then it is a class of one student)."""
-    known = set(assignment_names())
+    own children are assignment folders (``known``: the course's names; then it is a class of one student)."""
+    known = set(known)
     children = [c for c in folder.iterdir() if not c.name.startswith(".") and c.name != "__MACOSX"]
     if len(children) == 1 and children[0].is_dir() and not children[0].is_symlink():
         inner = children[0]
@@ -190,17 +189,17 @@ def _lock(out: Path):
 
 
 def _run(args) -> int:
-    options = Options()
+    options = Options(args.course)
     if args.timeout:
         options.timeout = args.timeout
     jobs = max(1, int(args.jobs or 1))
-    known = assignment_names(options.assignments_dir)
+    known = options.course.names()
     if args.assignment and args.assignment not in known:
         raise BatchError(f"unknown assignment {args.assignment!r} (one of: {', '.join(known)})")
     columns = [args.assignment] if args.assignment else known
     try:
         for name in columns:  # a broken YAML stops the batch before anything is graded
-            load_assignment(name, options.assignments_dir)
+            options.course.load(name)
     except SceneError as exc:
         raise BatchError(str(exc)) from None
     source, out = Path(args.submissions), Path(args.out)
@@ -215,7 +214,7 @@ def _run(args) -> int:
             if not is_archive(source):
                 raise BatchError(f"{source}: not a folder or a .zip / .tar.gz archive")
             try:
-                root = _unpack(source, out)
+                root = _unpack(source, out, known)
             except ArchiveError as exc:
                 raise BatchError(str(exc)) from None
         elif source.is_dir():
@@ -301,9 +300,7 @@ class ClassRun:
         if not hasattr(self.local, "worker"):
             # a fresh (or recycled) worker is warmed before its first student: meshes, references, hints
             self.local.worker = Worker(render_threads=render_threads_for(self.jobs), warm_up=(
-                "grader.jobs.warm", {"assignments": self.columns, "assignments_dir": self.options.assignments_dir,
-                                     "images_dir": self.options.images_dir,
-                                     "solutions_dir": self.options.solutions_dir}))
+                "grader.jobs.warm", {"course": self.options.course, "assignments": self.columns}))
             with self.lock:
                 self.workers.append(self.local.worker)
         return self.local.worker

@@ -150,15 +150,15 @@ def data_hash(options: Options, columns: list[str], only: str | None) -> str:
     from ..cache import assignment_digest
     from ..diagnosis import MistakeStore
     from ..refstore import ReferenceStore
-    from ..course.parse import load_assignment
 
-    store = ReferenceStore(Path(options.images_dir), Path(options.solutions_dir))
-    mistakes = MistakeStore()
+    course = options.course
+    store = ReferenceStore(course.images_dir, course.solutions_dir)
+    mistakes = MistakeStore(course.mistakes_dir)
     digest = mistakes.digest if mistakes.manifest else ""
     h = hashlib.sha256(f"{options.timeout!r}\0{options.scene_floor_s!r}\0{options.scene_factor!r}\0"
                        f"{only or ''}\0".encode())
     for name in columns:
-        h.update(assignment_digest(load_assignment(name, options.assignments_dir), store, digest).encode())
+        h.update(assignment_digest(course.load(name), store, digest).encode())
     return h.hexdigest()
 
 

@@ -5,7 +5,7 @@ DESCRIPTION = """\
 Write a course skeleton into DIR (which must not exist, or be empty): one example assignment
 (per-fragment diffuse lighting, in the course's own GLSL names), its reference solution, a
 student template, a small mistake corpus and a README for the instructor. Then point the
-grader at it: GRADER_HOME=DIR grader reference build.
+grader at it: grader --course DIR reference build (or GRADER_HOME=DIR grader reference build).
 
 exit status: 0 written, 2 DIR is not empty or cannot be written (nothing is written then)."""
 

@@ -39,7 +39,7 @@ def run(args) -> int:
         shutil.rmtree(tmp, ignore_errors=True)
         print(f"grader: cannot write {target}: {exc.strerror or exc}; nothing was written", file=sys.stderr)
         return EXIT_REFUSED
-    print(f"wrote the course skeleton {target}/ (assignment 'lambert'). Next:\n"
+    print(f"wrote the course skeleton {target}/ (assignment 'lambert'). Next (or give each verb --course {target}):\n"
           f"  export GRADER_HOME={target.resolve()}\n"
           f"  grader reference build && grader check {target}/reference/solutions")
     return EXIT_WRITTEN

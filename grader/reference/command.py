@@ -13,12 +13,10 @@ from ..atomic import write_text
 from ..errors import job_failure_line
 from ..handout import write_handout
 from ..images import to_rgba8, write_png, read_reference_png
-from ..paths import IMAGES_DIR, SOLUTIONS_DIR
-from ..paths import MANIFEST
+from ..course import MANIFEST
 from ..refstore import load_manifest, reference_key, reference_label, solution_files, solution_hash
 from ..sandbox import Worker
 from ..course.model import variant_names
-from ..course.parse import assignment_names, load_assignment
 from ..course.yamlcheck import SceneError
 
 def package_versions() -> dict:
@@ -39,19 +37,19 @@ def package_versions() -> dict:
 
 def run(args) -> int:
     try:
-        names = [args.assignment] if args.assignment else assignment_names()
-        assignments = [load_assignment(n) for n in names]
+        names = [args.assignment] if args.assignment else args.course.names()
+        assignments = [args.course.load(n) for n in names]
     except SceneError as exc:
         print(f"grader: {exc}", file=sys.stderr)
         return 2
     with Worker() as worker:
-        return build(worker, assignments, not args.no_handouts) if args.action == "build" \
-            else verify(worker, assignments)
+        return build(worker, args.course, assignments, not args.no_handouts) if args.action == "build" \
+            else verify(worker, args.course, assignments)
 
 
-def _render_all(worker, assignment, variant=None):
-    result = worker.call("grader.reference.jobs.render_assignment", timeout=300, assignment=assignment.name,
-                         variant=variant)
+def _render_all(worker, course, assignment, variant=None):
+    result = worker.call("grader.reference.jobs.render_assignment", timeout=300, course=course,
+                         assignment=assignment.name, variant=variant)
     if result.status != "ok":
         which = assignment.name + (f" (accepted variant {variant})" if variant else "")
         raise SystemExit(job_failure_line(result, f"rendering the {which} references"))
@@ -63,11 +61,11 @@ def _solutions(assignment) -> list:
     return [None, *variant_names(assignment)]
 
 
-def build(worker, assignments, handouts: bool) -> int:
+def build(worker, course, assignments, handouts: bool) -> int:
     """Render and store every scene's reference, the model solution's and each accepted variant's;
     an assignment with a reference that must not be graded against (refstore.reference_problems) is
     refused as a whole: nothing of it is written."""
-    manifest = load_manifest()
+    manifest = load_manifest(course.images_dir)
     manifest.pop("problem", None)  # an unreadable manifest is written afresh
     refused, built = 0, []
     for a in assignments:
@@ -75,13 +73,13 @@ def build(worker, assignments, handouts: bool) -> int:
         values: dict[str | None, Any] = {}  # variant (None: the model) -> its renders
         problems: dict[str, list[str]] = {}  # problem -> the scenes that have it (an unused uniform concerns them all)
         for variant in _solutions(a):
-            if variant is not None and not solution_files(SOLUTIONS_DIR, a.name, variant)[1].is_file():
+            if variant is not None and not solution_files(course.solutions_dir, a.name, variant)[1].is_file():
                 problems.setdefault(f"the accepted variant {variant} has no solution: write "
                                     f"reference/solutions/{a.name}/variants/{variant}/shader.frag (and its "
                                     f"shader.vert where it differs from the model's)", []).extend(
                     r.label for r in renders)
                 continue
-            values[variant] = _render_all(worker, a, variant)
+            values[variant] = _render_all(worker, course, a, variant)
             for scene in renders:
                 for p in values[variant]["scenes"][scene.label]["problems"]:
                     p = p if variant is None else f"(accepted variant {variant}) {p}"
@@ -99,12 +97,12 @@ def build(worker, assignments, handouts: bool) -> int:
         live = set()
         for variant, value in values.items():
             manifest["renderer"] = value["renderer"]
-            sol = solution_hash(SOLUTIONS_DIR, a.name, variant)
+            sol = solution_hash(course.solutions_dir, a.name, variant)
             for scene in renders:
                 frame = value["scenes"][scene.label]
                 label = reference_label(scene, variant)
                 rel = f"{label}.png"
-                write_png(IMAGES_DIR / rel, to_rgba8(frame["image"], frame["coverage"]))
+                write_png(course.images_dir / rel, to_rgba8(frame["image"], frame["coverage"]))
                 manifest.setdefault("images", {})[label] = {
                     "file": rel, "key": reference_key(scene, sol), "scene_hash": scene.render_hash,
                     "solution_hash": sol, "covered_pixels": int(frame["coverage"].sum()),
@@ -113,25 +111,25 @@ def build(worker, assignments, handouts: bool) -> int:
                 print(f"wrote reference/images/{rel} ({int(frame['coverage'].sum())} covered pixels)")
         # drop entries of scenes (and variants) that no longer exist
         for key in [k for k in manifest["images"] if k.startswith(a.name + "/") and k not in live]:
-            (IMAGES_DIR / manifest["images"].pop(key)["file"]).unlink(missing_ok=True)
+            (course.images_dir / manifest["images"].pop(key)["file"]).unlink(missing_ok=True)
     if built:
         manifest["packages"] = package_versions()
         manifest["images"] = dict(sorted(manifest.get("images", {}).items()))
-        write_text(IMAGES_DIR / MANIFEST, json.dumps(manifest, indent=2) + "\n")
+        write_text(course.images_dir / MANIFEST, json.dumps(manifest, indent=2) + "\n")
     if handouts:
         for a in built:
             path = write_handout(a)
             print(f"wrote {path.relative_to(path.parent.parent)}")
-    _note_stale_mistakes(built)
+    _note_stale_mistakes(built, course.mistakes_dir)
     return 1 if refused else 0
 
 
-def _note_stale_mistakes(assignments, root=None) -> None:
-    """The diagnosis ignores mistake renders of scenes that changed; say how to rebuild them."""
+def _note_stale_mistakes(assignments, root) -> None:
+    """The diagnosis ignores mistake renders of scenes that changed (``root``: the course's mistakes
+    folder); say how to rebuild them."""
     from ..diagnosis import MistakeStore
-    from ..paths import MISTAKES_DIR
 
-    store = MistakeStore(root or MISTAKES_DIR)
+    store = MistakeStore(root)
     cases = store.manifest.get("assignments", {})
     for a in assignments:
         hashes = {r.label: r.render_hash for s in a.scenes for r in s.renders}
@@ -145,11 +143,11 @@ def _note_stale_mistakes(assignments, root=None) -> None:
                   f"{a.name} --write-mistakes' so failing scenes keep their hints")
 
 
-def verify(worker, assignments) -> int:
+def verify(worker, course, assignments) -> int:
     from ..compare import compare
     from ..rule import Rule
 
-    manifest = load_manifest()
+    manifest = load_manifest(course.images_dir)
     bad = 0
     renderer = "?"
     if manifest.get("problem"):
@@ -158,13 +156,13 @@ def verify(worker, assignments) -> int:
     for a in assignments:
         for variant in _solutions(a):
             try:
-                sol = solution_hash(SOLUTIONS_DIR, a.name, variant)
+                sol = solution_hash(course.solutions_dir, a.name, variant)
             except OSError:
                 print(f"MISSING {a.name} (accepted variant {variant}): no solution under "
                       f"reference/solutions/{a.name}/variants/{variant}/")
                 bad += 1
                 continue
-            value = _render_all(worker, a, variant)
+            value = _render_all(worker, course, a, variant)
             renderer = value["renderer"]
             for scene in (r for s in a.scenes for r in s.renders):
                 label = reference_label(scene, variant)
@@ -173,7 +171,7 @@ def verify(worker, assignments) -> int:
                     print(f"STALE  {label}: the scene or the solution changed since the image was built")
                     bad += 1
                     continue
-                stored, stored_cov = read_reference_png(IMAGES_DIR / entry["file"])
+                stored, stored_cov = read_reference_png(course.images_dir / entry["file"])
                 fresh = value["scenes"][scene.label]
                 if fresh["problems"]:
                     print(f"REFUSED {label}: {'; '.join(fresh['problems'])}")

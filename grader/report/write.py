@@ -12,8 +12,8 @@ import re
 from pathlib import Path, PurePosixPath
 
 from ..atomic import write_text
+from ..course import Course
 from ..images import write_png
-from ..paths import ASSIGNMENTS_DIR
 from ..result import SubmissionResult
 from ..submission import SHADER_FILES, read_shader
 from .page import build_page
@@ -32,12 +32,10 @@ def _safe(name: str) -> str:
     return re.sub(r"[^A-Za-z0-9_-]", "_", name) or "_"
 
 
-def _scenes(name: str, assignments_dir: Path) -> dict:
+def _scenes(name: str, course: Course) -> dict:
     """scene name -> its grader.course.model.Scene (thresholds, textures); empty when the YAML cannot be loaded."""
-    from ..course.parse import loaded_assignment
-
     try:
-        assignment = loaded_assignment(name, Path(assignments_dir))
+        assignment = course.load(name)
     except Exception:  # an unknown or broken assignment still gets its report, without thresholds
         return {}
     return {s.name: s for s in assignment.scenes}
@@ -58,10 +56,11 @@ def read_student_lines(root: Path, file: str):
     return text.split("\n")
 
 
-def write_report(directory, result: SubmissionResult, images: dict | None = None, submission=None,
-                 assignments_dir: Path = ASSIGNMENTS_DIR, reuse=frozenset()) -> Path:
+def write_report(directory, result: SubmissionResult, course: Course, images: dict | None = None, submission=None,
+                 reuse=frozenset()) -> Path:
     """Write ``directory/index.html`` and its PNGs; return the index's path. Raises ReportError.
 
+    ``course``: what the result was graded against (the scenes' thresholds and textures shown).
     ``images``: assignment -> render label (a scene, or ``scene@k`` for frame k) -> SceneImages.
     ``reuse``: assignments whose images are those of the last write to this folder (grader watch
     re-grades one assignment per save): their PNGs already on disk are kept, not encoded again."""
@@ -75,7 +74,7 @@ def write_report(directory, result: SubmissionResult, images: dict | None = None
         directory.mkdir(parents=True, exist_ok=True)
         scene_info, written = {}, set()
         for a in result.assignments:
-            scenes = _scenes(a.name, assignments_dir)
+            scenes = _scenes(a.name, course)
             kept_all = images.get(a.name, {})
             for s in a.scenes:
                 info = {}

@@ -7,10 +7,8 @@ from pathlib import Path
 from typing import Any
 
 from ..atomic import write_json
-from ..paths import ASSIGNMENTS_DIR
 from ..runner import explain_failure
 from ..sandbox import Worker
-from ..course.parse import assignment_names
 from ..course.yamlcheck import SceneError
 from ..submission import SubmissionError, locate, read_sources
 
@@ -18,13 +16,14 @@ EXIT_CLEAN, EXIT_FINDINGS, EXIT_UNUSABLE = 0, 1, 2
 DEFAULT_TIMEOUT_S = 120.0  # six scenes x ~40 renders: 1.2-1.9 s measured (docs/security.md)
 
 
-def stress_folder(path: Path, assignment: str, timeout: float = DEFAULT_TIMEOUT_S, worker: Worker | None = None,
-                  assignments_dir: Path = ASSIGNMENTS_DIR) -> dict:
-    """The findings document for one assignment of a submission; ``errors`` set when nothing ran."""
+def stress_folder(path: Path, assignment: str, course, timeout: float = DEFAULT_TIMEOUT_S,
+                  worker: Worker | None = None) -> dict:
+    """The findings document for one assignment of a submission, against ``course`` (a grader.course.Course);
+    ``errors`` set when nothing ran."""
     doc: dict[str, Any] = {"assignment": assignment, "findings": [], "errors": [], "warnings": [], "scenes": [],
                            "renderer": ""}
     try:
-        entries = locate(Path(path), assignment_names(assignments_dir), assignment)
+        entries = locate(Path(path), course.names(), assignment)
     except (SubmissionError, SceneError) as exc:
         doc["errors"].append(str(exc))
         return doc
@@ -35,8 +34,8 @@ def stress_folder(path: Path, assignment: str, timeout: float = DEFAULT_TIMEOUT_
     own = worker is None
     worker = worker or Worker()
     try:
-        result = worker.call("grader.stress.jobs.stress", timeout=timeout, assignment=assignment, sources=sources,
-                             assignments_dir=assignments_dir)
+        result = worker.call("grader.stress.jobs.stress", timeout=timeout, course=course, assignment=assignment,
+                             sources=sources)
     finally:
         if own:
             worker.close()
@@ -75,7 +74,7 @@ def print_findings(doc: dict, out) -> None:
 
 def run(args) -> int:
     out = sys.stderr if args.json == "-" else sys.stdout
-    doc = stress_folder(Path(args.path), args.assignment, args.timeout or DEFAULT_TIMEOUT_S)
+    doc = stress_folder(Path(args.path), args.assignment, args.course, args.timeout or DEFAULT_TIMEOUT_S)
     print_findings(doc, out)
     if args.json:
         write_json(doc, args.json)

@@ -15,7 +15,6 @@ from ..gl import BuildError
 from ..draw import mesh_for, render_scene
 from ..grading import Sources, build_program
 from ..jobs import assignment_for
-from ..paths import ASSIGNMENTS_DIR
 from ..result import Verdict
 from ..rule import Rule
 from . import scenes as sc
@@ -107,9 +106,9 @@ def probe_findings(name: str, frame, filename: str = "shader.frag") -> list[dict
     return out
 
 
-def stress(state, progress, assignment: str, sources: Sources, assignments_dir=ASSIGNMENTS_DIR) -> dict:
-    """Findings for one submission of one assignment: {"findings", "scenes", "errors", "renderer"}."""
-    a = assignment_for(state, assignment, assignments_dir)
+def stress(state, progress, course, assignment: str, sources: Sources) -> dict:
+    """Findings for one submission of one assignment of ``course``: {"findings", "scenes", "errors", "renderer"}."""
+    a = assignment_for(state, course, assignment)
     renderer = state.renderer
     progress("compiling")
     program, doc_or_warnings = build_program(renderer, a, sources)

@@ -22,7 +22,6 @@ from ..errors import report_internal_error
 from ..result import Message, Status
 from ..runner import Options, grade_entries, new_result
 from ..sandbox import Worker
-from ..course.parse import assignment_names
 from ..course.yamlcheck import SceneError
 from ..submission import SHADER_FILES, SubmissionError, locate
 from ..terminal import print_table
@@ -52,7 +51,8 @@ class WatchSession:
         self.path, self.only, self.options = path, only, options
         self.json_target, self.report_dir = json_target, report_dir
         self.out = out or sys.stdout
-        self.names = assignment_names(options.assignments_dir)
+        self.course = options.course  # its verdicts' view (check.command.view_of) and its report's scenes
+        self.names = self.course.names()
         # recycled by the Worker itself (sandbox.Worker.prepare), warmed with the submitted assignments
         self.worker = Worker(recycle_after=RECYCLE_AFTER_RUNS)
         self.document = new_result()
@@ -86,9 +86,8 @@ class WatchSession:
 
     def _warm_with(self, assignments) -> None:
         """What a fresh worker loads before its first job: these assignments' meshes, references, hints."""
-        self.worker.warm_up = ("grader.jobs.warm", {
-            "assignments": list(assignments), "assignments_dir": self.options.assignments_dir,
-            "images_dir": self.options.images_dir, "solutions_dir": self.options.solutions_dir, "hints": True})
+        self.worker.warm_up = ("grader.jobs.warm", {"course": self.course, "assignments": list(assignments),
+                                                    "hints": True})
 
     def assignments_of(self, changes) -> set | None:
         """The assignments whose files changed; None (all) when a change is outside every known folder."""
@@ -165,8 +164,8 @@ class WatchSession:
         from ..report import ReportError, write_report
 
         try:
-            index = write_report(Path(self.report_dir), self.document, self.images, submission=self.path,
-                                 assignments_dir=self.options.assignments_dir, reuse=reused)
+            index = write_report(Path(self.report_dir), self.document, self.course, self.images,
+                                 submission=self.path, reuse=reused)
         except ReportError as exc:
             print(f"grader: {exc}", file=sys.stderr)
             return None
@@ -200,7 +199,7 @@ def _interrupt(signum, frame):
 def run(args) -> int:
     import watchfiles
 
-    options = Options(keep_images=bool(args.report))
+    options = Options(args.course, keep_images=bool(args.report))
     if args.timeout:
         options.timeout = args.timeout
     path = Path(args.path)

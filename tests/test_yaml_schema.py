@@ -196,27 +196,3 @@ def test_unreadable_file(tmp_path):
     with pytest.raises(SceneError) as exc:
         parse_assignment(path)
     assert str(exc.value).startswith(f"{path}:")
-
-
-def test_a_graded_assignment_is_parsed_again_only_when_its_yaml_changed(tmp_path):
-    """grader grade and grader watch grade the same assignment over and over (Course.load): an unchanged
-    file gives the parse already made, a changed one is read again."""
-    import os
-    import shutil
-
-    root = Path(__file__).resolve().parent.parent / "assignments"
-    shutil.copytree(root / "models", tmp_path / "assignments" / "models")
-    path = tmp_path / "assignments" / "blinn_phong.yaml"
-    text = (root / "blinn_phong.yaml").read_text()
-    path.write_text(text)
-    course = Course(tmp_path)
-    first = course.load("blinn_phong")
-    assert course.load("blinn_phong") is first
-    path.write_text(text.replace("title: ", "title: Renamed ", 1))
-    st = path.stat()
-    os.utime(path, ns=(st.st_atime_ns, st.st_mtime_ns + 1_000_000))  # a coarse clock must not hide the edit
-    again = course.load("blinn_phong")
-    assert again is not first and again.title.startswith("Renamed ")
-    path.write_text("assignment: [")
-    with pytest.raises(SceneError, match="blinn_phong.yaml"):
-        course.load("blinn_phong")

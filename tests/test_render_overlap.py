@@ -46,7 +46,7 @@ def grade_both_ways(state, progress, fragment: str) -> dict:
 
     def once():
         doc = grading.grade_assignment(state.renderer, a, sources, jobs.store_for(state, COURSE),
-                                       diagnose=jobs.diagnosis_for(state, a.name, sources)).result.to_json()
+                                       diagnose=jobs.diagnosis_for(state, COURSE, a.name, sources)).result.to_json()
         doc.pop("timings")
         return doc
 

@@ -19,11 +19,14 @@ import numpy as np
 import pytest
 import yaml
 
-from conftest import ASSIGNMENTS, ROOT
-from grader import interface, scene as scene_module
+from conftest import ASSIGNMENTS, COURSE, ROOT
+from grader import interface
+from grader.course import model as scene_module
 from grader.diagnosis import MistakeStore
 from grader.refstore import ReferenceStore, reference_label
-from grader.scene import parse_assignment, variant_names
+from grader.course.model import variant_names
+from grader.course.parse import parse_assignment
+from grader.course.yamlcheck import SceneError
 
 ASSIGNMENTS_DIR = ROOT / "assignments"
 # keys whose numbers decide the pass rule or the grade, not the image: they must not make a reference stale
@@ -77,8 +80,8 @@ def test_hashes_do_not_depend_on_computed_floats(monkeypatch):
 
 def test_stored_references_and_mistakes_stay_current_under_noise(noisy_matrices):
     """What `grader reference verify` and the hints decide: every stored image's key matches."""
-    store = ReferenceStore()
-    mistakes = MistakeStore()
+    store = ReferenceStore(COURSE.images_dir, COURSE.solutions_dir)
+    mistakes = MistakeStore(COURSE.mistakes_dir)
     stale, stale_mistakes = [], []
     for name in ASSIGNMENTS:
         a = parse_assignment(ASSIGNMENTS_DIR / f"{name}.yaml")
@@ -138,7 +141,7 @@ def test_every_number_that_draws_changes_the_hash(name):
             _set(edited, where, value + 1 if isinstance(value, int) else value + 0.3125)
             try:
                 a = parse_assignment(path, yaml.safe_dump(edited, sort_keys=False))
-            except scene_module.SceneError:
+            except SceneError:
                 continue  # outside the key's range (a light's w, a colour above 100): no scene to hash
             hashes, drawn = {r.label: r.render_hash for s in a.scenes for r in s.renders}, _drawn(a)
             changed = {k for k in hashes if hashes[k] != base.get(k)}
@@ -194,11 +197,12 @@ def test_verify_is_clean_with_another_cpu_kernel():
     last bits (the references of three assignments read as stale that way before identity was declared)."""
     for coretype in ("Prescott", "Haswell"):
         env = dict(os.environ, OPENBLAS_CORETYPE=coretype)
-        code = ("from grader.scene import assignment_names, load_assignment\n"
+        code = ("from grader.course import Course\n"
                 "from grader.refstore import ReferenceStore, reference_label\n"
-                "s = ReferenceStore()\n"
-                "for n in assignment_names():\n"
-                "    a = load_assignment(n)\n"
+                "c = Course.builtin()\n"
+                "s = ReferenceStore(c.images_dir, c.solutions_dir)\n"
+                "for n in c.names():\n"
+                "    a = c.load(n)\n"
                 "    for r in (r for sc in a.scenes for r in sc.renders):\n"
                 "        for v in (None, *(x.name for x in a.variants)):\n"
                 "            if s.stored_entry(r, v) is None: print('STALE', reference_label(r, v))\n")

@@ -10,15 +10,15 @@ from __future__ import annotations
 
 import io
 
+from conftest import COURSE
 from grader.pacing import Attempts, _stubs, assemble
 from grader.result import Message, SubmissionResult
-from grader.scene import load_assignment
 from grader.terminal import error_lines, print_table
 
 
 def _timed_out_first_scene(limit_s: float, reference_s: float, tries: int = 2):
     """blinn_phong assembled as the parent assembles it when its first scene overran its limit."""
-    assignment = load_assignment("blinn_phong")
+    assignment = COURSE.load("blinn_phong")
     stubs = _stubs(assignment)
     attempts = Attempts()
     attempts.timed_out[stubs[0].name] = ({"limit_s": limit_s, "reference_s": reference_s}, tries)

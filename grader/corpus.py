@@ -6,14 +6,15 @@ error naming its file and line), and ``grader bench`` and ``python -m grader.rob
 (lenient: they use whatever cases can be read and say which they skipped).
 
 ``case.yaml`` holds ``description`` (one line), ``expect`` (pass | fail) and, for a mistake,
-``family`` (model | space | normalisation | light_kind | material | quantisation |
-accumulation | attenuation | spotlight | tangent_space | texture | reflection | animation) and optionally ``hint``:
+``family`` (any word: :data:`FAMILIES` is what the shipped corpora use, a suggestion, not a closed
+list; a course of its own may say ``vectors``, ``fog`` or ``brdf``) and optionally ``hint``:
 the sentence the diagnosis may add to a failing scene's message when a student's render matches this
 mistake (grader/diagnosis.py).
 """
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -28,6 +29,11 @@ FAMILIES += ("attenuation", "spotlight")  # the attenuation assignment: distance
 FAMILIES += ("tangent_space", "texture", "reflection")
 # issue 12, the moving light: a light that does not follow the host from frame to frame (frozen, moved twice)
 FAMILIES += ("animation",)
+# the pbr assignment: the Cook-Torrance terms (D, G, F and how they combine); the tone map and gamma
+FAMILIES += ("brdf", "tone_map")
+# FAMILIES is a suggestion (docs/assignments.md lists it): a family is any word, so a course groups its
+# mistakes as its lectures do. A word: it heads tables and JSON, so no spaces or punctuation.
+FAMILY_NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_-]{0,39}$")
 EXPECT = ("pass", "fail")
 
 
@@ -60,6 +66,13 @@ def _choice(options):
     return read
 
 
+def _family(c, v, where, line):
+    if not isinstance(v, str) or not FAMILY_NAME.match(v):
+        c.fail(where, line, f"expected a word (letters, digits, _ or -, starting with a letter, at most 40), "
+                            f"got {v!r}; the shipped corpora use {', '.join(FAMILIES)}")
+    return v
+
+
 def load_case(folder: Path, assignment: str) -> Case:
     meta = folder / "case.yaml"
     if not meta.is_file():
@@ -72,7 +85,7 @@ def load_case(folder: Path, assignment: str) -> Case:
         c.no_unknown(doc, {"description", "expect", "family", "hint"}, "")
         description = c.get(doc, "description", "", text)
         expect = c.get(doc, "expect", "", _choice(EXPECT))
-        family = c.get(doc, "family", "", _choice(FAMILIES), None)
+        family = c.get(doc, "family", "", _family, None)
         hint = c.get(doc, "hint", "", text, None)
         if expect == "fail" and family is None:
             c.fail("family", doc.line, "a mistake (expect: fail) names its family")

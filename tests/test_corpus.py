@@ -37,3 +37,21 @@ def test_case_verdict(grade_folder, assignment, case):
         wrong = [(s["name"], s["message"]) for s in doc["scenes"] if not s["passed"] and "Hint: " in s["message"]
                  and not (case.hint and case.hint in s["message"].split("Hint: ", 1)[1])]
         assert not wrong, wrong
+
+
+def test_a_family_is_any_word_the_shipped_list_a_suggestion(tmp_path):
+    """A course's own families (vectors, fog, brdf ...) load; only a non-word is refused, with file and line."""
+    from grader.corpus import CorpusError, load_case
+
+    case = tmp_path / "fog_missing"
+    case.mkdir()
+    (case / "shader.vert").write_text("x")
+    (case / "shader.frag").write_text("x")
+    for family in ("vectors", "normals", "fog", "brdf", "Tone-map_2"):
+        assert family not in FAMILIES or family == "brdf"
+        (case / "case.yaml").write_text(f"description: a case\nexpect: fail\nfamily: {family}\n")
+        assert load_case(case, "a").family == family
+    for bad in ("two words", "'1st'", "[model]"):
+        (case / "case.yaml").write_text(f"description: a case\nexpect: fail\nfamily: {bad}\n")
+        with pytest.raises(CorpusError, match=r"case.yaml:3: family: expected a word"):
+            load_case(case, "a")

@@ -37,6 +37,57 @@ def test_flags_uncaught_mistake_and_redundant_scene():
     assert tuple(by_name[s0]["closest_caught"]["failing_fraction"]) == (0.2, "caught")
 
 
+def _report(rows: dict, cases):
+    """analyse() of cel with ``rows[case][scene index]`` = failing fraction (every other scene 0)."""
+    a = load_assignment("cel")
+
+    def row(ff):
+        return {"ssim": 1.0 - ff, "failing_fraction": ff, "passed": ff <= 0.01, "nonfinite_pixels": 0}
+
+    results = {c.name: {"status": "failed" if not c.correct else "passed",
+                        "scenes": {s.name: row(rows.get(c.name, {}).get(i, 0.0)) for i, s in enumerate(a.scenes)}}
+               for c in cases}
+    return a, analyse(a, cases, results)
+
+
+def _printed(r) -> str:
+    import io
+
+    from grader.calibrate.command import print_report
+
+    buf = io.StringIO()
+    print_report(dict(r, text_claims=[], text_mismatches=[]), buf)
+    return buf.getvalue()
+
+
+def test_the_margin_line_says_what_was_measured():
+    """A correct variant past the limit is printed with '>' (the issue's "16.55% <= limit 1.00%" was false)."""
+    cases = [_case("ok_fine", "pass"), _case("ok_broken", "pass"), _case("caught", "fail")]
+    a, r = _report({"ok_broken": {2: 0.1655}, "caught": {0: 0.2}}, cases)
+    text = _printed(r)
+    assert "<= limit" not in text
+    assert f"worst correct 16.55% (ok_broken in {a.scenes[2].name}) > limit  1.00%: a correct variant fails" in text
+    assert "limit  1.00% < weakest mistake at its strongest scene 20.00%" in text
+    _, r = _report({"caught": {0: 0.2}}, cases)
+    assert "worst correct  0.00%" in _printed(r) and "<= limit  1.00%" in _printed(r)
+
+
+def test_redundancy_is_said_truly_when_every_mistake_is_caught_twice():
+    """Two scenes catching the same mistake: neither is needed alone, but not both can go: no REDUNDANT."""
+    cases = [_case("ok", "pass"), _case("m1", "fail"), _case("m2", "fail")]
+    a, r = _report({"m1": {0: 0.2, 1: 0.3}, "m2": {0: 0.2, 1: 0.1}}, cases)
+    names = [s.name for s in a.scenes]
+    text = _printed(r)
+    assert "no scene alone catches a mistake" in text
+    assert r["cover"] == [names[0]]
+    assert f"a smallest set of scenes found that catches every caught mistake: 1 of {len(names)} ({names[0]})" in text
+    # the scenes that catch nothing at all are the only REDUNDANT ones
+    line = next(x for x in text.splitlines() if "REDUNDANT" in x)
+    assert names[0] not in line and names[1] not in line and names[2] in line
+    _, r = _report({"m1": {0: 0.2}, "m2": {0: 0.2, 1: 0.1}}, cases)
+    assert f"scenes that alone catch a mistake: {names[0]} (m1)" in _printed(r)
+
+
 def test_calibrate_cel_has_a_positive_margin(tmp_path):
     out = tmp_path / "cal.json"
     p = run_cli("calibrate", "--assignment", "cel", "--json", out)

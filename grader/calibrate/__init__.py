@@ -7,16 +7,19 @@ against the reference images and print, per scene and per metric (SSIM and the
 tolerance gate's failing-pixel fraction), the worst correct variant against the
 best-scoring mistake: the margin each threshold must sit inside.
 
-Flags a scene that catches no mistake another scene does not already catch, and a
-mistake no scene catches (the fix is a scene that shows it, not a looser threshold).
+Flags a mistake no scene catches (the fix is a scene that shows it, not a looser
+threshold) and, as REDUNDANT, a scene that catches no mistake at all; names the scenes
+that alone catch a mistake and a smallest set of scenes found that catches them all.
 Checks each scene's "tests" text against what the scene catches: every claim it makes
 (tests/corpus/claims.yaml: words and the mistakes behind them) must be backed by a
 mistake that fails that scene.
 Reports the coverage: which lighting configurations the scenes show on their visible
-pixels (light behind the surface or the object, grazing view, a point light very close,
-directional and point lights, sums clipped above 1, non-uniform scale, coarse and fine
-meshes), measured from the scene data; a configuration no scene shows is a HOLE (printed
-and in --json; it does not change the exit status).
+pixels, measured from the scene data: the geometric ones for every assignment (light
+behind the surface, grazing view, a point light very close, directional and point
+lights, non-uniform scale, coarse and fine meshes) and the lighting model's own ones
+where its model defines them (Blinn-Phong's light behind the object and sum clipped
+above 1, Cook-Torrance's Fresnel rise; "not measured" elsewhere); a configuration no
+scene shows is a HOLE (printed and in --json; it does not change the exit status).
 With --write-mistakes, stores the renders of the hinted mistakes under
 reference/mistakes/ for the diagnosis the grader adds to a failing scene's message.
 

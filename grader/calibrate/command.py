@@ -51,19 +51,14 @@ def print_report(r: dict, out=sys.stdout) -> None:
               f"{_pct(cc['failing_fraction'][0])} {str(cc['failing_fraction'][1] or '-'):23.23} | "
               f"{len(s['caught']):6} {len(s['unique']):6}", file=out)
     ff, ss = m["failing_fraction"], m["ssim"]
-    print(f"  margin, failing fraction: worst correct {_pct(ff['worst_correct'])} <= limit {_pct(ff['threshold'])}"
-          f" < weakest mistake at its strongest scene {_pct(ff['weakest_mistake'])} "
-          f"({ff['weakest_mistake_case']} in {ff['weakest_mistake_scene']})", file=out)
-    print(f"  margin, SSIM: worst correct {_ssim(ss['worst_correct'])} >= floor {_ssim(ss['threshold'])}; "
-          f"best mistake's lowest SSIM {_ssim(ss['best_mistake'])} ({ss['best_mistake_case']})", file=out)
+    print(f"  margin, failing fraction: {_failing_margin(ff, r)}", file=out)
+    print(f"  margin, SSIM: {_ssim_margin(ss)}", file=out)
     fewest = min(r["mistakes"], key=lambda x: len(x["caught_by"]), default=None)
     if fewest is not None and fewest["caught_by"]:
         print(f"  fewest scenes catching one mistake: {len(fewest['caught_by'])} ({fewest['name']}: "
               f"{', '.join(fewest['caught_by'])})", file=out)
-    redundant = [s["name"] for s in r["scenes"] if s["redundant"]]
-    if redundant:
-        print(f"  REDUNDANT scenes (catch no mistake another scene does not already catch): {', '.join(redundant)}",
-              file=out)
+    for line in _redundancy_lines(r):
+        print(f"  {line}", file=out)
     for name in r["uncaught"]:
         print(f"  UNCAUGHT mistake {name}: passes every scene; add or change a scene that shows it", file=out)
     for name, scene in r["correct_failures"]:
@@ -75,6 +70,67 @@ def print_report(r: dict, out=sys.stdout) -> None:
         print(f"  scene texts: {len(true)} claims checked, each backed by a mistake the scene catches", file=out)
     for m in r.get("text_mismatches") or []:
         print(f"  TEXT of {m['scene']} is not true: {m['problem']}", file=out)
+
+
+def _relation(a: float, b: float) -> str:
+    return "<" if a < b else "=" if a == b else ">"
+
+
+def _failing_margin(ff: dict, r: dict) -> str:
+    """The failing-fraction margin in words that are true: each comparison printed is the one measured, with
+    the limit of the scene it was measured in."""
+    worst, limit = ff["worst_correct"], ff.get("worst_correct_limit", ff["threshold"])
+    where = (f" ({ff['worst_correct_case']} in {ff['worst_correct_scene']})"
+             if ff.get("worst_correct_case") and worst > 0 else "")
+    text = (f"worst correct {_pct(worst)}{where} {'<=' if worst <= limit else '>'} limit {_pct(limit)}"
+            + ("" if worst <= limit else ": a correct variant fails the gate"))
+    weakest = ff["weakest_mistake"]
+    if weakest is None:
+        return text + "; no mistake graded"
+    w_limit = ff.get("weakest_mistake_limit", ff["threshold"])
+    mistake = f"{ff['weakest_mistake_case']} in {ff['weakest_mistake_scene']}"
+    if weakest > w_limit:
+        return text + f"; limit {_pct(w_limit)} < weakest mistake at its strongest scene {_pct(weakest)} ({mistake})"
+    uncaught = ff["weakest_mistake_case"] in r["uncaught"]
+    return text + (f"; weakest mistake at its strongest scene {_pct(weakest)} ({mistake}) "
+                   f"{_relation(weakest, w_limit)} its limit {_pct(w_limit)}: "
+                   + ("UNCAUGHT" if uncaught else "caught there by the SSIM floor or NaN pixels, not by the gate"))
+
+
+def _ssim_margin(ss: dict) -> str:
+    worst, floor = ss["worst_correct"], ss.get("worst_correct_floor", ss["threshold"])
+    where = f" ({ss['worst_correct_case']} in {ss['worst_correct_scene']})" if ss.get("worst_correct_case") else ""
+    text = (f"worst correct {_ssim(worst)}{where} {'>=' if worst >= floor else '<'} floor {_ssim(floor)}"
+            + ("" if worst >= floor else ": a correct variant fails the SSIM floor"))
+    return text + f"; best mistake's lowest SSIM {_ssim(ss['best_mistake'])} ({ss['best_mistake_case']})"
+
+
+def _redundancy_lines(r: dict) -> list:
+    """What the scenes' catches say about redundancy, in words that are true: a scene no mistake needs alone
+    can go by itself, but when every mistake is caught twice every scene is such a scene, and they cannot
+    all go; so say which scenes alone catch something, how few scenes catch everything, and flag only the
+    scenes that catch nothing at all."""
+    scenes = r["scenes"]
+    out = []
+    unique = [s for s in scenes if s["unique"]]
+    shared = [s["name"] for s in scenes if s["redundant"] and s["caught"]]
+    if unique:
+        out.append("scenes that alone catch a mistake: " + "; ".join(
+            f"{s['name']} ({', '.join(s['unique'])})" for s in unique))
+    if shared and not unique:
+        out.append("no scene alone catches a mistake: each caught mistake fails two scenes or more (any one scene "
+                   "can go without losing a mistake, not all of them)")
+    elif shared:
+        out.append(f"scenes whose every caught mistake another scene catches too (any one of them can go without "
+                   f"losing a mistake, not all of them): {', '.join(shared)}")
+    cover = r.get("cover") or []
+    if cover and len(cover) < len(scenes):
+        out.append(f"a smallest set of scenes found that catches every caught mistake: {len(cover)} of "
+                   f"{len(scenes)} ({', '.join(cover)})")
+    nothing = [s["name"] for s in scenes if s.get("catches_nothing", not s["caught"])]
+    if nothing:
+        out.append(f"REDUNDANT scenes (catch no mistake at all): {', '.join(nothing)}")
+    return out
 
 
 def write_mistakes(assignment, cases, results: dict, renderer: str, root: Path = MISTAKES_DIR,

@@ -7,12 +7,19 @@ non-uniform scale. ``grader calibrate`` therefore measures, per scene, on how ma
 pixels each configuration holds, and calls a configuration no scene of an assignment shows a
 *hole* (docs/accuracy.md, "Coverage").
 
-Everything is geometry, independent of the lighting model and of the GLSL names: the float64
-oracle's rasteriser (:mod:`grader.oracle.raster`) gives the visible triangle and the eye-space position
-and normal of every covered pixel, the scene's lights (world space, moved to eye space by the
-view matrix) give l, the camera gives v. The one configuration geometry cannot tell, a sum clipped
-above 1, is the reference solution's own unclamped output, measured in GL by the caller and passed
-in (``clipped``).
+Everything is geometry, independent of the GLSL names: the float64 oracle's rasteriser
+(:mod:`grader.oracle.raster`) gives the visible triangle and the eye-space position and normal of
+every covered pixel, the scene's lights (world space, moved to eye space by the view matrix) give l,
+the camera gives v. The one configuration geometry cannot tell, a sum clipped above 1, is the reference
+solution's own unclamped output, measured in GL by the caller and passed in (``clipped``).
+
+Two kinds of configuration. The *geometric* ones (the light behind the surface, a grazing view, a close
+point light, the light kinds, a non-uniform scale, coarse and fine meshes) mean the same in every model
+and are measured for every assignment. The *model-specific* ones are a lighting model's own terms (the
+light behind the object is where Blinn-Phong's |n·h|^shininess lights the rim; the clipped sum is the
+sum of its terms; the Fresnel rise is Cook-Torrance's): they are measured only where the assignment's
+lighting model lists them (``LightingModel.coverage``), and an assignment without a lighting model, or
+with one that does not define them, gets "not measured", never a hole.
 
 A scene *shows* a configuration when it holds on at least ``SHOWN_SHARE`` × the scene's
 max_failing_fraction of its visible pixels: a mistake that changes only those pixels can then fail
@@ -43,6 +50,9 @@ COARSE_DEGREES = 20.0  # the visible triangle's vertex normals span at least thi
 FINE_DEGREES = 15.0  # ... at most this (and more than FLAT_DEGREES): a smooth surface, finely tessellated
 FLAT_DEGREES = 0.5  # less: a flat face (every vertex normal the same), neither coarse nor fine
 CLIPPED_ABOVE = 1.0 + 4.0 / 255.0  # the reference's unclamped output: more than the gate's 3 codes above 1
+# Schlick's Fresnel rises from F0 towards 1 as (1 − h·v)^5: above this the rise is 10 % of the way to 1 (with a
+# dielectric's F0 = 0.04, F ≥ 0.14, 3.5 × F0), so F from n·v, a constant F0 or F0 not mixed by metallic shows
+FRESNEL_RISE = 0.1
 # geometry is rasterised at this fraction of the scene's resolution: shares are area fractions, and over the
 # 66 shipped scenes they move by at most 0.5 points at half the size, for a quarter of the time (1.4 against 5.3 s)
 RESOLUTION_SCALE = 0.5
@@ -52,23 +62,27 @@ MIN_SIDE = 32
 @dataclass(frozen=True)
 class Configuration:
     name: str  # JSON key
-    label: str  # printed
+    label: str  # printed (never the name: a course may call a scene light_behind)
+    geometric: bool = True  # False: a lighting model's own term, measured where its model lists it
 
 
 CONFIGURATIONS = (
     Configuration("unlit_side", "light behind the surface (l·n < −0.1)"),
-    Configuration("light_behind", "light behind the object (|n·h|^s > 4/255, n·h < 0)"),
+    Configuration("light_behind", "light behind the object (|n·h|^s > 4/255, n·h < 0)", geometric=False),
     Configuration("grazing_view", "grazing view (n·v < 0.1)"),
     Configuration("close_light", "point light very close (d < the object's radius)"),
     Configuration("directional_light", "a directional light"),
     Configuration("point_light", "a point light"),
-    Configuration("clipped_sum", "sum clipped above 1"),
+    Configuration("clipped_sum", "sum clipped above 1", geometric=False),
+    Configuration("fresnel_rise", "Fresnel rising (lit, (1 − h·v)^5 > 0.1)", geometric=False),
     Configuration("non_uniform_scale", "non-uniform scale (normal off by > 3°)"),
     Configuration("coarse_mesh", "coarse mesh (vertex normals ≥ 20° apart)"),
     Configuration("fine_mesh", "fine mesh (vertex normals 0.5°–15° apart)"),
 )
 NAMES = tuple(c.name for c in CONFIGURATIONS)
 LABELS = {c.name: c.label for c in CONFIGURATIONS}
+GEOMETRIC = tuple(c.name for c in CONFIGURATIONS if c.geometric)
+MODEL_SPECIFIC = tuple(c.name for c in CONFIGURATIONS if not c.geometric)
 
 
 @dataclass(frozen=True)
@@ -135,7 +149,7 @@ def pixel_configurations(scene: Scene, g: Geometry) -> dict:
     none = np.zeros(len(p), bool)
     out: dict[str, np.ndarray] = {"unlit_side": none.copy(), "light_behind": none.copy(),
                                   "close_light": none.copy(), "directional_light": none.copy(),
-                                  "point_light": none.copy()}
+                                  "point_light": none.copy(), "fresnel_rise": none.copy()}
     view = scene.view_matrix
     behind = behind_threshold(scene)
     with np.errstate(invalid="ignore", divide="ignore"):
@@ -153,6 +167,8 @@ def pixel_configurations(scene: Scene, g: Geometry) -> dict:
             ln = np.einsum("ij,ij->i", l, n)
             nh = np.nan_to_num(np.einsum("ij,ij->i", n, h), nan=0.0)
             lit = ln > LIT_LN
+            hv = np.nan_to_num(np.einsum("ij,ij->i", h, v), nan=1.0)
+            out["fresnel_rise"] |= lit & ((1.0 - np.clip(hv, 0.0, 1.0)) ** 5 > FRESNEL_RISE)
             out["unlit_side"] |= ln < UNLIT_LN
             out["light_behind"] |= nh < behind
             out["directional_light" if d is None else "point_light"] |= lit
@@ -166,15 +182,32 @@ def pixel_configurations(scene: Scene, g: Geometry) -> dict:
     return out
 
 
-def scene_shares(scene: Scene, mesh, clipped: float | None = None) -> dict:
+def measured(model=None) -> tuple:
+    """The configurations measured for an assignment with lighting model ``model`` (None: it names none):
+    the geometric ones always, a model-specific one only where the model lists it."""
+    own = set(getattr(model, "coverage", ())) if model is not None else set()
+    return tuple(n for n in NAMES if n in GEOMETRIC or n in own)
+
+
+def not_measured(model=None) -> dict:
+    """{model-specific configuration: why it is not measured} for those ``model`` does not define."""
+    keep = set(measured(model))
+    why = (f"the {model.name} lighting model does not define it" if model is not None else
+           "the assignment names no lighting_model, so only the geometric configurations are measured")
+    return {n: why for n in MODEL_SPECIFIC if n not in keep}
+
+
+def scene_shares(scene: Scene, mesh, clipped: float | None = None, model=None) -> dict:
     """{"visible_pixels", "shares": {configuration: share of the visible pixels}} of one render;
-    ``clipped``: the share where the reference's unclamped output exceeds CLIPPED_ABOVE (None: unknown)."""
+    ``clipped``: the share where the reference's unclamped output exceeds CLIPPED_ABOVE (None: unknown).
+    A configuration ``model`` does not measure (:func:`measured`) has share None."""
     g = geometry(scene, mesh)
     count = len(g.epos)
     masks = pixel_configurations(scene, g)
     shares: dict[str, float | None] = {name: (float(masks[name].sum()) / count if count else 0.0) for name in masks}
     shares["clipped_sum"] = clipped
-    return {"visible_pixels": count, "shares": {name: shares.get(name) for name in NAMES}}
+    keep = measured(model)
+    return {"visible_pixels": count, "shares": {name: shares.get(name) if name in keep else None for name in NAMES}}
 
 
 def light_kinds(assignment, model=None) -> dict:
@@ -218,12 +251,13 @@ def assignment_coverage(assignment, per_scene: dict, model=None) -> dict:
     """The coverage report of an assignment from :func:`scene_shares` of each scene (an animation's
     frames: the largest share over its frames). ``per_scene[scene name]`` → [shares of each render]."""
     reasons = not_applicable(assignment, model)
+    unmeasured = not_measured(model)
     scenes, configs = {}, []
     for scene in assignment.scenes:
         renders = per_scene[scene.name]
         merged = {}
         for name in NAMES:
-            values = [r["shares"][name] for r in renders if r["shares"][name] is not None]
+            values = [r["shares"][name] for r in renders if r["shares"][name] is not None and name not in unmeasured]
             merged[name] = max(values) if values else None
         scenes[scene.name] = {"visible_pixels": min(r["visible_pixels"] for r in renders),
                               "needed_share": SHOWN_SHARE * scene.thresholds.max_failing_fraction,
@@ -241,10 +275,10 @@ def assignment_coverage(assignment, per_scene: dict, model=None) -> dict:
             if share >= info["needed_share"]:
                 shown.append(scene.name)
         reason = reasons.get(c.name)
-        measured = any(scenes[s.name]["shares"][c.name] is not None for s in assignment.scenes)
-        hole = reason is None and measured and not shown
-        configs.append({"name": c.name, "label": c.label, "shown_by": shown, "hole": hole,
-                        "not_applicable": reason, "measured": measured,
+        was_measured = any(scenes[s.name]["shares"][c.name] is not None for s in assignment.scenes)
+        hole = reason is None and was_measured and not shown
+        configs.append({"name": c.name, "label": c.label, "geometric": c.geometric, "shown_by": shown, "hole": hole,
+                        "not_applicable": reason, "measured": was_measured, "not_measured": unmeasured.get(c.name),
                         "best": {"scene": best[0], "share": best[1]} if best[0] else None})
         if hole:
             holes.append(c.name)

@@ -33,6 +33,9 @@ class LightingModel:
     light_kinds: tuple = ("directional", "point")
     # world-space direction fields of a light that turn with it when grader design moves the light
     light_directions: tuple = ()
+    # the model-specific coverage configurations the model defines (grader/coverage.py; the geometric ones
+    # are measured for every assignment): Blinn-Phong's rim highlight from behind and its clipped sum of terms
+    coverage: tuple = ("light_behind", "clipped_sum")
 
     def brightest(self, scene) -> np.ndarray | None:
         """Per channel, the most a correct shader can output in ``scene``; None where unknown."""

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from grader import coverage
+from grader import coverage, lighting
 from grader.scene import parse_assignment
 
 HEAD = """assignment: probe
@@ -27,8 +27,9 @@ def scenes(tmp_path, body: str, position_type: str = "vec4"):
     return parse_assignment(tmp_path / "probe.yaml", HEAD % position_type + body)
 
 
-def shares(scene) -> dict:
-    return coverage.scene_shares(scene, scene.mesh.build())["shares"]
+def shares(scene, model="blinn_phong") -> dict:
+    """Its shares, measured as for an assignment of ``model`` (Blinn-Phong's own configurations included)."""
+    return coverage.scene_shares(scene, scene.mesh.build(), model=lighting.model(model))["shares"]
 
 
 SPHERE = "{kind: uv_sphere, stacks: 48, slices: 96}"
@@ -80,8 +81,9 @@ def test_holes_and_what_cannot_apply(tmp_path, position_type, directional):
   - {{name: two, mesh: {{kind: uv_sphere, stacks: 6, slices: 8}}, model: {{scale: [1.5, 0.6, 1.0]}},
      light: {{position: [-1.0, 0.5, 2.5, 1.0]}}}}
 """, position_type)
-    per_scene = {s.name: [coverage.scene_shares(s, s.mesh.build(), clipped=0.0)] for s in a.scenes}
-    report = coverage.assignment_coverage(a, per_scene)
+    blinn_phong = lighting.model("blinn_phong")  # its model-specific configurations are measured
+    per_scene = {s.name: [coverage.scene_shares(s, s.mesh.build(), clipped=0.0, model=blinn_phong)] for s in a.scenes}
+    report = coverage.assignment_coverage(a, per_scene, blinn_phong)
     by = {c["name"]: c for c in report["configurations"]}
     assert by["point_light"]["shown_by"] == ["one", "two"]
     assert by["non_uniform_scale"]["shown_by"] == ["two"] and by["coarse_mesh"]["shown_by"] == ["two"]
@@ -91,3 +93,45 @@ def test_holes_and_what_cannot_apply(tmp_path, position_type, directional):
     else:
         assert "directional_light" not in report["holes"] and directional in by["directional_light"]["not_applicable"]
     assert set(report["holes"]) == {c["name"] for c in report["configurations"] if c["hole"]}
+
+
+
+def test_without_a_lighting_model_only_the_geometric_configurations_are_measured(tmp_path):
+    """No lighting_model: the light behind the object (|n·h|^shininess) and the clipped sum are a model's own
+    terms, so they are "not measured", never a hole; the geometric ones are measured as for every assignment."""
+    a = scenes(tmp_path, f"""
+  - {{name: one, mesh: {SPHERE}, light: {{position: [0.3, 0.5, 2.0, 1.0]}}}}
+""")
+    per_scene = {s.name: [coverage.scene_shares(s, s.mesh.build(), clipped=0.0)] for s in a.scenes}
+    assert per_scene["one"][0]["shares"]["light_behind"] is None
+    report = coverage.assignment_coverage(a, per_scene)
+    by = {c["name"]: c for c in report["configurations"]}
+    for name in coverage.MODEL_SPECIFIC:
+        assert not by[name]["hole"] and not by[name]["measured"] and "lighting_model" in by[name]["not_measured"]
+    assert set(report["holes"]) <= set(coverage.GEOMETRIC) and "grazing_view" in report["holes"]
+    assert by["point_light"]["shown_by"] == ["one"] and by["point_light"]["not_measured"] is None
+
+
+def test_printed_coverage_never_reads_a_scene_as_a_configuration(tmp_path):
+    """A course named its scenes light_behind and close_light: the printout names configurations by their
+    labels only and scenes after the word "scene", so neither reads as the other."""
+    import io
+
+    from grader.calibrate.coverage import print_coverage
+
+    a = scenes(tmp_path, f"""
+  - {{name: light_behind, mesh: {SPHERE}, light: {{position: [0.3, 0.5, 2.0, 1.0]}}}}
+  - {{name: close_light, mesh: {{kind: uv_sphere, stacks: 6, slices: 8}}, light: {{position: [0.2, 0.3, 1.3, 1.0]}}}}
+""")
+    blinn_phong = lighting.model("blinn_phong")
+    per_scene = {s.name: [coverage.scene_shares(s, s.mesh.build(), clipped=0.0, model=blinn_phong)] for s in a.scenes}
+    report = coverage.assignment_coverage(a, per_scene, blinn_phong)
+    assert report["holes"]
+    buf = io.StringIO()
+    print_coverage(report, buf)
+    text = buf.getvalue()
+    for name in ("light_behind", "close_light"):
+        for at in [i for i in range(len(text)) if text.startswith(name, i)]:
+            before = text[max(0, at - 8):at]
+            assert before.endswith("scene ") or before.endswith(", ") or before.endswith(": "), text
+    assert "coverage HOLES: " in text and "light behind the object" in text.split("coverage HOLES: ")[1]

@@ -15,7 +15,8 @@ from ..atomic import write_text
 from ..calibrate.coverage import measure as measure_coverage
 from ..calibrate.margins import analyse
 from ..corpus import CORPUS_DIR, CorpusError, load_corpus
-from ..coverage import LABELS, NAMES, SHOWN_SHARE, light_kinds, not_applicable, scene_shares, shown
+from ..coverage import (LABELS, NAMES, SHOWN_SHARE, light_kinds, not_applicable, not_measured, scene_shares,
+                        shown)
 from ..grading import Sources
 from ..lighting import model as lighting_model
 from ..paths import ASSIGNMENTS_DIR
@@ -75,7 +76,8 @@ class _Design:
         self._drawn, self._refused = 0, ""
         self.candidates, self.blocks, self.scenes = {}, {}, {}
         self.shows = {}  # candidate -> the coverage configurations it shows (grader/coverage.py)
-        self.applicable = [n for n in NAMES if n not in not_applicable(self.assignment, self.model)]
+        skip = {**not_applicable(self.assignment, self.model), **not_measured(self.model)}
+        self.applicable = [n for n in NAMES if n not in skip]
         self.low, self.full = {}, {}  # candidate -> {"problems", "coverage", "cases": {...}} at search / own size
 
     def mesh_of(self, spec):
@@ -180,7 +182,7 @@ class _Design:
             self.low.update(got)
             for n in got:  # the geometry in this process while the worker renders the next batch's
                 sc = self.scenes[n]
-                shares = scene_shares(sc, self.mesh_of(sc.mesh), got[n].get("clipped"))["shares"]
+                shares = scene_shares(sc, self.mesh_of(sc.mesh), got[n].get("clipped"), self.model)["shares"]
                 self.shows[n] = shown(shares, SHOWN_SHARE * sc.thresholds.max_failing_fraction)
             _say(f"  evaluated {len(self.low)}/{budget} candidates ({time.monotonic() - t0:.0f} s)", self.out)
 
@@ -265,7 +267,8 @@ class _Design:
             if not self.eligible(n):
                 refused.add(n)
                 continue
-            _say(f"  added {n} for the coverage: {', '.join(sorted(self.shows[n] & open_))}", self.out)
+            _say(f"  added scene {n} for the coverage: {'; '.join(LABELS[c] for c in sorted(self.shows[n] & open_))}",
+                 self.out)
             added.append(n)
             open_ -= self.shows[n]
         return added
@@ -355,7 +358,8 @@ def run(args) -> int:
     _say(f"  margin, the designed scenes:        {_margin_line(report)}", out)
     _say(f"  margin, the assignment's own scenes: {_margin_line(before)}", out)
     holes = coverage["holes"]
-    _say(f"  coverage of the designed scenes: {'holes: ' + ', '.join(holes) if holes else 'no hole'}", out)
+    _say(f"  coverage of the designed scenes: {'holes: ' + '; '.join(LABELS[h] for h in holes) if holes else 'no hole'}",
+         out)
     if args.out:
         _say(f"  written to {args.out}: paste its scenes under scenes: in assignments/{d.name}.yaml", out)
     return 0 if report["ok"] else 1

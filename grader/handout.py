@@ -174,7 +174,7 @@ def render_handout(a: Assignment) -> str:
         out += [a.summary, ""]
     known = model(a.lighting_model)
     if known is not None:
-        out += ["## The model", "", "```", *known.formula, "```", "",
+        out += ["## The model", "", "```", *known.describe(a.lighting_options), "```", "",
                 "l points from the fragment **to** the light, v from the fragment to the eye, n is the unit surface "
                 "normal; all three in the same space. The output colour's RGB is clamped to [0, 1] (what a screen "
                 "shows); alpha is ignored.", ""]

@@ -51,6 +51,18 @@ class LightingModel:
         """What the handout calls one scene light; None: by its w (directional or point)."""
         return None
 
+    def read_options(self, raw: dict) -> tuple:
+        """The options of ``lighting_model: {name: MODEL, OPTION: value}``, checked: ((option, value), ...)
+        sorted, or ValueError saying what is wrong. A model without options takes none."""
+        if raw:
+            raise ValueError(f"the {self.name} model takes no options (got {', '.join(map(str, raw))}): "
+                             f"write lighting_model: {self.name}")
+        return ()
+
+    def describe(self, options: tuple = ()) -> tuple:
+        """The handout's lines for the model with ``options`` (Scene.lighting_options)."""
+        return self.formula
+
 
 _PHONG_TERMS = ("Ia", "Id", "Is")
 _MATERIAL = ("Ka", "Kd", "Ks", "shininess")
@@ -183,3 +195,97 @@ MODELS["moving_light"] = LightingModel("moving_light", (
     "l = normalize(light_eye − p): from the fragment to this frame's light, which the host moves between frames",
     "the same shader draws every frame: nothing in it depends on time",
 ), _PHONG_TERMS, _MATERIAL, light_kinds=("point",))  # the host moves a point light (w = 1): no directional kind
+
+
+# --------------------------------------------------------------------------- physically based shading (pbr)
+# Cook-Torrance with the terms of Karis, "Real Shading in Unreal Engine 4" (SIGGRAPH 2013 course notes):
+# GGX (Trowbridge-Reitz) D with α = roughness², Smith-Schlick G with k = (roughness + 1)²/8 for direct lights,
+# Schlick's F with F0 = mix(0.04, base_color, metallic), a Lambert diffuse kd·base_color/π with
+# kd = (1 − F)(1 − metallic); point lights fall off as 1/d². The output may be tone-mapped and gamma-encoded:
+# the YAML says how (``lighting_model: {name: cook_torrance, tone_map: reinhard, exposure: 1, gamma: 2.2}``), and
+# the oracle reads those options from the scene (Scene.lighting_options), so no tone map lives in Python alone.
+
+TONE_MAPS = {
+    "none": "out = c   (no tone map: the screen clamps c to [0, 1])",
+    "reinhard": "out = c / (1 + c)   (Reinhard, per channel)",
+    "aces": "out = clamp(c·(2.51·c + 0.03) / (c·(2.43·c + 0.59) + 0.14), 0, 1)   (Narkowicz's ACES fit, per channel)",
+}
+COOK_TORRANCE_OPTIONS = {"tone_map": "none", "exposure": 1.0, "gamma": 1.0}
+
+
+@dataclass(frozen=True)
+class CookTorranceModel(LightingModel):
+    """Cook-Torrance microfacet shading (grader/oracle/models/cook_torrance.py evaluates it).
+
+    Options (``lighting_model: {name: cook_torrance, ...}``): ``tone_map`` none | reinhard | aces, applied to
+    c = exposure · I; ``exposure`` > 0 (default 1); ``gamma`` ≥ 1, the encoding out^(1/gamma) after the tone
+    map (default 1: none). ``brightest``: a tone map that maps into [0, 1] bounds the output by 1; without one
+    a directional light's terms are bounded (D ≤ 1/(π·α²), G1(v)/(n·v) ≤ 1/k, F, G1(l), kd ≤ 1), a point light's
+    1/d² is not.
+    """
+
+    def read_options(self, raw: dict) -> tuple:
+        unknown = set(raw) - set(COOK_TORRANCE_OPTIONS)
+        if unknown:
+            raise ValueError(f"unknown option {', '.join(sorted(map(str, unknown)))} of the {self.name} model "
+                             f"(allowed: name, {', '.join(COOK_TORRANCE_OPTIONS)})")
+        out = dict(COOK_TORRANCE_OPTIONS)
+        if "tone_map" in raw:
+            if not isinstance(raw["tone_map"], str) or raw["tone_map"] not in TONE_MAPS:
+                raise ValueError(f"tone_map is one of {', '.join(TONE_MAPS)}, not {raw['tone_map']!r}")
+            out["tone_map"] = raw["tone_map"]
+        for key, low in (("exposure", 0.0), ("gamma", 1.0)):
+            if key in raw:
+                v = raw[key]
+                if isinstance(v, bool) or not isinstance(v, (int, float)) or not (v > low if key == "exposure"
+                                                                                 else v >= low) or v > 100:
+                    raise ValueError(f"{key} is a number {'above 0' if key == 'exposure' else 'from 1'} to 100, "
+                                     f"not {v!r}")
+                out[key] = float(v)
+        return tuple(sorted(out.items()))
+
+    @staticmethod
+    def options_of(options: tuple) -> dict:
+        return {**COOK_TORRANCE_OPTIONS, **dict(options)}
+
+    def describe(self, options: tuple = ()) -> tuple:
+        o = self.options_of(options)
+        lines = list(self.formula)
+        c = "c = I" if o["exposure"] == 1.0 else f"c = {o['exposure']:g}·I   (the exposure)"
+        if o["tone_map"] != "none" or o["exposure"] != 1.0:
+            lines += ["", "Tone map:", c, TONE_MAPS[o["tone_map"]]]
+        if o["gamma"] != 1.0:
+            lines += ["", f"Gamma: the tone-mapped value is encoded as out^(1/{o['gamma']:g}) per channel "
+                          f"(the framebuffer is not sRGB: the shader encodes it)"]
+        return tuple(lines)
+
+    def brightest(self, scene) -> np.ndarray | None:
+        o = self.options_of(getattr(scene, "lighting_options", ()))
+        if o["tone_map"] in ("reinhard", "aces"):
+            return np.ones(3)
+        fields = scene.material.fields()
+        base = np.asarray(fields["base_color"], np.float64).reshape(-1)[:3]
+        rough = float(np.asarray(fields["roughness"], np.float64).reshape(-1)[0])
+        alpha, k = rough * rough, (rough + 1.0) ** 2 / 8.0
+        if alpha <= 0.0:
+            return None
+        ambient = np.asarray(dict(scene.values).get("ambient", (0.0, 0.0, 0.0)), np.float64).reshape(-1)[:3]
+        total = ambient * base
+        for li in scene.lights:
+            if not li.is_directional:
+                return None  # 1/d² has no bound near the light
+            color = np.asarray(li.fields()["color"], np.float64).reshape(-1)[:3]
+            total = total + color * (1.0 / np.pi + 1.0 / (4.0 * k * np.pi * alpha))
+        return (o["exposure"] * total) ** (1.0 / o["gamma"])
+
+
+MODELS["cook_torrance"] = CookTorranceModel("cook_torrance", (
+    "I = ambient·base_color + Σ_i ( kd·base_color/π + D·G·F / (4·(n·l_i)·(n·v)) ) · radiance_i · (n·l_i)",
+    "    over the lights with n·l_i > 0; the specular term is 0 where n·v ≤ 0",
+    "radiance_i = color_i for a directional light (w = 0), color_i / d_i² for a point light (d_i: its distance)",
+    "D  = α² / (π·((n·h)²·(α² − 1) + 1)²),  α = roughness²            (GGX / Trowbridge-Reitz)",
+    "G  = G1(n·l)·G1(n·v),  G1(x) = x / (x·(1 − k) + k),  k = (roughness + 1)² / 8   (Smith-Schlick, direct light)",
+    "F  = F0 + (1 − F0)·(1 − h·v)^5,  F0 = mix(vec3(0.04), base_color, metallic)       (Schlick)",
+    "kd = (1 − F)·(1 − metallic),  h = normalize(l + v)",
+), ("color",), ("base_color", "metallic", "roughness"), scene_uniforms=("ambient",), scale_invariant=False,
+    bounded_by_terms=False, coverage=("fresnel_rise",))

@@ -351,6 +351,9 @@ class Scene:
     # a frame of a ``light_orbit:`` animation: the orbit as declared (centre, radius, height, start,
     # turns, light), which placed lights[light]; what identifies the frame instead of the computed position
     orbit: tuple = ()
+    # ((option, value), ...): the lighting model's options as the YAML gives them (``lighting_model: {name: ...,
+    # tone_map: reinhard}``; grader.lighting reads and checks them), () for a model named alone
+    lighting_options: tuple = ()
 
     @property
     def label(self) -> str:
@@ -449,6 +452,7 @@ class Scene:
         return {
             "code": SCENE_CODE_VERSION,
             "lighting_model": self.lighting_model,
+            **({"lighting_options": dict(self.lighting_options)} if self.lighting_options else {}),
             "mesh": self.mesh.key(),
             "model": {"translate": t.translate, "rotate": t.rotate, "scale": t.scale},
             "camera": dataclasses.asdict(self.camera),
@@ -506,6 +510,7 @@ class Assignment:
     # accepted variants of the model solution: each its own solution and reference images; a scene
     # passes when the render matches the model's or any variant's (docs/assignments.md, "Accepted variants")
     variants: tuple = ()
+    lighting_options: tuple = ()  # ((option, value), ...): the lighting model's options (Scene.lighting_options)
 
     def variant(self, name: str) -> "Variant":
         for v in self.variants:
@@ -847,6 +852,7 @@ class _Needs:
     uniforms: tuple
     lights: bool  # scenes carry lights
     max_lights: int
+    lighting_options: tuple = ()
 
     @classmethod
     def of(cls, interface: Interface, model) -> "_Needs":
@@ -1022,7 +1028,8 @@ def _read_scene(c, raw, where, needs: _Needs, base: Path, assignment: str, textu
     if msaa not in (0, 2, 4):
         c.fail(f"{where}.msaa", c.line_of(raw, "msaa"), "msaa is 0 (off), 2 or 4")
     scene = Scene(
-        assignment=assignment, lighting_model=needs.model.name if needs.model else None, name=name,
+        assignment=assignment, lighting_model=needs.model.name if needs.model else None,
+        lighting_options=needs.lighting_options, name=name,
         tests=c.get(raw, "tests", where, text, ""),
         mesh=c.get(raw, "mesh", where, lambda c_, v, w_, ln: _read_mesh(c_, v, w_, ln, base)),
         transform=transform, camera=camera, lights=lights, material=material,
@@ -1093,16 +1100,26 @@ def parse_assignment(path: Path, content: str | None = None) -> Assignment:
         raise SceneError(f"{path}:1: expected a mapping at the top level")
     c.no_unknown(doc, _TOP_KEYS, "")
     name = c.get(doc, "assignment", "", text)
-    model_name = c.get(doc, "lighting_model", "", text, None)
+    # a model's name, or a mapping {name: MODEL, OPTION: value, ...} for a model with options (grader.lighting)
+    raw_model = doc.get("lighting_model")
+    model_line = c.line_of(doc, "lighting_model")
+    model_name = (c.get(raw_model, "name", "lighting_model", text, line=model_line) if isinstance(raw_model, dict)
+                  else c.get(doc, "lighting_model", "", text, None))
     if model_name is not None and model_name not in MODELS:
-        c.fail("lighting_model", c.line_of(doc, "lighting_model"),
+        c.fail("lighting_model", model_line,
                f"one of {', '.join(MODELS)}, or leave it out (the reference solution alone then decides)")
+    options: tuple = ()
+    if isinstance(raw_model, dict):
+        try:
+            options = MODELS[model_name].read_options({k: v for k, v in raw_model.items() if k != "name"})
+        except ValueError as exc:
+            c.fail("lighting_model", model_line, str(exc))
     c.get(doc, "order", "", integer(-10000, 10000), 0)
     if "interface" not in doc:
         c.fail("top level", doc.line, f"missing required key 'interface': the GLSL names the grader binds, "
                                       f"{_EXAMPLE_INTERFACE}")
     interface = c.get(doc, "interface", "", _read_interface)
-    needs = _Needs.of(interface, MODELS.get(model_name))
+    needs = dataclasses.replace(_Needs.of(interface, MODELS.get(model_name)), lighting_options=options)
     textures = _read_textures(c, doc["textures"], "textures", c.line_of(doc, "textures"), path.parent) \
         if "textures" in doc else ()
     defaults = c.get(doc, "defaults", "", mapping, _Map())
@@ -1126,7 +1143,7 @@ def parse_assignment(path: Path, content: str | None = None) -> Assignment:
         scenes.append(scene)
     return Assignment(name, c.get(doc, "title", "", text), model_name, c.get(doc, "summary", "", text, ""),
                       tuple(scenes), path, interface, strict=c.get(doc, "strict", "", boolean, False),
-                      variants=variants)
+                      variants=variants, lighting_options=options)
 
 
 _VARIANT_NAME = re.compile(r"^[a-z][a-z0-9_]{0,39}$")

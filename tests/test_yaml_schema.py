@@ -217,3 +217,31 @@ def test_a_graded_assignment_is_parsed_again_only_when_its_yaml_changed(tmp_path
     path.write_text("assignment: [")
     with pytest.raises(SceneError, match="blinn_phong.yaml"):
         loaded_assignment("blinn_phong", tmp_path)
+
+
+def test_lighting_model_options_are_checked_by_the_model(tmp_path):
+    """lighting_model: {name: MODEL, OPTION: value}: the model reads its options (grader.lighting); a model without
+    options takes none; a wrong option is an error on the key's line; the options change the scene hashes."""
+    a = parse_assignment(_write(tmp_path, VALID.replace("lighting_model: blinn_phong",
+                                                        "lighting_model: {name: blinn_phong}")))
+    assert a.lighting_model == "blinn_phong" and a.lighting_options == () and a.scenes[0].lighting_options == ()
+    plain = parse_assignment(_write(tmp_path, VALID))
+    assert plain.scenes[0].render_hash == a.scenes[0].render_hash  # no options: the hashes of before
+    line = _line_of(VALID, "lighting_model")
+    message = _error(tmp_path, VALID.replace("lighting_model: blinn_phong",
+                                             "lighting_model: {name: blinn_phong, tone_map: reinhard}"))
+    assert f":{line}: lighting_model: the blinn_phong model takes no options" in message
+    assert "one of blinn_phong" in _error(tmp_path, VALID.replace("lighting_model: blinn_phong",
+                                                                  "lighting_model: {name: pbr}"))
+    assert "missing required key 'name'" in _error(tmp_path, VALID.replace("lighting_model: blinn_phong",
+                                                                           "lighting_model: {tone_map: none}"))
+    from grader.lighting import MODELS
+
+    ct = MODELS["cook_torrance"]
+    assert ct.read_options({"tone_map": "reinhard", "gamma": 2.2}) == (
+        ("exposure", 1.0), ("gamma", 2.2), ("tone_map", "reinhard"))
+    for bad, words in (({"tone_map": "filmic"}, "tone_map is one of none, reinhard, aces"),
+                       ({"gamma": 0.5}, "gamma is a number from 1"), ({"exposure": 0}, "exposure is a number above 0"),
+                       ({"fog": 1}, "unknown option fog")):
+        with pytest.raises(ValueError, match=words):
+            ct.read_options(bad)

@@ -17,13 +17,13 @@ import numpy as np
 
 from ...scene import Scene
 from ..raster import Fragments
-from . import (attenuation, blinn_phong, bump_mapping, cel, environment_map, moving_light, multi_light, phong,
-               texture_mapping, toon_ramp)
+from . import (attenuation, blinn_phong, bump_mapping, cel, cook_torrance, environment_map, moving_light,
+               multi_light, phong, texture_mapping, toon_ramp)
 
 Shader = Callable[[Scene, Fragments, int], tuple[np.ndarray, np.ndarray]]
 
 # lighting model name -> its shade(): the module's own name, each module once
 SHADERS: dict[str, Shader] = {module.__name__.rsplit(".", 1)[-1]: module.shade for module in (
     blinn_phong, phong, cel, multi_light, texture_mapping, toon_ramp, attenuation, bump_mapping, environment_map,
-    moving_light)}
+    moving_light, cook_torrance)}
 SHADED = tuple(SHADERS)  # the models the oracle can render (robustness's oracle references need one)

@@ -36,6 +36,8 @@ class LightingModel:
     # the model-specific coverage configurations the model defines (grader/coverage.py; the geometric ones
     # are measured for every assignment): Blinn-Phong's rim highlight from behind and its clipped sum of terms
     coverage: tuple = ("light_behind", "clipped_sum")
+    # grader stress's sweeps of the model's own material fields beyond shininess: ((field, (values...)), ...)
+    material_sweeps: tuple = ()
 
     def brightest(self, scene) -> np.ndarray | None:
         """Per channel, the most a correct shader can output in ``scene``; None where unknown."""
@@ -288,4 +290,7 @@ MODELS["cook_torrance"] = CookTorranceModel("cook_torrance", (
     "F  = F0 + (1 − F0)·(1 − h·v)^5,  F0 = mix(vec3(0.04), base_color, metallic)       (Schlick)",
     "kd = (1 − F)·(1 − metallic),  h = normalize(l + v)",
 ), ("color",), ("base_color", "metallic", "roughness"), scene_uniforms=("ambient",), scale_invariant=False,
-    bounded_by_terms=False, coverage=("fresnel_rise",))
+    bounded_by_terms=False, coverage=("fresnel_rise",),
+    # a needle-thin GGX lobe (α² = 1.6e-7: float32's cancellation in (n·h)²(α² − 1) + 1), the roughest surface
+    # (D = 1/π), a pure dielectric and a pure metal
+    material_sweeps=(("roughness", (0.02, 1.0)), ("metallic", (0.0, 1.0))))

@@ -191,8 +191,12 @@ def test_coverage_of_an_assignment_the_oracle_does_not_know(course, tmp_path):
     assert by["directional_light"]["shown_by"] == ["coarse_sphere"]
     assert by["coarse_mesh"]["shown_by"] == ["coarse_sphere"]
     assert by["non_uniform_scale"]["shown_by"] == ["torus_side_light"]
-    assert "light_behind" in cov["holes"] and by["light_behind"]["hole"]
-    assert all(c["measured"] for c in cov["configurations"])
+    # no lighting_model: the geometric configurations are measured, a model's own ones are "not measured", never
+    # a hole (the light behind the object is Blinn-Phong's |n·h|^shininess, which the grader cannot know here)
+    assert not by["light_behind"]["hole"] and by["light_behind"]["not_measured"] and "light_behind" not in cov["holes"]
+    from grader.coverage import GEOMETRIC
+
+    assert all(c["measured"] == (c["name"] in GEOMETRIC) for c in cov["configurations"])
 
 
 def test_a_bad_design_key_is_refused_with_its_line(tmp_path):

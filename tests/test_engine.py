@@ -168,8 +168,11 @@ def test_handout_is_generated_from_the_yaml(assignment):
     a = load_assignment(assignment)
     stored = (ROOT / "assignments" / f"{assignment}.md").read_text()
     assert stored == render_handout(a), "run 'grader reference build' to regenerate the handout"
-    for name in ("model_matrix", "light_position", "shininess"):
-        assert f"`{name}`" in stored
+    # every uniform the grader binds is listed (the lecture's names; pbr's material has no shininess)
+    names = {d.name for d in a.interface.declarations}
+    assert {"model_matrix", "light_position"} <= names
+    for name in names:
+        assert f"`{name}`" in stored, name
 
 
 def test_shift_of_half_a_pixel_passes_while_a_small_shininess_mistake_fails():

@@ -3,7 +3,8 @@
 HELP = "look for numerical fragility and undefined maths in one assignment's shaders"
 DESCRIPTION = """\
 Render one assignment of a submission under adversarial conditions derived from the
-assignment's scenes: shininess 0, 0.5, 1, 1e3, 1e4; grazing, back-lit and exactly-opposite
+assignment's scenes: shininess 0, 0.5, 1, 1e3, 1e4 (Cook-Torrance: roughness 0.02 and 1,
+metallic 0 and 1); grazing, back-lit and exactly-opposite
 lights; a point light on the surface; the scene scaled by 1e-3 and 1e3; zero, tiny and huge
 normals. Reports NaN/Inf pixels, values far outside [0, 1] before clamping, images that jump
 under a 1e-5 change of a uniform or change with the scene's scale, and - through a strict

@@ -1,7 +1,8 @@
 """Adversarial scenes derived from an assignment's own (pure: no GL, no I/O).
 
 Each visible scene of the assignment yields variants made with ``dataclasses.replace``:
-shininess 0, 0.5, 1, 10^3, 10^4; a grazing, a back-lit and an exactly-opposite
+shininess 0, 0.5, 1, 10^3, 10^4 (and the lighting model's own material sweeps, e.g. Cook-Torrance's
+roughness 0.02 and 1, metallic 0 and 1); a grazing, a back-lit and an exactly-opposite
 directional light (l = -v at the image centre, so l + v = 0 and h = normalize(0)); a point
 light on the surface (at the mesh vertex nearest the eye); the whole scene scaled by 10^-3
 and 10^3 (model, camera and point lights together, where the assignment's lighting model
@@ -31,7 +32,7 @@ PERTURBATION = 1e-5  # relative change of a uniform for the continuity test
 class Variant:
     scene: Scene  # the scene as rendered (its name is "<base>/<variant>")
     base: Scene
-    kind: str  # shininess | light | scale | normals | base
+    kind: str  # shininess | material (a lighting model's own field swept) | light | scale | normals | base
     probe: bool = True  # run the UB probe (not where the input itself is undefined, see docs/security.md)
     mesh: Mesh | None = None  # a replacement mesh (degenerate normals)
     mesh_key: str = ""
@@ -99,6 +100,16 @@ def variants(base_scene: Scene, mesh: Mesh) -> list[Variant]:
         # pow(0, 0) is undefined by the spec, so at shininess 0 every shader that clamps the
         # base hits it on the dark side; the sweep there checks what the driver returns instead
         out.append(Variant(scene, base, "shininess", probe=s > 0))
+    known = model(base.lighting_model)
+    for field, values in known.material_sweeps if known is not None else ():
+        fields = dict(base.material.extra)
+        if field not in fields:
+            continue
+        for x in values:
+            extra = tuple(sorted({**fields, field: float(x)}.items()))
+            scene = dataclasses.replace(base, name=_name(base, f"{field}_{x:g}"),
+                                        material=dataclasses.replace(base.material, extra=extra))
+            out.append(Variant(scene, base, "material"))
     if not base.lights:  # nothing lights the scene: only the base render is stressed
         return out
     cam = base.camera

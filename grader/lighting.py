@@ -277,7 +277,8 @@ class CookTorranceModel(LightingModel):
             if not li.is_directional:
                 return None  # 1/d² has no bound near the light
             color = np.asarray(li.fields()["color"], np.float64).reshape(-1)[:3]
-            total = total + color * (1.0 / np.pi + 1.0 / (4.0 * k * np.pi * alpha))
+            # kd·base/π ≤ 1/π; D·F·G1(l)·G1(v)/(4·n·v) ≤ (1/(π·α²))·1·1·(1/k)/4, since G1(v)/(n·v) ≤ 1/k
+            total = total + color * (1.0 / np.pi + 1.0 / (4.0 * k * np.pi * alpha * alpha))
         return (o["exposure"] * total) ** (1.0 / o["gamma"])
 
 

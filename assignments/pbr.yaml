@@ -155,6 +155,10 @@ scenes:
     lights:
       - {position: [0.3, 0.45, -1.2, 0.0], color: [4.0, 4.0, 4.0]}
     material: {base_color: [0.25, 0.3, 0.35], metallic: 0.0, roughness: 0.4}
+    # the floor's edges run across the whole frame: a half-pixel vertical jitter (python -m grader.robustness)
+    # drops a correct render's SSIM to 0.9174 at 0.16 % failing pixels; 0.88 keeps the 0.02 margin (the gate
+    # decides: every mistake this scene catches fails 35.6 % of its pixels or more)
+    thresholds: {min_ssim: 0.88}
 
   - name: hidden_moved_lights
     tests: "Hidden until the deadline: lights and material changed, to check nothing was tuned to the visible scenes."

@@ -20,7 +20,7 @@ from grader import robustness
 from grader.scene import load_assignment
 
 ASSIGNMENTS = ("blinn_phong", "phong", "cel", "multi_light", "bump_mapping", "environment_map", "texture_mapping",
-               "toon_ramp")
+               "toon_ramp", "pbr")
 
 
 @pytest.fixture(scope="module")
@@ -61,7 +61,7 @@ _CEL_FLOOR_TOO_HIGH = min(s.thresholds.min_ssim for s in load_assignment("cel").
 
 
 @pytest.mark.parametrize("assignment", [
-    "blinn_phong", "phong", "multi_light", "texture_mapping", "toon_ramp",
+    "blinn_phong", "phong", "multi_light", "texture_mapping", "toon_ramp", "pbr",
     pytest.param("cel", marks=pytest.mark.xfail(_CEL_FLOOR_TOO_HIGH, strict=True, reason=(
         "cel's min_ssim is above the solution's SSIM under a diagonal half-pixel jitter (0.8755) minus the "
         "margin: lower it in assignments/cel.yaml (docs/accuracy.md, Cross-driver robustness)"))),

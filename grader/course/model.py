@@ -189,6 +189,9 @@ class Scene:
     # a frame of a ``light_orbit:`` animation: the orbit as declared (centre, radius, height, start,
     # turns, light), which placed lights[light]; what identifies the frame instead of the computed position
     orbit: tuple = ()
+    # ((option, value), ...): the lighting model's options as the YAML gives them (``lighting_model: {name: ...,
+    # tone_map: reinhard}``; grader.lighting reads and checks them), () for a model named alone
+    lighting_options: tuple = ()
 
     @property
     def label(self) -> str:
@@ -292,6 +295,7 @@ class Scene:
         return {
             "code": SCENE_CODE_VERSION,
             "lighting_model": self.lighting_model,
+            **({"lighting_options": dict(self.lighting_options)} if self.lighting_options else {}),
             "mesh": self.mesh.key(),
             "model": {"translate": t.translate, "rotate": t.rotate, "scale": t.scale},
             "camera": dataclasses.asdict(self.camera),
@@ -349,6 +353,7 @@ class Assignment:
     # accepted variants of the model solution: each its own solution and reference images; a scene
     # passes when the render matches the model's or any variant's (docs/assignments.md, "Accepted variants")
     variants: tuple = ()
+    lighting_options: tuple = ()  # ((option, value), ...): the lighting model's options (Scene.lighting_options)
 
     def variant(self, name: str) -> "Variant":
         for v in self.variants:

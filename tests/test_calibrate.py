@@ -38,7 +38,7 @@ def test_flags_uncaught_mistake_and_redundant_scene():
 
 def _report(rows: dict, cases):
     """analyse() of cel with ``rows[case][scene index]`` = failing fraction (every other scene 0)."""
-    a = load_assignment("cel")
+    a = COURSE.load("cel")
 
     def row(ff):
         return {"ssim": 1.0 - ff, "failing_fraction": ff, "passed": ff <= 0.01, "nonfinite_pixels": 0}

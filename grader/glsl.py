@@ -12,6 +12,8 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+from .interface import InterfaceError, normalise_version
+
 # Shaders for these exercises are 1-3 KB; 256 KiB is two orders of magnitude more and
 # keeps a hostile multi-megabyte file away from the driver (docs/security.md).
 MAX_SOURCE_BYTES = 256 * 1024
@@ -89,7 +91,9 @@ def _blank_comments_non_ascii(text: str, filename: str) -> tuple[str, list[Diagn
 def prepare_source(data: bytes, filename: str, versions=DEFAULT_VERSIONS) -> tuple[str, list[Diagnostic]]:
     """Check a shader file's bytes; return driver-ready text and warnings, or raise SourceError.
 
-    ``versions``: the ``#version`` lines the assignment accepts, normalised ("330 core", "300 es").
+    ``versions``: the ``#version`` lines the assignment accepts, normalised ("330 core", "300 es", "100").
+    The text is the student's, line for line (a WebGL 1 shader without a ``#version`` line gets its line
+    from :func:`driver_source`, where it goes to the driver).
     """
     if len(data) > MAX_SOURCE_BYTES:
         raise SourceError([Diagnostic(filename, None, "error",
@@ -116,29 +120,75 @@ def prepare_source(data: bytes, filename: str, versions=DEFAULT_VERSIONS) -> tup
     return text, warnings
 
 
+def version_directive(text: str) -> tuple[int, str] | None:
+    """(line, the directive's text) of a ``#version`` line that is the source's first directive or code
+    (comments may precede it); None where the first is something else, or the file holds only comments."""
+    for lineno, raw in enumerate(strip_comments(text).split("\n"), 1):
+        stripped = raw.strip()
+        if stripped:
+            return (lineno, stripped) if _VERSION_RE.match(stripped) else None
+    return None
+
+
+def source_version(text: str) -> str:
+    """The version ``text`` is compiled as, normalised as an interface's ``glsl:`` lists it ("330 core",
+    "300 es", "120", "100"). A source whose first directive or code is no ``#version`` line is WebGL 1's
+    GLSL ES 1.00 ("100"): :func:`prepare_source` lets one through only where the assignment accepts "100",
+    and :func:`driver_source` gives the driver its version line. A line this cannot read is returned as written."""
+    found = version_directive(text)
+    if found is None:
+        return "100"
+    m = _VERSION_RE.match(found[1])
+    assert m is not None  # version_directive matched it
+    written = f"{m.group(1)} {m.group(2) or ''}".strip()
+    try:
+        return normalise_version(written)
+    except InterfaceError:
+        return written
+
+
+def driver_source(text: str) -> str:
+    """The text the driver (and the portability check) compiles: ``text`` itself, or, for a WebGL 1 shader
+    written without a ``#version`` line, ``#version 100`` and ``#line 1`` before it, so the driver reads it
+    as GLSL ES 1.00 (a desktop context reads a source without one as GLSL 1.10) and every message keeps the
+    student's own line numbers (under ES, the line after ``#line N`` is line N: measured on Mesa and glslang)."""
+    if version_directive(text) is not None or not strip_comments(text).strip():
+        return text
+    return "#version 100\n#line 1\n" + text
+
+
 def _check_version(text: str, filename: str, versions: tuple) -> Diagnostic | None:
     """The first directive must be one of the assignment's ``#version`` lines.
 
     Comments may precede it (GLSL allows that); block comments are blanked line by line.
-    ``#version 330`` means ``330 core`` (the default profile since GLSL 1.50).
+    ``#version 330`` means ``330 core`` (the default profile since GLSL 1.50), ``#version 100`` is GLSL ES
+    1.00. Where the assignment accepts ``"100"`` (WebGL 1), a shader may have no ``#version`` line at all,
+    as WebGL 1 shaders are written: it is GLSL ES 1.00 (:func:`source_version`).
     """
     wanted = " or ".join(f"'#version {v}'" for v in versions)
-    for lineno, raw in enumerate(strip_comments(text).split("\n"), 1):
-        stripped = raw.strip()
-        if not stripped:
-            continue
-        m = _VERSION_RE.match(stripped)
-        if not m:
-            return Diagnostic(filename, lineno, "error", f"the shader must start with {wanted} "
-                                                         f"(found {stripped[:40]!r})")
-        version, profile = m.group(1), m.group(2)
-        found = f"{version} {profile or ('es' if version in ('100', '300', '310', '320') else 'core')}"
-        if found not in versions:
-            return Diagnostic(filename, lineno, "error",
-                              f"unsupported '#version {version}{' ' + profile if profile else ''}': this "
-                              f"assignment uses {wanted}")
-        return None
-    return Diagnostic(filename, None, "error", "file holds only comments")
+    if not strip_comments(text).strip():
+        return Diagnostic(filename, None, "error", "file holds only comments")
+    found = version_directive(text)
+    if found is None:
+        if "100" in versions:
+            return None  # WebGL 1: no #version line is GLSL ES 1.00
+        lineno, stripped = next((n, ln.strip()) for n, ln in enumerate(strip_comments(text).split("\n"), 1)
+                                if ln.strip())
+        return Diagnostic(filename, lineno, "error", f"the shader must start with {wanted} "
+                                                     f"(found {stripped[:40]!r})")
+    lineno, stripped = found
+    m = _VERSION_RE.match(stripped)
+    assert m is not None
+    version, profile = m.group(1), m.group(2)
+    if version in ("100", "110", "120") and profile:  # no such version line: profiles came with GLSL 1.50
+        return Diagnostic(filename, lineno, "error", f"'#version {version} {profile}' is no GLSL version line: "
+                                                     f"GLSL {'ES ' if version == '100' else ''}{version[0]}."
+                                                     f"{version[1:]} is written '#version {version}'")
+    if source_version(text) not in versions:
+        return Diagnostic(filename, lineno, "error",
+                          f"unsupported '#version {version}{' ' + profile if profile else ''}': this "
+                          f"assignment uses {wanted}")
+    return None
 
 
 def _missing_semicolon_hint(message: str, line: int, source: str | None) -> str:
@@ -332,6 +382,15 @@ def declarations(text: str) -> tuple[list[Declaration], list[StructMember]]:
                 break
             k += 1
     return decls, members
+
+
+def first_use(text: str, name: str) -> int | None:
+    """The 1-based line where identifier ``name`` first appears outside a comment (a ``#define`` counts)."""
+    pattern = re.compile(rf"\b{re.escape(name)}\b")
+    for lineno, line in enumerate(strip_comments(text).split("\n"), 1):
+        if pattern.search(line):
+            return lineno
+    return None
 
 
 def uses(text: str, name: str) -> bool:

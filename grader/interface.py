@@ -192,7 +192,7 @@ class Uniform:
 
 @dataclass(frozen=True)
 class Interface:
-    glsl: tuple  # accepted version lines, normalised: ("330 core",), ("300 es",)
+    glsl: tuple  # accepted version lines, normalised: ("330 core",), ("300 es",), ("100",), ("120",)
     attributes: tuple  # ((glsl name, stream), ...)
     declarations: tuple  # UniformDecl, in the YAML's order
     unused_light: dict | None = None  # raw fields of the light array slots past num_lights hold
@@ -243,19 +243,51 @@ class Interface:
                 "unused_light": self.unused_light}
 
 
+# GLSL 1.10 and 1.20 (desktop, before profiles) and GLSL ES 1.00 (WebGL 1): written without a profile
+LEGACY_VERSIONS = ("100", "110", "120")
+ES_NUMBERS = ("100", "300", "310", "320")
+
+
 def normalise_version(text: str) -> str:
-    """``"330"`` → ``"330 core"`` (GLSL ≥ 1.50 defaults to core); ``"300 es"`` stays; else InterfaceError."""
+    """An accepted ``#version`` line, as an interface's ``glsl:`` lists it, or InterfaceError saying why.
+
+    ``"330"`` → ``"330 core"`` (GLSL ≥ 1.50 defaults to core); ``"300 es"`` stays; ``"100"`` (or ``"100 es"``)
+    → ``"100"``: GLSL ES 1.00, WebGL 1, whose version line is ``#version 100``; ``"110"`` and ``"120"`` stay
+    as they are (desktop GLSL before profiles: compiled in a compatibility-profile context, see
+    :func:`context_profile`).
+    """
     m = _VERSION_RE.match(" ".join(str(text).split()))
     if not m:
-        raise InterfaceError(f"{text!r} is not a GLSL version line such as \"330 core\" or \"300 es\"")
+        raise InterfaceError(f"{text!r} is not a GLSL version line such as \"330 core\", \"300 es\" or \"100\"")
     number, profile = m.group(1), m.group(2)
-    if profile == "es" or number in ("100", "300", "310", "320") and profile is None:
-        if number not in ("300", "310", "320"):
-            raise InterfaceError(f"GLSL ES {number} is not supported: use \"300 es\" (WebGL 2) or newer")
+    if number == "100" and profile in (None, "es"):
+        return "100"
+    if profile == "es" or number in ES_NUMBERS and profile is None:
+        if number not in ES_NUMBERS:
+            raise InterfaceError(f"GLSL ES {number} is not supported: use \"100\" (WebGL 1), \"300 es\" "
+                                 f"(WebGL 2) or newer")
         return f"{number} es"
+    if number in ("110", "120"):
+        if profile is not None:
+            raise InterfaceError(f"GLSL {number} has no profiles (they came with GLSL 1.50): write \"{number}\"")
+        return number
     if int(number) < 330:
-        raise InterfaceError(f"GLSL {number} is not supported: the grader's context is OpenGL 3.3 core or newer")
+        raise InterfaceError(f"GLSL {number} is not supported: use \"110\" or \"120\" (legacy desktop GLSL), "
+                             f"\"100\" (WebGL 1), or \"330\" and newer")
     return f"{number} {profile or 'core'}"
+
+
+def context_profile(version: str) -> str:
+    """The OpenGL context a normalised version compiles in: ``"compatibility"`` for GLSL 1.10 and 1.20 (and
+    a ``compatibility`` version line), which a core profile need not accept and whose built-in varyings
+    follow compatibility rules (``gl_FrontColor`` is clamped to [0, 1]); ``"core"`` for every other,
+    GLSL ES 1.00 and 3.x included (the core context exposes ARB_ES2_compatibility and ARB_ES3_compatibility)."""
+    return "compatibility" if version in ("110", "120") or version.endswith(" compatibility") else "core"
+
+
+def is_legacy(version: str) -> bool:
+    """GLSL 1.x (ES 1.00, 1.10, 1.20): ``attribute``/``varying`` and ``gl_FragColor``, no ``in``/``out``."""
+    return version in LEGACY_VERSIONS
 
 
 def parse_type(text: str) -> tuple[GLSLType, int]:

@@ -67,3 +67,77 @@ def test_unusable_files(data, words):
     with pytest.raises(glsl.SourceError) as e:
         glsl.prepare_source(data, "shader.vert")
     assert words in str(e.value)
+
+
+# --------------------------------------------------------------------------- GLSL 1.x: WebGL 1, 1.10, 1.20
+
+@pytest.mark.parametrize("written, normalised", [
+    ("100", "100"), ("100 es", "100"), ("110", "110"), ("120", "120"), ("300", "300 es"), ("330", "330 core"),
+    ("330 compatibility", "330 compatibility"),
+])
+def test_the_legacy_versions_an_interface_may_accept(written, normalised):
+    from grader.interface import normalise_version
+
+    assert normalise_version(written) == normalised
+
+
+@pytest.mark.parametrize("written, words", [
+    ("120 core", "GLSL 120 has no profiles"), ("110 compatibility", "GLSL 110 has no profiles"),
+    ("130", "GLSL 130 is not supported"), ("150", "GLSL 150 is not supported"), ("200 es", "GLSL ES 200"),
+])
+def test_versions_still_refused_say_why(written, words):
+    from grader.interface import InterfaceError, normalise_version
+
+    with pytest.raises(InterfaceError, match=words):
+        normalise_version(written)
+
+
+def test_the_context_each_version_needs():
+    from grader.interface import context_profile
+
+    assert [context_profile(v) for v in ("110", "120", "330 compatibility")] == ["compatibility"] * 3
+    assert [context_profile(v) for v in ("100", "300 es", "330 core", "450 core")] == ["core"] * 4
+
+
+WEBGL1 = b"// a WebGL 1 shader\nprecision mediump float;\nvoid main() { gl_FragColor = vec4(1.0); }\n"
+
+
+def test_a_webgl1_shader_without_a_version_line_is_glsl_es_100_where_100_is_accepted():
+    text, warnings = glsl.prepare_source(WEBGL1, "shader.frag", ("100",))
+    assert text == WEBGL1.decode() and warnings == []  # the student's text, line for line
+    assert glsl.source_version(text) == "100"
+    driver = glsl.driver_source(text)
+    assert driver == "#version 100\n#line 1\n" + text  # the driver reads GLSL ES 1.00, on the student's lines
+    with pytest.raises(glsl.SourceError) as e:
+        glsl.prepare_source(WEBGL1, "shader.frag", ("120",))
+    assert str(e.value) == "shader.frag:2: the shader must start with '#version 120' (found 'precision mediump float;')"
+
+
+@pytest.mark.parametrize("header, versions, error", [
+    ("#version 100", ("100",), None), ("// WebGL 1\n#version 100", ("100",), None),
+    ("#version 120", ("120",), None), ("#version 110", ("110", "120"), None),
+    ("#version 110", ("120",), "shader.frag:1: unsupported '#version 110': this assignment uses '#version 120'"),
+    ("#version 100 es", ("100",), "shader.frag:1: '#version 100 es' is no GLSL version line: GLSL ES 1.00 is "
+                                  "written '#version 100'"),
+    ("#version 120 compatibility", ("120",), "'#version 120 compatibility' is no GLSL version line"),
+    ("#version 300 es", ("100",), "unsupported '#version 300 es': this assignment uses '#version 100'"),
+    ("#version 100", ("300 es",), "unsupported '#version 100': this assignment uses '#version 300 es'"),
+])
+def test_legacy_version_lines(header, versions, error):
+    data = f"{header}\nvoid main() {{}}\n".encode()
+    if error is None:
+        text, _ = glsl.prepare_source(data, "shader.frag", versions)
+        assert glsl.driver_source(text) == text  # it has its own #version line
+        return
+    with pytest.raises(glsl.SourceError) as e:
+        glsl.prepare_source(data, "shader.frag", versions)
+    assert error in str(e.value)
+
+
+def test_source_version_reads_what_the_driver_compiles():
+    assert glsl.source_version("#version 330\n") == "330 core"
+    assert glsl.source_version("/* c */ #version 120\n") == "120"
+    assert glsl.source_version("#version 300 es\n") == "300 es"
+    assert glsl.source_version("attribute vec3 a;\n#version 120\n") == "100"  # not the first directive
+    assert glsl.first_use("// gl_Vertex\nvec4 p = gl_Vertex;\n", "gl_Vertex") == 2
+    assert glsl.first_use("vec4 gl_Vertexes;\n", "gl_Vertex") is None

@@ -259,7 +259,7 @@ def _line(text: str, needle: str) -> int:
     ("{type: mat3, value: normal_matrix}", "{type: mat5, value: normal_matrix}", "unknown type 'mat5'"),
     ('{type: vec3, count: 3, value: "lights[i].Id"}', '{type: vec3, value: "lights[i].Id"}', "needs 'count: N'"),
     ("u_tint: {type: vec3, value: material.Kd}", "u_tint: {type: sampler2D, value: material.Kd}", "sampler"),
-    ('glsl: ["300 es"]', 'glsl: ["120"]', "GLSL 120 is not supported"),
+    ('glsl: ["300 es"]', 'glsl: ["130"]', "GLSL 130 is not supported"),
     ("attributes: {a_pos: position, a_nrm: normal}", "attributes: {a_pos: position, a_nrm: normals}",
      "unknown mesh stream 'normals'"),
 ])

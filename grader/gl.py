@@ -6,6 +6,14 @@ uploaded once, framebuffers pooled by size. It compiles a student's program once
 assignment and renders every scene of it into a float RGBA target, so NaN, Inf and
 values above 1 survive until the grader looks at them.
 
+The context is an OpenGL 3.3+ core profile, which compiles GLSL 3.30 and newer and, through
+ARB_ES2/ES3_compatibility, GLSL ES 1.00 (WebGL 1) and 3.00 (WebGL 2). GLSL 1.10 and 1.20 belong
+to the compatibility profile: the first program written in one makes the renderer open a second,
+compatibility-profile context (about 12 ms on llvmpipe, once per worker) and every program of
+those versions is built and drawn there, with its own buffers and framebuffers; a worker that
+never builds one never opens it (:meth:`Renderer.build` picks the context from the sources'
+``#version`` lines, grader.interface.context_profile).
+
 Create renderers only in worker processes started with ``spawn``: a fork() after a
 context exists hangs the child at its own context creation (moderngl#414).
 """
@@ -19,6 +27,8 @@ from typing import TYPE_CHECKING, cast
 
 import numpy as np
 
+from .glsl import driver_source, source_version
+from .interface import context_profile
 from .meshes import Mesh
 from .planner import Plan, mesh_stream
 
@@ -66,31 +76,160 @@ class Program:
     build_seconds: float
     drawn: bool = False  # llvmpipe JITs on the first draw; the bench separates that cost
     uploaded: dict = field(default_factory=dict)  # uniform name -> bytes last written (skip re-writes)
+    owner: Renderer | None = None  # the renderer whose context holds it (a compatibility program: its own)
+    # fixed-function state the program reads (a compatibility program's active gl_ uniforms and vertex
+    # inputs, e.g. gl_ModelViewMatrix, gl_LightSource, gl_Vertex): nothing sets them here (grading refuses them)
+    builtins: tuple = ()
 
 
-def _open_context(device_index):
+def _open_context(device_index, profile="core"):
     import moderngl
 
-    global _flush
+    global _flush, _current
     try:
-        if device_index is None:
+        if profile == "compatibility":
+            ctx = _compatibility_context(device_index)
+        elif device_index is None:
             ctx = moderngl.create_standalone_context(backend="egl", require=330)
         else:
             ctx = moderngl.create_standalone_context(backend="egl", require=330, device_index=device_index)
     except Exception as exc:  # glcontext raises plain Exceptions with driver text
+        if profile == "compatibility":
+            raise GLUnavailable(f"cannot open an OpenGL compatibility-profile context through EGL, which GLSL "
+                                f"1.10 and 1.20 need (driver said: {str(exc).strip()[:200]})") from None
         raise GLUnavailable(f"{MISSING_EGL_HELP} (driver said: {str(exc).strip()[:200]})") from None
+    _current = ctx  # a new context is made current where it is created
     if _flush is None:
         _flush = _gl_flush()
     return ctx
 
 
-class Renderer:
-    """A headless GL context and the resources shared across every program it renders."""
+_current = None  # the moderngl context current on this thread (grader.gl makes contexts current, nobody else)
 
-    def __init__(self, device_index: int | None = None):
+
+class _EGLContext:
+    """A compatibility-profile OpenGL context through EGL, in moderngl's loader protocol
+    (``load_opengl_function``, ``__enter__``, ``__exit__``, ``release``).
+
+    glcontext's EGL backend creates core profiles only; this creates the context glcontext would
+    (the same EGL device, surfaceless, pbuffer-capable config) with
+    EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT instead, and hands moderngl its functions."""
+
+    EGL_PLATFORM_DEVICE_EXT = 0x313F
+    EGL_OPENGL_API = 0x30A2
+    EGL_DRAW, EGL_READ = 0x3059, 0x305A
+    # EGL_SURFACE_TYPE pbuffer, RED/GREEN/BLUE 8, DEPTH 8, EGL_RENDERABLE_TYPE OpenGL: glcontext's config
+    CONFIG = (0x3033, 0x0001, 0x3024, 8, 0x3023, 8, 0x3022, 8, 0x3025, 8, 0x3040, 0x0008, 0x3038)
+    CONTEXT = (0x3098, 3, 0x30FB, 3, 0x30FD, 0x0002, 0x3038)  # 3.3 or newer, compatibility profile
+
+    def __init__(self, device_index: int | None):
+        import ctypes
+        from ctypes import POINTER, byref, c_int, c_uint, c_void_p
+
+        egl = ctypes.CDLL("libEGL.so.1")
+        self._egl = egl
+        egl.eglGetProcAddress.restype = c_void_p
+        egl.eglGetProcAddress.argtypes = [ctypes.c_char_p]
+        egl.eglGetError.restype = c_int
+        egl.eglInitialize.argtypes = [c_void_p, POINTER(c_int), POINTER(c_int)]
+        egl.eglChooseConfig.argtypes = [c_void_p, POINTER(c_int), POINTER(c_void_p), c_int, POINTER(c_int)]
+        egl.eglBindAPI.argtypes = [c_uint]
+        egl.eglCreateContext.restype = c_void_p
+        egl.eglCreateContext.argtypes = [c_void_p, c_void_p, c_void_p, POINTER(c_int)]
+        egl.eglMakeCurrent.argtypes = [c_void_p, c_void_p, c_void_p, c_void_p]
+        egl.eglDestroyContext.argtypes = [c_void_p, c_void_p]
+        for name in ("eglGetCurrentDisplay", "eglGetCurrentContext"):
+            getattr(egl, name).restype = c_void_p
+        egl.eglGetCurrentSurface.restype = c_void_p
+        egl.eglGetCurrentSurface.argtypes = [c_int]
+
+        def extension(name, restype, *argtypes):
+            address = egl.eglGetProcAddress(name.encode())
+            if not address:
+                raise RuntimeError(f"{name} not found")
+            return ctypes.CFUNCTYPE(restype, *argtypes)(address)
+
+        query_devices = extension("eglQueryDevicesEXT", c_uint, c_int, POINTER(c_void_p), POINTER(c_int))
+        platform_display = extension("eglGetPlatformDisplayEXT", c_void_p, c_uint, c_void_p, POINTER(c_int))
+        devices, count = (c_void_p * 64)(), c_int()
+        if not query_devices(64, devices, byref(count)):
+            raise RuntimeError(f"eglQueryDevicesEXT failed (0x{egl.eglGetError():x})")
+        index = device_index or 0
+        if not 0 <= index < count.value:
+            raise RuntimeError(f"no EGL device {index} (there are {count.value})")
+        self.display = platform_display(self.EGL_PLATFORM_DEVICE_EXT, devices[index], None)
+        if not self.display or not egl.eglInitialize(self.display, None, None):
+            raise RuntimeError(f"eglInitialize failed (0x{egl.eglGetError():x})")
+        config, found = c_void_p(), c_int()
+        if not egl.eglChooseConfig(self.display, (c_int * len(self.CONFIG))(*self.CONFIG), byref(config), 1,
+                                   byref(found)) or not found.value:
+            raise RuntimeError(f"eglChooseConfig failed (0x{egl.eglGetError():x})")
+        if not egl.eglBindAPI(self.EGL_OPENGL_API):
+            raise RuntimeError(f"eglBindAPI failed (0x{egl.eglGetError():x})")
+        self.context = egl.eglCreateContext(self.display, config, None, (c_int * len(self.CONTEXT))(*self.CONTEXT))
+        if not self.context:
+            raise RuntimeError(f"eglCreateContext of a compatibility profile failed (0x{egl.eglGetError():x})")
+        self._previous: tuple | None = None  # what __enter__ found current, for __exit__ (one slot, as glcontext)
+        self.make_current()
+
+    def make_current(self) -> None:
+        if not self._egl.eglMakeCurrent(self.display, None, None, self.context):
+            raise RuntimeError(f"eglMakeCurrent failed (0x{self._egl.eglGetError():x})")
+
+    def load_opengl_function(self, name: str) -> int:
+        return self._egl.eglGetProcAddress(name.encode()) or 0
+
+    def __enter__(self):
+        egl = self._egl
+        self._previous = (egl.eglGetCurrentDisplay(), egl.eglGetCurrentSurface(self.EGL_DRAW),
+                          egl.eglGetCurrentSurface(self.EGL_READ), egl.eglGetCurrentContext())
+        self.make_current()
+
+    def __exit__(self, *args):
+        if self._previous is not None and self._previous[0]:
+            self._egl.eglMakeCurrent(*self._previous)
+        self._previous = None
+
+    def release(self):
+        if self.context:
+            self._egl.eglDestroyContext(self.display, self.context)
+            self.context = None
+
+
+def _compatibility_context(device_index):
+    """A moderngl Context over an :class:`_EGLContext` (moderngl.init_context's construction without its
+    default-framebuffer detection: the context is surfaceless, as a standalone one is)."""
+    from collections import deque
+
+    import moderngl
+    from moderngl import mgl  # type: ignore[attr-defined]
+
+    ctx = moderngl.Context.__new__(moderngl.Context)
+    ctx.mglo, ctx.version_code = mgl.create_context(context=_EGLContext(device_index))
+    ctx._info, ctx._extensions, ctx.extra, ctx._gc_mode = None, None, None, None
+    ctx._objects, ctx._screen, ctx.fbo = deque(), None, None
+    if ctx.version_code < 330:
+        raise RuntimeError(f"the compatibility profile offers OpenGL {ctx.version_code}, not 3.3")
+    return ctx
+
+
+class Renderer:
+    """A headless GL context and the resources shared across every program it renders.
+
+    ``profile`` "core" (what a worker creates) or "compatibility"; a core renderer opens its
+    compatibility sibling on the first GLSL 1.10/1.20 program it is asked to build, and every call
+    given a program (or a render in flight) of the sibling's is the sibling's to serve."""
+
+    def __init__(self, device_index: int | None = None, profile: str = "core", family: dict | None = None):
         if device_index is None and os.environ.get("GRADER_EGL_DEVICE"):
             device_index = int(os.environ["GRADER_EGL_DEVICE"])
-        self.ctx = _open_context(device_index)
+        self.device_index = device_index
+        self.profile = profile
+        t0 = time.perf_counter()
+        self.ctx = _open_context(device_index, profile)
+        self.open_seconds = time.perf_counter() - t0
+        self._family = family if family is not None else {}  # profile -> Renderer, shared by the siblings
+        self._family[profile] = self
         info = self.ctx.info
         self.renderer = f"{info['GL_RENDERER']} / OpenGL {info['GL_VERSION']}"
         self.max_samples = int(self.ctx.max_samples)
@@ -104,14 +243,42 @@ class Renderer:
         self.stats = {"mesh_uploads": 0, "stream_uploads": 0, "vertex_arrays": 0, "framebuffers": 0,
                       "uniform_writes": 0, "uniform_writes_skipped": 0, "texture_uploads": 0}
 
+    # -- contexts ---------------------------------------------------------------------
+    def _use(self) -> None:
+        """Make this renderer's context current (a no-op while it is: always, where there is one)."""
+        global _current
+        if _current is not self.ctx:
+            self.ctx.__enter__()  # glcontext's, or _EGLContext's: eglMakeCurrent
+            _current = self.ctx
+
+    def sibling(self, profile: str) -> Renderer:
+        """The renderer of this one's family for ``profile``, opened on first use."""
+        if profile not in self._family:
+            Renderer(self.device_index, profile, self._family)
+        return self._family[profile]
+
+    @property
+    def opened(self) -> dict:
+        """{profile: seconds its context took to open} of the contexts this family opened so far."""
+        return {p: r.open_seconds for p, r in self._family.items()}
+
     # -- programs ---------------------------------------------------------------------
     def build(self, vertex_source: str, fragment_source: str) -> Program:
+        """Compile and link a program in the context its ``#version`` lines need (the compatibility
+        sibling for GLSL 1.10/1.20); a WebGL 1 source without a ``#version`` line is given one
+        (grader.glsl.driver_source), with the student's line numbers kept."""
         import moderngl
 
+        profiles = {context_profile(source_version(t)) for t in (vertex_source, fragment_source)}
+        profile = "compatibility" if "compatibility" in profiles else "core"
+        if profile != self.profile:
+            return self.sibling(profile).build(vertex_source, fragment_source)
         self.settle()
+        self._use()
         t0 = time.perf_counter()
         try:
-            prog = self.ctx.program(vertex_shader=vertex_source, fragment_shader=fragment_source)
+            prog = self.ctx.program(vertex_shader=driver_source(vertex_source),
+                                    fragment_shader=driver_source(fragment_source))
         except moderngl.Error as exc:
             raise BuildError(*_split_build_log(str(exc))) from None
         uniforms, attributes = {}, {}
@@ -122,10 +289,14 @@ class Renderer:
                 uniforms[name] = (member.gl_type, member.array_length)
             elif kind == "Attribute" and not name.startswith("gl_"):
                 attributes[name] = member.gl_type
-        return Program(prog, uniforms, attributes, time.perf_counter() - t0)
+        builtins = _fixed_function_inputs(prog.glo) if self.profile == "compatibility" else ()
+        return Program(prog, uniforms, attributes, time.perf_counter() - t0, owner=self, builtins=builtins)
 
     def release(self, program: Program) -> None:
+        if program.owner is not None and program.owner is not self:
+            return program.owner.release(program)
         self.settle()
+        self._use()
         for key in [k for k in self._vaos if k[0] == id(program.gl_program)]:
             self._vaos.pop(key).release()
         program.gl_program.release()
@@ -178,8 +349,16 @@ class Renderer:
         return self._textures[key]
 
     def drop_mesh(self, key: str) -> None:
-        """Free a mesh's buffers and the vertex arrays bound to them (the bench's naive loop)."""
+        """Free a mesh's buffers and the vertex arrays bound to them (the bench's naive loop), in every
+        context of the family."""
+        for other in self._family.values():
+            if other is not self:
+                other._drop_mesh(key)
+        self._drop_mesh(key)
+
+    def _drop_mesh(self, key: str) -> None:
         self.settle()
+        self._use()
         for vkey in [k for k in self._vaos if k[1] == key]:
             self._vaos.pop(vkey).release()
         if key in self._meshes:
@@ -212,6 +391,9 @@ class Renderer:
         shrank (``vec4 c[8]`` using c[0..2] has length 3) get their first elements only:
         writing all eight would raise ``invalid uniform size``.
         """
+        if program.owner is not None and program.owner is not self:
+            return program.owner.set_uniforms(program, plan, values)
+        self._use()
         prog = program.gl_program
         for name, gtype in plan.uniforms:
             length = program.uniforms[name][1]
@@ -253,7 +435,10 @@ class Renderer:
         :meth:`collect` reads it back. One render is in flight at a time: any other call here
         first reads back the one in flight (:meth:`settle`), since the next draw may reuse its
         framebuffer."""
+        if program.owner is not None and program.owner is not self:
+            return program.owner.submit(program, mesh, plan, values, background, color_dtype)
         self.settle()
+        self._use()
         ctx = self.ctx
         width, height = plan.resolution
         if not plan.float_target:
@@ -292,7 +477,7 @@ class Renderer:
         first = not program.drawn
         program.drawn = True
         pending = PendingRender(single, multi is not None, vao, count, tuple(background), color_dtype,
-                                (width, height), time.perf_counter() - t0, first)
+                                (width, height), time.perf_counter() - t0, first, owner=self)
         self._pending = pending
         return pending
 
@@ -300,10 +485,13 @@ class Renderer:
         """Read back the render in flight, if any (it stays with its PendingRender for collect)."""
         pending, self._pending = self._pending, None
         if pending is not None:
+            self._use()
             pending.frame = self._read_back(pending)
 
     def collect(self, pending: PendingRender) -> Frame:
         """The Frame of a :meth:`submit`, waiting for the driver to finish it."""
+        if pending.owner is not None and pending.owner is not self:
+            return pending.owner.collect(pending)
         if pending.frame is None:
             if pending is not self._pending:
                 raise RuntimeError("collect() of a render that was never submitted here")
@@ -351,6 +539,7 @@ class PendingRender:
     size: tuple
     submit_seconds: float
     first_draw: bool
+    owner: Renderer | None = None  # the renderer that drew it (collect() is its to answer)
     frame: Frame | None = None  # once read back
 
 
@@ -371,6 +560,43 @@ def _gl_flush():
 
 
 _flush = None  # set when the first context opens (grader.gl._open_context)
+
+
+# built-ins a program may read that are no fixed-function state: the depth range (core GLSL has it too, and
+# glDepthRange is left at 0..1) and the vertex shader's system values
+_NOT_FIXED_FUNCTION = ("gl_DepthRange", "gl_VertexID", "gl_InstanceID", "gl_DrawID", "gl_BaseVertex",
+                       "gl_BaseInstance")
+
+
+def _fixed_function_inputs(glo: int) -> tuple:
+    """The fixed-function state a linked program reads, by built-in name (``gl_LightSource[0].position``
+    is ``gl_LightSource``), from GL's own list of its active uniforms and vertex inputs (moderngl leaves
+    out the built-in ones, which have no location). Dead code is not in that list, so neither is a
+    built-in only dead code reads."""
+    import ctypes
+    from ctypes import POINTER, byref, c_char_p, c_int, c_uint
+
+    egl = ctypes.CDLL("libEGL.so.1")
+    egl.eglGetProcAddress.restype = ctypes.c_void_p
+    egl.eglGetProcAddress.argtypes = [c_char_p]
+
+    def gl(name, *argtypes):
+        return ctypes.CFUNCTYPE(None, *argtypes)(egl.eglGetProcAddress(name))
+
+    get_program = gl(b"glGetProgramiv", c_uint, c_uint, POINTER(c_int))
+    active = (c_uint, c_uint, c_int, POINTER(c_int), POINTER(c_int), POINTER(c_uint), c_char_p)
+    found = []
+    for count_enum, query in ((0x8B86, gl(b"glGetActiveUniform", *active)),  # GL_ACTIVE_UNIFORMS
+                              (0x8B89, gl(b"glGetActiveAttrib", *active))):  # GL_ACTIVE_ATTRIBUTES
+        count = c_int()
+        get_program(glo, count_enum, byref(count))
+        for i in range(count.value):
+            name, length, size, kind = ctypes.create_string_buffer(256), c_int(), c_int(), c_uint()
+            query(glo, i, 256, byref(length), byref(size), byref(kind), name)
+            base = name.value.decode(errors="replace").split("[")[0].split(".")[0]
+            if base.startswith("gl_") and base not in _NOT_FIXED_FUNCTION:
+                found.append(base)
+    return tuple(sorted(set(found)))
 
 
 def _split_build_log(text: str) -> tuple[str, str]:

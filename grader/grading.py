@@ -21,7 +21,7 @@ from . import compare as cmp
 from . import glsl, portability
 from .draw import render_scene, submit_scene
 from .gl import BuildError, PendingRender, Program, Renderer
-from .interface import STREAM_TYPES, STREAMS, Interface, type_name
+from .interface import STREAM_TYPES, STREAMS, Interface, is_legacy, type_name
 from .refstore import UnusableReference
 from .result import AssignmentResult, FrameResult, Limits, Message, Reason, ReasonKind, SceneResult, Status, Verdict
 from .rule import Rule
@@ -150,6 +150,88 @@ def check_interface(program: Program, interface: Interface, texts: dict, names: 
     return errors, warnings
 
 
+# The fixed-function state a GLSL 1.10/1.20 program can read, and what of an interface stands for it: a
+# scene value (a uniform the interface sets from it) or a mesh stream (an attribute it binds to it).
+FIXED_FUNCTION_EQUIVALENTS = {
+    "gl_ModelViewMatrix": ("scene", "model_view_matrix"), "gl_ProjectionMatrix": ("scene", "projection_matrix"),
+    "gl_ModelViewProjectionMatrix": ("scene", "model_view_projection_matrix"),
+    "gl_NormalMatrix": ("scene", "normal_matrix"), "gl_Vertex": ("stream", "position"),
+    "gl_Normal": ("stream", "normal"), "gl_MultiTexCoord0": ("stream", "texcoord"),
+    "gl_Color": ("stream", "color"), "gl_LightSource": ("light", ""), "gl_FrontMaterial": ("material", ""),
+    "gl_BackMaterial": ("material", ""),
+}
+_FTRANSFORM_READS = ("gl_Vertex", "gl_ModelViewProjectionMatrix")
+
+
+def _equivalent(builtin: str, interface: Interface, legacy: bool) -> str:
+    """What of ``interface`` stands for a fixed-function built-in, as the student would declare it, or ""."""
+    kind, what = FIXED_FUNCTION_EQUIVALENTS.get(builtin, ("", ""))
+    if kind == "scene":
+        found = [d for d in interface.declarations if d.value.kind == "scene" and d.value.field == what]
+        return f"`uniform {found[0].type.name} {found[0].name};` ({what})" if found else ""
+    if kind == "stream":
+        names = [n for n, stream in interface.attributes if stream == what or what == "color" and stream == "colour"]
+        if names:
+            components = STREAMS.get(dict(interface.attributes)[names[0]], 4)
+            return f"`{'attribute' if legacy else 'in'} vec{components} {names[0]};` ({what})"
+        return ""
+    if kind in ("light", "material"):
+        found = [d.name for d in interface.declarations if d.value.kind == kind]
+        return f"{kind} uniforms ({', '.join(found[:6])}{', …' if len(found) > 6 else ''})" if found else ""
+    return ""
+
+
+def _position_in_clip_space(interface: Interface) -> str:
+    """``gl_Position = ...`` from the interface's own matrices and position attribute, or ""."""
+    position = next((n for n, stream in interface.attributes if stream == "position"), None)
+    matrices = {d.value.field: d.name for d in interface.declarations
+                if d.value.kind == "scene" and d.type.name == "mat4"}
+    for chain in (("model_view_projection_matrix",), ("projection_matrix", "model_view_matrix"),
+                  ("projection_matrix", "view_matrix", "model_matrix"), ("view_projection_matrix", "model_matrix")):
+        if position and all(m in matrices for m in chain):
+            return "gl_Position = " + " * ".join(matrices[m] for m in chain) + f" * vec4({position}, 1.0);"
+    return ""
+
+
+def fixed_function_state(program: Program, interface: Interface, texts: dict, names: dict) -> list:
+    """The fixed-function state a GLSL 1.10/1.20 program reads (``gl_ModelViewMatrix``, ``gl_Vertex``,
+    ``gl_LightSource``, ``ftransform()``, ...), each an error on the first line that names it.
+
+    A compatibility context declares them, but the grader sets only the assignment's interface: no
+    glLoadMatrix, glLight or glVertexPointer, so they would hold the context's defaults (identity
+    matrices, a white light, no vertices) and the picture would be wrong for reasons the student cannot
+    see. Each message names the interface's own uniform or attribute where it has one. Only what the
+    linked program reads counts (``Program.builtins``, from the driver's active lists): dead code does not.
+    """
+    reads = set(program.builtins)
+    if not reads:
+        return []
+    legacy = any(is_legacy(glsl.source_version(t)) for t in texts.values())
+    out = []
+    vertex = texts.get("vertex", "")
+    ftransform_line = glsl.first_use(vertex, "ftransform") if vertex else None
+    if ftransform_line is not None and reads & set(_FTRANSFORM_READS):
+        written = _position_in_clip_space(interface)
+        fix = f": write `{written}` with the interface's own names" if written else ""
+        out.append(glsl.Diagnostic(names["vertex"], ftransform_line, "error",
+                                   f"ftransform() transforms gl_Vertex by gl_ModelViewProjectionMatrix, fixed-function "
+                                   f"state the grader never sets (it sets only the assignment's interface){fix}"))
+    for builtin in sorted(reads):
+        where = [(stage, glsl.first_use(texts[stage], builtin)) for stage in ("vertex", "fragment") if stage in texts]
+        located = [(stage, line) for stage, line in where if line is not None]
+        if not located and ftransform_line is not None and builtin in _FTRANSFORM_READS:
+            continue  # ftransform()'s own: said above
+        stage, line = located[0] if located else ("vertex", None)
+        equivalent = _equivalent(builtin, interface, legacy)
+        fix = f": use the interface's {equivalent} instead" if equivalent else \
+            ": the assignment's interface has no equivalent, so the shader must not read it"
+        out.append(glsl.Diagnostic(names[stage], line, "error",
+                                   f"{builtin} is fixed-function state, which the grader never sets (it sets only "
+                                   f"the assignment's interface){fix}"))
+    order = {names.get("vertex"): 0, names.get("fragment"): 1}
+    return sorted(out, key=lambda d: (order.get(d.file, 2), d.line or 0))
+
+
 def check_stages(texts: dict, names: dict) -> list:
     """Fragment inputs against vertex outputs: one no output writes, or of another type, is an error.
 
@@ -245,6 +327,7 @@ def start_program(renderer: Renderer, assignment: Assignment, sources: Sources):
         pending.close()
         raise
     errors, more = check_interface(program, assignment.interface, texts, names)
+    errors += fixed_function_state(program, assignment.interface, texts, names)
     errors += check_stages(texts, names)
     warnings += more
     if errors or strict:  # the verdict is decided before rendering: the check's findings belong to it

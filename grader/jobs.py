@@ -7,7 +7,7 @@ from pathlib import Path
 from . import compare as cmp
 from . import glsl
 from .draw import mesh_for, render_scene
-from .grading import Outcome, Sources, grade_assignment, unused_declarations
+from .grading import Outcome, Sources, fixed_function_state, grade_assignment, unused_declarations
 from .result import AssignmentResult, Status
 from .errors import ReportedError
 from .gl import BuildError
@@ -54,6 +54,11 @@ def solution_program(renderer, course: Course, assignment, variant: str | None =
         raise SolutionError(f"{which}: {exc}") from None
     except BuildError as exc:
         raise SolutionError(f"{which} does not build: {exc.log}") from None
+    fixed = fixed_function_state(program, assignment.interface, {"vertex": vertex, "fragment": fragment},
+                                 {"vertex": _shown(vertex_path), "fragment": _shown(fragment_path)})
+    if fixed:
+        renderer.release(program)
+        raise SolutionError(f"{which} reads fixed-function state: " + "; ".join(map(str, fixed)))
     return program, unused_declarations(program, assignment.interface)
 
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from .atomic import write_text
-from .interface import STREAMS, describe_value
+from .interface import STREAMS, context_profile, describe_value, is_legacy
 from .lighting import model
 from .rule import Rule
 from .course.model import Assignment
@@ -45,11 +45,26 @@ def _declaration(u) -> str:
 def _interface_lines(a: Assignment) -> list[str]:
     i = a.interface
     versions = " or ".join(f"`#version {v}`" for v in i.glsl)
-    out = ["## The interface (the grader binds and sets exactly these)", "",
-           f"- Both shaders start with {versions}."]
-    if any(v.endswith(" es") for v in i.glsl):
+    legacy = [v for v in i.glsl if is_legacy(v)]
+    only_legacy = len(legacy) == len(i.glsl)
+    start = f"- Both shaders start with {versions}"
+    if "100" in i.glsl:
+        start += ", or have no `#version` line at all, as WebGL 1 shaders are written (that is GLSL ES 1.00)"
+    out = ["## The interface (the grader binds and sets exactly these)", "", start + "."]
+    if any(v.endswith(" es") or v == "100" for v in i.glsl):
         out.append("- GLSL ES: the fragment shader declares a default precision (e.g. `precision mediump float;`).")
-    out.append("- Output: one `vec4` at location 0 (e.g. `out vec4 fragColor;`).")
+    if only_legacy:
+        out.append("- Output: write the colour to `gl_FragColor` (a `vec4`); vertex inputs are `attribute`s, "
+                   "what the vertex shader hands on is `varying`.")
+    elif legacy:
+        out.append("- Output: one `vec4` at location 0 (e.g. `out vec4 fragColor;`), or `gl_FragColor` under "
+                   + " or ".join(f"`#version {v}`" for v in legacy) + ".")
+    else:
+        out.append("- Output: one `vec4` at location 0 (e.g. `out vec4 fragColor;`).")
+    if any(context_profile(v) == "compatibility" for v in i.glsl):
+        out.append("- The fixed-function state (`gl_Vertex`, `gl_Normal`, `gl_ModelViewMatrix`, `gl_NormalMatrix`, "
+                   "`ftransform()`, `gl_LightSource`, …) is not set: a shader that reads it does not compile here. "
+                   "Use the inputs and uniforms below.")
     arrays = [d for d in i.declarations if d.value.index == "i"]
     if arrays:
         n = min(d.count for d in arrays)
@@ -67,7 +82,8 @@ def _interface_lines(a: Assignment) -> list[str]:
     out += ["", "| vertex input | declaration | holds |", "|---|---|---|"]
     for name, stream in i.attributes:
         glsl_type = {2: "vec2", 3: "vec3", 4: "vec4"}[STREAMS[stream]]
-        out.append(f"| `{name}` | `in {glsl_type} {name};` | {STREAM_DOCS[stream]} |")
+        out.append(f"| `{name}` | `{'attribute' if only_legacy else 'in'} {glsl_type} {name};` | "
+                   f"{STREAM_DOCS.get(stream, stream)} |")
     out += ["", "| uniform | declaration | holds |", "|---|---|---|"]
     slots = i.light_slots()
     for d in i.declarations:

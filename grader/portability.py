@@ -4,9 +4,11 @@ Mesa is a lax driver: it compiles `gl_FragColor` under ``#version 330 core``, an
 whose shader passes here can still meet a driver that refuses it (macOS creates only
 forward-compatible core contexts, which drop everything GLSL 1.30 deprecated). Each stage
 goes through glslangValidator, the Khronos reference front end, at the version and profile of
-the source's own ``#version`` line; grading starts it (:func:`start`) before the driver compiles
-and reads it (:meth:`Pending.result`) after the scenes have rendered, so it runs on the other
-core meanwhile, and keeps its findings only where the driver built the program:
+the source's own ``#version`` line (a WebGL 1 shader written without one at GLSL ES 1.00, as the
+driver reads it, with the same ``#version 100`` line given: grader.glsl.driver_source); grading
+starts it (:func:`start`) before the driver compiles and reads it (:meth:`Pending.result`) after
+the scenes have rendered, so it runs on the other core meanwhile, and keeps its findings only
+where the driver built the program:
 
 - what it rejects or warns about (implicit int -> float where ES forbids it, a missing default
   precision in an ES fragment shader, ``attribute``/``varying`` in a core shader, ...) becomes a
@@ -35,11 +37,10 @@ from collections import OrderedDict
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .glsl import Diagnostic
+from .glsl import Diagnostic, driver_source, source_version
 
 TIMEOUT_S = 10.0  # per stage; the driver has compiled the same source already
 STAGES = {"vertex": "vert", "fragment": "frag"}
-_VERSION_RE = re.compile(r"^\s*#\s*version\s+(\d+)(?:\s+(\w+))?", re.M)
 _MESSAGE_RE = re.compile(r"^(ERROR|WARNING):\s*(\d+):(\d+):\s*(.*?)\s*$")
 _TREE_LINE_RE = re.compile(r"^(\d+):(\d+)\s")
 _NOISE = ("compilation terminated", "compilation errors.", "No code generated")
@@ -84,12 +85,16 @@ def available() -> bool:
 
 
 def _version(text: str) -> tuple[int, str]:
-    m = _VERSION_RE.search(text)
-    if not m:
-        return 110, "core"
-    version = int(m.group(1))
-    profile = m.group(2) or ("es" if version in (100, 300, 310, 320) else "core")
-    return version, profile
+    """(number, profile) of the version ``text`` is compiled as (grader.glsl.source_version): a WebGL 1
+    shader without a ``#version`` line is (100, "es"); GLSL 1.10 and 1.20, which have no profiles, are
+    "compatibility" (the context the grader compiles them in)."""
+    version = source_version(text)
+    number, _, profile = version.partition(" ")
+    if not number.isdigit():
+        return 110, "compatibility"
+    if number == "100":
+        return 100, "es"
+    return int(number), profile or "compatibility"
 
 
 CACHED_RUNS = 32  # validator outputs kept per worker: a save that changed nothing is not checked again
@@ -118,7 +123,7 @@ class _Run:
         try:
             for stage, text in stages:
                 name = f"shader.{STAGES[stage]}"  # the suffix tells glslang the stage
-                Path(self.tmp, name).write_text(text)
+                Path(self.tmp, name).write_text(driver_source(text))  # a WebGL 1 shader gets its #version 100
                 self.files.append((stage, name))
             with open(Path(self.tmp, "out.txt"), "wb") as out:
                 self.proc = subprocess.Popen([*argv, "-i", *(n for _, n in self.files)], cwd=self.tmp, stdout=out,

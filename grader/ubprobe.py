@@ -31,6 +31,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .glsl import source_version
+from .interface import is_legacy
+
 SENTINEL = -4096.0  # red of a probed pixel that did undefined maths
 # green = flags + 64 * (line * 8 + bit) of its last undefined operation (exact in float32 below 2^24)
 SITE_BASE = -8192.0  # blue = SITE_BASE - (line * 64 + bit) of its first undefined operation
@@ -189,6 +192,10 @@ _EXTENSION_LINE_RE = re.compile(r"^[ \t]*#[ \t]*extension\b[^\n]*$", re.M)
 
 def instrument(fragment_source: str) -> str:
     """The probed fragment shader: same behaviour, plus the sentinel where maths was undefined."""
+    version = source_version(fragment_source)
+    if is_legacy(version):  # no uint overloads to wrap, no `out` colour to write the sentinel to
+        raise ProbeError(f"the probe instruments GLSL 3.30 and GLSL ES 3.00 or newer; this shader is "
+                         f"{'GLSL ES 1.00' if version == '100' else 'GLSL ' + version[0] + '.' + version[1:]}")
     m = _VERSION_LINE_RE.search(fragment_source)
     if not m:
         raise ProbeError("the fragment shader has no #version line")

@@ -17,6 +17,7 @@ from conftest import ROOT
 from grader import cli, runner
 from grader.check.command import exit_status
 from grader.course import Course
+from grader.glsl import version_directive
 from grader.result import Status
 
 EXAMPLES = sorted(p for p in (ROOT / "examples").iterdir() if (p / "assignments").is_dir())
@@ -35,8 +36,24 @@ def _check(course: Path, folder: Path, assignment: str, out: Path) -> tuple[int,
     return code, json.loads(out.read_text())["assignments"][0]
 
 
-def test_there_are_two_example_courses():
-    assert [p.name for p in EXAMPLES] == ["eye_space_course", "webgl_course"]
+def test_there_are_four_example_courses():
+    assert [p.name for p in EXAMPLES] == ["eye_space_course", "legacy_course", "webgl1_course", "webgl_course"]
+
+
+def test_the_glsl_1x_courses_are_what_they_say():
+    """WebGL 1 written with no #version line (read as GLSL ES 1.00), GLSL 1.20 Gouraud with `varying vec4
+    color`: both with attribute/varying and gl_FragColor, in the course's own names."""
+    webgl1, legacy = Course(ROOT / "examples" / "webgl1_course"), Course(ROOT / "examples" / "legacy_course")
+    assert webgl1.load("phong_webgl1").interface.glsl == ("100",)
+    assert legacy.load("gouraud").interface.glsl == ("120", "110")
+    for course, name in ((webgl1, "phong_webgl1"), (legacy, "gouraud")):
+        for folder in (course.solutions_dir / name, course.template_dir / name):
+            vert, frag = ((folder / f).read_text() for f in ("shader.vert", "shader.frag"))
+            assert "attribute vec3" in vert and "varying" in vert and "gl_FragColor" in frag
+            versions = [version_directive(t) for t in (vert, frag)]
+            assert versions == ([None, None] if course is webgl1 else [(1, "#version 120")] * 2), (folder, versions)
+    assert "precision mediump float;" in (webgl1.solutions_dir / "phong_webgl1" / "shader.frag").read_text()
+    assert "varying vec4 color;" in (legacy.solutions_dir / "gouraud" / "shader.vert").read_text()
 
 
 @pytest.mark.parametrize("home", EXAMPLES, ids=lambda p: p.name)
@@ -48,7 +65,7 @@ def test_an_example_course_is_graded_right(home, worker, capsys):
     assert verify(worker, course, [course.load(name)]) == 0, capsys.readouterr().out
     code, a = _grade(course, course.solutions_dir / name, name, worker)
     assert code == 0 and a.status is Status.PASSED and a.score == a.max_score
-    cases = sorted((course.corpus_dir / name).iterdir())
+    cases = sorted(p for p in (course.corpus_dir / name).iterdir() if p.is_dir())  # template.yaml: the template's hint
     mistakes = [c for c in cases if "expect: fail" in (c / "case.yaml").read_text()]
     correct = [c for c in cases if c not in mistakes]
     assert len(mistakes) >= 3 and correct
@@ -70,7 +87,8 @@ def test_an_example_course_calibrates(home, capsys):
     assert "UNCAUGHT" not in out
     # coverage is measured for a course's own names; its light position has no w, so one kind cannot apply
     assert "coverage (a scene shows a configuration" in out
-    assert "n/a  a directional light" in out and "the shader cannot tell the kinds apart" in out
+    assert ("n/a  a directional light" in out or "n/a  a point light" in out), out
+    assert "the shader cannot tell the kinds apart" in out
 
 
 def test_init_writes_a_course_every_verb_runs_on(tmp_path, capsys):

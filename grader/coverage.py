@@ -24,6 +24,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from .interface import LIGHT_DIRECTIONS, light_direction
 from .oracle.raster import clip_near, rasterize, vertex_stage
 from .course.model import Scene
 
@@ -140,12 +141,11 @@ def pixel_configurations(scene: Scene, g: Geometry) -> dict:
     behind = behind_threshold(scene)
     with np.errstate(invalid="ignore", divide="ignore"):
         for light in scene.lights:
-            pos = view @ np.asarray(light.position, np.float64)
-            if light.is_directional:
-                l = np.broadcast_to(pos[:3] / np.linalg.norm(pos[:3]), p.shape)
+            if light.is_directional:  # what light.direction_eye uploads
+                l = np.broadcast_to(light_direction(light.position, view)[:3], p.shape)
                 d = None
             else:
-                to_light = pos[:3] - p
+                to_light = (view @ np.asarray(light.position, np.float64))[:3] - p
                 d = np.linalg.norm(to_light, axis=1)
                 l = to_light / d[:, None]
             h = l + v
@@ -186,12 +186,16 @@ def light_kinds(assignment, model=None) -> dict:
     used = {("directional" if li.is_directional else "point") for s in assignment.scenes for r in s.renders
             for li in r.lights}
     out = {}
-    with_w = any(d.value.kind == "light" and d.value.light_field == "position"
+    with_w = any(d.value.kind == "light" and d.value.field in ("position", "position_eye")
                  and (d.type.shape or (0,))[-1] == 4 for d in assignment.interface.declarations)
+    directions = [d.value.text for d in assignment.interface.declarations
+                  if d.value.kind == "light" and d.value.field in LIGHT_DIRECTIONS]
     for kind in ("directional", "point"):
         reason = None
         if model is not None and kind not in getattr(model, "light_kinds", ("directional", "point")):
             reason = f"the {model.name} model's lights are {' and '.join(model.light_kinds)} lights"
+        elif kind == "point" and directions:
+            reason = f"the interface binds {directions[0]}, the direction of a directional light: a point light has none"
         elif not with_w and kind not in used:
             reason = "the interface uploads no light position with its w, so the shader cannot tell the kinds apart"
         out[kind] = reason

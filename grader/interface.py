@@ -97,7 +97,20 @@ LIGHT_FIELDS = {  # {who}: "the light", "light i", "light 2"
                              "directional (xyz points *to* the light), w = 1 point"),
     "Ia": ("vec4", "ambient colour of {who}"), "Id": ("vec4", "diffuse colour of {who}"),
     "Is": ("vec4", "specular colour of {who}"),
+    "direction": ("vec3", "unit vector **towards** {who}, a directional light, in **world** space: its position's "
+                          "xyz normalised (w = 0)"),
+    "direction_eye": ("vec3", "unit vector **towards** {who}, a directional light, in **eye** space (the view "
+                              "matrix already applied; w = 0)"),
+    "travel": ("vec3", "unit vector along which the light of {who}, a directional light, travels, in **world** "
+                       "space: −direction (w = 0)"),
+    "travel_eye": ("vec3", "unit vector along which the light of {who}, a directional light, travels, in **eye** "
+                           "space: −direction_eye (w = 0)"),
 }
+# Light values derived from a directional light's one ``position`` (w = 0): (in eye space, sign). Nothing
+# else states them, so they cannot disagree with it, and whatever moves the light (an orbit, grader design,
+# grader stress) turns them too; a point light has none (binding one for it is refused when the YAML is read).
+LIGHT_DIRECTIONS = {"direction": (False, 1.0), "direction_eye": (True, 1.0), "travel": (False, -1.0),
+                    "travel_eye": (True, -1.0)}
 MATERIAL_FIELDS = {
     "Ka": ("vec4", "material's ambient reflectance"), "Kd": ("vec4", "material's diffuse reflectance"),
     "Ks": ("vec4", "material's specular reflectance"), "shininess": ("float", "specular exponent"),
@@ -132,7 +145,9 @@ class ValueRef:
 
     @property
     def light_field(self) -> str:
-        """The field a light must carry for this value (``position_eye`` reads ``position``)."""
+        """The field a light must carry for this value (``position_eye`` and the directions read ``position``)."""
+        if self.field in LIGHT_DIRECTIONS:
+            return "position"
         return self.field[:-4] if self.field.endswith("_eye") else self.field
 
 
@@ -377,8 +392,32 @@ def describe_value(ref: ValueRef) -> str:
     return f"the texture `{ref.field}`"
 
 
+def light_direction(position, view: np.ndarray | None = None) -> np.ndarray:
+    """The unit vector towards a directional light (``position`` w = 0), as (x, y, z, 0) float64: in world
+    space, or in eye space where ``view`` is given (the view matrix applied to the direction, w = 0).
+
+    The one place this is computed: the uniforms ``light.direction``/``direction_eye`` (and ``travel``,
+    its negation) and the oracle's and coverage's l of a directional light read it. InterfaceError for a
+    point light (w = 1), which has no single direction."""
+    p = np.asarray(position, np.float64).reshape(-1)
+    if p.size != 4 or p[3] != 0.0:
+        raise InterfaceError("a light direction is defined for a directional light (position with w = 0) only; "
+                             "this light is a point light (w = 1): bind light.position or light.position_eye for it")
+    d = p if view is None else np.asarray(view, np.float64) @ p
+    length = np.linalg.norm(d[:3])
+    if not length:
+        raise InterfaceError("a directional light needs a non-zero direction")
+    return np.array([*(d[:3] / length), 0.0])
+
+
 def light_field_value(fields: dict, name: str, view: np.ndarray):
-    """A light's field by name; ``X_eye`` is the view matrix applied to X (w kept; a 3-vector is a direction)."""
+    """A light's field by name; ``X_eye`` is the view matrix applied to X (w kept; a 3-vector is a direction);
+    the :data:`LIGHT_DIRECTIONS` are derived from ``position`` (:func:`light_direction`)."""
+    if name in LIGHT_DIRECTIONS and "position" in fields:
+        eye, sign = LIGHT_DIRECTIONS[name]
+        d = light_direction(fields["position"], view if eye else None)
+        d[:3] *= sign
+        return d
     if name in fields:
         return fields[name]
     if name.endswith("_eye") and name[:-4] in fields:

@@ -317,3 +317,62 @@ def test_values_are_what_the_interface_says(tmp_path):
     assert u["u_lights[1].col"].tolist() == [1.0, 0.0, 1.0]  # past num_lights: the declared unused light
     assert u["u_count"] == 1 and u["u_bands"] == 3 and u["u_two_sided"] == 0 and u["u_offset"].tolist() == [3, 2]
     assert u["u_bands"].dtype.kind == "i" and u["u_tint"].tolist() == [0.5, 0.7, 0.9]
+
+
+# --------------------------------------------------------------------------- light directions
+
+DIRECTIONS = YAML.replace(
+    '    u_tint: {type: vec3, value: material.Kd}\n',
+    '    u_tint: {type: vec3, value: material.Kd}\n'
+    '    u_towards: {type: vec3, value: light.direction}\n'
+    '    u_towards_eye: {type: vec4, value: light.direction_eye}\n'
+    '    u_travel: {type: vec3, value: light.travel}\n'
+    '    "u_travel_eye[i]": {type: vec3, count: 3, value: "lights[i].travel_eye"}\n')
+assert DIRECTIONS != YAML
+
+
+def test_light_directions_are_derived_from_the_one_position(tmp_path):
+    """light.direction(_eye) points to a directional light, light.travel(_eye) the way its light goes: unit
+    vectors of its position's xyz (w = 0), in world and eye space; nothing else states them."""
+    import numpy as np
+
+    path = tmp_path / "assignments" / "toon.yaml"
+    path.parent.mkdir(parents=True)
+    path.write_text(DIRECTIONS)
+    a = parse_assignment(path)
+    scene = a.scene("two_lights")
+    u = scene.uniforms()
+    towards = np.array([1.0, 1.0, 1.0]) / np.sqrt(3.0)
+    eye = scene.view_matrix[:3, :3] @ towards
+    assert np.allclose(u["u_towards"], towards) and np.allclose(u["u_travel"], -towards)
+    assert np.allclose(u["u_towards_eye"], [*eye, 0.0]) and u["u_towards_eye"][3] == 0.0
+    second = scene.view_matrix[:3, :3] @ (np.array([-1.0, 0.3, 0.6]) / np.linalg.norm([-1.0, 0.3, 0.6]))
+    assert np.allclose(u["u_travel_eye[0]"], -eye) and np.allclose(u["u_travel_eye[1]"], -second)
+    assert np.allclose(u["u_travel_eye[2]"], -scene.view_matrix[:3, 2])  # the unused light's (0, 0, 1, 0)
+    # a direction is read from position: a light gives no key for it, and one given is refused
+    m = _parse_error(tmp_path, DIRECTIONS.replace("Id: [0.9, 0.9, 0.9]}", "Id: [0.9, 0.9, 0.9], direction: [0, 1, 0]}"))
+    assert "unknown key 'direction'" in m, m
+    # the oracle's l of a directional light is the same computation
+    import dataclasses
+
+    from grader.oracle.models.common import light_vectors
+
+    lit = dataclasses.replace(scene, lights=tuple(dataclasses.replace(li, Ia=(0.0,) * 4, Is=(0.0,) * 4)
+                                                  for li in scene.lights))
+    l, *_ = next(light_vectors(lit, np.zeros((1, 3)), np.ones((1, 3))))
+    assert np.array_equal(l[0], u["u_towards_eye"][:3].astype(np.float64))
+
+
+def test_a_direction_bound_for_a_point_light_is_refused_on_its_line(tmp_path):
+    text = DIRECTIONS.replace("- {position: [-1.0, 0.3, 0.6, 0.0], Id: [0.2, 0.3, 0.6]}",
+                              "- {position: [-1.0, 0.3, 0.6, 1.0], Id: [0.2, 0.3, 0.6]}")
+    m = _parse_error(tmp_path, text)
+    assert f":{_line(text, '[-1.0, 0.3, 0.6, 1.0]')}: scenes[two_lights].lights[1].position:" in m, m
+    assert "u_travel_eye[i] reads lights[i].travel_eye" in m and "light 1 is a point light (position w = 1)" in m, m
+    text = DIRECTIONS.replace("light: {position: [0.4, 1.0, 0.8, 0.0]", "light: {position: [0.4, 1.0, 0.8, 1.0]")
+    m = _parse_error(tmp_path, text)
+    assert f":{_line(text, '[0.4, 1.0, 0.8, 1.0]')}: scenes[one_light_three_bands].light" in m, m
+    assert "u_towards reads light.direction" in m and "point light" in m, m
+    text = DIRECTIONS.replace("unused_light: {position: [0.0, 0.0, 1.0, 0.0]", "unused_light: {position: [0.0, 0.0, 1.0, 1.0]")
+    m = _parse_error(tmp_path, text)
+    assert f":{_line(text, 'unused_light:')}: interface.unused_light.position:" in m and "point light" in m, m

@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from .. import meshes
-from ..interface import Interface, InterfaceError, coerce, light_field_value, scene_value
+from ..interface import LIGHT_DIRECTIONS, Interface, InterfaceError, coerce, light_field_value, scene_value
 from .transforms import look_at, perspective, rotation, translation
 
 
@@ -242,6 +242,15 @@ class Scene:
                 fields = dict(self.interface.unused_light or {})
             try:
                 raw = light_field_value(fields, ref.field, view)
+            except InterfaceError as exc:
+                if ref.field not in LIGHT_DIRECTIONS:
+                    raise
+                which = f"light {k}" if k < len(self.lights) else "the interface's unused_light"
+                kind = "is a point light (position w = 1)" if np.ravel(fields["position"])[-1] else \
+                    "has the zero direction"
+                raise InterfaceError(f"{what} reads {ref.text}, the direction of a directional light, but {which} "
+                                     f"{kind}: give it w = 0, or bind its position "
+                                     f"({ref.text.split('.')[0]}.position or .position_eye)") from exc
             except KeyError:
                 if k < len(self.lights):
                     raise InterfaceError(f"{what}: light {k} has no field {ref.light_field!r}") from None

@@ -20,7 +20,7 @@ from typing import Any
 
 import numpy as np
 
-from ..interface import (MAX_COUNT, STREAMS, Interface, InterfaceError, UniformDecl, check_name,
+from ..interface import (LIGHT_DIRECTIONS, MAX_COUNT, STREAMS, Interface, InterfaceError, UniformDecl, check_name,
                          normalise_version, parse_type, parse_value)
 from ..lighting import MODELS, LightingModel
 from .assets import read_mesh, read_textures
@@ -131,6 +131,11 @@ def _read_interface(c, v, where, line) -> Interface:
         uw = f"{where}.unused_light"
         light = _read_light(c, v["unused_light"], uw, c.line_of(v, "unused_light"), allowed=None, required=())
         unused = light.fields()
+        directions = [d for d in declarations if d.value.kind == "light" and d.value.field in LIGHT_DIRECTIONS]
+        if directions and not light.is_directional:
+            c.fail(f"{uw}.position", c.line_of(v["unused_light"], "position") or c.line_of(v, "unused_light"),
+                   f"uniform {directions[0].name} reads {directions[0].value.text}, the direction of a directional "
+                   f"light, but the unused light is a point light (w = 1): give it w = 0")
     return Interface(tuple(glsl), tuple(attributes), tuple(declarations), unused)
 
 
@@ -397,11 +402,28 @@ def _check_values(c: Checker, raw, where, scene: Scene) -> None:
         line = c.line_of(raw, key) if key and key in raw else raw.line
         if d.value.kind == "uniform" and isinstance(raw.get("uniforms"), Map):
             line = c.line_of(raw["uniforms"], d.value.field)
-        try:
-            for k in (range(d.count) if d.count and not d.expands else [u.element]):
+        for k in (range(d.count) if d.count and not d.expands else [u.element]):
+            try:
                 scene.uniform_value(d, k)
-        except InterfaceError as exc:
-            c.fail(f"{where}.{key}" if key else where, line, str(exc))
+            except InterfaceError as exc:
+                path, at = f"{where}.{key}" if key else where, line
+                if d.value.kind == "light" and d.value.field in LIGHT_DIRECTIONS:
+                    path, at = _light_place(c, raw, d.value.index, k, path, at)
+                c.fail(path, at, str(exc))
+
+
+def _light_place(c: Checker, raw, index, element, path: str, line: int) -> tuple[str, int]:
+    """(YAML path, line) of the position of the light a value reads (``light:``, or ``lights[k]``)."""
+    k = 0 if index is None else element if index == "i" else index
+    if "lights" in raw and isinstance(raw["lights"], list) and isinstance(k, int) and k < len(raw["lights"]):
+        light, path = raw["lights"][k], f"{path}[{k}]"
+    elif "light" in raw and k == 0:
+        light = raw["light"]
+    else:
+        return path, line
+    if isinstance(light, Map):
+        return f"{path}.position", c.line_of(light, "position") or light.line or line
+    return path, line
 
 
 _ORDER_RE = re.compile(r"^order:\s*(-?\d+)\s*(#.*)?$", re.M)

@@ -8,6 +8,7 @@ from collections.abc import Iterator
 import numpy as np
 
 from ...course.model import Material, Scene
+from ...interface import light_direction
 
 
 def normalize(v: np.ndarray) -> np.ndarray:
@@ -34,13 +35,16 @@ def colours(material: Material) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 
 def light_vectors(scene: Scene, epos: np.ndarray, enorm: np.ndarray) -> Iterator[tuple[np.ndarray, ...]]:
     """Per scene light: (l, n, v, h, Ia, Id, Is) in eye space, as the lecture's shaders compute them. The
-    light position is given in world space and moved to eye space by the view matrix; w = 0 is a direction."""
+    light position is given in world space and moved to eye space by the view matrix; w = 0 is a direction
+    (:func:`grader.interface.light_direction`, what ``light.direction_eye`` uploads)."""
     n = normalize(enorm)
     v = normalize(-epos)
     for li in scene.lights:
         pos, ia, id_, is_ = (np.asarray(x, np.float64) for x in (li.position, li.Ia, li.Id, li.Is))
-        lpos = scene.view_matrix @ pos
-        l = np.broadcast_to(normalize(lpos[:3]), epos.shape) if pos[3] == 0.0 else normalize(lpos[:3] - epos)
+        if pos[3] == 0.0:  # the uniforms' light.direction_eye: one computation (grader.interface.light_direction)
+            l = np.broadcast_to(light_direction(pos, scene.view_matrix)[:3], epos.shape)
+        else:
+            l = normalize((scene.view_matrix @ pos)[:3] - epos)
         yield l, n, v, normalize(l + v), ia[:3], id_[:3], is_[:3]
 
 

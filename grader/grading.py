@@ -21,7 +21,7 @@ from . import compare as cmp
 from . import glsl, portability
 from .draw import render_scene, submit_scene
 from .gl import BuildError, PendingRender, Program, Renderer
-from .interface import STREAM_TYPES, STREAMS, Interface, type_name
+from .interface import STREAMS, Interface, stream_types, type_name
 from .refstore import UnusableReference
 from .result import AssignmentResult, FrameResult, Limits, Message, Reason, ReasonKind, SceneResult, Status, Verdict
 from .rule import Rule
@@ -142,11 +142,11 @@ def check_interface(program: Program, interface: Interface, texts: dict, names: 
             errors.append(glsl.Diagnostic(file, line, "error",
                                           f"vertex input '{name}' is not an attribute the grader provides "
                                           f"(it provides: {offer})"))
-        elif type_name(gl_type) not in STREAM_TYPES[STREAMS[stream]]:
+        elif type_name(gl_type) not in stream_types(stream):
             errors.append(glsl.Diagnostic(file, line, "error",
                                           f"vertex input '{name}' is declared as {type_name(gl_type)}; the grader's "
                                           f"{stream} stream has {STREAMS[stream]} components (declare it "
-                                          f"{' or '.join(STREAM_TYPES[STREAMS[stream]])})"))
+                                          f"{' or '.join(stream_types(stream))})"))
     return errors, warnings
 
 

@@ -20,6 +20,7 @@ STREAM_DOCS = {
     "normal": "the unit vertex normal in object space",
     "texcoord": "the texture coordinates (u, v)",
     "tangent": "the tangent in object space (xyz) and the bitangent's sign (w)",
+    "color": "the vertex colour, RGBA (each 0 to 1; the scene's mesh says where it comes from)",
 }
 
 

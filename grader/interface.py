@@ -69,10 +69,18 @@ def type_name(gl_enum: int) -> str:
     return t.name if t else {0x140A: "double"}.get(gl_enum, hex(gl_enum))
 
 
-# Mesh streams an attribute can be bound to: components per vertex.
-STREAMS = {"position": 3, "normal": 3, "texcoord": 2, "tangent": 4}
+# Mesh streams an attribute can be bound to: components per vertex. ``color``: RGBA, each 0 to 1, from an
+# OBJ file's ``v x y z r g b`` or the mesh's ``vertex_colors:`` (grader/meshes.py).
+STREAMS = {"position": 3, "normal": 3, "texcoord": 2, "tangent": 4, "color": 4}
 # GLSL attribute types that can take each stream (a vec3 stream into a vec4 gets w = 1).
 STREAM_TYPES = {3: ("vec3", "vec4"), 2: ("vec2", "vec3", "vec4"), 4: ("vec4",)}
+# a stream whose inputs differ from its size's: a colour may be read as vec3 (GL drops the alpha)
+_STREAM_INPUTS = {"color": ("vec3", "vec4")}
+
+
+def stream_types(stream: str) -> tuple:
+    """The GLSL types a vertex input bound to ``stream`` may be declared as."""
+    return _STREAM_INPUTS.get(stream, STREAM_TYPES[STREAMS[stream]])
 
 # Values computed from the scene, by name, with what they hold (the handout's words).
 SCENE_VALUES = {

@@ -2,8 +2,10 @@
 
 Every mesh is a :class:`Mesh` of float32 positions and unit normals, texture coordinates
 (every built-in shape has them; an OBJ file where it gives ``vt``) and tangents where there
-are texture coordinates, with uint32 triangle indices. Nothing here touches OpenGL, so the
-NumPy oracle rasteriser and the GL renderer read exactly the same geometry.
+are texture coordinates, RGBA vertex colours where an OBJ file gives ``v x y z r g b`` or the
+scene's ``vertex_colors:`` makes them (:func:`with_vertex_colors`), with uint32 triangle
+indices. Nothing here touches OpenGL, so the NumPy oracle rasteriser and the GL renderer read
+exactly the same geometry.
 
 Tangents (xyz along increasing u, w = ±1 the sign of the bitangent along increasing v,
 B = w·cross(N, T)) are analytic for the built-in shapes and, for OBJ models, accumulated
@@ -21,6 +23,7 @@ model instead of a library's traceback.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -40,15 +43,17 @@ class Mesh:
     texcoords: np.ndarray | None = None  # (n, 2) float32
     name: str = ""
     tangents: np.ndarray | None = None  # (n, 4) float32: unit tangent along +u, w = bitangent sign
+    colors: np.ndarray | None = None  # (n, 4) float32 RGBA in [0, 1]: the color stream
 
     @property
     def triangle_count(self) -> int:
         return int(self.indices.shape[0])
 
 
-def _finish(name, positions, normals, indices, texcoords=None, tangents=None, bitangents=None) -> Mesh:
+def _finish(name, positions, normals, indices, texcoords=None, tangents=None, bitangents=None, colors=None) -> Mesh:
     """The mesh as float32/uint32 arrays. ``tangents``/``bitangents`` (n, 3): analytic ∂P/∂u and ∂P/∂v
-    directions; without them, where there are texcoords, they are accumulated from the triangles."""
+    directions; without them, where there are texcoords, they are accumulated from the triangles.
+    ``colors``: (n, 4) RGBA."""
     positions = np.asarray(positions, dtype=np.float64)
     normals = _unit(np.asarray(normals, dtype=np.float64))
     indices = np.ascontiguousarray(indices, dtype=np.uint32).reshape(-1, 3)
@@ -58,8 +63,38 @@ def _finish(name, positions, normals, indices, texcoords=None, tangents=None, bi
         if tangents is None:
             tangents, bitangents = _triangle_tangents(positions, np.asarray(texcoords, np.float64), indices)
         tangent4 = _orthogonal_tangents(normals, np.asarray(tangents, np.float64), np.asarray(bitangents, np.float64))
+    if colors is not None:
+        colors = np.ascontiguousarray(colors, dtype=np.float32)
     return Mesh(np.ascontiguousarray(positions, dtype=np.float32), np.ascontiguousarray(normals, dtype=np.float32),
-                indices, texcoords, name, tangent4)
+                indices, texcoords, name, tangent4, colors)
+
+
+VERTEX_COLORS = ("by_normal", "by_position")  # a mesh's ``vertex_colors:``, besides a constant [r, g, b, a]
+
+
+def with_vertex_colors(mesh: Mesh, spec) -> Mesh:
+    """``mesh`` with the color stream that ``vertex_colors:`` declares (it replaces an OBJ file's own):
+
+    - ``by_normal``: the object-space unit normal mapped to [0, 1], n·0.5 + 0.5, alpha 1;
+    - ``by_position``: the object-space position mapped to [0, 1] by the mesh's bounding box, per axis
+      (p − min) / (max − min) (0.5 along an axis of no extent), alpha 1;
+    - four numbers: that RGBA at every vertex.
+    """
+    n = len(mesh.positions)
+    if spec == "by_normal":
+        rgb = np.asarray(mesh.normals, np.float64) * 0.5 + 0.5
+    elif spec == "by_position":
+        p = np.asarray(mesh.positions, np.float64)
+        lo, hi = p.min(axis=0), p.max(axis=0)
+        extent = hi - lo
+        rgb = np.where(extent > 0, (p - lo) / np.where(extent > 0, extent, 1.0), 0.5)
+    else:
+        rgba = np.asarray(spec, np.float64).reshape(-1)
+        if rgba.size != 4:
+            raise MeshError(f"vertex_colors: expected by_normal, by_position or [r, g, b, a], got {spec!r}")
+        return dataclasses.replace(mesh, colors=np.ascontiguousarray(np.tile(rgba, (n, 1)), dtype=np.float32))
+    colors = np.c_[np.clip(rgb, 0.0, 1.0), np.ones(n)]
+    return dataclasses.replace(mesh, colors=np.ascontiguousarray(colors, dtype=np.float32))
 
 
 def _unit(v: np.ndarray) -> np.ndarray:
@@ -192,18 +227,71 @@ def box(size: float = 1.0) -> Mesh:
     return _cube("box", size, smooth=False)
 
 
+def _read_text(path: Path) -> str:
+    try:
+        return path.read_text(encoding="utf-8", errors="replace")
+    except OSError as exc:
+        raise MeshError(f"{path}: cannot read model ({exc.strerror})") from None
+
+
+class _VertexColors:
+    """The colours of an OBJ file's ``v`` records: ``v x y z r g b`` (6 numbers, each colour 0 to 1, alpha 1)
+    gives one; ``v x y z`` (or ``v x y z w``) none. Every vertex gives one or none does: a file that mixes
+    them is refused on the first line that differs from the first vertex."""
+
+    def __init__(self, path: Path):
+        self.path = path
+        self.first: tuple[bool, int] | None = None  # (has a colour, line) of the first vertex
+        self.colors: list[list[float]] = []
+
+    def add(self, args: list, lineno: int, raw: str) -> None:
+        has = len(args) == 6
+        if self.first is None:
+            self.first = (has, lineno)
+        elif has != self.first[0]:
+            which = "has a colour (v x y z r g b) but the first vertex (line {}) has none" if has else \
+                "has no colour but the first vertex (line {}) has one (v x y z r g b)"
+            raise MeshError(f"{self.path}:{lineno}: this vertex {which.format(self.first[1])}: give every vertex "
+                            f"a colour, or none")
+        if has:
+            try:
+                rgb = [float(a) for a in args[3:6]]
+            except ValueError:
+                raise MeshError(f"{self.path}:{lineno}: bad number in {raw.strip()!r}") from None
+            if not all(0.0 <= x <= 1.0 for x in rgb):
+                raise MeshError(f"{self.path}:{lineno}: a vertex colour is 0 to 1 in each of r g b, got "
+                                f"{' '.join(args[3:6])}")
+            self.colors.append(rgb + [1.0])
+
+    @property
+    def present(self) -> bool:
+        return bool(self.first and self.first[0])
+
+
+def obj_has_colors(path: Path) -> bool:
+    """Whether every vertex of an OBJ file has a colour (``v x y z r g b``); MeshError naming file:line when
+    some have and others not, or a colour is out of [0, 1]. Reads the ``v`` records only (for the YAML check
+    of a mesh bound to the color stream, before anything is drawn)."""
+    path = Path(path)
+    colours = _VertexColors(path)
+    for lineno, raw in enumerate(_read_text(path).splitlines(), 1):
+        parts = raw.split("#", 1)[0].split()
+        if parts and parts[0] == "v":
+            colours.add(parts[1:], lineno, raw)
+    return colours.present
+
+
 def load_obj(path: Path) -> Mesh:
     """Load a Wavefront OBJ: ``v``, ``vt``, ``vn`` and polygon ``f`` records.
 
     Faces are fanned into triangles. A face corner without a normal gets the area-weighted
-    average of its position's face normals. Other records (``o``, ``g``, ``s``, ``usemtl``,
-    ``mtllib``) are ignored. Errors name the file and line.
+    average of its position's face normals. ``v x y z r g b`` records give vertex colours
+    (every vertex, or none: :class:`_VertexColors`). Other records (``o``, ``g``, ``s``,
+    ``usemtl``, ``mtllib``) are ignored. Errors name the file and line.
     """
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8", errors="replace")
-    except OSError as exc:
-        raise MeshError(f"{path}: cannot read model ({exc.strerror})") from None
+    text = _read_text(path)
+    colours = _VertexColors(path)
     v, vt, vn = [], [], []
     corners: list[tuple[int, int, int]] = []  # (v, vt, vn), -1 where absent
     tris: list[tuple[int, int, int]] = []
@@ -235,6 +323,8 @@ def load_obj(path: Path) -> Mesh:
             raise MeshError(f"{path}:{lineno}: bad number in {raw.strip()!r}") from None
         if tag in ("v", "vn") and len(args) < 3 or tag == "vt" and len(args) < 2:
             raise MeshError(f"{path}:{lineno}: '{tag}' needs more coordinates")
+        if tag == "v":
+            colours.add(args, lineno, raw)
         if tag != "f":
             continue
         if len(args) < 3:
@@ -272,4 +362,5 @@ def load_obj(path: Path) -> Mesh:
     texcoords = None
     if vt and (c[:, 1] >= 0).all():
         texcoords = np.asarray(vt, dtype=np.float64)[c[:, 1]]
-    return _finish(path.stem, positions, normals, idx, texcoords)
+    colors = np.asarray(colours.colors, dtype=np.float64)[c[:, 0]] if colours.present else None
+    return _finish(path.stem, positions, normals, idx, texcoords, colors=colors)

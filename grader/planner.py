@@ -36,9 +36,9 @@ class Plan:
 
 
 def mesh_stream(mesh: Mesh, stream: str):
-    """A mesh's array for a stream, or None where the mesh has none (no texcoords, no tangents)."""
+    """A mesh's array for a stream, or None where the mesh has none (no texcoords, no tangents, no colours)."""
     return {"position": mesh.positions, "normal": mesh.normals, "texcoord": mesh.texcoords,
-            "tangent": getattr(mesh, "tangents", None)}[stream]
+            "tangent": getattr(mesh, "tangents", None), "color": getattr(mesh, "colors", None)}[stream]
 
 
 def plan_scene(scene: Scene, mesh: Mesh, program_uniforms: dict, program_attributes, *, max_samples: int = 4,

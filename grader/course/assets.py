@@ -8,12 +8,14 @@ itself is grader/meshes.py's, the procedural textures grader/textures.py's.
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 from pathlib import Path
 
 import numpy as np
 
+from ..meshes import VERTEX_COLORS, MeshError, obj_has_colors
 from ..textures import (CUBE_FACES, FILTERS, MAX_TEXTURE_SIZE, PROCEDURAL_2D, PROCEDURAL_CUBE, WRAPS, Texture,
                         TextureError, procedural)
 from .model import MeshSpec
@@ -136,9 +138,21 @@ def read_textures(c, v, where, line, base: Path, inherited: tuple = ()) -> tuple
     return tuple(sorted(out.items()))
 
 
+def _vertex_colors(c, v, where, line):
+    """``vertex_colors: by_normal | by_position | [r, g, b] | [r, g, b, a]`` (meshes.with_vertex_colors)."""
+    if isinstance(v, str):
+        if v not in VERTEX_COLORS:
+            c.fail(where, line, f"expected {' or '.join(VERTEX_COLORS)}, or a colour [r, g, b(, a)], got {v!r}")
+        return v
+    if not isinstance(v, list):
+        c.fail(where, line, f"expected {' or '.join(VERTEX_COLORS)}, or a colour [r, g, b(, a)], got {v!r}")
+    rgba = vec((3, 4), 0.0, 1.0)(c, v, where, line)
+    return rgba[:3] + (rgba[3] if len(rgba) == 4 else 1.0,)
+
+
 def read_mesh(c, v, where, line, base: Path) -> MeshSpec:
     """A ``mesh:`` (a scene's, or one of ``design: meshes:``): a built-in shape and its parameters, or an
-    OBJ file (read when drawn: grader/meshes.py) and its digest."""
+    OBJ file (read when drawn: grader/meshes.py) and its digest; and, on any of them, ``vertex_colors:``."""
     mapping(c, v, where, line)
     kind = c.get(v, "kind", where, text)
     allowed = {"uv_sphere": {"stacks", "slices", "radius"},
@@ -146,17 +160,42 @@ def read_mesh(c, v, where, line, base: Path) -> MeshSpec:
                "cube": {"size"}, "box": {"size"}, "obj": {"file"}}
     if kind not in allowed:
         c.fail(f"{where}.kind", c.line_of(v, "kind"), f"unknown mesh kind {kind!r} (one of {', '.join(allowed)})")
-    c.no_unknown(v, allowed[kind] | {"kind"}, where)
+    c.no_unknown(v, allowed[kind] | {"kind", "vertex_colors"}, where)
+    colours = c.get(v, "vertex_colors", where, _vertex_colors, None)
     if kind == "obj":
         rel = c.get(v, "file", where, text)
         f = (base / rel).resolve()
         if not f.is_file():
             c.fail(f"{where}.file", c.line_of(v, "file"), f"no such model file {rel!r}")
-        return MeshSpec("obj", (), f, digest(f))
+        return MeshSpec("obj", (), f, digest(f), vertex_colors=colours)
     params = {}
     for key in sorted(allowed[kind]):
         if key in v:
             integral = key in ("stacks", "slices", "major_segments", "minor_segments")
             params[key] = c.get(v, key, where, integer(2, 4096) if integral else num(1e-6, 1e6))
-    return MeshSpec(kind, tuple(sorted(params.items())))
+    return MeshSpec(kind, tuple(sorted(params.items())), vertex_colors=colours)
+
+
+@functools.lru_cache(maxsize=64)
+def _obj_colors(path: str, file_digest: str) -> bool | str:
+    """Whether the OBJ file has vertex colours, or why it cannot be read (its file:line), by its bytes' digest."""
+    try:
+        return obj_has_colors(Path(path))
+    except MeshError as exc:
+        return str(exc)
+
+
+def mesh_colors(spec: MeshSpec) -> bool:
+    """Whether a mesh has the color stream: its ``vertex_colors:``, or an OBJ file whose every vertex is
+    ``v x y z r g b``. MeshError (the OBJ file's file:line) for a file that gives some vertices a colour
+    and others none, or a colour outside [0, 1]."""
+    if spec.vertex_colors is not None:
+        return True
+    if spec.kind != "obj":
+        return False
+    assert spec.file is not None  # kind obj: the YAML's file
+    found = _obj_colors(str(spec.file), spec.file_digest)
+    if isinstance(found, str):
+        raise MeshError(found)
+    return found
 

@@ -100,8 +100,15 @@ class MeshSpec:
     params: tuple  # sorted (key, value) pairs
     file: Path | None = None
     file_digest: str = ""  # sha256 of the OBJ file's bytes, read once when the YAML is parsed
+    # the color stream the mesh is given (meshes.with_vertex_colors): "by_normal", "by_position" or an
+    # RGBA tuple; None: the OBJ file's own colours, if any (a built-in shape has none)
+    vertex_colors: str | tuple | None = None
 
     def build(self) -> meshes.Mesh:
+        mesh = self._shape()
+        return mesh if self.vertex_colors is None else meshes.with_vertex_colors(mesh, self.vertex_colors)
+
+    def _shape(self) -> meshes.Mesh:
         p = dict(self.params)
         if self.kind == "uv_sphere":
             return meshes.uv_sphere(int(p.get("stacks", 32)), int(p.get("slices", 64)), p.get("radius", 1.0))
@@ -116,6 +123,15 @@ class MeshSpec:
         return meshes.load_obj(self.file)
 
     def describe(self) -> str:
+        shape = self._describe_shape()
+        vc = self.vertex_colors
+        if vc is None:
+            return shape
+        if isinstance(vc, str):
+            return f"{shape}, vertex colours {vc.replace('_', ' ')}"
+        return f"{shape}, vertex colour ({', '.join(f'{x:g}' for x in vc)})"
+
+    def _describe_shape(self) -> str:
         if self.kind == "obj":
             assert self.file is not None  # kind obj: the YAML's file
             return f"model {self.file.name}"
@@ -129,10 +145,12 @@ class MeshSpec:
         return "cube with smooth corner normals"
 
     def key(self) -> str:
-        """What identifies the geometry: parameters, or the OBJ file's bytes."""
-        if self.kind == "obj":
-            return "obj:" + self.file_digest
-        return json.dumps([self.kind, list(self.params)])
+        """What identifies the geometry: parameters, or the OBJ file's bytes; and the vertex colours declared,
+        where they are (a mesh without ``vertex_colors:`` keeps the key it always had)."""
+        base = "obj:" + self.file_digest if self.kind == "obj" else json.dumps([self.kind, list(self.params)])
+        if self.vertex_colors is None:
+            return base
+        return f"{base}|vertex_colors:{json.dumps(self.vertex_colors)}"
 
 
 @dataclass(frozen=True)

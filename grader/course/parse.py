@@ -23,7 +23,8 @@ import numpy as np
 from ..interface import (LIGHT_DIRECTIONS, MAX_COUNT, STREAMS, Interface, InterfaceError, UniformDecl, check_name,
                          normalise_version, parse_type, parse_value)
 from ..lighting import MODELS, LightingModel
-from .assets import read_mesh, read_textures
+from ..meshes import MeshError
+from .assets import mesh_colors, read_mesh, read_textures
 from .design import read_design
 from .model import (DEFAULT_RESOLUTION, DEFAULT_THRESHOLDS, MODEL, Assignment, Camera, Frame, Light, Material,
                     PartialCredit, Scene, Thresholds, Transform, Variant)
@@ -377,8 +378,27 @@ def _read_scene(c, raw, where, needs: _Needs, base: Path, assignment: str, textu
         values=values, textures=textures, line=raw.line,
         **place,
     )
+    if "color" in interface.streams:
+        _check_colors(c, raw, where, scene)
     _check_values(c, raw, where, scene)
     return scene
+
+
+def _check_colors(c: Checker, raw, where, scene: Scene) -> None:
+    """A mesh bound to the color stream has vertex colours: its ``vertex_colors:`` or its OBJ file's; else the
+    scene's mesh line says so (never a student's compile error, nor an attribute left at its default)."""
+    mesh = scene.mesh
+    line = c.line_of(raw, "mesh")
+    try:
+        if mesh_colors(mesh):
+            return
+    except MeshError as exc:
+        c.fail(f"{where}.mesh.file", c.line_of(raw["mesh"], "file") if isinstance(raw.get("mesh"), Map) else line,
+               str(exc))
+    name = next(n for n, s in scene.interface.attributes if s == "color")
+    c.fail(f"{where}.mesh", line, f"attribute {name} takes the color stream, but the {mesh.describe()} has no vertex "
+                                  f"colours: give the mesh 'vertex_colors: by_normal', 'by_position' or [r, g, b, a], "
+                                  f"or an OBJ file whose every vertex is 'v x y z r g b'")
 
 
 def _check_values(c: Checker, raw, where, scene: Scene) -> None:

@@ -1,5 +1,6 @@
 """The mistake corpus on disk: <course>/corpus/<assignment>/<case>/{shader.vert, shader.frag, case.yaml}
-(tests/corpus/ in this repository: grader.course.Course.corpus_dir).
+(tests/corpus/ in this repository: grader.course.Course.corpus_dir); the two shaders named as the
+assignment's ``files:`` say (shader.vert and shader.frag where it has none), as a submission's are.
 
 One reader for everything that grades it: ``grader calibrate`` (strict: a bad case is an
 error naming its file and line), and ``grader bench`` and ``python -m grader.robustness``
@@ -17,6 +18,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
+from .course.model import DEFAULT_FILES
 from .course.yamlcheck import Checker, Map, SceneError, load_yaml, text
 
 FAMILIES: tuple[str, ...] = ("model", "space", "normalisation", "light_kind", "material", "quantisation",
@@ -59,7 +61,7 @@ def _choice(options):
     return read
 
 
-def load_case(folder: Path, assignment: str) -> Case:
+def load_case(folder: Path, assignment: str, files: tuple = DEFAULT_FILES) -> Case:
     meta = folder / "case.yaml"
     if not meta.is_file():
         raise CorpusError(f"{meta}: missing (every case needs description and expect)")
@@ -80,7 +82,7 @@ def load_case(folder: Path, assignment: str) -> Case:
     except SceneError as exc:
         raise CorpusError(str(exc)) from None
     sources = []
-    for name in ("shader.vert", "shader.frag"):
+    for name in files:
         try:
             sources.append((folder / name).read_bytes())
         except OSError as exc:
@@ -88,18 +90,19 @@ def load_case(folder: Path, assignment: str) -> Case:
     return Case(assignment, folder.name, description, expect, family, hint, sources[0], sources[1], folder)
 
 
-def load_corpus(assignment: str, root: Path) -> list[Case]:
-    """Every case of one assignment, sorted by name; CorpusError when the folder is absent or a case is bad."""
+def load_corpus(assignment: str, root: Path, files: tuple = DEFAULT_FILES) -> list[Case]:
+    """Every case of one assignment, sorted by name; CorpusError when the folder is absent or a case is bad.
+    ``files``: the assignment's (vertex, fragment) file names."""
     folder = Path(root) / assignment
     if not folder.is_dir():
         raise CorpusError(f"{folder}: no corpus for assignment {assignment!r}")
-    cases = [load_case(d, assignment) for d in sorted(folder.iterdir()) if d.is_dir()]
+    cases = [load_case(d, assignment, files) for d in sorted(folder.iterdir()) if d.is_dir()]
     if not cases:
         raise CorpusError(f"{folder}: no cases")
     return cases
 
 
-def usable_cases(assignment: str, root: Path, warn=None) -> list[Case]:
+def usable_cases(assignment: str, root: Path, warn=None, files: tuple = DEFAULT_FILES) -> list[Case]:
     """The readable cases of one assignment, sorted by name ([] when it has no corpus);
     ``warn(message)`` hears of each case left out and why."""
     folder = Path(root) / assignment
@@ -108,7 +111,7 @@ def usable_cases(assignment: str, root: Path, warn=None) -> list[Case]:
     cases = []
     for d in sorted(p for p in folder.iterdir() if p.is_dir()):
         try:
-            cases.append(load_case(d, assignment))
+            cases.append(load_case(d, assignment, files))
         except CorpusError as exc:
             if warn is not None:
                 warn(str(exc).splitlines()[0])
@@ -128,7 +131,7 @@ class Template:
     fragment: bytes
 
 
-def load_template(assignment: str, root: Path, templates: Path) -> Template | None:
+def load_template(assignment: str, root: Path, templates: Path, files: tuple = DEFAULT_FILES) -> Template | None:
     """``<corpus>/<assignment>/template.yaml`` (its ``hint``) with the template's shaders from ``templates``
     (the course's student_template/); None when either is absent. CorpusError for a file that is there
     but unreadable."""
@@ -146,6 +149,6 @@ def load_template(assignment: str, root: Path, templates: Path) -> Template | No
     except SceneError as exc:
         raise CorpusError(str(exc)) from None
     try:
-        return Template(assignment, hint, (folder / "shader.vert").read_bytes(), (folder / "shader.frag").read_bytes())
+        return Template(assignment, hint, (folder / files[0]).read_bytes(), (folder / files[1]).read_bytes())
     except OSError as exc:
         raise CorpusError(f"{folder}: cannot read the template ({exc.strerror or exc})") from None

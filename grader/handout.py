@@ -47,6 +47,8 @@ def _interface_lines(a: Assignment) -> list[str]:
     i = a.interface
     versions = " or ".join(f"`#version {v}`" for v in i.glsl)
     out = ["## The interface (the grader binds and sets exactly these)", "",
+           f"- Your files: `{a.vertex_file}` (the vertex shader) and `{a.fragment_file}` (the fragment shader), in "
+           f"a folder named `{a.name}/`.",
            f"- Both shaders start with {versions}."]
     if any(v.endswith(" es") for v in i.glsl):
         out.append("- GLSL ES: the fragment shader declares a default precision (e.g. `precision mediump float;`).")

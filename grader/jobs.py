@@ -41,7 +41,7 @@ def _shown(path: Path) -> str:
 def solution_program(renderer, course: Course, assignment, variant: str | None = None):
     """The reference solution built (the model's, or the accepted ``variant``'s), and what of the
     declared interface it leaves unused."""
-    vertex_path, fragment_path = solution_files(course.solutions_dir, assignment.name, variant)
+    vertex_path, fragment_path = solution_files(course.solutions_dir, assignment.name, variant, assignment.files)
     which = f"the reference solution for {assignment.name}" + (f" (accepted variant {variant})" if variant else "")
     try:
         vertex = glsl.prepare_source(vertex_path.read_bytes(), _shown(vertex_path), assignment.interface.glsl)[0]
@@ -86,7 +86,8 @@ def store_for(state, course: Course) -> ReferenceStore:
                                         f"{'; '.join(problems)}")
             return image, coverage
 
-        state.cache[key] = ReferenceStore(course.images_dir, course.solutions_dir, render)
+        state.cache[key] = ReferenceStore(course.images_dir, course.solutions_dir, render,
+                                          lambda name: assignment_for(state, course, name).files)
     return state.cache[key]
 
 

@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from .course import MANIFEST
-from .course.model import Scene
+from .course.model import DEFAULT_FILES, Scene
 from .images import read_reference_png
 
 
@@ -54,21 +54,25 @@ def reference_problems(scene: Scene, coverage, nonfinite: int = 0, unused=()) ->
     return problems
 
 
-def solution_files(solutions_dir: Path, assignment: str, variant: str | None = None) -> tuple[Path, Path]:
-    """(shader.vert, shader.frag) of the model solution, or of an accepted variant: its folder
-    ``<assignment>/variants/<variant>/`` holds its shader.frag, and its shader.vert where it differs
-    from the model's."""
+def solution_files(solutions_dir: Path, assignment: str, variant: str | None = None,
+                   files: tuple = DEFAULT_FILES) -> tuple[Path, Path]:
+    """(vertex, fragment) shader of the model solution, or of an accepted variant: its folder
+    ``<assignment>/variants/<variant>/`` holds its fragment shader, and its vertex shader where it differs
+    from the model's. ``files``: the assignment's (vertex, fragment) file names (its ``files:``)."""
+    vert, frag = files
     model = Path(solutions_dir) / assignment
     if variant is None:
-        return model / "shader.vert", model / "shader.frag"
+        return model / vert, model / frag
     folder = model / "variants" / variant
-    vertex = folder / "shader.vert"
-    return (vertex if vertex.is_file() else model / "shader.vert"), folder / "shader.frag"
+    vertex = folder / vert
+    return (vertex if vertex.is_file() else model / vert), folder / frag
 
 
-def solution_hash(solutions_dir: Path, assignment: str, variant: str | None = None) -> str:
+def solution_hash(solutions_dir: Path, assignment: str, variant: str | None = None,
+                  files: tuple = DEFAULT_FILES) -> str:
+    """The solution's bytes' hash (its file names are no part of it: a renamed solution keeps its references)."""
     h = hashlib.sha256()
-    for path in solution_files(solutions_dir, assignment, variant):
+    for path in solution_files(solutions_dir, assignment, variant, files):
         h.update(path.read_bytes())
     return h.hexdigest()
 
@@ -113,9 +117,11 @@ class ReferenceStore:
     """``get(scene, variant=None)`` -> (image, coverage) for the reference of a render: the model
     solution's, or an accepted variant's (:class:`grader.course.model.Variant`)."""
 
-    def __init__(self, images_dir: Path, solutions_dir: Path, render_solution=None):
+    def __init__(self, images_dir: Path, solutions_dir: Path, render_solution=None, files=None):
         self.images_dir = Path(images_dir)
         self.solutions_dir = Path(solutions_dir)
+        # assignment -> its (vertex, fragment) file names (Course.shader_files); the defaults where None
+        self.files = files or (lambda assignment: DEFAULT_FILES)
         self.manifest = load_manifest(self.images_dir)
         self.render_solution = render_solution  # callable(scene, variant) -> (image, coverage), for stale entries
         self._cache: dict = {}
@@ -128,7 +134,8 @@ class ReferenceStore:
         key = (assignment, variant)
         if key not in self._solution_hashes:
             try:
-                self._solution_hashes[key] = solution_hash(self.solutions_dir, assignment, variant)
+                self._solution_hashes[key] = solution_hash(self.solutions_dir, assignment, variant,
+                                                           self.files(assignment))
             except OSError:
                 self._solution_hashes[key] = None
         return self._solution_hashes[key]

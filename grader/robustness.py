@@ -34,6 +34,7 @@ from typing import Any
 
 import numpy as np
 
+from .course.model import DEFAULT_FILES
 
 
 @dataclass(frozen=True)
@@ -91,19 +92,21 @@ def margin_ok(scene, ssim: float, failing_fraction: float) -> bool:
 # --------------------------------------------------------------------------- shaders to try
 
 def solution_sources(course, assignment: str) -> dict:
-    folder = course.solutions_dir / assignment
-    return {"reference solution": ((folder / "shader.vert").read_bytes(), (folder / "shader.frag").read_bytes(),
-                                   "pass")}
+    from .refstore import solution_files
+
+    vert, frag = solution_files(course.solutions_dir, assignment, files=course.shader_files(assignment))
+    return {"reference solution": (vert.read_bytes(), frag.read_bytes(), "pass")}
 
 
-def corpus_sources(assignment: str, corpus_dir: Path) -> dict:
+def corpus_sources(assignment: str, corpus_dir: Path, files: tuple = DEFAULT_FILES) -> dict:
     """Case name -> (vertex bytes, fragment bytes, expect) from <corpus_dir>/<assignment>/<case>/."""
     from .corpus import usable_cases
 
     def skipped(message: str) -> None:
         print(f"robustness: skipping {message}", file=sys.stderr)
 
-    return {c.name: (c.vertex, c.fragment, c.expect) for c in usable_cases(assignment, Path(corpus_dir), warn=skipped)}
+    return {c.name: (c.vertex, c.fragment, c.expect)
+            for c in usable_cases(assignment, Path(corpus_dir), warn=skipped, files=files)}
 
 
 # --------------------------------------------------------------------------- worker side
@@ -149,7 +152,7 @@ def simulate(state, progress, course, assignment: str, sources: dict, perturbati
     results, build_errors = [], {}
     for variant, (vert, frag, expect) in sources.items():
         progress(f"building {variant}")
-        program, doc = build_program(renderer, a, Sources(vert, frag))
+        program, doc = build_program(renderer, a, Sources(vert, frag, *a.files))
         if program is None:
             build_errors[variant] = "; ".join(e.text for e in doc.errors) or doc.status.value
             continue
@@ -413,7 +416,7 @@ def main(argv=None) -> int:
         for n in names:
             sources = solution_sources(course, n)
             if not args.no_corpus:
-                sources.update(corpus_sources(n, corpus))
+                sources.update(corpus_sources(n, corpus, course.shader_files(n)))
             out = run(worker, course, n, sources, args.perturbation)
             doc["renderer"] = out["renderer"]
             results = out["results"]

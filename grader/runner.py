@@ -18,7 +18,7 @@ from .pacing import FACTOR, FLOOR_S, Limits, grade_with_limits
 from .sandbox import DEFAULT_TIMEOUT_S, Worker
 from .course import Course
 from .course.yamlcheck import SceneError
-from .submission import locate, read_sources
+from .submission import locate, needs, read_sources
 
 
 @dataclass
@@ -110,7 +110,7 @@ def grade_folder(path: Path, only: str | None, options: Options, worker: Worker 
     """Grade a submission folder against ``options.course``. Raises SubmissionError or SceneError when
     nothing can be graded."""
     known = options.course.names()
-    entries = locate(Path(path), known, only, other_assignments(options, known))
+    entries = locate(Path(path), known, only, other_assignments(options, known), options.course.shader_files)
     document = new_result()
     own = worker is None
     worker = worker or Worker()
@@ -149,10 +149,10 @@ def add_not_submitted(document: SubmissionResult, known: list[str], options: Opt
         if name in graded:
             out.append(graded[name])
             continue
+        assignment = options.course.load(name)
         out.append(failed_before_rendering(
-            options.course.load(name), Status.NOT_SUBMITTED,
-            [Message.error(f"{Status.NOT_SUBMITTED.words} (expected a folder {name}/ with shader.vert and "
-                           f"shader.frag)")],
+            assignment, Status.NOT_SUBMITTED,
+            [Message.error(f"{Status.NOT_SUBMITTED.words} (expected a folder {name}/ with {needs(assignment.files)})")],
             why=Status.NOT_SUBMITTED.words, kind=ReasonKind.NOT_SUBMITTED))
     document.assignments = out
 

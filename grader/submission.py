@@ -10,13 +10,20 @@ from __future__ import annotations
 
 import os
 import stat
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
+from .course.model import DEFAULT_FILES
 from .glsl import MAX_SOURCE_BYTES
 from .grading import Sources
 
-SHADER_FILES = ("shader.vert", "shader.frag")
+SHADER_FILES = DEFAULT_FILES  # an assignment's (vertex, fragment) file names where its YAML has no files:
+# what a file of GLSL is called besides an assignment's own names: a folder holding one is a shader folder,
+# and a student whose files are named otherwise is told the names the assignment needs
+GLSL_SUFFIXES = (".vert", ".frag", ".vs", ".fs", ".vsh", ".fsh", ".glsl", ".vertex", ".fragment")
+
+FilesOf = Callable[[str], tuple]  # assignment name -> its (vertex, fragment) file names (Course.shader_files)
 
 
 class SubmissionError(Exception):
@@ -26,8 +33,14 @@ class SubmissionError(Exception):
 @dataclass
 class Entry:
     assignment: str
-    folder: Path  # where shader.vert and shader.frag are looked for
+    folder: Path  # where the assignment's two shader files are looked for
     label: str  # how messages name the folder, relative to the submission
+    files: tuple = SHADER_FILES  # (vertex, fragment): the assignment's file names
+
+
+def needs(files: tuple) -> str:
+    """An assignment's two files, as messages name them: "phong.vert and phong.frag"."""
+    return f"{files[0]} and {files[1]}"
 
 
 def _is_real_dir(path: Path) -> bool:
@@ -57,8 +70,19 @@ def _found(path: Path, limit: int = 12) -> str:
     return "it holds " + ", ".join(names[:limit]) + more
 
 
-def _has_shaders(path: Path) -> bool:
-    return any(os.path.lexists(path / f) for f in SHADER_FILES)
+def _shaders(path: Path, names) -> list[str]:
+    """The entries of a folder that are shader files: those of ``names`` (in their order), then any other whose
+    name a GLSL file has (sorted)."""
+    try:
+        listed = sorted(n for n in os.listdir(path) if not n.startswith(".") and n not in IGNORED)
+    except OSError:
+        return []
+    own = [n for n in names if n in listed]
+    return own + [n for n in listed if n not in own and n.lower().endswith(GLSL_SUFFIXES) and not _is_real_dir(path / n)]
+
+
+def _has_shaders(path: Path, names=SHADER_FILES) -> bool:
+    return bool(_shaders(path, names))
 
 
 def _wrapper(path: Path, known: list[str], only: str | None, others=()) -> Path | None:
@@ -73,7 +97,17 @@ def _wrapper(path: Path, known: list[str], only: str | None, others=()) -> Path 
     return inner
 
 
-def locate(path: Path, known: list[str], only: str | None = None, others=()) -> list[Entry]:
+def _layout(known: list[str], files_of: FilesOf) -> str:
+    """The folders a course's submission holds, each with its two files: "phong/, cel/, each with shader.vert
+    and shader.frag", or, where the assignments name their files differently, each folder's own."""
+    named = {n: tuple(files_of(n)) for n in known}
+    if len(set(named.values())) == 1:
+        return f"{', '.join(f'{n}/' for n in known)}, each with {needs(next(iter(named.values())))}"
+    return ", ".join(f"{n}/ with {needs(f)}" for n, f in named.items())
+
+
+def locate(path: Path, known: list[str], only: str | None = None, others=(),
+           files: FilesOf | None = None) -> list[Entry]:
     """The assignments a submission folder holds, in the order of ``known``.
 
     With ``only``, PATH may hold the shaders itself or an ``only/`` subfolder. Without it,
@@ -82,43 +116,52 @@ def locate(path: Path, known: list[str], only: str | None = None, others=()) -> 
     the student's terms (paths relative to the submission). One wrapping folder (a zip of
     ``my-shaders/``) is looked through; a bundle that grades a single assignment takes the two
     files at the top as that assignment. ``others``: the course's assignments this grader does not
-    grade (a one-assignment bundle), so a folder of another lab is named as such.
+    grade (a one-assignment bundle), so a folder of another lab is named as such. ``files``: each
+    assignment's (vertex, fragment) file names (the course's ``Course.shader_files``; shader.vert and
+    shader.frag where None), asked only of the assignments looked for.
     """
     path = Path(path)
+    files_of: FilesOf = files or (lambda name: SHADER_FILES)
     if not path.exists():
         raise SubmissionError(f"{path}: no such folder")
     if os.path.islink(path) or not path.is_dir():
         raise SubmissionError(f"{path}: not a folder (give the folder that holds your assignment folders)")
     if only is not None and only not in known:
         raise SubmissionError(f"unknown assignment {only!r} (one of: {', '.join(known)})")
-    inner = _wrapper(path, known, only, others)
-    if inner is not None and (_has_shaders(inner) or any(_is_real_dir(inner / n) for n in known)):
-        prefix = f"{inner.name}/"
-        return [Entry(e.assignment, e.folder, prefix + e.label) for e in locate(inner, known, only, others)]
     if only is None and len(known) == 1:
         only = known[0]
-    expected_folders = ", ".join(f"{n}/" for n in known)
+    names = list(files_of(only) if only is not None else dict.fromkeys(f for n in known for f in files_of(n)))
+    inner = _wrapper(path, known, only, others)
+    if inner is not None and (_has_shaders(inner, names) or any(_is_real_dir(inner / n) for n in known)):
+        prefix = f"{inner.name}/"
+        return [Entry(e.assignment, e.folder, prefix + e.label, e.files)
+                for e in locate(inner, known, only, others, files_of)]
     if only is not None:
+        own = tuple(files_of(only))
         sub = path / only
         if _is_real_dir(sub):
-            return [Entry(only, sub, f"{only}/")]
-        if not _has_shaders(path):
-            others = [n[:-1] for n in _listing(path) if n.endswith("/") and _has_shaders(path / n[:-1])]
+            return [Entry(only, sub, f"{only}/", own)]
+        if not _has_shaders(path, names):
+            others = [n[:-1] for n in _listing(path) if n.endswith("/") and _has_shaders(path / n[:-1], names)]
             if others:
                 raise SubmissionError(
                     f"this is the {only} assignment, but your submission holds shaders only in "
                     f"{', '.join(o + '/' for o in others)} (another assignment's folder?): upload {only}'s "
-                    f"shader.vert and shader.frag, at the top or in a folder named {only}/")
-        return [Entry(only, path, "")]
-    entries = [Entry(name, path / name, f"{name}/") for name in known if _is_real_dir(path / name)]
+                    f"{needs(own)}, at the top or in a folder named {only}/")
+        return [Entry(only, path, "", own)]
+    entries = [Entry(name, path / name, f"{name}/", tuple(files_of(name))) for name in known
+               if _is_real_dir(path / name)]
     if not entries:
-        if _has_shaders(path):
+        top = _shaders(path, names)
+        if top:
+            named = {tuple(files_of(n)) for n in known}
+            what, where = (needs(next(iter(named))), ", ".join(f"{n}/" for n in known)) if len(named) == 1 else \
+                ("shaders", _layout(known, files_of))
             raise SubmissionError(
-                f"your submission holds {', '.join(f for f in SHADER_FILES if os.path.lexists(path / f))} at its "
-                f"top, but this grader grades {len(known)} assignments: put each assignment's shader.vert and "
-                f"shader.frag in a folder named after it ({expected_folders})")
+                f"your submission holds {', '.join(top)} at its top, but this grader grades {len(known)} "
+                f"assignments: put each assignment's {what} in a folder named after it ({where})")
         raise SubmissionError(f"no assignment folders found in your submission ({_found(path)}); expected one or "
-                              f"more of {expected_folders}, each with shader.vert and shader.frag")
+                              f"more of {_layout(known, files_of)}")
     return entries
 
 
@@ -162,12 +205,17 @@ def read_shader(folder: Path, name: str, label: str) -> tuple[bytes | None, str 
 
 
 def read_sources(entry: Entry) -> Sources:
+    files = tuple(entry.files)
+    vert_name, frag_name = (f"{entry.label}{name}" for name in files)
     if os.path.islink(entry.folder):
-        return Sources(None, None, problems=[f"{entry.label}: is a symbolic link; submit the folder itself"])
-    vert_name, frag_name = (f"{entry.label}{name}" for name in SHADER_FILES)
-    if not any(os.path.lexists(entry.folder / name) for name in SHADER_FILES):  # said once, not per file
-        where = entry.label or "your submission"
         return Sources(None, None, vert_name, frag_name,
-                       problems=[f"{where}: shader.vert and shader.frag are missing ({_found(entry.folder)})"])
-    (vert, p1), (frag, p2) = (read_shader(entry.folder, name, entry.label) for name in SHADER_FILES)
+                       problems=[f"{entry.label}: is a symbolic link; submit the folder itself"])
+    if not any(os.path.lexists(entry.folder / name) for name in files):  # said once, not per file
+        where = entry.label or "your submission"
+        problem = f"{where}: {needs(files)} are missing ({_found(entry.folder)})"
+        if _has_shaders(entry.folder, files):  # shaders, named otherwise: the names it needs
+            problem += (f"; this assignment's shaders are named {files[0]} (the vertex shader) and {files[1]} "
+                        f"(the fragment shader): rename yours")
+        return Sources(None, None, vert_name, frag_name, problems=[problem])
+    (vert, p1), (frag, p2) = (read_shader(entry.folder, name, entry.label) for name in files)
     return Sources(vert, frag, vert_name, frag_name, [p for p in (p1, p2) if p])

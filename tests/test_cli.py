@@ -134,7 +134,9 @@ def test_upload_shapes_get_messages_in_the_students_terms(tmp_path):
     (wrong / "cel" / "vertex.glsl").write_text("x")
     (wrong / "cel" / "fragment.glsl").write_text("x")
     problems = read_sources(locate(wrong, known)[0]).problems
-    assert problems == ["cel/: shader.vert and shader.frag are missing (it holds fragment.glsl, vertex.glsl)"]
+    assert problems == ["cel/: shader.vert and shader.frag are missing (it holds fragment.glsl, vertex.glsl); this "
+                        "assignment's shaders are named shader.vert (the vertex shader) and shader.frag (the fragment "
+                        "shader): rename yours"]
     other = tmp_path / "other"
     copy_solution("cel", other / "blinn_phong")
     with pytest.raises(SubmissionError, match=r"this is the phong assignment, but your submission holds shaders "
@@ -194,3 +196,41 @@ def test_make_demo_labels_each_run_and_its_exit_status():
     ]
     # the demo's second submission holds one compile error, shown on the student's own file and line
     assert "phong/shader.frag:" in p.stdout
+
+
+def test_each_assignment_s_own_file_names_are_the_ones_looked_for(tmp_path):
+    """A course whose assignments name their files differently (files:): each folder is read, and told, by
+    its own assignment's names."""
+    from grader.submission import SubmissionError, locate, read_sources
+
+    names = {"phong": ("phong.vert", "phong.frag"), "cel": ("shader.vert", "shader.frag")}
+    flat = tmp_path / "flat"
+    flat.mkdir()
+    (flat / "phong.vert").write_text("x")
+    with pytest.raises(SubmissionError) as exc:
+        locate(flat, list(names), files=names.__getitem__)
+    assert "holds phong.vert at its top" in str(exc.value)
+    assert "in a folder named after it (phong/ with phong.vert and phong.frag, cel/ with shader.vert and " \
+           "shader.frag)" in str(exc.value)
+    (flat / "phong.vert").unlink()
+    (flat / "notes.txt").write_text("x")
+    with pytest.raises(SubmissionError, match=r"expected one or more of phong/ with phong\.vert and phong\.frag, "
+                                              r"cel/ with shader\.vert and shader\.frag"):
+        locate(flat, list(names), files=names.__getitem__)
+    tree = tmp_path / "tree"
+    for folder, files in (("phong", ("phong.vert", "phong.frag")), ("cel", ("shader.vert", "shader.frag"))):
+        (tree / folder).mkdir(parents=True)
+        for f in files:
+            (tree / folder / f).write_text(f"// {f}")
+    entries = locate(tree, list(names), files=names.__getitem__)
+    assert [(e.assignment, e.files) for e in entries] == [("phong", names["phong"]), ("cel", names["cel"])]
+    sources = read_sources(entries[0])
+    assert (sources.vertex, sources.fragment) == (b"// phong.vert", b"// phong.frag") and not sources.problems
+    assert (sources.vertex_name, sources.fragment_name) == ("phong/phong.vert", "phong/phong.frag")
+    elsewhere = tmp_path / "elsewhere"  # phong graded alone, its shaders only in another assignment's folder
+    (elsewhere / "cel").mkdir(parents=True)
+    (elsewhere / "cel" / "shader.frag").write_text("x")
+    (elsewhere / "readme.txt").write_text("x")
+    with pytest.raises(SubmissionError, match=r"holds shaders only in cel/ .*: upload phong's phong\.vert and "
+                                              r"phong\.frag, at the top or in a folder named phong/"):
+        locate(elsewhere, list(names), "phong", files=names.__getitem__)

@@ -196,3 +196,27 @@ def test_unreadable_file(tmp_path):
     with pytest.raises(SceneError) as exc:
         parse_assignment(path)
     assert str(exc.value).startswith(f"{path}:")
+
+
+def test_files_name_the_two_shaders(tmp_path):
+    assert parse_assignment(_write(tmp_path, VALID)).files == ("shader.vert", "shader.frag")  # the default
+    text = VALID.replace("lighting_model: blinn_phong\n", "lighting_model: blinn_phong\n"
+                         "files: {vertex: phong.vert, fragment: phong.frag}\n")
+    a = parse_assignment(_write(tmp_path, text))
+    assert a.files == ("phong.vert", "phong.frag") and (a.vertex_file, a.fragment_file) == a.files
+    one = VALID.replace("lighting_model: blinn_phong\n", "lighting_model: blinn_phong\nfiles: {fragment: main.fs}\n")
+    assert parse_assignment(_write(tmp_path, one)).files == ("shader.vert", "main.fs")
+
+
+@pytest.mark.parametrize("files, words", [
+    ("{vertex: src/phong.vert}", "'src/phong.vert' is not a file name a submission can hold"),
+    ("{vertex: .phong.vert}", "not a file name"),
+    ("{fragment: case.yaml}", "not a file name"),
+    ("{vertex: a.glsl, fragment: a.glsl}", "two names, not 'a.glsl' twice"),
+    ("{vertex: a.vert, geometry: a.geom}", "unknown key 'geometry'"),
+    ("[a.vert, a.frag]", "expected a mapping"),
+])
+def test_bad_files_name_the_line(tmp_path, files, words):
+    text = VALID.replace("lighting_model: blinn_phong\n", f"lighting_model: blinn_phong\nfiles: {files}\n")
+    m = _error(tmp_path, text)
+    assert f":{_line_of(text, 'files:')}:" in m and words in m, m

@@ -105,19 +105,22 @@ class Case:
     fragment: str
 
 
-def load_cases(corpus: Path, assignment: str) -> list[Case]:
+def load_cases(corpus: Path, assignment: str, course: Course | None = None) -> list[Case]:
     """The corpus cases of one assignment that can be read (grader/corpus.py); [] when absent.
 
     A case that cannot be read is skipped with a message naming its file: the corpus is
-    another engineer's work in progress, the bench uses whatever exists.
+    another engineer's work in progress, the bench uses whatever exists. ``course``: whose ``files:`` name the
+    cases' shaders (shader.vert and shader.frag where None).
     """
     from ..corpus import usable_cases
+    from ..course.model import DEFAULT_FILES
 
     def skipped(message: str) -> None:
         print(f"grader bench: skipping {message}", file=sys.stderr)
 
     return [Case(assignment, c.name, c.correct, c.vertex.decode("utf-8", "replace"), c.fragment.decode("utf-8", "replace"))
-            for c in usable_cases(assignment, Path(corpus), warn=skipped)]
+            for c in usable_cases(assignment, Path(corpus), warn=skipped,
+                                  files=course.shader_files(assignment) if course else DEFAULT_FILES)]
 
 
 def pick(cases: list[Case], counts: tuple) -> list[Case]:
@@ -136,9 +139,11 @@ def pick(cases: list[Case], counts: tuple) -> list[Case]:
 
 def solution_sources(course: Course, assignment: str):
     from ..grading import Sources
+    from ..refstore import solution_files
 
-    folder = course.solutions_dir / assignment
-    return Sources((folder / "shader.vert").read_bytes(), (folder / "shader.frag").read_bytes())
+    files = course.shader_files(assignment)
+    vert, frag = solution_files(course.solutions_dir, assignment, files=files)
+    return Sources(vert.read_bytes(), frag.read_bytes(), *files)
 
 
 # --- worker calls -----------------------------------------------------------------------------------
@@ -192,7 +197,7 @@ def run_sweep(call, profile: Profile, corpus: Path, log) -> tuple[list, dict]:
     info: dict[str, Any] = {"cases": 0, "corpus": str(corpus), "corpus_found": False}
     first = True  # --quick runs its heavy configurations on the first case only
     for assignment in profile.assignments:
-        cases = pick(load_cases(corpus, assignment), profile.cases_per_assignment)
+        cases = pick(load_cases(corpus, assignment, profile.course), profile.cases_per_assignment)
         if cases:
             info["corpus_found"] = True
         else:
@@ -299,7 +304,7 @@ def _write_students(root: Path, n: int, corpus: Path, course: Course, assignment
     """n student folders, each holding every assignment (correct corpus variants, else the solution)."""
     variants = {}
     for a in assignments:
-        ok = [c for c in load_cases(corpus, a) if c.correct]
+        ok = [c for c in load_cases(corpus, a, course) if c.correct]
         if not ok:
             src = solution_sources(course, a)
             ok = [Case(a, "solution", True, src.vertex.decode(), src.fragment.decode())]
@@ -309,8 +314,9 @@ def _write_students(root: Path, n: int, corpus: Path, course: Course, assignment
             case = variants[a][i % len(variants[a])]
             d = root / f"student{i:03d}" / a
             d.mkdir(parents=True, exist_ok=True)
-            (d / "shader.vert").write_text(case.vertex)
-            (d / "shader.frag").write_text(case.fragment)
+            vert, frag = course.shader_files(a)
+            (d / vert).write_text(case.vertex)
+            (d / frag).write_text(case.fragment)
     return root
 
 
@@ -394,7 +400,7 @@ def run_worker_skips(runner, profile: Profile, corpus: Path, log) -> list:
     from ..grading import Sources
 
     assignment = profile.assignments[0]
-    ok = [c for c in load_cases(corpus, assignment) if c.correct]
+    ok = [c for c in load_cases(corpus, assignment, profile.course) if c.correct]
     student = (Sources(ok[0].vertex.encode(), ok[0].fragment.encode()) if ok else solution_sources(profile.course, assignment))
     log("skips: planner, uniforms, comparison shortcuts, stored references")
     rows = [tuple(r) for r in runner("skip_savings", assignment=assignment, student=student,
@@ -407,7 +413,7 @@ def run_worker_skips(runner, profile: Profile, corpus: Path, log) -> list:
     t_ok = _med([runner("fast_grade", assignment=assignment, sources=student)["seconds"] for _ in range(3)])
     rows.append(("compile error: scenes not rendered", t_broken, t_ok, "per assignment"))
     # an absent assignment: no worker job at all, against the round trip that reports it missing
-    missing = Sources(None, None, problems=["shader.vert: missing", "shader.frag: missing"])
+    missing = Sources(None, None, problems=[f"{name}: missing" for name in profile.course.shader_files(assignment)])
     t0 = time.perf_counter()
     for _ in range(5):
         runner.worker.call("grader.jobs.grade", timeout=60, course=profile.course, assignment=assignment,
@@ -508,7 +514,7 @@ def _measure(profile: Profile, corpus: Path, work: Path, log):
                    for r in runner("triangles_scaling", assignment=profile.assignments[0],
                                    counts=list(profile.triangles), repeats=profile.repeats)]
         src = solution_sources(profile.course, profile.assignments[0])
-        ok = [c for c in load_cases(corpus, profile.assignments[0]) if c.correct]
+        ok = [c for c in load_cases(corpus, profile.assignments[0], profile.course) if c.correct]
         vert, frag = (ok[0].vertex, ok[0].fragment) if ok else (src.vertex.decode(), src.fragment.decode())
         res_rows = runner("resolution_scaling", assignment=profile.assignments[0], vertex=vert, fragment=frag,
                           sizes=list(profile.sizes), repeats=profile.repeats)

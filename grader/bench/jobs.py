@@ -19,7 +19,7 @@ from ..gl import BuildError
 from ..draw import forget_mesh, mesh_for, render_scene
 from ..grading import Sources, best_variant, build_program, compare_renders, grade_assignment, score_compared
 from ..jobs import assignment_for, store_for
-from ..refstore import ReferenceStore
+from ..refstore import ReferenceStore, solution_files
 from ..planner import plan_scene
 from ..rule import Rule, Scores
 from ..course.model import MeshSpec, variant_names
@@ -50,9 +50,8 @@ def _draw(renderer, program, scene, float_target: bool = True):
 def _solution_program(state, course, assignment: str):
     key = ("bench_solution", assignment, course)
     if key not in state.cache:
-        folder = course.solutions_dir / assignment
-        state.cache[key] = state.renderer.build((folder / "shader.vert").read_text(),
-                                                (folder / "shader.frag").read_text())
+        vert, frag = solution_files(course.solutions_dir, assignment, files=course.shader_files(assignment))
+        state.cache[key] = state.renderer.build(vert.read_text(), frag.read_text())
     return state.cache[key]
 
 
@@ -441,9 +440,10 @@ def skip_savings(state, progress, course, assignment: str, student: Sources, rep
         if render:  # a store with no stored images: every reference is rendered from the solution
             s = ReferenceStore(course.solutions_dir / "__no_stored_images__", course.solutions_dir,
                                lambda sc, variant=None: _render_downsampled(
-                                   r, _solution_program(state, course, sc.assignment), sc, 1))
+                                   r, _solution_program(state, course, sc.assignment), sc, 1),
+                               course.shader_files)
         else:
-            s = ReferenceStore(course.images_dir, course.solutions_dir)
+            s = ReferenceStore(course.images_dir, course.solutions_dir, files=course.shader_files)
         for sc in a.scenes:
             s.get(sc)
 
@@ -481,8 +481,8 @@ def texture_cost(state, progress, course, textured: str, plain: str, repeats: in
     plain_scene = dataclasses.replace(pa.scenes[0].renders[0], mesh=tex_scene.mesh, transform=tex_scene.transform,
                                       camera=tex_scene.camera, resolution=tex_scene.resolution, msaa=tex_scene.msaa,
                                       background=tex_scene.background)
-    folder = course.solutions_dir / textured
-    sources = Sources((folder / "shader.vert").read_bytes(), (folder / "shader.frag").read_bytes())
+    vert, frag = solution_files(course.solutions_dir, textured, files=ta.files)
+    sources = Sources(vert.read_bytes(), frag.read_bytes(), *ta.files)
     store = store_for(state, course)
     gradings = []
     for _ in range(2):

@@ -67,11 +67,12 @@ def save_to_file_latency(work: Path, course, assignment: str = "blinn_phong", sa
     of `grader watch` on a solution of ``course`` (a grader.course.Course)."""
     folder = work / "watched"
     folder.mkdir(parents=True, exist_ok=True)
-    vert = (course.solutions_dir / assignment / "shader.vert").read_text()
-    frag = (course.solutions_dir / assignment / "shader.frag").read_text()
+    vert_name, frag_name = course.shader_files(assignment)
+    vert = (course.solutions_dir / assignment / vert_name).read_text()
+    frag = (course.solutions_dir / assignment / frag_name).read_text()
     wrong = frag.replace("max(dot(n, h), 0.0)", "dot(n, h)")
-    (folder / "shader.vert").write_text(vert)
-    (folder / "shader.frag").write_text(frag)
+    (folder / vert_name).write_text(vert)
+    (folder / frag_name).write_text(frag)
     target = work / "watch.json"
     env = dict(os.environ, GRADER_NO_CACHE="1")
     proc = subprocess.Popen([sys.executable, "-m", "grader", "--course", str(course.home), "watch", str(folder),
@@ -88,9 +89,9 @@ def save_to_file_latency(work: Path, course, assignment: str = "blinn_phong", sa
             # a unique trailing comment: the bytes differ every time, whatever version this is
             text = (wrong if k % 2 else frag) + f"\n// save {k}\n"
             t0 = time.perf_counter()
-            tmp = folder / ".shader.frag.saving"  # as editors save: written aside, renamed over (one event)
+            tmp = folder / f".{frag_name}.saving"  # as editors save: written aside, renamed over (one event)
             tmp.write_text(text)
-            os.replace(tmp, folder / "shader.frag")
+            os.replace(tmp, folder / frag_name)
             t1 = _wait_for_run(target, k + 2, proc)
             if k == 0:
                 continue  # the first save after start-up: llvmpipe and Python still warming

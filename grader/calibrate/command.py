@@ -128,10 +128,10 @@ def run(args) -> int:
     try:
         names = [args.assignment] if args.assignment else course.names()
         assignments = [course.load(n) for n in names]
-        corpora = {a.name: load_corpus(a.name, corpus_dir) for a in assignments}
+        corpora = {a.name: load_corpus(a.name, corpus_dir, a.files) for a in assignments}
         claims = load_claims(corpus_dir / CLAIMS_FILE)
-        templates = {a.name: load_template(a.name, corpus_dir, course.template_dir) if args.write_mistakes else None
-                     for a in assignments}
+        templates = {a.name: load_template(a.name, corpus_dir, course.template_dir, a.files) if args.write_mistakes
+                     else None for a in assignments}
     except (SceneError, CorpusError) as exc:
         print(f"grader: {exc}", file=sys.stderr)
         return 2
@@ -141,11 +141,11 @@ def run(args) -> int:
         for a in assignments:
             cases = corpora[a.name]
             keep = [c.name for c in cases if args.write_mistakes and not c.correct and c.hint]
-            jobs = [(c.name, Sources(c.vertex, c.fragment)) for c in cases]
+            jobs = [(c.name, Sources(c.vertex, c.fragment, *a.files)) for c in cases]
             template = templates[a.name]
             if template is not None:  # graded beside the corpus, kept out of the margins
                 keep.append(TEMPLATE)
-                jobs.append((TEMPLATE, Sources(template.vertex, template.fragment)))
+                jobs.append((TEMPLATE, Sources(template.vertex, template.fragment, *a.files)))
             result = worker.call("grader.calibrate.jobs.score_cases", timeout=600, course=course,
                                  assignment=a.name, cases=jobs, keep_images=keep)
             if result.status != "ok":
@@ -168,7 +168,8 @@ def run(args) -> int:
             report["coverage"] = measure_coverage(worker, course, a)
             report["variants"] = measure_variants(a, {n: dict(c, expect="pass" if n in correct else "fail")
                                                       for n, c in report["cases"].items()},
-                                                  ReferenceStore(course.images_dir, course.solutions_dir))
+                                                  ReferenceStore(course.images_dir, course.solutions_dir,
+                                                                 files=course.shader_files))
             print_report(report, out)
             print_variants(report["variants"], correct, out)
             print_coverage(report["coverage"], out)

@@ -3,10 +3,10 @@
 HELP = "grade one submission folder and print a verdict per scene"
 DESCRIPTION = """\
 Grade one submission: PATH holds one folder per assignment of the course (e.g. blinn_phong/,
-phong/, cel/; --course DIR or GRADER_HOME names another course), each with shader.vert and shader.frag (one
-wrapping folder, e.g. an unzipped my-shaders/, is looked through); an absent assignment is
-graded "not submitted", 0 points.
-With --assignment NAME, PATH may hold shader.vert and shader.frag itself.
+phong/, cel/; --course DIR or GRADER_HOME names another course), each with shader.vert and shader.frag,
+or the two names the assignment's files: key gives (one wrapping folder, e.g. an unzipped
+my-shaders/, is looked through); an absent assignment is graded "not submitted", 0 points.
+With --assignment NAME, PATH may hold the assignment's two shaders itself.
 
 Each scene's render has a time limit: max(0.5 s, 100 x the reference solution's own render
 time, measured at that moment in the same worker); an overrun is retried once and costs only

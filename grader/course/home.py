@@ -108,6 +108,11 @@ class Course:
         """The YAML file of assignment ``name`` (which may not exist)."""
         return self.assignments_dir / f"{name}.yaml"
 
+    def shader_files(self, name: str) -> tuple:
+        """(vertex, fragment): the file names of assignment ``name``'s shaders (its ``files:``), as every
+        submission, solution, template and corpus case of it holds them."""
+        return self.load(name).files
+
     def load(self, name: str) -> Assignment:
         """Assignment ``name``, validated (SceneError naming file:line, or the known names for an unknown
         one); parsed again only when its YAML file changed (its path, mtime, size or inode): a class, or

@@ -349,13 +349,16 @@ class Scene:
 @dataclass(frozen=True)
 class Variant:
     """An accepted variant of the model solution: ``reference/solutions/<assignment>/variants/<name>/``
-    holds its shader.frag (and its shader.vert, else the model's is used)."""
+    holds its fragment shader (and its vertex shader, else the model's is used), named as the assignment's
+    ``files:`` say."""
 
     name: str
     description: str  # plain words for the handout: what this variant does differently
 
 
 MODEL = "model"  # the name the result gives the model solution where an assignment has variants
+# the names of an assignment's two shader files, (vertex, fragment), where its YAML has no ``files:``
+DEFAULT_FILES = ("shader.vert", "shader.frag")
 
 
 def variant_names(assignment) -> tuple:
@@ -376,6 +379,17 @@ class Assignment:
     # accepted variants of the model solution: each its own solution and reference images; a scene
     # passes when the render matches the model's or any variant's (docs/assignments.md, "Accepted variants")
     variants: tuple = ()
+    # (vertex, fragment): the file names of a submission's, the solution's, the template's and every corpus
+    # case's shaders (``files:``); what every message, handout, bundle and upload check names
+    files: tuple = DEFAULT_FILES
+
+    @property
+    def vertex_file(self) -> str:
+        return self.files[0]
+
+    @property
+    def fragment_file(self) -> str:
+        return self.files[1]
 
     def variant(self, name: str) -> "Variant":
         for v in self.variants:

@@ -26,13 +26,13 @@ from ..lighting import MODELS, LightingModel
 from ..meshes import MeshError
 from .assets import mesh_colors, read_mesh, read_textures
 from .design import read_design
-from .model import (DEFAULT_RESOLUTION, DEFAULT_THRESHOLDS, MODEL, Assignment, Camera, Frame, Light, Material,
-                    PartialCredit, Scene, Thresholds, Transform, Variant)
+from .model import (DEFAULT_FILES, DEFAULT_RESOLUTION, DEFAULT_THRESHOLDS, MODEL, Assignment, Camera, Frame, Light,
+                    Material, PartialCredit, Scene, Thresholds, Transform, Variant)
 from .yamlcheck import (Checker, Map, SceneError, boolean, color, deep_merge, integer, load_yaml, mapping, num,
                         number, text, vec)
 
 _TOP_KEYS = {"assignment", "title", "lighting_model", "summary", "order", "interface", "textures", "defaults",
-             "scenes", "strict", "design", "variants"}  # strict: grader/portability.py; design: grader/course/design.py
+             "scenes", "strict", "design", "variants", "files"}  # strict: grader/portability.py; design: grader/course/design.py
 _SCENE_KEYS = {"name", "tests", "mesh", "model", "camera", "light", "lights", "material", "uniforms", "textures",
                "resolution", "points", "thresholds", "partial_credit", "hidden", "msaa", "background", "frames"}
 # what a frame's override may change (the rest is the scene's: its name, points, pass rule, size)
@@ -484,6 +484,7 @@ def parse_assignment(path: Path, content: str | None = None) -> Assignment:
     if "design" in doc:  # grader design's search ranges: checked here, so a typo fails every verb
         read_design(c, doc["design"], c.line_of(doc, "design"), path.parent)
     variants = _read_variants(c, doc["variants"], c.line_of(doc, "variants")) if "variants" in doc else ()
+    files = _read_files(c, doc["files"], c.line_of(doc, "files")) if "files" in doc else DEFAULT_FILES
     raw_scenes = doc.get("scenes")
     if not isinstance(raw_scenes, list) or not raw_scenes:
         c.fail("scenes", c.line_of(doc, "scenes") or 1, "expected a non-empty list of scenes")
@@ -499,7 +500,28 @@ def parse_assignment(path: Path, content: str | None = None) -> Assignment:
         scenes.append(scene)
     return Assignment(name, c.get(doc, "title", "", text), model_name, c.get(doc, "summary", "", text, ""),
                       tuple(scenes), path, interface, strict=c.get(doc, "strict", "", boolean, False),
-                      variants=variants)
+                      variants=variants, files=files)
+
+
+_FILE_NAME = re.compile(r"^[A-Za-z0-9_][A-Za-z0-9_.-]{0,99}$")
+_NOT_SHADERS = {"case.yaml", "template.yaml", "variants"}  # what a solution or corpus folder holds besides
+
+
+def _read_files(c, raw, line) -> tuple:
+    """``files: {vertex: NAME, fragment: NAME}`` → (vertex, fragment), each defaulting to DEFAULT_FILES'."""
+    mapping(c, raw, "files", line)
+    c.no_unknown(raw, {"vertex", "fragment"}, "files")
+    out = []
+    for stage, default in zip(("vertex", "fragment"), DEFAULT_FILES):
+        name = c.get(raw, stage, "files", text, default)
+        at = c.line_of(raw, stage)
+        if not _FILE_NAME.match(name) or name in _NOT_SHADERS or name.endswith("."):
+            c.fail(f"files.{stage}", at, f"{name!r} is not a file name a submission can hold: letters, digits, "
+                                         f"_ . and -, no folder, not hidden (e.g. phong.{stage[:4]})")
+        out.append(name)
+    if out[0] == out[1]:
+        c.fail("files", line, f"the vertex and the fragment shader need two names, not {out[0]!r} twice")
+    return tuple(out)
 
 
 _VARIANT_NAME = re.compile(r"^[a-z][a-z0-9_]{0,39}$")

@@ -61,10 +61,10 @@ class _Design:
         self.doc = _plain(raw)
         explicit = design_of(self.path, raw)
         corpus_dir = Path(args.corpus) if args.corpus else self.course.corpus_dir
-        self.cases = load_corpus(self.name, corpus_dir)
+        self.cases = load_corpus(self.name, corpus_dir, self.assignment.files)
         self.mistakes = [c.name for c in self.cases if not c.correct]
         self.correct = [c.name for c in self.cases if c.correct]
-        self.jobs = [(c.name, Sources(c.vertex, c.fragment)) for c in self.cases]
+        self.jobs = [(c.name, Sources(c.vertex, c.fragment, *self.assignment.files)) for c in self.cases]
         self.model = lighting_model(self.assignment.lighting_model)
         self._positions = {}
         self.ranges = derive(self.assignment, self.doc, self.positions_of, light_kinds(self.assignment, self.model),

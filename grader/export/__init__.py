@@ -31,8 +31,8 @@ def configure(p):
                    help="folder, or a file ending in .zip (prairielearn: a folder)")
     p.add_argument("--assignment", metavar="NAME",
                    help="gradescope, prairielearn: grade only this assignment (one Gradescope assignment or "
-                        "PrairieLearn question per lab); the submission may then hold shader.vert and "
-                        "shader.frag at its top")
+                        "PrairieLearn question per lab); the submission may then hold its two shaders "
+                        "(shader.vert and shader.frag, or the names the assignment's files: key gives) at its top")
     p.add_argument("--include-solutions", action="store_true",
                    help="gradescope, prairielearn: allow stale references, rendered there from the solutions "
                         "(the solutions are always shipped: setup.sh's reference verify and the time limits "

@@ -101,7 +101,7 @@ def reference_files(course: Course, assignments: list[str], with_hidden: bool,
                     allow_stale: bool) -> list[tuple[str, bytes, bool]]:
     """Reference PNGs and a manifest of just those; refuses when one is missing or stale (unless allowed)."""
     images = course.images_dir
-    store = ReferenceStore(images, course.solutions_dir)
+    store = ReferenceStore(images, course.solutions_dir, files=course.shader_files)
     manifest = load_manifest(images)
     kept, files, stale = {}, [], []
     for name in assignments:
@@ -221,7 +221,7 @@ def gradescope_bundle(course: Course, assignments: list[str], only: str | None, 
     from .platforms import gradescope_readme
 
     files = [f for f in instructor_files(course, assignments, allow_stale=include_solutions) if f[0] != "README.md"]
-    files.append(("README.md", gradescope_readme(assignments, only).encode(), False))
+    files.append(("README.md", gradescope_readme(assignments, only, course.shader_files).encode(), False))
     files.append(("run_autograder", run_autograder_script(only), True))
     files.append((MARKER, _marker(course, "gradescope", only, True), False))
     return files

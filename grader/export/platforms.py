@@ -11,6 +11,7 @@ import json
 import uuid
 
 from .. import __version__
+from ..course.model import DEFAULT_FILES
 from ..pacing import FLOOR_S
 from ..sandbox import DEFAULT_TIMEOUT_S
 
@@ -26,12 +27,24 @@ WORST_SECONDS_PER_ASSIGNMENT = 30
 PRAIRIELEARN_TIMEOUT_S = 120  # one assignment per question: the worst case above, a compiler hang (--timeout) and start-up
 
 
-def gradescope_readme(assignments: list[str], only: str | None) -> str:
+def _two(files: tuple) -> str:
+    return f"`{files[0]}` and `{files[1]}`"
+
+
+def gradescope_readme(assignments: list[str], only: str | None, files=None) -> str:
+    """``files``: assignment -> its (vertex, fragment) file names (Course.shader_files; the defaults where None)."""
+    files_of = files or (lambda name: DEFAULT_FILES)
     names = ", ".join(assignments)
     budget = max(300, 2 * len(assignments) * max(WORST_SECONDS_PER_ASSIGNMENT, int(DEFAULT_TIMEOUT_S)))
-    layout = (f"`shader.vert` and `shader.frag` directly (or a folder `{only}/` holding them)" if only else
-              "one folder per assignment (" + ", ".join(f"`{a}/`" for a in assignments) + "), each with `shader.vert` "
-              "and `shader.frag`; a zip of one wrapping folder is looked through")
+    named = {a: tuple(files_of(a)) for a in assignments}
+    if only:
+        layout = f"{_two(named[only])} directly (or a folder `{only}/` holding them)"
+    elif len(set(named.values())) == 1:
+        layout = ("one folder per assignment (" + ", ".join(f"`{a}/`" for a in assignments) + "), each with "
+                  f"{_two(named[assignments[0]])}; a zip of one wrapping folder is looked through")
+    else:
+        layout = ("one folder per assignment (" + ", ".join(f"`{a}/` with {_two(f)}" for a, f in named.items()) +
+                  "); a zip of one wrapping folder is looked through")
     return f"""# shader-grader {__version__}: Gradescope autograder
 
 Upload this zip as the assignment's autograder ("Zip file upload"). It grades: {names}.
@@ -96,7 +109,9 @@ entrypoint grades each assignment in a fresh worker).
 """
 
 
-def question_files(name: str, title: str) -> list[tuple[str, bytes, bool]]:
+def question_files(name: str, title: str, files: tuple = DEFAULT_FILES) -> list[tuple[str, bytes, bool]]:
+    """An example question: its upload asks for the assignment's two files by name (``files``), which the
+    entrypoint grades where PrairieLearn puts them (the submission's top: ``check --assignment``)."""
     base = f"questions/{name}"
     info = {
         "uuid": str(uuid.uuid5(uuid.NAMESPACE_URL, f"shader-grader/{name}")),  # the same on every export
@@ -114,11 +129,12 @@ def question_files(name: str, title: str) -> list[tuple[str, bytes, bool]]:
         },
     }
     html = f"""<pl-question-panel>
-  <p>{title}: upload your vertex and fragment shaders (<code>#version 330 core</code>). The handout
-  lists the scenes and the uniforms the grader sets.</p>
+  <p>{title}: upload your vertex shader <code>{files[0]}</code> and your fragment shader
+  <code>{files[1]}</code> (<code>#version 330 core</code>). The handout lists the scenes and the uniforms the
+  grader sets.</p>
 </pl-question-panel>
 
-<pl-file-upload file-names="shader.vert, shader.frag"></pl-file-upload>
+<pl-file-upload file-names="{files[0]}, {files[1]}"></pl-file-upload>
 
 <pl-submission-panel>
   <pl-external-grader-results></pl-external-grader-results>
@@ -133,5 +149,6 @@ def question_files(name: str, title: str) -> list[tuple[str, bytes, bool]]:
 def prairielearn_questions(course, assignments: list[str]) -> list[tuple[str, bytes, bool]]:
     files = []
     for name in assignments:
-        files += question_files(name, course.load(name).title)
+        a = course.load(name)
+        files += question_files(name, a.title, a.files)
     return files

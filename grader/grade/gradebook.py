@@ -152,7 +152,7 @@ def data_hash(options: Options, columns: list[str], only: str | None) -> str:
     from ..refstore import ReferenceStore
 
     course = options.course
-    store = ReferenceStore(course.images_dir, course.solutions_dir)
+    store = ReferenceStore(course.images_dir, course.solutions_dir, files=course.shader_files)
     mistakes = MistakeStore(course.mistakes_dir)
     digest = mistakes.digest if mistakes.manifest else ""
     h = hashlib.sha256(f"{options.timeout!r}\0{options.scene_floor_s!r}\0{options.scene_factor!r}\0"

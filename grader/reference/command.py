@@ -73,10 +73,10 @@ def build(worker, course, assignments, handouts: bool) -> int:
         values: dict[str | None, Any] = {}  # variant (None: the model) -> its renders
         problems: dict[str, list[str]] = {}  # problem -> the scenes that have it (an unused uniform concerns them all)
         for variant in _solutions(a):
-            if variant is not None and not solution_files(course.solutions_dir, a.name, variant)[1].is_file():
+            if variant is not None and not solution_files(course.solutions_dir, a.name, variant, a.files)[1].is_file():
                 problems.setdefault(f"the accepted variant {variant} has no solution: write "
-                                    f"reference/solutions/{a.name}/variants/{variant}/shader.frag (and its "
-                                    f"shader.vert where it differs from the model's)", []).extend(
+                                    f"reference/solutions/{a.name}/variants/{variant}/{a.fragment_file} (and its "
+                                    f"{a.vertex_file} where it differs from the model's)", []).extend(
                     r.label for r in renders)
                 continue
             values[variant] = _render_all(worker, course, a, variant)
@@ -97,7 +97,7 @@ def build(worker, course, assignments, handouts: bool) -> int:
         live = set()
         for variant, value in values.items():
             manifest["renderer"] = value["renderer"]
-            sol = solution_hash(course.solutions_dir, a.name, variant)
+            sol = solution_hash(course.solutions_dir, a.name, variant, a.files)
             for scene in renders:
                 frame = value["scenes"][scene.label]
                 label = reference_label(scene, variant)
@@ -156,7 +156,7 @@ def verify(worker, course, assignments) -> int:
     for a in assignments:
         for variant in _solutions(a):
             try:
-                sol = solution_hash(course.solutions_dir, a.name, variant)
+                sol = solution_hash(course.solutions_dir, a.name, variant, a.files)
             except OSError:
                 print(f"MISSING {a.name} (accepted variant {variant}): no solution under "
                       f"reference/solutions/{a.name}/variants/{variant}/")

@@ -41,11 +41,20 @@ def _scenes(name: str, course: Course) -> dict:
     return {s.name: s for s in assignment.scenes}
 
 
-def read_student_lines(root: Path, file: str):
+def _files(name: str, course: Course) -> tuple:
+    """An assignment's two file names; the default ones when its YAML cannot be loaded."""
+    try:
+        return course.shader_files(name)
+    except Exception:  # as _scenes: a broken assignment still gets its report
+        return SHADER_FILES
+
+
+def read_student_lines(root: Path, file: str, names=SHADER_FILES):
     """The lines of a student's shader named as the diagnostics name it (relative to the submission),
-    read again without following links; or a sentence saying why not."""
+    read again without following links; or a sentence saying why not. ``names``: the file names a
+    submission's shaders have (the graded assignments' files:)."""
     rel = PurePosixPath(file)
-    if rel.is_absolute() or ".." in rel.parts or rel.name not in SHADER_FILES:
+    if rel.is_absolute() or ".." in rel.parts or rel.name not in names:
         return f"{file}: not a submission file"
     label = "".join(f"{p}/" for p in rel.parts[:-1])
     data, problem = read_shader(Path(root).joinpath(*rel.parts[:-1]), rel.name, label)
@@ -115,9 +124,10 @@ def write_report(directory, result: SubmissionResult, course: Course, images: di
         sources = {}
         if submission is not None:
             for a in result.assignments:
+                names = _files(a.name, course)
                 for d in a.diagnostics:
                     if d.get("line") and d.get("file") not in sources:
-                        sources[d["file"]] = read_student_lines(Path(submission), d["file"])
+                        sources[d["file"]] = read_student_lines(Path(submission), d["file"], names)
         page = build_page(result, scene_info, sources, "" if submission is None else str(submission))
         index = directory / INDEX
         write_text(index, page)

@@ -23,7 +23,7 @@ def stress_folder(path: Path, assignment: str, course, timeout: float = DEFAULT_
     doc: dict[str, Any] = {"assignment": assignment, "findings": [], "errors": [], "warnings": [], "scenes": [],
                            "renderer": ""}
     try:
-        entries = locate(Path(path), course.names(), assignment)
+        entries = locate(Path(path), course.names(), assignment, files=course.shader_files)
     except (SubmissionError, SceneError) as exc:
         doc["errors"].append(str(exc))
         return doc

@@ -159,11 +159,12 @@ def stress(state, progress, course, assignment: str, sources: Sources) -> dict:
             "warnings": [str(w) for w in doc_or_warnings]}
 
 
-def probe_build_messages(state, progress, vertex: str, fragment: str) -> list[dict]:
-    """Build the probed twin of a program; the driver's messages on the student's lines ([] if it built)."""
+def probe_build_messages(state, progress, vertex: str, fragment: str, fragment_name: str = "shader.frag") -> list[dict]:
+    """Build the probed twin of a program; the driver's messages on the student's lines ([] if it built),
+    named as the student's fragment shader (``fragment_name``) is."""
     try:
         program = state.renderer.build(vertex, ubprobe.instrument(fragment))
     except BuildError as exc:
-        return [d.to_json() for d in glsl.driver_messages(exc.log, "shader.frag")]
+        return [d.to_json() for d in glsl.driver_messages(exc.log, fragment_name)]
     state.renderer.release(program)
     return []

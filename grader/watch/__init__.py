@@ -2,7 +2,8 @@
 
 HELP = "re-grade a submission on every save of its shaders (one warm worker; Ctrl-C stops)"
 DESCRIPTION = """\
-Grade PATH like `grader check`, then watch its shader.vert and shader.frag files and
+Grade PATH like `grader check`, then watch its shader files (shader.vert and shader.frag, or
+the names the assignment's files: key gives) and
 re-grade the assignment whose file was saved, in the same warm worker (no start-up per
 save): the table is redrawn, --json FILE and --report DIR are rewritten. With --report,
 the report is also served on http://127.0.0.1:PORT/ (a free port, printed at the start)

@@ -40,9 +40,14 @@ class Unusable(Exception):
     """Nothing can be graded at all (no OpenGL context): the watch cannot go on."""
 
 
-def shader_filter(change, path: str) -> bool:
-    """Only the two shader files matter; the JSON, the report or an editor's swap file never re-grade."""
-    return Path(path).name in SHADER_FILES
+def shader_filter(names=SHADER_FILES):
+    """A watch filter: only the shader files (of these ``names``: the course's assignments' files) matter;
+    the JSON, the report or an editor's swap file never re-grade."""
+    names = frozenset(names)
+
+    def wanted(change, path: str) -> bool:
+        return Path(path).name in names
+    return wanted
 
 
 class WatchSession:
@@ -53,6 +58,7 @@ class WatchSession:
         self.out = out or sys.stdout
         self.course = options.course  # its verdicts' view (check.command.view_of) and its report's scenes
         self.names = self.course.names()
+        self.files = set(SHADER_FILES)  # the files a save of which re-grades (check_path: the course's)
         # recycled by the Worker itself (sandbox.Worker.prepare), warmed with the submitted assignments
         self.worker = Worker(recycle_after=RECYCLE_AFTER_RUNS)
         self.document = new_result()
@@ -64,8 +70,11 @@ class WatchSession:
     # --- the loop's steps -----------------------------------------------------------------------
 
     def check_path(self) -> None:
-        """PATH holds something to grade, and the report folder can be served. Raises SubmissionError."""
-        locate(self.path, self.names, self.only)
+        """PATH holds something to grade, and the report folder can be served. Raises SubmissionError (or
+        SceneError: an assignment file that cannot be read)."""
+        locate(self.path, self.names, self.only, files=self.course.shader_files)
+        # each watched assignment's two files (its files:): a save of one of them re-grades
+        self.files = {f for n in ([self.only] if self.only else self.names) for f in self.course.shader_files(n)}
         if self.report_dir:
             from .live import LiveReport
 
@@ -75,7 +84,7 @@ class WatchSession:
     def start(self) -> None:
         """Start and warm the worker, grade everything once (the watcher already listens). Raises Unusable."""
         try:
-            entries = locate(self.path, self.names, self.only)
+            entries = locate(self.path, self.names, self.only, files=self.course.shader_files)
         except SubmissionError:
             entries = []  # gone since check_path: grade() says so
         self._warm_with([e.assignment for e in entries])
@@ -92,7 +101,7 @@ class WatchSession:
     def assignments_of(self, changes) -> set | None:
         """The assignments whose files changed; None (all) when a change is outside every known folder."""
         try:
-            entries = locate(self.path, self.names, self.only)
+            entries = locate(self.path, self.names, self.only, files=self.course.shader_files)
         except SubmissionError:
             return None
         folders = {e.folder.resolve(): e.assignment for e in entries}
@@ -108,7 +117,7 @@ class WatchSession:
         t0 = time.perf_counter()
         self.runs += 1
         try:
-            entries = locate(self.path, self.names, self.only)
+            entries = locate(self.path, self.names, self.only, files=self.course.shader_files)
         except SubmissionError as exc:
             self.document = new_result(self.document.renderer)
             self.document.errors = [Message.error(str(exc))]
@@ -217,7 +226,7 @@ def run(args) -> int:
         started = False
         # the first (empty) yield comes once the watcher listens: grading starts then, so a save made
         # while the worker warms up or the first grade runs is not missed
-        for changes in watchfiles.watch(path, watch_filter=shader_filter, step=STEP_MS, debounce=1600,
+        for changes in watchfiles.watch(path, watch_filter=shader_filter(session.files), step=STEP_MS, debounce=1600,
                                         rust_timeout=IDLE_MS, yield_on_timeout=True, raise_interrupt=True):
             try:
                 if not started:

@@ -100,7 +100,7 @@ def _scene_lines(a: Assignment) -> list[str]:
         first = s.renders[0].label  # an animation's images are its frames' (name@k): show frame 0
         out += [f"![reference render of {s.name}{' (frame 0)' if s.frames else ''}]"
                 f"(../reference/images/{a.name}/{first}.png)", "",
-                f"- mesh: {s.mesh.describe()}; resolution {s.resolution[0]}×{s.resolution[1]}",
+                f"- mesh: {_mesh_words(a, s)}; resolution {s.resolution[0]}×{s.resolution[1]}",
                 f"- camera: eye {_fmt(s.camera.eye)}, target {_fmt(s.camera.target)}, fov_y {s.camera.fov_y:g}°"]
         t = s.transform
         parts = []
@@ -129,6 +129,14 @@ def _scene_lines(a: Assignment) -> list[str]:
                 f"at most {100 * s.thresholds.max_failing_fraction:g} % failing pixels, SSIM ≥ "
                 f"{s.thresholds.min_ssim:g}", ""]
     return out
+
+
+def _mesh_words(a: Assignment, s) -> str:
+    """The scene's mesh, and where its vertex colours come from when the interface reads them."""
+    words = s.mesh.describe()
+    if "color" in a.interface.streams and s.mesh.vertex_colors is None:
+        words += ", the vertex colours of the file"
+    return words
 
 
 def _animation_lines(s) -> list[str]:

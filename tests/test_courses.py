@@ -35,8 +35,8 @@ def _check(course: Path, folder: Path, assignment: str, out: Path) -> tuple[int,
     return code, json.loads(out.read_text())["assignments"][0]
 
 
-def test_there_are_two_example_courses():
-    assert [p.name for p in EXAMPLES] == ["eye_space_course", "webgl_course"]
+def test_there_are_three_example_courses():
+    assert [p.name for p in EXAMPLES] == ["eye_space_course", "travel_course", "webgl_course"]
 
 
 @pytest.mark.parametrize("home", EXAMPLES, ids=lambda p: p.name)
@@ -48,7 +48,7 @@ def test_an_example_course_is_graded_right(home, worker, capsys):
     assert verify(worker, course, [course.load(name)]) == 0, capsys.readouterr().out
     code, a = _grade(course, course.solutions_dir / name, name, worker)
     assert code == 0 and a.status is Status.PASSED and a.score == a.max_score
-    cases = sorted((course.corpus_dir / name).iterdir())
+    cases = sorted(p for p in (course.corpus_dir / name).iterdir() if p.is_dir())
     mistakes = [c for c in cases if "expect: fail" in (c / "case.yaml").read_text()]
     correct = [c for c in cases if c not in mistakes]
     assert len(mistakes) >= 3 and correct
@@ -68,9 +68,11 @@ def test_an_example_course_calibrates(home, capsys):
     assert cli.main(["--course", str(home), "calibrate"]) == 0, capsys.readouterr()
     out = capsys.readouterr().out
     assert "UNCAUGHT" not in out
-    # coverage is measured for a course's own names; its light position has no w, so one kind cannot apply
-    assert "coverage (a scene shows a configuration" in out
-    assert "n/a  a directional light" in out and "the shader cannot tell the kinds apart" in out
+    assert "coverage (a scene shows a configuration" in out  # measured for a course's own names
+    if home.name == "travel_course":  # its light is a direction (light.travel_eye): a point light cannot apply
+        assert "n/a  a point light" in out and "the interface binds light.travel_eye" in out
+    else:  # its light position has no w, so one kind cannot apply
+        assert "n/a  a directional light" in out and "the shader cannot tell the kinds apart" in out
 
 
 def test_init_writes_a_course_every_verb_runs_on(tmp_path, capsys):
@@ -112,3 +114,96 @@ def test_a_folder_that_is_not_a_course_is_refused_and_nothing_written(tmp_path, 
         err = capsys.readouterr().err
         assert err.startswith(f"grader: GRADER_HOME={target}") and "Traceback" not in err
     assert sorted(p.relative_to(tmp_path) for p in tmp_path.rglob("*")) == before
+
+
+# --- the travel course: its own file names, a light given as the way it travels, vertex colours ------------------
+
+TRAVEL = ROOT / "examples" / "travel_course"
+
+
+def _lay_out(folder: Path, names: tuple, source: Path) -> Path:
+    """The travel course's solution written into ``folder`` under ``names`` (vertex, fragment)."""
+    folder.mkdir(parents=True)
+    for name, own in zip(names, ("phong.vert", "phong.frag")):
+        (folder / name).write_bytes((source / own).read_bytes())
+    return folder
+
+
+def test_the_travel_course_s_file_names_are_the_ones_asked_for(worker, tmp_path):
+    course = Course(TRAVEL)
+    solution = course.solutions_dir / "phong_travel"
+    assert course.shader_files("phong_travel") == ("phong.vert", "phong.frag")
+    # the usual names are not this course's: the student is told the ones it needs, and what the folder holds
+    wrong = _lay_out(tmp_path / "wrong" / "phong_travel", ("shader.vert", "shader.frag"), solution).parent
+    code, a = _grade(course, wrong, "phong_travel", worker)
+    assert code == 1 and a.status is Status.MISSING and a.score == 0
+    assert [e.text for e in a.errors] == [
+        "phong_travel/: phong.vert and phong.frag are missing (it holds shader.frag, shader.vert); this assignment's "
+        "shaders are named phong.vert (the vertex shader) and phong.frag (the fragment shader): rename yours"]
+    # one right, one wrong: the missing one is named
+    half = _lay_out(tmp_path / "half", ("phong.vert", "fragment.glsl"), solution)
+    code, a = _grade(course, half, "phong_travel", worker)
+    assert code == 1 and a.status is Status.MISSING
+    assert [e.text for e in a.errors] == ["phong.frag: missing (expected phong.frag in your submission; it holds "
+                                          "fragment.glsl, phong.vert)"]
+    # a compile error is on the student's own phong.frag and line
+    broken = _lay_out(tmp_path / "broken", ("phong.vert", "phong.frag"), solution)
+    lines = (broken / "phong.frag").read_text().split("\n")
+    at = next(i for i, ln in enumerate(lines) if "vec3 c = albedo.rgb;" in ln)
+    lines[at] = lines[at].replace(";", "")
+    (broken / "phong.frag").write_text("\n".join(lines))
+    code, a = _grade(course, broken, "phong_travel", worker)
+    assert code == 1 and a.status is Status.COMPILE_ERROR
+    assert a.errors[0].file == "phong.frag" and a.errors[0].line in (at + 1, at + 2), a.errors[0]
+
+
+def test_the_travel_course_s_bundles_handout_and_watch_ask_for_its_files(tmp_path):
+    from grader.export.platforms import gradescope_readme, question_files
+    from grader.watch.command import WatchSession, shader_filter
+
+    course = Course(TRAVEL)
+    a = course.load("phong_travel")
+    from grader.handout import render_handout
+
+    handout = (course.assignments_dir / "phong_travel.md").read_text()
+    assert handout == render_handout(a), "run 'grader --course examples/travel_course reference build'"
+    assert "- Your files: `phong.vert` (the vertex shader) and `phong.frag` (the fragment shader)" in handout
+    assert "- mesh: model blob.obj, the vertex colours of the file;" in handout
+    assert "- mesh: torus, vertex colours by normal;" in handout
+    files = dict((name, data) for name, data, _ in question_files(a.name, a.title, a.files))
+    assert b'<pl-file-upload file-names="phong.vert, phong.frag">' in files["questions/phong_travel/question.html"]
+    assert "`phong.vert` and `phong.frag` directly" in gradescope_readme([a.name], a.name, course.shader_files)
+    assert "each with `phong.vert` and `phong.frag`" in gradescope_readme([a.name], None, course.shader_files)
+    session = WatchSession(course.template_dir, None, runner.Options(course), None, None)
+    try:
+        session.check_path()
+        wanted = shader_filter(session.files)
+        assert session.files == {"phong.vert", "phong.frag"}
+        assert wanted(None, "x/phong_travel/phong.frag") and not wanted(None, "x/phong_travel/shader.frag")
+    finally:
+        session.close()
+
+
+def test_the_travel_course_s_light_is_a_direction_and_its_meshes_are_painted(tmp_path):
+    import numpy as np
+
+    from grader.course.parse import parse_assignment
+    from grader.course.yamlcheck import SceneError
+    from grader.draw import mesh_for
+
+    course = Course(TRAVEL)
+    a = course.load("phong_travel")
+    for scene in a.scenes:
+        towards = np.asarray(scene.lights[0].position[:3]) / np.linalg.norm(scene.lights[0].position[:3])
+        assert np.allclose(scene.uniforms()["lightTravel"], -(scene.view_matrix[:3, :3] @ towards))
+        colours = mesh_for(scene).colors
+        assert colours is not None and colours.shape == (len(mesh_for(scene).positions), 4)
+    text = course.file("phong_travel").read_text()
+    point = text.replace("light: {position: [1.6, 0.9, 0.7, 0.0]", "light: {position: [1.6, 0.9, 0.7, 1.0]")
+    with pytest.raises(SceneError, match=r"phong_travel\.yaml:\d+: scenes\[shiny_sphere\]\.light\.position: uniform "
+                                         r"lightTravel reads light\.travel_eye, .* light 0 is a point light"):
+        parse_assignment(course.file("phong_travel"), point)
+    plain = text.replace("vertex_colors: by_normal}", "}")
+    with pytest.raises(SceneError, match=r"scenes\[scaled_torus\]\.mesh: attribute color takes the color stream, but "
+                                         r"the torus has no vertex colours"):
+        parse_assignment(course.file("phong_travel"), plain)

@@ -1,0 +1,1 @@
+hint: "is still the starter template's: the ambient term alone. Still missing: the diffuse term max(n·l, 0)·lightColor·c with l = -lightTravel (the light travels along lightTravel), and the specular term with r = reflect(-l, n) (the TODO in phong.frag)"

@@ -129,3 +129,86 @@ def test_a_course_that_binds_no_colour_reads_a_mixed_file_only_when_drawing(tmp_
     a = parse_assignment(_write(tmp_path, text, mixed))
     with pytest.raises(meshes.MeshError, match=r"quad\.obj:4: this vertex has no colour"):
         a.scene("quad").mesh.build()
+
+
+# --------------------------------------------------------------------------- graded on GL
+
+GOURAUD = textwrap.dedent("""\
+    assignment: gouraud
+    title: Gouraud shading of painted models
+    files: {vertex: gouraud.vert, fragment: gouraud.frag}
+    interface:
+      attributes: {aPos: position, aNormal: normal, aColor: color}
+      uniforms:
+        mvp: {type: mat4, value: model_view_projection_matrix}
+        nmat: {type: mat3, value: normal_matrix}
+        toLight: {type: vec3, value: light.direction_eye}
+        lightColor: {type: vec3, value: light.Id}
+    defaults:
+      resolution: [96, 96]
+      camera: {eye: [1.5, 1.2, 3.0]}
+    scenes:
+      - name: painted_quad
+        mesh: {kind: obj, file: models/quad.obj}
+        light: {position: [0.3, 0.4, 1.0, 0.0], Id: [1.0, 1.0, 1.0]}
+      - name: torus_by_normal
+        mesh: {kind: torus, vertex_colors: by_normal}
+        light: {position: [-0.5, 1.0, 0.6, 0.0], Id: [0.9, 0.9, 0.9]}
+    """)
+
+GOURAUD_VERT = textwrap.dedent("""\
+    #version 330 core
+    in vec3 aPos;
+    in vec3 aNormal;
+    in vec4 aColor;
+    uniform mat4 mvp;
+    uniform mat3 nmat;
+    uniform vec3 toLight;
+    uniform vec3 lightColor;
+    out vec3 shade;
+    void main() {
+        vec3 n = normalize(nmat * aNormal);
+        shade = aColor.rgb * (0.15 + max(dot(n, toLight), 0.0) * lightColor);
+        gl_Position = mvp * vec4(aPos, 1.0);
+    }
+    """)
+
+GOURAUD_FRAG = textwrap.dedent("""\
+    #version 330 core
+    in vec3 shade;
+    out vec4 o;
+    void main() { o = vec4(shade, 1.0); }
+    """)
+
+
+def test_a_gouraud_course_of_vertex_colours_and_light_direction_eye_is_graded_right(tmp_path, worker):
+    """Lighting per vertex from light.direction_eye, the albedo the vertex colour, its own file names: the
+    solution's references build, it passes, the light reversed and the colour ignored fail."""
+    from grader import runner
+    from grader.course import Course
+    from grader.reference.command import build
+    from grader.result import Status
+
+    home = tmp_path / "gouraud_course"
+    _write(home, GOURAUD).rename(home / "assignments" / "gouraud.yaml")
+    solution = home / "reference" / "solutions" / "gouraud"
+    solution.mkdir(parents=True)
+    (solution / "gouraud.vert").write_text(GOURAUD_VERT)
+    (solution / "gouraud.frag").write_text(GOURAUD_FRAG)
+    course = Course(home)
+    assert build(worker, course, [course.load("gouraud")], handouts=True) == 0
+    assert "`gouraud.vert` (the vertex shader)" in (home / "assignments" / "gouraud.md").read_text()
+
+    def grade(vert: str):
+        folder = tmp_path / f"submission{len(list(tmp_path.iterdir()))}"
+        folder.mkdir()
+        (folder / "gouraud.vert").write_text(vert)
+        (folder / "gouraud.frag").write_text(GOURAUD_FRAG)
+        (a,) = runner.grade_folder(folder, "gouraud", runner.Options(course), worker=worker).result.assignments
+        return a
+
+    assert grade(GOURAUD_VERT).status is Status.PASSED
+    reversed_light = grade(GOURAUD_VERT.replace("dot(n, toLight)", "dot(n, -toLight)"))
+    assert reversed_light.status is Status.FAILED and reversed_light.score == 0
+    uncoloured = grade(GOURAUD_VERT.replace("aColor.rgb * ", "vec3(0.8) * "))
+    assert uncoloured.status is Status.FAILED and uncoloured.score == 0

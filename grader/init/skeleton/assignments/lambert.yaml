@@ -5,6 +5,7 @@
 assignment: lambert
 title: Diffuse (Lambert) shading
 order: 1
+# files: {vertex: lambert.vert, fragment: lambert.frag}   # optional: the shaders' file names (default shader.*)
 summary: >
   Light each fragment with an ambient term and Lambert's diffuse term, u_ambient·u_kd + max(l·n, 0)·u_light.color·u_kd,
   with l and n in eye space.
@@ -12,7 +13,7 @@ summary: >
 # The GLSL names this course uses. Scenes below set the values; the grader uploads them under these names.
 interface:
   glsl: ["330 core"]
-  attributes: {a_position: position, a_normal: normal}
+  attributes: {a_position: position, a_normal: normal}    # streams: position normal texcoord tangent color
   uniforms:
     u_model: {type: mat4, value: model_matrix}
     u_view: {type: mat4, value: view_matrix}

@@ -20,6 +20,7 @@ STREAM_DOCS = {
     "normal": "the unit vertex normal in object space",
     "texcoord": "the texture coordinates (u, v)",
     "tangent": "the tangent in object space (xyz) and the bitangent's sign (w)",
+    "color": "the vertex colour, RGBA (each 0 to 1; the scene's mesh says where it comes from)",
 }
 
 
@@ -50,7 +51,10 @@ def _interface_lines(a: Assignment) -> list[str]:
     start = f"- Both shaders start with {versions}"
     if "100" in i.glsl:
         start += ", or have no `#version` line at all, as WebGL 1 shaders are written (that is GLSL ES 1.00)"
-    out = ["## The interface (the grader binds and sets exactly these)", "", start + "."]
+    out = ["## The interface (the grader binds and sets exactly these)", "",
+           f"- Your files: `{a.vertex_file}` (the vertex shader) and `{a.fragment_file}` (the fragment shader), in "
+           f"a folder named `{a.name}/`.",
+           start + "."]
     if any(v.endswith(" es") or v == "100" for v in i.glsl):
         out.append("- GLSL ES: the fragment shader declares a default precision (e.g. `precision mediump float;`).")
     if only_legacy:
@@ -113,7 +117,7 @@ def _scene_lines(a: Assignment) -> list[str]:
         first = s.renders[0].label  # an animation's images are its frames' (name@k): show frame 0
         out += [f"![reference render of {s.name}{' (frame 0)' if s.frames else ''}]"
                 f"(../reference/images/{a.name}/{first}.png)", "",
-                f"- mesh: {s.mesh.describe()}; resolution {s.resolution[0]}×{s.resolution[1]}",
+                f"- mesh: {_mesh_words(a, s)}; resolution {s.resolution[0]}×{s.resolution[1]}",
                 f"- camera: eye {_fmt(s.camera.eye)}, target {_fmt(s.camera.target)}, fov_y {s.camera.fov_y:g}°"]
         t = s.transform
         parts = []
@@ -142,6 +146,14 @@ def _scene_lines(a: Assignment) -> list[str]:
                 f"at most {100 * s.thresholds.max_failing_fraction:g} % failing pixels, SSIM ≥ "
                 f"{s.thresholds.min_ssim:g}", ""]
     return out
+
+
+def _mesh_words(a: Assignment, s) -> str:
+    """The scene's mesh, and where its vertex colours come from when the interface reads them."""
+    words = s.mesh.describe()
+    if "color" in a.interface.streams and s.mesh.vertex_colors is None:
+        words += ", the vertex colours of the file"
+    return words
 
 
 def _animation_lines(s) -> list[str]:

@@ -69,10 +69,18 @@ def type_name(gl_enum: int) -> str:
     return t.name if t else {0x140A: "double"}.get(gl_enum, hex(gl_enum))
 
 
-# Mesh streams an attribute can be bound to: components per vertex.
-STREAMS = {"position": 3, "normal": 3, "texcoord": 2, "tangent": 4}
+# Mesh streams an attribute can be bound to: components per vertex. ``color``: RGBA, each 0 to 1, from an
+# OBJ file's ``v x y z r g b`` or the mesh's ``vertex_colors:`` (grader/meshes.py).
+STREAMS = {"position": 3, "normal": 3, "texcoord": 2, "tangent": 4, "color": 4}
 # GLSL attribute types that can take each stream (a vec3 stream into a vec4 gets w = 1).
 STREAM_TYPES = {3: ("vec3", "vec4"), 2: ("vec2", "vec3", "vec4"), 4: ("vec4",)}
+# a stream whose inputs differ from its size's: a colour may be read as vec3 (GL drops the alpha)
+_STREAM_INPUTS = {"color": ("vec3", "vec4")}
+
+
+def stream_types(stream: str) -> tuple:
+    """The GLSL types a vertex input bound to ``stream`` may be declared as."""
+    return _STREAM_INPUTS.get(stream, STREAM_TYPES[STREAMS[stream]])
 
 # Values computed from the scene, by name, with what they hold (the handout's words).
 SCENE_VALUES = {
@@ -97,7 +105,20 @@ LIGHT_FIELDS = {  # {who}: "the light", "light i", "light 2"
                              "directional (xyz points *to* the light), w = 1 point"),
     "Ia": ("vec4", "ambient colour of {who}"), "Id": ("vec4", "diffuse colour of {who}"),
     "Is": ("vec4", "specular colour of {who}"),
+    "direction": ("vec3", "unit vector **towards** {who}, a directional light, in **world** space: its position's "
+                          "xyz normalised (w = 0)"),
+    "direction_eye": ("vec3", "unit vector **towards** {who}, a directional light, in **eye** space (the view "
+                              "matrix already applied; w = 0)"),
+    "travel": ("vec3", "unit vector along which the light of {who}, a directional light, travels, in **world** "
+                       "space: −direction (w = 0)"),
+    "travel_eye": ("vec3", "unit vector along which the light of {who}, a directional light, travels, in **eye** "
+                           "space: −direction_eye (w = 0)"),
 }
+# Light values derived from a directional light's one ``position`` (w = 0): (in eye space, sign). Nothing
+# else states them, so they cannot disagree with it, and whatever moves the light (an orbit, grader design,
+# grader stress) turns them too; a point light has none (binding one for it is refused when the YAML is read).
+LIGHT_DIRECTIONS = {"direction": (False, 1.0), "direction_eye": (True, 1.0), "travel": (False, -1.0),
+                    "travel_eye": (True, -1.0)}
 MATERIAL_FIELDS = {
     "Ka": ("vec4", "material's ambient reflectance"), "Kd": ("vec4", "material's diffuse reflectance"),
     "Ks": ("vec4", "material's specular reflectance"), "shininess": ("float", "specular exponent"),
@@ -132,7 +153,9 @@ class ValueRef:
 
     @property
     def light_field(self) -> str:
-        """The field a light must carry for this value (``position_eye`` reads ``position``)."""
+        """The field a light must carry for this value (``position_eye`` and the directions read ``position``)."""
+        if self.field in LIGHT_DIRECTIONS:
+            return "position"
         return self.field[:-4] if self.field.endswith("_eye") else self.field
 
 
@@ -409,8 +432,32 @@ def describe_value(ref: ValueRef) -> str:
     return f"the texture `{ref.field}`"
 
 
+def light_direction(position, view: np.ndarray | None = None) -> np.ndarray:
+    """The unit vector towards a directional light (``position`` w = 0), as (x, y, z, 0) float64: in world
+    space, or in eye space where ``view`` is given (the view matrix applied to the direction, w = 0).
+
+    The one place this is computed: the uniforms ``light.direction``/``direction_eye`` (and ``travel``,
+    its negation) and the oracle's and coverage's l of a directional light read it. InterfaceError for a
+    point light (w = 1), which has no single direction."""
+    p = np.asarray(position, np.float64).reshape(-1)
+    if p.size != 4 or p[3] != 0.0:
+        raise InterfaceError("a light direction is defined for a directional light (position with w = 0) only; "
+                             "this light is a point light (w = 1): bind light.position or light.position_eye for it")
+    d = p if view is None else np.asarray(view, np.float64) @ p
+    length = np.linalg.norm(d[:3])
+    if not length:
+        raise InterfaceError("a directional light needs a non-zero direction")
+    return np.array([*(d[:3] / length), 0.0])
+
+
 def light_field_value(fields: dict, name: str, view: np.ndarray):
-    """A light's field by name; ``X_eye`` is the view matrix applied to X (w kept; a 3-vector is a direction)."""
+    """A light's field by name; ``X_eye`` is the view matrix applied to X (w kept; a 3-vector is a direction);
+    the :data:`LIGHT_DIRECTIONS` are derived from ``position`` (:func:`light_direction`)."""
+    if name in LIGHT_DIRECTIONS and "position" in fields:
+        eye, sign = LIGHT_DIRECTIONS[name]
+        d = light_direction(fields["position"], view if eye else None)
+        d[:3] *= sign
+        return d
     if name in fields:
         return fields[name]
     if name.endswith("_eye") and name[:-4] in fields:

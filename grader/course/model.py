@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from .. import meshes
-from ..interface import Interface, InterfaceError, coerce, light_field_value, scene_value
+from ..interface import LIGHT_DIRECTIONS, Interface, InterfaceError, coerce, light_field_value, scene_value
 from .transforms import look_at, perspective, rotation, translation
 
 
@@ -100,8 +100,15 @@ class MeshSpec:
     params: tuple  # sorted (key, value) pairs
     file: Path | None = None
     file_digest: str = ""  # sha256 of the OBJ file's bytes, read once when the YAML is parsed
+    # the color stream the mesh is given (meshes.with_vertex_colors): "by_normal", "by_position" or an
+    # RGBA tuple; None: the OBJ file's own colours, if any (a built-in shape has none)
+    vertex_colors: str | tuple | None = None
 
     def build(self) -> meshes.Mesh:
+        mesh = self._shape()
+        return mesh if self.vertex_colors is None else meshes.with_vertex_colors(mesh, self.vertex_colors)
+
+    def _shape(self) -> meshes.Mesh:
         p = dict(self.params)
         if self.kind == "uv_sphere":
             return meshes.uv_sphere(int(p.get("stacks", 32)), int(p.get("slices", 64)), p.get("radius", 1.0))
@@ -116,6 +123,15 @@ class MeshSpec:
         return meshes.load_obj(self.file)
 
     def describe(self) -> str:
+        shape = self._describe_shape()
+        vc = self.vertex_colors
+        if vc is None:
+            return shape
+        if isinstance(vc, str):
+            return f"{shape}, vertex colours {vc.replace('_', ' ')}"
+        return f"{shape}, vertex colour ({', '.join(f'{x:g}' for x in vc)})"
+
+    def _describe_shape(self) -> str:
         if self.kind == "obj":
             assert self.file is not None  # kind obj: the YAML's file
             return f"model {self.file.name}"
@@ -129,10 +145,12 @@ class MeshSpec:
         return "cube with smooth corner normals"
 
     def key(self) -> str:
-        """What identifies the geometry: parameters, or the OBJ file's bytes."""
-        if self.kind == "obj":
-            return "obj:" + self.file_digest
-        return json.dumps([self.kind, list(self.params)])
+        """What identifies the geometry: parameters, or the OBJ file's bytes; and the vertex colours declared,
+        where they are (a mesh without ``vertex_colors:`` keeps the key it always had)."""
+        base = "obj:" + self.file_digest if self.kind == "obj" else json.dumps([self.kind, list(self.params)])
+        if self.vertex_colors is None:
+            return base
+        return f"{base}|vertex_colors:{json.dumps(self.vertex_colors)}"
 
 
 @dataclass(frozen=True)
@@ -245,6 +263,15 @@ class Scene:
                 fields = dict(self.interface.unused_light or {})
             try:
                 raw = light_field_value(fields, ref.field, view)
+            except InterfaceError as exc:
+                if ref.field not in LIGHT_DIRECTIONS:
+                    raise
+                which = f"light {k}" if k < len(self.lights) else "the interface's unused_light"
+                kind = "is a point light (position w = 1)" if np.ravel(fields["position"])[-1] else \
+                    "has the zero direction"
+                raise InterfaceError(f"{what} reads {ref.text}, the direction of a directional light, but {which} "
+                                     f"{kind}: give it w = 0, or bind its position "
+                                     f"({ref.text.split('.')[0]}.position or .position_eye)") from exc
             except KeyError:
                 if k < len(self.lights):
                     raise InterfaceError(f"{what}: light {k} has no field {ref.light_field!r}") from None
@@ -326,13 +353,16 @@ class Scene:
 @dataclass(frozen=True)
 class Variant:
     """An accepted variant of the model solution: ``reference/solutions/<assignment>/variants/<name>/``
-    holds its shader.frag (and its shader.vert, else the model's is used)."""
+    holds its fragment shader (and its vertex shader, else the model's is used), named as the assignment's
+    ``files:`` say."""
 
     name: str
     description: str  # plain words for the handout: what this variant does differently
 
 
 MODEL = "model"  # the name the result gives the model solution where an assignment has variants
+# the names of an assignment's two shader files, (vertex, fragment), where its YAML has no ``files:``
+DEFAULT_FILES = ("shader.vert", "shader.frag")
 
 
 def variant_names(assignment) -> tuple:
@@ -354,6 +384,17 @@ class Assignment:
     # passes when the render matches the model's or any variant's (docs/assignments.md, "Accepted variants")
     variants: tuple = ()
     lighting_options: tuple = ()  # ((option, value), ...): the lighting model's options (Scene.lighting_options)
+    # (vertex, fragment): the file names of a submission's, the solution's, the template's and every corpus
+    # case's shaders (``files:``); what every message, handout, bundle and upload check names
+    files: tuple = DEFAULT_FILES
+
+    @property
+    def vertex_file(self) -> str:
+        return self.files[0]
+
+    @property
+    def fragment_file(self) -> str:
+        return self.files[1]
 
     def variant(self, name: str) -> "Variant":
         for v in self.variants:

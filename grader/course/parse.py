@@ -20,18 +20,19 @@ from typing import Any
 
 import numpy as np
 
-from ..interface import (MAX_COUNT, STREAMS, Interface, InterfaceError, UniformDecl, check_name,
+from ..interface import (LIGHT_DIRECTIONS, MAX_COUNT, STREAMS, Interface, InterfaceError, UniformDecl, check_name,
                          normalise_version, parse_type, parse_value)
 from ..lighting import MODELS, LightingModel
-from .assets import read_mesh, read_textures
+from ..meshes import MeshError
+from .assets import mesh_colors, read_mesh, read_textures
 from .design import read_design
-from .model import (DEFAULT_RESOLUTION, DEFAULT_THRESHOLDS, MODEL, Assignment, Camera, Frame, Light, Material,
-                    PartialCredit, Scene, Thresholds, Transform, Variant)
+from .model import (DEFAULT_FILES, DEFAULT_RESOLUTION, DEFAULT_THRESHOLDS, MODEL, Assignment, Camera, Frame, Light,
+                    Material, PartialCredit, Scene, Thresholds, Transform, Variant)
 from .yamlcheck import (Checker, Map, SceneError, boolean, color, deep_merge, integer, load_yaml, mapping, num,
                         number, text, vec)
 
 _TOP_KEYS = {"assignment", "title", "lighting_model", "summary", "order", "interface", "textures", "defaults",
-             "scenes", "strict", "design", "variants"}  # strict: grader/portability.py; design: grader/course/design.py
+             "scenes", "strict", "design", "variants", "files"}  # strict: grader/portability.py; design: grader/course/design.py
 _SCENE_KEYS = {"name", "tests", "mesh", "model", "camera", "light", "lights", "material", "uniforms", "textures",
                "resolution", "points", "thresholds", "partial_credit", "hidden", "msaa", "background", "frames"}
 # what a frame's override may change (the rest is the scene's: its name, points, pass rule, size)
@@ -131,6 +132,11 @@ def _read_interface(c, v, where, line) -> Interface:
         uw = f"{where}.unused_light"
         light = _read_light(c, v["unused_light"], uw, c.line_of(v, "unused_light"), allowed=None, required=())
         unused = light.fields()
+        directions = [d for d in declarations if d.value.kind == "light" and d.value.field in LIGHT_DIRECTIONS]
+        if directions and not light.is_directional:
+            c.fail(f"{uw}.position", c.line_of(v["unused_light"], "position") or c.line_of(v, "unused_light"),
+                   f"uniform {directions[0].name} reads {directions[0].value.text}, the direction of a directional "
+                   f"light, but the unused light is a point light (w = 1): give it w = 0")
     return Interface(tuple(glsl), tuple(attributes), tuple(declarations), unused)
 
 
@@ -374,8 +380,27 @@ def _read_scene(c, raw, where, needs: _Needs, base: Path, assignment: str, textu
         values=values, textures=textures, line=raw.line,
         **place,
     )
+    if "color" in interface.streams:
+        _check_colors(c, raw, where, scene)
     _check_values(c, raw, where, scene)
     return scene
+
+
+def _check_colors(c: Checker, raw, where, scene: Scene) -> None:
+    """A mesh bound to the color stream has vertex colours: its ``vertex_colors:`` or its OBJ file's; else the
+    scene's mesh line says so (never a student's compile error, nor an attribute left at its default)."""
+    mesh = scene.mesh
+    line = c.line_of(raw, "mesh")
+    try:
+        if mesh_colors(mesh):
+            return
+    except MeshError as exc:
+        c.fail(f"{where}.mesh.file", c.line_of(raw["mesh"], "file") if isinstance(raw.get("mesh"), Map) else line,
+               str(exc))
+    name = next(n for n, s in scene.interface.attributes if s == "color")
+    c.fail(f"{where}.mesh", line, f"attribute {name} takes the color stream, but the {mesh.describe()} has no vertex "
+                                  f"colours: give the mesh 'vertex_colors: by_normal', 'by_position' or [r, g, b, a], "
+                                  f"or an OBJ file whose every vertex is 'v x y z r g b'")
 
 
 def _check_values(c: Checker, raw, where, scene: Scene) -> None:
@@ -399,11 +424,28 @@ def _check_values(c: Checker, raw, where, scene: Scene) -> None:
         line = c.line_of(raw, key) if key and key in raw else raw.line
         if d.value.kind == "uniform" and isinstance(raw.get("uniforms"), Map):
             line = c.line_of(raw["uniforms"], d.value.field)
-        try:
-            for k in (range(d.count) if d.count and not d.expands else [u.element]):
+        for k in (range(d.count) if d.count and not d.expands else [u.element]):
+            try:
                 scene.uniform_value(d, k)
-        except InterfaceError as exc:
-            c.fail(f"{where}.{key}" if key else where, line, str(exc))
+            except InterfaceError as exc:
+                path, at = f"{where}.{key}" if key else where, line
+                if d.value.kind == "light" and d.value.field in LIGHT_DIRECTIONS:
+                    path, at = _light_place(c, raw, d.value.index, k, path, at)
+                c.fail(path, at, str(exc))
+
+
+def _light_place(c: Checker, raw, index, element, path: str, line: int) -> tuple[str, int]:
+    """(YAML path, line) of the position of the light a value reads (``light:``, or ``lights[k]``)."""
+    k = 0 if index is None else element if index == "i" else index
+    if "lights" in raw and isinstance(raw["lights"], list) and isinstance(k, int) and k < len(raw["lights"]):
+        light, path = raw["lights"][k], f"{path}[{k}]"
+    elif "light" in raw and k == 0:
+        light = raw["light"]
+    else:
+        return path, line
+    if isinstance(light, Map):
+        return f"{path}.position", c.line_of(light, "position") or light.line or line
+    return path, line
 
 
 _ORDER_RE = re.compile(r"^order:\s*(-?\d+)\s*(#.*)?$", re.M)
@@ -454,6 +496,7 @@ def parse_assignment(path: Path, content: str | None = None) -> Assignment:
     if "design" in doc:  # grader design's search ranges: checked here, so a typo fails every verb
         read_design(c, doc["design"], c.line_of(doc, "design"), path.parent)
     variants = _read_variants(c, doc["variants"], c.line_of(doc, "variants")) if "variants" in doc else ()
+    files = _read_files(c, doc["files"], c.line_of(doc, "files")) if "files" in doc else DEFAULT_FILES
     raw_scenes = doc.get("scenes")
     if not isinstance(raw_scenes, list) or not raw_scenes:
         c.fail("scenes", c.line_of(doc, "scenes") or 1, "expected a non-empty list of scenes")
@@ -469,7 +512,28 @@ def parse_assignment(path: Path, content: str | None = None) -> Assignment:
         scenes.append(scene)
     return Assignment(name, c.get(doc, "title", "", text), model_name, c.get(doc, "summary", "", text, ""),
                       tuple(scenes), path, interface, strict=c.get(doc, "strict", "", boolean, False),
-                      variants=variants, lighting_options=options)
+                      variants=variants, lighting_options=options, files=files)
+
+
+_FILE_NAME = re.compile(r"^[A-Za-z0-9_][A-Za-z0-9_.-]{0,99}$")
+_NOT_SHADERS = {"case.yaml", "template.yaml", "variants"}  # what a solution or corpus folder holds besides
+
+
+def _read_files(c, raw, line) -> tuple:
+    """``files: {vertex: NAME, fragment: NAME}`` → (vertex, fragment), each defaulting to DEFAULT_FILES'."""
+    mapping(c, raw, "files", line)
+    c.no_unknown(raw, {"vertex", "fragment"}, "files")
+    out = []
+    for stage, default in zip(("vertex", "fragment"), DEFAULT_FILES):
+        name = c.get(raw, stage, "files", text, default)
+        at = c.line_of(raw, stage)
+        if not _FILE_NAME.match(name) or name in _NOT_SHADERS or name.endswith("."):
+            c.fail(f"files.{stage}", at, f"{name!r} is not a file name a submission can hold: letters, digits, "
+                                         f"_ . and -, no folder, not hidden (e.g. phong.{stage[:4]})")
+        out.append(name)
+    if out[0] == out[1]:
+        c.fail("files", line, f"the vertex and the fragment shader need two names, not {out[0]!r} twice")
+    return tuple(out)
 
 
 _VARIANT_NAME = re.compile(r"^[a-z][a-z0-9_]{0,39}$")

@@ -196,3 +196,71 @@ def test_unreadable_file(tmp_path):
     with pytest.raises(SceneError) as exc:
         parse_assignment(path)
     assert str(exc.value).startswith(f"{path}:")
+
+
+def _with_defaults(defaults: str, first: str) -> str:
+    """VALID with ``defaults`` added under defaults: and scene "first"'s mesh/light lines replaced by ``first``."""
+    text = VALID.replace("  thresholds: {tolerance: 3", defaults + "  thresholds: {tolerance: 3")
+    old = ("    mesh: {kind: uv_sphere, stacks: 8, slices: 16}\n"
+           "    light: {position: [1.0, 2.0, 3.0, 0.0], Ia: [0.2, 0.2, 0.2], Id: [0.8, 0.8, 0.8], Is: [1, 1, 1]}\n")
+    assert old in text
+    return text.replace(old, first)
+
+
+def test_a_scene_mesh_of_another_kind_replaces_the_defaults_mesh(tmp_path):
+    """The issue: defaults' mesh {kind: obj, file: ...} and a scene's torus gave "unknown key 'file'"."""
+    (tmp_path / "m.obj").write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\n")
+    text = _with_defaults("  mesh: {kind: obj, file: m.obj}\n",
+                          "    mesh: {kind: torus, major_radius: 1.0, minor_radius: 0.3}\n"
+                          "    light: {position: [1.0, 2.0, 3.0, 0.0], Ia: [0.2, 0.2, 0.2], Id: [0.8, 0.8, 0.8], "
+                          "Is: [1, 1, 1]}\n").replace("    mesh: {kind: uv_sphere}\n", "")
+    first, second = parse_assignment(_write(tmp_path, text)).scenes
+    assert first.mesh.kind == "torus" and dict(first.mesh.params) == {"major_radius": 1.0, "minor_radius": 0.3}
+    assert second.mesh.kind == "obj"  # the scene that gives no mesh keeps the default's
+    # the same kind still merges: a scene changes one parameter of the default mesh
+    text = _with_defaults("  mesh: {kind: uv_sphere, stacks: 8, slices: 16}\n",
+                          "    mesh: {kind: uv_sphere, stacks: 12}\n"
+                          "    light: {position: [1.0, 2.0, 3.0, 0.0], Ia: [0.2, 0.2, 0.2], Id: [0.8, 0.8, 0.8], "
+                          "Is: [1, 1, 1]}\n")
+    first, second = parse_assignment(_write(tmp_path, text)).scenes
+    assert dict(first.mesh.params) == {"stacks": 12, "slices": 16}
+    assert dict(second.mesh.params) == {"stacks": 8, "slices": 16}
+
+
+def test_a_scene_lights_list_replaces_the_defaults_light(tmp_path):
+    light = "{position: [1.0, 2.0, 3.0, 0.0], Ia: [0.2, 0.2, 0.2], Id: [0.8, 0.8, 0.8], Is: [1, 1, 1]}"
+    text = _with_defaults(f"  light: {light}\n",
+                          "    mesh: {kind: uv_sphere, stacks: 8, slices: 16}\n"
+                          "    lights: [{position: [0.0, 3.0, 0.0, 1.0], Ia: [0.1, 0.1, 0.1], Id: [0.5, 0.5, 0.5], "
+                          "Is: [1, 1, 1]}]\n")
+    first, second = parse_assignment(_write(tmp_path, text)).scenes
+    assert [li.position for li in first.lights] == [(0.0, 3.0, 0.0, 1.0)]
+    assert second.lights[0].position == (-1.0, 2.0, 3.0, 1.0)
+    # a single light: still merged into the default light, key by key
+    text = _with_defaults(f"  light: {light}\n",
+                          "    mesh: {kind: uv_sphere, stacks: 8, slices: 16}\n"
+                          "    light: {position: [0.0, 3.0, 0.0, 1.0]}\n")
+    first, _ = parse_assignment(_write(tmp_path, text)).scenes
+    assert first.lights[0].position == (0.0, 3.0, 0.0, 1.0) and first.lights[0].Id[:3] == (0.8, 0.8, 0.8)
+
+
+def test_a_scene_texture_of_another_source_replaces_the_defaults_one(tmp_path):
+    text = _with_defaults("  textures: {pattern: {procedural: checker, cells: 4, filter: nearest}}\n",
+                          "    mesh: {kind: uv_sphere, stacks: 8, slices: 16}\n"
+                          "    light: {position: [1.0, 2.0, 3.0, 0.0], Ia: [0.2, 0.2, 0.2], Id: [0.8, 0.8, 0.8], "
+                          "Is: [1, 1, 1]}\n"
+                          "    textures: {pattern: {procedural: ramp, colors: [[0, 0, 0], [1, 1, 1]]}}\n")
+    text = text.replace("    mesh: {kind: uv_sphere}\n", "    mesh: {kind: uv_sphere}\n    textures: {pattern: {cells: 8}}\n")
+    first, second = parse_assignment(_write(tmp_path, text)).scenes
+    t1, t2 = dict(first.textures)["pattern"], dict(second.textures)["pattern"]
+    assert t1.source == "procedural ramp" and t1.filter == "linear"  # replaced: nothing of the checker's kept
+    assert t2.source == "procedural checker" and t2.filter == "nearest" and '"cells": 8' in t2.declared  # merged
+
+
+def test_a_frame_override_follows_the_same_rule(tmp_path):
+    """An animation frame's override over its scene merges as a scene over the defaults: lights: replaces light:."""
+    text = VALID.replace('    tests: "Another sphere."\n', '    tests: "Another sphere."\n'
+                         "    frames: {count: 2, overrides: [{}, {lights: [{position: [0.0, 3.0, 0.0, 1.0], "
+                         "Ia: [0.1, 0.1, 0.1], Id: [0.5, 0.5, 0.5], Is: [1, 1, 1]}]}]}\n")
+    second = parse_assignment(_write(tmp_path, text)).scenes[1]
+    assert [f.lights[0].position for f in second.frames] == [(-1.0, 2.0, 3.0, 1.0), (0.0, 3.0, 0.0, 1.0)]

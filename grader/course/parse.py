@@ -2,7 +2,8 @@
 
 An assignment file (``assignments/<name>.yaml``) declares its GLSL interface (the course's
 own names: :mod:`grader.interface`), optionally names a lighting model (:mod:`grader.lighting`)
-and lists its scenes; ``defaults`` is merged into every scene. The file is read and checked with
+and lists its scenes; ``defaults`` is merged into every scene (yamlcheck.merge_scene: a mesh of another
+kind, a texture of another source, ``light:`` against ``lights:`` replace the default's whole). The file is read and checked with
 grader/course/yamlcheck.py, so a mistake is reported as ``file:line: scenes[2].light.position: ...``;
 the meshes and textures it names are read by grader/course/assets.py, its ``design:`` key checked by
 grader/course/design.py (docs/assignments.md is the instructor's reference).
@@ -27,7 +28,7 @@ from .assets import read_mesh, read_textures
 from .design import read_design
 from .model import (DEFAULT_RESOLUTION, DEFAULT_THRESHOLDS, MODEL, Assignment, Camera, Frame, Light, Material,
                     PartialCredit, Scene, Thresholds, Transform, Variant)
-from .yamlcheck import (Checker, Map, SceneError, boolean, color, deep_merge, integer, load_yaml, mapping, num,
+from .yamlcheck import (Checker, Map, SceneError, boolean, color, integer, load_yaml, mapping, merge_scene, num,
                         number, text, vec)
 
 _TOP_KEYS = {"assignment", "title", "lighting_model", "summary", "order", "interface", "textures", "defaults",
@@ -235,9 +236,7 @@ def _read_frames(c, raw, where, needs: _Needs, base: Path, assignment: str, text
             over = overrides[k]
             mapping(c, over, f"{fw}.overrides[{k}]", getattr(over, "line", 0) or c.line_of(spec, "overrides"))
             c.no_unknown(over, _FRAME_KEYS, f"{fw}.overrides[{k}]")
-            if "light" in over and "lights" in base_raw or "lights" in over and "light" in base_raw:
-                c.fail(f"{fw}.overrides[{k}]", over.line, "use the scene's own key ('light' or 'lights')")
-            frame_raw = deep_merge(copy.deepcopy(base_raw), over)
+            frame_raw = merge_scene(copy.deepcopy(base_raw), over)
         scene = _read_scene(c, frame_raw, where, needs, base, assignment, textures,
                             frame=Frame(k, count, k * step))
         if orbit is not None:
@@ -449,7 +448,7 @@ def parse_assignment(path: Path, content: str | None = None) -> Assignment:
     for i, raw in enumerate(raw_scenes):
         if not isinstance(raw, Map):
             c.fail(f"scenes[{i}]", c.line_of(doc, "scenes"), "each scene is a mapping")
-        merged = deep_merge(copy.deepcopy(defaults), raw)
+        merged = merge_scene(copy.deepcopy(defaults), raw)
         scene = _read_scene(c, merged, f"scenes[{i}]", needs, path.parent, name, textures)
         if scene.name in seen:
             c.fail(f"scenes[{i}].name", raw.line, f"duplicate scene name {scene.name!r}")

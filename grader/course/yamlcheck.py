@@ -172,3 +172,64 @@ def deep_merge(base, over):
         return out
     return over
 
+
+# a scene key that replaces the other one of its pair: a scene's lights: drops the defaults' light: (and back)
+_EITHER = {"light": "lights", "lights": "light"}
+_TEXTURE_SOURCES = ("file", "procedural", "cube")
+
+
+def _texture_source(spec) -> tuple:
+    """What a ``textures:`` entry is made from: () when it names no source (it only changes settings)."""
+    if not isinstance(spec, dict):
+        return ()
+    return tuple((k, spec[k] if k == "procedural" else None) for k in _TEXTURE_SOURCES if k in spec)
+
+
+def _replaces(key, base, over) -> bool:
+    """Whether ``over`` (a scene's value of ``key``) replaces ``base`` (the defaults') whole instead of
+    being merged into it: a mesh of another ``kind``; a texture made from another source."""
+    if not isinstance(base, dict) or not isinstance(over, dict):
+        return True
+    if key == "mesh":
+        return "kind" in over and over["kind"] != base.get("kind")
+    if key == "texture":
+        return bool(_texture_source(over)) and _texture_source(over) != _texture_source(base)
+    return False
+
+
+def _copy(m, keys) -> Map:
+    """The mapping ``m`` with only ``keys``, keeping its lines."""
+    out = Map({k: m[k] for k in keys})
+    out.line = getattr(m, "line", 0)
+    out.key_lines = dict(getattr(m, "key_lines", {}))
+    return out
+
+
+def merge_scene(base, over):
+    """A scene over the assignment's ``defaults:`` (or an animation frame's override over its scene):
+    merged deeply, a scene's value overriding single keys, except where that would mix two kinds of
+    thing (docs/assignments.md, "Defaults"): a ``mesh:`` of another ``kind`` replaces the default mesh
+    whole, a ``textures:`` entry made from another source (``file:``, ``cube:``, another ``procedural:``)
+    replaces that entry, ``light:`` replaces the defaults' ``lights:`` and ``lights:`` their ``light:``;
+    lists (``lights:``, ``rotate:``, ...) are always replaced whole."""
+    if not isinstance(base, dict) or not isinstance(over, dict):
+        return over
+    out = _copy(base, [k for k in base if _EITHER.get(k) not in over])
+    out.line = getattr(over, "line", out.line)
+    out.key_lines.update(getattr(over, "key_lines", {}))
+    for k, v in over.items():
+        if k not in out:
+            out[k] = v
+        elif k == "mesh" and _replaces("mesh", out[k], v):
+            out[k] = v
+        elif k == "textures" and isinstance(out[k], dict) and isinstance(v, dict):
+            textures = _copy(v, v)  # the scene's lines: its own entries' errors point at the scene
+            for name, spec in out[k].items():
+                if name not in v:
+                    textures[name] = spec
+                elif not _replaces("texture", spec, v[name]):
+                    textures[name] = deep_merge(spec, v[name])
+            out[k] = textures
+        else:
+            out[k] = deep_merge(out[k], v)
+    return out

@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..course.design import KINDS, OUTSIDE
+from ..course.yamlcheck import merge_scene
 
 LIGHT_COLOURS = ("Ia", "Id", "Is")
 NEAREST_LIGHT = 1.25  # object radii from its centre: a point light's closest by default
@@ -88,13 +89,9 @@ class Ranges:
 
 
 def _merge(base, over):
-    """A scene merged with the assignment's defaults, as the parser does (deeply: a scene overrides single keys)."""
-    if isinstance(base, dict) and isinstance(over, dict):
-        out = dict(base)
-        for k, v in over.items():
-            out[k] = _merge(base[k], v) if k in base else v
-        return out
-    return over
+    """A scene merged with the assignment's defaults, as the parser does (grader/course/yamlcheck.py's
+    merge_scene: deeply, but a mesh of another kind replaces the default's, ...), as plain data."""
+    return _plain(merge_scene(base, over))
 
 
 def _plain(v):

@@ -13,7 +13,7 @@ import json
 import pytest
 
 from conftest import COURSE, ROOT
-from grader.calibrate.claims import Claim, check_texts, load_claims
+from grader.calibrate.claims import Claim, check_texts, load_claims, unchecked_texts
 from grader.corpus import load_corpus
 from grader.course.yamlcheck import SceneError
 
@@ -70,3 +70,12 @@ def test_bad_claims_file_names_file_and_line(tmp_path):
     with pytest.raises(SceneError, match=r"claims.yaml:\d+: claims\[0\]\.mistakes"):
         load_claims(bad)
     assert load_claims(tmp_path / "absent.yaml") == []
+
+
+def test_a_text_that_makes_no_claim_is_named_as_unchecked():
+    """calibrate must never check nothing silently: a scene whose text no claim's words are in is named."""
+    a = COURSE.load("cel")
+    claims = [Claim(("band formula",), ("round_bands",))]
+    said = [s.name for s in a.scenes if "band formula" in s.tests.lower()]
+    assert said and set(unchecked_texts(a, claims)) == {s.name for s in a.scenes if s.tests} - set(said)
+    assert unchecked_texts(a, []) == [s.name for s in a.scenes if s.tests]  # no claims file: no text is checked

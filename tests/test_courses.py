@@ -83,11 +83,20 @@ def test_init_writes_a_course_every_verb_runs_on(tmp_path, capsys):
     assert code == 0 and doc["status"] == "passed"
     code, doc = _check(course, course / "student_template" / "lambert", "lambert", tmp_path / "b.json")
     assert code == 1 and doc["status"] == "failed" and doc["errors"] == [] and doc["warnings"] == []
-    assert cli.main(["calibrate", "--course", str(course)]) == 0, capsys.readouterr()
+    capsys.readouterr()
+    code, out = cli.main(["calibrate", "--course", str(course)]), capsys.readouterr().out
+    # its claims.yaml is read: every scene's text makes a claim, and each claim is backed by a mistake it catches
+    assert code == 0 and (course / "corpus" / "claims.yaml").is_file(), out
+    assert "scene texts: 3 claims checked" in out and "NOT CHECKED" not in out, out
     bundle = tmp_path / "bundle"
     assert cli.main(["--course", str(course), "export", "student", "--out", str(bundle)]) == 0, capsys.readouterr().err
     assert (bundle / "assignments" / "lambert.yaml").is_file() and not (bundle / "reference" / "solutions").exists()
     assert not (ROOT / "assignments" / "lambert.yaml").exists()  # the repository's course was left alone
+    # without the claims file calibrate checks no text, and says so (it used to say nothing)
+    (course / "corpus" / "claims.yaml").unlink()
+    code, out = cli.main(["calibrate", "--course", str(course)]), capsys.readouterr().out
+    assert code == 0 and "scene texts NOT CHECKED: the corpus has no claims.yaml" in out, out
+    assert f"no {course / 'corpus' / 'claims.yaml'}: no scene's \"tests\" text is checked" in out
 
 
 def test_init_refuses_a_folder_that_is_not_empty(tmp_path, capsys):

@@ -11,7 +11,8 @@ Flags a scene that catches no mistake another scene does not already catch, and 
 mistake no scene catches (the fix is a scene that shows it, not a looser threshold).
 Checks each scene's "tests" text against what the scene catches: every claim it makes
 (tests/corpus/claims.yaml: words and the mistakes behind them) must be backed by a
-mistake that fails that scene.
+mistake that fails that scene; a text that makes no claim the file lists, or a corpus
+without the file, is named NOT CHECKED.
 Reports the coverage: which lighting configurations the scenes show on their visible
 pixels (light behind the surface or the object, grazing view, a point light very close,
 directional and point lights, sums clipped above 1, non-uniform scale, coarse and fine

@@ -4,7 +4,9 @@ A scene's ``tests`` text is what a failing student reads first, so it must name 
 scene really catches. ``<corpus>/claims.yaml`` lists the claims a text may make (found by
 their words) and the corpus mistakes behind each; a claim is true in a scene when at least
 one of those mistakes fails it (pure: the caller says what each scene caught, from
-``grader calibrate``'s renders or from the stored mistake renders' manifest).
+``grader calibrate``'s renders or from the stored mistake renders' manifest). A text that makes no
+claim the file lists is not checked at all: :func:`unchecked_texts` names those scenes, so calibrate
+can say so (docs/assignments.md, "Scene texts: claims.yaml").
 """
 
 from __future__ import annotations
@@ -71,3 +73,10 @@ def check_texts(assignment, caught: dict, mistakes: set, claims: list[Claim]) ->
             else:
                 true.append(dict(entry, caught=hit))
     return true, wrong
+
+
+def unchecked_texts(assignment, claims: list[Claim]) -> list[str]:
+    """The scenes of ``assignment`` with a ``tests`` text in which no claim of ``claims`` is found: nothing
+    that text says is checked (every scene with a text, when there are no claims)."""
+    return [s.name for s in assignment.scenes
+            if s.tests and not any(w in s.tests.lower() for claim in claims for w in claim.words)]

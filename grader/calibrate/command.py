@@ -18,7 +18,7 @@ from ..sandbox import Worker
 from ..course.yamlcheck import SceneError
 from ..corpus import CorpusError, load_corpus, load_template
 from ..diagnosis import TEMPLATE, source_hash
-from .claims import CLAIMS_FILE, check_texts, load_claims
+from .claims import CLAIMS_FILE, check_texts, load_claims, unchecked_texts
 from .coverage import measure as measure_coverage, print_coverage
 from .variants import measure as measure_variants, print_variants
 from .margins import analyse
@@ -76,6 +76,12 @@ def print_report(r: dict, out=sys.stdout) -> None:
         print(f"  scene texts: {len(true)} claims checked, each backed by a mistake the scene catches", file=out)
     for m in r.get("text_mismatches") or []:
         print(f"  TEXT of {m['scene']} is not true: {m['problem']}", file=out)
+    if "claims_file" in r and r["claims_file"] is None:
+        print(f"  scene texts NOT CHECKED: the corpus has no {CLAIMS_FILE} (docs/assignments.md, "
+              f"\"Scene texts: claims.yaml\")", file=out)
+    elif r.get("text_unchecked"):
+        print(f"  scene texts NOT CHECKED (they make no claim {CLAIMS_FILE} lists): {', '.join(r['text_unchecked'])}",
+              file=out)
 
 
 def write_mistakes(assignment, cases, results: dict, renderer: str, root: Path, template=None) -> int:
@@ -129,13 +135,17 @@ def run(args) -> int:
         names = [args.assignment] if args.assignment else course.names()
         assignments = [course.load(n) for n in names]
         corpora = {a.name: load_corpus(a.name, corpus_dir) for a in assignments}
-        claims = load_claims(corpus_dir / CLAIMS_FILE)
+        claims_path = corpus_dir / CLAIMS_FILE
+        claims = load_claims(claims_path)
         templates = {a.name: load_template(a.name, corpus_dir, course.template_dir) if args.write_mistakes else None
                      for a in assignments}
     except (SceneError, CorpusError) as exc:
         print(f"grader: {exc}", file=sys.stderr)
         return 2
     out = sys.stderr if args.json == "-" else sys.stdout
+    if not claims_path.is_file():
+        print(f"grader: note: no {claims_path}: no scene's \"tests\" text is checked against what the scene "
+              f"catches (docs/assignments.md, \"Scene texts: claims.yaml\")", file=out)
     reports, renderer = [], ""
     with Worker() as worker:
         for a in assignments:
@@ -162,6 +172,8 @@ def run(args) -> int:
             caught = {sc["name"]: sc["caught"] for sc in report["scenes"]}
             report["text_claims"], report["text_mismatches"] = check_texts(
                 a, caught, {c.name for c in cases if not c.correct}, claims)
+            report["text_unchecked"] = unchecked_texts(a, claims)
+            report["claims_file"] = str(claims_path) if claims_path.is_file() else None
             report["ok"] = report["ok"] and not report["text_mismatches"]
             report["renderer"] = renderer
             report["cases"] = {n: {k: v for k, v in c.items() if k != "images"} for n, c in value["cases"].items()}

@@ -227,7 +227,8 @@ def test_a_course_in_tmp_path_is_graded_in_process(built, worker, tmp_path):
     code, a = _grade(built, built.template_dir / "lambert", worker)
     assert code == 1 and not a.passed and a.score == 0 and not a.errors and not a.warnings
     cases = load_corpus("lambert", built.corpus_dir)
-    assert {c.name for c in cases if not c.correct} == {"light_not_in_eye_space", "normal_not_normalised"}
+    assert {c.name for c in cases if not c.correct} == {"light_not_in_eye_space", "normal_not_normalised",
+                                                        "normal_model_view"}
     for case in cases:
         code, a = _grade(built, case.path, worker)
         assert (code, a.passed) == ((0, True) if case.correct else (1, False)), case.name

@@ -53,12 +53,15 @@ def _interface_lines(a: Assignment) -> list[str]:
     arrays = [d for d in i.declarations if d.value.index == "i"]
     if arrays:
         n = min(d.count for d in arrays)
-        reads_count = any(d.value.kind == "scene" and d.value.field == "num_lights" for d in i.declarations)
+        # the course's own name for the count (the interface's uniform whose value is num_lights), never the YAML's
+        count = next((d.name for d in i.declarations if d.value.kind == "scene" and d.value.field == "num_lights"),
+                     None)
         line = f"- The light arrays have {n} entries"
-        if reads_count:
-            line += "; loop over `i < num_lights`"
+        if count:
+            line += f"; loop over `i < {count}`"
         if i.unused_light:
-            line += ": the entries past `num_lights` hold a decoy light that must not light the model"
+            line += (f": the entries past `{count}` hold" if count else ": the entries past the scene's lights hold") + \
+                " a decoy light that must not light the model"
         out.append(line + ".")
     if any(s.transform.scale[0] != s.transform.scale[1] or s.transform.scale[1] != s.transform.scale[2]
            for s in a.scenes):
@@ -108,7 +111,7 @@ def _scene_lines(a: Assignment) -> list[str]:
             parts.append(f"scale {_fmt(t.scale)}")
         out.append(f"- model: {', '.join(parts) if parts else 'identity'}")
         for k, li in enumerate(s.lights):
-            kind = (known.light_kind(li) if known else None) or ("directional" if li.is_directional else "point")
+            kind = (known.light_kind(li) if known else None) or _light_kind(a, li)
             label = f"light[{k}]" if several else "light"
             fields = [f"position {_fmt(li.position)}"] + [
                 f"{name} {_fmt(v[:3] if name in ('Ia', 'Id', 'Is') else v)}"
@@ -126,6 +129,14 @@ def _scene_lines(a: Assignment) -> list[str]:
                 f"at most {100 * s.thresholds.max_failing_fraction:g} % failing pixels, SSIM ≥ "
                 f"{s.thresholds.min_ssim:g}", ""]
     return out
+
+
+def _light_kind(a: Assignment, light) -> str:
+    """What the handout calls a light the lighting model does not name: by its w, and a positional light
+    that gives a direction field (the assignment's light_directions, e.g. the design: key's) is a spotlight."""
+    if light.is_directional:
+        return "directional"
+    return "spotlight" if any(f in light.fields() for f in a.light_directions) else "point"
 
 
 def _animation_lines(s) -> list[str]:

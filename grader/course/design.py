@@ -15,7 +15,7 @@ from .assets import read_mesh
 from .yamlcheck import Checker, load_yaml, mapping, text, vec
 
 DESIGN_KEYS = {"meshes", "fov_y", "framing", "light_kinds", "light_distance", "direction_length", "scale",
-               "material", "lights", "search_resolution"}
+               "material", "lights", "search_resolution", "light_directions"}
 KINDS = ("directional", "point")
 OUTSIDE = 1.05  # never closer than this (radii): outside the bounding sphere, so never inside the object
 
@@ -54,6 +54,13 @@ def read_design(c, v, line, base) -> dict:
             fields = c.get(v, key, "design", mapping)
             out[key] = {text(c, name, f"design.{key}", c.line_of(fields, name)):
                         c.get(fields, name, f"design.{key}", _pair(0, 1e6)) for name in fields}
+    if "light_directions" in v:  # which of the scenes' light fields are directions (parse.py checks they are fields)
+        fields = v["light_directions"]
+        if not isinstance(fields, list) or not fields or any(
+                not isinstance(f, str) or not f.isidentifier() or f in ("position", "Ia", "Id", "Is") for f in fields):
+            c.fail("design.light_directions", c.line_of(v, "light_directions"),
+                   "expected a list of light field names that hold a direction, e.g. [spot_direction]")
+        out["light_directions"] = tuple(dict.fromkeys(fields))
     if "search_resolution" in v:
         w, h = c.get(v, "search_resolution", "design", vec((2,), 16, 1024))
         out["search_resolution"] = (int(w), int(h))

@@ -438,8 +438,15 @@ def parse_assignment(path: Path, content: str | None = None) -> Assignment:
     textures = read_textures(c, doc["textures"], "textures", c.line_of(doc, "textures"), path.parent) \
         if "textures" in doc else ()
     defaults = c.get(doc, "defaults", "", mapping, Map())
-    if "design" in doc:  # grader design's search ranges: checked here, so a typo fails every verb
-        read_design(c, doc["design"], c.line_of(doc, "design"), path.parent)
+    design = read_design(c, doc["design"], c.line_of(doc, "design"), path.parent) if "design" in doc else {}
+    # checked here (grader design's ranges), so a typo fails every verb
+    directions = tuple(dict.fromkeys(tuple(needs.model.light_directions if needs.model else ())
+                                     + design.get("light_directions", ())))
+    for field in design.get("light_directions", ()):
+        if field not in needs.light_fields:
+            c.fail("design.light_directions", c.line_of(doc["design"], "light_directions"),
+                   f"{field!r} is not a field the scenes' lights give (they give "
+                   f"{', '.join(needs.light_fields) or 'no field but position'})")
     variants = _read_variants(c, doc["variants"], c.line_of(doc, "variants")) if "variants" in doc else ()
     raw_scenes = doc.get("scenes")
     if not isinstance(raw_scenes, list) or not raw_scenes:
@@ -450,13 +457,19 @@ def parse_assignment(path: Path, content: str | None = None) -> Assignment:
             c.fail(f"scenes[{i}]", c.line_of(doc, "scenes"), "each scene is a mapping")
         merged = merge_scene(copy.deepcopy(defaults), raw)
         scene = _read_scene(c, merged, f"scenes[{i}]", needs, path.parent, name, textures)
+        for li in (li for s in (scene.frames or (scene,)) for li in s.lights):
+            for field in directions:
+                value = li.fields().get(field)
+                if not isinstance(value, tuple) or len(value) not in (3, 4):
+                    c.fail(f"scenes[{scene.name}]", raw.line, f"light field {field!r} is a direction "
+                                                              f"(light_directions): give it 3 numbers, x y z (or 4, w kept)")
         if scene.name in seen:
             c.fail(f"scenes[{i}].name", raw.line, f"duplicate scene name {scene.name!r}")
         seen.add(scene.name)
         scenes.append(scene)
     return Assignment(name, c.get(doc, "title", "", text), model_name, c.get(doc, "summary", "", text, ""),
                       tuple(scenes), path, interface, strict=c.get(doc, "strict", "", boolean, False),
-                      variants=variants)
+                      variants=variants, light_directions=directions)
 
 
 _VARIANT_NAME = re.compile(r"^[a-z][a-z0-9_]{0,39}$")

@@ -220,3 +220,69 @@ def test_greedy_cover_takes_the_largest_weakest_margin():
     assert s.chosen == ("c", "b") and s.uncatchable == ("m4",)
     assert s.strongest == {"m1": ("c", 0.40), "m2": ("c", 0.40), "m3": ("b", 0.20)}
     assert select(table, [], ["m1"]).chosen == ()
+
+
+def _angle(a, b) -> float:
+    import numpy as np
+
+    a, b = np.asarray(a, float)[:3], np.asarray(b, float)[:3]
+    return float(np.degrees(np.arccos(np.clip(a @ b / np.linalg.norm(a) / np.linalg.norm(b), -1, 1))))
+
+
+@pytest.mark.parametrize("course", ["attenuation", "custom"])
+def test_a_designed_spotlight_points_at_the_object(course, tmp_path):
+    """The issue: design copied a custom spotlight's direction while it moved the light, so the spots pointed
+    away from the object. A positional light's direction field (the model's spot_direction, or a field the
+    design: key's light_directions names) is aimed at the object's centre, its length kept; mutations too."""
+    import numpy as np
+
+    from conftest import COURSE
+    from grader.coverage import light_kinds
+    from grader.course.parse import parse_assignment
+    from grader.design.candidates import candidate, mutate
+    from grader.design.ranges import _plain, derive, extent
+    from grader.design.writer import assignment_text, scene_block
+    from grader.course.yamlcheck import load_yaml
+    from grader.lighting import model as lighting_model
+
+    path = COURSE.file("attenuation")
+    field = "spot_direction"
+    if course == "custom":  # the same assignment as a course without a lighting model writes it
+        text = path.read_text().replace("lighting_model: attenuation\n", "").replace(
+            "\nscenes:\n", "\ndesign:\n  light_directions: [spot_direction]\n\nscenes:\n", 1)
+        path = tmp_path / "attenuation.yaml"
+        path.write_text(text)
+        (tmp_path / "models").symlink_to(COURSE.assignments_dir / "models")
+    a = parse_assignment(path)
+    assert a.light_directions == (field,)
+    doc = _plain(load_yaml(path))
+    meshes = {}
+
+    def positions_of(spec):
+        return meshes.setdefault(spec.key(), spec.build()).positions
+
+    ranges = derive(a, doc, positions_of, light_kinds(a, lighting_model(a.lighting_model)))
+    rng = np.random.default_rng(0)
+    spots = 0
+    for k in range(24):
+        raw = candidate(ranges, rng, f"c{k}", positions_of, a.light_directions, back_lit=k % 4 == 3)
+        scene = parse_assignment(path, assignment_text(doc, [scene_block(raw)])).scenes[0]
+        raw = mutate(ranges, rng, raw, scene, f"m{k}", positions_of, a.light_directions)
+        scene = parse_assignment(path, assignment_text(doc, [scene_block(raw)])).scenes[0]
+        centre, _ = extent(positions_of(scene.mesh), scene.model_matrix)
+        for li, written in zip(scene.lights, raw["lights"]):
+            if li.is_directional:
+                continue
+            spots += li.fields()["spot_cutoff"] != 180.0
+            assert _angle(li.fields()[field], centre - np.asarray(li.position[:3])) < 0.5, (k, written)
+    assert spots >= 6
+    # without the declaration the field is copied as written while the light moves: the spots miss
+    rng = np.random.default_rng(0)
+    missed = 0
+    for k in range(24):
+        raw = candidate(ranges, rng, f"c{k}", positions_of, ())
+        scene = parse_assignment(path, assignment_text(doc, [scene_block(raw)])).scenes[0]
+        centre, _ = extent(positions_of(scene.mesh), scene.model_matrix)
+        missed += sum(_angle(li.fields()[field], centre - np.asarray(li.position[:3])) > li.fields()["spot_cutoff"]
+                      for li in scene.lights if li.fields()["spot_cutoff"] != 180.0)
+    assert missed >= 5

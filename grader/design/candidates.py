@@ -5,6 +5,9 @@ vary, i.e. textures, per-scene thresholds, resolution, MSAA, background and the 
 model needs beyond position and colour, stays the template's) and draws anew its mesh, its model
 transform, its camera, every light's kind, position and colours, its material and its per-scene uniforms.
 Numbers are rounded as they will be written, so what is evaluated is exactly what the instructor pastes.
+A light field that is a direction (the assignment's ``light_directions``: its lighting model's, or the
+``design:`` key's) follows its light: a positional light's points at the object's centre, a directional
+light's turns as the light did.
 """
 
 from __future__ import annotations
@@ -66,6 +69,19 @@ def _behind(rng: np.random.Generator, towards_eye: np.ndarray) -> np.ndarray:
             return u
 
 
+def _direction(value, turn: np.ndarray, aim) -> list:
+    """A light's direction field (``light_directions``) for its moved light, its length kept (a direction that is
+    not normalised must still show): pointing along ``aim`` (a positional light's: towards the object's centre),
+    else turned as the light was (a directional light's); a fourth number (w) kept as written."""
+    v = np.asarray(value, np.float64).reshape(-1)
+    xyz = v[:3]
+    if aim is not None and np.linalg.norm(aim) > 0:
+        xyz = np.asarray(aim, np.float64) / np.linalg.norm(aim) * (np.linalg.norm(xyz) or 1.0)
+    else:
+        xyz = turn @ xyz
+    return _r(xyz) + [float(x) for x in v[3:]]
+
+
 def candidate(ranges: Ranges, rng: np.random.Generator, name: str, positions_of, light_directions=(),
               back_lit: bool = False) -> dict:
     """One candidate scene as a plain YAML mapping (what is written under ``scenes:``); ``back_lit``: every
@@ -113,9 +129,10 @@ def candidate(ranges: Ranges, rng: np.random.Generator, name: str, positions_of,
             q = _between(rng, *ranges.light_distance, log=True)
             li["position"] = _r(centre + u * q * radius) + [1.0]
         turn = _rotation_between(old_dir / (np.linalg.norm(old_dir) or 1.0), u)
-        for f in light_directions:  # a spotlight keeps its aim relative to the object
+        aim = None if kind == "directional" else centre - np.asarray(li["position"][:3], np.float64)
+        for f in light_directions:  # a spotlight is aimed at the object's centre
             if f in li:
-                li[f] = _r(turn @ np.asarray(li[f], np.float64)[:3])
+                li[f] = _direction(li[f], turn, aim)
         for f in LIGHT_COLOURS:
             if f in li and f in ranges.lights:
                 li[f] = _colour(rng, li[f], ranges.lights[f])
@@ -199,9 +216,10 @@ def mutate(ranges: Ranges, rng: np.random.Generator, parent: dict, parent_scene,
             new = new / np.linalg.norm(new) * q * radius
             li["position"] = _r(centre + new) + [1.0]
         turn = _rotation_between(old / np.linalg.norm(old), new / np.linalg.norm(new))
+        aim = None if pos[3] == 0 else centre - np.asarray(li["position"][:3], np.float64)
         for f in light_directions:
             if f in li:
-                li[f] = _r(turn @ np.asarray(li[f], np.float64)[:3])
+                li[f] = _direction(li[f], turn, aim)
         for f in LIGHT_COLOURS:
             if f in li and f in ranges.lights:
                 li[f] = _jitter(rng, li[f], ranges.lights[f])

@@ -111,7 +111,7 @@ class _Design:
 
     def draw(self, count: int) -> list:
         """``count`` new candidates drawn from the ranges (a quarter of them back-lit)."""
-        directions = getattr(self.model, "light_directions", ()) if self.model else ()
+        directions = self.assignment.light_directions  # the model's and the design: key's
         names: list[str] = []
         tries = 0
         while len(names) < count:
@@ -139,7 +139,7 @@ class _Design:
         parents = list(dict.fromkeys(n for m in weakest for n in best[m]))
         if not parents:
             return self.draw(count)
-        directions = getattr(self.model, "light_directions", ()) if self.model else ()
+        directions = self.assignment.light_directions  # the model's and the design: key's
         names: list[str] = []
         tries = 0
         while len(names) < count and tries < 3 * count + 10:

@@ -9,6 +9,7 @@ reach a calibrated margin at least that of the hand-written ones (issue 15's "do
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
 import pytest
@@ -164,6 +165,10 @@ def test_designed_scenes_beat_the_hand_written_ones(course, tmp_path):
     doc = yaml.safe_load(out.read_text())
     scenes = doc["scenes"]
     assert 1 <= len(scenes) <= 8 and all(s["name"].startswith("designed_") for s in scenes)
+    # every scene name the report prints is one the file holds (it used to print "added designed_c0012", a
+    # candidate's name, for a scene written as designed_4)
+    printed = set(re.findall(r"\bdesigned_\w+", r.stdout + r.stderr))
+    assert printed and printed <= {s["name"] for s in scenes}, (printed, r.stdout)
     # the design: key's explicit ranges hold
     assert all(35 <= s["camera"]["fov_y"] <= 55 for s in scenes)
     assert "# catches" in out.read_text() and "margin of the assignment's own scenes" in out.read_text()

@@ -251,11 +251,14 @@ class _Design:
 
     def cover(self, worker, chosen) -> list:
         """Scenes added for the coverage configurations the chosen ones do not show: greedily the eligible
-        candidate showing most of those still open, confirmed at its own resolution before it counts."""
+        candidate showing most of those still open, confirmed at its own resolution before it counts.
+        [(candidate, the configurations it was added for)]: the caller names them before it says so."""
         open_ = set(self.applicable) - set().union(*[self.shows.get(n, set()) for n in chosen])
-        added, refused = [], set()
+        added: list = []
+        refused = set()
         while open_:
-            ranked = sorted((n for n in self.candidates if n in self.shows and n not in chosen and n not in added
+            taken = {a for a, _ in added}
+            ranked = sorted((n for n in self.candidates if n in self.shows and n not in chosen and n not in taken
                              and n not in refused and self.eligible(n) and self.shows[n] & open_),
                             key=lambda n: (-len(self.shows[n] & open_), list(self.candidates).index(n)))
             if not ranked:
@@ -266,8 +269,7 @@ class _Design:
             if not self.eligible(n):
                 refused.add(n)
                 continue
-            _say(f"  added {n} for the coverage: {', '.join(sorted(self.shows[n] & open_))}", self.out)
-            added.append(n)
+            added.append((n, sorted(self.shows[n] & open_)))
             open_ -= self.shows[n]
         return added
 
@@ -320,11 +322,14 @@ def run(args) -> int:
                       f"variant passes it: widen the ranges (the design: key, docs/assignments.md) or raise --budget",
                       file=sys.stderr)
                 return 1
-            chosen = list(selection.chosen) + d.cover(worker, list(selection.chosen))
-            final = [f"{d.prefix}_{i + 1}" for i in range(len(chosen))]
+            added = d.cover(worker, list(selection.chosen))
+            chosen = list(selection.chosen) + [n for n, _ in added]
+            final = [f"{d.prefix}_{i + 1}" for i in range(len(chosen))]  # the names written: the only ones printed
             for new, old in zip(final, chosen):
                 d.candidates[new] = dict(d.candidates[old], name=new)
                 d.blocks[new] = scene_block(d.candidates[new])
+            for new, (_, configurations) in zip(final[len(selection.chosen):], added):
+                _say(f"  added {new} for the coverage: {', '.join(configurations)}", out)
             # the coverage first: it gives the scenes' texts, and a text is part of what calibrate checks
             designed_only = parse_assignment(d.path, d.text(final))
             coverage = measure_coverage(worker, d.course, designed_only, d.text(final))

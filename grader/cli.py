@@ -11,6 +11,7 @@ import importlib
 import importlib.util
 import os
 import sys
+import textwrap
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -39,14 +40,31 @@ COURSE_HELP = ("the course folder to work on (docs/assignments.md, \"A course fo
                "else the grader's own folder (this repository, or the bundle it was exported in)")
 
 
-def build_parser() -> argparse.ArgumentParser:
+def course_help(course: Course, given_as: str) -> str:
+    """The help texts' last lines: the course a verb would run on and its assignments (names only: the
+    files are listed, never parsed, and nothing starts GL)."""
+    problem = course.problem(given_as)
+    if problem:
+        return f"course: {problem}"
+    names = ", ".join(course.names())
+    return f"course: {given_as}{course.home}\n" + textwrap.fill(
+        f"its assignments (--assignment NAME): {names}", width=79, subsequent_indent="  ")
+
+
+def build_parser(course_words: str | None = None) -> argparse.ArgumentParser:
+    """The parser; ``course_words`` (course_help's): the course in use, shown at the end of every help
+    text but init's and merge's, which need none."""
     parser = argparse.ArgumentParser(
         prog="grader",
-        description="Grade GLSL shaders against reference renders: the assignments of a course folder "
-                    "(--course DIR, or GRADER_HOME=DIR; by default the lighting course of the grader's repository).",
-        epilog="grader VERB --help describes a verb's flags and exit status. In the grader's repository: "
-               "docs/cli.md (every verb, exit statuses, environment), docs/architecture.md (the --json "
-               "result document), docs/assignments.md (writing a course).",
+        description=textwrap.fill(
+            "Grade GLSL shaders against reference renders: the assignments of a course folder (--course DIR, or "
+            "GRADER_HOME=DIR; by default the lighting course of the grader's repository).", width=79),
+        epilog=textwrap.fill(
+            "grader VERB --help describes a verb's flags and exit status. In the grader's repository: "
+            "docs/cli.md (every verb, exit statuses, environment), docs/architecture.md (the --json "
+            "result document), docs/assignments.md (writing a course).", width=79)
+        + (f"\n\n{course_words}" if course_words else ""),
+        formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     parser.add_argument("--version", action="version", version=f"grader {__version__}")
     parser.add_argument("--course", metavar="DIR", default=None, help=COURSE_HELP)
@@ -58,6 +76,7 @@ def build_parser() -> argparse.ArgumentParser:
             continue
         mod = importlib.import_module(module)
         p = sub.add_parser(verb, help=mod.HELP, description=mod.DESCRIPTION,
+                           epilog=course_words if getattr(mod, "NEEDS_COURSE", True) else None,
                            formatter_class=argparse.RawDescriptionHelpFormatter)
         mod.configure(p)
         # also after the verb (grader check --course DIR PATH); given before it, this default leaves it alone
@@ -93,10 +112,22 @@ def resolve_course(given: str | None) -> tuple[Course, str]:
     return Course.builtin(), "the grader's folder "
 
 
+def _help_course(argv: list[str]) -> str | None:
+    """course_help of the course ``--course`` (before or after the verb) or GRADER_HOME names, when
+    ``argv`` asks for a help text; else None (the course is then resolved once, after parsing)."""
+    if not any(a in ("-h", "--help") for a in argv):
+        return None
+    pre = argparse.ArgumentParser(prog="grader", add_help=False, allow_abbrev=False)
+    pre.add_argument("--course", default=None)
+    known, _ = pre.parse_known_args(argv)
+    return course_help(*resolve_course(known.course))
+
+
 def _run_verb(argv) -> int:
     from .errors import ReportedError, report_internal_error
 
-    parser = build_parser()
+    argv = sys.argv[1:] if argv is None else [str(a) for a in argv]
+    parser = build_parser(_help_course(argv))
     args = parser.parse_args(argv)
     if not getattr(args, "_module", None):
         parser.print_help(sys.stderr)

@@ -168,6 +168,23 @@ def test_python_dash_m_and_help():
     assert p.returncode == 0 and "--assignment" in p.stdout and "exit status" in p.stdout
 
 
+def test_help_lists_the_assignments_of_the_course_in_use(tmp_path):
+    """The issue: `grader check --help` under GRADER_HOME listed the built-in course's assignments."""
+    other = ROOT / "examples" / "eye_space_course"  # one assignment, phong_eye
+    for args, env in ((("--course", other, "check", "--help"), None), (("check", "--help", "--course", other), None),
+                      (("calibrate", "--help"), dict(os.environ, GRADER_HOME=str(other)))):
+        p = run_cli(*args, env=env)
+        assert p.returncode == 0, p.stderr
+        assert "its assignments (--assignment NAME): phong_eye" in p.stdout and str(other) in p.stdout, p.stdout
+        assert not any(n in p.stdout for n in ("blinn_phong", "multi_light", "cel/")), p.stdout
+    p = run_cli("check", "--help")  # no course named: the grader's own, every one of its assignments
+    assert p.returncode == 0 and all(n in p.stdout for n in ASSIGNMENTS), p.stdout
+    p = run_cli("--course", tmp_path / "none", "check", "--help")  # help still works, and says what is wrong
+    assert p.returncode == 0 and f"course: --course {tmp_path / 'none'}: no such folder" in p.stdout
+    p = run_cli("init", "--help")  # init makes a course: no course line
+    assert p.returncode == 0 and "its assignments" not in p.stdout
+
+
 def test_reference_images_match_a_fresh_render():
     p = run_cli("reference", "verify", timeout=600)
     assert p.returncode == 0, p.stdout + p.stderr

@@ -2,8 +2,8 @@
 
 HELP = "grade one submission folder and print a verdict per scene"
 DESCRIPTION = """\
-Grade one submission: PATH holds one folder per assignment of the course (e.g. blinn_phong/,
-phong/, cel/; --course DIR or GRADER_HOME names another course), each with shader.vert and shader.frag (one
+Grade one submission: PATH holds one folder per assignment of the course (listed at the end;
+--course DIR or GRADER_HOME names another course), each with shader.vert and shader.frag (one
 wrapping folder, e.g. an unzipped my-shaders/, is looked through); an absent assignment is
 graded "not submitted", 0 points.
 With --assignment NAME, PATH may hold shader.vert and shader.frag itself.

@@ -60,8 +60,8 @@ def _interface_lines(a: Assignment) -> list[str]:
         if count:
             line += f"; loop over `i < {count}`"
         if i.unused_light:
-            line += (f": the entries past `{count}` hold" if count else ": the entries past the scene's lights hold") + \
-                " a decoy light that must not light the model"
+            past = f"`{count}`" if count else "the scene's lights"
+            line += f": the entries past {past} hold a decoy light that must not light the model"
         out.append(line + ".")
     if any(s.transform.scale[0] != s.transform.scale[1] or s.transform.scale[1] != s.transform.scale[2]
            for s in a.scenes):

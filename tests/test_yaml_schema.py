@@ -250,7 +250,8 @@ def test_a_scene_texture_of_another_source_replaces_the_defaults_one(tmp_path):
                           "    light: {position: [1.0, 2.0, 3.0, 0.0], Ia: [0.2, 0.2, 0.2], Id: [0.8, 0.8, 0.8], "
                           "Is: [1, 1, 1]}\n"
                           "    textures: {pattern: {procedural: ramp, colors: [[0, 0, 0], [1, 1, 1]]}}\n")
-    text = text.replace("    mesh: {kind: uv_sphere}\n", "    mesh: {kind: uv_sphere}\n    textures: {pattern: {cells: 8}}\n")
+    text = text.replace("    mesh: {kind: uv_sphere}\n",
+                        "    mesh: {kind: uv_sphere}\n    textures: {pattern: {cells: 8}}\n")
     first, second = parse_assignment(_write(tmp_path, text)).scenes
     t1, t2 = dict(first.textures)["pattern"], dict(second.textures)["pattern"]
     assert t1.source == "procedural ramp" and t1.filter == "linear"  # replaced: nothing of the checker's kept

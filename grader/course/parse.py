@@ -3,8 +3,9 @@
 An assignment file (``assignments/<name>.yaml``) declares its GLSL interface (the course's
 own names: :mod:`grader.interface`), optionally names a lighting model (:mod:`grader.lighting`)
 and lists its scenes; ``defaults`` is merged into every scene (yamlcheck.merge_scene: a mesh of another
-kind, a texture of another source, ``light:`` against ``lights:`` replace the default's whole). The file is read and checked with
-grader/course/yamlcheck.py, so a mistake is reported as ``file:line: scenes[2].light.position: ...``;
+kind, a texture of another source, ``light:`` against ``lights:`` replace the default's whole). The file
+is read and checked with grader/course/yamlcheck.py, so a mistake is reported as
+``file:line: scenes[2].light.position: ...``;
 the meshes and textures it names are read by grader/course/assets.py, its ``design:`` key checked by
 grader/course/design.py (docs/assignments.md is the instructor's reference).
 """
@@ -460,9 +461,10 @@ def parse_assignment(path: Path, content: str | None = None) -> Assignment:
         for li in (li for s in (scene.frames or (scene,)) for li in s.lights):
             for field in directions:
                 value = li.fields().get(field)
-                if not isinstance(value, tuple) or len(value) not in (3, 4):
+                if value is not None and (not isinstance(value, tuple) or len(value) not in (3, 4)):
                     c.fail(f"scenes[{scene.name}]", raw.line, f"light field {field!r} is a direction "
-                                                              f"(light_directions): give it 3 numbers, x y z (or 4, w kept)")
+                                                              f"(light_directions): give it 3 numbers, x y z "
+                                                              f"(or 4, w kept)")
         if scene.name in seen:
             c.fail(f"scenes[{i}].name", raw.line, f"duplicate scene name {scene.name!r}")
         seen.add(scene.name)

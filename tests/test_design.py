@@ -237,8 +237,10 @@ def _angle(a, b) -> float:
 @pytest.mark.parametrize("course", ["attenuation", "custom"])
 def test_a_designed_spotlight_points_at_the_object(course, tmp_path):
     """The issue: design copied a custom spotlight's direction while it moved the light, so the spots pointed
-    away from the object. A positional light's direction field (the model's spot_direction, or a field the
-    design: key's light_directions names) is aimed at the object's centre, its length kept; mutations too."""
+    away from the object. A light's direction field (the model's spot_direction, or a field the design: key's
+    light_directions names) turns with its light, keeping the template's aim, and a positional light's axis
+    that would miss the object is aimed at its centre: every spot's axis passes through the object's bounding
+    sphere, in drawn candidates and mutations alike."""
     import numpy as np
 
     from conftest import COURSE
@@ -268,19 +270,23 @@ def test_a_designed_spotlight_points_at_the_object(course, tmp_path):
 
     ranges = derive(a, doc, positions_of, light_kinds(a, lighting_model(a.lighting_model)))
     rng = np.random.default_rng(0)
-    spots = 0
+    spots, offsets = 0, []
     for k in range(24):
         raw = candidate(ranges, rng, f"c{k}", positions_of, a.light_directions, back_lit=k % 4 == 3)
         scene = parse_assignment(path, assignment_text(doc, [scene_block(raw)])).scenes[0]
         raw = mutate(ranges, rng, raw, scene, f"m{k}", positions_of, a.light_directions)
         scene = parse_assignment(path, assignment_text(doc, [scene_block(raw)])).scenes[0]
-        centre, _ = extent(positions_of(scene.mesh), scene.model_matrix)
+        centre, radius = extent(positions_of(scene.mesh), scene.model_matrix)
         for li, written in zip(scene.lights, raw["lights"]):
             if li.is_directional:
                 continue
             spots += li.fields()["spot_cutoff"] != 180.0
-            assert _angle(li.fields()[field], centre - np.asarray(li.position[:3])) < 0.5, (k, written)
+            towards = centre - np.asarray(li.position[:3])
+            reach = np.degrees(np.arcsin(min(1.0, radius / np.linalg.norm(towards))))
+            offsets.append(_angle(li.fields()[field], towards))
+            assert offsets[-1] <= reach + 0.5, (k, written, offsets[-1], reach)
     assert spots >= 6
+    assert max(offsets) > 2.0  # turned with the light, not all re-aimed: the templates' spots aim off the centre
     # without the declaration the field is copied as written while the light moves: the spots miss
     rng = np.random.default_rng(0)
     missed = 0
@@ -291,3 +297,16 @@ def test_a_designed_spotlight_points_at_the_object(course, tmp_path):
         missed += sum(_angle(li.fields()[field], centre - np.asarray(li.position[:3])) > li.fields()["spot_cutoff"]
                       for li in scene.lights if li.fields()["spot_cutoff"] != 180.0)
     assert missed >= 5
+
+
+def test_a_turned_spotlight_that_would_miss_the_object_is_aimed_at_its_centre():
+    import numpy as np
+
+    from grader.design.candidates import _direction
+
+    towards = np.array([0.0, 0.0, -4.0])  # from the light to the object's centre, 4 away; radius 1: 14.5 degrees
+    assert _direction([0.2, 0.0, -1.0], np.eye(3), towards, 1.0) == [0.2, 0.0, -1.0]  # 11 degrees off: kept
+    assert _direction([1.0, 0.0, -1.0], np.eye(3), towards, 1.0) == [0.0, 0.0, -1.414]  # 45 off: aimed, length kept
+    assert _direction([1.0, 0.0, -1.0, 0.0], np.eye(3), None, 1.0) == [1.0, 0.0, -1.0, 0.0]  # directional: turned only
+    turn = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])  # a quarter turn about z
+    assert _direction([1.0, 0.0, 0.0], turn) == [0.0, 1.0, 0.0]

@@ -6,8 +6,8 @@ model needs beyond position and colour, stays the template's) and draws anew its
 transform, its camera, every light's kind, position and colours, its material and its per-scene uniforms.
 Numbers are rounded as they will be written, so what is evaluated is exactly what the instructor pastes.
 A light field that is a direction (the assignment's ``light_directions``: its lighting model's, or the
-``design:`` key's) follows its light: a positional light's points at the object's centre, a directional
-light's turns as the light did.
+``design:`` key's) turns as its light did; a positional light's whose axis would then miss the object is
+aimed at the object's centre.
 """
 
 from __future__ import annotations
@@ -69,16 +69,18 @@ def _behind(rng: np.random.Generator, towards_eye: np.ndarray) -> np.ndarray:
             return u
 
 
-def _direction(value, turn: np.ndarray, aim) -> list:
-    """A light's direction field (``light_directions``) for its moved light, its length kept (a direction that is
-    not normalised must still show): pointing along ``aim`` (a positional light's: towards the object's centre),
-    else turned as the light was (a directional light's); a fourth number (w) kept as written."""
+def _direction(value, turn: np.ndarray, towards=None, radius: float = 0.0) -> list:
+    """A light's direction field (``light_directions``) for its moved light: turned as the light was (a spotlight
+    keeps the template's aim relative to the object); a positional light's (``towards``: from it to the object's
+    centre) whose turned axis would pass the object's bounding sphere (``radius``) by is aimed at the centre
+    instead. Its length is kept (a direction that is not normalised must still show), a fourth number (w) too."""
     v = np.asarray(value, np.float64).reshape(-1)
-    xyz = v[:3]
-    if aim is not None and np.linalg.norm(aim) > 0:
-        xyz = np.asarray(aim, np.float64) / np.linalg.norm(aim) * (np.linalg.norm(xyz) or 1.0)
-    else:
-        xyz = turn @ xyz
+    length = float(np.linalg.norm(v[:3])) or 1.0
+    xyz = turn @ v[:3]
+    if towards is not None and (d := float(np.linalg.norm(towards))) > 0:
+        off = math.acos(float(np.clip(xyz @ towards / (float(np.linalg.norm(xyz)) or 1.0) / d, -1.0, 1.0)))
+        if off > math.asin(min(1.0, radius / d)):
+            xyz = np.asarray(towards, np.float64) / d * length
     return _r(xyz) + [float(x) for x in v[3:]]
 
 
@@ -129,10 +131,10 @@ def candidate(ranges: Ranges, rng: np.random.Generator, name: str, positions_of,
             q = _between(rng, *ranges.light_distance, log=True)
             li["position"] = _r(centre + u * q * radius) + [1.0]
         turn = _rotation_between(old_dir / (np.linalg.norm(old_dir) or 1.0), u)
-        aim = None if kind == "directional" else centre - np.asarray(li["position"][:3], np.float64)
-        for f in light_directions:  # a spotlight is aimed at the object's centre
+        towards = None if kind == "directional" else centre - np.asarray(li["position"][:3], np.float64)
+        for f in light_directions:  # a spotlight keeps its aim at the object
             if f in li:
-                li[f] = _direction(li[f], turn, aim)
+                li[f] = _direction(li[f], turn, towards, radius)
         for f in LIGHT_COLOURS:
             if f in li and f in ranges.lights:
                 li[f] = _colour(rng, li[f], ranges.lights[f])
@@ -216,10 +218,10 @@ def mutate(ranges: Ranges, rng: np.random.Generator, parent: dict, parent_scene,
             new = new / np.linalg.norm(new) * q * radius
             li["position"] = _r(centre + new) + [1.0]
         turn = _rotation_between(old / np.linalg.norm(old), new / np.linalg.norm(new))
-        aim = None if pos[3] == 0 else centre - np.asarray(li["position"][:3], np.float64)
+        towards = None if pos[3] == 0 else centre - np.asarray(li["position"][:3], np.float64)
         for f in light_directions:
             if f in li:
-                li[f] = _direction(li[f], turn, aim)
+                li[f] = _direction(li[f], turn, towards, radius)
         for f in LIGHT_COLOURS:
             if f in li and f in ranges.lights:
                 li[f] = _jitter(rng, li[f], ranges.lights[f])

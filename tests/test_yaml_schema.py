@@ -171,33 +171,6 @@ def test_syntax_error_names_the_line(tmp_path):
     assert "YAML syntax error" in m
 
 
-def test_python_tags_never_run(tmp_path):
-    marker = tmp_path / "pwned"
-    for tag in (f"!!python/object/apply:os.system ['touch {marker}']",
-                f"!!python/object/new:subprocess.check_call [['touch', '{marker}']]",
-                "!!python/name:os.system", "!!python/object:collections.OrderedDict {}"):
-        text = VALID.replace("title: Blinn-Phong shading", f"title: {tag}")
-        m = _error(tmp_path, text)
-        assert f":{_line_of(text, 'title:')}:" in m and "is not allowed" in m and "!!python/" in m
-        assert not marker.exists()
-
-
-def test_file_name_must_match_the_assignment(tmp_path):
-    (tmp_path / "assignments").mkdir()
-    _write(tmp_path / "assignments", VALID, name="phong")
-    with pytest.raises(SceneError) as exc:
-        Course(tmp_path).load("phong")
-    assert str(exc.value).startswith(f"{tmp_path / 'assignments' / 'phong.yaml'}:1:")
-
-
-def test_unreadable_file(tmp_path):
-    path = tmp_path / "blinn_phong.yaml"
-    path.write_bytes(b"assignment: \xff\xfe\n")
-    with pytest.raises(SceneError) as exc:
-        parse_assignment(path)
-    assert str(exc.value).startswith(f"{path}:")
-
-
 def _with_defaults(defaults: str, first: str) -> str:
     """VALID with ``defaults`` added under defaults: and scene "first"'s mesh/light lines replaced by ``first``."""
     text = VALID.replace("  thresholds: {tolerance: 3", defaults + "  thresholds: {tolerance: 3")
@@ -265,3 +238,31 @@ def test_a_frame_override_follows_the_same_rule(tmp_path):
                          "Ia: [0.1, 0.1, 0.1], Id: [0.5, 0.5, 0.5], Is: [1, 1, 1]}]}]}\n")
     second = parse_assignment(_write(tmp_path, text)).scenes[1]
     assert [f.lights[0].position for f in second.frames] == [(-1.0, 2.0, 3.0, 1.0), (0.0, 3.0, 0.0, 1.0)]
+
+
+def test_python_tags_never_run(tmp_path):
+    marker = tmp_path / "pwned"
+    for tag in (f"!!python/object/apply:os.system ['touch {marker}']",
+                f"!!python/object/new:subprocess.check_call [['touch', '{marker}']]",
+                "!!python/name:os.system", "!!python/object:collections.OrderedDict {}"):
+        text = VALID.replace("title: Blinn-Phong shading", f"title: {tag}")
+        m = _error(tmp_path, text)
+        assert f":{_line_of(text, 'title:')}:" in m and "is not allowed" in m and "!!python/" in m
+        assert not marker.exists()
+
+
+def test_file_name_must_match_the_assignment(tmp_path):
+    (tmp_path / "assignments").mkdir()
+    _write(tmp_path / "assignments", VALID, name="phong")
+    with pytest.raises(SceneError) as exc:
+        Course(tmp_path).load("phong")
+    assert str(exc.value).startswith(f"{tmp_path / 'assignments' / 'phong.yaml'}:1:")
+
+
+def test_unreadable_file(tmp_path):
+    path = tmp_path / "blinn_phong.yaml"
+    path.write_bytes(b"assignment: \xff\xfe\n")
+    with pytest.raises(SceneError) as exc:
+        parse_assignment(path)
+    assert str(exc.value).startswith(f"{path}:")
+

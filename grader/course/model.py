@@ -345,14 +345,14 @@ class Assignment:
     scenes: tuple
     path: Path
     interface: Interface
+    # the light fields that are directions in world space (the lighting model's and the design: key's
+    # light_directions): grader design turns them with their light (re-aiming a spotlight that would miss
+    # the object); the handout calls a positional light that gives one a spotlight
+    light_directions: tuple = ()
     strict: bool = False  # portability warnings (grader/portability.py) fail the assignment
     # accepted variants of the model solution: each its own solution and reference images; a scene
     # passes when the render matches the model's or any variant's (docs/assignments.md, "Accepted variants")
     variants: tuple = ()
-    # the light fields that are directions in world space (the lighting model's and the design: key's
-    # light_directions): grader design turns them with their light and aims a positional light's at the
-    # object; the handout calls a positional light that gives one a spotlight
-    light_directions: tuple = ()
 
     def variant(self, name: str) -> "Variant":
         for v in self.variants:

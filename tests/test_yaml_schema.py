@@ -265,4 +265,3 @@ def test_unreadable_file(tmp_path):
     with pytest.raises(SceneError) as exc:
         parse_assignment(path)
     assert str(exc.value).startswith(f"{path}:")
-

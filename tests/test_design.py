@@ -238,9 +238,9 @@ def _angle(a, b) -> float:
 def test_a_designed_spotlight_points_at_the_object(course, tmp_path):
     """The issue: design copied a custom spotlight's direction while it moved the light, so the spots pointed
     away from the object. A light's direction field (the model's spot_direction, or a field the design: key's
-    light_directions names) turns with its light, keeping the template's aim, and a positional light's axis
-    that would miss the object is aimed at its centre: every spot's axis passes through the object's bounding
-    sphere, in drawn candidates and mutations alike."""
+    light_directions names) turns with its light and a spotlight stays aimed at the same place on the object:
+    every template spot is aimed at its object, and so is every designed one (its axis through the object's
+    bounding sphere), in drawn candidates and mutations alike."""
     import numpy as np
 
     from conftest import COURSE
@@ -269,6 +269,13 @@ def test_a_designed_spotlight_points_at_the_object(course, tmp_path):
         return meshes.setdefault(spec.key(), spec.build()).positions
 
     ranges = derive(a, doc, positions_of, light_kinds(a, lighting_model(a.lighting_model)))
+    for s in a.scenes:  # what the rule keeps: the hand-written spots are aimed at their objects
+        centre, radius = extent(positions_of(s.mesh), s.model_matrix)
+        for li in s.lights:
+            if li.fields()["spot_cutoff"] != 180.0:
+                towards = centre - np.asarray(li.position[:3])
+                assert _angle(li.fields()[field], towards) < np.degrees(np.arcsin(min(1.0, radius / np.linalg.norm(
+                    towards)))), s.name
     rng = np.random.default_rng(0)
     spots, offsets = 0, []
     for k in range(24):
@@ -278,9 +285,9 @@ def test_a_designed_spotlight_points_at_the_object(course, tmp_path):
         scene = parse_assignment(path, assignment_text(doc, [scene_block(raw)])).scenes[0]
         centre, radius = extent(positions_of(scene.mesh), scene.model_matrix)
         for li, written in zip(scene.lights, raw["lights"]):
-            if li.is_directional:
+            if li.is_directional or li.fields()["spot_cutoff"] == 180.0:
                 continue
-            spots += li.fields()["spot_cutoff"] != 180.0
+            spots += 1
             towards = centre - np.asarray(li.position[:3])
             reach = np.degrees(np.arcsin(min(1.0, radius / np.linalg.norm(towards))))
             offsets.append(_angle(li.fields()[field], towards))
@@ -299,14 +306,24 @@ def test_a_designed_spotlight_points_at_the_object(course, tmp_path):
     assert missed >= 5
 
 
-def test_a_turned_spotlight_that_would_miss_the_object_is_aimed_at_its_centre():
+def test_a_spotlight_stays_aimed_at_the_same_place_on_the_object():
+    import math
+
     import numpy as np
 
     from grader.design.candidates import _direction
 
-    towards = np.array([0.0, 0.0, -4.0])  # from the light to the object's centre, 4 away; radius 1: 14.5 degrees
-    assert _direction([0.2, 0.0, -1.0], np.eye(3), towards, 1.0) == [0.2, 0.0, -1.0]  # 11 degrees off: kept
-    assert _direction([1.0, 0.0, -1.0], np.eye(3), towards, 1.0) == [0.0, 0.0, -1.414]  # 45 off: aimed, length kept
-    assert _direction([1.0, 0.0, -1.0, 0.0], np.eye(3), None, 1.0) == [1.0, 0.0, -1.0, 0.0]  # directional: turned only
+    towards = np.array([0.0, 0.0, -4.0])  # from the moved light to the object's centre
+    # the template saw its object 30 degrees wide (radius) and aimed 10 off its centre; the moved light sees it
+    # 15 degrees wide: the axis is now 5 off the centre, on the same side, with the direction's length kept
+    d = _direction([math.sin(math.radians(10)), 0.0, -math.cos(math.radians(10))], np.eye(3), towards,
+                   (math.radians(30), math.radians(15)))
+    assert d == pytest.approx([math.sin(math.radians(5)), 0.0, -math.cos(math.radians(5))], abs=1e-3)
+    d = _direction([0.0, 2.0, -2.0], np.eye(3), towards, (math.radians(60), math.radians(15)))  # 45 of 60: 11.25
+    assert d == pytest.approx([0.0, 2.828 * math.sin(math.radians(11.25)), -2.828 * math.cos(math.radians(11.25))],
+                              abs=2e-3)
+    # a direction the template did not aim at its object only turns, and so does a directional light's
+    assert _direction([1.0, 0.0, 0.0], np.eye(3), towards, (math.radians(30), math.radians(15))) == [1.0, 0.0, 0.0]
+    assert _direction([1.0, 0.0, -1.0, 0.0], np.eye(3)) == [1.0, 0.0, -1.0, 0.0]
     turn = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])  # a quarter turn about z
     assert _direction([1.0, 0.0, 0.0], turn) == [0.0, 1.0, 0.0]

@@ -6,8 +6,8 @@ model needs beyond position and colour, stays the template's) and draws anew its
 transform, its camera, every light's kind, position and colours, its material and its per-scene uniforms.
 Numbers are rounded as they will be written, so what is evaluated is exactly what the instructor pastes.
 A light field that is a direction (the assignment's ``light_directions``: its lighting model's, or the
-``design:`` key's) turns as its light did; a positional light's whose axis would then miss the object is
-aimed at the object's centre.
+``design:`` key's) turns as its light did; a spotlight the template aimed at its object stays aimed at the
+same place on the object, however near or far its light now is.
 """
 
 from __future__ import annotations
@@ -69,18 +69,31 @@ def _behind(rng: np.random.Generator, towards_eye: np.ndarray) -> np.ndarray:
             return u
 
 
-def _direction(value, turn: np.ndarray, towards=None, radius: float = 0.0) -> list:
-    """A light's direction field (``light_directions``) for its moved light: turned as the light was (a spotlight
-    keeps the template's aim relative to the object); a positional light's (``towards``: from it to the object's
-    centre) whose turned axis would pass the object's bounding sphere (``radius``) by is aimed at the centre
-    instead. Its length is kept (a direction that is not normalised must still show), a fourth number (w) too."""
+def _reach(radius: float, towards: np.ndarray) -> float:
+    """The angle (radians) the object's bounding sphere spans about its centre, seen from a light ``towards`` away."""
+    d = float(np.linalg.norm(towards))
+    return math.pi / 2 if d <= radius else math.asin(radius / d)
+
+
+def _direction(value, turn: np.ndarray, towards=None, reach=(0.0, 0.0)) -> list:
+    """A light's direction field (``light_directions``) for its moved light, turned as the light was: a spotlight
+    keeps its aim relative to the object. ``towards``: from a moved positional light to the object's centre;
+    ``reach``: the object's angular radius as the template's light saw it and as the moved light sees it. A
+    direction the template aimed at its object (within the first) is aimed at the same place on the object: its
+    angle off the centre scaled by second / first, so the axis passes through the object however near or far the
+    light now is. Its length is kept (a direction that is not normalised must still show), a fourth number too."""
     v = np.asarray(value, np.float64).reshape(-1)
     length = float(np.linalg.norm(v[:3])) or 1.0
     xyz = turn @ v[:3]
-    if towards is not None and (d := float(np.linalg.norm(towards))) > 0:
-        off = math.acos(float(np.clip(xyz @ towards / (float(np.linalg.norm(xyz)) or 1.0) / d, -1.0, 1.0)))
-        if off > math.asin(min(1.0, radius / d)):
-            xyz = np.asarray(towards, np.float64) / d * length
+    if towards is not None and reach[0] > 0 and float(np.linalg.norm(towards)) > 0:
+        c = np.asarray(towards, np.float64) / float(np.linalg.norm(towards))
+        x = xyz / (float(np.linalg.norm(xyz)) or 1.0)
+        off = math.acos(float(np.clip(x @ c, -1.0, 1.0)))
+        if off <= reach[0] + 1e-9:  # the template's spot was on its object: keep it on the same place
+            side = x - (x @ c) * c
+            side = side / (float(np.linalg.norm(side)) or 1.0)
+            off *= reach[1] / reach[0]
+            xyz = (math.cos(off) * c + math.sin(off) * side) * length
     return _r(xyz) + [float(x) for x in v[3:]]
 
 
@@ -118,23 +131,28 @@ def candidate(ranges: Ranges, rng: np.random.Generator, name: str, positions_of,
               "near": round(near, 3), "far": round(far, 1)}
 
     template_lights = [merged["light"]] if "light" in merged else list(merged.get("lights") or [])
+    template_centre, template_radius = extent(positions_of(scene.mesh), scene.model_matrix)
     lights = []
     for li in template_lights:
         li = copy.deepcopy(li)
         kind = ranges.light_kinds[int(rng.integers(len(ranges.light_kinds)))]
         u = _behind(rng, direction) if back_lit else _unit(rng)
         old = np.asarray(li["position"][:3], np.float64)
-        old_dir = old if li["position"][3] == 0 else old - extent(positions_of(scene.mesh), scene.model_matrix)[0]
+        was_directional = li["position"][3] == 0
+        old_dir = old if was_directional else old - template_centre
         if kind == "directional":
             li["position"] = _r(u * _between(rng, *ranges.direction_length)) + [0.0]
         else:
             q = _between(rng, *ranges.light_distance, log=True)
             li["position"] = _r(centre + u * q * radius) + [1.0]
         turn = _rotation_between(old_dir / (np.linalg.norm(old_dir) or 1.0), u)
-        towards = None if kind == "directional" else centre - np.asarray(li["position"][:3], np.float64)
+        towards = None if kind == "directional" or was_directional else \
+            centre - np.asarray(li["position"][:3], np.float64)
+        reach = (_reach(template_radius, template_centre - old), _reach(radius, towards)) if towards is not None \
+            else (0.0, 0.0)
         for f in light_directions:  # a spotlight keeps its aim at the object
             if f in li:
-                li[f] = _direction(li[f], turn, towards, radius)
+                li[f] = _direction(li[f], turn, towards, reach)
         for f in LIGHT_COLOURS:
             if f in li and f in ranges.lights:
                 li[f] = _colour(rng, li[f], ranges.lights[f])
@@ -219,9 +237,10 @@ def mutate(ranges: Ranges, rng: np.random.Generator, parent: dict, parent_scene,
             li["position"] = _r(centre + new) + [1.0]
         turn = _rotation_between(old / np.linalg.norm(old), new / np.linalg.norm(new))
         towards = None if pos[3] == 0 else centre - np.asarray(li["position"][:3], np.float64)
+        reach = (_reach(radius, -old), _reach(radius, towards)) if towards is not None else (0.0, 0.0)
         for f in light_directions:
             if f in li:
-                li[f] = _direction(li[f], turn, towards, radius)
+                li[f] = _direction(li[f], turn, towards, reach)
         for f in LIGHT_COLOURS:
             if f in li and f in ranges.lights:
                 li[f] = _jitter(rng, li[f], ranges.lights[f])

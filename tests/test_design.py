@@ -9,6 +9,7 @@ reach a calibrated margin at least that of the hand-written ones (issue 15's "do
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
 import pytest
@@ -164,6 +165,10 @@ def test_designed_scenes_beat_the_hand_written_ones(course, tmp_path):
     doc = yaml.safe_load(out.read_text())
     scenes = doc["scenes"]
     assert 1 <= len(scenes) <= 8 and all(s["name"].startswith("designed_") for s in scenes)
+    # every scene name the report prints is one the file holds (it used to print "added designed_c0012", a
+    # candidate's name, for a scene written as designed_4)
+    printed = set(re.findall(r"\bdesigned_\w+", r.stdout + r.stderr))
+    assert printed and printed <= {s["name"] for s in scenes}, (printed, r.stdout)
     # the design: key's explicit ranges hold
     assert all(35 <= s["camera"]["fov_y"] <= 55 for s in scenes)
     assert "# catches" in out.read_text() and "margin of the assignment's own scenes" in out.read_text()
@@ -224,3 +229,105 @@ def test_greedy_cover_takes_the_largest_weakest_margin():
     assert s.chosen == ("c", "b") and s.uncatchable == ("m4",)
     assert s.strongest == {"m1": ("c", 0.40), "m2": ("c", 0.40), "m3": ("b", 0.20)}
     assert select(table, [], ["m1"]).chosen == ()
+
+
+def _angle(a, b) -> float:
+    import numpy as np
+
+    a, b = np.asarray(a, float)[:3], np.asarray(b, float)[:3]
+    return float(np.degrees(np.arccos(np.clip(a @ b / np.linalg.norm(a) / np.linalg.norm(b), -1, 1))))
+
+
+@pytest.mark.parametrize("course", ["attenuation", "custom"])
+def test_a_designed_spotlight_points_at_the_object(course, tmp_path):
+    """The issue: design copied a custom spotlight's direction while it moved the light, so the spots pointed
+    away from the object. A light's direction field (the model's spot_direction, or a field the design: key's
+    light_directions names) turns with its light and a spotlight stays aimed at the same place on the object:
+    every template spot is aimed at its object, and so is every designed one (its axis through the object's
+    bounding sphere), in drawn candidates and mutations alike."""
+    import numpy as np
+
+    from conftest import COURSE
+    from grader.coverage import light_kinds
+    from grader.course.parse import parse_assignment
+    from grader.design.candidates import candidate, mutate
+    from grader.design.ranges import _plain, derive, extent
+    from grader.design.writer import assignment_text, scene_block
+    from grader.course.yamlcheck import load_yaml
+    from grader.lighting import model as lighting_model
+
+    path = COURSE.file("attenuation")
+    field = "spot_direction"
+    if course == "custom":  # the same assignment as a course without a lighting model writes it
+        text = path.read_text().replace("lighting_model: attenuation\n", "").replace(
+            "\nscenes:\n", "\ndesign:\n  light_directions: [spot_direction]\n\nscenes:\n", 1)
+        path = tmp_path / "attenuation.yaml"
+        path.write_text(text)
+        (tmp_path / "models").symlink_to(COURSE.assignments_dir / "models")
+    a = parse_assignment(path)
+    assert a.light_directions == (field,)
+    doc = _plain(load_yaml(path))
+    meshes = {}
+
+    def positions_of(spec):
+        return meshes.setdefault(spec.key(), spec.build()).positions
+
+    ranges = derive(a, doc, positions_of, light_kinds(a, lighting_model(a.lighting_model)))
+    for s in a.scenes:  # what the rule keeps: the hand-written spots are aimed at their objects
+        centre, radius = extent(positions_of(s.mesh), s.model_matrix)
+        for li in s.lights:
+            if li.fields()["spot_cutoff"] != 180.0:
+                towards = centre - np.asarray(li.position[:3])
+                assert _angle(li.fields()[field], towards) < np.degrees(np.arcsin(min(1.0, radius / np.linalg.norm(
+                    towards)))), s.name
+    rng = np.random.default_rng(0)
+    spots, offsets = 0, []
+    for k in range(24):
+        raw = candidate(ranges, rng, f"c{k}", positions_of, a.light_directions, back_lit=k % 4 == 3)
+        scene = parse_assignment(path, assignment_text(doc, [scene_block(raw)])).scenes[0]
+        raw = mutate(ranges, rng, raw, scene, f"m{k}", positions_of, a.light_directions)
+        scene = parse_assignment(path, assignment_text(doc, [scene_block(raw)])).scenes[0]
+        centre, radius = extent(positions_of(scene.mesh), scene.model_matrix)
+        for li, written in zip(scene.lights, raw["lights"]):
+            if li.is_directional or li.fields()["spot_cutoff"] == 180.0:
+                continue
+            spots += 1
+            towards = centre - np.asarray(li.position[:3])
+            reach = np.degrees(np.arcsin(min(1.0, radius / np.linalg.norm(towards))))
+            offsets.append(_angle(li.fields()[field], towards))
+            assert offsets[-1] <= reach + 0.5, (k, written, offsets[-1], reach)
+    assert spots >= 6
+    assert max(offsets) > 2.0  # turned with the light, not all re-aimed: the templates' spots aim off the centre
+    # without the declaration the field is copied as written while the light moves: the spots miss
+    rng = np.random.default_rng(0)
+    missed = 0
+    for k in range(24):
+        raw = candidate(ranges, rng, f"c{k}", positions_of, ())
+        scene = parse_assignment(path, assignment_text(doc, [scene_block(raw)])).scenes[0]
+        centre, _ = extent(positions_of(scene.mesh), scene.model_matrix)
+        missed += sum(_angle(li.fields()[field], centre - np.asarray(li.position[:3])) > li.fields()["spot_cutoff"]
+                      for li in scene.lights if li.fields()["spot_cutoff"] != 180.0)
+    assert missed >= 5
+
+
+def test_a_spotlight_stays_aimed_at_the_same_place_on_the_object():
+    import math
+
+    import numpy as np
+
+    from grader.design.candidates import _direction
+
+    towards = np.array([0.0, 0.0, -4.0])  # from the moved light to the object's centre
+    # the template saw its object 30 degrees wide (radius) and aimed 10 off its centre; the moved light sees it
+    # 15 degrees wide: the axis is now 5 off the centre, on the same side, with the direction's length kept
+    d = _direction([math.sin(math.radians(10)), 0.0, -math.cos(math.radians(10))], np.eye(3), towards,
+                   (math.radians(30), math.radians(15)))
+    assert d == pytest.approx([math.sin(math.radians(5)), 0.0, -math.cos(math.radians(5))], abs=1e-3)
+    d = _direction([0.0, 2.0, -2.0], np.eye(3), towards, (math.radians(60), math.radians(15)))  # 45 of 60: 11.25
+    assert d == pytest.approx([0.0, 2.828 * math.sin(math.radians(11.25)), -2.828 * math.cos(math.radians(11.25))],
+                              abs=2e-3)
+    # a direction the template did not aim at its object only turns, and so does a directional light's
+    assert _direction([1.0, 0.0, 0.0], np.eye(3), towards, (math.radians(30), math.radians(15))) == [1.0, 0.0, 0.0]
+    assert _direction([1.0, 0.0, -1.0, 0.0], np.eye(3)) == [1.0, 0.0, -1.0, 0.0]
+    turn = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])  # a quarter turn about z
+    assert _direction([1.0, 0.0, 0.0], turn) == [0.0, 1.0, 0.0]

@@ -12,7 +12,8 @@ threshold) and, as REDUNDANT, a scene that catches no mistake at all; names the 
 that alone catch a mistake and a smallest set of scenes found that catches them all.
 Checks each scene's "tests" text against what the scene catches: every claim it makes
 (tests/corpus/claims.yaml: words and the mistakes behind them) must be backed by a
-mistake that fails that scene.
+mistake that fails that scene; a text that makes no claim the file lists, or a corpus
+without the file, is named NOT CHECKED.
 Reports the coverage: which lighting configurations the scenes show on their visible
 pixels, measured from the scene data: the geometric ones for every assignment (light
 behind the surface, grazing view, a point light very close, directional and point

@@ -2,8 +2,10 @@
 
 An assignment file (``assignments/<name>.yaml``) declares its GLSL interface (the course's
 own names: :mod:`grader.interface`), optionally names a lighting model (:mod:`grader.lighting`)
-and lists its scenes; ``defaults`` is merged into every scene. The file is read and checked with
-grader/course/yamlcheck.py, so a mistake is reported as ``file:line: scenes[2].light.position: ...``;
+and lists its scenes; ``defaults`` is merged into every scene (yamlcheck.merge_scene: a mesh of another
+kind, a texture of another source, ``light:`` against ``lights:`` replace the default's whole). The file
+is read and checked with grader/course/yamlcheck.py, so a mistake is reported as
+``file:line: scenes[2].light.position: ...``;
 the meshes and textures it names are read by grader/course/assets.py, its ``design:`` key checked by
 grader/course/design.py (docs/assignments.md is the instructor's reference).
 """
@@ -28,7 +30,7 @@ from .assets import mesh_colors, read_mesh, read_textures
 from .design import read_design
 from .model import (DEFAULT_FILES, DEFAULT_RESOLUTION, DEFAULT_THRESHOLDS, MODEL, Assignment, Camera, Frame, Light,
                     Material, PartialCredit, Scene, Thresholds, Transform, Variant)
-from .yamlcheck import (Checker, Map, SceneError, boolean, color, deep_merge, integer, load_yaml, mapping, num,
+from .yamlcheck import (Checker, Map, SceneError, boolean, color, integer, load_yaml, mapping, merge_scene, num,
                         number, text, vec)
 
 _TOP_KEYS = {"assignment", "title", "lighting_model", "summary", "order", "interface", "textures", "defaults",
@@ -242,9 +244,7 @@ def _read_frames(c, raw, where, needs: _Needs, base: Path, assignment: str, text
             over = overrides[k]
             mapping(c, over, f"{fw}.overrides[{k}]", getattr(over, "line", 0) or c.line_of(spec, "overrides"))
             c.no_unknown(over, _FRAME_KEYS, f"{fw}.overrides[{k}]")
-            if "light" in over and "lights" in base_raw or "lights" in over and "light" in base_raw:
-                c.fail(f"{fw}.overrides[{k}]", over.line, "use the scene's own key ('light' or 'lights')")
-            frame_raw = deep_merge(copy.deepcopy(base_raw), over)
+            frame_raw = merge_scene(copy.deepcopy(base_raw), over)
         scene = _read_scene(c, frame_raw, where, needs, base, assignment, textures,
                             frame=Frame(k, count, k * step))
         if orbit is not None:
@@ -493,8 +493,15 @@ def parse_assignment(path: Path, content: str | None = None) -> Assignment:
     textures = read_textures(c, doc["textures"], "textures", c.line_of(doc, "textures"), path.parent) \
         if "textures" in doc else ()
     defaults = c.get(doc, "defaults", "", mapping, Map())
-    if "design" in doc:  # grader design's search ranges: checked here, so a typo fails every verb
-        read_design(c, doc["design"], c.line_of(doc, "design"), path.parent)
+    design = read_design(c, doc["design"], c.line_of(doc, "design"), path.parent) if "design" in doc else {}
+    # checked here (grader design's ranges), so a typo fails every verb
+    directions = tuple(dict.fromkeys(tuple(needs.model.light_directions if needs.model else ())
+                                     + design.get("light_directions", ())))
+    for field in design.get("light_directions", ()):
+        if field not in needs.light_fields:
+            c.fail("design.light_directions", c.line_of(doc["design"], "light_directions"),
+                   f"{field!r} is not a field the scenes' lights give (they give "
+                   f"{', '.join(needs.light_fields) or 'no field but position'})")
     variants = _read_variants(c, doc["variants"], c.line_of(doc, "variants")) if "variants" in doc else ()
     files = _read_files(c, doc["files"], c.line_of(doc, "files")) if "files" in doc else DEFAULT_FILES
     raw_scenes = doc.get("scenes")
@@ -504,15 +511,23 @@ def parse_assignment(path: Path, content: str | None = None) -> Assignment:
     for i, raw in enumerate(raw_scenes):
         if not isinstance(raw, Map):
             c.fail(f"scenes[{i}]", c.line_of(doc, "scenes"), "each scene is a mapping")
-        merged = deep_merge(copy.deepcopy(defaults), raw)
+        merged = merge_scene(copy.deepcopy(defaults), raw)
         scene = _read_scene(c, merged, f"scenes[{i}]", needs, path.parent, name, textures)
+        for li in (li for s in (scene.frames or (scene,)) for li in s.lights):
+            for field in directions:
+                value = li.fields().get(field)
+                if value is not None and (not isinstance(value, tuple) or len(value) not in (3, 4)):
+                    c.fail(f"scenes[{scene.name}]", raw.line, f"light field {field!r} is a direction "
+                                                              f"(light_directions): give it 3 numbers, x y z "
+                                                              f"(or 4, w kept)")
         if scene.name in seen:
             c.fail(f"scenes[{i}].name", raw.line, f"duplicate scene name {scene.name!r}")
         seen.add(scene.name)
         scenes.append(scene)
     return Assignment(name, c.get(doc, "title", "", text), model_name, c.get(doc, "summary", "", text, ""),
                       tuple(scenes), path, interface, strict=c.get(doc, "strict", "", boolean, False),
-                      variants=variants, lighting_options=options, files=files)
+                      variants=variants, lighting_options=options, files=files,
+                      light_directions=directions)
 
 
 _FILE_NAME = re.compile(r"^[A-Za-z0-9_][A-Za-z0-9_.-]{0,99}$")

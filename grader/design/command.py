@@ -113,7 +113,7 @@ class _Design:
 
     def draw(self, count: int) -> list:
         """``count`` new candidates drawn from the ranges (a quarter of them back-lit)."""
-        directions = getattr(self.model, "light_directions", ()) if self.model else ()
+        directions = self.assignment.light_directions  # the model's and the design: key's
         names: list[str] = []
         tries = 0
         while len(names) < count:
@@ -141,7 +141,7 @@ class _Design:
         parents = list(dict.fromkeys(n for m in weakest for n in best[m]))
         if not parents:
             return self.draw(count)
-        directions = getattr(self.model, "light_directions", ()) if self.model else ()
+        directions = self.assignment.light_directions  # the model's and the design: key's
         names: list[str] = []
         tries = 0
         while len(names) < count and tries < 3 * count + 10:
@@ -253,11 +253,14 @@ class _Design:
 
     def cover(self, worker, chosen) -> list:
         """Scenes added for the coverage configurations the chosen ones do not show: greedily the eligible
-        candidate showing most of those still open, confirmed at its own resolution before it counts."""
+        candidate showing most of those still open, confirmed at its own resolution before it counts.
+        [(candidate, the configurations it was added for)]: the caller names them before it says so."""
         open_ = set(self.applicable) - set().union(*[self.shows.get(n, set()) for n in chosen])
-        added, refused = [], set()
+        added: list = []
+        refused = set()
         while open_:
-            ranked = sorted((n for n in self.candidates if n in self.shows and n not in chosen and n not in added
+            taken = {a for a, _ in added}
+            ranked = sorted((n for n in self.candidates if n in self.shows and n not in chosen and n not in taken
                              and n not in refused and self.eligible(n) and self.shows[n] & open_),
                             key=lambda n: (-len(self.shows[n] & open_), list(self.candidates).index(n)))
             if not ranked:
@@ -268,9 +271,7 @@ class _Design:
             if not self.eligible(n):
                 refused.add(n)
                 continue
-            _say(f"  added scene {n} for the coverage: {'; '.join(LABELS[c] for c in sorted(self.shows[n] & open_))}",
-                 self.out)
-            added.append(n)
+            added.append((n, sorted(self.shows[n] & open_)))
             open_ -= self.shows[n]
         return added
 
@@ -323,11 +324,14 @@ def run(args) -> int:
                       f"variant passes it: widen the ranges (the design: key, docs/assignments.md) or raise --budget",
                       file=sys.stderr)
                 return 1
-            chosen = list(selection.chosen) + d.cover(worker, list(selection.chosen))
-            final = [f"{d.prefix}_{i + 1}" for i in range(len(chosen))]
+            added = d.cover(worker, list(selection.chosen))
+            chosen = list(selection.chosen) + [n for n, _ in added]
+            final = [f"{d.prefix}_{i + 1}" for i in range(len(chosen))]  # the names written: the only ones printed
             for new, old in zip(final, chosen):
                 d.candidates[new] = dict(d.candidates[old], name=new)
                 d.blocks[new] = scene_block(d.candidates[new])
+            for new, (_, configurations) in zip(final[len(selection.chosen):], added):
+                _say(f"  added scene {new} for the coverage: {'; '.join(LABELS[c] for c in configurations)}", out)
             # the coverage first: it gives the scenes' texts, and a text is part of what calibrate checks
             designed_only = parse_assignment(d.path, d.text(final))
             coverage = measure_coverage(worker, d.course, designed_only, d.text(final))

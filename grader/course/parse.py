@@ -152,6 +152,11 @@ def _reader_of(interface: Interface, kind: str, field: str) -> str:
 def _read_light(c, v, where, line, allowed, required, interface=None):
     """``allowed`` None: any field (the interface's unused_light); ``required``: fields every light gives."""
     mapping(c, v, where, line)
+    for key in v:
+        if key in LIGHT_DIRECTIONS:  # else "unknown key", or (unused_light) a field silently never read
+            c.fail(f"{where}.{key}", c.line_of(v, key),
+                   f"'{key}' is not a light field: the grader derives light.{key} from the light's position "
+                   f"(w = 0); a spotlight's own axis needs another name, e.g. spot_direction")
     if allowed is not None:
         c.no_unknown(v, allowed, where)
     pos = c.get(v, "position", where, vec((4,)))

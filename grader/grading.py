@@ -358,7 +358,7 @@ def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Source
     asked about each failing scene (grader.diagnosis: which known mistake the render looks like), with
     the animation's worst frame.
 
-    ``watch`` (grader.pacing.SceneWatch) gives each scene's render its time limit and receives
+    ``watch`` (grader.jobs.SceneWatch) gives each scene's render its time limit and receives
     each scene's result as soon as it is scored; a scene it declines is left out.
     """
     t0 = time.perf_counter()

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import statistics
+import time
 from pathlib import Path
 
 from . import compare as cmp
@@ -15,6 +17,9 @@ from .cache import DocCache, enabled as cache_enabled, grading_key
 from .refstore import ReferenceStore, UnusableReference, reference_label, reference_problems, solution_files
 from .course import Course
 from .course.model import Scene, variant_names
+from .timelimits import FACTOR, FLOOR_S, scene_limit
+
+REFERENCE_RUNS = 3  # the median of three renders: one stall does not move it
 
 
 def assignment_for(state, course: Course, name: str):
@@ -123,9 +128,7 @@ def diagnosis_for(state, course: Course, assignment: str | None = None, sources:
 def grade(state, progress, course: Course, assignment: str, sources: Sources, keep_images: bool = False,
           skip=(), measured: bool = False, floor_s: float | None = None, factor: float | None = None) -> dict:
     """Grade one assignment; ``skip``, ``measured``, ``floor_s`` and ``factor`` are the scene time
-    limits' (grader/pacing.py: the parent leaves out the scenes it already has)."""
-    from .pacing import FACTOR, FLOOR_S, SceneWatch
-
+    limits' (grader/pacing.py: the parent leaves out the scenes it already has; :class:`SceneWatch`)."""
     a = assignment_for(state, course, assignment)
     store = store_for(state, course)
     watch = SceneWatch(state, progress, course, a, skip, measured, FLOOR_S if floor_s is None else floor_s,
@@ -154,6 +157,65 @@ def grade(state, progress, course: Course, assignment: str, sources: Sources, ke
     if cache is not None and outcome.result.status is not Status.TIMED_OUT:
         cache.put(key, outcome.result.to_json())
     return {"result": outcome.result, "images": outcome.images, "renderer": state.renderer.renderer}
+
+
+# --- scene time limits, the worker's side (the rule: grader/timelimits.py; the parent's: grader/pacing.py) ---
+
+def reference_seconds(state, course, assignment, scene) -> float | None:
+    """The reference solution's render time for ``scene`` in this worker (median of three), or
+    None where the solutions are not shipped. Cached per worker: a measuring worker is fresh."""
+    key = ("reference_seconds", scene.assignment, scene.name, course)
+    if key in state.cache:
+        return state.cache[key]
+    program_key = ("solution_program", scene.assignment, course)
+    if program_key not in state.cache:
+        if not (course.solutions_dir / scene.assignment).is_dir():
+            state.cache[key] = None
+            return None
+        try:
+            state.cache[program_key] = solution_program(state.renderer, course, assignment)[0]
+        except RuntimeError:  # an unreadable or broken solution: the limit cannot follow from it
+            state.cache[key] = None
+            return None
+    program = state.cache[program_key]
+    mesh_for(scene)  # built before the clock starts, as the student's render finds it
+    runs = []
+    for _ in range(REFERENCE_RUNS):
+        t0 = time.perf_counter()
+        render_scene(state.renderer, program, scene)
+        runs.append(time.perf_counter() - t0)
+    state.cache[key] = statistics.median(runs)
+    return state.cache[key]
+
+
+class SceneWatch:
+    """Handed to grader.grading.grade_assignment by the grade job: arms each scene's limit, streams
+    each scored scene to the parent (progress data), and leaves out the scenes the parent has."""
+
+    def __init__(self, state, progress, course, assignment, skip=(), measured: bool = False,
+                 floor: float = FLOOR_S, factor: float = FACTOR):
+        self.state, self.progress, self.course, self.assignment = state, progress, course, assignment
+        self.skip, self.measured, self.floor, self.factor = set(skip), measured, floor, factor
+
+    def wanted(self, scene) -> bool:
+        return scene.name not in self.skip
+
+    def rendering(self, scene) -> None:
+        reference = (reference_seconds(self.state, self.course, self.assignment, scene) if self.measured
+                     else None)
+        limit = scene_limit(reference, self.floor, self.factor) if self.measured else self.floor
+        self.progress(f"rendering scene {scene.name}", limit=limit,
+                      data={"scene": scene.name, "limit_s": limit, "reference_s": reference,
+                            "measured": self.measured})
+
+    def rendered(self, scene, following=None) -> None:
+        """The grader's own work starts: no scene limit. ``following``: the scene whose first render
+        is in flight meanwhile (grader.grading), named so a crash is not blamed on the comparison."""
+        beside = f" (scene {following.name} rendering)" if following is not None else ""
+        self.progress(f"comparing scene {scene.name}{beside}")
+
+    def scored(self, scene, result) -> None:
+        self.progress(f"scored scene {scene.name}", data={"scene": scene.name, "result": result})
 
 
 def renderer_info(state, progress) -> str:

@@ -23,103 +23,23 @@ Rules (docs/batch-grading.md, "Time limits"):
   ``UNMEASURED_LIMIT_S``.
 - Compiling keeps the job's own limit (``--timeout``): a compiler that hangs is not retried.
 
-The worker side is :class:`SceneWatch` (grader.grading calls it around each scene) and
-:func:`reference_seconds`; the parent side is :func:`grade_with_limits`.
+The rule itself is grader/timelimits.py. The worker side is grader.jobs (:class:`grader.jobs.SceneWatch`,
+which grader.grading calls around each scene, and :func:`grader.jobs.reference_seconds`); this module is the
+parent side, :func:`grade_with_limits`: it calls the worker's grade job, and the worker imports nothing of it.
 """
 
 from __future__ import annotations
 
-import statistics
-import time
 from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING, Any
+
+from .timelimits import FACTOR, FLOOR_S, UNMEASURED_LIMIT_S, Limits, scene_limit
 
 if TYPE_CHECKING:
     from .result import AssignmentResult, SceneResult
     from .course.model import Assignment
 
-FLOOR_S = 0.5  # covers a student program's JIT at its first draw (~40 ms here) and scheduling stalls
-FACTOR = 100.0  # a correct but slower shader (loops, branches) stays far below it; a runaway loop is ~1000x
-UNMEASURED_LIMIT_S = 2.0  # no solution to time (student bundle): 100 x the slowest reference scene here
-REFERENCE_RUNS = 3  # the median of three renders: one stall does not move it
-
-
-def scene_limit(reference_s: float | None, floor: float = FLOOR_S, factor: float = FACTOR) -> float:
-    if reference_s is None:
-        return max(floor, UNMEASURED_LIMIT_S)
-    return max(floor, factor * reference_s)
-
-
-# --- the worker's side ------------------------------------------------------------------------------------
-
-def reference_seconds(state, course, assignment, scene) -> float | None:
-    """The reference solution's render time for ``scene`` in this worker (median of three), or
-    None where the solutions are not shipped. Cached per worker: a measuring worker is fresh."""
-    key = ("reference_seconds", scene.assignment, scene.name, course)
-    if key in state.cache:
-        return state.cache[key]
-    program_key = ("solution_program", scene.assignment, course)
-    if program_key not in state.cache:
-        if not (course.solutions_dir / scene.assignment).is_dir():
-            state.cache[key] = None
-            return None
-        from .jobs import solution_program
-
-        try:
-            state.cache[program_key] = solution_program(state.renderer, course, assignment)[0]
-        except RuntimeError:  # an unreadable or broken solution: the limit cannot follow from it
-            state.cache[key] = None
-            return None
-    program = state.cache[program_key]
-    from .draw import mesh_for, render_scene
-
-    mesh_for(scene)  # built before the clock starts, as the student's render finds it
-    runs = []
-    for _ in range(REFERENCE_RUNS):
-        t0 = time.perf_counter()
-        render_scene(state.renderer, program, scene)
-        runs.append(time.perf_counter() - t0)
-    state.cache[key] = statistics.median(runs)
-    return state.cache[key]
-
-
-class SceneWatch:
-    """Handed to grader.grading.grade_assignment by the grade job: arms each scene's limit, streams
-    each scored scene to the parent (progress data), and leaves out the scenes the parent has."""
-
-    def __init__(self, state, progress, course, assignment, skip=(), measured: bool = False,
-                 floor: float = FLOOR_S, factor: float = FACTOR):
-        self.state, self.progress, self.course, self.assignment = state, progress, course, assignment
-        self.skip, self.measured, self.floor, self.factor = set(skip), measured, floor, factor
-
-    def wanted(self, scene) -> bool:
-        return scene.name not in self.skip
-
-    def rendering(self, scene) -> None:
-        reference = (reference_seconds(self.state, self.course, self.assignment, scene) if self.measured
-                     else None)
-        limit = scene_limit(reference, self.floor, self.factor) if self.measured else self.floor
-        self.progress(f"rendering scene {scene.name}", limit=limit,
-                      data={"scene": scene.name, "limit_s": limit, "reference_s": reference,
-                            "measured": self.measured})
-
-    def rendered(self, scene, following=None) -> None:
-        """The grader's own work starts: no scene limit. ``following``: the scene whose first render
-        is in flight meanwhile (grader.grading), named so a crash is not blamed on the comparison."""
-        beside = f" (scene {following.name} rendering)" if following is not None else ""
-        self.progress(f"comparing scene {scene.name}{beside}")
-
-    def scored(self, scene, result) -> None:
-        self.progress(f"scored scene {scene.name}", data={"scene": scene.name, "result": result})
-
-
 # --- the parent's side ------------------------------------------------------------------------------------
-
-@dataclass
-class Limits:
-    floor: float = FLOOR_S
-    factor: float = FACTOR
-
 
 @dataclass
 class Attempts:
@@ -252,5 +172,4 @@ def _stubs(assignment: Assignment) -> list[SceneResult]:
     return failed_before_rendering(assignment, Status.FAILED, [], why="not rendered").scenes
 
 
-__all__ = ["FLOOR_S", "FACTOR", "UNMEASURED_LIMIT_S", "scene_limit", "reference_seconds", "SceneWatch", "Limits",
-           "grade_with_limits", "assemble"]
+__all__ = ["FLOOR_S", "FACTOR", "UNMEASURED_LIMIT_S", "scene_limit", "Limits", "grade_with_limits", "assemble"]

@@ -14,7 +14,8 @@ from . import __version__
 from .errors import write_log
 from .grading import failed_before_rendering
 from .result import AssignmentResult, Message, ReasonKind, Status, SubmissionResult
-from .pacing import FACTOR, FLOOR_S, Limits, grade_with_limits
+from .pacing import grade_with_limits
+from .timelimits import FACTOR, FLOOR_S, Limits
 from .sandbox import DEFAULT_TIMEOUT_S, Worker
 from .course import Course
 from .course.yamlcheck import SceneError

@@ -11,7 +11,7 @@ import json
 import uuid
 
 from .. import __version__
-from ..pacing import FLOOR_S
+from ..timelimits import FLOOR_S
 from ..sandbox import DEFAULT_TIMEOUT_S
 
 # measured with scripts/peak_memory.py (GRADER_NO_CACHE=1, three runs each, within 3 MB): the bundle's

@@ -5,6 +5,7 @@ from __future__ import annotations
 import statistics
 import time
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from . import compare as cmp
 from . import glsl
@@ -16,19 +17,23 @@ from .gl import BuildError
 from .cache import DocCache, enabled as cache_enabled, grading_key
 from .refstore import ReferenceStore, UnusableReference, reference_label, reference_problems, solution_files
 from .course import Course
-from .course.model import Scene, variant_names
+from .course.model import Assignment, Scene, variant_names
+from .workerstate import AssignmentKey, SceneKey, WorkerState
 from .timelimits import FACTOR, FLOOR_S, scene_limit
+
+if TYPE_CHECKING:
+    from .diagnosis import MistakeStore
 
 REFERENCE_RUNS = 3  # the median of three renders: one stall does not move it
 
 
-def assignment_for(state, course: Course, name: str):
+def assignment_for(state: WorkerState, course: Course, name: str) -> Assignment:
     """The worker's parse of assignment ``name`` of ``course``, kept for the worker's life (a job's
     ``course=`` arrives as a fresh copy each call: its own cache is empty)."""
-    key = ("assignment", name, course)
-    if key not in state.cache:
-        state.cache[key] = course.load(name)
-    return state.cache[key]
+    key = AssignmentKey(course, name)
+    if key not in state.assignments:
+        state.assignments[key] = course.load(name)
+    return state.assignments[key]
 
 
 class SolutionError(ReportedError, RuntimeError):
@@ -79,10 +84,9 @@ def render_with_solution(renderer, course: Course, scene: Scene, assignment, bui
     return cmp.quantize(frame.color), frame.coverage, frame, problems
 
 
-def store_for(state, course: Course) -> ReferenceStore:
+def store_for(state: WorkerState, course: Course) -> ReferenceStore:
     """The course's reference store, one per worker: a stale reference is rendered from the solution."""
-    key = ("store", course)
-    if key not in state.cache:
+    if course not in state.stores:
         def render(scene, variant=None):
             a = assignment_for(state, course, scene.assignment)
             image, coverage, _, problems = render_with_solution(state.renderer, course, scene, a, variant=variant)
@@ -91,17 +95,16 @@ def store_for(state, course: Course) -> ReferenceStore:
                                         f"{'; '.join(problems)}")
             return image, coverage
 
-        state.cache[key] = ReferenceStore(course.images_dir, course.solutions_dir, render)
-    return state.cache[key]
+        state.stores[course] = ReferenceStore(course.images_dir, course.solutions_dir, render)
+    return state.stores[course]
 
 
-def mistake_store(state, course: Course):
+def mistake_store(state: WorkerState, course: Course) -> MistakeStore:
     from .diagnosis import MistakeStore
 
-    key = ("mistakes", course)
-    if key not in state.cache:
-        state.cache[key] = MistakeStore(course.mistakes_dir)
-    return state.cache[key]
+    if course not in state.mistake_stores:
+        state.mistake_stores[course] = MistakeStore(course.mistakes_dir)
+    return state.mistake_stores[course]
 
 
 def diagnosis_for(state, course: Course, assignment: str | None = None, sources: Sources | None = None):
@@ -111,7 +114,7 @@ def diagnosis_for(state, course: Course, assignment: str | None = None, sources:
 
     store = mistake_store(state, course)
     try:
-        template = store.template_match(assignment, sources) if sources is not None else None
+        template = store.template_match(assignment, sources) if sources is not None and assignment else None
     except Exception:
         template = None
 
@@ -135,7 +138,9 @@ def grade(state, progress, course: Course, assignment: str, sources: Sources, ke
                        FACTOR if factor is None else factor)
     cache, key = None, None
     if not keep_images and cache_enabled() and not skip and not measured:  # a rerun of unchanged work is free (grader/cache.py)
-        cache = state.cache.setdefault("doc_cache", DocCache())
+        if state.doc_cache is None:
+            state.doc_cache = DocCache()
+        cache = state.doc_cache
         mistakes = mistake_store(state, course)  # the hints depend on the known-mistake store too
         key = grading_key(a, sources, store, state.renderer.renderer,
                           mistakes.digest if mistakes.manifest else "")
@@ -161,31 +166,32 @@ def grade(state, progress, course: Course, assignment: str, sources: Sources, ke
 
 # --- scene time limits, the worker's side (the rule: grader/timelimits.py; the parent's: grader/pacing.py) ---
 
-def reference_seconds(state, course, assignment, scene) -> float | None:
+def reference_seconds(state: WorkerState, course: Course, assignment: Assignment, scene: Scene) -> float | None:
     """The reference solution's render time for ``scene`` in this worker (median of three), or
     None where the solutions are not shipped. Cached per worker: a measuring worker is fresh."""
-    key = ("reference_seconds", scene.assignment, scene.name, course)
-    if key in state.cache:
-        return state.cache[key]
-    program_key = ("solution_program", scene.assignment, course)
-    if program_key not in state.cache:
+    key = SceneKey(course, scene.assignment, scene.name)
+    if key in state.reference_seconds:
+        return state.reference_seconds[key]
+    program_key = AssignmentKey(course, scene.assignment)
+    if program_key not in state.solution_programs:
         if not (course.solutions_dir / scene.assignment).is_dir():
-            state.cache[key] = None
+            state.reference_seconds[key] = None
             return None
         try:
-            state.cache[program_key] = solution_program(state.renderer, course, assignment)[0]
+            state.solution_programs[program_key] = solution_program(state.renderer, course, assignment)[0]
         except RuntimeError:  # an unreadable or broken solution: the limit cannot follow from it
-            state.cache[key] = None
+            state.reference_seconds[key] = None
             return None
-    program = state.cache[program_key]
+    program = state.solution_programs[program_key]
     mesh_for(scene)  # built before the clock starts, as the student's render finds it
     runs = []
     for _ in range(REFERENCE_RUNS):
         t0 = time.perf_counter()
         render_scene(state.renderer, program, scene)
         runs.append(time.perf_counter() - t0)
-    state.cache[key] = statistics.median(runs)
-    return state.cache[key]
+    seconds = statistics.median(runs)
+    state.reference_seconds[key] = seconds
+    return seconds
 
 
 class SceneWatch:

@@ -109,14 +109,16 @@ def corpus_sources(assignment: str, corpus_dir: Path) -> dict:
 # --------------------------------------------------------------------------- worker side
 
 def _oracle_reference(state, scene, pow_error: int = 0):
-    key = ("oracle-ref", scene.assignment, scene.label, scene.render_hash, pow_error)
-    if key not in state.cache:
+    from .workerstate import OracleKey
+
+    key = OracleKey(scene.assignment, scene.label, scene.render_hash, pow_error)
+    if key not in state.oracle_references:
         from . import oracle
         from .compare import quantize
 
         frame = oracle.render(scene, pow_error=pow_error)
-        state.cache[key] = (quantize(frame.color.astype(np.float32)), frame.coverage)
-    return state.cache[key]
+        state.oracle_references[key] = (quantize(frame.color.astype(np.float32)), frame.coverage)
+    return state.oracle_references[key]
 
 
 def simulate(state, progress, course, assignment: str, sources: dict, perturbations=None,

@@ -30,6 +30,8 @@ import weakref
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
+from .workerstate import WorkerState
+
 if TYPE_CHECKING:
     from multiprocessing.connection import Connection
     from multiprocessing.process import BaseProcess
@@ -53,22 +55,6 @@ class JobResult:
     stage_limit: float | None = None  # timed_out: the stage's own limit that ran out (None: the job's)
     traceback: str = ""  # error: the worker's traceback, for a log (never shown to a user)
     reported: bool = False  # error: a grader.errors.ReportedError, whose detail is the whole story
-
-
-class WorkerState:
-    """What a worker keeps between jobs: one renderer (created on first use) and caches."""
-
-    def __init__(self) -> None:
-        self._renderer = None
-        self.cache: dict = {}
-
-    @property
-    def renderer(self):
-        if self._renderer is None:
-            from .gl import Renderer
-
-            self._renderer = Renderer()
-        return self._renderer
 
 
 def _limit_resources(memory_limit_mb: int) -> None:

@@ -23,6 +23,7 @@ from ..refstore import ReferenceStore
 from ..planner import plan_scene
 from ..rule import Rule, Scores
 from ..course.model import MeshSpec, variant_names
+from ..workerstate import AssignmentKey, BenchReference, BenchReferenceKey
 
 TRUTH_MAX_SIZE = 2048  # the largest supersampled render (a 2048^2 float readback is 64 MB)
 SKIMAGE_GAUSS = dict(gaussian_weights=True, sigma=1.5, use_sample_covariance=False, data_range=1.0)
@@ -48,28 +49,30 @@ def _draw(renderer, program, scene, float_target: bool = True):
 
 
 def _solution_program(state, course, assignment: str):
-    key = ("bench_solution", assignment, course)
-    if key not in state.cache:
+    """The solution built from its files' text as is (the bench times it; grading prepares its source first)."""
+    key = AssignmentKey(course, assignment)
+    if key not in state.bench_solutions:
         folder = course.solutions_dir / assignment
-        state.cache[key] = state.renderer.build((folder / "shader.vert").read_text(),
-                                                (folder / "shader.frag").read_text())
-    return state.cache[key]
+        state.bench_solutions[key] = state.renderer.build((folder / "shader.vert").read_text(),
+                                                          (folder / "shader.frag").read_text())
+    return state.bench_solutions[key]
 
 
-def _reference(state, course, scene, factor: int = 1):
+def _reference(state, course, scene, factor: int = 1) -> BenchReference:
     """The solution's render of ``scene`` (at ``factor`` x its resolution, box-downsampled), cached,
     with its compare.reference_stats when ``factor`` is 1 (as a grading worker keeps them; the
     truth renders are compared without: at 1024^2 stats take 84 MB, and a worker holding them for
     every render ran out of its 4 GB of address space). A new assignment drops the previous one's."""
-    key = ("bench_ref", scene.assignment, scene.name, tuple(scene.resolution), scene.msaa, factor)
-    if key not in state.cache:
-        for old in [k for k in state.cache if k[0] == "bench_ref" and k[1] != scene.assignment]:
-            del state.cache[old]
+    key = BenchReferenceKey(course, scene.assignment, scene.name, tuple(scene.resolution), scene.msaa, factor)
+    kept = state.bench_references
+    if key not in kept:
+        for old in [k for k in kept if (k.course, k.assignment) != (course, scene.assignment)]:
+            del kept[old]
         prog = _solution_program(state, course, scene.assignment)
         image, coverage = _render_downsampled(state.renderer, prog, scene, factor)
         stats = cmp.reference_stats(image, scene.thresholds) if factor == 1 else None
-        state.cache[key] = (image, coverage, stats)
-    return state.cache[key]
+        kept[key] = BenchReference(image, coverage, stats)
+    return kept[key]
 
 
 def box_downsample(color: np.ndarray, coverage: np.ndarray, factor: int):

@@ -10,6 +10,7 @@ import numpy as np
 from ..grading import grade_assignment
 from ..images import to_rgba8
 from ..jobs import assignment_for, solution_program, store_for
+from ..workerstate import AssignmentKey, CandidateParse
 
 
 def assignment_in(state, course, assignment: str, assignment_text: str | None = None):
@@ -19,12 +20,12 @@ def assignment_in(state, course, assignment: str, assignment_text: str | None = 
         return assignment_for(state, course, assignment)
     from ..course.parse import parse_assignment
 
-    key = ("assignment_text", assignment, hashlib.sha256(assignment_text.encode()).hexdigest())
-    if key not in state.cache:
-        for old in [k for k in state.cache if isinstance(k, tuple) and k[:2] == ("assignment_text", assignment)]:
-            del state.cache[old]  # one candidate set at a time
-        state.cache[key] = parse_assignment(course.file(assignment), assignment_text)
-    return state.cache[key]
+    key, digest = AssignmentKey(course, assignment), hashlib.sha256(assignment_text.encode()).hexdigest()
+    kept = state.candidate_assignments.get(key)
+    if kept is None or kept.digest != digest:  # one candidate set per assignment at a time
+        kept = state.candidate_assignments[key] = CandidateParse(digest, parse_assignment(course.file(assignment),
+                                                                                          assignment_text))
+    return kept.assignment
 
 
 def score_cases(state, progress, course, assignment: str, cases: list, keep_images=(), assignment_text: str | None = None,

@@ -24,26 +24,27 @@ from ..jobs import solution_program
 from ..refstore import reference_problems
 from ..rule import Rule
 from ..course.model import variant_names
+from ..workerstate import AssignmentKey, DesignPrograms
 
 
-def _programs(state, course, assignment, cases: list):
-    """name -> built Program (or None: it did not build), the solution's under None's key ``""``."""
-    key = ("design_programs", assignment.name)
-    cache = state.cache.setdefault(key, {})
-    out = {}
-    if "" not in cache:
-        cache[""] = solution_program(state.renderer, course, assignment)[0]
-    out[""] = cache[""]
+def _programs(state, course, assignment, cases: list) -> dict:
+    """name -> built Program (or None: it did not build), the solution's under None's key ``""``, each
+    accepted variant's under ``variant:NAME``; built once per worker (WorkerState.design_programs)."""
+    key = AssignmentKey(course, assignment.name)
+    kept = state.design_programs.get(key)
+    if kept is None:
+        kept = state.design_programs[key] = DesignPrograms(solution_program(state.renderer, course, assignment)[0])
+    out = {"": kept.solution}
     for variant in variant_names(assignment):  # each accepted variant's solution: a reference too
-        if f"variant:{variant}" not in cache:
-            cache[f"variant:{variant}"] = solution_program(state.renderer, course, assignment, variant=variant)[0]
-        out[f"variant:{variant}"] = cache[f"variant:{variant}"]
+        if variant not in kept.variants:
+            kept.variants[variant] = solution_program(state.renderer, course, assignment, variant=variant)[0]
+        out[f"variant:{variant}"] = kept.variants[variant]
     for name, sources in cases:
         digest = hashlib.sha256((sources.vertex or b"") + b"\0" + (sources.fragment or b"")).hexdigest()
-        if digest not in cache:
+        if digest not in kept.cases:
             program, _ = build_program(state.renderer, assignment, sources)
-            cache[digest] = program
-        out[name] = cache[digest]
+            kept.cases[digest] = program
+        out[name] = kept.cases[digest]
     return out
 
 
@@ -108,11 +109,10 @@ def evaluate(state, progress, course, assignment: str, assignment_text: str, cas
     return out
 
 
-def release(state, progress, assignment: str) -> int:
-    """Free the programs :func:`evaluate` kept for ``assignment``."""
-    cache = state.cache.pop(("design_programs", assignment), {})
-    for program in cache.values():
-        if program is not None:
-            state.renderer.release(program)
-    return len(cache)
-
+def release(state, progress, course, assignment: str) -> int:
+    """Free the programs :func:`evaluate` kept for ``assignment`` of ``course``; how many."""
+    kept = state.design_programs.pop(AssignmentKey(course, assignment), None)
+    programs = kept.all() if kept is not None else []
+    for program in programs:
+        state.renderer.release(program)
+    return len(programs)

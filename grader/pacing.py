@@ -33,6 +33,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING, Any
 
+from .jobs import grade
 from .timelimits import FACTOR, FLOOR_S, UNMEASURED_LIMIT_S, Limits, scene_limit
 
 if TYPE_CHECKING:
@@ -126,7 +127,7 @@ def grade_with_limits(worker, assignment, kwargs: dict, timeout: float, limits: 
     measured = False
     while True:
         skip = sorted(set(attempts.done) | set(attempts.timed_out))
-        result = worker.call("grader.jobs.grade", timeout=timeout, skip=skip, measured=measured,
+        result = worker.call(grade, timeout=timeout, skip=skip, measured=measured,
                              floor_s=limits.floor, factor=limits.factor, **kwargs)
         running = attempts.take(result)
         if result.status == "ok":
@@ -157,7 +158,7 @@ def grade_with_limits(worker, assignment, kwargs: dict, timeout: float, limits: 
         if len(attempts.done) + len(attempts.timed_out) == len(stubs):
             # every scene is decided; one more call (every scene skipped) brings back the build's
             # warnings and diagnostics, which the killed calls could not return
-            result = worker.call("grader.jobs.grade", timeout=timeout, skip=[s.name for s in stubs],
+            result = worker.call(grade, timeout=timeout, skip=[s.name for s in stubs],
                                  measured=False, floor_s=limits.floor, factor=limits.factor, **kwargs)
             attempts.seconds += result.seconds
             base = result.value["result"] if result.status == "ok" else None

@@ -252,21 +252,21 @@ def start_worker(env: dict | None = None):
     return w
 
 
-def _call(worker, target, timeout=600, **kwargs):
-    result = worker.call(target, timeout=timeout, **kwargs)
+def _call(worker, job, timeout=600, **kwargs):
+    result = worker.call(job, timeout=timeout, **kwargs)
     if result.status != "ok":
-        raise RuntimeError(f"{target} {result.status}: {result.detail}")
+        raise RuntimeError(f"{job.__name__} {result.status}: {result.detail}")
     return result.value
 
 
 def run(worker, course, assignment: str, sources: dict, perturbations=None, references=None) -> dict:
-    return _call(worker, "grader.robustness.simulate", course=course, assignment=assignment, sources=sources,
+    return _call(worker, simulate, course=course, assignment=assignment, sources=sources,
                  perturbations=perturbations, references=references)
 
 
 def cross_mesa(worker, other_worker, course, assignment: str, sources: dict) -> dict:
     """Both directions: references of this Mesa graded on the other, and the other's references graded here."""
-    theirs = _call(other_worker, "grader.robustness.render_references", course=course, assignment=assignment)
+    theirs = _call(other_worker, render_references, course=course, assignment=assignment)
     on_other = run(other_worker, course, assignment, sources, ["none"])  # stored (this Mesa's) references
     here = run(worker, course, assignment, sources, ["none"], references=theirs["references"])
     for r in on_other["results"]:

@@ -10,7 +10,7 @@ import platform
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from . import __version__
+from . import __version__, jobs
 from .errors import write_log
 from .grading import failed_before_rendering
 from .result import AssignmentResult, Message, ReasonKind, Status, SubmissionResult
@@ -101,8 +101,8 @@ def grade_entries(worker: Worker, entries, options: Options, document: Submissio
             break
     if not document.renderer and not graded.unavailable and entries:
         # every job crashed or hung: ask a fresh worker, so the result still names the driver
-        info = worker.call("grader.jobs.renderer_info", timeout=60)
-        if info.status == "ok":
+        info = worker.call(jobs.renderer_info, timeout=60)
+        if info.status == "ok" and info.value is not None:
             document.renderer = info.value
     return graded
 

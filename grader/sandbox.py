@@ -7,8 +7,13 @@ child started with ``spawn`` (fork after a GL context exists hangs, moderngl#414
 holds one GL context across jobs, under an address-space limit, and is killed from
 outside when a job overruns its wall-clock timeout. Its parent never creates a context.
 
-A job is a function ``f(state, progress, **kwargs)`` named by its import path, run in
-the worker; ``state`` carries the worker's renderer and caches, ``progress(text)`` says
+A job is a module-level function ``f(state, progress, **kwargs)``, run in the worker:
+``worker.call(jobs.grade, ...)`` sends the function itself, which pickles by its import path
+(module and qualified name), so the worker imports the job's module and the parent has imported
+it too (a job module opens no GL context when imported: grader.gl opens one on first use). It
+returns its own typed result (a dataclass or a NamedTuple: ``JobResult.value``, ``JobResult[T]``
+for a job returning T). ``state`` is the worker's :class:`grader.workerstate.WorkerState` (its
+renderer and what it keeps between jobs, each a named field), ``progress(text)`` says
 what the job is doing (so a crash can be reported as "the shader compiler crashed" or
 "crashed while rendering scene X"). ``progress(text, limit=S)`` also gives that stage its own
 wall-clock limit (until the next note; grader/pacing.py sets each scene's render this way), and
@@ -18,17 +23,18 @@ what a job finished survives a kill.
 
 from __future__ import annotations
 
-import importlib
 import multiprocessing
 import os
+import pickle
 import shutil
 import signal
+import sys
 import tempfile
 import time
 import traceback
 import weakref
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Callable, Generic, TypeVar
 
 from .workerstate import WorkerState
 
@@ -44,10 +50,14 @@ DEFAULT_RECYCLE_AFTER = 40  # jobs per worker: contexts and JIT caches leak a li
 STARTUP_TIMEOUT_S = 120.0
 
 
+T = TypeVar("T")
+Job = Callable[..., T]  # f(state, progress, **kwargs) -> T, defined at a module's top level
+
+
 @dataclass
-class JobResult:
+class JobResult(Generic[T]):
     status: str  # ok | crashed | timed_out | error | unavailable
-    value: Any = None  # what the job returned: its own type, whatever the job is
+    value: T | None = None  # what the job returned (status ok): its own typed result
     detail: str = ""
     stage: str = ""  # the last progress note before the end
     seconds: float = 0.0
@@ -138,15 +148,19 @@ def _worker_main(conn, memory_limit_mb: int, quiet: bool, render_threads: int | 
 
     while True:
         try:
-            job = conn.recv()
+            message = conn.recv_bytes()
         except (EOFError, OSError):
             return
+        try:  # unpickled here, not by recv(): a job whose module cannot be imported is that job's error
+            job = pickle.loads(message)
+        except Exception as exc:
+            conn.send(("error", (f"the job could not be loaded: {type(exc).__name__}: {exc}",
+                                 traceback.format_exc(), False)))
+            continue
         if job is None:
             return
-        target, kwargs = job
         try:
-            module, _, name = target.rpartition(".")
-            func = getattr(importlib.import_module(module), name)
+            func, kwargs = job
             conn.send(("ok", func(state, progress, **kwargs)))
         except Exception as exc:
             from .gl import GLUnavailable
@@ -177,17 +191,19 @@ class Worker:
     """One isolated worker process; ``call`` runs a job in it with a wall-clock timeout.
 
     The worker is replaced after ``recycle_after`` jobs (contexts and JIT caches leak a little)
-    and whenever it died; a fresh one runs ``warm_up`` (a job: target, kwargs) before the
+    and whenever it died; a fresh one runs ``warm_up`` (a job and its kwargs) before the
     next job, outside that job's clock, so a cold start (imports, the GL context, meshes and
-    references) never spends a student's time limit. Without ``warm_up`` it opens the GL context.
+    references) never spends a student's time limit. Without ``warm_up`` it opens the GL context
+    (:func:`open_renderer`).
     """
 
     def __init__(self, memory_limit_mb: int = DEFAULT_MEMORY_LIMIT_MB, recycle_after: int = DEFAULT_RECYCLE_AFTER,
-                 quiet: bool | None = None, render_threads: int | None = None, warm_up: tuple | None = None):
+                 quiet: bool | None = None, render_threads: int | None = None,
+                 warm_up: tuple[Job[Any], dict[str, Any]] | None = None):
         self.memory_limit_mb = memory_limit_mb
         self.render_threads = render_threads  # see render_threads_for
         self.recycle_after = recycle_after
-        self.warm_up = warm_up or ("grader.jobs.renderer_info", {})
+        self.warm_up: tuple[Job[Any], dict[str, Any]] = warm_up or (open_renderer, {})
         self.quiet = (not os.environ.get("GRADER_DEBUG")) if quiet is None else quiet
         self._process: BaseProcess | None = None
         self._conn: Connection | None = None
@@ -264,25 +280,28 @@ class Worker:
             return None
         self.kill()
         self.start()
-        target, kwargs = self.warm_up
-        result = self._run(target, STARTUP_TIMEOUT_S, kwargs)
+        job, kwargs = self.warm_up
+        result = self._run(job, STARTUP_TIMEOUT_S, kwargs)
         self._jobs = 0
         return result if result.status == "unavailable" else None  # other failures show in the next job
 
-    def call(self, target: str, timeout: float = DEFAULT_TIMEOUT_S, **kwargs) -> JobResult:
+    def call(self, job: Job[T], timeout: float = DEFAULT_TIMEOUT_S, **kwargs) -> JobResult[T]:
+        """Run ``job`` (a module-level function, not its name) in the worker under ``timeout``."""
+        job = _sendable(job)  # a lambda, a nested function or a string fails here, in the caller's words
         failed = self.prepare()
         if failed is not None:
             return failed
-        return self._run(target, timeout, kwargs)
+        return self._run(job, timeout, kwargs)
 
-    def _run(self, target: str, timeout: float, kwargs: dict) -> JobResult:
+    def _run(self, job: Job[T], timeout: float, kwargs: dict) -> JobResult[T]:
+        job = _sendable(job)
         self._jobs += 1
         start = time.monotonic()
         stage = "starting"
         conn, process = self._conn, self._process
         assert conn is not None and process is not None  # prepare() started the worker
         try:
-            conn.send((target, kwargs))
+            conn.send((job, kwargs))
         except (OSError, BrokenPipeError):
             self.kill()
             return JobResult("crashed", detail="the worker was gone", stage=stage)
@@ -347,12 +366,38 @@ class Worker:
                          events=events or [])
 
 
-def run_inline(target: str, **kwargs):
+def job_name(job: Job[Any]) -> str:
+    """The import path a job is sent by (module.qualified_name); TypeError for what is not a module-level
+    function, which could not be sent to the worker (pickle sends a function by that path)."""
+    module, qualname = getattr(job, "__module__", None), getattr(job, "__qualname__", "")
+    if isinstance(job, str) or not callable(job) or not module or not qualname or "<" in qualname:
+        raise TypeError(f"a worker job is a function defined at a module's top level, not {job!r}")
+    return f"{module}.{qualname}"
+
+
+def _sendable(job: Job[T]) -> Job[T]:
+    """``job`` as the worker imports it. A job of a module run as ``python -m grader.X`` is ``__main__``'s,
+    which the worker would run as its own ``__mp_main__`` and return classes the parent cannot unpickle:
+    it is sent as grader.X's instead (the module imported by its name)."""
+    job_name(job)
+    main = sys.modules.get("__main__")
+    spec = getattr(main, "__spec__", None)
+    if job.__module__ == "__main__" and spec is not None and spec.name:
+        import importlib
+
+        return getattr(importlib.import_module(spec.name), job.__qualname__)
+    return job
+
+
+def open_renderer(state: WorkerState, progress) -> str:
+    """The default warm-up: open the worker's GL context; the renderer's name."""
+    return state.renderer.renderer
+
+
+def run_inline(job: Job[T], **kwargs) -> T:
     """Run a job function in this process (tests and tools that need no isolation)."""
-    module, _, name = target.rpartition(".")
-    func = getattr(importlib.import_module(module), name)
-    state = _INLINE_STATE
-    return func(state, lambda text, limit=None, data=None: None, **kwargs)
+    job_name(job)
+    return job(_INLINE_STATE, lambda text, limit=None, data=None: None, **kwargs)
 
 
 _INLINE_STATE = WorkerState()

@@ -45,14 +45,14 @@ PROBE = ("import json, sys, moderngl\n"
 
 ORACLE_JOB = r"""
 import json, sys
-from grader import oracle
+from grader import oracle, robustness
 from grader.sandbox import Worker
 from grader.course import Course
 course = Course.builtin()
 out = {}
 with Worker() as w:
     for name in course.names():
-        r = w.call("grader.robustness.render_references", timeout=300, course=course, assignment=name)
+        r = w.call(robustness.render_references, timeout=300, course=course, assignment=name)
         if r.status != "ok":
             out[name] = {"error": f"{r.status}: {r.detail}"}
             continue

@@ -105,7 +105,7 @@ def test_store_is_current():
 def test_solution_passes_every_perturbation_with_margin(worker):
     """The hard cone edges move with the raster: the solution keeps half the failing allowance and SSIM 0.02
     above the floor under jitter, MSAA, fp16 and oracle references (measured worst: docs/accuracy.md)."""
-    result = worker.call("grader.robustness.simulate", timeout=300, course=COURSE, assignment=NAME,
+    result = worker.call(robustness.simulate, timeout=300, course=COURSE, assignment=NAME,
                          sources=robustness.solution_sources(COURSE, NAME))
     assert result.status == "ok", result.detail
     assert not result.value["build_errors"], result.value["build_errors"]

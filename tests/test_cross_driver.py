@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 
 from conftest import COURSE
-from grader import robustness
+from grader import jobs, robustness
 
 ASSIGNMENTS = ("blinn_phong", "phong", "cel", "multi_light", "bump_mapping", "environment_map", "texture_mapping",
                "toon_ramp")
@@ -27,7 +27,7 @@ ASSIGNMENTS = ("blinn_phong", "phong", "cel", "multi_light", "bump_mapping", "en
 def simulated(worker):
     out = {}
     for name in ASSIGNMENTS:
-        result = worker.call("grader.robustness.simulate", timeout=300, course=COURSE, assignment=name,
+        result = worker.call(robustness.simulate, timeout=300, course=COURSE, assignment=name,
                              sources=robustness.solution_sources(COURSE, name))
         assert result.status == "ok", result.detail
         assert not result.value["build_errors"], result.value["build_errors"]
@@ -78,7 +78,7 @@ def test_the_simulation_can_fail(worker):
     vert, frag, _ = robustness.solution_sources(COURSE, "blinn_phong")["reference solution"]
     wrong = frag.replace(b"pow(max(dot(n, h), 0.0), shininess)", b"pow(max(dot(n, h), 0.0), 0.75 * shininess)")
     assert wrong != frag
-    result = worker.call("grader.robustness.simulate", timeout=120, course=COURSE, assignment="blinn_phong",
+    result = worker.call(robustness.simulate, timeout=120, course=COURSE, assignment="blinn_phong",
                          sources={"shininess x 0.75": (vert, wrong, "fail")},
                          perturbations=["none", "jitter +0.5x+0.5y"])
     assert result.status == "ok", result.detail
@@ -105,7 +105,7 @@ def test_references_hold_across_mesa_versions(worker):
     try:
         for name in ASSIGNMENTS:
             out = robustness.cross_mesa(worker, other, COURSE, name, robustness.solution_sources(COURSE, name))
-            assert out["renderer"] != worker.call("grader.jobs.renderer_info").value
+            assert out["renderer"] != worker.call(jobs.renderer_info).value
             a = COURSE.load(name)
             bad = [r for r in out["results"] if not r["passed"] or r["failing_fraction"] >
                    robustness.MARGIN_SHARE * a.scene(r["scene"]).thresholds.max_failing_fraction]

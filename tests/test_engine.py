@@ -178,7 +178,7 @@ def test_shift_of_half_a_pixel_passes_while_a_small_shininess_mistake_fails():
     from dataclasses import replace
 
     from grader import compare as cmp
-    from grader.jobs import render_with_solution
+    from grader.jobs import render_with_solution, renderer_info
     from grader.rule import Rule
     from grader.sandbox import _INLINE_STATE as state
     from grader.sandbox import run_inline
@@ -193,7 +193,7 @@ def test_shift_of_half_a_pixel_passes_while_a_small_shininess_mistake_fails():
         assert problems == []
         return image, coverage
 
-    assert run_inline("grader.jobs.renderer_info")
+    assert run_inline(renderer_info)
     assignment = COURSE.load("blinn_phong")
     scene = assignment.scene("rotated_camera")
     ref, ref_cov = render(scene)

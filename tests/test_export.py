@@ -70,27 +70,74 @@ def _module_name(bundle: Path, path: Path) -> str:
     return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
 
 
+# what sends a worker job: ``worker.call(job, ...)``, the bench's ``call(job)`` / ``runner(job)``, ``run_inline(job)``;
+# and a worker's ``warm_up=(job, kwargs)``
+JOB_CALLERS = {"call", "run_inline", "runner"}
+
+
 def _grader_references(bundle: Path, path: Path):
     """(line, module name, how) of every reference to a grader module in one shipped file: each import
-    statement anywhere (top level, in a function, under a condition), and each string naming one (a worker
-    job "grader.jobs.grade", importlib's argument), whether it names a module or an attribute of one."""
+    statement anywhere (top level, in a function, under a condition); each worker job it sends (a function
+    object since jobs are no longer named by strings: ``worker.call(jobs.grade)``), resolved through the
+    file's own imports to ``module.function``; and each string naming a module (importlib's argument, the
+    CLI's verbs), whether it names a module or an attribute of one."""
     import ast
 
     name = _module_name(bundle, path)
     package = name if path.name == "__init__.py" else name.rpartition(".")[0]
-    for node in ast.walk(ast.parse(path.read_text(), str(path))):
+    tree = ast.parse(path.read_text(), str(path))
+    bound: dict[str, str] = {}  # a name the file binds by an import -> what it names (module or module.attr)
+
+    def absolute(node: ast.ImportFrom) -> str:
+        if not node.level:
+            return node.module or ""
+        up = package.split(".")
+        up = up[:len(up) - (node.level - 1)]
+        return ".".join(up + ([node.module] if node.module else []))
+
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            for alias in node.names:
+                bound[alias.asname or alias.name.partition(".")[0]] = alias.name if alias.asname else \
+                    alias.name.partition(".")[0]
+        elif isinstance(node, ast.ImportFrom):
+            for alias in node.names:
+                bound[alias.asname or alias.name] = f"{absolute(node)}.{alias.name}"
+
+    def dotted(node) -> str | None:
+        if isinstance(node, ast.Name):
+            return bound.get(node.id)
+        if isinstance(node, ast.Attribute):
+            base = dotted(node.value)
+            return f"{base}.{node.attr}" if base else None
+        return None
+
+    def job(node, line):
+        if isinstance(node, ast.Constant) and isinstance(node.value, str):
+            yield line, node.value, "job-string"
+        elif (target := dotted(node)) is not None:
+            yield line, target, "job"
+
+    for node in ast.walk(tree):
         if isinstance(node, ast.Import):
             for alias in node.names:
                 yield node.lineno, alias.name, "import"
         elif isinstance(node, ast.ImportFrom):
-            base = node.module or ""
-            if node.level:
-                up = package.split(".")
-                up = up[:len(up) - (node.level - 1)]
-                base = ".".join(up + ([node.module] if node.module else []))
+            base = absolute(node)
             yield node.lineno, base, "import"
             for alias in node.names:  # from . import oracle: the name may be a module
                 yield node.lineno, f"{base}.{alias.name}", "import-name"
+        elif isinstance(node, ast.Call):
+            func = node.func
+            called = func.attr if isinstance(func, ast.Attribute) else func.id if isinstance(func, ast.Name) else ""
+            if called in JOB_CALLERS and node.args:
+                yield from job(node.args[0], node.lineno)
+            for kw in node.keywords:
+                if kw.arg == "warm_up" and isinstance(kw.value, ast.Tuple) and kw.value.elts:
+                    yield from job(kw.value.elts[0], node.lineno)
+        elif isinstance(node, ast.Assign) and isinstance(node.value, ast.Tuple) and node.value.elts and any(
+                isinstance(t, ast.Attribute) and t.attr == "warm_up" for t in node.targets):
+            yield from job(node.value.elts[0], node.lineno)
         elif isinstance(node, ast.Constant) and isinstance(node.value, str) and node.value.startswith("grader."):
             if all(part.isidentifier() for part in node.value.split(".")):
                 yield node.lineno, node.value, "string"
@@ -120,10 +167,20 @@ def test_no_module_of_the_student_bundle_imports_the_oracle(student_bundle):
     # is absent (the next test runs the bundle's grader --help and its calibrate)
     hidden_verbs = {f"{m}.command" for m in grader.cli.VERBS.values() if f"{m}.command" not in shipped}
     assert hidden_verbs == {"grader.calibrate.command", "grader.design.command"}
-    problems = []
+    problems, jobs = [], set()
     for module, path in sorted(shipped.items()):
         for line, name, how in _grader_references(b, path):
+            if how == "job-string":
+                problems.append(f"{path.relative_to(b)}:{line}: names a worker job by a string ({name!r}): "
+                                f"pass the function")
+                continue
             if name != "grader" and not name.startswith("grader."):
+                continue
+            if how == "job":
+                jobs.add(name)
+                if name.rpartition(".")[0] not in shipped:
+                    problems.append(f"{path.relative_to(b)}:{line}: sends the job {name}, whose module the bundle "
+                                    f"lacks")
                 continue
             if name.startswith("grader.oracle") and name.split(".")[1] == "oracle":
                 problems.append(f"{path.relative_to(b)}:{line}: imports {name}")
@@ -133,6 +190,9 @@ def test_no_module_of_the_student_bundle_imports_the_oracle(student_bundle):
             elif how == "string" and name not in shipped and name.rpartition(".")[0] not in shipped:
                 problems.append(f"{path.relative_to(b)}:{line}: names {name!r}, which the bundle lacks")
     assert not problems, "\n".join(problems)
+    # the walk sees the jobs the shipped verbs send (a form it did not know would find none and prove nothing)
+    assert {"grader.jobs.grade", "grader.jobs.renderer_info", "grader.jobs.warm", "grader.stress.jobs.stress",
+            "grader.reference.jobs.render_assignment", "grader.bench.jobs.sweep_case"} <= jobs, sorted(jobs)
 
 
 def test_every_module_of_the_student_bundle_imports_without_the_oracle(student_bundle):

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from conftest import COURSE
-from grader import oracle
+from grader import oracle, robustness
 from grader.images import read_reference_png
 from grader.refstore import ReferenceStore
 
@@ -172,7 +172,7 @@ def test_float_renders_agree_with_the_oracle_far_below_one_8_bit_step(worker):
     worst = (0.0, "")
     worst_textured = (0.0, "")
     for name in COURSE.names():
-        result = worker.call("grader.robustness.render_references", timeout=120, course=COURSE, assignment=name, raw=True)
+        result = worker.call(robustness.render_references, timeout=120, course=COURSE, assignment=name, raw=True)
         assert result.status == "ok", result.detail
         for scene in (r for s in COURSE.load(name).scenes for r in s.renders):
             color, coverage = result.value["references"][scene.label]

@@ -14,7 +14,7 @@ import pytest
 from PIL import Image
 from scipy import ndimage
 
-from grader import oracle, sampling
+from grader import oracle, robustness, sampling
 from grader.oracle.models.common import only_texture
 from grader.course import Course
 
@@ -109,7 +109,7 @@ def _course(root, name, yaml_text, solution, images):
 
 
 def _render(worker, root, name):
-    result = worker.call("grader.robustness.render_references", timeout=120, course=Course(root), assignment=name,
+    result = worker.call(robustness.render_references, timeout=120, course=Course(root), assignment=name,
                          raw=True)
     assert result.status == "ok", result.detail
     return result.value["references"], result.value["renderer"]

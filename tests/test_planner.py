@@ -104,7 +104,7 @@ def plan_probe(state, progress, assignment: str, vertex: str, fragment: str) -> 
 def probe(worker):
     vert = (ROOT / "reference" / "solutions" / "blinn_phong" / "shader.vert").read_text()
     frag = (ROOT / "reference" / "solutions" / "blinn_phong" / "shader.frag").read_text()
-    res = worker.call("test_planner.plan_probe", timeout=120, assignment="blinn_phong", vertex=vert, fragment=frag)
+    res = worker.call(plan_probe, timeout=120, assignment="blinn_phong", vertex=vert, fragment=frag)
     if res.status != "ok" and "No module named 'test_planner'" in res.detail:
         pytest.skip("the worker cannot import test modules")
     assert res.status == "ok", res.detail

@@ -137,7 +137,7 @@ def warnings_both_ways(state, progress, vertex: str, fragment: str) -> dict:
 def test_the_check_beside_the_renders_says_what_a_check_before_them_says(worker):
     # 'attribute' in a core vertex shader and gl_FragColor: two findings, vertex stage first
     vert = VERT.replace("in vec3 position;", "attribute vec3 position;")
-    out = worker.call("test_portability.warnings_both_ways", timeout=120, vertex=vert, fragment=LAX_FRAG)
+    out = worker.call(warnings_both_ways, timeout=120, vertex=vert, fragment=LAX_FRAG)
     assert out.status == "ok", out.detail
     found = [w for w in out.value["built"] if "portability" in w]
     assert len(found) == 2 and "shader.vert" in found[0] and "gl_FragColor" in found[1]
@@ -162,7 +162,7 @@ def test_a_worker_killed_mid_job_leaves_no_temporary_file():
     from grader.sandbox import Worker
 
     with Worker() as w:
-        result = w.call("test_portability.hold_a_temporary_file", timeout=3, seconds=60)
+        result = w.call(hold_a_temporary_file, timeout=3, seconds=60)
     assert result.status == "timed_out"
     held = Path(result.stage)  # the file's path, as the job said it
     assert held.parent.parent == Path(tempfile.gettempdir()) and held.parent.name.startswith("grader-worker-")

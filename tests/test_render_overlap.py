@@ -30,7 +30,7 @@ def read_back_early_probe(state, progress) -> dict:
 
 
 def test_a_render_in_flight_is_read_back_before_the_next_draw_reuses_its_framebuffer(worker):
-    out = worker.call("test_render_overlap.read_back_early_probe", timeout=120)
+    out = worker.call(read_back_early_probe, timeout=120)
     assert out.status == "ok", out.detail
     assert out.value == {"same_size": True, "identical": True, "other_differs": True}
 
@@ -69,7 +69,7 @@ def test_overlapped_rendering_grades_exactly_like_rendering_one_scene_at_a_time(
     _, frag = solution("blinn_phong")
     wrong = frag.replace("max(dot(n, h), 0.0)", "dot(n, h)")  # NaN highlights: every scene compared in full
     assert wrong != frag
-    out = worker.call("test_render_overlap.grade_both_ways", timeout=300, fragment=wrong)
+    out = worker.call(grade_both_ways, timeout=300, fragment=wrong)
     assert out.status == "ok", out.detail
     overlapped, one_by_one = out.value["overlapped"], out.value["one_by_one"]
     assert overlapped == one_by_one

@@ -14,7 +14,7 @@ import pytest
 from PIL import Image
 from scipy import ndimage
 
-from grader import oracle, sampling
+from grader import oracle, robustness, sampling
 from grader.oracle.models.common import normalize
 from grader.course import Course
 from grader.textures import Texture
@@ -98,7 +98,7 @@ def _course(root, textures: dict, frag: str, sampler: str):
 
 
 def _gl_renders(worker, root) -> dict:
-    result = worker.call("grader.robustness.render_references", timeout=300, course=Course(root), assignment="probe",
+    result = worker.call(robustness.render_references, timeout=300, course=Course(root), assignment="probe",
                          raw=True)
     assert result.status == "ok", result.detail
     return result.value["references"]

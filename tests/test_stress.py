@@ -16,6 +16,7 @@ import pytest
 from conftest import ASSIGNMENTS, COURSE, ROOT, SOLUTIONS, run_cli, solution
 from grader import ubprobe
 from grader.stress.command import stress_folder
+from grader.stress.jobs import probe_build_messages
 
 LECTURE = ROOT / "tests" / "data" / "lecture_shader"
 VERT, FRAG = solution("blinn_phong")
@@ -147,11 +148,11 @@ def test_fragment_output_is_found():
 def test_probe_keeps_the_students_line_numbers(worker):
     frag = FRAG.replace("vec3 v = normalize(-epos);", "vec3 v = normalize(-epos)")  # missing ';'
     line = next(i for i, t in enumerate(frag.split("\n"), 1) if "normalize(-epos)" in t)
-    result = worker.call("grader.stress.jobs.probe_build_messages", vertex=VERT, fragment=frag)
+    result = worker.call(probe_build_messages, vertex=VERT, fragment=frag)
     assert result.status == "ok"
     lines = {d["line"] for d in result.value if d["severity"] == "error"}
     assert lines and lines <= {line, line + 1}, (line, result.value)
-    ok = worker.call("grader.stress.jobs.probe_build_messages", vertex=VERT, fragment=FRAG)
+    ok = worker.call(probe_build_messages, vertex=VERT, fragment=FRAG)
     assert ok.value == []
 
 
@@ -213,7 +214,7 @@ def test_probe_keeps_extension_directives_first(worker):
     assert probed.index("#extension") < probed.index("_ub_flags")
     frag = frag.replace("vec3 v = normalize(-epos);", "vec3 v = normalize(-epos)")
     line = next(i for i, t in enumerate(frag.split("\n"), 1) if "normalize(-epos)" in t)
-    result = worker.call("grader.stress.jobs.probe_build_messages", vertex=VERT, fragment=frag)
+    result = worker.call(probe_build_messages, vertex=VERT, fragment=frag)
     lines = {d["line"] for d in result.value if d["severity"] == "error"}
     assert lines and lines <= {line, line + 1}, result.value
 

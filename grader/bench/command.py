@@ -17,10 +17,17 @@ import tempfile
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any, TypeVar, cast
 
+from .. import jobs as grading_jobs
 from ..course import Course
+from . import jobs as bench_jobs
 from .report import write_outputs
+
+if TYPE_CHECKING:
+    from ..sandbox import Job
+
+T = TypeVar("T")
 
 EXIT_OK, EXIT_UNUSABLE = 0, 2
 # pyproject.toml's bench extra, imported only inside the bench's functions: requirements.txt (a grading
@@ -144,8 +151,9 @@ def solution_sources(course: Course, assignment: str):
 # --- worker calls -----------------------------------------------------------------------------------
 
 class Runner:
-    """Calls the bench's jobs (grader.bench.jobs.NAME, named by NAME: each gets ``course=``) and any other
-    job named by its import path, with the arguments given, in one worker."""
+    """Calls jobs in one worker: ``runner(bench_jobs.sweep_case, ...)`` a bench job (grader/bench/jobs.py), which gets
+    ``course=`` too; ``runner.call(job, ...)`` any other job with the arguments given. A job that does not
+    return is a BenchError."""
 
     def __init__(self, course: Course):
         from ..sandbox import Worker
@@ -153,13 +161,14 @@ class Runner:
         self.course = course
         self.worker = Worker(recycle_after=10 ** 6)
 
-    def __call__(self, target: str, timeout: float = 900.0, **kwargs):
-        if "." not in target:
-            target, kwargs = f"grader.bench.jobs.{target}", dict(kwargs, course=self.course)
-        result = self.worker.call(target, timeout=timeout, **kwargs)
+    def __call__(self, job: Job[T], timeout: float = 900.0, **kwargs) -> T:
+        return self.call(job, timeout, course=self.course, **kwargs)
+
+    def call(self, job: Job[T], timeout: float = 900.0, **kwargs) -> T:
+        result = self.worker.call(job, timeout=timeout, **kwargs)
         if result.status != "ok":
-            raise BenchError(f"bench job {target} {result.status}: {result.detail.strip()[:400]}")
-        return result.value
+            raise BenchError(f"bench job {job.__name__} {result.status}: {result.detail.strip()[:400]}")
+        return cast(T, result.value)  # status ok: the job's own value
 
     def close(self):
         self.worker.close()
@@ -202,7 +211,7 @@ def run_sweep(call, profile: Profile, corpus: Path, log) -> tuple[list, dict]:
         for i, case in enumerate(cases):
             log(f"sweep {assignment}/{case.name} ({i + 1}/{len(cases)})")
             timing = i < profile.timing_cases
-            res = call("sweep_case", assignment=assignment, vertex=case.vertex, fragment=case.fragment,
+            res = call(bench_jobs.sweep_case, assignment=assignment, vertex=case.vertex, fragment=case.fragment,
                        configs=[c for c in configs if not c["heavy"] or (first if profile.name == "quick" else timing)],
                        repeats=profile.repeats if timing else 1,
                        truth_factor=profile.truth_factor, max_scenes=profile.max_scenes)
@@ -266,21 +275,21 @@ def run_ratio(call, profile: Profile, log) -> dict:
     log("reference submission: warm-up pass (references loaded, meshes built, shaders in Mesa's cache)")
     for assignment in profile.assignments:
         src = solution_sources(profile.course, assignment)
-        call("fast_grade", assignment=assignment, sources=src)
-        call("naive_grade", assignment=assignment, sources=src)
+        call(bench_jobs.fast_grade, assignment=assignment, sources=src)
+        call(bench_jobs.naive_grade, assignment=assignment, sources=src)
     for rep in range(profile.ratio_repeats):
         log(f"reference submission: shipped path against the straightforward loop ({rep + 1}/{profile.ratio_repeats})")
         f_total, variant_totals = 0.0, {k: 0.0 for k in flags}
         for assignment in profile.assignments:
             src = solution_sources(profile.course, assignment)
-            res = call("fast_grade", assignment=assignment, sources=src)
+            res = call(bench_jobs.fast_grade, assignment=assignment, sources=src)
             f_total += res["seconds"]
             if rep == 0:
                 scenes += len(res["verdicts"])
             for name, kw in flags.items():
                 if name != "naive" and rep > 0 and profile.name == "smoke":
                     continue
-                r = call("naive_grade", assignment=assignment, sources=src, **kw)
+                r = call(bench_jobs.naive_grade, assignment=assignment, sources=src, **kw)
                 variant_totals[name] += r["seconds"]
                 if name == "naive":
                     for k, v in r["phases"].items():
@@ -397,20 +406,20 @@ def run_worker_skips(runner, profile: Profile, corpus: Path, log) -> list:
     ok = [c for c in load_cases(corpus, assignment) if c.correct]
     student = (Sources(ok[0].vertex.encode(), ok[0].fragment.encode()) if ok else solution_sources(profile.course, assignment))
     log("skips: planner, uniforms, comparison shortcuts, stored references")
-    rows = [tuple(r) for r in runner("skip_savings", assignment=assignment, student=student,
+    rows = [tuple(r) for r in runner(bench_jobs.skip_savings, assignment=assignment, student=student,
                                    repeats=3 if profile.name == "smoke" else 7)]
     # a program that does not build: nothing is rendered
     assert student.fragment is not None  # both ways above read both files
     broken = Sources(student.vertex, student.fragment + b"\nthis is not glsl;\n")
-    t_broken = _med([runner("compile_error_grade", assignment=assignment, sources=broken)["seconds"]
+    t_broken = _med([runner(bench_jobs.compile_error_grade, assignment=assignment, sources=broken)["seconds"]
                      for _ in range(3)])
-    t_ok = _med([runner("fast_grade", assignment=assignment, sources=student)["seconds"] for _ in range(3)])
+    t_ok = _med([runner(bench_jobs.fast_grade, assignment=assignment, sources=student)["seconds"] for _ in range(3)])
     rows.append(("compile error: scenes not rendered", t_broken, t_ok, "per assignment"))
     # an absent assignment: no worker job at all, against the round trip that reports it missing
     missing = Sources(None, None, problems=["shader.vert: missing", "shader.frag: missing"])
     t0 = time.perf_counter()
     for _ in range(5):
-        runner.worker.call("grader.jobs.grade", timeout=60, course=profile.course, assignment=assignment,
+        runner.worker.call(grading_jobs.grade, timeout=60, course=profile.course, assignment=assignment,
                            sources=missing)
     rows.append(("absent assignment: no job sent", 0.0, (time.perf_counter() - t0) / 5, "per assignment"))
     return rows
@@ -433,7 +442,7 @@ def run_texture_cost(runner, profile: Profile, log) -> dict | None:
         return None
     log(f"textures: {textured} against the same scene untextured ({plain}), uploads counted")
     runner.worker.close()  # a fresh worker: nothing uploaded yet
-    return runner("texture_cost", textured=textured, plain=plain, repeats=5 if profile.name == "smoke" else 15)
+    return runner(bench_jobs.texture_cost, textured=textured, plain=plain, repeats=5 if profile.name == "smoke" else 15)
 
 
 def missing_extra() -> list[str]:
@@ -496,7 +505,7 @@ def run(args) -> int:
 def _measure(profile: Profile, corpus: Path, work: Path, log):
     runner = Runner(profile.course)
     try:
-        renderer = runner("grader.jobs.renderer_info")
+        renderer = runner.call(grading_jobs.renderer_info)
         log(f"renderer: {renderer}; profile {profile.name}; corpus {corpus}")
         rows, info = run_sweep(runner, profile, corpus, log)
         # a fresh worker for the rest: the sweep keeps references at every resolution (about 1 GB
@@ -505,12 +514,12 @@ def _measure(profile: Profile, corpus: Path, work: Path, log):
         ratio = run_ratio(runner, profile, log)
         log("scaling: triangles, resolution, scenes")
         scaling = [{"curve": "triangles", "x": r["triangles"], "jobs": 1, "seconds": r["render_s"] + r["readback_s"]}
-                   for r in runner("triangles_scaling", assignment=profile.assignments[0],
+                   for r in runner(bench_jobs.triangles_scaling, assignment=profile.assignments[0],
                                    counts=list(profile.triangles), repeats=profile.repeats)]
         src = solution_sources(profile.course, profile.assignments[0])
         ok = [c for c in load_cases(corpus, profile.assignments[0]) if c.correct]
         vert, frag = (ok[0].vertex, ok[0].fragment) if ok else (src.vertex.decode(), src.fragment.decode())
-        res_rows = runner("resolution_scaling", assignment=profile.assignments[0], vertex=vert, fragment=frag,
+        res_rows = runner(bench_jobs.resolution_scaling, assignment=profile.assignments[0], vertex=vert, fragment=frag,
                           sizes=list(profile.sizes), repeats=profile.repeats)
         for r in res_rows:
             scaling.append({"curve": "resolution_render_readback", "x": r["pixels"], "jobs": 1,
@@ -519,7 +528,7 @@ def _measure(profile: Profile, corpus: Path, work: Path, log):
         from ..grading import Sources
 
         student = Sources(vert.encode(), frag.encode())
-        for r in runner("scenes_scaling", assignment=profile.assignments[0], sources=student,
+        for r in runner(bench_jobs.scenes_scaling, assignment=profile.assignments[0], sources=student,
                         counts=list(profile.scene_counts), repeats=profile.repeats):
             scaling.append({"curve": "scenes", "x": r["scenes"], "jobs": 1, "seconds": r["seconds"]})
         skips = run_worker_skips(runner, profile, corpus, log)

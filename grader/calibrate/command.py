@@ -22,6 +22,7 @@ from .claims import CLAIMS_FILE, check_texts, load_claims
 from .coverage import measure as measure_coverage, print_coverage
 from .variants import measure as measure_variants, print_variants
 from .margins import analyse
+from .jobs import score_cases
 
 
 
@@ -146,7 +147,7 @@ def run(args) -> int:
             if template is not None:  # graded beside the corpus, kept out of the margins
                 keep.append(TEMPLATE)
                 jobs.append((TEMPLATE, Sources(template.vertex, template.fragment)))
-            result = worker.call("grader.calibrate.jobs.score_cases", timeout=600, course=course,
+            result = worker.call(score_cases, timeout=600, course=course,
                                  assignment=a.name, cases=jobs, keep_images=keep)
             if result.status != "ok":
                 print(job_failure_line(result, f"calibrating {a.name}"), file=sys.stderr)

@@ -8,13 +8,14 @@ import sys
 
 from .. import coverage
 from ..lighting import model as lighting_model
+from .jobs import clipped_shares
 
 
 def measure(worker, course, assignment, assignment_text: str | None = None, scenes=None) -> dict:
     """The coverage report of ``assignment`` (its scenes named in ``scenes``, all by default). The geometry
     is pure NumPy here; only the clipped sums need the solution's render, one worker job."""
     chosen = [s for s in assignment.scenes if scenes is None or s.name in scenes]
-    result = worker.call("grader.calibrate.jobs.clipped_shares", timeout=300, course=course,
+    result = worker.call(clipped_shares, timeout=300, course=course,
                          assignment=assignment.name,
                          assignment_text=assignment_text, scenes=None if scenes is None else list(scenes))
     clipped = result.value if result.status == "ok" else {}

@@ -13,6 +13,7 @@ import numpy as np
 from ..errors import job_failure_line
 from ..atomic import write_text
 from ..calibrate.coverage import measure as measure_coverage
+from ..calibrate.jobs import score_cases
 from ..calibrate.margins import analyse
 from ..corpus import CorpusError, load_corpus
 from ..coverage import LABELS, NAMES, SHOWN_SHARE, light_kinds, not_applicable, scene_shares, shown
@@ -25,6 +26,7 @@ from ..course.parse import parse_assignment
 from ..course.design import design_of
 from ..course.yamlcheck import SceneError, load_yaml
 from .candidates import candidate, mutate
+from .jobs import evaluate
 from .ranges import _plain, derive
 from .select import select
 from .writer import assignment_text, scene_block
@@ -167,7 +169,7 @@ class _Design:
     def evaluate(self, worker, names, t0, budget) -> None:
         for start in range(0, len(names), BATCH):
             batch = names[start:start + BATCH]
-            result = worker.call("grader.design.jobs.evaluate", timeout=60 + 10 * len(batch) * len(self.jobs) / 10,
+            result = worker.call(evaluate, timeout=60 + 10 * len(batch) * len(self.jobs) / 10,
                                  course=self.course, assignment=self.name, assignment_text=self.text(batch),
                                  cases=self.jobs, resolution=list(self.ranges.search_resolution))
             if result.status in ("error", "unavailable") and not result.events:
@@ -187,7 +189,7 @@ class _Design:
 
     def confirm(self, worker, names) -> dict:
         """Each named candidate graded at its own resolution by calibrate's job: {candidate: per-case numbers}."""
-        result = worker.call("grader.calibrate.jobs.score_cases", timeout=600, course=self.course,
+        result = worker.call(score_cases, timeout=600, course=self.course,
                              assignment=self.name, cases=self.jobs, assignment_text=self.text(names))
         if result.status != "ok":
             raise RuntimeError(job_failure_line(result, f"confirming {', '.join(names)}").removeprefix("grader: "))
@@ -334,7 +336,7 @@ def run(args) -> int:
                 d.blocks[new] = scene_block(d.candidates[new])
             # the final numbers: the designed scenes and the assignment's own, graded as calibrate grades them
             both = d.text(final, own=True)
-            result = worker.call("grader.calibrate.jobs.score_cases", timeout=900, course=d.course,
+            result = worker.call(score_cases, timeout=900, course=d.course,
                                  assignment=d.name, cases=d.jobs, assignment_text=both)
             if result.status != "ok":
                 raise RuntimeError(job_failure_line(result, "grading the designed scenes").removeprefix("grader: "))

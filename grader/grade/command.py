@@ -32,6 +32,7 @@ from typing import TYPE_CHECKING
 from ..archive import ArchiveError, extract, is_archive
 from ..atomic import write_text
 from ..result import Message, SubmissionResult
+from ..jobs import warm
 from ..runner import Options, grade_folder, new_result
 from ..course.yamlcheck import SceneError
 from ..submission import SubmissionError
@@ -300,7 +301,7 @@ class ClassRun:
         if not hasattr(self.local, "worker"):
             # a fresh (or recycled) worker is warmed before its first student: meshes, references, hints
             self.local.worker = Worker(render_threads=render_threads_for(self.jobs), warm_up=(
-                "grader.jobs.warm", {"course": self.options.course, "assignments": self.columns}))
+                warm, {"course": self.options.course, "assignments": self.columns}))
             with self.lock:
                 self.workers.append(self.local.worker)
         return self.local.worker

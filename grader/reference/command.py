@@ -18,6 +18,7 @@ from ..refstore import load_manifest, reference_key, reference_label, solution_f
 from ..sandbox import Worker
 from ..course.model import variant_names
 from ..course.yamlcheck import SceneError
+from .jobs import render_assignment
 
 def package_versions() -> dict:
     """The installed versions of the grader's own dependencies (from its metadata: pyproject.toml's list)."""
@@ -48,7 +49,7 @@ def run(args) -> int:
 
 
 def _render_all(worker, course, assignment, variant=None):
-    result = worker.call("grader.reference.jobs.render_assignment", timeout=300, course=course,
+    result = worker.call(render_assignment, timeout=300, course=course,
                          assignment=assignment.name, variant=variant)
     if result.status != "ok":
         which = assignment.name + (f" (accepted variant {variant})" if variant else "")

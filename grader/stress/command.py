@@ -11,6 +11,7 @@ from ..runner import explain_failure
 from ..sandbox import Worker
 from ..course.yamlcheck import SceneError
 from ..submission import SubmissionError, locate, read_sources
+from .jobs import stress
 
 EXIT_CLEAN, EXIT_FINDINGS, EXIT_UNUSABLE = 0, 1, 2
 DEFAULT_TIMEOUT_S = 120.0  # six scenes x ~40 renders: 1.2-1.9 s measured (docs/security.md)
@@ -34,13 +35,13 @@ def stress_folder(path: Path, assignment: str, course, timeout: float = DEFAULT_
     own = worker is None
     worker = worker or Worker()
     try:
-        result = worker.call("grader.stress.jobs.stress", timeout=timeout, course=course, assignment=assignment,
+        result = worker.call(stress, timeout=timeout, course=course, assignment=assignment,
                              sources=sources)
     finally:
         if own:
             worker.close()
     if result.status == "ok":
-        doc.update(result.value)
+        doc.update(result.value or {})
         doc["seconds"] = round(result.seconds, 3)
     elif result.status == "unavailable":
         doc["errors"].append(result.detail)

@@ -20,6 +20,7 @@ from typing import TYPE_CHECKING
 from ..atomic import write_json
 from ..errors import report_internal_error
 from ..result import Message, Status
+from ..jobs import warm
 from ..runner import Options, grade_entries, new_result
 from ..sandbox import Worker
 from ..course.yamlcheck import SceneError
@@ -86,7 +87,7 @@ class WatchSession:
 
     def _warm_with(self, assignments) -> None:
         """What a fresh worker loads before its first job: these assignments' meshes, references, hints."""
-        self.worker.warm_up = ("grader.jobs.warm", {"course": self.course, "assignments": list(assignments),
+        self.worker.warm_up = (warm, {"course": self.course, "assignments": list(assignments),
                                                     "hints": True})
 
     def assignments_of(self, changes) -> set | None:

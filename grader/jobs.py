@@ -4,13 +4,14 @@ from __future__ import annotations
 
 import statistics
 import time
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 from . import compare as cmp
 from . import glsl
 from .draw import mesh_for, render_scene
-from .grading import Outcome, Sources, grade_assignment, unused_declarations
+from .grading import Outcome, SceneImages, Sources, grade_assignment, unused_declarations
 from .result import AssignmentResult, Status
 from .errors import ReportedError
 from .gl import BuildError
@@ -25,6 +26,16 @@ if TYPE_CHECKING:
     from .diagnosis import MistakeStore
 
 REFERENCE_RUNS = 3  # the median of three renders: one stall does not move it
+
+
+@dataclass
+class GradeResult:
+    """What :func:`grade` returns: the assignment's result, and what the report shows of it."""
+
+    result: AssignmentResult
+    renderer: str  # the worker's GL renderer
+    images: dict[str, SceneImages] = field(default_factory=dict)  # render label -> images (keep_images only)
+    cached: bool = False  # read from the graded-document cache (grader/cache.py), not graded afresh
 
 
 def assignment_for(state: WorkerState, course: Course, name: str) -> Assignment:
@@ -129,7 +140,7 @@ def diagnosis_for(state, course: Course, assignment: str | None = None, sources:
 
 
 def grade(state, progress, course: Course, assignment: str, sources: Sources, keep_images: bool = False,
-          skip=(), measured: bool = False, floor_s: float | None = None, factor: float | None = None) -> dict:
+          skip=(), measured: bool = False, floor_s: float | None = None, factor: float | None = None) -> GradeResult:
     """Grade one assignment; ``skip``, ``measured``, ``floor_s`` and ``factor`` are the scene time
     limits' (grader/pacing.py: the parent leaves out the scenes it already has; :class:`SceneWatch`)."""
     a = assignment_for(state, course, assignment)
@@ -146,8 +157,7 @@ def grade(state, progress, course: Course, assignment: str, sources: Sources, ke
                           mistakes.digest if mistakes.manifest else "")
         doc = cache.get(key)
         if doc is not None:
-            return {"result": AssignmentResult.from_json(doc), "images": {}, "renderer": state.renderer.renderer,
-                    "cached": True}
+            return GradeResult(AssignmentResult.from_json(doc), state.renderer.renderer, cached=True)
     outcome: Outcome = grade_assignment(state.renderer, a, sources, store, keep_images=keep_images, progress=progress,
                                         diagnose=diagnosis_for(state, course, a.name, sources), watch=watch)
     # a scene whose stored reference is out of date says so, whichever references this worker had
@@ -161,7 +171,7 @@ def grade(state, progress, course: Course, assignment: str, sources: Sources, ke
             result.stale_reference = True
     if cache is not None and outcome.result.status is not Status.TIMED_OUT:
         cache.put(key, outcome.result.to_json())
-    return {"result": outcome.result, "images": outcome.images, "renderer": state.renderer.renderer}
+    return GradeResult(outcome.result, state.renderer.renderer, outcome.images)
 
 
 # --- scene time limits, the worker's side (the rule: grader/timelimits.py; the parent's: grader/pacing.py) ---

@@ -37,8 +37,10 @@ from .jobs import grade
 from .timelimits import FACTOR, FLOOR_S, UNMEASURED_LIMIT_S, Limits, scene_limit
 
 if TYPE_CHECKING:
+    from .jobs import GradeResult
     from .result import AssignmentResult, SceneResult
     from .course.model import Assignment
+    from .sandbox import JobResult, Worker
 
 # --- the parent's side ------------------------------------------------------------------------------------
 
@@ -115,7 +117,8 @@ def assemble(assignment: Assignment, base: AssignmentResult | None, attempts: At
     return out
 
 
-def grade_with_limits(worker, assignment, kwargs: dict, timeout: float, limits: Limits | None = None):
+def grade_with_limits(worker: Worker, assignment: Assignment, kwargs: dict, timeout: float,
+                      limits: Limits | None = None) -> tuple[JobResult[GradeResult], AssignmentResult | None]:
     """Grade one assignment through ``worker`` under the scene limits above.
 
     Returns (JobResult of the last call, grader.result.AssignmentResult or None). None: the job failed
@@ -130,12 +133,12 @@ def grade_with_limits(worker, assignment, kwargs: dict, timeout: float, limits: 
         result = worker.call(grade, timeout=timeout, skip=skip, measured=measured,
                              floor_s=limits.floor, factor=limits.factor, **kwargs)
         running = attempts.take(result)
-        if result.status == "ok":
+        if result.status == "ok" and result.value is not None:
             if stubs is None and not attempts.timed_out and attempts.calls == 1:
-                return result, result.value["result"]  # the usual case: one call, every scene
+                return result, result.value.result  # the usual case: one call, every scene
             stubs = stubs or _stubs(assignment)
             result.seconds = attempts.seconds
-            return result, assemble(assignment, result.value["result"], attempts, stubs)
+            return result, assemble(assignment, result.value.result, attempts, stubs)
         if result.status != "timed_out" or running is None:
             if result.status == "timed_out" and attempts.done:  # the job's own limit, between scenes
                 stubs = stubs or _stubs(assignment)
@@ -161,7 +164,7 @@ def grade_with_limits(worker, assignment, kwargs: dict, timeout: float, limits: 
             result = worker.call(grade, timeout=timeout, skip=[s.name for s in stubs],
                                  measured=False, floor_s=limits.floor, factor=limits.factor, **kwargs)
             attempts.seconds += result.seconds
-            base = result.value["result"] if result.status == "ok" else None
+            base = result.value.result if result.status == "ok" and result.value is not None else None
             result.seconds = attempts.seconds
             return result, assemble(assignment, base, attempts, stubs)
 

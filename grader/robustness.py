@@ -30,10 +30,9 @@ import sys
 from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
-
 
 
 @dataclass(frozen=True)
@@ -63,6 +62,32 @@ PERTURBATIONS = (
     Perturbation("oracle refs, pow at GLSL limit", oracle_reference=True, pow_error=1),
 )
 BY_NAME = {p.name: p for p in PERTURBATIONS}
+
+
+
+class SimulatedRender(NamedTuple):
+    """One shader's render of one scene under one perturbation, graded as grading does."""
+
+    variant: str  # the shader's name (a corpus case, "reference solution")
+    expect: str  # pass | fail
+    perturbation: str
+    scene: str  # the render's label
+    ssim: float
+    failing_fraction: float
+    passed: bool
+    margin_ok: bool  # passed with the margin below (and no NaN/Inf)
+
+
+class Simulation(NamedTuple):
+    renderer: str
+    results: list[SimulatedRender]
+    build_errors: dict[str, str]  # shader -> why it did not build
+
+
+class References(NamedTuple):
+    renderer: str
+    references: dict[str, tuple[np.ndarray, np.ndarray]]  # render label -> (image, coverage)
+
 
 # "with margin": a correct shader may use at most this share of a scene's allowance
 MARGIN_SHARE = 0.5  # of max_failing_fraction
@@ -122,7 +147,7 @@ def _oracle_reference(state, scene, pow_error: int = 0):
 
 
 def simulate(state, progress, course, assignment: str, sources: dict, perturbations=None,
-             references: dict | None = None) -> dict:
+             references: dict | None = None) -> Simulation:
     """Worker job: grade each shader of ``sources`` under each perturbation, every scene of ``course``'s
     ``assignment``.
 
@@ -130,8 +155,8 @@ def simulate(state, progress, course, assignment: str, sources: dict, perturbati
     scene name -> (image, coverage) replacing the stored ones (cross-Mesa checks). A render the
     model's reference (stored, given or the oracle's) does not match exactly is compared with each
     accepted variant's stored reference too, and the closer kept, as grading does.
-    Returns {"renderer", "results": [{variant, expect, perturbation, scene, ssim,
-    failing_fraction, passed, margin_ok}], "build_errors": {variant: text}}.
+    Returns the renderer, a :class:`SimulatedRender` per shader, render and perturbation, and the shaders
+    that did not build.
     """
     from . import compare as cmp
     from .draw import render_scene
@@ -181,18 +206,16 @@ def simulate(state, progress, course, assignment: str, sources: dict, perturbati
                         v = cmp.compare(image, frame.coverage, v_ref, v_cov, scene.thresholds)
                         if (rule.passes(v), -v.failing_fraction) > (rule.passes(r), -r.failing_fraction):
                             r = v
-                    results.append({
-                        "variant": variant, "expect": expect, "perturbation": p.name, "scene": scene.label,
-                        "ssim": round(r.ssim, 6), "failing_fraction": round(r.failing_fraction, 6),
-                        "passed": rule.passes(r, nonfinite),
-                        "margin_ok": bool(nonfinite == 0 and margin_ok(scene, r.ssim, r.failing_fraction)),
-                    })
+                    results.append(SimulatedRender(
+                        variant, expect, p.name, scene.label, round(r.ssim, 6), round(r.failing_fraction, 6),
+                        rule.passes(r, nonfinite),
+                        bool(nonfinite == 0 and margin_ok(scene, r.ssim, r.failing_fraction))))
         finally:
             renderer.release(program)
-    return {"renderer": renderer.renderer, "results": results, "build_errors": build_errors}
+    return Simulation(renderer.renderer, results, build_errors)
 
 
-def render_references(state, progress, course, assignment: str, raw: bool = False) -> dict:
+def render_references(state, progress, course, assignment: str, raw: bool = False) -> References:
     """Worker job: scene name -> (quantised image, coverage) of the reference solution on this driver;
     with ``raw`` the unquantised float32 colour instead of the 8-bit image."""
     from .jobs import assignment_for, render_with_solution, solution_program
@@ -206,7 +229,7 @@ def render_references(state, progress, course, assignment: str, raw: bool = Fals
             out[scene.label] = (frame.color if raw else image, coverage)
     finally:
         state.renderer.release(built[0])
-    return {"renderer": state.renderer.renderer, "references": out}
+    return References(state.renderer.renderer, out)
 
 
 # --------------------------------------------------------------------------- parent side
@@ -259,64 +282,61 @@ def _call(worker, job, timeout=600, **kwargs):
     return result.value
 
 
-def run(worker, course, assignment: str, sources: dict, perturbations=None, references=None) -> dict:
+def run(worker, course, assignment: str, sources: dict, perturbations=None, references=None) -> Simulation:
     return _call(worker, simulate, course=course, assignment=assignment, sources=sources,
                  perturbations=perturbations, references=references)
 
 
-def cross_mesa(worker, other_worker, course, assignment: str, sources: dict) -> dict:
+def cross_mesa(worker, other_worker, course, assignment: str, sources: dict) -> Simulation:
     """Both directions: references of this Mesa graded on the other, and the other's references graded here."""
     theirs = _call(other_worker, render_references, course=course, assignment=assignment)
     on_other = run(other_worker, course, assignment, sources, ["none"])  # stored (this Mesa's) references
-    here = run(worker, course, assignment, sources, ["none"], references=theirs["references"])
-    for r in on_other["results"]:
-        r["perturbation"] = "stored refs, other Mesa renders"
-    for r in here["results"]:
-        r["perturbation"] = "other Mesa refs, this Mesa renders"
-    return {"renderer": on_other["renderer"], "results": on_other["results"] + here["results"],
-            "build_errors": {**on_other["build_errors"], **here["build_errors"]}}
+    here = run(worker, course, assignment, sources, ["none"], references=theirs.references)
+    results = [r._replace(perturbation="stored refs, other Mesa renders") for r in on_other.results] + \
+        [r._replace(perturbation="other Mesa refs, this Mesa renders") for r in here.results]
+    return Simulation(on_other.renderer, results, {**on_other.build_errors, **here.build_errors})
 
 
-def summarise(results: list) -> list[dict]:
+def summarise(results: list[SimulatedRender]) -> list[dict]:
     """Per (perturbation): worst expected-pass render and best-scoring mistake, over all scenes."""
     rows: dict[str, dict[str, Any]] = {}
     for r in results:
-        row = rows.setdefault(r["perturbation"], {"perturbation": r["perturbation"], "correct_renders": 0,
+        row = rows.setdefault(r.perturbation, {"perturbation": r.perturbation, "correct_renders": 0,
                                                   "correct_failed": 0, "correct_without_margin": 0,
                                                   "worst_correct_failing": 0.0, "worst_correct_ssim": 1.0,
                                                   "worst_correct_where": "", "mistake_renders": 0,
                                                   "best_mistake_failing": None, "best_mistake_ssim": None,
                                                   "best_mistake_where": "", "mistakes": 0, "mistakes_caught": 0})
-        where = f"{r['variant']} @ {r['scene']}"
-        if r["expect"] == "pass":
+        where = f"{r.variant} @ {r.scene}"
+        if r.expect == "pass":
             row["correct_renders"] += 1
-            row["correct_failed"] += not r["passed"]
-            row["correct_without_margin"] += not r["margin_ok"]
-            if r["failing_fraction"] >= row["worst_correct_failing"]:
-                row["worst_correct_failing"], row["worst_correct_where"] = r["failing_fraction"], where
-            row["worst_correct_ssim"] = min(row["worst_correct_ssim"], r["ssim"])
+            row["correct_failed"] += not r.passed
+            row["correct_without_margin"] += not r.margin_ok
+            if r.failing_fraction >= row["worst_correct_failing"]:
+                row["worst_correct_failing"], row["worst_correct_where"] = r.failing_fraction, where
+            row["worst_correct_ssim"] = min(row["worst_correct_ssim"], r.ssim)
         else:
             # a mistake is caught by its worst scene; its "best" scene is what a lenient grader would see
             row["mistake_renders"] += 1
     # best-scoring mistake: per mistake, the largest failing fraction over scenes (what catches it);
     # then the mistake whose largest is smallest (the hardest to catch)
-    per_mistake: dict[tuple[str, str], dict[str, Any]] = {}
+    per_mistake: dict[tuple[str, str], SimulatedRender] = {}
     caught: dict[tuple[str, str], bool] = {}
     for r in results:
-        if r["expect"] == "fail":
-            k = (r["perturbation"], r["variant"])
+        if r.expect == "fail":
+            k = (r.perturbation, r.variant)
             cur = per_mistake.get(k)
-            if cur is None or r["failing_fraction"] > cur["failing_fraction"]:
+            if cur is None or r.failing_fraction > cur.failing_fraction:
                 per_mistake[k] = r
-            caught[k] = caught.get(k, False) or not r["passed"]
+            caught[k] = caught.get(k, False) or not r.passed
     for (pert, variant), r in per_mistake.items():
         row = rows[pert]
         row["mistakes"] += 1
         row["mistakes_caught"] += caught[(pert, variant)]
-        if row["best_mistake_failing"] is None or r["failing_fraction"] < row["best_mistake_failing"]:
-            row["best_mistake_failing"] = r["failing_fraction"]
-            row["best_mistake_ssim"] = r["ssim"]
-            row["best_mistake_where"] = f"{variant} (most caught @ {r['scene']})"
+        if row["best_mistake_failing"] is None or r.failing_fraction < row["best_mistake_failing"]:
+            row["best_mistake_failing"] = r.failing_fraction
+            row["best_mistake_ssim"] = r.ssim
+            row["best_mistake_where"] = f"{variant} (most caught @ {r.scene})"
     return list(rows.values())
 
 
@@ -417,18 +437,18 @@ def main(argv=None) -> int:
             if not args.no_corpus:
                 sources.update(corpus_sources(n, corpus))
             out = run(worker, course, n, sources, args.perturbation)
-            doc["renderer"] = out["renderer"]
-            results = out["results"]
+            doc["renderer"] = out.renderer
+            results = list(out.results)
             if other is not None:
                 cm = cross_mesa(worker, other, course, n, sources)
-                doc["other_renderer"] = cm["renderer"]
-                results += cm["results"]
+                doc["other_renderer"] = cm.renderer
+                results += cm.results
             rows = summarise(results)
             bad += sum(r["correct_failed"] for r in rows)
-            doc["assignments"][n] = {"summary": rows, "results": results,
-                                     "build_errors": out["build_errors"]}
+            doc["assignments"][n] = {"summary": rows, "results": [r._asdict() for r in results],
+                                     "build_errors": out.build_errors}
             print(format_table(n, rows))
-            for v, e in out["build_errors"].items():
+            for v, e in out.build_errors.items():
                 print(f"  {v}: did not build: {e}")
     finally:
         worker.close()

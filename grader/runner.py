@@ -84,10 +84,10 @@ def grade_entries(worker: Worker, entries, options: Options, document: Submissio
         result, doc = grade_with_limits(worker, assignment, kwargs, options.timeout,
                                         Limits(options.scene_floor_s, options.scene_factor))
         if doc is not None:
-            if result.status == "ok":
-                document.renderer = result.value["renderer"]
-            if options.keep_images and result.status == "ok":
-                graded.images[entry.assignment] = result.value["images"]
+            if result.status == "ok" and result.value is not None:
+                document.renderer = result.value.renderer
+                if options.keep_images:
+                    graded.images[entry.assignment] = result.value.images
         elif result.status == "unavailable":
             graded.unavailable = result.detail
             doc = _failure(assignment, Status.ERROR, result.detail)

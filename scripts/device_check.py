@@ -56,9 +56,9 @@ with Worker() as w:
         if r.status != "ok":
             out[name] = {"error": f"{r.status}: {r.detail}"}
             continue
-        out["renderer"] = r.value["renderer"]
+        out["renderer"] = r.value.renderer
         for scene in course.load(name).scenes:
-            image, coverage = r.value["references"][scene.name]
+            image, coverage = r.value.references[scene.name]
             ag = oracle.agreement(image, coverage, oracle.render(scene))
             out[f"{name}/{scene.name}"] = {**ag.__dict__, "passed": ag.passed()}
 json.dump(out, open(sys.argv[1], "w"), indent=1)

@@ -108,15 +108,15 @@ def test_solution_passes_every_perturbation_with_margin(worker):
     result = worker.call(robustness.simulate, timeout=300, course=COURSE, assignment=NAME,
                          sources=robustness.solution_sources(COURSE, NAME))
     assert result.status == "ok", result.detail
-    assert not result.value["build_errors"], result.value["build_errors"]
-    rows = result.value["results"]
+    assert not result.value.build_errors, result.value.build_errors
+    rows = result.value.results
     a = COURSE.load(NAME)
-    assert {(r["perturbation"], r["scene"]) for r in rows} == {(p.name, s.name) for p in robustness.PERTURBATIONS
+    assert {(r.perturbation, r.scene) for r in rows} == {(p.name, s.name) for p in robustness.PERTURBATIONS
                                                               for s in a.scenes}
-    bad = [r for r in rows if not r["passed"]
-           or r["failing_fraction"] > robustness.MARGIN_SHARE * a.scene(r["scene"]).thresholds.max_failing_fraction
-           or r["ssim"] < a.scene(r["scene"]).thresholds.min_ssim + robustness.SSIM_MARGIN]
-    assert not bad, [(r["perturbation"], r["scene"], r["failing_fraction"], r["ssim"]) for r in bad]
+    bad = [r for r in rows if not r.passed
+           or r.failing_fraction > robustness.MARGIN_SHARE * a.scene(r.scene).thresholds.max_failing_fraction
+           or r.ssim < a.scene(r.scene).thresholds.min_ssim + robustness.SSIM_MARGIN]
+    assert not bad, [(r.perturbation, r.scene, r.failing_fraction, r.ssim) for r in bad]
 
 
 def _mutant(tmp_path, name, old, new):

@@ -7,6 +7,7 @@ import json
 from conftest import COURSE, run_cli
 from grader.corpus import Case
 from grader.calibrate.margins import analyse
+from grader.calibrate.scores import CaseScores, SceneScores
 
 
 def _case(name, expect):
@@ -19,12 +20,12 @@ def test_flags_uncaught_mistake_and_redundant_scene():
     cases = [_case("ok", "pass"), _case("caught", "fail"), _case("sneaky", "fail")]
 
     def row(ff):
-        return {"ssim": 1.0 - ff, "failing_fraction": ff, "passed": ff <= 0.01, "nonfinite_pixels": 0}
+        return SceneScores(ssim=1.0 - ff, failing_fraction=ff, passed=ff <= 0.01, nonfinite_pixels=0)
 
     results = {
-        "ok": {"status": "passed", "scenes": {s.name: row(0.002) for s in a.scenes}},
-        "caught": {"status": "failed", "scenes": {s.name: row(0.2 if s.name == s0 else 0.0) for s in a.scenes}},
-        "sneaky": {"status": "passed", "scenes": {s.name: row(0.005) for s in a.scenes}},
+        "ok": CaseScores("passed", {s.name: row(0.002) for s in a.scenes}),
+        "caught": CaseScores("failed", {s.name: row(0.2 if s.name == s0 else 0.0) for s in a.scenes}),
+        "sneaky": CaseScores("passed", {s.name: row(0.005) for s in a.scenes}),
     }
     r = analyse(a, cases, results)
     assert r["uncaught"] == ["sneaky"] and not r["ok"]

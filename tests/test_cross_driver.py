@@ -30,20 +30,20 @@ def simulated(worker):
         result = worker.call(robustness.simulate, timeout=300, course=COURSE, assignment=name,
                              sources=robustness.solution_sources(COURSE, name))
         assert result.status == "ok", result.detail
-        assert not result.value["build_errors"], result.value["build_errors"]
-        out[name] = result.value["results"]
+        assert not result.value.build_errors, result.value.build_errors
+        out[name] = result.value.results
     return out
 
 
 def _describe(rows):
-    return "\n".join(f"{r['perturbation']} @ {r['scene']}: failing {100 * r['failing_fraction']:.3f} %, "
-                     f"SSIM {r['ssim']:.4f}" for r in rows)
+    return "\n".join(f"{r.perturbation} @ {r.scene}: failing {100 * r.failing_fraction:.3f} %, "
+                     f"SSIM {r.ssim:.4f}" for r in rows)
 
 
 @pytest.mark.parametrize("assignment", ASSIGNMENTS)
 def test_every_perturbation_was_simulated(simulated, assignment):
     scenes = {s.name for s in COURSE.load(assignment).scenes}
-    seen = {(r["perturbation"], r["scene"]) for r in simulated[assignment]}
+    seen = {(r.perturbation, r.scene) for r in simulated[assignment]}
     assert seen == {(p.name, s) for p in robustness.PERTURBATIONS for s in scenes}
 
 
@@ -51,7 +51,7 @@ def test_every_perturbation_was_simulated(simulated, assignment):
 def test_solution_passes_the_tolerance_gate_with_margin(simulated, assignment):
     a = COURSE.load(assignment)
     bad = [r for r in simulated[assignment]
-           if r["failing_fraction"] > robustness.MARGIN_SHARE * a.scene(r["scene"]).thresholds.max_failing_fraction]
+           if r.failing_fraction > robustness.MARGIN_SHARE * a.scene(r.scene).thresholds.max_failing_fraction]
     assert not bad, _describe(bad)
 
 
@@ -69,7 +69,7 @@ _CEL_FLOOR_TOO_HIGH = min(s.thresholds.min_ssim for s in COURSE.load("cel").scen
 def test_solution_stays_above_the_ssim_floor_with_margin(simulated, assignment):
     a = COURSE.load(assignment)
     bad = [r for r in simulated[assignment]
-           if r["ssim"] < a.scene(r["scene"]).thresholds.min_ssim + robustness.SSIM_MARGIN or not r["passed"]]
+           if r.ssim < a.scene(r.scene).thresholds.min_ssim + robustness.SSIM_MARGIN or not r.passed]
     assert not bad, _describe(bad)
 
 
@@ -82,7 +82,7 @@ def test_the_simulation_can_fail(worker):
                          sources={"shininess x 0.75": (vert, wrong, "fail")},
                          perturbations=["none", "jitter +0.5x+0.5y"])
     assert result.status == "ok", result.detail
-    assert not all(r["passed"] for r in result.value["results"])
+    assert not all(r.passed for r in result.value.results)
 
 
 def test_jittered_projection_moves_the_image_by_the_given_pixels():
@@ -105,10 +105,10 @@ def test_references_hold_across_mesa_versions(worker):
     try:
         for name in ASSIGNMENTS:
             out = robustness.cross_mesa(worker, other, COURSE, name, robustness.solution_sources(COURSE, name))
-            assert out["renderer"] != worker.call(jobs.renderer_info).value
+            assert out.renderer != worker.call(jobs.renderer_info).value
             a = COURSE.load(name)
-            bad = [r for r in out["results"] if not r["passed"] or r["failing_fraction"] >
-                   robustness.MARGIN_SHARE * a.scene(r["scene"]).thresholds.max_failing_fraction]
+            bad = [r for r in out.results if not r.passed or r.failing_fraction >
+                   robustness.MARGIN_SHARE * a.scene(r.scene).thresholds.max_failing_fraction]
             assert not bad, _describe(bad)
     finally:
         other.close()

@@ -175,7 +175,7 @@ def test_float_renders_agree_with_the_oracle_far_below_one_8_bit_step(worker):
         result = worker.call(robustness.render_references, timeout=120, course=COURSE, assignment=name, raw=True)
         assert result.status == "ok", result.detail
         for scene in (r for s in COURSE.load(name).scenes for r in s.renders):
-            color, coverage = result.value["references"][scene.label]
+            color, coverage = result.value.references[scene.label]
             frame = oracle.render(scene)
             eight = np.ones((3, 3), bool)
             interior = (ndimage.binary_erosion(coverage, eight) & ndimage.binary_erosion(frame.coverage, eight)

@@ -112,7 +112,7 @@ def _render(worker, root, name):
     result = worker.call(robustness.render_references, timeout=120, course=Course(root), assignment=name,
                          raw=True)
     assert result.status == "ok", result.detail
-    return result.value["references"], result.value["renderer"]
+    return result.value.references, result.value.renderer
 
 
 def _compare(scene, color, coverage, shader, monkeypatch):

@@ -101,7 +101,7 @@ def _gl_renders(worker, root) -> dict:
     result = worker.call(robustness.render_references, timeout=300, course=Course(root), assignment="probe",
                          raw=True)
     assert result.status == "ok", result.detail
-    return result.value["references"]
+    return result.value.references
 
 
 def _differences(assignment, renders, monkeypatch, sample, sampling_mode="gpu") -> dict:

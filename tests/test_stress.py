@@ -150,7 +150,7 @@ def test_probe_keeps_the_students_line_numbers(worker):
     line = next(i for i, t in enumerate(frag.split("\n"), 1) if "normalize(-epos)" in t)
     result = worker.call(probe_build_messages, vertex=VERT, fragment=frag)
     assert result.status == "ok"
-    lines = {d["line"] for d in result.value if d["severity"] == "error"}
+    lines = {d.line for d in result.value if d.severity == "error"}
     assert lines and lines <= {line, line + 1}, (line, result.value)
     ok = worker.call(probe_build_messages, vertex=VERT, fragment=FRAG)
     assert ok.value == []
@@ -215,7 +215,7 @@ def test_probe_keeps_extension_directives_first(worker):
     frag = frag.replace("vec3 v = normalize(-epos);", "vec3 v = normalize(-epos)")
     line = next(i for i, t in enumerate(frag.split("\n"), 1) if "normalize(-epos)" in t)
     result = worker.call(probe_build_messages, vertex=VERT, fragment=frag)
-    lines = {d["line"] for d in result.value if d["severity"] == "error"}
+    lines = {d.line for d in result.value if d.severity == "error"}
     assert lines and lines <= {line, line + 1}, result.value
 
 

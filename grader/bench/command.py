@@ -23,6 +23,7 @@ from .. import jobs as grading_jobs
 from ..course import Course
 from . import jobs as bench_jobs
 from .report import write_outputs
+from .results import TextureCost
 
 if TYPE_CHECKING:
     from ..sandbox import Job
@@ -216,25 +217,25 @@ def run_sweep(call, profile: Profile, corpus: Path, log) -> tuple[list, dict]:
                        repeats=profile.repeats if timing else 1,
                        truth_factor=profile.truth_factor, max_scenes=profile.max_scenes)
             first = False
-            if "build_error" in res:
+            if res.build_error is not None:
                 print(f"grader bench: {assignment}/{case.name} does not build; left out", file=sys.stderr)
                 continue
             info["cases"] += 1
             for c in configs:
-                rows = res["configs"].get(c["name"])
+                rows = res.configs.get(c["name"])
                 if rows is None:
                     continue
                 agg = per_config[c["name"]]
                 n = len(rows)
-                agg["compile"].append(res["compile"] / n)  # one build per assignment, shared by its scenes
-                agg["first_draw"].append(res["first_draw"] / n)
+                agg["compile"].append(res.compile / n)  # one build per assignment, shared by its scenes
+                agg["first_draw"].append(res.first_draw / n)
                 for scene, row in rows.items():
-                    agg["draw"].append(row["draw"])
-                    agg["readback"].append(row["readback"])
-                    agg["compare"].append(row["compare"])
-                    if row.get("truth_ssim") is not None:
-                        agg["ssim_dev"].append(abs(row["ssim"] - row["truth_ssim"]))
-                passed = all(row["passed"] for row in rows.values())
+                    agg["draw"].append(row.draw)
+                    agg["readback"].append(row.readback)
+                    agg["compare"].append(row.compare)
+                    if row.truth_ssim is not None:
+                        agg["ssim_dev"].append(abs(row.ssim - row.truth_ssim))
+                passed = all(row.passed for row in rows.values())
                 agg["cases"] += 1
                 if case.correct and not passed:
                     agg["correct_failed"] += 1
@@ -283,16 +284,16 @@ def run_ratio(call, profile: Profile, log) -> dict:
         for assignment in profile.assignments:
             src = solution_sources(profile.course, assignment)
             res = call(bench_jobs.fast_grade, assignment=assignment, sources=src)
-            f_total += res["seconds"]
+            f_total += res.seconds
             if rep == 0:
-                scenes += len(res["verdicts"])
+                scenes += len(res.verdicts)
             for name, kw in flags.items():
                 if name != "naive" and rep > 0 and profile.name == "smoke":
                     continue
                 r = call(bench_jobs.naive_grade, assignment=assignment, sources=src, **kw)
-                variant_totals[name] += r["seconds"]
+                variant_totals[name] += r.seconds
                 if name == "naive":
-                    for k, v in r["phases"].items():
+                    for k, v in r.phases.items():
                         parts[k] = parts.get(k, 0.0) + v / profile.ratio_repeats
         fast.append(f_total)
         for k, v in variant_totals.items():
@@ -411,9 +412,9 @@ def run_worker_skips(runner, profile: Profile, corpus: Path, log) -> list:
     # a program that does not build: nothing is rendered
     assert student.fragment is not None  # both ways above read both files
     broken = Sources(student.vertex, student.fragment + b"\nthis is not glsl;\n")
-    t_broken = _med([runner(bench_jobs.compile_error_grade, assignment=assignment, sources=broken)["seconds"]
+    t_broken = _med([runner(bench_jobs.compile_error_grade, assignment=assignment, sources=broken).seconds
                      for _ in range(3)])
-    t_ok = _med([runner(bench_jobs.fast_grade, assignment=assignment, sources=student)["seconds"] for _ in range(3)])
+    t_ok = _med([runner(bench_jobs.fast_grade, assignment=assignment, sources=student).seconds for _ in range(3)])
     rows.append(("compile error: scenes not rendered", t_broken, t_ok, "per assignment"))
     # an absent assignment: no worker job at all, against the round trip that reports it missing
     missing = Sources(None, None, problems=["shader.vert: missing", "shader.frag: missing"])
@@ -425,7 +426,7 @@ def run_worker_skips(runner, profile: Profile, corpus: Path, log) -> list:
     return rows
 
 
-def run_texture_cost(runner, profile: Profile, log) -> dict | None:
+def run_texture_cost(runner, profile: Profile, log) -> TextureCost | None:
     """A textured scene against the same scene untextured, and texture uploads counted (issue 12); in a
     fresh worker, so its first grading uploads every texture and the second shows whether they were reused.
     None where the course has no assignment with textures or none without."""
@@ -513,7 +514,7 @@ def _measure(profile: Profile, corpus: Path, work: Path, log):
         runner.worker.close()
         ratio = run_ratio(runner, profile, log)
         log("scaling: triangles, resolution, scenes")
-        scaling = [{"curve": "triangles", "x": r["triangles"], "jobs": 1, "seconds": r["render_s"] + r["readback_s"]}
+        scaling = [{"curve": "triangles", "x": r.triangles, "jobs": 1, "seconds": r.render_s + r.readback_s}
                    for r in runner(bench_jobs.triangles_scaling, assignment=profile.assignments[0],
                                    counts=list(profile.triangles), repeats=profile.repeats)]
         src = solution_sources(profile.course, profile.assignments[0])
@@ -521,16 +522,16 @@ def _measure(profile: Profile, corpus: Path, work: Path, log):
         vert, frag = (ok[0].vertex, ok[0].fragment) if ok else (src.vertex.decode(), src.fragment.decode())
         res_rows = runner(bench_jobs.resolution_scaling, assignment=profile.assignments[0], vertex=vert, fragment=frag,
                           sizes=list(profile.sizes), repeats=profile.repeats)
-        for r in res_rows:
-            scaling.append({"curve": "resolution_render_readback", "x": r["pixels"], "jobs": 1,
-                            "seconds": r["render_s"] + r["readback_s"]})
-            scaling.append({"curve": "resolution_compare", "x": r["pixels"], "jobs": 1, "seconds": r["compare_s"]})
+        for row in res_rows:
+            scaling.append({"curve": "resolution_render_readback", "x": row.pixels, "jobs": 1,
+                            "seconds": row.render_s + row.readback_s})
+            scaling.append({"curve": "resolution_compare", "x": row.pixels, "jobs": 1, "seconds": row.compare_s})
         from ..grading import Sources
 
         student = Sources(vert.encode(), frag.encode())
-        for r in runner(bench_jobs.scenes_scaling, assignment=profile.assignments[0], sources=student,
-                        counts=list(profile.scene_counts), repeats=profile.repeats):
-            scaling.append({"curve": "scenes", "x": r["scenes"], "jobs": 1, "seconds": r["seconds"]})
+        for counted in runner(bench_jobs.scenes_scaling, assignment=profile.assignments[0], sources=student,
+                              counts=list(profile.scene_counts), repeats=profile.repeats):
+            scaling.append({"curve": "scenes", "x": counted.scenes, "jobs": 1, "seconds": counted.seconds})
         skips = run_worker_skips(runner, profile, corpus, log)
         textures = run_texture_cost(runner, profile, log)
     finally:
@@ -546,5 +547,5 @@ def _measure(profile: Profile, corpus: Path, work: Path, log):
                                      log=log)
     except WatchBenchError as exc:
         raise BenchError(str(exc)) from None
-    info["textures"] = textures
+    info["textures"] = textures.to_json() if textures is not None else None
     return renderer, rows, info, ratio, scaling, skips, watch

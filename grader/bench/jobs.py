@@ -1,8 +1,8 @@
 """Worker-side bench jobs (run inside a grader.sandbox.Worker: every GL call happens here).
 
-Each job returns plain data (seconds, scores, verdicts); the parent turns them into
-bench.csv, the plot and summary.md. Times are ``time.perf_counter`` medians over
-``repeats`` runs of the same work in the same worker.
+Each job returns its own typed result (seconds, scores, verdicts: grader/bench/results.py); the parent turns
+them into bench.csv, the plot and summary.md. Times are ``time.perf_counter`` medians over ``repeats`` runs of
+the same work in the same worker.
 """
 
 from __future__ import annotations
@@ -24,6 +24,8 @@ from ..planner import plan_scene
 from ..rule import Rule, Scores
 from ..course.model import MeshSpec, variant_names
 from ..workerstate import AssignmentKey, BenchReference, BenchReferenceKey
+from .results import (CompileErrorTiming, GradeTiming, ResolutionRow, Saving, ScenesRow, SceneTiming, Sweep,
+                      TextureCost, TextureTiming, TrianglesRow, TruthScore)
 
 TRUTH_MAX_SIZE = 2048  # the largest supersampled render (a 2048^2 float readback is 64 MB)
 SKIMAGE_GAUSS = dict(gaussian_weights=True, sigma=1.5, use_sample_covariance=False, data_range=1.0)
@@ -132,7 +134,7 @@ def compare_config(config: dict, image, coverage, ref, ref_cov, thresholds, stat
 
 
 def sweep_case(state, progress, course, assignment: str, vertex: str, fragment: str, configs: list, repeats: int = 1,
-               truth_factor: int = 0, max_scenes: int | None = None) -> dict:
+               truth_factor: int = 0, max_scenes: int | None = None) -> Sweep:
     """One submission (a corpus case) under every configuration: scores, verdicts and timings.
 
     The program is compiled once; ``compile`` and ``first_draw`` (llvmpipe's JIT on the
@@ -150,9 +152,8 @@ def sweep_case(state, progress, course, assignment: str, vertex: str, fragment: 
     try:
         program = r.build(vertex, fragment)
     except BuildError as exc:
-        return {"build_error": exc.log[:300]}
-    compile_s = time.perf_counter() - t0
-    out: dict[str, Any] = {"compile": compile_s, "configs": {}, "truth": {}}
+        return Sweep(build_error=exc.log[:300])
+    out = Sweep(compile=time.perf_counter() - t0)
     try:
         first = scenes[0]
         t0 = time.perf_counter()
@@ -160,26 +161,26 @@ def sweep_case(state, progress, course, assignment: str, vertex: str, fragment: 
         t_first = time.perf_counter() - t0
         t0 = time.perf_counter()
         _draw(r, program, first)
-        out["first_draw"] = max(t_first - (time.perf_counter() - t0), 0.0)
-        def truth_at(size: int) -> dict:
+        out.first_draw = max(t_first - (time.perf_counter() - t0), 0.0)
+
+        def truth_at(size: int) -> dict[str, TruthScore]:
             """Scores of 4x supersampled renders (2x above 512: at most 2048 x 2048) at this resolution."""
             key = str(size)
-            if key not in out["truth"]:
+            if key not in out.truth:
                 factor = max(1, min(truth_factor, TRUTH_MAX_SIZE // size))
-                out["truth"][key] = {}
+                out.truth[key] = {}
                 for scene in scenes:
                     progress(f"truth render {scene.name} at {size}x{size}")
                     sc = at_resolution(scene, size, 0)
                     ref, ref_cov, _ = _reference(state, course, sc, factor)
                     img, cov = _render_downsampled(r, program, sc, factor)
                     res = cmp.compare(img, cov, ref, ref_cov, sc.thresholds)
-                    out["truth"][key][scene.name] = {"ssim": res.ssim, "passed": Rule.of(sc).passes(res),
-                                                     "factor": factor}
-            return out["truth"][key]
+                    out.truth[key][scene.name] = TruthScore(res.ssim, Rule.of(sc).passes(res), factor)
+            return out.truth[key]
 
         for config in configs:
             rows = {}
-            truth = truth_at(config["resolution"]) if truth_factor else {}
+            truth: dict[str, TruthScore] = truth_at(config["resolution"]) if truth_factor else {}
             for scene in scenes:
                 progress(f"{config['name']} {scene.name}")
                 sc = at_resolution(scene, config["resolution"], config["msaa"])
@@ -194,18 +195,18 @@ def sweep_case(state, progress, course, assignment: str, vertex: str, fragment: 
                     scores = compare_config(config, image, frame.coverage, ref, ref_cov, sc.thresholds, stats)
                     nonfinite = int(np.count_nonzero(cmp.nonfinite_pixels(frame.color) & frame.coverage))
                     compares.append(time.perf_counter() - t0)
-                rows[scene.name] = {"ssim": scores.ssim, "failing_fraction": scores.failing_fraction,
-                                    "passed": Rule.of(sc).passes(scores, nonfinite),
-                                    "draw": _median(draws), "readback": _median(reads), "compare": _median(compares),
-                                    "truth_ssim": truth[scene.name]["ssim"] if scene.name in truth else None}
-            out["configs"][config["name"]] = rows
+                rows[scene.name] = SceneTiming(scores.ssim, scores.failing_fraction,
+                                               Rule.of(sc).passes(scores, nonfinite), _median(draws), _median(reads),
+                                               _median(compares),
+                                               truth[scene.name].ssim if scene.name in truth else None)
+            out.configs[config["name"]] = rows
     finally:
         r.release(program)
     return out
 
 
 def naive_grade(state, progress, course, assignment: str, sources: Sources, compile_per_scene: bool = True,
-                upload_per_scene: bool = True, full_frame: bool = True, use_skimage: bool = True) -> dict:
+                upload_per_scene: bool = True, full_frame: bool = True, use_skimage: bool = True) -> GradeTiming:
     """The straightforward loop a first grader would write, for the target ratio.
 
     Per scene: compile and link the program, upload the mesh (new buffers and vertex
@@ -220,7 +221,7 @@ def naive_grade(state, progress, course, assignment: str, sources: Sources, comp
     config = {"impl": "skimage" if use_skimage else "ours", "region": not full_frame, "window": "gauss11"}
     t_start = time.perf_counter()
     phases = {"compile": 0.0, "render": 0.0, "compare": 0.0, "upload": 0.0}
-    verdicts = {}
+    verdicts: dict[str, bool | None] = {}
     program = None
     try:
         for scene in a.scenes:
@@ -230,7 +231,7 @@ def naive_grade(state, progress, course, assignment: str, sources: Sources, comp
                     r.release(program)
                 program, _ = build_program(r, a, sources)
                 if program is None:
-                    return {"seconds": time.perf_counter() - t_start, "phases": phases, "verdicts": {}}
+                    return GradeTiming(time.perf_counter() - t_start, phases, {})
             phases["compile"] += time.perf_counter() - t0
             if upload_per_scene:
                 t0 = time.perf_counter()
@@ -247,18 +248,17 @@ def naive_grade(state, progress, course, assignment: str, sources: Sources, comp
     finally:
         if program is not None:
             r.release(program)
-    return {"seconds": time.perf_counter() - t_start, "phases": phases, "verdicts": verdicts}
+    return GradeTiming(time.perf_counter() - t_start, phases, verdicts)
 
 
-def fast_grade(state, progress, course, assignment: str, sources: Sources) -> dict:
+def fast_grade(state, progress, course, assignment: str, sources: Sources) -> GradeTiming:
     """The shipped path (grading.grade_assignment, no document cache), timed the same way."""
     a = assignment_for(state, course, assignment)
     store = store_for(state, course)
     t0 = time.perf_counter()
     outcome = grade_assignment(state.renderer, a, sources, store)
     seconds = time.perf_counter() - t0
-    return {"seconds": seconds, "phases": outcome.result.timings or {},
-            "verdicts": {s.name: s.passed for s in outcome.result.scenes}}
+    return GradeTiming(seconds, outcome.result.timings or {}, {s.name: s.passed for s in outcome.result.scenes})
 
 
 class _Replicated:
@@ -277,7 +277,8 @@ class _Replicated:
         return self.store.same_as_model(self.base[scene.name], variant)
 
 
-def scenes_scaling(state, progress, course, assignment: str, sources: Sources, counts: list, repeats: int = 3) -> list:
+def scenes_scaling(state, progress, course, assignment: str, sources: Sources, counts: list,
+                   repeats: int = 3) -> list[ScenesRow]:
     """Grading time of one submission against the number of scenes (the assignment's scenes, repeated)."""
     a = assignment_for(state, course, assignment)
     store = store_for(state, course)
@@ -297,11 +298,12 @@ def scenes_scaling(state, progress, course, assignment: str, sources: Sources, c
             t0 = time.perf_counter()
             grade_assignment(state.renderer, replicated, sources, refs)
             times.append(time.perf_counter() - t0)
-        rows.append({"scenes": n, "seconds": _median(times)})
+        rows.append(ScenesRow(n, _median(times)))
     return rows
 
 
-def triangles_scaling(state, progress, course, assignment: str, counts: list, size: int = 256, repeats: int = 3) -> list:
+def triangles_scaling(state, progress, course, assignment: str, counts: list, size: int = 256,
+                      repeats: int = 3) -> list[TrianglesRow]:
     """Render + readback time of the solution on a UV sphere of growing triangle count."""
     a = assignment_for(state, course, assignment)
     base = a.scenes[0]
@@ -322,12 +324,12 @@ def triangles_scaling(state, progress, course, assignment: str, counts: list, si
         tris = mesh_for(scene).triangle_count
         state.renderer.drop_mesh(spec.key())
         forget_mesh(spec.key())  # a million-triangle mesh is not kept for later jobs
-        rows.append({"triangles": tris, "render_s": _median(draws), "readback_s": _median(reads)})
+        rows.append(TrianglesRow(tris, _median(draws), _median(reads)))
     return rows
 
 
 def resolution_scaling(state, progress, course, assignment: str, vertex: str, fragment: str, sizes: list,
-                       repeats: int = 3) -> list:
+                       repeats: int = 3) -> list[ResolutionRow]:
     """Render, readback and compare time of one scene against the render resolution."""
     a = assignment_for(state, course, assignment)
     program = state.renderer.build(vertex, fragment)
@@ -346,19 +348,18 @@ def resolution_scaling(state, progress, course, assignment: str, vertex: str, fr
                 t0 = time.perf_counter()
                 cmp.compare(cmp.quantize(f.color), f.coverage, ref, ref_cov, scene.thresholds, stats=stats)
                 compares.append(time.perf_counter() - t0)
-            rows.append({"pixels": size * size, "size": size, "render_s": _median(draws),
-                         "readback_s": _median(reads), "compare_s": _median(compares)})
+            rows.append(ResolutionRow(size * size, size, _median(draws), _median(reads), _median(compares)))
     finally:
         state.renderer.release(program)
     return rows
 
 
-def skip_savings(state, progress, course, assignment: str, student: Sources, repeats: int = 5) -> list:
+def skip_savings(state, progress, course, assignment: str, student: Sources, repeats: int = 5) -> list[Saving]:
     """What each in-worker skip saves: (name, seconds with the skip, seconds without, unit)."""
     r = state.renderer
     a = assignment_for(state, course, assignment)
     store = store_for(state, course)
-    rows = []
+    rows: list[Saving] = []
     program, _ = build_program(r, a, student)
     if program is None:
         raise RuntimeError("the bench's student program does not build")
@@ -379,7 +380,7 @@ def skip_savings(state, progress, course, assignment: str, student: Sources, rep
             sc = at_resolution(scene, size, 0)
             with_skip = timed(lambda: _draw(r, program, sc, float_target=False))
             without = timed(lambda: _draw(r, program, sc, float_target=True))
-            rows.append((f"planner: RGBA8 target instead of float, {size}x{size} render+readback", with_skip,
+            rows.append(Saving(f"planner: RGBA8 target instead of float, {size}x{size} render+readback", with_skip,
                          without, "per scene"))
 
         # planner + program state: unchanged uniforms are not rewritten
@@ -391,7 +392,7 @@ def skip_savings(state, progress, course, assignment: str, student: Sources, rep
                 program.uploaded.clear()
             r.set_uniforms(program, plan, uniforms)
 
-        rows.append(("uniform upload: unchanged values not rewritten", timed(lambda: upload(False)),
+        rows.append(Saving("uniform upload: unchanged values not rewritten", timed(lambda: upload(False)),
                      timed(lambda: upload(True)), "per scene"))
 
         # comparison: reference moments kept per worker; identical crops skip the filters
@@ -400,7 +401,7 @@ def skip_savings(state, progress, course, assignment: str, student: Sources, rep
         # shifted by a pixel: a render that differs everywhere a little, as a student's does
         image, coverage = np.roll(cmp.quantize(frame.color), 1, axis=1), np.roll(frame.coverage, 1, axis=1)
         stats = store.stats(scene)
-        rows.append(("compare: reference SSIM moments reused", timed(
+        rows.append(Saving("compare: reference SSIM moments reused", timed(
             lambda: cmp.compare(image, coverage, ref, ref_cov, scene.thresholds, stats=stats)), timed(
             lambda: cmp.compare(image, coverage, ref, ref_cov, scene.thresholds)), "per scene"))
         region = cmp.object_region(ref_cov, ref_cov)
@@ -409,10 +410,10 @@ def skip_savings(state, progress, course, assignment: str, student: Sources, rep
             cmp.failing_pixels(ref, ref, shift_radius=1, tolerance=3 / 255)
             cmp.structural_similarity(ref, ref, region)
 
-        rows.append(("compare: identical crops skip the filters (a matching render)", timed(
+        rows.append(Saving("compare: identical crops skip the filters (a matching render)", timed(
             lambda: cmp.compare(ref, ref_cov, ref, ref_cov, scene.thresholds)), timed(filters_on_identical),
             "per scene"))
-        rows.append(("compare: object region only, against the full frame (skimage)", timed(
+        rows.append(Saving("compare: object region only, against the full frame (skimage)", timed(
             lambda: compare_config({"impl": "skimage", "region": True, "window": "gauss11"}, image,
                                    coverage, ref, ref_cov, scene.thresholds)), timed(
             lambda: compare_config({"impl": "skimage", "region": False, "window": "gauss11"}, image,
@@ -433,7 +434,7 @@ def skip_savings(state, progress, course, assignment: str, student: Sources, rep
                     for v in names:
                         score_compared(sc, compare_renders(sc, drawn[k], refs[v][k], store, v))
 
-            rows.append((f"accepted variants: compared only where the model's reference does not match exactly "
+            rows.append(Saving(f"accepted variants: compared only where the model's reference does not match exactly "
                          f"({len(names)} variant(s), {len(a.scenes)} scenes, a shader written like the model)",
                          timed(lambda: compare_all(False)), timed(lambda: compare_all(True)), "per assignment"))
     finally:
@@ -450,16 +451,16 @@ def skip_savings(state, progress, course, assignment: str, student: Sources, rep
         for sc in a.scenes:
             s.get(sc)
 
-    rows.append((f"references: stored PNGs instead of rendering ({len(a.scenes)} scenes)",
+    rows.append(Saving(f"references: stored PNGs instead of rendering ({len(a.scenes)} scenes)",
                  timed(lambda: load_all(False)), timed(lambda: load_all(True)), "per assignment"))
     return rows
 
 
-def compile_error_grade(state, progress, course, assignment: str, sources: Sources) -> dict:
+def compile_error_grade(state, progress, course, assignment: str, sources: Sources) -> CompileErrorTiming:
     t0 = time.perf_counter()
     outcome = grade_assignment(state.renderer, assignment_for(state, course, assignment), sources,
                                store_for(state, course))
-    return {"seconds": time.perf_counter() - t0, "status": outcome.result.status.value}
+    return CompileErrorTiming(time.perf_counter() - t0, outcome.result.status.value)
 
 
 # --- textures (issue 12): a textured scene's cost, and textures uploaded once per worker -------------
@@ -470,7 +471,7 @@ def _sampled_textures(assignment) -> set:
     return {t.digest for s in assignment.scenes for r in s.renders for n, t in r.textures if n in names}
 
 
-def texture_cost(state, progress, course, textured: str, plain: str, repeats: int = 9) -> dict:
+def texture_cost(state, progress, course, textured: str, plain: str, repeats: int = 9) -> TextureCost:
     """The first scene of ``textured`` drawn by its solution against the same scene (mesh, model, camera,
     resolution) drawn untextured by ``plain``'s solution with ``plain``'s lights and material: medians of
     render + readback and of render + readback + compare (against the render shifted by a pixel, as a
@@ -514,13 +515,12 @@ def texture_cost(state, progress, course, textured: str, plain: str, repeats: in
             times[k]["render"].append(t1 - t0)
             times[k]["total"].append(t2 - t0)
     uploads_timing = r.stats["texture_uploads"] - uploads_before
-    out: dict[str, Any] = {k: {"assignment": (textured if k == "textured" else plain), "scene": tex_scene.label,
-                               "resolution": list(tex_scene.resolution), "render_s": _median(v["render"]),
-                               "total_s": _median(v["total"])} for k, v in times.items()}
-    out.update(repeats=repeats, uploads_timing=uploads_timing, distinct_textures=len(_sampled_textures(ta)),
-               scenes=sum(len(s.renders) for s in ta.scenes), uploads_first=gradings[0]["uploads"],
-               uploads_second=gradings[1]["uploads"], solution_passed=all(g["passed"] for g in gradings),
-               texture_uploads_total=r.stats["texture_uploads"])
-    out["ratio_render"] = out["textured"]["render_s"] / out["plain"]["render_s"]
-    out["ratio_total"] = out["textured"]["total_s"] / out["plain"]["total_s"]
-    return out
+    timed = {k: TextureTiming(textured if k == "textured" else plain, tex_scene.label, list(tex_scene.resolution),
+                              _median(v["render"]), _median(v["total"])) for k, v in times.items()}
+    return TextureCost(timed["textured"], timed["plain"], repeats=repeats, uploads_timing=uploads_timing,
+                       distinct_textures=len(_sampled_textures(ta)), scenes=sum(len(s.renders) for s in ta.scenes),
+                       uploads_first=gradings[0]["uploads"], uploads_second=gradings[1]["uploads"],
+                       solution_passed=all(g["passed"] for g in gradings),
+                       texture_uploads_total=r.stats["texture_uploads"],
+                       ratio_render=timed["textured"].render_s / timed["plain"].render_s,
+                       ratio_total=timed["textured"].total_s / timed["plain"].total_s)

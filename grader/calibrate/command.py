@@ -23,6 +23,7 @@ from .coverage import measure as measure_coverage, print_coverage
 from .variants import measure as measure_variants, print_variants
 from .margins import analyse
 from .jobs import score_cases
+from .scores import CaseScores
 
 
 
@@ -79,7 +80,8 @@ def print_report(r: dict, out=sys.stdout) -> None:
         print(f"  TEXT of {m['scene']} is not true: {m['problem']}", file=out)
 
 
-def write_mistakes(assignment, cases, results: dict, renderer: str, root: Path, template=None) -> int:
+def write_mistakes(assignment, cases, results: dict[str, CaseScores], renderer: str, root: Path,
+                   template=None) -> int:
     """Store the renders of the hinted mistakes in the scenes they fail (under ``root``: the course's
     reference/mistakes/), with a manifest entry each;
     and the starter template's (``template``: corpus.Template), kind "template", with its source hash."""
@@ -91,26 +93,29 @@ def write_mistakes(assignment, cases, results: dict, renderer: str, root: Path, 
         if case.correct or not case.hint:
             continue
         res = results[case.name]
+        images = res.images or {}  # score_cases kept the renders of every hinted mistake
         scenes = {}
         for scene in assignment.scenes:
-            if res["scenes"][scene.name]["passed"]:
+            if res.scenes[scene.name].passed:
                 continue  # looks like the reference there: it could never be the clearly best match
             for render in scene.renders:  # each frame of an animated scene
                 rel = f"{assignment.name}/{case.name}/{render.label}.png"
-                write_png(root / rel, res["images"][render.label])
+                write_png(root / rel, images[render.label])
                 scenes[render.label] = {"file": rel, "scene_hash": render.render_hash}
                 count += 1
         entries[case.name] = {"hint": case.hint, "family": case.family, "description": case.description,
                               "shader_hash": hashlib.sha256(case.vertex + case.fragment).hexdigest(),
                               "scenes": scenes}
     if template is not None and TEMPLATE in results:
+        kept = results[TEMPLATE]
+        images = kept.images or {}  # kept by score_cases too
         scenes = {}
         for scene in assignment.scenes:
-            if results[TEMPLATE]["scenes"][scene.name]["passed"]:
+            if kept.scenes[scene.name].passed:
                 continue
             for render in scene.renders:
                 rel = f"{assignment.name}/{TEMPLATE}/{render.label}.png"
-                write_png(root / rel, results[TEMPLATE]["images"][render.label])
+                write_png(root / rel, images[render.label])
                 scenes[render.label] = {"file": rel, "scene_hash": render.render_hash}
                 count += 1
         entries[TEMPLATE] = {"kind": "template", "hint": template.hint,
@@ -149,34 +154,33 @@ def run(args) -> int:
                 jobs.append((TEMPLATE, Sources(template.vertex, template.fragment)))
             result = worker.call(score_cases, timeout=600, course=course,
                                  assignment=a.name, cases=jobs, keep_images=keep)
-            if result.status != "ok":
+            if result.status != "ok" or result.value is None:
                 print(job_failure_line(result, f"calibrating {a.name}"), file=sys.stderr)
                 return 2
             value = result.value
-            renderer = value["renderer"]
-            if value["stale"]:
-                print(f"grader: note: stale reference images rendered afresh: {', '.join(value['stale'])}",
+            renderer = value.renderer
+            if value.stale:
+                print(f"grader: note: stale reference images rendered afresh: {', '.join(value.stale)}",
                       file=out)
-            template_result = value["cases"].pop(TEMPLATE, None)
+            template_result = value.cases.pop(TEMPLATE, None)
             correct = {c.name for c in cases if c.correct}
-            report = analyse(a, cases, value["cases"])
+            report = analyse(a, cases, value.cases)
             caught = {sc["name"]: sc["caught"] for sc in report["scenes"]}
             report["text_claims"], report["text_mismatches"] = check_texts(
                 a, caught, {c.name for c in cases if not c.correct}, claims)
             report["ok"] = report["ok"] and not report["text_mismatches"]
             report["renderer"] = renderer
-            report["cases"] = {n: {k: v for k, v in c.items() if k != "images"} for n, c in value["cases"].items()}
+            report["cases"] = {n: c.to_json() for n, c in value.cases.items()}
             report["coverage"] = measure_coverage(worker, course, a)
-            report["variants"] = measure_variants(a, {n: dict(c, expect="pass" if n in correct else "fail")
-                                                      for n, c in report["cases"].items()},
+            report["variants"] = measure_variants(a, value.cases, correct,
                                                   ReferenceStore(course.images_dir, course.solutions_dir))
             print_report(report, out)
             print_variants(report["variants"], correct, out)
             print_coverage(report["coverage"], out)
             if args.write_mistakes:
                 if template_result is not None:
-                    value["cases"][TEMPLATE] = template_result
-                n = write_mistakes(a, cases, value["cases"], renderer, course.mistakes_dir, template=templates[a.name])
+                    value.cases[TEMPLATE] = template_result
+                n = write_mistakes(a, cases, value.cases, renderer, course.mistakes_dir, template=templates[a.name])
                 print(f"  wrote {n} mistake renders under reference/mistakes/{a.name}/", file=out)
             reports.append(report)
     print(f"\nrenderer: {renderer}", file=out)

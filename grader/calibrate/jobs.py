@@ -3,14 +3,13 @@
 from __future__ import annotations
 
 import hashlib
-from typing import Any
-
 import numpy as np
 
 from ..grading import grade_assignment
 from ..images import to_rgba8
 from ..jobs import assignment_for, solution_program, store_for
 from ..workerstate import AssignmentKey, CandidateParse
+from .scores import CaseScores, SceneScores, ScoredCases
 
 
 def assignment_in(state, course, assignment: str, assignment_text: str | None = None):
@@ -29,10 +28,11 @@ def assignment_in(state, course, assignment: str, assignment_text: str | None = 
 
 
 def score_cases(state, progress, course, assignment: str, cases: list, keep_images=(), assignment_text: str | None = None,
-                scenes=None) -> dict:
-    """``cases``: [(name, Sources)]. Returns per case the status and per scene SSIM, failing fraction, verdict;
-    for the names in ``keep_images``, the RGBA8 render of every render (alpha = coverage). ``assignment_text``:
-    grade the scenes of that text instead of the file's (:func:`assignment_in`); ``scenes``: only these names."""
+                scenes=None) -> ScoredCases:
+    """``cases``: [(name, Sources)]. Returns per case (a scores.CaseScores) the status and per scene SSIM, failing
+    fraction, verdict; for the names in ``keep_images``, the RGBA8 render of every render (alpha = coverage).
+    ``assignment_text``: grade the scenes of that text instead of the file's (:func:`assignment_in`); ``scenes``:
+    only these names."""
     import dataclasses
 
     a = assignment_in(state, course, assignment, assignment_text)
@@ -45,18 +45,16 @@ def score_cases(state, progress, course, assignment: str, cases: list, keep_imag
         keep = name in keep_images
         outcome = grade_assignment(state.renderer, a, sources, store, keep_images=keep)
         result = outcome.result
-        entry: dict[str, Any] = {"status": result.status.value, "errors": [e.text for e in result.errors[:3]],
-                                 "scenes": {s.name: {"ssim": s.ssim, "failing_fraction": s.failing_fraction,
-                                                     "passed": s.passed, "nonfinite_pixels": s.nonfinite_pixels,
-                                                     "variant": s.variant}
-                                            for s in result.scenes}}
-        if keep:  # by render: a scene, or each frame (scene@k) of an animated one
-            entry["images"] = {n: to_rgba8(im.image, im.coverage) for n, im in outcome.images.items()}
-        out[name] = entry
-    return {"renderer": state.renderer.renderer, "stale": list(store.rendered), "cases": out}
+        scores = {s.name: SceneScores(s.ssim, s.failing_fraction, s.passed, s.nonfinite_pixels, s.variant)
+                  for s in result.scenes}
+        # by render: a scene, or each frame (scene@k) of an animated one
+        images = {n: to_rgba8(im.image, im.coverage) for n, im in outcome.images.items()} if keep else None
+        out[name] = CaseScores(result.status.value, scores, [e.text for e in result.errors[:3]], images)
+    return ScoredCases(state.renderer.renderer, list(store.rendered), out)
 
 
-def clipped_shares(state, progress, course, assignment: str, assignment_text: str | None = None, scenes=None) -> dict:
+def clipped_shares(state, progress, course, assignment: str, assignment_text: str | None = None,
+                   scenes=None) -> dict[str, float]:
     """Per render label, the share of the reference solution's covered pixels whose unclamped output
     exceeds grader.coverage.CLIPPED_ABOVE in some channel: where a sum is clipped above 1."""
     from ..coverage import CLIPPED_ABOVE

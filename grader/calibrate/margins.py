@@ -8,34 +8,39 @@ passes every scene and every mistake fails at least one.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from ..result import Status
+
+if TYPE_CHECKING:
+    from .scores import CaseScores
 
 
 def _pick(items, key, best):
-    """(value, case) of the min/max of key over items [(case, metrics)], or (None, None)."""
-    items = [(m[key], c) for c, m in items if m.get(key) is not None]
+    """(value, case) of the min/max of field ``key`` over items [(case, SceneScores)], or (None, None)."""
+    items = [(getattr(m, key), c) for c, m in items if getattr(m, key) is not None]
     if not items:
         return None, None
     return (min if best == "min" else max)(items)
 
 
-def analyse(assignment, cases, results: dict) -> dict:
-    """``cases``: corpus Cases; ``results``: score_cases()'s ``cases`` value. Returns a JSON-able report."""
+def analyse(assignment, cases, results: dict[str, CaseScores]) -> dict:
+    """``cases``: corpus Cases; ``results``: score_cases()'s ``cases``. Returns a JSON-able report."""
     correct = [c for c in cases if c.correct]
     mistakes = [c for c in cases if not c.correct]
     scenes_out = []
     caught_by: dict[str, list[str]] = {c.name: [] for c in mistakes}
-    broken = [c.name for c in cases if not Status(results[c.name]["status"]).rendered]
+    broken = [c.name for c in cases if not Status(results[c.name].status).rendered]
     for scene in assignment.scenes:
         def metrics(group):
-            return [(c.name, results[c.name]["scenes"][scene.name]) for c in group
-                    if Status(results[c.name]["status"]).rendered]
+            return [(c.name, results[c.name].scenes[scene.name]) for c in group
+                    if Status(results[c.name].status).rendered]
 
         cm, mm = metrics(correct), metrics(mistakes)
-        caught = [name for name, m in mm if not m["passed"]]
+        caught = [name for name, m in mm if not m.passed]
         for name in caught:
             caught_by[name].append(scene.name)
-        closest = [(n, m) for n, m in mm if not m["passed"]]
+        closest = [(n, m) for n, m in mm if not m.passed]
         t = scene.thresholds
         scenes_out.append({
             "name": scene.name, "hidden": scene.hidden,
@@ -47,7 +52,7 @@ def analyse(assignment, cases, results: dict) -> dict:
                              "ssim": _pick(mm, "ssim", "max")},
             "closest_caught": {"failing_fraction": _pick(closest, "failing_fraction", "min"),
                                "ssim": _pick(closest, "ssim", "max")},
-            "correct_failures": [n for n, m in cm if not m["passed"]],
+            "correct_failures": [n for n, m in cm if not m.passed],
             "caught": caught,
         })
     for s in scenes_out:
@@ -56,13 +61,13 @@ def analyse(assignment, cases, results: dict) -> dict:
         s["redundant"] = not s["unique"]
     mistakes_out = []
     for c in mistakes:
-        per = results[c.name]["scenes"]
-        strongest = max(per, key=lambda n: per[n]["failing_fraction"] or 0.0) if per else None
+        per = results[c.name].scenes
+        strongest = max(per, key=lambda n: per[n].failing_fraction or 0.0) if per else None
         mistakes_out.append({"name": c.name, "family": c.family, "description": c.description,
-                             "caught_by": caught_by[c.name], "status": results[c.name]["status"],
+                             "caught_by": caught_by[c.name], "status": results[c.name].status,
                              "strongest_scene": strongest,
-                             "failing_fraction": per[strongest]["failing_fraction"] if strongest else None,
-                             "min_ssim": min((m["ssim"] for m in per.values() if m["ssim"] is not None),
+                             "failing_fraction": per[strongest].failing_fraction if strongest else None,
+                             "min_ssim": min((m.ssim for m in per.values() if m.ssim is not None),
                                              default=None)})
     graded = [m for m in mistakes_out if Status(m["status"]).rendered]
     worst_ff = max(((s["correct_worst"]["failing_fraction"][0] or 0.0) for s in scenes_out), default=0.0)

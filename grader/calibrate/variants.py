@@ -10,17 +10,22 @@ said. Pure: the stored references are compared in this process (no GL), the case
 from __future__ import annotations
 
 import sys
+from typing import TYPE_CHECKING
 
 from .. import compare as cmp
 from ..refstore import MissingReference, ReferenceStore
 from ..rule import Rule
 
+if TYPE_CHECKING:
+    from .scores import CaseScores
 
-def measure(assignment, cases: dict, store: ReferenceStore) -> list:
+
+def measure(assignment, cases: dict[str, CaseScores], correct: set[str], store: ReferenceStore) -> list:
     """Per accepted variant: {"name", "description", "differs": {render label: failing fraction against the
     model's reference, where it fails the scene's rule}, "same": [labels where it passes], "matched_by":
-    {correct case: [scenes that matched this variant]}, "missing": [labels without a reference]}; ``store``: the
-    course's stored references."""
+    {correct case: [scenes that matched this variant]}, "missing": [labels without a reference]}; ``cases``: the
+    corpus cases' scores (score_cases), ``correct`` the names of those expected to pass; ``store``: the course's
+    stored references."""
     out = []
     for variant in assignment.variants:
         entry = {"name": variant.name, "description": variant.description, "differs": {}, "same": [],
@@ -37,9 +42,9 @@ def measure(assignment, cases: dict, store: ReferenceStore) -> list:
                 entry["same"].append(scene.label)
             else:
                 entry["differs"][scene.label] = round(result.failing_fraction, 6)
-        for case, doc in sorted(cases.items()):
-            scenes = [n for n, s in doc.get("scenes", {}).items() if s.get("variant") == variant.name and s["passed"]]
-            if scenes and doc.get("expect", "pass") == "pass":
+        for case, scores in sorted(cases.items()):
+            scenes = [n for n, s in scores.scenes.items() if s.variant == variant.name and s.passed]
+            if scenes and case in correct:
                 entry["matched_by"][case] = scenes
         out.append(entry)
     return out

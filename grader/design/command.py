@@ -14,6 +14,7 @@ from ..errors import job_failure_line
 from ..atomic import write_text
 from ..calibrate.coverage import measure as measure_coverage
 from ..calibrate.jobs import score_cases
+from ..calibrate.scores import CaseScores
 from ..calibrate.margins import analyse
 from ..corpus import CorpusError, load_corpus
 from ..coverage import LABELS, NAMES, SHOWN_SHARE, light_kinds, not_applicable, scene_shares, shown
@@ -26,7 +27,7 @@ from ..course.parse import parse_assignment
 from ..course.design import design_of
 from ..course.yamlcheck import SceneError, load_yaml
 from .candidates import candidate, mutate
-from .jobs import evaluate
+from .jobs import CandidateNumbers, CaseNumbers, evaluate
 from .ranges import _plain, derive
 from .select import select
 from .writer import assignment_text, scene_block
@@ -52,6 +53,9 @@ def _pct(x) -> str:
 
 class _Design:
     """One run's state: the assignment, its corpus, the candidates and what was measured of them."""
+
+    low: dict[str, CandidateNumbers]  # candidate -> what it measured at the search's resolution
+    full: dict[str, CandidateNumbers]  # ... and at its own (confirmed by calibrate's grading)
 
     def __init__(self, args, out):
         self.args, self.out = args, out
@@ -79,7 +83,7 @@ class _Design:
         self.candidates, self.blocks, self.scenes = {}, {}, {}
         self.shows = {}  # candidate -> the coverage configurations it shows (grader/coverage.py)
         self.applicable = [n for n in NAMES if n not in not_applicable(self.assignment, self.model)]
-        self.low, self.full = {}, {}  # candidate -> {"problems", "coverage", "cases": {...}} at search / own size
+        self.low, self.full = {}, {}  # see low and full above
 
     def mesh_of(self, spec):
         key = spec.key()
@@ -183,7 +187,7 @@ class _Design:
             self.low.update(got)
             for n in got:  # the geometry in this process while the worker renders the next batch's
                 sc = self.scenes[n]
-                shares = scene_shares(sc, self.mesh_of(sc.mesh), got[n].get("clipped"))["shares"]
+                shares = scene_shares(sc, self.mesh_of(sc.mesh), got[n].clipped)["shares"]
                 self.shows[n] = shown(shares, SHOWN_SHARE * sc.thresholds.max_failing_fraction)
             _say(f"  evaluated {len(self.low)}/{budget} candidates ({time.monotonic() - t0:.0f} s)", self.out)
 
@@ -191,32 +195,33 @@ class _Design:
         """Each named candidate graded at its own resolution by calibrate's job: {candidate: per-case numbers}."""
         result = worker.call(score_cases, timeout=600, course=self.course,
                              assignment=self.name, cases=self.jobs, assignment_text=self.text(names))
-        if result.status != "ok":
+        if result.status != "ok" or result.value is None:
             raise RuntimeError(job_failure_line(result, f"confirming {', '.join(names)}").removeprefix("grader: "))
-        cases = result.value["cases"]
+        cases = result.value.cases
         out = {}
         for n in names:
-            out[n] = {"problems": [], "cases": {c: {"failing_fraction": r["scenes"][n]["failing_fraction"],
-                                                    "ssim": r["scenes"][n]["ssim"], "passed": r["scenes"][n]["passed"],
-                                                    "nonfinite": r["scenes"][n]["nonfinite_pixels"]}
-                                                for c, r in cases.items()
-                                                if Status(r["status"]).rendered and n in r["scenes"]}}
+            out[n] = CandidateNumbers([], {c: CaseNumbers(s.failing_fraction, s.ssim, s.passed, s.nonfinite_pixels)
+                                           for c, r in cases.items()
+                                           if Status(r.status).rendered and (s := r.scenes.get(n)) is not None})
         return out
 
-    def numbers(self, name):
+    def numbers(self, name) -> CandidateNumbers | None:
         return self.full.get(name) or self.low.get(name)
 
     def eligible(self, name) -> bool:
         """The candidate's reference is usable, its object fills enough of the frame, and every correct
         variant passes it with the robustness margin (half the failing allowance, 0.02 above the SSIM floor)."""
         entry = self.numbers(name)
-        if entry is None or entry["problems"] or self.low.get(name, {}).get("coverage", 1.0) < MIN_FRAME_SHARE:
+        low = self.low.get(name)
+        coverage = low.coverage if low is not None and low.coverage is not None else 1.0
+        if entry is None or entry.problems or coverage < MIN_FRAME_SHARE:
             return False
         t = self.scene_thresholds
         for c in self.correct:
-            r = entry["cases"].get(c)
-            if r is None or not r["passed"] or r["nonfinite"] or r["failing_fraction"] > MARGIN_SHARE * t.max_failing_fraction \
-                    or (r["ssim"] is not None and r["ssim"] < t.min_ssim + SSIM_MARGIN):
+            r = entry.cases.get(c)
+            if r is None or not r.passed or r.nonfinite \
+                    or (r.failing_fraction or 0.0) > MARGIN_SHARE * t.max_failing_fraction \
+                    or (r.ssim is not None and r.ssim < t.min_ssim + SSIM_MARGIN):
                 return False
         return True
 
@@ -225,8 +230,8 @@ class _Design:
         return self.ranges.templates[0][2].thresholds
 
     def table(self) -> dict:
-        return {n: {m: (e["cases"][m]["failing_fraction"] or 0.0, not e["cases"][m]["passed"])
-                    for m in self.mistakes if m in e["cases"]}
+        return {n: {m: (e.cases[m].failing_fraction or 0.0, not e.cases[m].passed)
+                    for m in self.mistakes if m in e.cases}
                 for n in self.candidates if (e := self.numbers(n)) is not None}
 
     def choose(self, worker):
@@ -346,7 +351,8 @@ def run(args) -> int:
     everything = parse_assignment(d.path, both)
     designed = dataclasses.replace(everything, scenes=tuple(s for s in everything.scenes if s.name in final))
     own = dataclasses.replace(everything, scenes=tuple(s for s in everything.scenes if s.name not in final))
-    per_case = result.value["cases"]
+    assert result.value is not None  # status ok
+    per_case = result.value.cases
     report, before = _analyse(designed, d.cases, per_case), _analyse(own, d.cases, per_case)
     seconds = time.monotonic() - t_start
     text = _yaml(d, designed, per_case, report, before, coverage, selection, seconds)
@@ -364,10 +370,11 @@ def run(args) -> int:
     return 0 if report["ok"] else 1
 
 
-def _analyse(assignment, cases, per_case: dict) -> dict:
+def _analyse(assignment, cases, per_case: dict[str, CaseScores]) -> dict:
     """calibrate's analysis of the scenes of ``assignment`` alone (the results hold both sets)."""
     names = {s.name for s in assignment.scenes}
-    subset = {c: dict(r, scenes={n: v for n, v in r["scenes"].items() if n in names}) for c, r in per_case.items()}
+    subset = {c: dataclasses.replace(r, scenes={n: v for n, v in r.scenes.items() if n in names})
+              for c, r in per_case.items()}
     return analyse(assignment, cases, subset)
 
 
@@ -404,7 +411,7 @@ def _yaml(d, designed, per_case, report, before, coverage, selection, seconds) -
     blocks = []
     for scene in designed.scenes:
         s = by_scene[scene.name]
-        caught = sorted(((m, per_case[m]["scenes"][scene.name]["failing_fraction"]) for m in s["caught"]),
+        caught = sorted(((m, per_case[m].scenes[scene.name].failing_fraction) for m in s["caught"]),
                         key=lambda x: -(x[1] or 0.0))
         cw = s["correct_worst"]
         cov = coverage["scenes"][scene.name]

@@ -11,7 +11,8 @@ from __future__ import annotations
 
 import dataclasses
 import hashlib
-from typing import Any
+from dataclasses import dataclass, field
+from typing import NamedTuple
 
 import numpy as np
 
@@ -25,6 +26,27 @@ from ..refstore import reference_problems
 from ..rule import Rule
 from ..course.model import variant_names
 from ..workerstate import AssignmentKey, DesignPrograms
+
+
+class CaseNumbers(NamedTuple):
+    """One corpus case on one candidate scene, under the scene's rule."""
+
+    failing_fraction: float | None
+    ssim: float | None
+    passed: bool | None
+    nonfinite: int | None
+
+
+@dataclass
+class CandidateNumbers:
+    """What a candidate scene measured: by :func:`evaluate` (small), or by calibrate's grading at its own size
+    (grader design's confirmation, which leaves ``coverage`` and ``clipped`` out)."""
+
+    problems: list[str]  # why its reference must not be graded against (refstore.reference_problems)
+    cases: dict[str, CaseNumbers] = field(default_factory=dict)  # case -> numbers; absent: did not build
+    coverage: float | None = None  # the share of the frame the object covers
+    clipped: float | None = None  # the share of the covered pixels the solution's unclamped output puts above
+    #                               grader.coverage.CLIPPED_ABOVE
 
 
 def _programs(state, course, assignment, cases: list) -> dict:
@@ -53,14 +75,12 @@ def at_resolution(scene, resolution):
     return scene if tuple(scene.resolution) == tuple(resolution) else dataclasses.replace(scene, resolution=tuple(resolution))
 
 
-def evaluate(state, progress, course, assignment: str, assignment_text: str, cases: list, resolution) -> dict:
+def evaluate(state, progress, course, assignment: str, assignment_text: str, cases: list,
+             resolution) -> dict[str, CandidateNumbers]:
     """Each scene of ``assignment_text`` at ``resolution``: the solution's render as the reference (and each
     accepted variant's, as grading has them), then every case's failing fraction, SSIM and verdict under the
-    scene's rule against the closest of them.
-
-    Returns {scene name: {"problems": [...], "coverage": share of the frame, "clipped": share of the covered
-    pixels the solution's unclamped output puts above grader.coverage.CLIPPED_ABOVE, "cases": {case:
-    {"failing_fraction", "ssim", "passed", "nonfinite"}}}}; a case that does not build is absent from "cases"."""
+    scene's rule against the closest of them. Returns scene name -> its :class:`CandidateNumbers` (each also
+    streamed as ``progress(data={scene name: numbers})``); a case that does not build is absent from its cases."""
     a = assignment_in(state, course, assignment, assignment_text)
     programs = _programs(state, course, a, cases)
     r = state.renderer
@@ -72,17 +92,17 @@ def evaluate(state, progress, course, assignment: str, assignment_text: str, cas
         nonfinite = int((cmp.nonfinite_pixels(frame.color) & frame.coverage).sum())
         covered = int(frame.coverage.sum())
         over = (np.nan_to_num(frame.color, nan=0.0).max(axis=2) > CLIPPED_ABOVE) & frame.coverage
-        entry: dict[str, Any] = {"problems": reference_problems(sc, frame.coverage, nonfinite),
-                                 "coverage": float(frame.coverage.mean()),
-                                 "clipped": float(over.sum()) / covered if covered else 0.0, "cases": {}}
+        entry = CandidateNumbers(reference_problems(sc, frame.coverage, nonfinite),
+                                 coverage=float(frame.coverage.mean()),
+                                 clipped=float(over.sum()) / covered if covered else 0.0)
         refs = [(cmp.quantize(frame.color), frame.coverage)]
         for variant in variant_names(a):  # a case passes when it matches the model's render or a variant's
             vf = render_scene(r, programs[f"variant:{variant}"], sc)
             v_bad = int((cmp.nonfinite_pixels(vf.color) & vf.coverage).sum())
-            entry["problems"] += [f"(accepted variant {variant}) {p}"
-                                  for p in reference_problems(sc, vf.coverage, v_bad)]
+            entry.problems += [f"(accepted variant {variant}) {p}"
+                               for p in reference_problems(sc, vf.coverage, v_bad)]
             refs.append((cmp.quantize(vf.color), vf.coverage))
-        if not entry["problems"]:
+        if not entry.problems:
             rule = Rule.of(sc)
             stats = [cmp.reference_stats(ref, sc.thresholds) for ref, _ in refs]
             for name, _ in cases:
@@ -101,9 +121,8 @@ def evaluate(state, progress, course, assignment: str, assignment_text: str, cas
                     if rule.passes(res):
                         break
                 assert res is not None  # refs holds the model's render at least
-                entry["cases"][name] = {"failing_fraction": round(res.failing_fraction, 6),
-                                        "ssim": round(res.ssim, 6), "passed": rule.passes(res, bad),
-                                        "nonfinite": bad}
+                entry.cases[name] = CaseNumbers(round(res.failing_fraction, 6), round(res.ssim, 6),
+                                                rule.passes(res, bad), bad)
         out[scene.name] = entry
         progress(f"design: candidate {scene.name} done", data={scene.name: entry})
     return out

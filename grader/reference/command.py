@@ -5,7 +5,6 @@ from __future__ import annotations
 import json
 import sys
 from importlib import metadata
-from typing import Any
 
 import numpy as np
 
@@ -18,7 +17,7 @@ from ..refstore import load_manifest, reference_key, reference_label, solution_f
 from ..sandbox import Worker
 from ..course.model import variant_names
 from ..course.yamlcheck import SceneError
-from .jobs import render_assignment
+from .jobs import RenderedReferences, render_assignment
 
 def package_versions() -> dict:
     """The installed versions of the grader's own dependencies (from its metadata: pyproject.toml's list)."""
@@ -48,10 +47,10 @@ def run(args) -> int:
             else verify(worker, args.course, assignments)
 
 
-def _render_all(worker, course, assignment, variant=None):
+def _render_all(worker, course, assignment, variant=None) -> RenderedReferences:
     result = worker.call(render_assignment, timeout=300, course=course,
                          assignment=assignment.name, variant=variant)
-    if result.status != "ok":
+    if result.status != "ok" or result.value is None:
         which = assignment.name + (f" (accepted variant {variant})" if variant else "")
         raise SystemExit(job_failure_line(result, f"rendering the {which} references"))
     return result.value
@@ -71,7 +70,7 @@ def build(worker, course, assignments, handouts: bool) -> int:
     refused, built = 0, []
     for a in assignments:
         renders = [r for s in a.scenes for r in s.renders]
-        values: dict[str | None, Any] = {}  # variant (None: the model) -> its renders
+        values: dict[str | None, RenderedReferences] = {}  # variant (None: the model) -> its renders
         problems: dict[str, list[str]] = {}  # problem -> the scenes that have it (an unused uniform concerns them all)
         for variant in _solutions(a):
             if variant is not None and not solution_files(course.solutions_dir, a.name, variant)[1].is_file():
@@ -82,7 +81,7 @@ def build(worker, course, assignments, handouts: bool) -> int:
                 continue
             values[variant] = _render_all(worker, course, a, variant)
             for scene in renders:
-                for p in values[variant]["scenes"][scene.label]["problems"]:
+                for p in values[variant].scenes[scene.label].problems:
                     p = p if variant is None else f"(accepted variant {variant}) {p}"
                     problems.setdefault(p, []).append(scene.label)
         if problems:
@@ -97,19 +96,19 @@ def build(worker, course, assignments, handouts: bool) -> int:
         built.append(a)
         live = set()
         for variant, value in values.items():
-            manifest["renderer"] = value["renderer"]
+            manifest["renderer"] = value.renderer
             sol = solution_hash(course.solutions_dir, a.name, variant)
             for scene in renders:
-                frame = value["scenes"][scene.label]
+                frame = value.scenes[scene.label]
                 label = reference_label(scene, variant)
                 rel = f"{label}.png"
-                write_png(course.images_dir / rel, to_rgba8(frame["image"], frame["coverage"]))
+                write_png(course.images_dir / rel, to_rgba8(frame.image, frame.coverage))
                 manifest.setdefault("images", {})[label] = {
                     "file": rel, "key": reference_key(scene, sol), "scene_hash": scene.render_hash,
-                    "solution_hash": sol, "covered_pixels": int(frame["coverage"].sum()),
+                    "solution_hash": sol, "covered_pixels": int(frame.coverage.sum()),
                 }
                 live.add(label)
-                print(f"wrote reference/images/{rel} ({int(frame['coverage'].sum())} covered pixels)")
+                print(f"wrote reference/images/{rel} ({int(frame.coverage.sum())} covered pixels)")
         # drop entries of scenes (and variants) that no longer exist
         for key in [k for k in manifest["images"] if k.startswith(a.name + "/") and k not in live]:
             (course.images_dir / manifest["images"].pop(key)["file"]).unlink(missing_ok=True)
@@ -164,7 +163,7 @@ def verify(worker, course, assignments) -> int:
                 bad += 1
                 continue
             value = _render_all(worker, course, a, variant)
-            renderer = value["renderer"]
+            renderer = value.renderer
             for scene in (r for s in a.scenes for r in s.renders):
                 label = reference_label(scene, variant)
                 entry = manifest.get("images", {}).get(label)
@@ -173,14 +172,14 @@ def verify(worker, course, assignments) -> int:
                     bad += 1
                     continue
                 stored, stored_cov = read_reference_png(course.images_dir / entry["file"])
-                fresh = value["scenes"][scene.label]
-                if fresh["problems"]:
-                    print(f"REFUSED {label}: {'; '.join(fresh['problems'])}")
+                fresh = value.scenes[scene.label]
+                if fresh.problems:
+                    print(f"REFUSED {label}: {'; '.join(fresh.problems)}")
                     bad += 1
                     continue
-                result = compare(fresh["image"], fresh["coverage"], stored, stored_cov, scene.thresholds)
-                diff = np.abs(fresh["image"] - stored).max() * 255
-                exact = diff == 0 and np.array_equal(fresh["coverage"], stored_cov)
+                result = compare(fresh.image, fresh.coverage, stored, stored_cov, scene.thresholds)
+                diff = np.abs(fresh.image - stored).max() * 255
+                exact = diff == 0 and np.array_equal(fresh.coverage, stored_cov)
                 same = Rule.of(scene).passes(result)
                 verdict = "OK" if same else "DIFFERS"
                 bad += not same

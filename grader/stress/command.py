@@ -40,8 +40,10 @@ def stress_folder(path: Path, assignment: str, course, timeout: float = DEFAULT_
     finally:
         if own:
             worker.close()
-    if result.status == "ok":
-        doc.update(result.value or {})
+    if result.status == "ok" and result.value is not None:
+        found = result.value
+        doc.update(findings=[f.to_json() for f in found.findings], scenes=found.scenes, errors=found.errors,
+                   renderer=found.renderer, warnings=found.warnings)
         doc["seconds"] = round(result.seconds, 3)
     elif result.status == "unavailable":
         doc["errors"].append(result.detail)

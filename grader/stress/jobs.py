@@ -7,6 +7,9 @@ compiled and drawn only there.
 
 from __future__ import annotations
 
+from dataclasses import dataclass, field
+from typing import Any
+
 import numpy as np
 
 from .. import compare as cmp
@@ -31,15 +34,41 @@ JUMP_MIN_PIXELS = 4
 JUMP_MIN_FRACTION = 0.002
 
 
-def _finding(scene: str, kind: str, message: str, **extra) -> dict:
-    return {"scene": scene, "kind": kind, "message": message, **extra}
+@dataclass
+class Finding:
+    """What one adversarial render shows: its kind (nonfinite, out_of_range, discontinuity, scale_dependence,
+    undefined_behaviour), a sentence, and the kind's own numbers (``extra``: pixels, extreme, uniform,
+    operation, line, lines)."""
+
+    scene: str
+    kind: str
+    message: str
+    extra: dict[str, Any] = field(default_factory=dict)
+
+    def to_json(self) -> dict[str, Any]:
+        return {"scene": self.scene, "kind": self.kind, "message": self.message, **self.extra}
+
+
+@dataclass
+class StressResult:
+    """What :func:`stress` returns for one submission of one assignment."""
+
+    renderer: str
+    findings: list[Finding] = field(default_factory=list)
+    scenes: list[str] = field(default_factory=list)  # the adversarial scenes rendered
+    errors: list[str] = field(default_factory=list)  # why nothing (or the probe) could run
+    warnings: list[str] = field(default_factory=list)  # the build's warnings
+
+
+def _finding(scene: str, kind: str, message: str, **extra) -> Finding:
+    return Finding(scene, kind, message, extra)
 
 
 def _render(renderer, program, scene, mesh_key=None, mesh=None):
     return render_scene(renderer, program, scene, mesh=mesh, mesh_key=mesh_key or None, msaa=0)
 
 
-def pixel_findings(name: str, scene, frame) -> list[dict]:
+def pixel_findings(name: str, scene, frame) -> list[Finding]:
     """NaN/Inf and out-of-range pixels of one float render, inside its coverage."""
     out = []
     c, cov = frame.color, frame.coverage
@@ -64,7 +93,7 @@ def pixel_findings(name: str, scene, frame) -> list[dict]:
     return out
 
 
-def continuity_findings(name: str, what: str, a, b) -> list[dict]:
+def continuity_findings(name: str, what: str, a, b) -> list[Finding]:
     both = a.coverage & b.coverage
     ca, cb = a.color, b.color
     finite = np.isfinite(ca).all(axis=2) & np.isfinite(cb).all(axis=2)
@@ -79,7 +108,7 @@ def continuity_findings(name: str, what: str, a, b) -> list[dict]:
     return []
 
 
-def scale_findings(name: str, base_scene, base_frame, frame) -> list[dict]:
+def scale_findings(name: str, base_scene, base_frame, frame) -> list[Finding]:
     result = cmp.compare(cmp.quantize(frame.color), frame.coverage, cmp.quantize(base_frame.color),
                          base_frame.coverage, base_scene.thresholds)
     verdict, reasons = Rule.of_thresholds(base_scene.thresholds).judge([result])  # one render, no partial credit
@@ -92,7 +121,7 @@ def scale_findings(name: str, base_scene, base_frame, frame) -> list[dict]:
                      pixels=result.failing_count)]
 
 
-def probe_findings(name: str, frame, filename: str = "shader.frag") -> list[dict]:
+def probe_findings(name: str, frame, filename: str = "shader.frag") -> list[Finding]:
     out = []
     for hit in ubprobe.decode(frame.color, frame.coverage):
         where = ""
@@ -106,15 +135,14 @@ def probe_findings(name: str, frame, filename: str = "shader.frag") -> list[dict
     return out
 
 
-def stress(state, progress, course, assignment: str, sources: Sources) -> dict:
-    """Findings for one submission of one assignment of ``course``: {"findings", "scenes", "errors", "renderer"}."""
+def stress(state, progress, course, assignment: str, sources: Sources) -> StressResult:
+    """Findings for one submission of one assignment of ``course``."""
     a = assignment_for(state, course, assignment)
     renderer = state.renderer
     progress("compiling")
     program, doc_or_warnings = build_program(renderer, a, sources)
     if program is None:
-        return {"findings": [], "scenes": [], "errors": [e.text for e in doc_or_warnings.errors],
-                "renderer": renderer.renderer}
+        return StressResult(renderer.renderer, errors=[e.text for e in doc_or_warnings.errors])
     assert sources.vertex is not None and sources.fragment is not None  # build_program refuses a missing file
     probed = None
     errors = []
@@ -128,7 +156,8 @@ def stress(state, progress, course, assignment: str, sources: Sources) -> dict:
     except BuildError as exc:
         first = exc.log.strip().splitlines()[0][:200] if exc.log.strip() else "no log"
         errors.append(f"{sources.fragment_name}: the probed shader did not build ({first})")
-    findings, names = [], []
+    findings: list[Finding] = []
+    names: list[str] = []
     try:
         for base_scene in a.scenes:
             if base_scene.hidden:
@@ -155,15 +184,14 @@ def stress(state, progress, course, assignment: str, sources: Sources) -> dict:
         renderer.release(program)
         if probed is not None:
             renderer.release(probed)
-    return {"findings": findings, "scenes": names, "errors": errors, "renderer": renderer.renderer,
-            "warnings": [str(w) for w in doc_or_warnings]}
+    return StressResult(renderer.renderer, findings, names, errors, [str(w) for w in doc_or_warnings])
 
 
-def probe_build_messages(state, progress, vertex: str, fragment: str) -> list[dict]:
+def probe_build_messages(state, progress, vertex: str, fragment: str) -> list[glsl.Diagnostic]:
     """Build the probed twin of a program; the driver's messages on the student's lines ([] if it built)."""
     try:
         program = state.renderer.build(vertex, ubprobe.instrument(fragment))
     except BuildError as exc:
-        return [d.to_json() for d in glsl.driver_messages(exc.log, "shader.frag")]
+        return glsl.driver_messages(exc.log, "shader.frag")
     state.renderer.release(program)
     return []

@@ -10,13 +10,15 @@ outside when a job overruns its wall-clock timeout. Its parent never creates a c
 A job is a module-level function ``f(state, progress, **kwargs)``, run in the worker:
 ``worker.call(jobs.grade, ...)`` sends the function itself, which pickles by its import path
 (module and qualified name), so the worker imports the job's module and the parent has imported
-it too (a job module opens no GL context when imported: grader.gl opens one on first use). It
+it too (a job module opens no GL context when imported: grader.gl opens one on first use; a job of
+a module run as ``python -m grader.robustness`` goes as ``__main__``'s, which multiprocessing runs in
+the worker too, as ``__mp_main__``, and maps back in the parent). It
 returns its own typed result (a dataclass or a NamedTuple: ``JobResult.value``, ``JobResult[T]``
 for a job returning T). ``state`` is the worker's :class:`grader.workerstate.WorkerState` (its
 renderer and what it keeps between jobs, each a named field), ``progress(text)`` says
 what the job is doing (so a crash can be reported as "the shader compiler crashed" or
 "crashed while rendering scene X"). ``progress(text, limit=S)`` also gives that stage its own
-wall-clock limit (until the next note; grader/pacing.py sets each scene's render this way), and
+wall-clock limit (until the next note; grader.jobs.SceneWatch sets each scene's render this way), and
 ``progress(text, data=D)`` hands the parent a result as it is made (``JobResult.events``), so
 what a job finished survives a kill.
 """
@@ -28,7 +30,6 @@ import os
 import pickle
 import shutil
 import signal
-import sys
 import tempfile
 import time
 import traceback
@@ -287,14 +288,13 @@ class Worker:
 
     def call(self, job: Job[T], timeout: float = DEFAULT_TIMEOUT_S, **kwargs) -> JobResult[T]:
         """Run ``job`` (a module-level function, not its name) in the worker under ``timeout``."""
-        job = _sendable(job)  # a lambda, a nested function or a string fails here, in the caller's words
+        job_name(job)  # a lambda, a nested function or a string fails here, in the caller's words
         failed = self.prepare()
         if failed is not None:
             return failed
         return self._run(job, timeout, kwargs)
 
     def _run(self, job: Job[T], timeout: float, kwargs: dict) -> JobResult[T]:
-        job = _sendable(job)
         self._jobs += 1
         start = time.monotonic()
         stage = "starting"
@@ -373,20 +373,6 @@ def job_name(job: Job[Any]) -> str:
     if isinstance(job, str) or not callable(job) or not module or not qualname or "<" in qualname:
         raise TypeError(f"a worker job is a function defined at a module's top level, not {job!r}")
     return f"{module}.{qualname}"
-
-
-def _sendable(job: Job[T]) -> Job[T]:
-    """``job`` as the worker imports it. A job of a module run as ``python -m grader.X`` is ``__main__``'s,
-    which the worker would run as its own ``__mp_main__`` and return classes the parent cannot unpickle:
-    it is sent as grader.X's instead (the module imported by its name)."""
-    job_name(job)
-    main = sys.modules.get("__main__")
-    spec = getattr(main, "__spec__", None)
-    if job.__module__ == "__main__" and spec is not None and spec.name:
-        import importlib
-
-        return getattr(importlib.import_module(spec.name), job.__qualname__)
-    return job
 
 
 def open_renderer(state: WorkerState, progress) -> str:

@@ -2,14 +2,13 @@
 
 from __future__ import annotations
 
-import importlib.util
 import sys
 import types
 
 import pytest
 
 from grader import jobs
-from grader.sandbox import Worker, _sendable, job_name
+from grader.sandbox import Worker, job_name
 
 
 def test_a_job_is_a_module_level_function_not_its_name():
@@ -23,21 +22,6 @@ def test_a_job_is_a_module_level_function_not_its_name():
         with pytest.raises(TypeError, match="defined at a module's top level"):
             w.call(wrong)
     assert w.pid is None  # refused before any worker was started
-
-
-def test_a_job_of_a_module_run_as_main_is_sent_by_its_module_name(monkeypatch):
-    """``python -m grader.robustness`` sends its own jobs: by grader.robustness's path, so that what they return
-    (classes of that module) unpickles in the parent."""
-    main = types.ModuleType("__main__")
-    main.__spec__ = importlib.util.find_spec("grader.jobs")
-    monkeypatch.setitem(sys.modules, "__main__", main)
-
-    def renderer_info(state, progress):
-        return ""
-
-    renderer_info.__module__, renderer_info.__qualname__ = "__main__", "renderer_info"
-    assert _sendable(renderer_info) is jobs.renderer_info
-    assert _sendable(jobs.grade) is jobs.grade
 
 
 def test_a_job_the_worker_cannot_import_is_that_jobs_error(worker, monkeypatch):

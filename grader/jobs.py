@@ -15,15 +15,16 @@ from .grading import Outcome, SceneImages, Sources, grade_assignment, unused_dec
 from .result import AssignmentResult, Status
 from .errors import ReportedError
 from .gl import BuildError
-from .cache import DocCache, enabled as cache_enabled, grading_key
 from .refstore import ReferenceStore, UnusableReference, reference_label, reference_problems, solution_files
 from .course import Course
 from .course.model import Assignment, Scene, variant_names
-from .workerstate import AssignmentKey, SceneKey, WorkerState
 from .timelimits import FACTOR, FLOOR_S, scene_limit
 
+# the parent imports this module to name its jobs (worker.call(grade, ...)): what only a worker needs
+# (its state's key types, the document cache) is imported where it is used
 if TYPE_CHECKING:
     from .diagnosis import MistakeStore
+    from .workerstate import WorkerState
 
 REFERENCE_RUNS = 3  # the median of three renders: one stall does not move it
 
@@ -41,6 +42,8 @@ class GradeResult:
 def assignment_for(state: WorkerState, course: Course, name: str) -> Assignment:
     """The worker's parse of assignment ``name`` of ``course``, kept for the worker's life (a job's
     ``course=`` arrives as a fresh copy each call: its own cache is empty)."""
+    from .workerstate import AssignmentKey
+
     key = AssignmentKey(course, name)
     if key not in state.assignments:
         state.assignments[key] = course.load(name)
@@ -143,6 +146,8 @@ def grade(state, progress, course: Course, assignment: str, sources: Sources, ke
           skip=(), measured: bool = False, floor_s: float | None = None, factor: float | None = None) -> GradeResult:
     """Grade one assignment; ``skip``, ``measured``, ``floor_s`` and ``factor`` are the scene time
     limits' (grader/pacing.py: the parent leaves out the scenes it already has; :class:`SceneWatch`)."""
+    from .cache import DocCache, enabled as cache_enabled, grading_key
+
     a = assignment_for(state, course, assignment)
     store = store_for(state, course)
     watch = SceneWatch(state, progress, course, a, skip, measured, FLOOR_S if floor_s is None else floor_s,
@@ -179,6 +184,8 @@ def grade(state, progress, course: Course, assignment: str, sources: Sources, ke
 def reference_seconds(state: WorkerState, course: Course, assignment: Assignment, scene: Scene) -> float | None:
     """The reference solution's render time for ``scene`` in this worker (median of three), or
     None where the solutions are not shipped. Cached per worker: a measuring worker is fresh."""
+    from .workerstate import AssignmentKey, SceneKey
+
     key = SceneKey(course, scene.assignment, scene.name)
     if key in state.reference_seconds:
         return state.reference_seconds[key]

@@ -37,9 +37,8 @@ import weakref
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Callable, Generic, TypeVar
 
-from .workerstate import WorkerState
-
 if TYPE_CHECKING:
+    from .workerstate import WorkerState
     from multiprocessing.connection import Connection
     from multiprocessing.process import BaseProcess
 
@@ -141,6 +140,8 @@ def _worker_main(conn, memory_limit_mb: int, quiet: bool, render_threads: int | 
         devnull = os.open(os.devnull, os.O_WRONLY)
         os.dup2(devnull, 1)
         os.dup2(devnull, 2)
+    from .workerstate import WorkerState  # the worker's alone: the parent imports this module, and holds none
+
     state = WorkerState()
     conn.send(("ready", os.getpid()))
 
@@ -381,9 +382,19 @@ def open_renderer(state: WorkerState, progress) -> str:
 
 
 def run_inline(job: Job[T], **kwargs) -> T:
-    """Run a job function in this process (tests and tools that need no isolation)."""
+    """Run a job function in this process (tests and tools that need no isolation), with :func:`inline_state`."""
     job_name(job)
-    return job(_INLINE_STATE, lambda text, limit=None, data=None: None, **kwargs)
+    return job(inline_state(), lambda text, limit=None, data=None: None, **kwargs)
 
 
-_INLINE_STATE = WorkerState()
+_INLINE_STATE: WorkerState | None = None
+
+
+def inline_state() -> WorkerState:
+    """The state :func:`run_inline`'s jobs share in this process (created on first use)."""
+    global _INLINE_STATE
+    if _INLINE_STATE is None:
+        from .workerstate import WorkerState
+
+        _INLINE_STATE = WorkerState()
+    return _INLINE_STATE

@@ -180,8 +180,7 @@ def test_shift_of_half_a_pixel_passes_while_a_small_shininess_mistake_fails():
     from grader import compare as cmp
     from grader.jobs import render_with_solution, renderer_info
     from grader.rule import Rule
-    from grader.sandbox import _INLINE_STATE as state
-    from grader.sandbox import run_inline
+    from grader.sandbox import inline_state, run_inline
 
     def render(scene, jitter_px=0.0, shininess_factor=1.0):
         s = replace(scene, material=replace(scene.material, shininess=scene.material.shininess * shininess_factor))
@@ -194,6 +193,7 @@ def test_shift_of_half_a_pixel_passes_while_a_small_shininess_mistake_fails():
         return image, coverage
 
     assert run_inline(renderer_info)
+    state = inline_state()
     assignment = COURSE.load("blinn_phong")
     scene = assignment.scene("rotated_camera")
     ref, ref_cov = render(scene)

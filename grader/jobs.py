@@ -2,28 +2,52 @@
 
 from __future__ import annotations
 
+import statistics
+import time
+from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from . import compare as cmp
 from . import glsl
 from .draw import mesh_for, render_scene
-from .grading import Outcome, Sources, fixed_function_state, grade_assignment, unused_declarations
+from .grading import Outcome, SceneImages, Sources, fixed_function_state, grade_assignment, unused_declarations
 from .result import AssignmentResult, Status
 from .errors import ReportedError
 from .gl import BuildError
-from .cache import DocCache, enabled as cache_enabled, grading_key
 from .refstore import ReferenceStore, UnusableReference, reference_label, reference_problems, solution_files
 from .course import Course
-from .course.model import Scene, variant_names
+from .course.model import Assignment, Scene, variant_names
+from .timelimits import FACTOR, FLOOR_S, scene_limit
+
+# the parent imports this module to name its jobs (worker.call(grade, ...)): what only a worker needs
+# (its state's key types, the document cache) is imported where it is used
+if TYPE_CHECKING:
+    from .diagnosis import MistakeStore
+    from .workerstate import WorkerState
+
+REFERENCE_RUNS = 3  # the median of three renders: one stall does not move it
 
 
-def assignment_for(state, course: Course, name: str):
+@dataclass
+class GradeResult:
+    """What :func:`grade` returns: the assignment's result, and what the report shows of it."""
+
+    result: AssignmentResult
+    renderer: str  # the worker's GL renderer
+    images: dict[str, SceneImages] = field(default_factory=dict)  # render label -> images (keep_images only)
+    cached: bool = False  # read from the graded-document cache (grader/cache.py), not graded afresh
+
+
+def assignment_for(state: WorkerState, course: Course, name: str) -> Assignment:
     """The worker's parse of assignment ``name`` of ``course``, kept for the worker's life (a job's
     ``course=`` arrives as a fresh copy each call: its own cache is empty)."""
-    key = ("assignment", name, course)
-    if key not in state.cache:
-        state.cache[key] = course.load(name)
-    return state.cache[key]
+    from .workerstate import AssignmentKey
+
+    key = AssignmentKey(course, name)
+    if key not in state.assignments:
+        state.assignments[key] = course.load(name)
+    return state.assignments[key]
 
 
 class SolutionError(ReportedError, RuntimeError):
@@ -79,10 +103,9 @@ def render_with_solution(renderer, course: Course, scene: Scene, assignment, bui
     return cmp.quantize(frame.color), frame.coverage, frame, problems
 
 
-def store_for(state, course: Course) -> ReferenceStore:
+def store_for(state: WorkerState, course: Course) -> ReferenceStore:
     """The course's reference store, one per worker: a stale reference is rendered from the solution."""
-    key = ("store", course)
-    if key not in state.cache:
+    if course not in state.stores:
         def render(scene, variant=None):
             a = assignment_for(state, course, scene.assignment)
             image, coverage, _, problems = render_with_solution(state.renderer, course, scene, a, variant=variant)
@@ -91,18 +114,17 @@ def store_for(state, course: Course) -> ReferenceStore:
                                         f"{'; '.join(problems)}")
             return image, coverage
 
-        state.cache[key] = ReferenceStore(course.images_dir, course.solutions_dir, render,
-                                          lambda name: assignment_for(state, course, name).files)
-    return state.cache[key]
+        state.stores[course] = ReferenceStore(course.images_dir, course.solutions_dir, render,
+                                              lambda name: assignment_for(state, course, name).files)
+    return state.stores[course]
 
 
-def mistake_store(state, course: Course):
+def mistake_store(state: WorkerState, course: Course) -> MistakeStore:
     from .diagnosis import MistakeStore
 
-    key = ("mistakes", course)
-    if key not in state.cache:
-        state.cache[key] = MistakeStore(course.mistakes_dir)
-    return state.cache[key]
+    if course not in state.mistake_stores:
+        state.mistake_stores[course] = MistakeStore(course.mistakes_dir)
+    return state.mistake_stores[course]
 
 
 def diagnosis_for(state, course: Course, assignment: str | None = None, sources: Sources | None = None):
@@ -112,7 +134,7 @@ def diagnosis_for(state, course: Course, assignment: str | None = None, sources:
 
     store = mistake_store(state, course)
     try:
-        template = store.template_match(assignment, sources) if sources is not None else None
+        template = store.template_match(assignment, sources) if sources is not None and assignment else None
     except Exception:
         template = None
 
@@ -127,10 +149,10 @@ def diagnosis_for(state, course: Course, assignment: str | None = None, sources:
 
 
 def grade(state, progress, course: Course, assignment: str, sources: Sources, keep_images: bool = False,
-          skip=(), measured: bool = False, floor_s: float | None = None, factor: float | None = None) -> dict:
+          skip=(), measured: bool = False, floor_s: float | None = None, factor: float | None = None) -> GradeResult:
     """Grade one assignment; ``skip``, ``measured``, ``floor_s`` and ``factor`` are the scene time
-    limits' (grader/pacing.py: the parent leaves out the scenes it already has)."""
-    from .pacing import FACTOR, FLOOR_S, SceneWatch
+    limits' (grader/pacing.py: the parent leaves out the scenes it already has; :class:`SceneWatch`)."""
+    from .cache import DocCache, enabled as cache_enabled, grading_key
 
     a = assignment_for(state, course, assignment)
     store = store_for(state, course)
@@ -138,14 +160,15 @@ def grade(state, progress, course: Course, assignment: str, sources: Sources, ke
                        FACTOR if factor is None else factor)
     cache, key = None, None
     if not keep_images and cache_enabled() and not skip and not measured:  # a rerun of unchanged work is free (grader/cache.py)
-        cache = state.cache.setdefault("doc_cache", DocCache())
+        if state.doc_cache is None:
+            state.doc_cache = DocCache()
+        cache = state.doc_cache
         mistakes = mistake_store(state, course)  # the hints depend on the known-mistake store too
         key = grading_key(a, sources, store, state.renderer.renderer,
                           mistakes.digest if mistakes.manifest else "")
         doc = cache.get(key)
         if doc is not None:
-            return {"result": AssignmentResult.from_json(doc), "images": {}, "renderer": state.renderer.renderer,
-                    "cached": True}
+            return GradeResult(AssignmentResult.from_json(doc), state.renderer.renderer, cached=True)
     outcome: Outcome = grade_assignment(state.renderer, a, sources, store, keep_images=keep_images, progress=progress,
                                         diagnose=diagnosis_for(state, course, a.name, sources), watch=watch)
     # a scene whose stored reference is out of date says so, whichever references this worker had
@@ -159,7 +182,69 @@ def grade(state, progress, course: Course, assignment: str, sources: Sources, ke
             result.stale_reference = True
     if cache is not None and outcome.result.status is not Status.TIMED_OUT:
         cache.put(key, outcome.result.to_json())
-    return {"result": outcome.result, "images": outcome.images, "renderer": state.renderer.renderer}
+    return GradeResult(outcome.result, state.renderer.renderer, outcome.images)
+
+
+# --- scene time limits, the worker's side (the rule: grader/timelimits.py; the parent's: grader/pacing.py) ---
+
+def reference_seconds(state: WorkerState, course: Course, assignment: Assignment, scene: Scene) -> float | None:
+    """The reference solution's render time for ``scene`` in this worker (median of three), or
+    None where the solutions are not shipped. Cached per worker: a measuring worker is fresh."""
+    from .workerstate import AssignmentKey, SceneKey
+
+    key = SceneKey(course, scene.assignment, scene.name)
+    if key in state.reference_seconds:
+        return state.reference_seconds[key]
+    program_key = AssignmentKey(course, scene.assignment)
+    if program_key not in state.solution_programs:
+        if not (course.solutions_dir / scene.assignment).is_dir():
+            state.reference_seconds[key] = None
+            return None
+        try:
+            state.solution_programs[program_key] = solution_program(state.renderer, course, assignment)[0]
+        except RuntimeError:  # an unreadable or broken solution: the limit cannot follow from it
+            state.reference_seconds[key] = None
+            return None
+    program = state.solution_programs[program_key]
+    mesh_for(scene)  # built before the clock starts, as the student's render finds it
+    runs = []
+    for _ in range(REFERENCE_RUNS):
+        t0 = time.perf_counter()
+        render_scene(state.renderer, program, scene)
+        runs.append(time.perf_counter() - t0)
+    seconds = statistics.median(runs)
+    state.reference_seconds[key] = seconds
+    return seconds
+
+
+class SceneWatch:
+    """Handed to grader.grading.grade_assignment by the grade job: arms each scene's limit, streams
+    each scored scene to the parent (progress data), and leaves out the scenes the parent has."""
+
+    def __init__(self, state, progress, course, assignment, skip=(), measured: bool = False,
+                 floor: float = FLOOR_S, factor: float = FACTOR):
+        self.state, self.progress, self.course, self.assignment = state, progress, course, assignment
+        self.skip, self.measured, self.floor, self.factor = set(skip), measured, floor, factor
+
+    def wanted(self, scene) -> bool:
+        return scene.name not in self.skip
+
+    def rendering(self, scene) -> None:
+        reference = (reference_seconds(self.state, self.course, self.assignment, scene) if self.measured
+                     else None)
+        limit = scene_limit(reference, self.floor, self.factor) if self.measured else self.floor
+        self.progress(f"rendering scene {scene.name}", limit=limit,
+                      data={"scene": scene.name, "limit_s": limit, "reference_s": reference,
+                            "measured": self.measured})
+
+    def rendered(self, scene, following=None) -> None:
+        """The grader's own work starts: no scene limit. ``following``: the scene whose first render
+        is in flight meanwhile (grader.grading), named so a crash is not blamed on the comparison."""
+        beside = f" (scene {following.name} rendering)" if following is not None else ""
+        self.progress(f"comparing scene {scene.name}{beside}")
+
+    def scored(self, scene, result) -> None:
+        self.progress(f"scored scene {scene.name}", data={"scene": scene.name, "result": result})
 
 
 def renderer_info(state, progress) -> str:

@@ -10,11 +10,12 @@ import platform
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from . import __version__
+from . import __version__, jobs
 from .errors import write_log
 from .grading import failed_before_rendering
 from .result import AssignmentResult, Message, ReasonKind, Status, SubmissionResult
-from .pacing import FACTOR, FLOOR_S, Limits, grade_with_limits
+from .pacing import grade_with_limits
+from .timelimits import FACTOR, FLOOR_S, Limits
 from .sandbox import DEFAULT_TIMEOUT_S, Worker
 from .course import Course
 from .course.yamlcheck import SceneError
@@ -83,10 +84,10 @@ def grade_entries(worker: Worker, entries, options: Options, document: Submissio
         result, doc = grade_with_limits(worker, assignment, kwargs, options.timeout,
                                         Limits(options.scene_floor_s, options.scene_factor))
         if doc is not None:
-            if result.status == "ok":
-                document.renderer = result.value["renderer"]
-            if options.keep_images and result.status == "ok":
-                graded.images[entry.assignment] = result.value["images"]
+            if result.status == "ok" and result.value is not None:
+                document.renderer = result.value.renderer
+                if options.keep_images:
+                    graded.images[entry.assignment] = result.value.images
         elif result.status == "unavailable":
             graded.unavailable = result.detail
             doc = _failure(assignment, Status.ERROR, result.detail)
@@ -100,8 +101,8 @@ def grade_entries(worker: Worker, entries, options: Options, document: Submissio
             break
     if not document.renderer and not graded.unavailable and entries:
         # every job crashed or hung: ask a fresh worker, so the result still names the driver
-        info = worker.call("grader.jobs.renderer_info", timeout=60)
-        if info.status == "ok":
+        info = worker.call(jobs.renderer_info, timeout=60)
+        if info.status == "ok" and info.value is not None:
             document.renderer = info.value
     return graded
 

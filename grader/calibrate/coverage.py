@@ -8,6 +8,7 @@ import sys
 
 from .. import coverage
 from ..lighting import model as lighting_model
+from .jobs import clipped_shares
 
 
 def measure(worker, course, assignment, assignment_text: str | None = None, scenes=None) -> dict:
@@ -17,7 +18,7 @@ def measure(worker, course, assignment, assignment_text: str | None = None, scen
     model = lighting_model(assignment.lighting_model)
     result = None
     if "clipped_sum" in coverage.measured(model):  # the solution's render is needed for nothing else
-        result = worker.call("grader.calibrate.jobs.clipped_shares", timeout=300, course=course,
+        result = worker.call(clipped_shares, timeout=300, course=course,
                              assignment=assignment.name, assignment_text=assignment_text,
                              scenes=None if scenes is None else list(scenes))
     clipped = result.value if result is not None and result.status == "ok" else {}

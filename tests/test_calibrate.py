@@ -42,10 +42,10 @@ def _report(rows: dict, cases):
     a = COURSE.load("cel")
 
     def row(ff):
-        return {"ssim": 1.0 - ff, "failing_fraction": ff, "passed": ff <= 0.01, "nonfinite_pixels": 0}
+        return SceneScores(ssim=1.0 - ff, failing_fraction=ff, passed=ff <= 0.01, nonfinite_pixels=0)
 
-    results = {c.name: {"status": "failed" if not c.correct else "passed",
-                        "scenes": {s.name: row(rows.get(c.name, {}).get(i, 0.0)) for i, s in enumerate(a.scenes)}}
+    results = {c.name: CaseScores("failed" if not c.correct else "passed",
+                                  {s.name: row(rows.get(c.name, {}).get(i, 0.0)) for i, s in enumerate(a.scenes)})
                for c in cases}
     return a, analyse(a, cases, results)
 

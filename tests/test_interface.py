@@ -351,7 +351,7 @@ def test_light_directions_are_derived_from_the_one_position(tmp_path):
     assert np.allclose(u["u_travel_eye[2]"], -scene.view_matrix[:3, 2])  # the unused light's (0, 0, 1, 0)
     # a direction is read from position: a light gives no key for it, and one given is refused
     m = _parse_error(tmp_path, DIRECTIONS.replace("Id: [0.9, 0.9, 0.9]}", "Id: [0.9, 0.9, 0.9], direction: [0, 1, 0]}"))
-    assert "unknown key 'direction'" in m, m
+    assert "'direction' is not a light field" in m and "position" in m, m
     # the oracle's l of a directional light is the same computation
     import dataclasses
 

@@ -89,7 +89,7 @@ def contexts_probe(state, progress) -> dict:
 
 
 def test_each_version_gets_the_context_it_needs(worker):
-    r = worker.call("test_legacy_glsl.contexts_probe", timeout=120)
+    r = worker.call(contexts_probe, timeout=120)
     assert r.status == "ok", r.detail
     v = r.value
     # GLSL ES 1.00 compiles in the core context (ARB_ES2_compatibility): no second context for it
@@ -128,7 +128,7 @@ void main()
 
 
 def test_the_fixed_function_state_a_program_reads_comes_from_the_driver(worker):
-    r = worker.call("test_legacy_glsl.builtins_probe", timeout=60)
+    r = worker.call(builtins_probe, timeout=60)
     assert r.status == "ok", r.detail
     # ftransform() reads gl_Vertex and gl_ModelViewProjectionMatrix; dead code and gl_DepthRange do not count
     assert r.value["fixed"] == ["gl_LightSource", "gl_ModelViewProjectionMatrix", "gl_Normal", "gl_NormalMatrix",

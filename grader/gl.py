@@ -1,7 +1,7 @@
 """Every OpenGL call the grader makes lives in this module.
 
-A :class:`Renderer` owns one headless EGL context (Mesa llvmpipe on a CPU machine, the
-GPU where EGL offers one) and the resources shared across submissions: mesh buffers
+A :class:`Renderer` owns one headless OpenGL context (Mesa llvmpipe on a CPU machine, the
+GPU where the driver offers one) and the resources shared across submissions: mesh buffers
 uploaded once, framebuffers pooled by size. It compiles a student's program once per
 assignment and renders every scene of it into a float RGBA target, so NaN, Inf and
 values above 1 survive until the grader looks at them.
@@ -14,6 +14,13 @@ those versions is built and drawn there, with its own buffers and framebuffers; 
 never builds one never opens it (:meth:`Renderer.build` picks the context from the sources'
 ``#version`` lines, grader.interface.context_profile).
 
+The context comes from one of glcontext's backends (:func:`backend_order`, ``GRADER_GL``): EGL on
+Linux (headless, surfaceless), else GLX (an X display: a desktop's, or Xvfb's), CGL on macOS, WGL on
+Windows. Every GL function the grader calls that moderngl does not wrap (glFlush, the active-uniform
+queries) comes from that context's own loader, never from a library opened by name. A version the
+backend cannot compile (macOS has no GLSL ES and no 3.3+ compatibility profile) is refused before the
+driver sees it, with what to use instead (:class:`UnsupportedVersion`).
+
 Create renderers only in worker processes started with ``spawn``: a fork() after a
 context exists hangs the child at its own context creation (moderngl#414).
 """
@@ -21,12 +28,14 @@ context exists hangs the child at its own context creation (moderngl#414).
 from __future__ import annotations
 
 import os
+import platform
 import time
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, cast
+from typing import TYPE_CHECKING, Any, cast
 
 import numpy as np
 
+from .errors import ReportedError
 from .glsl import driver_source, source_version
 from .interface import context_profile
 from .meshes import Mesh
@@ -42,10 +51,134 @@ MISSING_EGL_HELP = (
     "(Debian/Ubuntu: apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri libgl1, as root; Fedora: mesa-libEGL "
     "mesa-dri-drivers) or, on a machine with a GPU, its vendor's EGL driver."
 )
+MISSING_GLX_HELP = (
+    "cannot open an OpenGL context through GLX: it needs an X display (DISPLAY; on a machine without one, "
+    "run the grader under xvfb-run, from the xvfb package) and Mesa's GLX (libglx-mesa0 libgl1-mesa-dri libgl1)."
+)
+MISSING_NATIVE_HELP = {
+    "cgl": "cannot open an OpenGL 3.3 core context through macOS's OpenGL (CGL), which macOS offers as OpenGL "
+           "4.1 core (deprecated since macOS 10.14, not removed): docs/students.md says what to do instead.",
+    "wgl": "cannot open an OpenGL 3.3 core context through Windows' OpenGL (WGL): install your graphics card's "
+           "own driver (Windows' generic one is OpenGL 1.1; a virtual machine or a Remote Desktop session may "
+           "offer none), or run the grader in WSL2 (docs/students.md).",
+}
+GL_ENV = "GRADER_GL"  # egl | glx | native; unset: EGL (then GLX, with a display) on Linux; the platform's own elsewhere
+CHOICES = ("egl", "glx", "native")
+BACKEND_WORDS = {"egl": "EGL", "glx": "GLX", "cgl": "macOS's OpenGL (CGL)", "wgl": "Windows' OpenGL (WGL)"}
 
 
 class GLUnavailable(RuntimeError):
-    """No EGL context could be created; the message says what to install."""
+    """No OpenGL context could be created; the message says what to install."""
+
+
+class UnsupportedVersion(ReportedError):
+    """A GLSL version this backend cannot compile (``reason`` says why), refused before the driver sees it;
+    grader.grading names the assignment and what to use instead (:func:`version_advice`)."""
+
+    def __init__(self, version: str, backend: str, reason: str):
+        super().__init__(f"{describe_version(version)} cannot be compiled through {BACKEND_WORDS.get(backend, backend)}: "
+                         f"{reason}")
+        self.version, self.backend, self.reason = version, backend, reason
+
+
+def native_backend(system: str | None = None) -> str:
+    """The platform's own OpenGL backend, the one moderngl's standalone context uses by default: cgl on
+    macOS, wgl on Windows, glx (X11) on Linux and every other system."""
+    name = (platform.system() if system is None else system).lower()
+    if name.startswith("darwin"):
+        return "cgl"
+    if name.startswith(("windows", "cygwin", "msys")):
+        return "wgl"
+    return "glx"
+
+
+def backend_order(asked: str | None = None, system: str | None = None, egl_device: int | None = None,
+                  display: str | None = None) -> list[str]:
+    """The backends to try, in order, for ``GRADER_GL`` (``asked``; default: the environment's).
+
+    Unset: EGL, then GLX, where the platform's own is GLX (Linux: EGL needs no display; GLX is the
+    fallback of a machine with an X display, ``display``, default $DISPLAY, and no EGL); a chosen EGL
+    device (GRADER_EGL_DEVICE) means EGL alone. ``native`` is the platform's own (:func:`native_backend`);
+    ``egl`` or ``glx`` that one alone."""
+    asked = (os.environ.get(GL_ENV, "") if asked is None else asked).strip().lower()
+    native = native_backend(system)
+    if not asked:
+        if native != "glx":
+            return [native]
+        shown = os.environ.get("DISPLAY") if display is None else display
+        return ["egl", "glx"] if shown and egl_device is None else ["egl"]
+    if asked == "native":
+        return [native]
+    if asked in ("egl", "glx"):
+        return [asked]
+    raise GLUnavailable(f"{GL_ENV}={asked!r} names no OpenGL backend: use one of {', '.join(CHOICES)}, or leave "
+                        f"it unset (EGL, else GLX, on Linux; the platform's own on macOS and Windows)")
+
+
+def describe_version(version: str) -> str:
+    """"120" -> "GLSL 1.20", "300 es" -> "GLSL ES 3.00", "100" -> "GLSL ES 1.00 (WebGL 1)", "330 core" -> "GLSL 3.30"."""
+    number, _, profile = version.partition(" ")
+    if not number.isdigit() or len(number) != 3:
+        return f"GLSL {version}"
+    dotted = f"{number[0]}.{number[1:]}"
+    if number == "100":
+        return "GLSL ES 1.00 (WebGL 1)"
+    if profile == "es":
+        return f"GLSL ES {dotted}"
+    return f"GLSL {dotted}" + (" compatibility" if profile == "compatibility" else "")
+
+
+# the extension through which a desktop core context compiles each GLSL ES version
+ES_EXTENSIONS = {"100": "GL_ARB_ES2_compatibility", "300 es": "GL_ARB_ES3_compatibility",
+                 "310 es": "GL_ARB_ES3_1_compatibility", "320 es": "GL_ARB_ES3_2_compatibility"}
+
+
+def cannot_compile(version: str, backend: str, version_code: int, extensions) -> str | None:
+    """Why ``version`` (normalised: "330 core", "300 es", "100", "120") cannot be compiled through ``backend``
+    whose core context is OpenGL ``version_code`` (330, 410, 450) with ``extensions``; None where it can, or
+    where only the driver can tell (a version line this does not read).
+
+    macOS creates a compatibility profile only as OpenGL 2.1 and its 3.2+ contexts are core and
+    forward-compatible (4.1 at most), and Apple's compiler reads no GLSL ES; glcontext's WGL backend creates
+    core profiles only. Elsewhere GLSL ES compiles in the core context through ARB_ES*_compatibility,
+    GLSL 1.10/1.20 in a compatibility-profile context opened beside it."""
+    number, _, profile = version.partition(" ")
+    if not number.isdigit():
+        return None
+    if context_profile(version) == "compatibility":
+        if backend == "cgl":
+            return ("macOS offers GLSL 1.10 and 1.20 only in a legacy OpenGL 2.1 context, in which the grader cannot "
+                    "render (it needs OpenGL 3.3), and its OpenGL 3.2+ contexts are core and forward-compatible, "
+                    "which refuse them")
+        if backend == "wgl":
+            return ("the grader opens the compatibility-profile context GLSL 1.10 and 1.20 need through EGL or GLX "
+                    "only (glcontext's WGL backend creates core profiles)")
+        return None
+    if number == "100" or profile == "es":
+        if backend == "cgl":
+            return "macOS's OpenGL compiles no GLSL ES (its shading languages are desktop GLSL 1.10 to 4.10)"
+        needed = ES_EXTENSIONS.get(version)
+        if needed and needed not in extensions:
+            return f"this driver's OpenGL {version_code // 100}.{version_code % 100 // 10} lacks {needed}"
+        return None
+    if int(number) > version_code:
+        top = f"{version_code // 100}.{version_code % 100:02d}"
+        return (f"this driver's OpenGL {version_code // 100}.{version_code % 100 // 10} compiles GLSL up to {top}"
+                + (" (macOS's newest)" if backend == "cgl" else ""))
+    return None
+
+
+def version_advice(assignment: str, error: UnsupportedVersion, accepted, can_compile) -> str:
+    """The one message for a student whose ``assignment`` is written in a version this machine cannot compile:
+    which, why, and what to use instead (another of the ``accepted`` versions ``can_compile(v)`` allows, else
+    another machine)."""
+    others = [v for v in accepted if v != error.version and can_compile(v)]
+    text = f"{assignment}: {error}."
+    if others:
+        lines = " or ".join(f"'#version {v}'" for v in others)
+        return text + f" This assignment also accepts {lines}, which compiles here: write that instead."
+    return text + (" Check this assignment on Linux or in WSL2 on Windows (docs/students.md), or submit it: the "
+                   "course's grader renders it on Linux.")
 
 
 class BuildError(Exception):
@@ -82,26 +215,88 @@ class Program:
     builtins: tuple = ()
 
 
-def _open_context(device_index, profile="core"):
-    import moderngl
+def _open_context(device_index, profile: str = "core", backends=None):
+    """(moderngl context, its glcontext loader, backend name) of the first of ``backends`` (default:
+    :func:`backend_order`) that opens one; GLUnavailable saying what to install where none does."""
+    global _current
+    order = list(backends) if backends is not None else backend_order(egl_device=device_index)
+    failures = []
+    for backend in order:
+        try:
+            loader = _loader(backend, profile, device_index)
+            ctx = _context_over(loader, profile)
+        except Exception as exc:  # glcontext raises plain Exceptions with driver text
+            failures.append((backend, str(exc).strip()[:200]))
+            continue
+        _current = ctx  # a new context is made current where it is created
+        return ctx, loader, backend
+    if profile == "compatibility":
+        said = "; ".join(f"{BACKEND_WORDS.get(b, b)} said: {why}" for b, why in failures)
+        raise GLUnavailable(f"cannot open an OpenGL compatibility-profile context, which GLSL 1.10 and 1.20 need "
+                            f"({said})")
+    helps = {"egl": MISSING_EGL_HELP, "glx": MISSING_GLX_HELP, **MISSING_NATIVE_HELP}
+    raise GLUnavailable(" Or: ".join(f"{helps.get(b, f'cannot open an OpenGL context through {b}.')} (driver said: {why})"
+                                     for b, why in failures))
 
-    global _flush, _current
-    try:
+
+def _loader(backend: str, profile: str, device_index: int | None):
+    """A glcontext context (made current) of ``backend`` and ``profile``, in moderngl's loader protocol.
+
+    EGL: glcontext's for the core profile (surfaceless, on ``device_index``), :class:`_EGLContext` for the
+    compatibility profile, which glcontext's EGL backend cannot create. GLX: glcontext's X11 backend (the
+    platform default on Linux), with ``glversion=0`` for the compatibility profile: a context made by
+    glXCreateContext, which Mesa and the vendors' drivers give as their newest compatibility profile. CGL
+    and WGL: glcontext's, core profiles only (:func:`cannot_compile` refuses the rest first)."""
+    import glcontext  # type: ignore[import-untyped]  # (no type information: glcontext 3.1 ships none)
+
+    if backend == "egl":
+        if native_backend() != "glx":
+            raise RuntimeError("glcontext has an EGL backend on Linux only: leave GRADER_GL unset, or set it to native")
         if profile == "compatibility":
-            ctx = _compatibility_context(device_index)
-        elif device_index is None:
-            ctx = moderngl.create_standalone_context(backend="egl", require=330)
-        else:
-            ctx = moderngl.create_standalone_context(backend="egl", require=330, device_index=device_index)
-    except Exception as exc:  # glcontext raises plain Exceptions with driver text
-        if profile == "compatibility":
-            raise GLUnavailable(f"cannot open an OpenGL compatibility-profile context through EGL, which GLSL "
-                                f"1.10 and 1.20 need (driver said: {str(exc).strip()[:200]})") from None
-        raise GLUnavailable(f"{MISSING_EGL_HELP} (driver said: {str(exc).strip()[:200]})") from None
-    _current = ctx  # a new context is made current where it is created
-    if _flush is None:
-        _flush = _gl_flush()
+            return _EGLContext(device_index)
+        extra = {} if device_index is None else {"device_index": device_index}
+        return glcontext.get_backend_by_name("egl")(mode="standalone", glversion=330, **extra)
+    if backend != native_backend():
+        raise RuntimeError(f"{BACKEND_WORDS.get(backend, backend)} is not this system's OpenGL backend "
+                           f"({BACKEND_WORDS[native_backend()]} is)")
+    if profile == "compatibility":
+        if backend != "glx":
+            raise RuntimeError(f"{BACKEND_WORDS[backend]} offers no compatibility profile here")
+        return glcontext.default_backend()(mode="standalone", glversion=0)
+    return glcontext.default_backend()(mode="standalone", glversion=330)
+
+
+def _context_over(loader, profile: str = "core"):
+    """A moderngl Context over a glcontext context (moderngl.create_context's construction of a standalone
+    context, with the loader kept by the caller: the context is surfaceless, or on its own hidden window)."""
+    from collections import deque
+
+    import moderngl
+    from moderngl import mgl  # type: ignore[attr-defined]
+
+    ctx: Any = moderngl.Context.__new__(moderngl.Context)  # its private fields are set here, as moderngl does
+    ctx.mglo, ctx.version_code = mgl.create_context(context=loader)
+    ctx._info, ctx._extensions, ctx.extra, ctx._gc_mode = None, None, None, None
+    ctx._objects, ctx._screen, ctx.fbo = deque(), None, None
+    if ctx.version_code < 330:
+        which = "the compatibility profile" if profile == "compatibility" else "the driver"
+        raise RuntimeError(f"{which} offers OpenGL {ctx.version_code // 100}.{ctx.version_code % 100 // 10}, "
+                           f"not 3.3")
     return ctx
+
+
+def gl_function(loader, name: str, restype=None, *argtypes, backend: str = ""):
+    """The GL function ``name`` of a context, from its own loader (glcontext's ``load_opengl_function``, or
+    ``load`` where a backend has only that); None where the loader has none."""
+    import ctypes
+
+    load = getattr(loader, "load_opengl_function", None) or getattr(loader, "load", None)
+    address = load(name) if load is not None else 0
+    if not address:
+        return None
+    # GL's calling convention is stdcall on 32-bit Windows (the same as cdecl on 64-bit)
+    prototype = getattr(ctypes, "WINFUNCTYPE", ctypes.CFUNCTYPE) if backend == "wgl" else ctypes.CFUNCTYPE
+    return prototype(restype, *argtypes)(address)
 
 
 _current = None  # the moderngl context current on this thread (grader.gl makes contexts current, nobody else)
@@ -196,23 +391,6 @@ class _EGLContext:
             self.context = None
 
 
-def _compatibility_context(device_index):
-    """A moderngl Context over an :class:`_EGLContext` (moderngl.init_context's construction without its
-    default-framebuffer detection: the context is surfaceless, as a standalone one is)."""
-    from collections import deque
-
-    import moderngl
-    from moderngl import mgl  # type: ignore[attr-defined]
-
-    ctx = moderngl.Context.__new__(moderngl.Context)
-    ctx.mglo, ctx.version_code = mgl.create_context(context=_EGLContext(device_index))
-    ctx._info, ctx._extensions, ctx.extra, ctx._gc_mode = None, None, None, None
-    ctx._objects, ctx._screen, ctx.fbo = deque(), None, None
-    if ctx.version_code < 330:
-        raise RuntimeError(f"the compatibility profile offers OpenGL {ctx.version_code}, not 3.3")
-    return ctx
-
-
 class Renderer:
     """A headless GL context and the resources shared across every program it renders.
 
@@ -220,18 +398,24 @@ class Renderer:
     compatibility sibling on the first GLSL 1.10/1.20 program it is asked to build, and every call
     given a program (or a render in flight) of the sibling's is the sibling's to serve."""
 
-    def __init__(self, device_index: int | None = None, profile: str = "core", family: dict | None = None):
+    def __init__(self, device_index: int | None = None, profile: str = "core", family: dict | None = None,
+                 backends=None):
         if device_index is None and os.environ.get("GRADER_EGL_DEVICE"):
             device_index = int(os.environ["GRADER_EGL_DEVICE"])
         self.device_index = device_index
         self.profile = profile
         t0 = time.perf_counter()
-        self.ctx = _open_context(device_index, profile)
+        # the backend: egl, glx, cgl or wgl (a sibling opens through its family's)
+        self.ctx, self._loader, self.backend = _open_context(device_index, profile, backends)
         self.open_seconds = time.perf_counter() - t0
         self._family = family if family is not None else {}  # profile -> Renderer, shared by the siblings
         self._family[profile] = self
         info = self.ctx.info
-        self.renderer = f"{info['GL_RENDERER']} / OpenGL {info['GL_VERSION']}"
+        # what the result document's `renderer` says: the driver, its OpenGL, and the backend in brackets
+        self.renderer = f"{info['GL_RENDERER']} / OpenGL {info['GL_VERSION']} ({self.backend})"
+        # glFlush, which moderngl does not expose: it hands the queued draw to llvmpipe's rasteriser threads
+        # now instead of at the read-back (None where the loader has none: a render is then shaded when read)
+        self._flush = gl_function(self._loader, "glFlush", backend=self.backend)
         self.max_samples = int(self.ctx.max_samples)
         self._meshes: dict[str, tuple] = {}  # mesh key -> (buffers, index buffer, count)
         self._framebuffers: dict[tuple, tuple] = {}  # (w, h, samples, colour dtype) -> fbo(s)
@@ -254,8 +438,14 @@ class Renderer:
     def sibling(self, profile: str) -> Renderer:
         """The renderer of this one's family for ``profile``, opened on first use."""
         if profile not in self._family:
-            Renderer(self.device_index, profile, self._family)
+            Renderer(self.device_index, profile, self._family, backends=[self.backend])
         return self._family[profile]
+
+    def cannot_compile(self, version: str) -> str | None:
+        """Why this machine's backend cannot compile GLSL ``version`` (grader.gl.cannot_compile, asked of
+        the family's core context), None where it can."""
+        core = self._family.get("core", self)
+        return cannot_compile(version, self.backend, core.ctx.version_code, core.ctx.extensions)
 
     @property
     def opened(self) -> dict:
@@ -269,7 +459,12 @@ class Renderer:
         (grader.glsl.driver_source), with the student's line numbers kept."""
         import moderngl
 
-        profiles = {context_profile(source_version(t)) for t in (vertex_source, fragment_source)}
+        versions = sorted({source_version(t) for t in (vertex_source, fragment_source)})
+        for version in versions:  # before a sibling this backend cannot open, and before the driver
+            reason = self.cannot_compile(version)
+            if reason:
+                raise UnsupportedVersion(version, self.backend, reason)
+        profiles = {context_profile(v) for v in versions}
         profile = "compatibility" if "compatibility" in profiles else "core"
         if profile != self.profile:
             return self.sibling(profile).build(vertex_source, fragment_source)
@@ -289,7 +484,8 @@ class Renderer:
                 uniforms[name] = (member.gl_type, member.array_length)
             elif kind == "Attribute" and not name.startswith("gl_"):
                 attributes[name] = member.gl_type
-        builtins = _fixed_function_inputs(prog.glo) if self.profile == "compatibility" else ()
+        builtins = _fixed_function_inputs(prog.glo, self._loader, self.backend) if self.profile == "compatibility" \
+            else ()
         return Program(prog, uniforms, attributes, time.perf_counter() - t0, owner=self, builtins=builtins)
 
     def release(self, program: Program) -> None:
@@ -472,8 +668,8 @@ class Renderer:
         vao.render(vertices=count)
         if multi is not None:
             ctx.copy_framebuffer(single, multi)
-        if _flush is not None:
-            _flush()
+        if self._flush is not None:
+            self._flush()
         first = not program.drawn
         program.drawn = True
         pending = PendingRender(single, multi is not None, vao, count, tuple(background), color_dtype,
@@ -543,51 +739,31 @@ class PendingRender:
     frame: Frame | None = None  # once read back
 
 
-def _gl_flush():
-    """glFlush of the current context, which moderngl does not expose (it hands the queued draw to
-    llvmpipe's rasteriser threads now instead of at the read-back); None where EGL has none,
-    and a render is then shaded when it is read back, as before."""
-    import ctypes
-
-    try:
-        egl = ctypes.CDLL("libEGL.so.1")
-        egl.eglGetProcAddress.restype = ctypes.c_void_p
-        egl.eglGetProcAddress.argtypes = [ctypes.c_char_p]
-        address = egl.eglGetProcAddress(b"glFlush")
-    except (OSError, AttributeError):
-        return None
-    return ctypes.CFUNCTYPE(None)(address) if address else None
-
-
-_flush = None  # set when the first context opens (grader.gl._open_context)
-
-
 # built-ins a program may read that are no fixed-function state: the depth range (core GLSL has it too, and
 # glDepthRange is left at 0..1) and the vertex shader's system values
 _NOT_FIXED_FUNCTION = ("gl_DepthRange", "gl_VertexID", "gl_InstanceID", "gl_DrawID", "gl_BaseVertex",
                        "gl_BaseInstance")
 
 
-def _fixed_function_inputs(glo: int) -> tuple:
+def _fixed_function_inputs(glo: int, loader, backend: str = "") -> tuple:
     """The fixed-function state a linked program reads, by built-in name (``gl_LightSource[0].position``
     is ``gl_LightSource``), from GL's own list of its active uniforms and vertex inputs (moderngl leaves
-    out the built-in ones, which have no location). Dead code is not in that list, so neither is a
-    built-in only dead code reads."""
+    out the built-in ones, which have no location), through the context's ``loader``. Dead code is not in
+    that list, so neither is a built-in only dead code reads."""
     import ctypes
     from ctypes import POINTER, byref, c_char_p, c_int, c_uint
 
-    egl = ctypes.CDLL("libEGL.so.1")
-    egl.eglGetProcAddress.restype = ctypes.c_void_p
-    egl.eglGetProcAddress.argtypes = [c_char_p]
-
     def gl(name, *argtypes):
-        return ctypes.CFUNCTYPE(None, *argtypes)(egl.eglGetProcAddress(name))
+        function = gl_function(loader, name, None, *argtypes, backend=backend)
+        if function is None:
+            raise RuntimeError(f"the OpenGL context has no {name}")
+        return function
 
-    get_program = gl(b"glGetProgramiv", c_uint, c_uint, POINTER(c_int))
+    get_program = gl("glGetProgramiv", c_uint, c_uint, POINTER(c_int))
     active = (c_uint, c_uint, c_int, POINTER(c_int), POINTER(c_int), POINTER(c_uint), c_char_p)
     found = []
-    for count_enum, query in ((0x8B86, gl(b"glGetActiveUniform", *active)),  # GL_ACTIVE_UNIFORMS
-                              (0x8B89, gl(b"glGetActiveAttrib", *active))):  # GL_ACTIVE_ATTRIBUTES
+    for count_enum, query in ((0x8B86, gl("glGetActiveUniform", *active)),  # GL_ACTIVE_UNIFORMS
+                              (0x8B89, gl("glGetActiveAttrib", *active))):  # GL_ACTIVE_ATTRIBUTES
         count = c_int()
         get_program(glo, count_enum, byref(count))
         for i in range(count.value):

@@ -20,7 +20,8 @@ import numpy as np
 from . import compare as cmp
 from . import glsl, portability
 from .draw import render_scene, submit_scene
-from .gl import BuildError, PendingRender, Program, Renderer
+from .errors import ReportedError
+from .gl import BuildError, PendingRender, Program, Renderer, UnsupportedVersion, version_advice
 from .interface import STREAMS, Interface, is_legacy, stream_types, type_name
 from .refstore import UnusableReference
 from .result import AssignmentResult, FrameResult, Limits, Message, Reason, ReasonKind, SceneResult, Status, Verdict
@@ -323,6 +324,10 @@ def start_program(renderer: Renderer, assignment: Assignment, sources: Sources):
             diagnostics = glsl.driver_messages(exc.log, name, source_lines=lines, source=texts[exc.stage])
         errors = [d for d in diagnostics if d.severity == "error"] or diagnostics
         return None, failed_before_rendering(assignment, Status.COMPILE_ERROR, errors, warnings, diagnostics), None
+    except UnsupportedVersion as exc:  # this machine's OpenGL, not the student's shader: say what to use instead
+        pending.close()
+        raise ReportedError(version_advice(assignment.name, exc, assignment.interface.glsl,
+                                           lambda v: not renderer.cannot_compile(v))) from None
     except BaseException:
         pending.close()
         raise

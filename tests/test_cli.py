@@ -155,6 +155,8 @@ def test_upload_shapes_get_messages_in_the_students_terms(tmp_path):
 def test_no_egl_gives_one_clear_message(tmp_path):
     copy_solution("blinn_phong", tmp_path / "blinn_phong")
     env = dict(os.environ, __EGL_VENDOR_LIBRARY_FILENAMES=str(tmp_path / "none.json"))
+    env.pop("DISPLAY", None)  # with an X display the grader falls back to GLX (tests/test_backends.py)
+    env.pop("GRADER_GL", None)
     p = run_cli("check", tmp_path, "--json", tmp_path / "r.json", env=env)
     assert p.returncode == 2
     assert "libegl1 libegl-mesa0 libgl1-mesa-dri" in p.stderr

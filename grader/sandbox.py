@@ -106,7 +106,7 @@ def _tune_allocator() -> None:
         libc = ctypes.CDLL(None)
         libc.mallopt(-3, 32 << 20)  # M_MMAP_THRESHOLD (glibc's own dynamic ceiling): larger blocks are mapped
         libc.mallopt(-1, 64 << 20)  # M_TRIM_THRESHOLD: keep up to 64 MB free at the heap's top
-    except (OSError, AttributeError):  # not glibc (macOS has no mallopt): nothing to tune
+    except (OSError, AttributeError, TypeError):  # not glibc (macOS: no mallopt; Windows: no CDLL(None))
         pass
 
 

@@ -215,7 +215,8 @@ def run(args) -> int:
     if path.is_symlink() and path.is_dir():
         path = path.resolve()  # as in grader check: the folder named on the command line is the user's choice
     signal.signal(signal.SIGTERM, _interrupt)
-    signal.signal(signal.SIGHUP, _interrupt)
+    if hasattr(signal, "SIGHUP"):  # Windows has none
+        signal.signal(signal.SIGHUP, _interrupt)
     session = WatchSession(path, args.assignment, options, args.json, args.report)
     try:
         try:

@@ -100,8 +100,16 @@ def make_class(root: Path, unusable: bool = True) -> Path:
 
 
 def rows(out: Path) -> list[dict]:
+    """The students' rows of grades.csv: the row right after the header is each assignment's maximum
+    (Points Possible), checked here against the YAML, then skipped."""
     with open(out / "grades.csv", newline="") as f:
-        return list(csv.DictReader(f))
+        book = list(csv.DictReader(f))
+    maxima, students = book[0], book[1:]
+    assert maxima["student"] == "Points Possible" and maxima["status"] == maxima["not_submitted"] == ""
+    columns = [c for c in maxima if c not in ("student", "total", "status", "not_submitted")]
+    assert all(maxima[c] == _full_marks(c) for c in columns), maxima
+    assert float(maxima["total"]) == sum(float(maxima[c]) for c in columns)
+    return students
 
 
 def assert_gradebook(out: Path, expected=EXPECTED) -> None:
@@ -115,6 +123,8 @@ def assert_gradebook(out: Path, expected=EXPECTED) -> None:
         doc = json.loads((out / r["student"] / "result.json").read_text())
         assert doc["student"] == r["student"] and len(doc["content_hash"]) == 64
         assert {"grader_version", "renderer", "assignments"} <= set(doc)
+        # the Points Possible row is the maximum every result carries
+        assert all(f"{a['max_score']:g}" == _full_marks(a["name"]) for a in doc["assignments"])
 
 
 _ENV: dict = {}
@@ -268,8 +278,10 @@ def test_gradebook_cells_cannot_become_spreadsheet_formulas():
     scene = {"name": "s", "passed": False, "points": 2.5, "max_points": 11.0, "ssim": 0.9, "resolution": [8, 8]}
     doc = SubmissionResult.from_json({"assignments": [{"name": "phong", "score": 2.5, "status": "failed",
                                                        "passed": False, "max_score": 11.0, "scenes": [scene]}]})
-    book = list(csv.reader(io.StringIO(gradebook([st], {"x": doc}, ["blinn_phong", "phong"]))))
-    assert book[1] == ["'=HYPERLINK(1)", "", "2.5", "2.5", "failed", ""]
+    book = list(csv.reader(io.StringIO(gradebook([st], {"x": doc}, ["blinn_phong", "phong"],
+                                                 {"blinn_phong": 44.0, "phong": 11.0}))))
+    assert book[1] == ["Points Possible", "44", "11", "55", "", ""]  # the maxima, Canvas's row
+    assert book[2] == ["'=HYPERLINK(1)", "", "2.5", "2.5", "failed", ""]
 
 
 def test_progress_bar_on_a_terminal_shows_counts_and_eta():

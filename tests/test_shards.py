@@ -63,7 +63,12 @@ def test_three_shards_merge_to_the_single_run_gradebook(single, shards, tmp_path
     result = run_cli("merge", *shards, "--out", merged)
     assert result.returncode == 0, result.stderr
     assert (merged / "grades.csv").read_bytes() == (single / "grades.csv").read_bytes()
-    rows = {r["student"]: r for r in csv.DictReader(open(merged / "grades.csv", newline=""))}
+    with open(merged / "grades.csv", newline="") as f:
+        book = list(csv.DictReader(f))
+    maxima = book[0]  # the row right after the header: each assignment's maximum, as in one run
+    assert maxima["student"] == "Points Possible" and maxima["blinn_phong"] == FULL
+    assert maxima["total"] == f"{sum(COURSE.load(n).max_score for n in ASSIGNMENTS):g}"
+    rows = {r["student"]: r for r in book[1:]}
     assert len(rows) == 8 and rows["alice"]["blinn_phong"] == FULL and rows["alice"]["phong"] == "0"
     assert rows["alice"]["not_submitted"] == " ".join(n for n in ASSIGNMENTS if n != "blinn_phong")
     assert rows["alice"]["status"] == "not_submitted"
@@ -97,5 +102,12 @@ def test_merge_refuses_a_missing_or_doubled_shard_and_a_bad_shard_argument(shard
     assert doubled.returncode == 2 and "given twice" in doubled.stderr
     not_a_shard = run_cli("merge", tmp_path, "--out", tmp_path / "m3")
     assert not_a_shard.returncode == 2 and "shard.json" in not_a_shard.stderr
+    old = tmp_path / "old"  # a shard of a grader before the Points Possible row: no maxima to write
+    old.mkdir()
+    manifest = json.loads((shards[0] / "shard.json").read_text())
+    del manifest["max_points"]
+    (old / "shard.json").write_text(json.dumps(manifest))
+    older = run_cli("merge", old, shards[1], shards[2], "--out", tmp_path / "m4")
+    assert older.returncode == 2 and "older grader" in older.stderr and "Traceback" not in older.stderr
     bad = run_cli("grade", klass, "--out", tmp_path / "x", "--shard", "0/3")
     assert bad.returncode == 2 and "between 1 and N" in bad.stderr

@@ -6,8 +6,9 @@ SUBMISSIONS holds one folder per student (the folder name is the student id), ea
 submission folder as 'grader check' takes it; or it is a .zip (or .tar.gz) of such a folder,
 unpacked safely into DIR. Writes DIR/<student>/result.json (the 'grader check --json'
 document plus the student's content hash) and DIR/grades.csv (student, one score column
-per assignment, total, status, not_submitted), every file atomically. An assignment a student
-did not submit scores 0 and is named in not_submitted.
+per assignment, total, status, not_submitted; the row after the header, "Points Possible", holds
+each assignment's maximum), every file atomically. An assignment a student did not submit scores 0
+and is named in not_submitted.
 
 Run it again with the same --out to resume: only students whose files, or the assignments'
 data (YAML, models, reference images, solutions, grader version), changed, or whose result

@@ -36,7 +36,7 @@ from ..runner import Options, grade_folder, new_result
 from ..course.yamlcheck import SceneError
 from ..submission import SubmissionError
 from .gradebook import (GRADEBOOK, RESULT, SHARD_FILE, Student, content_hash, data_hash, gradebook, list_students,
-                        read_result, shard_manifest, shard_of, status_counts, student_status)
+                        max_points, read_result, shard_manifest, shard_of, status_counts, student_status)
 
 if TYPE_CHECKING:
     from ..sandbox import Worker
@@ -350,10 +350,11 @@ class ClassRun:
             self.progress.finish()
 
     def write_gradebook(self) -> None:
-        write_text(self.out / GRADEBOOK, gradebook(self.students, self.results, self.columns))
+        maxima = max_points(self.options.course, self.columns)
+        write_text(self.out / GRADEBOOK, gradebook(self.students, self.results, self.columns, maxima))
         if self.shard is not None:
             write_text(self.out / SHARD_FILE, shard_manifest(self.shard, self.everyone, self.students, self.results,
-                                                             self.columns, self.shared, self.only))
+                                                             self.columns, maxima, self.shared, self.only))
 
     def finish(self) -> int:
         """What the run says at its end, and its exit status."""

@@ -4,10 +4,11 @@ decides whether a stored result is current, the CSV, and the shard manifest.
 A student is a folder (or a file, or a link) of the class folder: its name is the id
 (:func:`display_id`), :func:`safe_id` the folder under ``--out``. A stored result is current when
 its ``content_hash`` is :func:`content_hash` of the student's files (:func:`student_hash`) and the
-course data and options (:func:`data_hash`). The CSV has one row per student, its ``status`` a
-:class:`grader.result.Status` or, for a row with no grade at all, a :class:`grader.result.Ungraded`.
-A shard's ``shard.json`` lists its students and the hashes every shard must share
-(:func:`class_hash`, :func:`data_hash`), which ``grader merge`` checks.
+course data and options (:func:`data_hash`). The CSV has, after its header, the
+:data:`POINTS_POSSIBLE` row (each assignment's maximum, Canvas's own convention) and then one row per
+student, its ``status`` a :class:`grader.result.Status` or, for a row with no grade at all, a
+:class:`grader.result.Ungraded`. A shard's ``shard.json`` lists its students, the maxima and the hashes
+every shard must share (:func:`class_hash`, :func:`data_hash`), which ``grader merge`` checks.
 """
 
 from __future__ import annotations
@@ -29,11 +30,17 @@ from ..result import Status, SubmissionResult, Ungraded
 if TYPE_CHECKING:
     from collections.abc import Iterable
 
+    from ..course import Course
     from ..runner import Options
 
 RESULT = "result.json"
 GRADEBOOK = "grades.csv"
 SHARD_FILE = "shard.json"
+# the first cell of grades.csv's second row, the maximum points of each assignment: the words and the place
+# (right after the header) of Canvas's gradebook CSV, whose importer takes a row whose first cell holds them
+# for the points possible (instructure/canvas-lms lib/gradebook_importer.rb); the project's own readers
+# know the row by its place, so a student folder of that name is still a student
+POINTS_POSSIBLE = "Points Possible"
 # files larger than this are hashed by their size alone: the grader refuses any source over
 # glsl.MAX_SOURCE_BYTES (256 KiB) by its size, so their bytes decide nothing (and a clock never decides identity)
 HASH_FILE_LIMIT = 1 << 20
@@ -221,12 +228,23 @@ def _number(x: float) -> str:
     return f"{round(float(x), 6):g}"
 
 
-def gradebook(students: list[Student], results: dict[str, SubmissionResult], columns: list[str]) -> str:
-    """One row per student. A graded student's assignment that is absent scores 0 and is named in
-    not_submitted; an unusable folder or an ungraded student has empty cells (no grade at all)."""
+def max_points(course: Course, columns: list[str]) -> dict[str, float]:
+    """Each assignment's maximum: the points of all its scenes, hidden ones included (the TA's view, the
+    ``max_score`` of every result ``grader grade`` stores)."""
+    return {name: float(course.load(name).max_score) for name in columns}
+
+
+def gradebook(students: list[Student], results: dict[str, SubmissionResult], columns: list[str],
+              maxima: dict[str, float]) -> str:
+    """The header, the :data:`POINTS_POSSIBLE` row (``maxima``: each column's maximum, and their sum as
+    the total's; empty status and not_submitted), then one row per student. A graded student's
+    assignment that is absent scores 0 and is named in not_submitted; an unusable folder or an ungraded
+    student has empty cells (no grade at all)."""
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(["student", *columns, "total", "status", "not_submitted"])
+    w.writerow([POINTS_POSSIBLE, *[_number(maxima[c]) for c in columns], _number(sum(maxima[c] for c in columns)),
+                "", ""])
     for st in students:
         result = results.get(st.safe)
         assignments = result.assignments if result is not None else []
@@ -240,7 +258,7 @@ def gradebook(students: list[Student], results: dict[str, SubmissionResult], col
 # --- shards: a class graded on several machines (grader merge builds the one gradebook) -------------------
 
 # what every shard's manifest must agree on (grader merge refuses shards that differ)
-SHARD_AGREE = ("of", "class", "class_size", "data_hash", "columns", "assignment", "grader_version")
+SHARD_AGREE = ("of", "class", "class_size", "data_hash", "columns", "max_points", "assignment", "grader_version")
 
 
 def shard_of(raw: str, n: int) -> int:
@@ -251,12 +269,14 @@ def shard_of(raw: str, n: int) -> int:
 
 
 def shard_manifest(shard: tuple[int, int], everyone: list[Student], students: list[Student],
-                   results: dict[str, SubmissionResult], columns: list[str], shared: str, only: str | None) -> str:
-    """shard.json: which shard of how many, the hashes every shard shares (:data:`SHARD_AGREE`), and this
-    shard's students."""
+                   results: dict[str, SubmissionResult], columns: list[str], maxima: dict[str, float], shared: str,
+                   only: str | None) -> str:
+    """shard.json: which shard of how many, what every shard shares (:data:`SHARD_AGREE`: the hashes, the
+    columns and their maxima, which merge writes into the gradebook), and this shard's students."""
     manifest: dict[str, Any] = {
         "shard": shard[0], "of": shard[1], "class": class_hash(everyone), "class_size": len(everyone),
-        "data_hash": shared, "columns": columns, "assignment": only, "grader_version": __version__,
+        "data_hash": shared, "columns": columns, "max_points": {c: maxima[c] for c in columns}, "assignment": only,
+        "grader_version": __version__,
         # raw: the folder name as Python sees it (json keeps lone surrogates), so merge sorts as one run does
         "students": [{"raw": st.raw, "id": st.id, "safe": st.safe, "graded": st.safe in results}
                      for st in students],

@@ -29,6 +29,9 @@ def read_shard(folder: Path) -> dict:
         raise MergeError(f"{folder}: no {SHARD_FILE} (is it the --out of 'grader grade --shard I/N'?)") from None
     except (OSError, ValueError) as exc:
         raise MergeError(f"{folder}/{SHARD_FILE}: unreadable ({exc})") from None
+    if isinstance(manifest, dict) and "max_points" not in manifest and "data_hash" in manifest:
+        raise MergeError(f"{folder}/{SHARD_FILE}: written by an older grader (no max_points for the gradebook's "
+                         f"Points Possible row): grade that shard again with this grader, then merge")
     if not isinstance(manifest, dict) or not all(k in manifest for k in ("shard", "students", *SHARD_AGREE)):
         raise MergeError(f"{folder}/{SHARD_FILE}: not a shard manifest")
     return manifest
@@ -73,7 +76,7 @@ def _run(args) -> int:
         raise MergeError(f"{out}: --out is one of the shards; give a new folder")
     shards = [(f, read_shard(f)) for f in folders]
     check_together(shards)
-    columns = shards[0][1]["columns"]
+    columns, maxima = shards[0][1]["columns"], shards[0][1]["max_points"]
     students, results, absent = [], {}, []
     for folder, m in shards:
         for st in shard_students(folder, m):
@@ -88,7 +91,7 @@ def _run(args) -> int:
     for st in students:
         if st.safe in results:
             write_bytes(out / st.safe / RESULT, (st.path / RESULT).read_bytes())
-    write_text(out / GRADEBOOK, gradebook(students, results, columns))
+    write_text(out / GRADEBOOK, gradebook(students, results, columns, maxima))
     print(f"merged {len(shards)} shards: {len(students)} students ({status_counts(students, results, always=())})")
     for sid in absent:
         print(f"  no result yet: {sid} (rerun its shard, then merge again)")

@@ -32,6 +32,9 @@ class Diagnostic:
     severity: str  # error | warning
     message: str
     column: int | None = None
+    # another line of the same file the message's text points at ("is a ';' missing at the end of line 22?"):
+    # kept as data, so the report highlights it beside ``line`` without reading the sentence back
+    related_line: int | None = None
 
     def __str__(self) -> str:
         where = f"{self.file}:{self.line}" if self.line else self.file
@@ -39,8 +42,11 @@ class Diagnostic:
         return f"{where}: {tag}{self.message}"
 
     def to_json(self) -> dict:
-        return {"file": self.file, "line": self.line, "column": self.column, "severity": self.severity,
-                "message": self.message}
+        d = {"file": self.file, "line": self.line, "column": self.column, "severity": self.severity,
+             "message": self.message}
+        if self.related_line is not None:  # additive: a document without it reads as before
+            d["related_line"] = self.related_line
+        return d
 
 
 class SourceError(Exception):
@@ -98,8 +104,10 @@ def prepare_source(data: bytes, filename: str, versions=DEFAULT_VERSIONS) -> tup
     if len(data) > MAX_SOURCE_BYTES:
         raise SourceError([Diagnostic(filename, None, "error",
                                       f"file is {len(data):,} bytes; the limit is {MAX_SOURCE_BYTES:,} bytes")])
-    if not data.strip():
+    if not data:
         raise SourceError([Diagnostic(filename, None, "error", "file is empty")])
+    if not data.strip():  # bytes.strip(): ASCII spaces, tabs and line breaks
+        raise SourceError([Diagnostic(filename, None, "error", "file holds only whitespace (no shader code)")])
     if b"\x00" in data:
         raise SourceError([Diagnostic(filename, None, "error", "file holds NUL bytes: it is not a text file")])
     if data.startswith(b"\xef\xbb\xbf"):  # a UTF-8 byte-order mark from a Windows editor
@@ -191,10 +199,10 @@ def _check_version(text: str, filename: str, versions: tuple) -> Diagnostic | No
     return None
 
 
-def _missing_semicolon_hint(message: str, line: int, source: str | None) -> str:
-    """Parsers report a missing ';' on the line after it; point at the line that lacks it."""
+def missing_semicolon_line(message: str, line: int, source: str | None) -> int | None:
+    """Parsers report a missing ';' on the line after it: the 1-based line that lacks it, or None."""
     if not source or "expecting" not in message or "';'" not in message:
-        return ""
+        return None
     lines = source.split("\n")
     k = line - 2  # 0-based index of the line before
     while k >= 0 and not re.sub(r"//.*", "", lines[k]).strip():
@@ -202,8 +210,106 @@ def _missing_semicolon_hint(message: str, line: int, source: str | None) -> str:
     if k >= 0:
         prev = re.sub(r"//.*", "", lines[k]).rstrip()
         if prev and not prev.endswith((";", "{", "}", ",", "(")) and not prev.lstrip().startswith("#"):
-            return f" (is a ';' missing at the end of line {k + 1}?)"
-    return ""
+            return k + 1
+    return None
+
+
+# --------------------------------------------------------------------------- "did you mean"
+
+# The GLSL built-in functions (GLSL 4.60 ch. 8 and GLSL ES 1.00's texture2D/textureCube) and the
+# constructors a shader calls like functions: what an unknown function name is compared with.
+BUILTIN_FUNCTIONS = frozenset("""
+radians degrees sin cos tan asin acos atan sinh cosh tanh asinh acosh atanh pow exp log exp2 log2 sqrt
+inversesqrt abs sign floor trunc round roundEven ceil fract mod modf min max clamp mix step smoothstep isnan
+isinf floatBitsToInt floatBitsToUint intBitsToFloat uintBitsToFloat fma frexp ldexp packUnorm2x16
+packSnorm2x16 packUnorm4x8 packSnorm4x8 unpackUnorm2x16 unpackSnorm2x16 unpackUnorm4x8 unpackSnorm4x8
+packHalf2x16 unpackHalf2x16 length distance dot cross normalize faceforward reflect refract matrixCompMult
+outerProduct transpose determinant inverse lessThan lessThanEqual greaterThan greaterThanEqual equal notEqual
+any all not texture textureSize textureLod textureOffset texelFetch texelFetchOffset textureProj
+textureProjOffset textureLodOffset textureProjLod textureGrad textureGradOffset textureProjGrad textureGather
+texture2D texture2DLod texture2DProj textureCube textureCubeLod dFdx dFdy fwidth
+float int uint bool vec2 vec3 vec4 ivec2 ivec3 ivec4 uvec2 uvec3 uvec4 bvec2 bvec3 bvec4 mat2 mat3 mat4
+mat2x2 mat2x3 mat2x4 mat3x2 mat3x3 mat3x4 mat4x2 mat4x3 mat4x4
+""".split())
+BUILTIN_VARIABLES = frozenset("""
+gl_Position gl_PointSize gl_VertexID gl_InstanceID gl_FragCoord gl_FrontFacing gl_FragDepth gl_PointCoord
+gl_FragColor gl_FragData gl_ClipDistance gl_PrimitiveID
+""".split())
+_TYPES = ("void|bool|int|uint|float|double|[biud]?vec[234]|d?mat[234](?:x[234])?|sampler\\w*")
+# an unknown name, as each driver says it: Mesa, glslang (the Khronos validator), NVIDIA
+_UNKNOWN_FUNCTION_RE = re.compile(r"no function with name '(\w+)'|'(\w+)' : no matching overloaded function found"
+                                  r"|undefined function \"(\w+)\"")
+_UNKNOWN_VARIABLE_RE = re.compile(r"`(\w+)' undeclared|'(\w+)' : undeclared identifier|undefined variable \"(\w+)\"")
+
+
+def declared_names(source: str) -> tuple[set[str], set[str]]:
+    """(variables, functions) a shader declares, as a reader (not a parser) finds them: a name after a
+    type (``vec3 n``, ``uniform vec4 a, b``, a parameter), a struct's name and members, and a function's
+    name before its ``(``."""
+    text = strip_comments(source)
+    structs = set(re.findall(r"\bstruct\s+(\w+)", text))
+    types = _TYPES + "".join(f"|{re.escape(s)}" for s in structs)
+    functions = set(re.findall(rf"\b(?:{types})\s+(\w+)\s*\(", text))
+    variables: set[str] = set()
+    for m in re.finditer(rf"\b(?:{types})\s+(?:\w+\s*(?:\[[^\]]*\])?\s*(?:=[^,;()]*)?,\s*)*\w+", text):
+        declared = m.group(0)
+        declared = re.sub(rf"^(?:{types})\s+", "", declared)
+        for part in declared.split(","):
+            name = re.match(r"\s*(\w+)", part)
+            if name:
+                variables.add(name.group(1))
+    return variables - functions - structs, functions | structs
+
+
+def _distance(a: str, b: str) -> int:
+    """Optimal string alignment distance (Levenshtein with adjacent transpositions), case counting half:
+    ``Normalize`` is nearer ``normalize`` than ``normalise`` is."""
+    if a.lower() == b.lower():
+        return 0
+    prev2: list[int] = []
+    prev = list(range(len(b) + 1))
+    for i, ca in enumerate(a.lower(), 1):
+        cur = [i] + [0] * len(b)
+        for j, cb in enumerate(b.lower(), 1):
+            cur[j] = min(prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (ca != cb))
+            if i > 1 and j > 1 and ca == b.lower()[j - 2] and a.lower()[i - 2] == cb:
+                cur[j] = min(cur[j], prev2[j - 2] + 1)
+        prev2, prev = prev, cur
+    return prev[-1]
+
+
+def nearest(name: str, candidates) -> list[str]:
+    """The candidates within edit distance max(1, len(name) // 4) of ``name`` (at most 2, nearest first,
+    a tie in name order); none for a name of fewer than 3 characters, where everything is near."""
+    if len(name) < 3:
+        return []
+    limit = max(1, len(name) // 4)
+    scored = sorted((_distance(name, c), c) for c in set(candidates) if c != name and abs(len(c) - len(name)) <= limit)
+    scored = [(d, c) for d, c in scored if d <= limit]
+    if not scored:
+        return []
+    best = scored[0][0]
+    return [c for d, c in scored if d == best][:2]
+
+
+def did_you_mean(message: str, source: str | None) -> str:
+    """" (did you mean 'normalize'?)" for a message about an unknown function or variable, when one name
+    of the GLSL built-ins or of the file's own declarations is within a small edit distance; else ""."""
+    found = _UNKNOWN_FUNCTION_RE.search(message)
+    variables, functions = declared_names(source or "")
+    if found:
+        name = next(g for g in found.groups() if g)
+        pool = BUILTIN_FUNCTIONS | functions
+    else:
+        found = _UNKNOWN_VARIABLE_RE.search(message)
+        if not found:
+            return ""
+        name = next(g for g in found.groups() if g)
+        pool = BUILTIN_VARIABLES | variables
+    near = nearest(name, pool)
+    if not near:
+        return ""
+    return " (did you mean " + " or ".join(f"'{c}'" for c in near) + "?)"
 
 
 def driver_messages(log: str, filename: str, line_offset: int = 0, source_lines: int | None = None,
@@ -235,9 +341,14 @@ def driver_messages(log: str, filename: str, line_offset: int = 0, source_lines:
             on_line = None
         severity = "warning" if sev == "warning" else "error"
         msg = msg.strip()[:300]
+        related = None
         if on_line is not None and severity == "error":
-            msg += _missing_semicolon_hint(msg, on_line, source)
-        out.append(Diagnostic(filename, on_line, severity, msg, col))
+            related = missing_semicolon_line(msg, on_line, source)
+            if related is not None:
+                msg += f" (is a ';' missing at the end of line {related}?)"
+            msg += did_you_mean(msg, source)
+        out.append(Diagnostic(filename, on_line, severity, msg, col,
+                              None if related == on_line else related))
     return out
 
 

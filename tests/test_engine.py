@@ -132,6 +132,16 @@ def test_missing_semicolon_points_at_the_line_that_lacks_it(grade_folder, write_
     doc = grade_folder(write_submission({"blinn_phong": (vert, frag)}))
     [a] = doc["assignments"]
     assert any(f"missing at the end of line {line}" in e for e in a["errors"]), a["errors"]
+    # the driver names the next line; the line that lacks it is a field of the diagnostic
+    assert [(d["line"], d.get("related_line")) for d in a["diagnostics"]] == [(line + 1, line)]
+
+
+def test_a_misspelt_built_in_gets_a_did_you_mean(grade_folder, write_submission):
+    vert, frag = solution("blinn_phong")
+    frag = frag.replace("vec3 n = normalize(enorm);", "vec3 n = normalise(enorm);")
+    doc = grade_folder(write_submission({"blinn_phong": (vert, frag)}))
+    [a] = doc["assignments"]
+    assert any("normalise" in e and "(did you mean 'normalize'?)" in e for e in a["errors"]), a["errors"]
 
 
 def test_wrong_uniform_type_names_the_uniform_and_the_expected_type(grade_folder, write_submission):

@@ -60,13 +60,64 @@ def test_non_ascii_in_a_comment_is_fine_and_outside_is_an_error():
 
 
 @pytest.mark.parametrize("data,words", [
-    (b"", "empty"), (b"   \n\n", "empty"), (b"#version 330 core\n\x00\x01\x02", "NUL"),
+    (b"", "file is empty"), (b"   \n\n", "only whitespace"), (b"\t \r\n", "only whitespace"),
+    (b"#version 330 core\n\x00\x01\x02", "NUL"),
     (bytes(range(128, 256)) * 64, "not UTF-8"), (b"x" * (glsl.MAX_SOURCE_BYTES + 1), "limit"),
 ])
 def test_unusable_files(data, words):
     with pytest.raises(glsl.SourceError) as e:
         glsl.prepare_source(data, "shader.vert")
     assert words in str(e.value)
+    assert data == b"" or "empty" not in str(e.value)  # a file of blanks is not an empty one
+
+
+SOURCE = """#version 330 core
+in vec3 epos;
+uniform vec4 light_position, Ia;
+uniform float shininess;
+out vec4 fragColor;
+vec3 shade(vec3 n, float k) { return n * k; }
+void main()
+{
+    vec3 l = normalize(light_position.xyz - epos)
+    fragColor = vec4(shade(l, shininess), 1.0);
+}
+"""
+
+
+def test_a_missing_semicolon_is_data_on_the_diagnostic():
+    """The line the message's text names is a field (the report highlights both), not words to read back."""
+    log = "0:10(5): error: syntax error, unexpected IDENTIFIER, expecting ',' or ';'"
+    [d] = glsl.driver_messages(log, "shader.frag", source=SOURCE)
+    assert (d.line, d.related_line) == (10, 9)
+    assert d.message.endswith("(is a ';' missing at the end of line 9?)")
+    assert d.to_json()["related_line"] == 9
+    [other] = glsl.driver_messages("0:10(5): error: `x' undeclared", "shader.frag", source=SOURCE)
+    assert other.related_line is None and "related_line" not in other.to_json()
+
+
+@pytest.mark.parametrize("log,suggestion", [
+    ("0:9(14): error: no function with name 'normalise'", "'normalize'"),  # a built-in, British spelling
+    ("0:10(16): error: no function with name 'shde'", "'shade'"),  # the file's own function
+    ("0:9(14): error: `shinyness' undeclared", "'shininess'"),  # the file's own uniform
+    ("0:9(14): error: `epso' undeclared", "'epos'"),  # two letters swapped
+    ("0:9(14): error: `fragcolor' undeclared", "'fragColor'"),  # case only
+    ("0:9(14): error: `gl_FragCorod' undeclared", "'gl_FragCoord'"),  # a built-in variable
+    ("ERROR: 0:9: 'Normalize' : no matching overloaded function found", "'normalize'"),  # glslang's words
+])
+def test_did_you_mean_for_unknown_names(log, suggestion):
+    [d] = glsl.driver_messages(log, "shader.frag", source=SOURCE)
+    assert d.message.endswith(f"(did you mean {suggestion}?)"), d.message
+
+
+@pytest.mark.parametrize("log", [
+    "0:9(14): error: `lightpos' undeclared",  # nothing near: no guess
+    "0:9(14): error: `q' undeclared",  # too short to guess
+    "0:9(14): error: syntax error, unexpected IDENTIFIER",  # not about a name
+])
+def test_no_guess_where_nothing_is_near(log):
+    [d] = glsl.driver_messages(log, "shader.frag", source=SOURCE)
+    assert "did you mean" not in d.message
 
 
 # --------------------------------------------------------------------------- GLSL 1.x: WebGL 1, 1.10, 1.20

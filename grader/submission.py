@@ -106,6 +106,18 @@ def _layout(known: list[str], files_of: FilesOf) -> str:
     return ", ".join(f"{n}/ with {needs(f)}" for n, f in named.items())
 
 
+def _assignment_flag(path: Path, known: list[str]) -> str:
+    """The other way out for a folder of one assignment's shaders checked on its own: name the assignment
+    (every verb that finds a submission's folders takes --assignment)."""
+    try:
+        name = path.resolve().name
+    except OSError:
+        name = path.name
+    if name in known:
+        return f"; or, to check this folder as the {name} assignment, add --assignment {name}"
+    return "; or, to check these files as one assignment, add --assignment NAME with its name"
+
+
 def locate(path: Path, known: list[str], only: str | None = None, others=(),
            files: FilesOf | None = None) -> list[Entry]:
     """The assignments a submission folder holds, in the order of ``known``.
@@ -159,7 +171,8 @@ def locate(path: Path, known: list[str], only: str | None = None, others=(),
                 ("shaders", _layout(known, files_of))
             raise SubmissionError(
                 f"your submission holds {', '.join(top)} at its top, but this grader grades {len(known)} "
-                f"assignments: put each assignment's {what} in a folder named after it ({where})")
+                f"assignments: put each assignment's {what} in a folder named after it ({where})"
+                + _assignment_flag(path, known))
         raise SubmissionError(f"no assignment folders found in your submission ({_found(path)}); expected one or "
                               f"more of {_layout(known, files_of)}")
     return entries

@@ -12,6 +12,7 @@ from __future__ import annotations
 import os
 import sys
 from dataclasses import replace
+from pathlib import Path
 
 from .numbers import shown
 from .result import HIDDEN_NOTE, AssignmentResult, Status, SubmissionResult, Verdict
@@ -25,13 +26,34 @@ def use_colour(stream) -> bool:
                 and os.environ.get("TERM") != "dumb")
 
 
-def error_lines(assignment: AssignmentResult) -> list[tuple[str, str]]:
-    """(kind, text) per error and warning, located ones as file:line:column: message."""
+def from_cwd(submission: Path | str | None, file: str | None) -> str | None:
+    """A submission file (named relative to the submission, as the document names it) as the student
+    types it from the shell's working folder: relative to that folder when the file is inside it, else
+    the submission path as given joined with the file. ``file`` itself where it is no file of the
+    submission (the linker's "program") or no submission is known."""
+    if submission is None or not file:
+        return file
+    full = Path(submission) / file
+    if not full.is_file():
+        return file
+    try:
+        return full.resolve().relative_to(Path.cwd().resolve()).as_posix()
+    except (ValueError, OSError):
+        return Path(os.path.normpath(full)).as_posix()
+
+
+def error_lines(assignment: AssignmentResult, submission: Path | str | None = None) -> list[tuple[str, str]]:
+    """(kind, text) per error and warning, located ones as file:line:column: message, the file as the
+    student types it from the working folder (:func:`from_cwd`; the document keeps it relative to the
+    submission)."""
     out = []
     for kind, messages in (("error", assignment.errors), ("warning", assignment.warnings)):
         for m in messages:
+            file = from_cwd(submission, m.file)
             if m.where:
-                out.append((kind, f"{m.where}: {m.message}"))
+                out.append((kind, f"{replace(m, file=file).where}: {m.message}"))
+            elif m.file and m.message and file != m.file:  # a whole-file problem: "shader.frag: file is empty"
+                out.append((kind, f"{file}: {m.message}"))
             else:
                 out.append((kind, m.text if m.text.startswith(assignment.name) else f"{assignment.name}: {m.text}"))
     return out
@@ -50,7 +72,9 @@ def _shared_hints(assignment: AssignmentResult) -> dict:
 _KIND = {Verdict.PASS: "pass", Verdict.PARTIAL: "partial", Verdict.FAIL: "fail"}
 
 
-def print_table(result: SubmissionResult, stream=None, report=None) -> None:
+def print_table(result: SubmissionResult, stream=None, report=None, submission: Path | str | None = None) -> None:
+    """``submission``: the folder graded, as given on the command line (error locations are printed
+    relative to the working folder, :func:`from_cwd`)."""
     stream = stream or sys.stdout
     colour = use_colour(stream)
 
@@ -66,7 +90,7 @@ def print_table(result: SubmissionResult, stream=None, report=None) -> None:
             words = Status.NOT_SUBMITTED.words
             rows.append((a.name, f"({words})", "", "", f"{a.score:g}/{a.max_score:g}", words.upper()))
             kinds.append("fail")
-            errors += [("error:", "fail", text) for _, text in error_lines(a)]
+            errors += [("error:", "fail", text) for _, text in error_lines(a, submission)]
             continue
         hinted = _shared_hints(a)
         for s in a.scenes:
@@ -98,7 +122,7 @@ def print_table(result: SubmissionResult, stream=None, report=None) -> None:
                                            f"build'): graded against the solution rendered now"))
         rows.append((a.name, "(total)", "", "", f"{a.score:g}/{a.max_score:g}", a.status.words.upper()))
         kinds.append("pass" if a.passed else "fail")
-        errors += [(f"{kind}:", "fail" if kind == "error" else "dim", text) for kind, text in error_lines(a)]
+        errors += [(f"{kind}:", "fail" if kind == "error" else "dim", text) for kind, text in error_lines(a, submission)]
     notes = errors + notes
     widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]))]
     for row, row_kind in zip(rows, kinds):

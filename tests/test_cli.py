@@ -61,6 +61,10 @@ def test_absent_assignments_are_not_submitted_with_0_points(tmp_path):
     assert (f"total {cel:g}/{top:g} points; 1 of {len(ASSIGNMENTS)} assignment(s) passed, {len(missing)} not "
             f"submitted") in p.stderr
     assert p.stderr.count("NOT SUBMITTED") == len(missing)
+    # what the student's README says of it is what happened: not submitted, 0 points, exit status 1
+    readme = " ".join((ROOT / "student_template" / "README.md").read_text().split())
+    assert 'graded "not submitted", 0 points, and the exit status is then 1' in readme
+    assert "skipped with" not in readme
 
 
 def test_exit_1_for_a_mistake_and_json_on_stdout(tmp_path):
@@ -117,7 +121,29 @@ def test_flat_folder_is_told_how_to_lay_out_its_files(tmp_path):
     assert p.returncode == 2 and "holds shader.vert, shader.frag at its top" in p.stderr
     assert f"in a folder named after it ({', '.join(n + '/' for n in ASSIGNMENTS)})" in p.stderr
     assert str(tmp_path) not in p.stderr  # in the student's terms, not the machine's paths
+    assert "to check these files as one assignment, add --assignment NAME" in p.stderr
     assert run_cli("check", tmp_path, "--assignment", "phong").returncode == 0
+    # the assignment's own folder, checked by itself: the flag is named with the folder's name
+    copy_solution("phong", tmp_path / "mine" / "phong")
+    p = run_cli("check", ".", cwd=tmp_path / "mine" / "phong")
+    assert p.returncode == 2 and "to check this folder as the phong assignment, add --assignment phong" in p.stderr
+
+
+def test_compile_errors_name_the_file_as_typed_from_the_working_folder(tmp_path):
+    """The terminal prints the path the student can open from their shell; the JSON keeps it relative to
+    the submission (other tools read diagnostics[].file)."""
+    sub = copy_solution("phong", tmp_path / "work" / "s" / "phong")
+    (sub / "shader.frag").write_text("#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1) }\n")
+    out = tmp_path / "r.json"
+    p = run_cli("check", "s", "--json", out, cwd=tmp_path / "work")
+    assert p.returncode == 1
+    assert "error: s/phong/shader.frag:3:" in p.stdout, p.stdout
+    phong = next(a for a in json.loads(out.read_text())["assignments"] if a["name"] == "phong")
+    assert phong["diagnostics"][0]["file"] == "phong/shader.frag"
+    assert any(e.startswith("phong/shader.frag:3:") for e in phong["errors"])
+    p = run_cli("check", "../s", "--assignment", "phong", cwd=tmp_path / "work" / "elsewhere"
+                if (tmp_path / "work" / "elsewhere").mkdir() is None else None)
+    assert "error: ../s/phong/shader.frag:3:" in p.stdout, p.stdout  # outside the working folder: as typed
 
 
 def test_upload_shapes_get_messages_in_the_students_terms(tmp_path):

@@ -113,7 +113,7 @@ def run(args) -> int:
             print(f"report: {report}", file=sys.stderr)
     else:
         try:
-            print_table(document, out, report=report)
+            print_table(document, out, report=report, submission=path)
         except Exception:
             report_internal_error("printing the result table")
             shown = False

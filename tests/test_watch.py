@@ -144,6 +144,7 @@ def test_each_save_is_graded_and_ctrl_c_leaves_no_process(folder, tmp_path):
         wait_for(lambda: "compile error" in (report / "index.html").read_text())
         assert "<img" not in (report / "index.html").read_text()
         wait_for(lambda: not list(report.glob("*.png")))  # removed once the new page is in place
+        wait_for(lambda: "run 2 (shader.frag): compile error," in w.stdout)  # the status's own words
 
         save(folder / "shader.frag", NAN_FRAG)
         doc = w.document(3)
@@ -151,6 +152,7 @@ def test_each_save_is_graded_and_ctrl_c_leaves_no_process(folder, tmp_path):
         assert a["status"] == "failed" and any(s["nonfinite_pixels"] for s in a["scenes"])
         wait_for(lambda: list(report.glob("blinn_phong.*.gate.png")))  # the report follows FILE
         assert "<script" not in (report / "index.html").read_text()  # the report on disk stays plain HTML
+        wait_for(lambda: "run 3 (shader.frag): failed," in w.stdout)
 
         save(folder / "shader.frag", FRAG)
         assert w.document(4)["assignments"][0]["status"] == "passed"

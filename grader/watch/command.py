@@ -163,8 +163,9 @@ class WatchSession:
         if error:
             print(f"grader: {error}", file=self.out)
         if shown.assignments:
-            print_table(shown, self.out, report=self.live.url if self.live else report)
-        status = {0: "all passed", 1: "not all passed", 2: "nothing graded"}[exit_status(shown)]
+            print_table(shown, self.out, report=self.live.url if self.live else report, submission=self.path)
+        status = status_words(shown) if exit_status(shown) == 1 else \
+            {0: "all passed", 2: "nothing graded"}[exit_status(shown)]
         changed = ", ".join((document.watch or {}).get("changed") or []) or "start"
         print(f"\nrun {self.runs} ({changed}): {status}, graded in {seconds:.2f} s; "
               f"watching {self.path} for saves (Ctrl-C to stop)", file=self.out, flush=True)
@@ -199,6 +200,18 @@ class WatchSession:
         self.worker.close()
         if self.live is not None:
             self.live.close()
+
+
+def status_words(result) -> str:
+    """What the status line says of a run where not everything passed, in the statuses' own words: one
+    assignment's status ("compile error", "failed", "timed out", ...), or with several how many passed and
+    what each of the others is ("1 of 3 passed; phong: compile error, cel: failed")."""
+    assignments = result.assignments
+    if len(assignments) == 1:
+        return assignments[0].status.words
+    others = [a for a in assignments if not a.passed]
+    passed = len(assignments) - len(others)
+    return f"{passed} of {len(assignments)} passed; " + ", ".join(f"{a.name}: {a.status.words}" for a in others)
 
 
 def _interrupt(signum, frame):

@@ -167,6 +167,23 @@ def test_compile_error_shows_the_line_and_escapes_the_source(tmp_path, worker, w
     assert "undeclared" in html
 
 
+def test_a_missing_semicolon_highlights_both_lines(tmp_path, worker, write_submission):
+    """The driver names the line after the one that lacks the ';' and the message points at the one before:
+    both are highlighted, the second from the diagnostic's related_line, not from the message's words."""
+    vert, frag = solution("blinn_phong")
+    frag = frag.replace("vec4 ambient  = Ka * Ia;", "vec4 ambient  = Ka * Ia")
+    lacking = next(i for i, ln in enumerate(frag.split("\n"), 1) if "vec4 ambient  = Ka * Ia" in ln)
+    g, index = report(tmp_path, worker, write_submission({"blinn_phong": (vert, frag)}), "blinn_phong")
+    [d] = g.result.to_json()["assignments"][0]["diagnostics"]
+    assert (d["line"], d["related_line"]) == (lacking + 1, lacking)
+    assert f"missing at the end of line {lacking}" in d["message"]
+    page = parse(index)
+    hl = [r["cells"][0] for r in page.rows if "hl" in r["class"].split()]
+    assert hl == [str(lacking), str(lacking + 1)]
+    notes = [r["cells"][1] for r in page.rows if "related" in r["class"].split()]
+    assert notes == [f"the error on line {lacking + 1} points at this line"]
+
+
 def test_crashed_submission_still_gets_a_report(tmp_path, worker, write_submission):
     vert, frag = solution("blinn_phong")
     # a 100,000-term expression segfaults Mesa's compiler (measured: docs/security.md)

@@ -195,8 +195,9 @@ PHONE = 420
 OVERFLOW_PROBE = """JSON.stringify({page: document.documentElement.scrollWidth, view: document.documentElement.clientWidth,
     wide: Array.from(document.querySelectorAll('body *')).filter(e => {
         const r = e.getBoundingClientRect();
-        return r.right > document.documentElement.clientWidth + 0.5 && !e.closest('.source');  // code scrolls in its own box
-    }).slice(0, 5).map(e => e.tagName + '.' + e.className)})"""
+        return r.right > document.documentElement.clientWidth + 0.5;  // the code excerpt too: it wraps
+    }).slice(0, 5).map(e => e.tagName + '.' + e.className),
+    cut: Array.from(document.querySelectorAll('.source')).filter(e => e.scrollWidth > e.clientWidth + 0.5).length})"""
 
 
 def test_report_has_no_horizontal_scroll_at_phone_width(browser, failing_report):
@@ -214,6 +215,7 @@ def test_report_has_no_horizontal_scroll_at_phone_width(browser, failing_report)
     _keep("report-phone.png", base64.b64decode(shot))
     assert PHONE - 20 <= widths["view"] <= PHONE  # less the vertical scroll bar
     assert widths["page"] <= widths["view"] and widths["wide"] == [], widths
+    assert widths["cut"] == 0, widths  # no source excerpt scrolls: its lines wrap
     assert seen["errors"] == []
     image = np.asarray(Image.open(io.BytesIO(base64.b64decode(shot))).convert("RGB"))
     assert image.shape[1] <= PHONE and image.std() > 10, "the screenshot is blank or wider than the phone"
@@ -245,3 +247,31 @@ def test_the_probe_notices_a_missing_image(browser, failing_report, tmp_path):
     bad = [i["src"] for i in seen["images"] if i["width"] == 0]
     assert bad == [victim.name]
     assert any("Failed to load resource" in e for e in seen["errors"]), seen["errors"]
+
+
+LAYOUT_PROBE = """JSON.stringify(Array.from(document.querySelectorAll('details.scene[open] .panels')).map(p =>
+    Array.from(p.querySelectorAll('img')).map(i => {const r = i.getBoundingClientRect();
+        return {alt: i.alt, left: r.left, right: r.right, top: r.top, bottom: r.bottom};})))"""
+
+
+def test_at_phone_width_the_render_and_the_reference_sit_side_by_side(browser, failing_report):
+    """420 px: your render and the reference on one row (two-up), the heat map and the gate on the row
+    below, so the two pictures to compare are on the screen together."""
+    browser.resize(PHONE, 900)
+    try:
+        browser.open(failing_report)
+        scenes = json.loads(browser.call("Runtime.evaluate", session=True, expression=LAYOUT_PROBE,
+                                         returnByValue=True)["result"]["value"])
+        view = browser.call("Runtime.evaluate", session=True, returnByValue=True,
+                            expression="document.documentElement.clientWidth")["result"]["value"]
+    finally:
+        browser.resize(WIDTH, HEIGHT)
+    assert len(scenes) >= 5, scenes  # blinn_phong's failing scenes, unfolded
+    for panels in scenes:
+        student, reference, heat, gate = panels
+        assert student["alt"] == "your render" and reference["alt"].startswith("reference")
+        assert abs(student["top"] - reference["top"]) < 1 and student["right"] <= reference["left"]
+        assert reference["right"] <= view and student["left"] >= 0
+        assert student["right"] - student["left"] >= 150  # not shrunk to a stamp: about half the screen each
+        assert abs(heat["top"] - gate["top"]) < 1 and heat["top"] >= student["bottom"]
+        assert gate["bottom"] - student["top"] < 900  # the four panels fit on one phone screen

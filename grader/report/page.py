@@ -91,6 +91,13 @@ table.metrics td:nth-child(2) { white-space: nowrap; }
   table.metrics td, table.metrics th { padding: 2px 8px 2px 0; }
   .scale { width: 100%; max-width: 300px; }
   details.scene > summary, .scene-body { padding-left: 8px; padding-right: 8px; }
+  /* two-up: your render and the reference side by side, the heat map and the gate below them */
+  .panels { display: grid; grid-template-columns: repeat(2, minmax(0, 1fr)); gap: 6px; }
+  .panels figure, .panels figure img { width: 100%; min-width: 0; }
+  figcaption { font-size: 12px; overflow-wrap: anywhere; }
+  /* the source excerpt wraps instead of running off the screen */
+  table.code td { white-space: pre-wrap; overflow-wrap: anywhere; word-break: break-all; }
+  table.code td.ln { white-space: nowrap; word-break: normal; }
 }
 """
 
@@ -148,29 +155,39 @@ def _caret(line: str, column) -> str:
 
 
 def source_block(file: str, source, diagnostics: list, assignment: str) -> str:
-    """One file's excerpt: numbered lines, the diagnosed lines highlighted with their messages."""
+    """One file's excerpt: numbered lines, the diagnosed lines highlighted with their messages, and the
+    line a message's text points at (``related_line``: "is a ';' missing at the end of line 22?") as well."""
     out = [f'<div class="source"><div class="file">{esc(file)}</div>']
     if isinstance(source, str) or source is None:  # could not read it again: say why, show the messages
         why = source or "the file could not be read again"
         out.append(f'<p class="muted" style="padding:0 10px">{esc(why)}</p></div>')
         return "".join(out)
     by_line: dict = {}
+    pointed: dict = {}  # line -> the diagnostics (on other lines) whose message names it
     for d in diagnostics:
         if d.get("line") and 1 <= d["line"] <= len(source):
             if d["line"] in by_line or len(by_line) < MAX_EXCERPT_LINES:
                 by_line.setdefault(d["line"], []).append(d)
+                other = d.get("related_line")
+                if other and other != d["line"] and 1 <= other <= len(source):
+                    pointed.setdefault(other, []).append(d)
     out.append('<table class="code">')
     hi = len(source)
-    for lo, hi in excerpt_ranges(by_line, len(source)):
+    for lo, hi in excerpt_ranges(set(by_line) | set(pointed), len(source)):
         if lo > 1:
             out.append('<tr class="gap"><td class="ln">&#8942;</td><td></td></tr>')
         for n in range(lo, hi + 1):
             text = source[n - 1]
-            if n in by_line:
-                warn = " warn" if all(d.get("severity") == "warning" for d in by_line[n]) else ""
+            here = by_line.get(n, []) + pointed.get(n, [])
+            if here:
+                warn = " warn" if all(d.get("severity") == "warning" for d in here) else ""
                 out.append(f'<tr class="hl{warn}" id="{anchor(assignment, f"{file}:{n}")}"><td class="ln">{n}</td>'
                            f'<td><code>{esc(text)}</code></td></tr>')
-                for d in by_line[n]:
+                for d in pointed.get(n, []):  # named by a message on another line: said here in a few words
+                    kind = " warn" if d.get("severity") == "warning" else ""
+                    out.append(f'<tr class="note{kind} related"><td class="ln"></td><td>the '
+                               f'{esc(d.get("severity", "error"))} on line {d["line"]} points at this line</td></tr>')
+                for d in by_line.get(n, []):
                     caret = _caret(text, d.get("column"))
                     if caret:
                         out.append(f'<tr class="note{warn}"><td class="ln"></td><td><code>{esc(caret)}</code></td></tr>')

@@ -52,28 +52,104 @@ def test_gradescope_results(graded):
     r = gradescope.results(typed(doc))
     json.dumps(r)
     assert set(r) >= {"score", "output", "visibility", "stdout_visibility", "tests"}
-    assert r["score"] == pytest.approx(sum(a["score"] for a in doc["assignments"]))
+    visible = sum(s["points"] for a in doc["assignments"] for s in a["scenes"] if not s["hidden"])
+    visible_top = sum(s["max_points"] for a in doc["assignments"] for s in a["scenes"] if not s["hidden"])
+    # before release the score is the visible scenes' (Gradescope's top-level score overrides the tests'),
+    # and the tests' scores add up to it: a hidden scene's test carries 0 of 0 points
+    assert r["score"] == pytest.approx(visible) == pytest.approx(sum(t["score"] for t in r["tests"]))
     assert len(r["tests"]) == sum(len(a["scenes"]) for a in doc["assignments"])
     hidden = {f"{a} / {s}" for a, s in _hidden(doc)}
     assert len(hidden) >= len(ASSIGNMENTS)  # one or more per assignment
     for t in r["tests"]:
         assert set(t) >= {"name", "score", "max_score", "status", "output", "visibility"}
         assert t["status"] in ("passed", "failed") and 0 <= t["score"] <= t["max_score"]
-        assert t["visibility"] == ("after_due_date" if t["name"] in hidden else "visible")
+        if t["name"] in hidden:  # never shown to students, and no points (Gradescope's rule for "hidden")
+            assert t["visibility"] == "hidden" and t["score"] == t["max_score"] == 0
+            assert t["output"].startswith("hidden scene, staff only: ")  # its real result, for staff
+        else:
+            assert t["visibility"] == "visible"
     compile_test = next(t for t in r["tests"] if t["name"].startswith("cel /"))
     assert compile_test["status"] == "failed" and "cel/shader.frag:" in compile_test["output"]
     # the top-level output is the student view: no hidden scene's values or message
     phong_hidden = next(s for a in doc["assignments"] if a["name"] == "phong" for s in a["scenes"] if s["hidden"])
     assert phong_hidden["message"] not in r["output"]
     # ... and no total: the visible points, and when the hidden scenes are graded
-    visible = sum(s["points"] for a in doc["assignments"] for s in a["scenes"] if not s["hidden"])
-    visible_top = sum(s["max_points"] for a in doc["assignments"] for s in a["scenes"] if not s["hidden"])
     assert f"total {visible:g}/{visible_top:g} points on the visible scenes" in r["output"]
     assert "hidden scenes are graded after the deadline" in r["output"]
     assert f"/{sum(a['max_score'] for a in doc['assignments']):g} points" not in r["output"]
     missing = [t for t in r["tests"] if t["name"].split(" /")[0] in ABSENT]
     absent_scenes = sum(len(a["scenes"]) for a in doc["assignments"] if a["name"] in ABSENT)
-    assert len(missing) == absent_scenes and all(t["score"] == 0 and t["output"] == "not submitted" for t in missing)
+    assert len(missing) == absent_scenes and all(t["score"] == 0 and "not submitted" in t["output"] for t in missing)
+    released = gradescope.results(typed(doc), released=True)  # after the instructor's release: every scene
+    assert released["score"] == pytest.approx(sum(a["score"] for a in doc["assignments"]))
+    assert all(t["visibility"] == "visible" for t in released["tests"])
+    assert sum(t["max_score"] for t in released["tests"]) == sum(a["max_score"] for a in doc["assignments"])
+    assert "hidden scenes are graded after the deadline" not in released["output"]
+
+
+# phong's reference solution, except under the light of its hidden scene (hidden_second_light_position), where
+# it draws black: tuned to the visible scenes. Every visible scene passes; the hidden one fails.
+HIDDEN_PHONG_LIGHT = "vec4(-0.5, -1.5, 2.5, 1.0)"
+
+
+def tuned_to_the_visible_scenes() -> tuple[str, str]:
+    vert, frag = solution("phong")
+    (hidden,) = [s for s in COURSE.load("phong").scenes if s.hidden]
+    assert [tuple(light.position) for light in hidden.lights] == [(-0.5, -1.5, 2.5, 1.0)]  # HIDDEN_PHONG_LIGHT
+    tuned = frag.replace("void main()\n{", "void main()\n{\n    if (light_position == " + HIDDEN_PHONG_LIGHT +
+                         ") { fragColor = vec4(0.0, 0.0, 0.0, 1.0); return; }", 1)
+    assert tuned != frag
+    return vert, tuned
+
+
+@pytest.fixture(scope="module")
+def tuned(worker, tmp_path_factory):
+    from grader import runner
+
+    root = lay_out(tmp_path_factory.mktemp("tuned") / "sub", {"phong": tuned_to_the_visible_scenes()})
+    g = runner.grade_folder(root, "phong", runner.Options(COURSE, keep_images=True), worker=worker)
+    (a,) = g.result.assignments
+    assert [s.passed for s in a.scenes if not s.hidden] == [True] * sum(not s.hidden for s in a.scenes)
+    assert [s.passed for s in a.scenes if s.hidden] == [False]
+    return g.result, g.images
+
+
+def test_a_submission_tuned_to_the_visible_scenes_scores_full_marks_until_release(tuned):
+    """PrairieLearn shows its score at once and Gradescope may show the total: before the release neither, nor
+    any text or test a student sees, gives the hidden scene's failure away; after it, its point is lost."""
+    from grader.formats import gradescope, prairielearn
+
+    result, images = tuned
+    phong = COURSE.load("phong")
+    top = phong.max_score
+    visible_top = sum(s.points for s in phong.scenes if not s.hidden)
+    assert visible_top < top  # 11 of 12: the hidden scene's point
+
+    pl = prairielearn.results(result, images)
+    assert pl["gradable"] and pl["score"] == 1.0
+    assert pl["message"] == f"visible scenes: {visible_top:g}/{visible_top:g} points; hidden scenes are graded after the deadline"
+    assert all(t["points"] == t["max_points"] for t in pl["tests"]) and not any("hidden" in t["name"] for t in pl["tests"])
+    text = json.dumps(pl)
+    assert "hidden_second_light_position" in pl["output"]  # by name only ...
+    assert f"/{top:g}" not in text and "FAIL" not in pl["output"]  # ... no total, no failure
+
+    gs = gradescope.results(result)
+    seen = [t for t in gs["tests"] if t["visibility"] != "hidden"]  # what a student can ever see
+    assert gs["score"] == visible_top and sum(t["max_score"] for t in seen) == visible_top
+    assert all(t["status"] == "passed" and t["score"] == t["max_score"] for t in seen)
+    assert f"total {visible_top:g}/{visible_top:g} points on the visible scenes" in gs["output"]
+    assert f"/{top:g}" not in gs["output"] and "FAIL" not in gs["output"]
+    (staff,) = [t for t in gs["tests"] if t["visibility"] == "hidden"]
+    assert staff["status"] == "failed" and staff["output"].startswith(f"hidden scene, staff only: 0/1 points, failed")
+
+    pl_after = prairielearn.results(result, images, released=True)
+    assert pl_after["score"] == pytest.approx(visible_top / top)  # 11/12 = 0.9167
+    assert pl_after["message"].startswith(f"all scenes: {visible_top:g}/{top:g} points")
+    assert [t["status"] for t in pl_after["tests"] if "hidden_" in t["name"]] == ["failed"]
+    gs_after = gradescope.results(result, released=True)
+    assert gs_after["score"] == visible_top and sum(t["max_score"] for t in gs_after["tests"]) == top
+    assert [t["visibility"] for t in gs_after["tests"]] == ["visible"] * len(phong.scenes)
+    assert f"total {visible_top:g}/{top:g} points" in gs_after["output"]
 
 
 def test_prairielearn_results(graded):
@@ -85,8 +161,13 @@ def test_prairielearn_results(graded):
     text = json.dumps(r)
     assert len(text) <= 1_000_000
     assert r["gradable"] is True
+    visible = [s for a in doc["assignments"] for s in a["scenes"] if not s["hidden"]]
+    # PrairieLearn shows the score at once: the visible scenes' until the release
+    assert r["score"] == pytest.approx(sum(s["points"] for s in visible) / sum(s["max_points"] for s in visible))
+    released = prairielearn.results(typed(doc), images, released=True)
     total = sum(a["max_score"] for a in doc["assignments"])
-    assert r["score"] == pytest.approx(sum(a["score"] for a in doc["assignments"]) / total)
+    assert released["score"] == pytest.approx(sum(a["score"] for a in doc["assignments"]) / total)
+    assert len(released["tests"]) == sum(len(a["scenes"]) for a in doc["assignments"])
     hidden = {f"{a} / {s}" for a, s in _hidden(doc)}
     with_images = 0
     assert not hidden & {t["name"] for t in r["tests"]}  # no per-test visibility: hidden scenes left out
@@ -174,9 +255,15 @@ def test_check_views_student_and_instructor(graded, tmp_path):
     assert hidden and all(s["ssim"] is None and s["passed"] is None for s in hidden)
     assert all(s["message"] == "hidden scene: graded after the deadline" for s in hidden)
     assert doc["view"] == "student"
-    g = json.loads((tmp_path / "g.json").read_text())  # Gradescope keeps details, after the due date
-    hidden_test = next(t for t in g["tests"] if t["visibility"] == "after_due_date")
-    assert "SSIM" in hidden_test["output"]
+    g = json.loads((tmp_path / "g.json").read_text())  # Gradescope keeps the details, for staff until the release
+    hidden_test = next(t for t in g["tests"] if t["visibility"] == "hidden")
+    assert "SSIM" in hidden_test["output"] and hidden_test["max_score"] == 0
+    released = run_cli("check", root, "--assignment", "blinn_phong", "--view", "student", "--release-hidden",
+                       "--json", "-", "--gradescope", tmp_path / "g2.json")
+    doc = json.loads(released.stdout)  # released: the student view shows the hidden scenes in full
+    assert doc["view"] == "student" and all(s["ssim"] is not None for s in doc["assignments"][0]["scenes"])
+    g = json.loads((tmp_path / "g2.json").read_text())
+    assert all(t["visibility"] == "visible" for t in g["tests"]) and g["score"] == doc["assignments"][0]["score"]
     instructor = run_cli("check", root, "--assignment", "blinn_phong", "--view", "instructor", "--json", "-")
     doc = json.loads(instructor.stdout)
     assert all(s["ssim"] is not None for s in doc["assignments"][0]["scenes"])

@@ -40,6 +40,10 @@ def configure(p):
                    help="student: hidden scenes show only their name and totals cover the visible scenes (the "
                         "default in a student bundle); "
                         "instructor: everything (the default in the course repository)")
+    p.add_argument("--release-hidden", action="store_true",
+                   help="the instructor's release of the hidden scenes: the student view and the Gradescope and "
+                        "PrairieLearn files show them and count their points (without it those files' scores, and "
+                        "everything a student sees, cover the visible scenes only)")
 
 
 def run(args):

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 from ..atomic import write_json
@@ -24,13 +25,14 @@ def exit_status(result: SubmissionResult) -> int:
 
 def write_platform_files(args, document: SubmissionResult, images: dict | None = None) -> None:
     """--gradescope / --prairielearn / --junit: written whatever happened, so a platform always has a result."""
-    from ..formats import gradescope, junit, prairielearn
+    from ..formats import gradescope, junit, prairielearn, shown_to_student
 
-    student = view_of(args) == "student"
-    for target, writer in ((getattr(args, "gradescope", None), lambda p: gradescope.write(document, p)),
-                           (getattr(args, "prairielearn", None), lambda p: prairielearn.write(document, p, images)),
+    student, released = view_of(args) == "student", released_of(args)
+    for target, writer in ((getattr(args, "gradescope", None), lambda p: gradescope.write(document, p, released)),
+                           (getattr(args, "prairielearn", None),
+                            lambda p: prairielearn.write(document, p, images, released)),
                            (getattr(args, "junit", None),
-                            lambda p: junit.write(student_view(document) if student else document, p))):
+                            lambda p: junit.write(shown_to_student(document, released) if student else document, p))):
         if target:
             try:
                 writer(Path(target))
@@ -61,6 +63,11 @@ def write_html_report(args, document: SubmissionResult, images: dict | None = No
     except ReportError as exc:
         print(f"grader: {exc}", file=sys.stderr)
         return None
+
+
+def released_of(args) -> bool:
+    """--release-hidden: the instructor has released the hidden scenes."""
+    return bool(getattr(args, "release_hidden", False))
 
 
 def view_of(args) -> str:
@@ -98,8 +105,8 @@ def run(args) -> int:
         document.errors = [Message.error(graded.unavailable)]
     # the files first: a printer or a report that fails never loses the document or the platform's file
     write_platform_files(args, document, graded.images)
-    if view_of(args) == "student":
-        document = student_view(document)
+    if view_of(args) == "student":  # released: the hidden scenes shown in full, in the student's view
+        document = replace(document, view="student") if released_of(args) else student_view(document)
     written = write_document(args, document)
     report, shown = None, True
     try:

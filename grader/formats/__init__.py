@@ -4,16 +4,20 @@ Writers: :mod:`.gradescope` (results.json), :mod:`.prairielearn` (results.json, 
 data URLs), :mod:`.junit` (XML for CI). Each reads a :class:`grader.result.SubmissionResult`'s
 fields and writes atomically.
 
-Hidden scenes (``hidden: true`` in the YAML) are graded, but a student sees only their name
-and outcome until the deadline: :func:`grader.result.student_view` removes everything else (SSIM, the
-gate's fraction, what the scene tests, the message). Who sees what (docs/batch-grading.md):
+Hidden scenes (``hidden: true`` in the YAML) are graded, but until the instructor releases them
+(``grader check --release-hidden``: docs/batch-grading.md, "Hidden scenes: who sees what") a student sees
+only their name: :func:`grader.result.student_view` removes everything else (SSIM,
+the gate's fraction, what the scene tests, the message, the points), and every total a student reads
+covers the visible scenes only. Who sees what:
 
 - ``grader check`` prints the student view when the package is a student bundle
   (``grader export student``: no reference/solutions/ folder) or with ``--view student``;
   in the instructor's repository it prints everything (``--view instructor``).
-- Gradescope gets the details, with ``visibility: after_due_date`` on the hidden tests
-  (Gradescope itself withholds them); its top-level ``output`` is the student view.
-- PrairieLearn has no per-test visibility: hidden tests carry no images and no values.
+- Gradescope: before release the top-level ``score`` and ``output`` are the visible scenes' and each
+  hidden scene is a test for staff only (``visibility: "hidden"``, 0 of 0 points, its result in its
+  output); after release the hidden tests are visible and count.
+- PrairieLearn (no per-test visibility; it shows ``score`` at once): before release the score, the
+  message, the output and the tests are the visible scenes'; after release they are all scenes'.
 - ``grader grade`` (the TA's gradebook) keeps everything.
 """
 
@@ -24,7 +28,7 @@ import os
 from ..result import HIDDEN_NOTE, HIDDEN_PENDING, SubmissionResult, student_view
 
 __all__ = ["HIDDEN_NOTE", "HIDDEN_PENDING", "INFRASTRUCTURE_MESSAGE", "default_view", "infrastructure_failure",
-           "publish", "scene_outcome", "student_view", "summary_text"]
+           "publish", "scene_outcome", "shown_to_student", "student_view", "summary_text"]
 
 INFRASTRUCTURE_MESSAGE = ("The autograder failed: a problem on the grading server, not in your submission. "
                           "Your instructor can see the details; please resubmit later or tell them.")
@@ -44,6 +48,12 @@ def default_view(course) -> str:
     if forced in ("student", "instructor"):
         return forced
     return "instructor" if course.solutions_dir.is_dir() else "student"
+
+
+def shown_to_student(result: SubmissionResult, released: bool = False) -> SubmissionResult:
+    """What a student may see of ``result``: the student view (hidden scenes withheld, totals over the
+    visible scenes) until the hidden scenes are released, then everything."""
+    return result if released else student_view(result)
 
 
 def infrastructure_failure(result: SubmissionResult) -> str | None:

@@ -7,10 +7,13 @@ the file must stay under 1 MB. ``gradable`` is false when nothing could be compi
 assignment a compile error, missing file, crash or timeout, or an unusable folder):
 PrairieLearn then does not count the attempt against the student.
 
-PrairieLearn has no per-test visibility, so hidden scenes are left out of ``tests`` and the
-message shows the visible points and "hidden scenes are graded after the deadline"; ``score``
-is the grade and includes them (docs/batch-grading.md says what that means for a course).
-An infrastructure failure (no OpenGL, no worker, the grader's own error) is ``gradable: false``. Images (student render, reference, failing pixels) are attached to
+PrairieLearn has no per-test visibility and shows ``score`` to the student at once, so until the
+hidden scenes are released (``released``: ``grader check --release-hidden``, which the exported
+entrypoint passes when the question's ``tests/release_hidden`` says ``true``) everything here is the
+visible scenes': ``score`` is their points over their maximum, hidden scenes are left out of
+``tests``, the message reads "visible scenes: 11/11 points; hidden scenes are graded after the
+deadline" and ``output`` is the student view. Once released, ``score``, ``tests`` and the message
+cover every scene. An infrastructure failure (no OpenGL, no worker, the grader's own error) is ``gradable: false``. Images (student render, reference, failing pixels) are attached to
 the visible scenes that did not pass, in order, until :data:`IMAGE_BUDGET_BYTES` is used;
 a 256x256 scene's three PNGs take about 60-130 KB as data URLs.
 """
@@ -25,8 +28,8 @@ from typing import Any
 import numpy as np
 
 from ..images import to_u8
-from . import (HIDDEN_NOTE, INFRASTRUCTURE_MESSAGE, infrastructure_failure, publish, scene_outcome, student_view,
-               summary_text)
+from . import (HIDDEN_NOTE, INFRASTRUCTURE_MESSAGE, infrastructure_failure, publish, scene_outcome,
+               shown_to_student, summary_text)
 from ..result import Status, SubmissionResult
 
 MAX_RESULTS_BYTES = 1_000_000  # PrairieLearn rejects larger results
@@ -57,19 +60,21 @@ def failure_results() -> dict:
         "output": "", "images": [], "tests": []}
 
 
-def results(result: SubmissionResult, images: dict | None = None) -> dict:
+def results(result: SubmissionResult, images: dict | None = None, released: bool = False) -> dict:
+    """``released``: every scene counts and is listed; before it, the visible scenes alone (the score too)."""
     if infrastructure_failure(result):
         return failure_results()
     images = images or {}
     assignments = result.assignments
     gradable = any(a.status.rendered or a.status is Status.TIMED_OUT for a in assignments) and not result.errors
-    score, top = result.score, result.max_score
+    shown = shown_to_student(result, released)
+    score, top = shown.score, shown.max_score  # the student view's: the visible scenes' until release
     budget = IMAGE_BUDGET_BYTES
     tests: list[dict[str, Any]] = []
     skipped_images = 0
     for a in assignments:
         for s in a.scenes:
-            if not s.graded or s.hidden:  # no per-test visibility: hidden scenes are left out
+            if not s.graded or (s.hidden and not released):  # no per-test visibility: left out until release
                 continue
             test: dict[str, Any] = {"name": f"{a.name} / {s.name}", "description": s.tests or "",
                                     "points": float(s.points or 0.0), "max_points": float(s.max_points),
@@ -95,14 +100,16 @@ def results(result: SubmissionResult, images: dict | None = None) -> dict:
                 test["message"], test["output"] = Status.NOT_SUBMITTED.words, ""
             test["status"] = scene_outcome(a, s)
             tests.append(test)
-    visible = student_view(result)
-    later = f"; {HIDDEN_NOTE}" if any(a.hidden_scenes for a in visible.assignments) else ""
-    message = (f"visible scenes: {visible.score:g}/{visible.max_score:g} points{later}" if gradable else
+    later = any(a.hidden_scenes for a in shown.assignments)
+    words = (f"visible scenes: {score:g}/{top:g} points; {HIDDEN_NOTE}" if later else
+             f"all scenes: {score:g}/{top:g} points" + (" (the hidden scenes released)" if released and any(
+                 s.hidden for a in assignments for s in a.scenes) else ""))
+    message = (words if gradable else
                "nothing could be compiled or graded: this attempt does not count (see the output)")
     if skipped_images:
         message += f"; images of {skipped_images} scene(s) left out to keep the results under 1 MB"
     out: dict[str, Any] = {"gradable": bool(gradable), "score": score / top if top and gradable else 0.0,
-                           "message": message, "output": summary_text(visible)[:100_000], "images": [],
+                           "message": message, "output": summary_text(shown)[:100_000], "images": [],
                            "tests": tests}
     while len(json.dumps(out)) > MAX_RESULTS_BYTES:  # long driver logs: drop images, then text
         with_images = [t for t in tests if t["images"]]
@@ -116,5 +123,5 @@ def results(result: SubmissionResult, images: dict | None = None) -> dict:
     return out
 
 
-def write(result: SubmissionResult, path: Path, images: dict | None = None) -> None:
-    publish(Path(path), (json.dumps(results(result, images)) + "\n").encode())
+def write(result: SubmissionResult, path: Path, images: dict | None = None, released: bool = False) -> None:
+    publish(Path(path), (json.dumps(results(result, images, released)) + "\n").encode())

@@ -6,7 +6,9 @@ A course folder holds ``assignments/*.yaml`` (and their handouts, models and tex
 ``tests/corpus/`` as in the grader's repository). No pyproject.toml is needed there.
 
 The repository holding the package is the lecture's course, :meth:`Course.builtin`; a student,
-Gradescope or PrairieLearn bundle is a course folder of its own with the package inside. Nothing
+Gradescope or PrairieLearn bundle is a course folder of its own with the package inside. A student
+bundle pip-installed (grader/export/wheel.py) carries its course inside the package, in
+``grader/bundled_course/``, which :meth:`Course.builtin` then prefers. Nothing
 here reads the environment: grader/cli.py resolves ``--course DIR`` (``GRADER_HOME`` its default)
 once and hands every verb the :class:`Course`, which passes it on, to worker jobs too (it pickles).
 """
@@ -21,6 +23,8 @@ from .parse import order_of, parse_assignment
 from .yamlcheck import SceneError
 
 PACKAGE_ROOT = Path(__file__).resolve().parent.parent.parent  # the folder holding the grader package
+# an installed student bundle's course, inside the package (grader/export/wheel.py BUNDLED writes it)
+BUNDLED_COURSE = Path(__file__).resolve().parent.parent / "bundled_course"
 MANIFEST = "manifest.json"  # the index of reference/images/ and of reference/mistakes/
 CACHE_SIZE = 64  # parsed assignments a Course keeps (a file's every saved version counts)
 
@@ -40,8 +44,9 @@ class Course:
     @classmethod
     def builtin(cls) -> Course:
         """The course of the folder that holds the grader package: the repository's own (the lecture's),
-        or the bundle's that a student, Gradescope or PrairieLearn runs."""
-        return cls(PACKAGE_ROOT)
+        or the bundle's that a student, Gradescope or PrairieLearn runs; in a pip-installed student
+        bundle, the course the package carries (``grader/bundled_course/``), found from any folder."""
+        return cls(BUNDLED_COURSE if (BUNDLED_COURSE / "assignments").is_dir() else PACKAGE_ROOT)
 
     def __getstate__(self) -> dict:
         return {"home": self.home}

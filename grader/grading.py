@@ -21,7 +21,8 @@ from . import compare as cmp
 from . import glsl, portability
 from .draw import render_scene, submit_scene
 from .errors import ReportedError
-from .gl import BuildError, PendingRender, Program, Renderer, UnsupportedVersion, version_advice
+from .gl import BuildError, PendingRender, Program, Renderer
+from .glcontext import UnsupportedVersion, version_advice
 from .interface import STREAMS, Interface, is_legacy, stream_types, type_name
 from .refstore import UnusableReference
 from .result import AssignmentResult, FrameResult, Limits, Message, Reason, ReasonKind, SceneResult, Status, Verdict

@@ -165,7 +165,7 @@ def _worker_main(conn, memory_limit_mb: int, quiet: bool, render_threads: int | 
             func, kwargs = job
             conn.send(("ok", func(state, progress, **kwargs)))
         except Exception as exc:
-            from .gl import GLUnavailable
+            from .glcontext import GLUnavailable
 
             from .errors import ReportedError
 

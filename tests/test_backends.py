@@ -1,4 +1,4 @@
-"""The OpenGL backends (grader/gl.py): which one opens the context, what the result document's
+"""The OpenGL backends (grader/glcontext.py, grader/gl.py): which one opens the context, what the result document's
 `renderer` says, the versions a platform cannot compile, and GLX's renders against EGL's.
 
 macOS (CGL) and Windows (WGL) are not available on this project's machines: their answers are simulated
@@ -22,7 +22,7 @@ import numpy as np
 import pytest
 
 from conftest import COURSE, ROOT
-from grader import gl, robustness
+from grader import gl, glcontext, jobs, robustness
 from grader.course import Course
 
 LEGACY = Course(ROOT / "examples" / "legacy_course")
@@ -54,25 +54,26 @@ WINDOWS = (460, {"GL_ARB_ES2_compatibility", "GL_ARB_ES3_compatibility"})
     ("Windows", "glx", "", None, ["glx"]),  # asked for: tried, and its failure says why
 ])
 def test_the_backend_order(system, asked, display, device, expected):
-    assert gl.backend_order(asked, system, egl_device=device, display=display) == expected
+    assert glcontext.backend_order(asked, system, egl_device=device, display=display) == expected
 
 
 def test_an_unknown_backend_is_one_clear_message():
-    with pytest.raises(gl.GLUnavailable, match=r"GRADER_GL='opengl' names no OpenGL backend: use one of egl, glx, "
+    with pytest.raises(glcontext.GLUnavailable, match=r"GRADER_GL='opengl' names no OpenGL backend: use one of egl, glx, "
                                                r"native"):
-        gl.backend_order("opengl", "Linux")
+        glcontext.backend_order("opengl", "Linux")
 
 
 def test_no_gl_function_is_loaded_by_library_name():
     """glFlush and the active-uniform queries come from the context's loader; only the hand-made EGL
     compatibility context opens a library itself (libEGL, for EGL's own functions)."""
-    source = inspect.getsource(gl)
-    outside = source.replace(inspect.getsource(gl._EGLContext), "")
-    assert "CDLL" not in outside and ".so" not in outside.replace(".source", "")
+    for module in (gl, glcontext):
+        source = inspect.getsource(module)
+        outside = source.replace(inspect.getsource(glcontext.EGLCompatibilityContext), "")
+        assert "CDLL" not in outside and ".so" not in outside.replace(".source", ""), module.__name__
 
 
 def test_the_renderer_names_its_backend(worker):
-    r = worker.call("grader.jobs.renderer_info")
+    r = worker.call(jobs.renderer_info)
     assert r.status == "ok", r.detail
     expected = {"egl": "egl", "glx": "glx"}.get(os.environ.get("GRADER_GL", "").strip().lower(), r"egl|glx")
     assert re.fullmatch(rf".+ / OpenGL .+ \(({expected})\)", r.value), r.value
@@ -84,7 +85,7 @@ def test_the_renderer_names_its_backend(worker):
                                      "330 compatibility"])
 def test_llvmpipe_compiles_every_version_on_egl_and_glx(version):
     for backend in ("egl", "glx"):
-        assert gl.cannot_compile(version, backend, *LLVMPIPE) is None
+        assert glcontext.cannot_compile(version, backend, *LLVMPIPE) is None
 
 
 @pytest.mark.parametrize("version, words", [
@@ -93,28 +94,28 @@ def test_llvmpipe_compiles_every_version_on_egl_and_glx(version):
     ("450 core", "compiles GLSL up to 4.10 (macOS's newest)"),
 ])
 def test_macos_refuses_what_it_cannot_create(version, words):
-    reason = gl.cannot_compile(version, "cgl", *MACOS)
+    reason = glcontext.cannot_compile(version, "cgl", *MACOS)
     assert reason is not None and words in reason
 
 
 @pytest.mark.parametrize("version", ["330 core", "410 core"])
 def test_macos_compiles_core_glsl_up_to_4_10(version):
-    assert gl.cannot_compile(version, "cgl", *MACOS) is None
+    assert glcontext.cannot_compile(version, "cgl", *MACOS) is None
 
 
 def test_windows_compiles_es_through_the_driver_extensions_only():
-    assert gl.cannot_compile("300 es", "wgl", *WINDOWS) is None
-    assert "lacks GL_ARB_ES3_1_compatibility" in gl.cannot_compile("310 es", "wgl", *WINDOWS)
-    assert "EGL or GLX only" in gl.cannot_compile("120", "wgl", *WINDOWS)
+    assert glcontext.cannot_compile("300 es", "wgl", *WINDOWS) is None
+    assert "lacks GL_ARB_ES3_1_compatibility" in glcontext.cannot_compile("310 es", "wgl", *WINDOWS)
+    assert "EGL or GLX only" in glcontext.cannot_compile("120", "wgl", *WINDOWS)
 
 
 def test_the_advice_names_the_assignment_and_what_to_use():
-    error = gl.UnsupportedVersion("300 es", "cgl", gl.cannot_compile("300 es", "cgl", *MACOS))
-    mac = lambda v: gl.cannot_compile(v, "cgl", *MACOS) is None  # noqa: E731
-    text = gl.version_advice("blinn_phong_es", error, ["300 es", "330 core"], mac)
+    error = glcontext.UnsupportedVersion("300 es", "cgl", glcontext.cannot_compile("300 es", "cgl", *MACOS))
+    mac = lambda v: glcontext.cannot_compile(v, "cgl", *MACOS) is None  # noqa: E731
+    text = glcontext.version_advice("blinn_phong_es", error, ["300 es", "330 core"], mac)
     assert text.startswith("blinn_phong_es: GLSL ES 3.00 cannot be compiled through macOS's OpenGL (CGL): ")
     assert text.endswith("This assignment also accepts '#version 330 core', which compiles here: write that instead.")
-    alone = gl.version_advice("blinn_phong_es", error, ["300 es"], mac)
+    alone = glcontext.version_advice("blinn_phong_es", error, ["300 es"], mac)
     assert "Check this assignment on Linux or in WSL2 on Windows (docs/students.md)" in alone
 
 
@@ -127,7 +128,7 @@ def grade_as(state, progress, backend: str, version_code: int, extensions, **kwa
     renderer = state.renderer
     real = renderer.backend
     renderer.backend = backend
-    renderer.cannot_compile = lambda v: gl.cannot_compile(v, backend, version_code, set(extensions))
+    renderer.cannot_compile = lambda v: glcontext.cannot_compile(v, backend, version_code, set(extensions))
     try:
         return jobs.grade(state, progress, **kwargs)
     finally:
@@ -141,7 +142,7 @@ def _simulated(worker, course: Course, assignment: str, answer: tuple, backend: 
     from grader.submission import locate, read_sources
 
     [entry] = locate(course.solutions_dir, course.names(), assignment, [], course.shader_files)
-    result = worker.call("test_backends.grade_as", timeout=120, backend=backend, version_code=answer[0],
+    result = worker.call(grade_as, timeout=120, backend=backend, version_code=answer[0],
                          extensions=sorted(answer[1]), course=course, assignment=assignment,
                          sources=read_sources(entry))
     return result, (explain_failure(result, assignment) if result.status != "ok" else None)
@@ -169,11 +170,11 @@ def test_windows_refuses_glsl_1_20_with_the_same_advice(worker):
 
 def test_the_simulated_platform_still_grades_what_it_can_compile(worker):
     result, failure = _simulated(worker, COURSE, "blinn_phong", MACOS, "cgl")
-    assert failure is None and result.value["result"].passed, result.value["result"]
+    assert failure is None and result.value.result.passed, result.value.result
 
 
 def test_the_worker_renders_as_before_after_a_simulated_platform(worker):
-    r = worker.call("grader.jobs.renderer_info")
+    r = worker.call(jobs.renderer_info)
     assert r.status == "ok" and not r.value.endswith(("(cgl)", "(wgl)")), r.value
 
 
@@ -228,11 +229,11 @@ def test_glx_renders_every_solution_as_egl_does(x_display):
             for name in course.names():
                 out = {}
                 for backend, w in (("egl", egl), ("glx", glx)):
-                    r = w.call("grader.robustness.render_references", timeout=300, course=course, assignment=name,
+                    r = w.call(robustness.render_references, timeout=300, course=course, assignment=name,
                                raw=True)
                     assert r.status == "ok", f"{backend} {course.home.name}/{name}: {r.detail}"
-                    out[backend] = r.value["references"]
-                    renderers.add(r.value["renderer"])
+                    out[backend] = r.value.references
+                    renderers.add(r.value.renderer)
                 a = course.load(name)
                 for label, (color, coverage) in out["egl"].items():
                     other, other_coverage = out["glx"][label]
@@ -257,7 +258,7 @@ def test_without_egl_a_display_gives_glx(x_display, tmp_path):
     env = {"DISPLAY": x_display, "GRADER_GL": "", "__EGL_VENDOR_LIBRARY_FILENAMES": str(tmp_path / "none.json")}
     w = robustness.start_worker(env)
     try:
-        r = w.call("grader.jobs.renderer_info", timeout=60)
+        r = w.call(jobs.renderer_info, timeout=60)
     finally:
         w.close()
     assert r.status == "ok" and r.value.endswith("(glx)"), (r.status, r.detail or r.value)

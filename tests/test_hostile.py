@@ -115,7 +115,7 @@ def test_empty_files(grade_folder, write_submission):
     a = _only(grade_folder(write_submission({"blinn_phong": (b"", b"  \n")}), "blinn_phong"))
     _assert_clean_failure(a, "compile_error")
     assert any("shader.vert" in e and "empty" in e for e in a["errors"])
-    assert any("shader.frag" in e and "empty" in e for e in a["errors"])
+    assert any("shader.frag" in e and "only whitespace" in e for e in a["errors"])  # "  \n" is blank, not empty
 
 
 def test_missing_file(grade_folder, write_submission):

@@ -109,7 +109,8 @@ def measure_course(course, assignments: list[str], only: str | None, platform: s
         out["reason"] = why
         return out
     package_root = str(Path(__file__).resolve().parent.parent.parent)
-    env = {k: v for k, v in os.environ.items() if k not in ("GRADER_VIEW", "GRADER_HOME")}
+    # --course names the course below, which wins over any GRADER_HOME of the caller's
+    env = {k: v for k, v in os.environ.items() if k != "GRADER_VIEW"}
     # the same package as this export, no cached documents (the cache would answer from disk)
     env.update(GRADER_NO_CACHE="1", PYTHONPATH=os.pathsep.join([package_root, env.get("PYTHONPATH", "")]).rstrip(
         os.pathsep))

@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test venv clean references verify bench clean-machine-test test-interpreters
+.PHONY: demo test venv clean references verify bench clean-machine-test cluster-test test-interpreters
 
 $(STAMP): pyproject.toml requirements.txt
 	$(PYTHON) -m venv $(VENV)
@@ -56,6 +56,13 @@ bench: $(STAMP)
 # every change to grader/deploy/ or grader/export/.
 clean-machine-test: $(STAMP)
 	bash scripts/clean_machine_test.sh
+
+# opt-in, minutes, root only: a class on a real one-node Slurm on this machine (munged, slurmctld, slurmd
+# from Debian's packages, installed when absent): scripts/slurm/grade_class.sbatch as an array, one shard
+# per task, then scripts/slurm/merge_class.sbatch after it; the merged gradebook must equal one local run
+# (docs/batch-grading.md, "A class on Slurm"). Run it before every change to scripts/slurm/, --shard or merge.
+cluster-test: $(STAMP)
+	PYTHON=$(BIN)/python bash scripts/cluster_test.sh
 
 clean:
 	rm -rf $(VENV) .venv-3.* build *.egg-info .mypy_cache

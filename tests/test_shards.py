@@ -111,3 +111,22 @@ def test_merge_refuses_a_missing_or_doubled_shard_and_a_bad_shard_argument(shard
     assert older.returncode == 2 and "older grader" in older.stderr and "Traceback" not in older.stderr
     bad = run_cli("grade", klass, "--out", tmp_path / "x", "--shard", "0/3")
     assert bad.returncode == 2 and "between 1 and N" in bad.stderr
+
+
+def test_the_documented_slurm_job_scripts_are_the_files_make_cluster_test_submits():
+    """docs/batch-grading.md shows scripts/slurm/*.sbatch verbatim, and scripts/cluster_test.sh submits those
+    very files (make cluster-test, opt-in: it runs a real Slurm, which this suite does not)."""
+    doc = (ROOT / "docs" / "batch-grading.md").read_text()
+    test = (ROOT / "scripts" / "cluster_test.sh").read_text()
+    for name in ("grade_class.sbatch", "merge_class.sbatch"):
+        script = (ROOT / "scripts" / "slurm" / name).read_text()
+        assert f"```sh\n{script}```" in doc, name
+        assert f"$ROOT/scripts/slurm/{name}" in test
+    grade = (ROOT / "scripts" / "slurm" / "grade_class.sbatch").read_text()
+    # the array is numbered like --shard (from 1): task I grades shard I of N
+    assert '--shard "$SLURM_ARRAY_TASK_ID/$shards"' in grade and "--array=1-N" in grade
+    makefile = (ROOT / "Makefile").read_text()
+    assert "cluster-test:" in makefile
+    # opt-in: neither make test nor CI runs it
+    test_recipe = makefile.split("\ntest:", 1)[1].split("\n\n", 1)[0]
+    assert "cluster" not in test_recipe and "cluster" not in (ROOT / ".ci" / "run").read_text()

@@ -156,8 +156,10 @@ import socket
 s = [socket.socket() for _ in range(2)]
 for x in s: x.bind(("127.0.0.1", 0))
 print(*(x.getsockname()[1] for x in s))')
-NODE=$(hostname -s)
 HARDWARE=$(slurmd -C | head -n 1)  # NodeName=HOST CPUs=... RealMemory=... as slurmd detects them
+# the node's name as slurmd will look itself up (its short hostname), taken from that line
+NODE=$(sed -n 's/^NodeName=\([^ ]*\) .*/\1/p' <<< "$HARDWARE")
+[ -n "$NODE" ] || die "slurmd -C gave no NodeName: $HARDWARE"
 S=$WORK/slurm
 export SLURM_CONF=$S/slurm.conf
 cat > "$SLURM_CONF" <<EOF

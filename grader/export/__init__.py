@@ -4,9 +4,12 @@ HELP = "bundle the grader for students (self-check), as a Gradescope autograder 
 DESCRIPTION = """\
 student     what a student needs to self-check with 'grader check': the package, the
             assignments (YAML, handouts, models), the reference images of the visible
-            scenes and student_template/. Never the solutions, never the hidden scenes'
-            references: check grades the visible scenes and reports the hidden ones as
-            "graded after the deadline". --out DIR, or a path ending in .zip.
+            scenes and student_template/, with a README written for students. Never the
+            solutions, never the hidden scenes' references: check grades the visible scenes
+            and reports the hidden ones as "graded after the deadline". --out DIR, or a path
+            ending in .zip; either pip-installs ('pip install DIR', 'pip install FILE.zip':
+            its in-tree backend needs no download) and the installed grader carries the
+            course, so every verb works from any folder.
 gradescope  an autograder.zip for Gradescope: setup.sh (system-packages.txt, a venv with the
             pinned requirements.txt, then 'grader reference verify' so an image whose Mesa
             renders differently fails to build), run_autograder (grades /autograder/submission

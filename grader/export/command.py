@@ -168,18 +168,25 @@ def common_files(course: Course, assignments: list[str], student: bool = False) 
 
 
 def student_bundle(course: Course, assignments: list[str]) -> list[tuple[str, bytes, bool]]:
-    files = common_files(course, assignments, student=True)
+    """The folder a student pip-installs (grader/export/wheel.py builds it, offline, carrying the course),
+    or runs in place: the package, the course's assignments, visible references, hints and template, a
+    README written for students and a pyproject.toml naming the in-tree backend."""
+    from .student import student_pyproject, student_readme
+
+    files = [f for f in common_files(course, assignments, student=True) if f[0] not in ("README.md", "pyproject.toml")]
+    files.append(("README.md", student_readme(course, assignments).encode(), False))
+    files.append(("pyproject.toml", student_pyproject(pinned_requirements()).encode(), False))
     files += reference_files(course, assignments, with_hidden=False, allow_stale=False)
     files += tree_files(course.template_dir, "student_template")
     files.append((MARKER, _marker(course, "student", None), False))
     return files
 
 
-def _marker(course: Course, kind: str, assignment: str | None, solutions: bool = False) -> bytes:
+def _marker(course: Course, kind: str, assignment: str | None, solutions: bool = False, **extra) -> bytes:
     # course_assignments: a one-assignment bundle names the others, so a student who uploads another
     # lab's folder is told so (grader/runner.py other_assignments)
     return (json.dumps({"kind": kind, "grader_version": __version__, "assignment": assignment,
-                        "solutions": solutions, "course_assignments": course.names()},
+                        "solutions": solutions, "course_assignments": course.names(), **extra},
                        indent=2) + "\n").encode()
 
 

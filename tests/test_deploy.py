@@ -37,7 +37,7 @@ def test_one_list_of_system_packages():
 @pytest.fixture(scope="module")
 def prairielearn(tmp_path_factory):
     out = tmp_path_factory.mktemp("pl") / "pl"
-    result = run_cli("export", "prairielearn", "--out", out)
+    result = run_cli("export", "prairielearn", "--out", out, "--no-measure-memory")
     assert result.returncode == 0, result.stderr
     return out
 
@@ -54,8 +54,122 @@ def test_prairielearn_export_has_an_image_an_entrypoint_and_questions(prairielea
     assert info["gradingMethod"] == "External" and options["image"]
     assert (prairielearn / "questions" / "cel" / "tests" / "assignment").read_text().strip() == "cel"
     assert 'file-names="shader.vert, shader.frag"' in (prairielearn / "questions" / "cel" / "question.html").read_text()
-    again = json.loads((prairielearn / "questions" / "cel" / "info.json").read_text())["uuid"]
-    assert again == info["uuid"]
+    assert (prairielearn / "questions" / "cel" / "tests" / "release_hidden").read_text().strip() == "false"
+
+
+def test_every_question_info_json_has_only_the_fields_prairielearn_documents(prairielearn):
+    """Each question is checked against PrairieLearn's question schema (its fields, types and required ones, by
+    hand: grader/export/platforms.py info_problems), and the checker itself refuses what the schema does not
+    allow and accepts what it does."""
+    from grader.export.platforms import info_problems
+
+    infos = {q.name: json.loads((q / "info.json").read_text()) for q in (prairielearn / "questions").iterdir()}
+    assert set(infos) == set(COURSE.names())
+    for name, info in infos.items():
+        assert info_problems(info) == [], name
+        assert info["title"] == COURSE.load(name).title and info["type"] == "v3" and info["singleVariant"] is True
+    assert len({i["uuid"] for i in infos.values()}) == len(infos)
+    good = infos["cel"]
+    assert info_problems(dict(good, colour="red")) == ["unknown field 'colour'"]
+    assert info_problems(dict(good, uuid="cel")) == ["uuid 'cel' is not a UUID"]
+    assert info_problems({k: v for k, v in good.items() if k != "topic"}) == ["missing 'topic'",
+                                                                             "topic must be a non-empty string"]
+    options = dict(good["externalGradingOptions"], timeout="120")
+    assert info_problems(dict(good, externalGradingOptions=options)) == [
+        "externalGradingOptions.timeout must be an integer (seconds)"]
+    options = {k: v for k, v in good["externalGradingOptions"].items() if k != "entrypoint"}
+    assert info_problems(dict(good, externalGradingOptions=dict(options, memory=512))) == [
+        "unknown externalGradingOptions field 'memory'", "externalGradingOptions.entrypoint must name the program to run"]
+    assert info_problems(dict(good, type="Upload")) == ["type 'Upload'"]
+    documented = dict(good, comment="x", partialCredit=True, externalGradingOptions=dict(
+        good["externalGradingOptions"], serverFilesCourse=["shared/"], enableNetworking=False))
+    assert info_problems(documented) == []  # fields the schema has that the export does not write
+    # the topic and the tags the questions name, for the course's infoCourse.json
+    additions = json.loads((prairielearn / "infoCourse-additions.json").read_text())
+    assert {t["name"] for t in additions["topics"]} == {good["topic"]}
+    assert {t["name"] for t in additions["tags"]} == set(good["tags"])
+    assert all(set(t) == {"name", "color", "description"} for t in additions["topics"] + additions["tags"])
+    readme = (prairielearn / "README.md").read_text()
+    image = good["externalGradingOptions"]["image"]
+    assert f"docker build -t {image} image/" in readme and f"docker push {image}" in readme
+    assert json.dumps(additions["topics"][0]) in readme  # the line to add to infoCourse.json
+    assert "YOURORG" not in json.dumps(infos)
+
+
+def test_the_question_shows_the_handout_and_only_visible_pictures(prairielearn):
+    from html.parser import HTMLParser
+
+    question = prairielearn / "questions" / "phong"
+    html = (question / "question.html").read_text()
+    phong = COURSE.load("phong")
+    for scene in phong.scenes:  # every scene of the handout, by name; the visible ones with their picture
+        assert f"<h4>{scene.name} (" in html
+    sources = re.findall(r'<img src="([^"]+)"', html)
+    visible = [s for s in phong.scenes if not s.hidden]
+    assert len(sources) == len(visible) and all(src.startswith("{{options.client_files_question_url}}/")
+                                                 for src in sources)
+    for src in sources:
+        assert (question / "clientFilesQuestion" / src.split("}}/", 1)[1]).is_file()
+    pictures = list((question / "clientFilesQuestion").rglob("*.png"))
+    assert len(pictures) == len(visible) and not any("hidden" in p.name for p in pictures)
+    assert "grader check . --assignment" not in html  # the local-grader section is left out
+    assert "{{" not in html.replace("{{options.client_files_question_url}}", "")  # Mustache sees only that
+    assert "<h2>Phong shading</h2>" in html and "<table" in html and "<pre><code>" in html
+
+    class Balanced(HTMLParser):
+        VOID = {"img", "br", "hr", "input", "meta", "link"}
+
+        def __init__(self):
+            super().__init__()
+            self.open: list[str] = []
+
+        def handle_starttag(self, tag, attrs):
+            if tag not in self.VOID:
+                self.open.append(tag)
+
+        def handle_endtag(self, tag):
+            assert self.open and self.open.pop() == tag, tag
+
+    parser = Balanced()
+    parser.feed(html)
+    assert parser.open == []
+
+
+def test_image_topic_and_course_id_are_written_and_uuids_stay_per_course(prairielearn, tmp_path):
+    first = json.loads((prairielearn / "questions" / "cel" / "info.json").read_text())
+    again = tmp_path / "again"
+    result = run_cli("export", "prairielearn", "--out", again, "--assignment", "cel", "--no-measure-memory")
+    assert result.returncode == 0, result.stderr
+    assert json.loads((again / "questions" / "cel" / "info.json").read_text())["uuid"] == first["uuid"]  # stable
+    marker = json.loads((prairielearn / "BUNDLE.json").read_text())
+    assert marker["course_id"].startswith("course-") and marker["course_id"] in (prairielearn / "README.md").read_text()
+    other = tmp_path / "other"
+    result = run_cli("export", "prairielearn", "--out", other, "--assignment", "cel", "--course-id", "cs418-fall",
+                     "--image", "ghcr.io/cs418/shader-grader:2025", "--topic", "Lighting", "--no-measure-memory",
+                     "--release-hidden")
+    assert result.returncode == 0, result.stderr
+    assert (other / "questions" / "cel" / "tests" / "release_hidden").read_text().strip() == "true"
+    info = json.loads((other / "questions" / "cel" / "info.json").read_text())
+    assert info["uuid"] != first["uuid"]  # another course (id): another uuid for the same assignment
+    assert info["externalGradingOptions"]["image"] == "ghcr.io/cs418/shader-grader:2025" and info["topic"] == "Lighting"
+    assert json.loads((other / "infoCourse-additions.json").read_text())["topics"][0]["name"] == "Lighting"
+    refused = run_cli("export", "prairielearn", "--out", tmp_path / "bad", "--image", "Not An Image",
+                      "--no-measure-memory")
+    assert refused.returncode == 2 and "is not a Docker image name" in refused.stderr
+    assert not (tmp_path / "bad").exists()
+    # a course of its own whose assignment is also called cel gets other uuids by default
+    from conftest import linked_course
+
+    course = linked_course(tmp_path / "course")
+    (course.home / "assignments").unlink()
+    (course.home / "assignments").mkdir()
+    for path in (ROOT / "assignments").iterdir():
+        if path.name in ("cel.yaml", "cel.md", "models", "textures"):
+            (course.home / "assignments" / path.name).symlink_to(path, target_is_directory=path.is_dir())
+    result = run_cli("--course", course.home, "export", "prairielearn", "--out", tmp_path / "own", "--no-measure-memory")
+    assert result.returncode == 0, result.stderr
+    own = json.loads((tmp_path / "own" / "questions" / "cel" / "info.json").read_text())
+    assert own["uuid"] != first["uuid"]
 
 
 def run_entrypoint(image: Path, grade: Path, python: str = sys.executable) -> dict:
@@ -73,6 +187,28 @@ def fake_grade(root: Path, assignment: str, vert: str, frag: str) -> Path:
     (root / "student" / "shader.vert").write_text(vert)
     (root / "student" / "shader.frag").write_text(frag)
     return root
+
+
+def test_a_submission_tuned_to_the_visible_scenes_has_full_marks_on_prairielearn_until_release(prairielearn,
+                                                                                               tmp_path):
+    """PrairieLearn shows the score at once: the question's release switch (tests/release_hidden) keeps it,
+    and the message and the tests, to the visible scenes; switched on, the hidden scene's point is lost."""
+    from test_formats import tuned_to_the_visible_scenes
+
+    phong = COURSE.load("phong")
+    visible_top = sum(s.points for s in phong.scenes if not s.hidden)
+    grade = fake_grade(tmp_path / "g", "phong", *tuned_to_the_visible_scenes())
+    (grade / "tests" / "release_hidden").write_text("false\n")  # as exported
+    before = run_entrypoint(prairielearn / "image", grade)
+    assert before["gradable"] and before["score"] == 1.0
+    assert before["message"] == f"visible scenes: {visible_top:g}/{visible_top:g} points; hidden scenes are graded after the deadline"
+    assert len(before["tests"]) == VISIBLE_PHONG and all(t["points"] == t["max_points"] for t in before["tests"])
+    assert "FAIL" not in before["output"] and f"/{phong.max_score:g}" not in json.dumps(before)
+    (grade / "tests" / "release_hidden").write_text("true\n")  # the instructor's release, then a regrade
+    after = run_entrypoint(prairielearn / "image", grade)
+    assert after["score"] == pytest.approx(visible_top / phong.max_score)  # 11/12
+    assert after["message"].startswith(f"all scenes: {visible_top:g}/{phong.max_score:g} points")
+    assert [t["status"] for t in after["tests"] if "hidden_" in t["name"]] == ["failed"]
 
 
 def test_the_prairielearn_entrypoint_grades_a_fake_grade_tree(prairielearn, tmp_path):
@@ -137,3 +273,36 @@ def test_the_platform_entrypoints_grade_each_assignment_in_a_fresh_worker(tmp_pa
     graded = [a for a in doc["assignments"] if a["status"] != "not_submitted"]
     assert [a["status"] for a in graded] == ["passed", "passed"]
     assert len(pids) == 2 and pids[0] != pids[1]
+
+
+def test_the_export_measures_the_memory_of_the_course_it_exports(tmp_path):
+    """The README's memory figures are measured at export, on this course (its template and its solutions graded
+    as the entrypoint grades them), and BUNDLE.json keeps them; a figure is printed only when measured."""
+    out = tmp_path / "pl"
+    result = run_cli("export", "prairielearn", "--out", out, "--assignment", "phong")
+    assert result.returncode == 0, result.stderr
+    memory = json.loads((out / "BUNDLE.json").read_text())["memory"]
+    assert memory["measured"] is True and set(memory["runs"]) == {"failing", "passing"}, memory
+    for run in memory["runs"].values():
+        assert run["assignments"] == ["phong"] and 50 < run["pss_mb"] <= run["rss_mb"] < 4096
+    failing = memory["runs"]["failing"]
+    readme = (out / "README.md").read_text()
+    assert f"{failing['pss_mb']} MB PSS ({failing['rss_mb']} MB RSS) grading `student_template/`" in readme
+    assert "measured when this bundle was exported" in readme and memory["renderer"] in readme
+    assert f"{failing['pss_mb']} MB PSS" in result.stdout  # and said when exporting
+
+
+def test_the_memory_advice_follows_the_measurement_only():
+    from grader.export.platforms import gradescope_readme, memory_words, recommended_memory_mb
+
+    def measured(rss):
+        return {"measured": True, "python": "3.11", "renderer": "llvmpipe",
+                "runs": {"failing": {"pss_mb": rss - 90, "rss_mb": rss, "assignments": ["phong"]}}}
+
+    assert recommended_memory_mb(measured(318)) == 768  # the default fits: under 3/4 of it
+    assert recommended_memory_mb(measured(900)) == 1536  # 1.5 x the peak, rounded up to 256 MB
+    assert recommended_memory_mb(None) is None and recommended_memory_mb({"measured": False}) is None
+    words = memory_words({"measured": False, "reason": "no OpenGL here"})
+    assert words.startswith("not measured (no OpenGL here)") and not re.search(r"\d+ MB", words)
+    readme = gradescope_readme(["phong"], "phong", measured=measured(900))
+    assert "| Memory | at least 1536 MB |" in readme and "810 MB PSS (900 MB RSS)" in readme

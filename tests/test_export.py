@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import stat
 import sys
 from pathlib import Path
@@ -343,6 +344,34 @@ def test_student_bundle_grades_visible_scenes_and_defers_hidden_ones(student_bun
     assert "Traceback" not in table
 
 
+def test_a_submission_tuned_to_the_visible_scenes_has_full_marks_in_the_student_bundle(student_bundle, tmp_path):
+    """The student's own terminal and JSON (the bundle's check, student view): full marks over the visible scenes,
+    no total that counts the hidden one; the staff's instructor view of the same submission keeps the hidden
+    scene graded, and failed."""
+    from test_formats import tuned_to_the_visible_scenes
+
+    phong = LECTURE.load("phong")
+    visible_top = sum(s.points for s in phong.scenes if not s.hidden)
+    vert, frag = tuned_to_the_visible_scenes()
+    sub = tmp_path / "sub" / "phong"
+    sub.mkdir(parents=True)
+    (sub / "shader.vert").write_text(vert)
+    (sub / "shader.frag").write_text(frag)
+    table = run_cli("check", sub.parent, "--assignment", "phong", "--json", tmp_path / "student.json",
+                    cwd=student_bundle, env=bundle_env(student_bundle))
+    assert table.returncode == 0, table.stdout + table.stderr
+    assert f"total {visible_top:g}/{visible_top:g} points on the visible scenes" in table.stdout
+    assert f"/{phong.max_score:g}" not in table.stdout and "FAIL" not in table.stdout
+    (doc,) = json.loads((tmp_path / "student.json").read_text())["assignments"]
+    assert doc["score"] == doc["max_score"] == visible_top and doc["status"] == "passed"
+    (hidden,) = [s for s in doc["scenes"] if s["hidden"]]
+    assert hidden["graded"] is False and hidden.get("ssim") is None and not hidden.get("points")
+    staff = run_cli("check", sub.parent, "--assignment", "phong", "--view", "instructor", "--json", "-")
+    (full,) = json.loads(staff.stdout)["assignments"]
+    assert staff.returncode == 1 and full["score"] == visible_top and full["max_score"] == phong.max_score
+    assert [s["passed"] for s in full["scenes"] if s["hidden"]] == [False]
+
+
 def test_a_stale_reference_in_a_student_bundle_is_a_per_scene_message(student_bundle, tmp_path):
     import shutil
 
@@ -363,7 +392,7 @@ def test_a_stale_reference_in_a_student_bundle_is_a_per_scene_message(student_bu
 @pytest.fixture(scope="module")
 def gradescope_bundle(tmp_path_factory):
     base = tmp_path_factory.mktemp("gradescope")
-    result = run_cli("export", "gradescope", "--out", base / "autograder.zip")
+    result = run_cli("export", "gradescope", "--out", base / "autograder.zip", "--no-measure-memory")
     assert result.returncode == 0, result.stderr
     source = extract(base / "autograder.zip", base / "autograder" / "source")
     return base / "autograder", source
@@ -380,7 +409,11 @@ def test_gradescope_bundle_layout(gradescope_bundle):
     assert not [p for p in pins if p.startswith(("scikit-image", "matplotlib"))], pins  # the bench extra's only
     assert setup.rstrip().endswith("grader reference verify")
     readme = (source / "README.md").read_text()
-    assert "Gradescope setting" in readme and "MB" in readme and "Autograder timeout" in readme
+    assert "Gradescope setting" in readme and "Autograder timeout" in readme
+    assert "| Memory | not measured | not measured (the export was run with --no-measure-memory)" in readme
+    assert not re.search(r"\d+ MB (PSS|RSS)", readme)  # never a figure that was not measured
+    assert "If test cases are hidden, students will not be able to see their total score" in readme
+    assert 'RELEASE_HIDDEN="no"' in (source / "run_autograder").read_text()
     import zipfile
 
     with zipfile.ZipFile(source.parent.parent / "autograder.zip") as zf:  # Gradescope unzips keeping modes
@@ -416,19 +449,64 @@ def test_run_autograder_grades_a_submission_end_to_end(gradescope_bundle):
     assert set(r) >= {"score", "output", "visibility", "stdout_visibility", "tests"}
     assert len(r["tests"]) == len(SCENES)  # one per scene of the course, the assignments not submitted included
     bp = [t for t in r["tests"] if t["name"].startswith("blinn_phong /")]
-    assert all(t["status"] == "passed" for t in bp) and sum(t["score"] for t in bp) == BLINN_PHONG.max_score
+    assert all(t["status"] == "passed" for t in bp)
+    assert sum(t["score"] for t in bp) == sum(s.points for s in BLINN_PHONG.scenes if not s.hidden)  # until release
     assert any(t["status"] == "failed" for t in r["tests"] if t["name"].startswith("phong /"))
     hidden = [t for t in r["tests"] if "hidden_" in t["name"]]
-    assert len(hidden) == HIDDEN and all(t["visibility"] == "after_due_date" for t in hidden)
-    assert r["score"] == pytest.approx(sum(t["score"] for t in r["tests"]))
+    assert len(hidden) == HIDDEN and all(t["visibility"] == "hidden" and t["max_score"] == 0 for t in hidden)
+    assert r["score"] == pytest.approx(sum(t["score"] for t in r["tests"]))  # the visible scenes' points
     absent = [n for n in ASSIGNMENTS if n not in ("blinn_phong", "phong")]
     assert (f"1 of {len(ASSIGNMENTS)} assignment(s) passed, {len(absent)} not submitted"
             in proc.stdout)  # its table went to the (hidden) log
     missing = [t for t in r["tests"] if t["name"].split(" /")[0] in absent]
     assert len(missing) == sum(s.assignment in absent for s in SCENES)
-    assert all(t["score"] == 0 and t["output"] == "not submitted" for t in missing)
-    top = sum(t["max_score"] for t in r["tests"])
+    assert all(t["score"] == 0 and "not submitted" in t["output"] for t in missing)
+    top = sum(s.points for s in SCENES)
     assert "hidden scenes are graded after the deadline" in r["output"] and f"/{top:g} points" not in r["output"]
+
+
+@pytest.fixture(scope="module")
+def phong_autograders(tmp_path_factory):
+    """One-assignment Gradescope bundles of phong: as exported, and exported with --release-hidden."""
+    out = {}
+    for label, flags in (("secret", ()), ("released", ("--release-hidden",))):
+        base = tmp_path_factory.mktemp(f"phong-{label}")
+        result = run_cli("export", "gradescope", "--assignment", "phong", "--out", base / "autograder.zip",
+                         "--no-measure-memory", *flags)
+        assert result.returncode == 0, result.stderr
+        out[label] = (base / "autograder", extract(base / "autograder.zip", base / "autograder" / "source"))
+    return out
+
+
+def test_a_submission_tuned_to_the_visible_scenes_has_full_marks_on_gradescope_until_release(phong_autograders):
+    """The bundle's real run_autograder: before the release everything a student can see (the score, the output,
+    every test not 'hidden') is full marks; after it (the bundle exported with --release-hidden and the submission
+    regraded) the hidden scene's point is lost."""
+    from test_formats import tuned_to_the_visible_scenes
+
+    phong = LECTURE.load("phong")
+    visible_top = sum(s.points for s in phong.scenes if not s.hidden)
+    vert, frag = tuned_to_the_visible_scenes()
+    seen = {}
+    for label, (autograder, source) in phong_autograders.items():
+        sub = autograder / "submission"
+        sub.mkdir(parents=True)
+        (sub / "shader.vert").write_text(vert)  # the flat upload a one-assignment bundle takes
+        (sub / "shader.frag").write_text(frag)
+        seen[label], _ = run_autograder(autograder, source, sub)
+    before, after = seen["secret"], seen["released"]
+    shown = [t for t in before["tests"] if t["visibility"] != "hidden"]
+    assert before["score"] == visible_top == sum(t["max_score"] for t in shown)
+    assert all(t["status"] == "passed" and t["score"] == t["max_score"] for t in shown)
+    assert f"total {visible_top:g}/{visible_top:g} points on the visible scenes" in before["output"]
+    assert f"/{phong.max_score:g}" not in before["output"] and "FAIL" not in before["output"]
+    (staff,) = [t for t in before["tests"] if t["visibility"] == "hidden"]
+    assert staff["score"] == staff["max_score"] == 0 and staff["status"] == "failed"
+    assert 'RELEASE_HIDDEN="yes"' in (phong_autograders["released"][1] / "run_autograder").read_text()
+    assert after["score"] == visible_top and sum(t["max_score"] for t in after["tests"]) == phong.max_score
+    assert all(t["visibility"] == "visible" for t in after["tests"])
+    assert [t["status"] for t in after["tests"] if "hidden_" in t["name"]] == ["failed"]
+    assert f"total {visible_top:g}/{phong.max_score:g} points" in after["output"]
 
 
 def test_run_autograder_always_leaves_results(gradescope_bundle, tmp_path):

@@ -84,7 +84,8 @@ def test_grade_and_export_with_a_stale_reference(stale_course, tmp_path):
     proc = run_cli("export", "gradescope", "--out", tmp_path / "a.zip", env=_env(stale_course))
     _no_traceback(proc)
     assert proc.returncode == 2 and f"blinn_phong/{STALE_SCENE}" in proc.stderr
-    proc = run_cli("export", "gradescope", "--out", tmp_path / "b.zip", "--include-solutions", env=_env(stale_course))
+    proc = run_cli("export", "gradescope", "--out", tmp_path / "b.zip", "--include-solutions", "--no-measure-memory",
+                   env=_env(stale_course))
     _no_traceback(proc)
     assert proc.returncode == 0 and (tmp_path / "b.zip").is_file()
 

@@ -203,12 +203,14 @@ def system_packages() -> list[str]:
     return [line.strip() for line in lines if line.strip() and not line.lstrip().startswith("#")]
 
 
-def run_autograder_script(only: str | None) -> bytes:
+def run_autograder_script(only: str | None, released: bool = False) -> bytes:
     text = (DEPLOY_DIR / "run_autograder").read_text()
-    line = 'ASSIGNMENT=""'
-    if line not in text:
-        raise ExportError("grader/deploy/run_autograder lost its ASSIGNMENT line")
-    return text.replace(line, f'ASSIGNMENT="{only or ""}"', 1).encode()
+    for line, value in (('ASSIGNMENT=""', f'ASSIGNMENT="{only or ""}"'),
+                        ('RELEASE_HIDDEN="no"', f'RELEASE_HIDDEN="{"yes" if released else "no"}"')):
+        if line not in text:
+            raise ExportError(f"grader/deploy/run_autograder lost its {line.split('=')[0]} line")
+        text = text.replace(line, value, 1)
+    return text.encode()
 
 
 def instructor_files(course: Course, assignments: list[str], allow_stale: bool,
@@ -224,28 +226,52 @@ def instructor_files(course: Course, assignments: list[str], allow_stale: bool,
     return [(f"{under}{name}", data, x) for name, data, x in files]
 
 
-def gradescope_bundle(course: Course, assignments: list[str], only: str | None, include_solutions: bool):
+def gradescope_bundle(course: Course, assignments: list[str], only: str | None, include_solutions: bool,
+                      released: bool = False, measure=None):
+    """``released``: run_autograder counts and shows the hidden scenes (--release-hidden); ``measure()``: the
+    memory measurement of this course (grader/export/memory.py), taken once the references are known to be
+    current; None: not measured."""
     from .platforms import gradescope_readme
 
     files = [f for f in instructor_files(course, assignments, allow_stale=include_solutions) if f[0] != "README.md"]
-    files.append(("README.md", gradescope_readme(assignments, only, course.shader_files).encode(), False))
-    files.append(("run_autograder", run_autograder_script(only), True))
-    files.append((MARKER, _marker(course, "gradescope", only, True), False))
+    measured = measure() if measure else None
+    files.append(("README.md", gradescope_readme(assignments, only, course.shader_files, measured=measured,
+                                                 released=released).encode(), False))
+    files.append(("run_autograder", run_autograder_script(only, released), True))
+    files.append((MARKER, _marker(course, "gradescope", only, True, released=released,
+                                  memory=measured or {"measured": False}), False))
     return files
 
 
-def prairielearn_bundle(course: Course, assignments: list[str], only: str | None, include_solutions: bool):
+def prairielearn_bundle(course: Course, assignments: list[str], only: str | None, include_solutions: bool,
+                        released: bool = False, measure=None, image: str | None = None,
+                        topic: str | None = None, course_id: str | None = None):
     """DIR/image/: the Docker build context (Dockerfile, setup.sh, run_prairielearn, the grader);
-    DIR/questions/<assignment>/: an example question per assignment; DIR/README.md."""
-    from .platforms import prairielearn_questions, prairielearn_readme
+    DIR/questions/<assignment>/: a question per assignment, ready to copy into a PrairieLearn course;
+    DIR/infoCourse-additions.json: the topic and tags they name; DIR/README.md."""
+    from .platforms import (DEFAULT_TOPIC, check_image, course_identity, default_image, prairielearn_questions,
+                            prairielearn_readme, topics_file)
 
-    image = [f for f in instructor_files(course, assignments, allow_stale=include_solutions, under="image/")
-             if f[0] != "image/README.md"]
-    image += [deploy_file("Dockerfile", under="image/"), deploy_file("run_prairielearn", True, under="image/")]
-    image.append((f"image/{MARKER}", _marker(course, "prairielearn", only, True), False))
-    files = image + prairielearn_questions(course, assignments)
-    files.append(("README.md", prairielearn_readme(assignments).encode(), False))
-    files.append((MARKER, _marker(course, "prairielearn", only, True), False))
+    identity, derived = course_identity(course, course_id)
+    image = image or default_image(identity)
+    problem = check_image(image)
+    if problem:
+        raise ExportError(problem)
+    topic = topic or DEFAULT_TOPIC
+    image_files = [f for f in instructor_files(course, assignments, allow_stale=include_solutions, under="image/")
+                   if f[0] != "image/README.md"]
+    measured = measure() if measure else None
+    marker = _marker(course, "prairielearn", only, True, released=released, course_id=identity, image=image,
+                     topic=topic, memory=measured or {"measured": False})
+    image_files += [deploy_file("Dockerfile", under="image/"), deploy_file("run_prairielearn", True, under="image/")]
+    image_files.append((f"image/{MARKER}", marker, False))
+    files = image_files + prairielearn_questions(course, assignments, course_id=identity, image=image, topic=topic,
+                                                 released=released)
+    files.append(("infoCourse-additions.json", (json.dumps(topics_file(topic), indent=2) + "\n").encode(), False))
+    files.append(("README.md", prairielearn_readme(assignments, image=image, topic=topic, course_id=identity,
+                                                   derived_id=derived, measured=measured,
+                                                   released=released).encode(), False))
+    files.append((MARKER, marker, False))
     return files
 
 
@@ -294,6 +320,17 @@ def write_folder(files, target: Path) -> None:
         raise
 
 
+def measure_memory(args, course: Course, assignments: list[str]) -> dict:
+    """The platform bundle's memory measurement (grader/export/memory.py), or why there is none."""
+    if getattr(args, "no_measure_memory", False):
+        return {"measured": False, "reason": "the export was run with --no-measure-memory"}
+    from .memory import measure_course
+
+    print(f"measuring the memory of grading {len(assignments)} assignment(s) as {args.kind} will (the template and "
+          f"the solutions; --no-measure-memory skips it) ...", file=sys.stderr, flush=True)
+    return measure_course(course, assignments, args.assignment, args.kind)
+
+
 def run(args) -> int:
     try:
         course = args.course
@@ -301,15 +338,26 @@ def run(args) -> int:
         if args.assignment and args.assignment not in known:
             raise ExportError(f"unknown assignment {args.assignment!r} (one of: {', '.join(known)})")
         assignments = [args.assignment] if args.assignment else known
+        released = bool(getattr(args, "release_hidden", False))
+        if args.kind != "prairielearn":
+            for flag in ("image", "topic", "course_id"):
+                if getattr(args, flag, None):
+                    raise ExportError(f"--{flag.replace('_', '-')} is for the prairielearn bundle")
         if args.kind == "student":
+            if released:
+                raise ExportError("--release-hidden is for the platform bundles: a student bundle never holds "
+                                  "the hidden scenes' references")
             files = student_bundle(course, assignments)
         elif args.kind == "gradescope":
-            files = gradescope_bundle(course, assignments, args.assignment, args.include_solutions)
+            files = gradescope_bundle(course, assignments, args.assignment, args.include_solutions, released,
+                                      lambda: measure_memory(args, course, assignments))
         else:
-            files = prairielearn_bundle(course, assignments, args.assignment, args.include_solutions)
+            if Path(args.out).suffix.lower() == ".zip":
+                raise ExportError("prairielearn: --out is a folder (a Docker build context and the questions)")
+            files = prairielearn_bundle(course, assignments, args.assignment, args.include_solutions, released,
+                                        lambda: measure_memory(args, course, assignments), image=args.image,
+                                        topic=args.topic, course_id=args.course_id)
         target = Path(args.out)
-        if target.suffix.lower() == ".zip" and args.kind == "prairielearn":
-            raise ExportError("prairielearn: --out is a folder (a Docker build context and the example questions)")
         if target.suffix.lower() == ".zip":
             write_zip(files, target)
         else:
@@ -322,6 +370,14 @@ def run(args) -> int:
         return EXIT_REFUSED
     size = sum(len(d) for _, d, _ in files)
     print(f"wrote {target} ({len(files)} files, {size / 1e6:.1f} MB uncompressed)")
+    marker = json.loads(dict((n, d) for n, d, _ in files)[MARKER])
+    memory = marker.get("memory")
+    if memory is not None:
+        from .platforms import memory_words
+
+        print(f"memory: {memory_words(memory)}")
+    if marker.get("course_id"):
+        print(f"questions: course id {marker['course_id']}, image {marker['image']}, topic {marker['topic']}")
     return EXIT_WRITTEN
 
 

@@ -172,6 +172,27 @@ def test_image_topic_and_course_id_are_written_and_uuids_stay_per_course(prairie
     assert own["uuid"] != first["uuid"]
 
 
+def test_bad_image_topic_or_course_id_is_one_line_and_exit_2(tmp_path):
+    from grader.export.platforms import check_image
+
+    good = ["ghcr.io/cs418/shader-grader:2025", "localhost:5000/a/b:1", "youraccount/shader-grader:0.1.0",
+            "registry.example.com:443/x/y", "shader-grader-course-0a1b:0.1.0"]
+    bad = ["UPPER/x", "Not An Image", "a//b", "x:", "", "a/b:" + "t" * 129]  # a path in upper case: no host
+    assert [n for n in good if check_image(n)] == [] and [n for n in bad if not check_image(n)] == []
+    for flags, words in ((("--image", "UPPER/x"), "is not a Docker image name"), (("--topic", " "), "--topic is empty"),
+                         (("--course-id", ""), "--course-id is empty"),
+                         (("--image", "a/b"), None)):
+        out = tmp_path / f"pl{len(words or '')}"
+        result = run_cli("export", "prairielearn", "--out", out, "--assignment", "cel", "--no-measure-memory", *flags)
+        if words is None:
+            assert result.returncode == 0, result.stderr
+            continue
+        assert result.returncode == 2 and words in result.stderr and not out.exists()
+        assert len(result.stderr.strip().splitlines()) == 1 and "Traceback" not in result.stderr
+    result = run_cli("export", "gradescope", "--out", tmp_path / "a.zip", "--image", "a/b")
+    assert result.returncode == 2 and "--image is for the prairielearn bundle" in result.stderr
+
+
 def run_entrypoint(image: Path, grade: Path, python: str = sys.executable) -> dict:
     env = {k: v for k, v in os.environ.items() if k not in ("GRADER_HOME", "GRADER_VIEW", "PYTHONPATH")}
     env.update(PL_GRADE=str(grade), GRADER_PYTHON=python)

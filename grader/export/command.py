@@ -252,8 +252,11 @@ def prairielearn_bundle(course: Course, assignments: list[str], only: str | None
     from .platforms import (DEFAULT_TOPIC, check_image, course_identity, default_image, prairielearn_questions,
                             prairielearn_readme, topics_file)
 
+    for flag, value in (("--course-id", course_id), ("--topic", topic)):
+        if value is not None and not value.strip():
+            raise ExportError(f"{flag} is empty: give it a name, or leave the flag out for the default")
     identity, derived = course_identity(course, course_id)
-    image = image or default_image(identity)
+    image = default_image(identity) if image is None else image
     problem = check_image(image)
     if problem:
         raise ExportError(problem)

@@ -27,9 +27,11 @@ PRAIRIELEARN_TIMEOUT_S = 120  # one assignment per question: the worst case abov
 DEFAULT_TOPIC = "Shading"
 TAGS = ("glsl", "shader-grader")
 UUID_NAMESPACE = uuid.uuid5(uuid.NAMESPACE_URL, "shader-grader")
-# a Docker image reference: [host[:port]/]path[:tag], the path in lower case (Docker's own grammar, simplified)
-IMAGE_NAME = re.compile(r"^([A-Za-z0-9.-]+(:[0-9]+)?/)?[a-z0-9]+([._-]+[a-z0-9]+)*(/[a-z0-9]+([._-]+[a-z0-9]+)*)*"
-                        r"(:[A-Za-z0-9_][A-Za-z0-9_.-]{0,127})?$")
+# a Docker image reference: [host[:port]/]path[:tag], the path in lower case (Docker's own grammar, simplified:
+# the first component is a registry host only where it has a "." or a ":port" or is "localhost", as Docker reads it)
+IMAGE_HOST = r"(?:(?:[A-Za-z0-9-]+\.)+[A-Za-z0-9-]+(?::[0-9]+)?|localhost(?::[0-9]+)?|[A-Za-z0-9-]+:[0-9]+)/"
+IMAGE_NAME = re.compile(rf"^(?:{IMAGE_HOST})?[a-z0-9]+(?:[._-]+[a-z0-9]+)*(?:/[a-z0-9]+(?:[._-]+[a-z0-9]+)*)*"
+                        r"(?::[A-Za-z0-9_][A-Za-z0-9_.-]{0,127})?$")
 
 
 def course_identity(course, given: str | None) -> tuple[str, bool]:

@@ -299,6 +299,17 @@ def test_the_student_bundle_pip_installs_and_checks_from_any_folder(student_bund
     assert unknown.returncode == 2 and "unknown assignment 'nope'" in unknown.stderr  # the course's names, from
     assert "phong" in unknown.stderr and "Traceback" not in unknown.stderr  # another folder again
     assert sysconfig.get_paths()["purelib"] != str(site)
+    offered = subprocess.run([str(python), "-c", "import importlib.util; from grader.cli import VERBS; print(' '.join("
+                              "v for v, m in VERBS.items() if importlib.util.find_spec(m + '.command')))"],
+                             cwd=tmp_path, env=env, capture_output=True, text=True, timeout=120).stdout.split()
+    assert {"check", "watch", "reference", "grade", "stress", "export"} <= set(offered)
+    assert not {"calibrate", "design"} & set(offered)  # the instructor's verbs stay out of a student bundle
+    for verb in offered:  # every verb finds the course the package carries, from another folder
+        shown = subprocess.run([str(venv / "bin" / "grader"), verb, "--help"], cwd=elsewhere, env=env,
+                               capture_output=True, text=True, timeout=120)
+        assert shown.returncode == 0 and "Traceback" not in shown.stderr, (verb, shown.stderr)
+        if verb not in ("init", "merge"):  # the two that need no course
+            assert f"course: the grader's folder {site / 'grader' / 'bundled_course'}" in shown.stdout, verb
 
 
 def test_the_student_bundle_as_a_zip_pip_installs_with_its_course(tmp_path):

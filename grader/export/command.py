@@ -21,14 +21,12 @@ from ..course import MANIFEST, Course
 from ..course.model import variant_names
 from ..course.yamlcheck import SceneError
 from ..refstore import ReferenceStore, load_manifest, reference_label
+from .errors import ExportError  # grader/export/platforms.py raises it too
 
 EXIT_WRITTEN, EXIT_REFUSED = 0, 2
 MARKER = "BUNDLE.json"
 PACKAGE_DIR = Path(__file__).resolve().parent.parent
 
-
-class ExportError(Exception):
-    pass
 
 
 # never in a student bundle (paths under grader/): the oracle, whose lighting models written out in NumPy are an
@@ -174,7 +172,7 @@ def student_bundle(course: Course, assignments: list[str]) -> list[tuple[str, by
     from .student import student_pyproject, student_readme
 
     files = [f for f in common_files(course, assignments, student=True) if f[0] not in ("README.md", "pyproject.toml")]
-    files.append(("README.md", student_readme(course, assignments).encode(), False))
+    files.append(("README.md", student_readme(course, assignments, system_packages()).encode(), False))
     files.append(("pyproject.toml", student_pyproject(pinned_requirements()).encode(), False))
     files += reference_files(course, assignments, with_hidden=False, allow_stale=False)
     files += tree_files(course.template_dir, "student_template")

@@ -366,7 +366,7 @@ def question_files(name: str, title: str, files: tuple = DEFAULT_FILES, *, cours
     }
     problems = info_problems(info)
     if problems:
-        from .command import ExportError
+        from .errors import ExportError
 
         raise ExportError(f"{base}/info.json: " + "; ".join(problems))
     out = [(f"{base}/info.json", (json.dumps(info, indent=2) + "\n").encode(), False),

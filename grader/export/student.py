@@ -14,12 +14,6 @@ import json
 from .. import __version__
 
 
-def _packages() -> str:
-    from .command import system_packages
-
-    return " ".join(system_packages())
-
-
 def student_pyproject(requirements: str) -> str:
     deps = [line.strip() for line in requirements.splitlines() if line.strip() and not line.lstrip().startswith("#")]
     listed = "".join(f"    {json.dumps(d)},\n" for d in deps)  # JSON's string quoting is valid TOML
@@ -43,7 +37,8 @@ grader = "grader.cli:main"
 """
 
 
-def student_readme(course, assignments: list[str]) -> str:
+def student_readme(course, assignments: list[str], system_packages: list[str]) -> str:
+    """``system_packages``: grader/deploy/system-packages.txt's list (the apt line)."""
     loaded = [course.load(name) for name in assignments]
     first = loaded[0]
     vert, frag = first.files
@@ -54,7 +49,7 @@ def student_readme(course, assignments: list[str]) -> str:
                     f"does not hold their reference images, so here they show as `after the deadline (hidden)` "
                     f"and every total is over the visible scenes (\"total 30/40 points on the visible scenes\")."
                     if hidden else "No scene is hidden: this bundle grades every scene as your instructor does.")
-    packages = _packages()
+    packages = " ".join(system_packages)
     return f"""# Check your shaders before you submit them
 
 This folder is the course's grader (shader-grader {__version__}) with the assignments, their handouts

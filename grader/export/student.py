@@ -70,8 +70,9 @@ Linux, WSL 2, macOS and Windows). From the folder that holds this README:
 
 `pip install .` builds the grader from this folder (nothing to download for that) and installs it
 with the course inside it; pip downloads its dependencies (numpy, scipy, moderngl, ...) from PyPI. If
-you were given the bundle as a zip, `~/shader-venv/bin/pip install bundle.zip` does the same. You may
-delete this folder afterwards: the installed `grader` works from any folder. Check it with
+you were given the bundle as a zip, `~/shader-venv/bin/pip install bundle.zip` does the same. The installed
+`grader` carries the course and works from any folder; keep this folder for the handouts
+(`assignments/<name>.md`) and `student_template/`. Check the install with
 `~/shader-venv/bin/grader --version`. (`source ~/shader-venv/bin/activate` lets you type `grader`
 alone.)
 

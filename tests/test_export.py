@@ -50,6 +50,7 @@ def test_student_bundle_has_what_a_student_needs_and_nothing_else(student_bundle
     assert (b / "grader" / "cli.py").is_file() and (b / "assignments" / "blinn_phong.yaml").is_file()
     assert (b / "assignments" / "models" / "trefoil.obj").is_file()
     assert (b / "student_template" / "blinn_phong" / "shader.frag").is_file()
+    assert (b / "docs" / "students.md").read_bytes() == (ROOT / "docs" / "students.md").read_bytes()  # messages name it
     manifest = json.loads((b / "reference" / "images" / "manifest.json").read_text())["images"]
     pngs = {p.relative_to(b / "reference" / "images").as_posix() for p in (b / "reference" / "images").rglob("*.png")}
     assert pngs == {e["file"] for e in manifest.values()} and len(pngs) == VISIBLE_IMAGES  # every visible scene
@@ -58,8 +59,8 @@ def test_student_bundle_has_what_a_student_needs_and_nothing_else(student_bundle
     assert "pip install ." in readme and "grader check" in readme and "grader watch" in readme
     assert all(system in readme for system in ("**Linux (tested).**", "**Windows: WSL 2", "**Windows itself.**",
                                                "**macOS.**"))
-    assert "cannot open a headless OpenGL context through EGL" in readme  # grader/gl.py's own words
-    from grader.gl import GL_ENV
+    assert "cannot open a headless OpenGL context through EGL" in readme  # grader/glcontext.py's own words
+    from grader.glcontext import GL_ENV
 
     assert f"{GL_ENV}=glx" in readme
     assert "make demo" not in readme and "make test" not in readme and "grader init" not in readme

@@ -176,6 +176,10 @@ def student_bundle(course: Course, assignments: list[str]) -> list[tuple[str, by
     files.append(("pyproject.toml", student_pyproject(pinned_requirements()).encode(), False))
     files += reference_files(course, assignments, with_hidden=False, allow_stale=False)
     files += tree_files(course.template_dir, "student_template")
+    # the grader's messages for a platform it cannot render on name docs/students.md: the bundle has it too
+    students = PACKAGE_DIR.parent / "docs" / "students.md"
+    if students.is_file():
+        files.append(("docs/students.md", students.read_bytes(), False))
     files.append((MARKER, _marker(course, "student", None), False))
     return files
 

@@ -27,6 +27,7 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING, Any
 
+from .diagnosed import Hint, Shown, shows_from_json, shows_sentence  # Hint, Shown: also result.Hint, result.Shown
 from .numbers import beside
 
 if TYPE_CHECKING:
@@ -211,32 +212,6 @@ class Reason:
 
 
 @dataclass(frozen=True)
-class Hint:
-    """The known mistake (or the starter template) a failing render clearly matches (grader/diagnosis.py)."""
-
-    kind: str  # mistake | template
-    case: str
-    text: str  # "looks like ..."
-    matched_fraction: float  # of the student's pixels, against the matched render
-    next_best_fraction: float  # against the reference or any other candidate
-
-    @property
-    def sentence(self) -> str:
-        return f"Hint: the render {self.text.rstrip('.')}."
-
-    def to_json(self) -> dict[str, Any]:
-        return {"kind": self.kind, "case": self.case, "text": self.text, "sentence": self.sentence,
-                "matched_fraction": self.matched_fraction, "next_best_fraction": self.next_best_fraction}
-
-    @classmethod
-    def from_json(cls, d: dict[str, Any] | None) -> "Hint | None":
-        if not d:
-            return None
-        return cls(d.get("kind", "mistake"), d.get("case", ""), d.get("text", ""), d.get("matched_fraction", 0.0),
-                   d.get("next_best_fraction", 0.0))
-
-
-@dataclass(frozen=True)
 class Limits:
     """The scene's pass rule as data, so a reader prints numbers beside the limits they met."""
 
@@ -377,6 +352,9 @@ class SceneResult:
     # no current reference image is stored for the scene (the YAML or the solution changed since
     # 'grader reference build'): it was graded against the solution rendered in this run
     stale_reference: bool = False
+    # a failing scene no known mistake matches (no hint): what its render shows, measured (possibly
+    # nothing said with confidence); None where no diagnosis was made (passed, hinted, not rendered)
+    shows: list[Shown] | None = None
 
     @property
     def rendered(self) -> bool:
@@ -410,6 +388,8 @@ class SceneResult:
         """The document's message: the reasons, what the scene tests (when it failed), the hint."""
         text = self.reason_text
         if self.rendered and self.passed is False:
+            if self.hint is None and self.shows is not None:  # said before the description: never a silent miss
+                text += ". " + shows_sentence(self.shows)[:-1]
             text += f". This scene tests: {self.tests}" if self.tests else "."
         if self.hint is not None:
             text += " " + self.hint.sentence
@@ -435,6 +415,8 @@ class SceneResult:
             d["variant"] = self.variant
         if self.stale_reference:
             d["stale_reference"] = True
+        if self.shows is not None:
+            d["shows"] = [s.to_json() for s in self.shows]
         d["reasons"] = [r.to_json() for r in self.reasons]
         return d
 
@@ -455,7 +437,7 @@ class SceneResult:
                    nonfinite_pixels=d.get("nonfinite_pixels"), reasons=reasons, hint=Hint.from_json(d.get("hint")),
                    limits=Limits.from_json(d.get("limits")), graded=d.get("graded", True), time_limit=time_limit,
                    frames=[FrameResult.from_json(f) for f in d.get("frames", [])], variant=d.get("variant"),
-                   stale_reference=bool(d.get("stale_reference")))
+                   stale_reference=bool(d.get("stale_reference")), shows=shows_from_json(d.get("shows")))
 
 
 # --------------------------------------------------------------------------- assignments
@@ -604,7 +586,7 @@ def student_view(result: SubmissionResult) -> SubmissionResult:
         visible = [s for s in a.scenes if not s.hidden]
         scenes = [replace(s, passed=None, points=None, ssim=None, failing_fraction=None, nonfinite_pixels=None,
                           tests=None, resolution=None, reasons=[Reason(ReasonKind.WITHHELD, HIDDEN_PENDING)],
-                          hint=None, time_limit=None, frames=[], variant=None, stale_reference=False)
+                          hint=None, time_limit=None, frames=[], variant=None, stale_reference=False, shows=None)
                   if s.hidden else s for s in a.scenes]
         status = a.status
         if status.rendered:

@@ -77,7 +77,7 @@ def rich_result():
     hidden scenes, a scene with no reference, every status."""
     from grader.glsl import Diagnostic
     from grader.result import (AssignmentResult, FrameResult, Hint, Limits, Reason, ReasonKind, SceneResult,
-                               Status, TimeLimit)
+                               Shown, Status, TimeLimit)
 
     limits = Limits(0.01, 0.9, 0.04)
     hint = Hint("mistake", "world_space_light", "looks like the light was left in world space", 0.004, 0.21)
@@ -101,6 +101,13 @@ def rich_result():
               reasons=[Reason(ReasonKind.TIMED_OUT, "did not finish rendering (tried twice)", 0.73125, 0.0073125)]),
         scene("hidden_scene", hidden=True, points=0.0, ssim=0.5, failing_fraction=0.6, nonfinite_pixels=0,
               max_points=1.0, reasons=[Reason.gate(0.6, 0.01)], hint=hint),
+        scene("unmatched", ssim=0.7, failing_fraction=0.4, nonfinite_pixels=0, reasons=[Reason.gate(0.4, 0.01)],
+              shows=[Shown("too_dark", "ambient", 0.0, 0.1843), Shown("too_large", "highlight", 950.0, 212.0),
+                     Shown("wrong_hue", "diffuse", 0.1105, 0.0, (0.61, 0.4, 0.2), (0.3, 0.45, 0.62))]),
+        scene("unmatched_unclear", ssim=0.8, failing_fraction=0.2, nonfinite_pixels=0,
+              reasons=[Reason.gate(0.2, 0.01)], shows=[]),
+        scene("hidden_unmatched", hidden=True, ssim=0.8, failing_fraction=0.2, nonfinite_pixels=0, max_points=1.0,
+              reasons=[Reason.gate(0.2, 0.01)], shows=[Shown("moved", "highlight", 14.0, 6.5)]),
         scene("no_reference", graded=False, max_points=1.0,
               reasons=[Reason(ReasonKind.NO_REFERENCE, "no reference image for it here")]),
     ], errors=[Message.error("scene slow did not finish rendering within its time limit")],
@@ -148,6 +155,36 @@ def test_the_student_views_round_trip_is_lossless():
     view = student_view(rich_result())
     assert view.assignments[0].scenes[5].tests is None  # withheld, not ""
     assert_same(read_back(view), view, "view")
+
+
+def test_no_known_mistake_is_said_before_the_description_with_what_the_render_shows():
+    from grader.result import SceneResult, student_view
+
+    scenes = {s.name: s for s in rich_result().assignments[0].scenes}
+    message = scenes["unmatched"].message
+    assert message.startswith("40.0 % of the object's pixels differ from the reference (allowed 1.0 %). No known "
+                              "mistake matches this render; it shows: the unlit side is too dark (-100 % luminance); "
+                              "the highlight is too large (4.5 times the reference's area); the lit area has the wrong "
+                              "hue (about (0.61, 0.40, 0.20) where the reference has (0.30, 0.45, 0.62)). This scene "
+                              "tests: what unmatched tests"), message
+    assert scenes["unmatched_unclear"].message == ("20.0 % of the object's pixels differ from the reference (allowed "
+                                                   "1.0 %). No known mistake matches this render. This scene tests: "
+                                                   "what unmatched_unclear tests")
+    # a hinted scene and a document from before (no "shows") say nothing of the kind
+    assert "No known mistake" not in scenes["partial"].message
+    old = scenes["unmatched"].to_json()
+    del old["shows"]
+    assert SceneResult.from_json(old).shows is None and "No known mistake" not in SceneResult.from_json(old).message
+    # a hidden scene's measurements are withheld with the rest of it
+    hidden = next(s for s in student_view(rich_result()).assignments[0].scenes if s.name == "hidden_unmatched")
+    assert hidden.shows is None and "shows" not in hidden.to_json()
+    # entries that are not measurements (hand-edited, another version) are left out, never a traceback
+    broken = dict(scenes["unmatched"].to_json(), shows=[{"kind": "purple", "region": "diffuse", "value": 1,
+                                                          "reference": 0}, {"kind": "moved"}, 7,
+                                                         {"kind": "moved", "region": "highlight", "value": "x",
+                                                          "reference": 1.0}])
+    assert SceneResult.from_json(broken).shows == []
+    assert SceneResult.from_json(dict(broken, shows="nonsense")).shows == []
 
 
 def test_a_failed_submission_and_an_infrastructure_error_read_back():

@@ -129,6 +129,7 @@ class MistakeStore:
         self.root = Path(root)
         self._manifest: dict | None = None
         self._scenes: dict = {}  # (assignment, scene) -> [(case, hint, _Prepared)]
+        self._regions: dict = {}  # (assignment, scene) -> appearance.RegionMap | None
         self.digest = ""  # of the manifest: a cached grade with other hints is not reused
 
     @property
@@ -187,6 +188,39 @@ class MistakeStore:
         hint, runner_up = chosen
         case, fraction = by_hint[hint]
         return Match(case, hint, fraction, runner_up, TEMPLATE if case == TEMPLATE else "mistake")
+
+    def regions(self, scene):
+        """The scene's region map (grader/appearance.py's ``RegionMap``: ambient, diffuse or highlight per pixel
+        of the reference, and its base colour), stored beside the mistake renders under the manifest's
+        ``regions`` key; None where none is stored, it is stale (the scene changed) or unreadable."""
+        key = (scene.assignment, scene.label)
+        if key not in self._regions:
+            from .appearance import RegionMap
+
+            found = None
+            where = self.manifest.get("regions", {}).get(scene.assignment, {}).get(scene.label)
+            if isinstance(where, dict) and where.get("scene_hash") == scene.render_hash:
+                try:
+                    from PIL import Image
+
+                    with Image.open(self.root / where["file"]) as im:
+                        rgba = np.asarray(im.convert("RGBA"))
+                    if rgba.shape[:2] == (scene.resolution[1], scene.resolution[0]):
+                        found = RegionMap.from_rgba(rgba)
+                except (OSError, ValueError, KeyError, TypeError):
+                    found = None
+            self._regions[key] = found
+        return self._regions[key]
+
+    def shows(self, scene, image, coverage, reference, reference_coverage) -> list:
+        """What a render no known mistake matches shows against the reference (grader/appearance.py):
+        [grader.result.Shown], empty where the scene has no usable region map or nothing is clear."""
+        regions = self.regions(scene)
+        if regions is None:
+            return []
+        from .appearance import measure
+
+        return measure(image, coverage, reference, reference_coverage, regions)
 
     def template_match(self, assignment: str, sources) -> Match | None:
         """The template's hint when the submitted files are the starter template's, unchanged

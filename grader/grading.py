@@ -435,7 +435,7 @@ def best_variant(assignment: Assignment, scene: Scene, drawn: list, references, 
 
 def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Sources, references,
                      keep_images: bool = False, keep_frames: bool = False, progress=None,
-                     diagnose=None, watch=None) -> Outcome:
+                     diagnose=None, watch=None, describe=None) -> Outcome:
     """Grade one assignment of one submission. ``references.get(render, variant=None)`` -> (image,
     coverage) and ``references.stats(render, variant=None)`` -> the reference's filtered moments
     (grader.refstore.ReferenceStore), for each render (a scene, or each frame of an animated one), of
@@ -444,7 +444,9 @@ def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Source
 
     ``diagnose(render, image, coverage, failing_fraction)`` -> a :class:`grader.result.Hint` or None is
     asked about each failing scene (grader.diagnosis: which known mistake the render looks like), with
-    the animation's worst frame.
+    the animation's worst frame. Where it names nothing, ``describe(render, image, coverage, reference,
+    reference_coverage)`` -> [:class:`grader.result.Shown`] says what that render shows (the scene's
+    ``shows``: grader/appearance.py); without ``describe`` no such scene says that no mistake matched.
 
     ``watch`` (grader.jobs.SceneWatch) gives each scene's render its time limit and receives
     each scene's result as soon as it is scored; a scene it declines is left out.
@@ -525,6 +527,9 @@ def grade_assignment(renderer: Renderer, assignment: Assignment, sources: Source
             if diagnose is not None and not scored.passed:
                 worst = max(compared, key=lambda c: c.result.failing_fraction)
                 scored.hint = diagnose(worst.render, worst.image, worst.frame.coverage, worst.result.failing_fraction)
+                if scored.hint is None and describe is not None:
+                    scored.shows = describe(worst.render, worst.image, worst.frame.coverage, worst.reference,
+                                            worst.reference_coverage)
             scenes[slot] = scored
             if watch is not None:
                 watch.scored(scene, scored)

@@ -148,6 +148,20 @@ def diagnosis_for(state, course: Course, assignment: str | None = None, sources:
     return diagnose
 
 
+def description_for(state, course: Course):
+    """What a failing render no known mistake matches shows (grader/appearance.py), from the region maps
+    stored beside the mistake renders: [grader.result.Shown], empty where nothing can be said."""
+    store = mistake_store(state, course)
+
+    def describe(scene, image, coverage, reference, reference_coverage):
+        try:
+            return store.shows(scene, image, coverage, reference, reference_coverage)
+        except Exception:  # like a hint, a courtesy: it must never cost the student the verdict
+            return []
+
+    return describe
+
+
 def grade(state, progress, course: Course, assignment: str, sources: Sources, keep_images: bool = False,
           skip=(), measured: bool = False, floor_s: float | None = None, factor: float | None = None) -> GradeResult:
     """Grade one assignment; ``skip``, ``measured``, ``floor_s`` and ``factor`` are the scene time
@@ -170,7 +184,8 @@ def grade(state, progress, course: Course, assignment: str, sources: Sources, ke
         if doc is not None:
             return GradeResult(AssignmentResult.from_json(doc), state.renderer.renderer, cached=True)
     outcome: Outcome = grade_assignment(state.renderer, a, sources, store, keep_images=keep_images, progress=progress,
-                                        diagnose=diagnosis_for(state, course, a.name, sources), watch=watch)
+                                        diagnose=diagnosis_for(state, course, a.name, sources),
+                                        describe=description_for(state, course), watch=watch)
     # a scene whose stored reference is out of date says so, whichever references this worker had
     # rendered before: the same submission gets the same document (test_determinism)
     solutions = (None, *variant_names(a))

@@ -183,11 +183,35 @@ def write_mistakes(assignment, cases, results: dict[str, CaseScores], renderer: 
         entries[TEMPLATE] = {"kind": "template", "hint": template.hint,
                              "description": f"the starter template, student_template/{assignment.name}/",
                              "source_hash": source_hash(template.vertex, template.fragment), "scenes": scenes}
+    regions = write_regions(assignment, root)
+    manifest.setdefault("regions", {}).pop(assignment.name, None)
+    if regions:
+        manifest["regions"][assignment.name] = regions
+    manifest["regions"] = dict(sorted(manifest["regions"].items()))
     manifest["renderer"] = renderer
     manifest.setdefault("assignments", {})[assignment.name] = entries
     manifest["assignments"] = dict(sorted(manifest["assignments"].items()))
     write_text(manifest_path, json.dumps(manifest, indent=2) + "\n")
     return count
+
+
+def write_regions(assignment, root: Path) -> dict:
+    """Each render's region map (grader/oracle/regions.py: ambient, diffuse or highlight per pixel, and the
+    base colour), under ``root/<assignment>/_regions/``, for "what the render shows" (grader/appearance.py):
+    {render label: {file, scene_hash}}; empty where the lighting model is not one the map knows. The
+    scene_hash is the render's declared identity, never a computed float: a map's bytes decide nothing."""
+    from ..oracle.regions import region_map
+
+    out = {}
+    for scene in assignment.scenes:
+        for render in scene.renders:
+            rgba = region_map(render)
+            if rgba is None:
+                return {}
+            rel = f"{assignment.name}/_regions/{render.label}.png"
+            write_png(root / rel, rgba)
+            out[render.label] = {"file": rel, "scene_hash": render.render_hash}
+    return out
 
 
 def run(args) -> int:

@@ -10,6 +10,7 @@ from __future__ import annotations
 import html
 
 from ..numbers import shown
+from ..diagnosed import shows_sentence
 from ..result import STALE_REFERENCE_NOTE, AssignmentResult, Hint, SceneResult, Status, SubmissionResult, Verdict
 from ..rule import Rule
 from .panels import BACKGROUND, FAILING, HEAT_STOPS, HEAT_TICKS, NONFINITE, css_rgb
@@ -315,10 +316,15 @@ def scene_block(assignment: AssignmentResult, scene: SceneResult, info: dict) ->
     out = [f'<details class="scene {kind}" id="{ident}"{" open" if kind != "pass" and ssim is not None else ""}>',
            f'<summary><h3>{esc(scene.name)}</h3>{_badge(kind, verdict.label)} '
            f'<span class="muted">{esc(" · ".join(brief))}</span></summary><div class="scene-body">']
-    if scene.tests:
+    unmatched = not scene.passed and scene.hint is None and scene.shows is not None
+    if scene.tests and not unmatched:
         out.append(f'<p><b>What it tests:</b> {esc(scene.tests)}</p>')
     if not scene.passed and scene.reason_text:
         out.append(f'<p class="diagnosis">{esc(scene.reason_text)}</p>')
+    if unmatched:  # no known mistake matches: said, with what the render shows, before what the scene tests
+        out.append(f'<p class="diagnosis no-match">{esc(shows_sentence(scene.shows or []))}</p>')
+        if scene.tests:
+            out.append(f'<p><b>What it tests:</b> {esc(scene.tests)}</p>')
     if not scene.passed and scene.hint is not None:
         out.append(f'<p class="diagnosis">{esc(scene.hint.sentence)}</p>')
         out.append(hint_details(scene.hint))

@@ -198,7 +198,10 @@ class MistakeStore:
             from .appearance import RegionMap
 
             found = None
-            where = self.manifest.get("regions", {}).get(scene.assignment, {}).get(scene.label)
+            where = None
+            maps = self.manifest.get("regions")
+            if isinstance(maps, dict) and isinstance(maps.get(scene.assignment), dict):
+                where = maps[scene.assignment].get(scene.label)
             if isinstance(where, dict) and where.get("scene_hash") == scene.render_hash:
                 try:
                     from PIL import Image

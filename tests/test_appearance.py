@@ -81,8 +81,9 @@ def test_a_stale_or_broken_map_says_nothing(tmp_path):
     assert MistakeStore(root).shows(scene, image * 0.5, coverage, image, coverage) == []
     (root / "blinn_phong" / "_regions" / f"{a.scenes[1].label}.png").write_bytes(b"not a png")
     assert MistakeStore(root).regions(a.scenes[1]) is None
-    (root / "manifest.json").write_text(json.dumps({"regions": {"blinn_phong": {scene.label: "nonsense"}}}))
-    assert MistakeStore(root).regions(scene) is None
+    for broken in ({"blinn_phong": {scene.label: "nonsense"}}, {"blinn_phong": [1]}, [2], "x"):
+        (root / "manifest.json").write_text(json.dumps({"regions": broken}))
+        assert MistakeStore(root).regions(scene) is None
 
 
 def test_the_report_says_it_once_before_what_the_scene_tests():

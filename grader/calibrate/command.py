@@ -184,7 +184,9 @@ def write_mistakes(assignment, cases, results: dict[str, CaseScores], renderer: 
                              "description": f"the starter template, student_template/{assignment.name}/",
                              "source_hash": source_hash(template.vertex, template.fragment), "scenes": scenes}
     regions = write_regions(assignment, root)
-    manifest.setdefault("regions", {}).pop(assignment.name, None)
+    if not isinstance(manifest.get("regions"), dict):  # absent, or hand-edited into something else
+        manifest["regions"] = {}
+    manifest["regions"].pop(assignment.name, None)
     if regions:
         manifest["regions"][assignment.name] = regions
     manifest["regions"] = dict(sorted(manifest["regions"].items()))

@@ -37,6 +37,34 @@ def write_png(path: Path, array_u8: np.ndarray) -> None:
     write_bytes(Path(path), png_bytes(array_u8))
 
 
+def _chunk(kind: bytes, data: bytes) -> bytes:
+    import struct
+    import zlib
+
+    return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+
+
+def quick_png_bytes(rgb_u8: np.ndarray) -> bytes:
+    """An RGB uint8 image as a PNG, for a picture that is only looked at (the report's panels): every row
+    with the "Sub" filter (PNG 1.2, §6.3), zlib level 1. 3-4 times quicker than :func:`png_bytes` (2 against
+    7-9 ms for a 256x256 render on this project's machine) for about 10 % more bytes; any decoder reads it."""
+    import struct
+    import zlib
+
+    rgb = np.ascontiguousarray(rgb_u8, np.uint8)
+    if rgb.ndim != 3 or rgb.shape[2] != 3:
+        raise ValueError(f"an RGB image is (h, w, 3), not {rgb.shape}")
+    h, w, _ = rgb.shape
+    flat = rgb.reshape(h, 3 * w)
+    rows = np.empty((h, 3 * w + 1), np.uint8)
+    rows[:, 0] = 1  # filter type Sub: each byte minus the one a pixel before it (mod 256)
+    rows[:, 1:4] = flat[:, :3]
+    rows[:, 4:] = flat[:, 3:] - flat[:, :-3]
+    header = struct.pack(">IIBBBBB", w, h, 8, 2, 0, 0, 0)  # 8 bits, truecolour, deflate, no interlace
+    return (b"\x89PNG\r\n\x1a\n" + _chunk(b"IHDR", header) + _chunk(b"IDAT", zlib.compress(rows.tobytes(), 1))
+            + _chunk(b"IEND", b""))
+
+
 def read_reference_codes(path: Path) -> tuple[np.ndarray, np.ndarray]:
     """(8-bit codes uint8 (h, w, 3), coverage bool (h, w)) from an RGBA reference PNG."""
     from PIL import Image

@@ -9,6 +9,6 @@ outcome. One self-contained folder: no network, no JavaScript.
 Layout: :mod:`.panels` (pictures, numpy), :mod:`.page` (HTML, pure), :mod:`.write` (the edge).
 """
 
-from .write import INDEX, ReportError, write_report
+from .write import INDEX, PanelStore, ReportError, write_report
 
-__all__ = ["INDEX", "ReportError", "write_report"]
+__all__ = ["INDEX", "PanelStore", "ReportError", "write_report"]

@@ -403,9 +403,14 @@ def build_page(result: SubmissionResult, scene_info: dict, sources: dict, submis
     meta.append(f"grader {result.grader_version or '?'}")
     if result.renderer:
         meta.append(f"renderer: {result.renderer}")
+    run = (result.watch or {}).get("run")
+    if run is not None:  # grader watch: which re-grade this page shows
+        changed = ", ".join((result.watch or {}).get("changed") or []) or "start"
+        meta.append(f"watch run {run} ({changed})")
+    body = "<body>" if run is None else f'<body data-run="{esc(run)}">'
     parts = ['<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8">',
              '<meta name="viewport" content="width=device-width, initial-scale=1">',
-             f"<title>Shader report: {esc(headline)}</title><style>{CSS}</style></head><body>",
+             f"<title>Shader report: {esc(headline)}</title><style>{CSS}</style></head>{body}",
              f'<header><h1>Shader report</h1><p class="headline">{esc(headline)}</p>'
              f'<p class="meta">{esc(" · ".join(meta))}</p></header>']
     if result.errors:

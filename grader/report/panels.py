@@ -26,7 +26,11 @@ NONFINITE = (0, 230, 64)  # green: NaN or Inf in the student's float output (no 
 
 def difference_units(image: np.ndarray, reference: np.ndarray) -> np.ndarray:
     """Per pixel, the largest channel difference at the same pixel, in 1/255 units (int, 0..255)."""
-    return np.abs(to_u8(image).astype(np.int16) - to_u8(reference).astype(np.int16)).max(axis=2)
+    return _units(to_u8(image), to_u8(reference))
+
+
+def _units(image_u8: np.ndarray, reference_u8: np.ndarray) -> np.ndarray:
+    return np.abs(image_u8.astype(np.int16) - reference_u8.astype(np.int16)).max(axis=2)
 
 
 def heat_colour(units: np.ndarray) -> np.ndarray:
@@ -37,11 +41,19 @@ def heat_colour(units: np.ndarray) -> np.ndarray:
     return np.round(HEAT_STOPS[k] * (1.0 - f) + HEAT_STOPS[k + 1] * f).astype(np.uint8)
 
 
+# heat_colour of every difference 0..255: the heat map is a lookup (the same bytes, a tenth of the time)
+HEAT_TABLE = heat_colour(np.arange(256))
+
+
 def heat_map(image, reference, coverage, reference_coverage, nonfinite) -> tuple[np.ndarray, int]:
     """(RGB uint8 heat map, largest difference in 1/255 over the objects)."""
-    units = difference_units(image, reference)
+    return _heat(to_u8(image), to_u8(reference), coverage, reference_coverage, nonfinite)
+
+
+def _heat(image_u8, reference_u8, coverage, reference_coverage, nonfinite) -> tuple[np.ndarray, int]:
+    units = _units(image_u8, reference_u8)
     objects = np.logical_or(coverage, reference_coverage)
-    out = heat_colour(units)
+    out = HEAT_TABLE[units]
     out[~objects] = BACKGROUND
     out[nonfinite] = NONFINITE
     return out, int(units[objects].max()) if objects.any() else 0
@@ -49,7 +61,11 @@ def heat_map(image, reference, coverage, reference_coverage, nonfinite) -> tuple
 
 def gate_panel(image, failing, nonfinite) -> np.ndarray:
     """The student's render dimmed to grey, rejected pixels magenta, NaN/Inf green on top."""
-    grey = to_u8(image).astype(np.float64) @ np.array([0.299, 0.587, 0.114])  # Rec. 601 luma
+    return _gate(to_u8(image), failing, nonfinite)
+
+
+def _gate(image_u8, failing, nonfinite) -> np.ndarray:
+    grey = image_u8.astype(np.float64) @ np.array([0.299, 0.587, 0.114])  # Rec. 601 luma
     base = np.round(40.0 + 0.45 * grey).astype(np.uint8)  # dim: marks must outshine any render
     out = np.repeat(base[..., None], 3, axis=2)
     out[failing] = FAILING
@@ -57,12 +73,25 @@ def gate_panel(image, failing, nonfinite) -> np.ndarray:
     return out
 
 
-def scene_panels(images) -> dict:
-    """name -> RGB uint8 array for one scene's SceneImages, plus the largest difference."""
-    heat, largest = heat_map(images.image, images.reference, images.coverage, images.reference_coverage,
-                             images.nonfinite)
-    return {"student": to_u8(images.image), "reference": to_u8(images.reference), "difference": heat,
-            "gate": gate_panel(images.image, images.failing, images.nonfinite), "largest": largest}
+KINDS = ("student", "reference", "difference", "gate")
+
+
+def scene_panels(images, kinds=KINDS, u8=None) -> dict:
+    """name -> RGB uint8 array for one scene's SceneImages (only the ``kinds`` asked for), plus the
+    largest difference when the heat map is among them. ``u8``: the render and the reference as
+    :func:`grader.images.to_u8` gives them, where the caller has them already."""
+    student, reference = u8 if u8 is not None else (to_u8(images.image), to_u8(images.reference))
+    out: dict = {}
+    if "student" in kinds:
+        out["student"] = student
+    if "reference" in kinds:
+        out["reference"] = reference
+    if "difference" in kinds:
+        out["difference"], out["largest"] = _heat(student, reference, images.coverage, images.reference_coverage,
+                                                  images.nonfinite)
+    if "gate" in kinds:
+        out["gate"] = _gate(student, images.failing, images.nonfinite)
+    return out
 
 
 def css_rgb(c) -> str:

@@ -4,28 +4,76 @@ Every file is written atomically (:mod:`grader.atomic`) and ``index.html`` last,
 browser, or a rerun after a kill, sees either the old page or the new one with all its
 images in place. PNGs of an earlier report that the new page no longer shows (a scene
 that became hidden, an assignment no longer submitted) are removed afterwards.
+
+Under grader watch (a :class:`PanelStore`) a panel's file name carries a digest of what it
+shows (``blinn_phong.ambient.3f09c2d1a4b5e6f7.gate.png``): a picture that did not change
+since the last write (a reference, a scene the save did not change, an assignment not
+re-graded) is neither drawn nor encoded again, and one that did gets a new name, so a page
+never shows an image of another run than its own, whatever a browser cached.
 """
 
 from __future__ import annotations
 
+import hashlib
 import re
 from pathlib import Path, PurePosixPath
 
-from ..atomic import write_text
+from ..atomic import write_bytes, write_text
 from ..course import Course
-from ..images import write_png
+from ..images import quick_png_bytes
 from ..result import SubmissionResult
 from ..submission import SHADER_FILES, read_shader
 from .page import build_page
-from .panels import scene_panels
+from .panels import KINDS, scene_panels
 
 INDEX = "index.html"
-KINDS = ("student", "reference", "difference", "gate")
-_OURS = re.compile(r"^[A-Za-z0-9_-]+\.[A-Za-z0-9_-]+\.(?:%s|frame)\.png$" % "|".join(KINDS))
+_OURS = re.compile(r"^[A-Za-z0-9_-]+\.[A-Za-z0-9_-]+(?:\.[0-9a-f]{16})?\.(?:%s|frame)\.png$" % "|".join(KINDS))
 
 
 class ReportError(Exception):
     """The report folder cannot be written (the message names the folder and why)."""
+
+
+class PanelStore:
+    """What grader watch keeps between its writes of one report folder: the panels this process wrote
+    there (by file name, which carries the digest of the pixels), and each heat map's largest difference."""
+
+    def __init__(self) -> None:
+        self.files: set[str] = set()
+        self.largest: dict[str, int] = {}
+        self.encoded = 0  # PNGs encoded by the last write (the rest were reused)
+
+    def has(self, directory: Path, name: str) -> bool:
+        return name in self.files and (directory / name).is_file()
+
+
+def _digest(*parts) -> bytes:
+    h = hashlib.blake2b(digest_size=8)
+    for part in parts:
+        if isinstance(part, bytes):
+            h.update(part)
+        else:  # an array: its shape and bytes
+            h.update(repr(part.shape).encode())
+            h.update(part.tobytes())
+    return h.digest()
+
+
+def _write_png(path: Path, rgb, durable: bool) -> None:
+    write_bytes(path, quick_png_bytes(rgb), durable)
+
+
+def _panel_names(stem: str, kept, store: PanelStore | None):
+    """(kind -> file name, the render and reference as 8-bit, or None where no pixel is needed)."""
+    if store is None:
+        return {kind: f"{stem}.{kind}.png" for kind in KINDS}, None
+    from ..images import to_u8
+
+    student, reference = to_u8(kept.image), to_u8(kept.reference)
+    d_student, d_reference = _digest(student), _digest(reference)
+    keys = {"student": d_student, "reference": d_reference,
+            "difference": _digest(d_student, d_reference, kept.coverage, kept.reference_coverage, kept.nonfinite),
+            "gate": _digest(d_student, kept.failing, kept.nonfinite)}
+    return {kind: f"{stem}.{keys[kind].hex()}.{kind}.png" for kind in KINDS}, (student, reference)
 
 
 def _safe(name: str) -> str:
@@ -66,17 +114,20 @@ def read_student_lines(root: Path, file: str, names=SHADER_FILES):
 
 
 def write_report(directory, result: SubmissionResult, course: Course, images: dict | None = None, submission=None,
-                 reuse=frozenset()) -> Path:
+                 store: PanelStore | None = None) -> Path:
     """Write ``directory/index.html`` and its PNGs; return the index's path. Raises ReportError.
 
     ``course``: what the result was graded against (the scenes' thresholds and textures shown).
     ``images``: assignment -> render label (a scene, or ``scene@k`` for frame k) -> SceneImages.
-    ``reuse``: assignments whose images are those of the last write to this folder (grader watch
-    re-grades one assignment per save): their PNGs already on disk are kept, not encoded again."""
+    ``store``: grader watch's (:class:`PanelStore`): the panels named by their content, the ones it
+    wrote before and still finds kept, nothing fsync'd (a view rewritten on every save); without,
+    ``<assignment>.<scene>.<kind>.png`` as docs/report.md names them, each file fsync'd."""
     from ..images import to_u8
 
     directory = Path(directory)
     images = images or {}
+    durable = store is None
+    encoded = 0
     try:
         if directory.exists() and not directory.is_dir():
             raise ReportError(f"{directory}: exists and is not a folder")
@@ -102,23 +153,32 @@ def write_report(directory, result: SubmissionResult, course: Course, images: di
                             frame_images = kept_all.get(f"{s.name}@{f.index}")
                             if frame_images is None:
                                 continue
-                            name = f"{_safe(a.name)}.{_safe(s.name)}_{f.index}.frame.png"
-                            if a.name not in reuse or not (directory / name).is_file():
-                                write_png(directory / name, to_u8(frame_images.image))
+                            stem = f"{_safe(a.name)}.{_safe(s.name)}_{f.index}"
+                            pixels = to_u8(frame_images.image)
+                            name = f"{stem}.frame.png" if store is None else f"{stem}.{_digest(pixels).hex()}.frame.png"
+                            if store is None or not store.has(directory, name):
+                                _write_png(directory / name, pixels, durable)
+                                encoded += 1
                             info["frames"][f.index] = name
                             written.add(name)
                 kept = kept_all.get(label)
                 if kept is not None and not s.hidden:  # a hidden scene's pictures never leave the grader
-                    panels = scene_panels(kept)
-                    info["largest"] = panels.pop("largest")
-                    info["files"] = {}
-                    for kind in KINDS:
-                        name = f"{_safe(a.name)}.{_safe(s.name)}.{kind}.png"
-                        if a.name not in reuse or not (directory / name).is_file():
-                            write_png(directory / name, panels[kind])
-                        info["files"][kind] = name
-                        written.add(name)
-                    h, w = panels["student"].shape[:2]
+                    names, u8 = _panel_names(f"{_safe(a.name)}.{_safe(s.name)}", kept, store)
+                    todo = [k for k in KINDS if store is None or not store.has(directory, names[k])
+                            or (k == "difference" and names[k] not in store.largest)]
+                    panels = scene_panels(kept, todo, u8) if todo else {}
+                    if "largest" in panels:
+                        info["largest"] = panels.pop("largest")
+                        if store is not None:
+                            store.largest[names["difference"]] = info["largest"]
+                    elif store is not None:
+                        info["largest"] = store.largest[names["difference"]]
+                    for kind in todo:
+                        _write_png(directory / names[kind], panels[kind], durable)
+                        encoded += 1
+                    info["files"] = dict(names)
+                    written.update(names.values())
+                    h, w = kept.image.shape[:2]
                     info["size"] = (w, h)
                 scene_info[(a.name, s.name)] = info
         sources = {}
@@ -130,10 +190,14 @@ def write_report(directory, result: SubmissionResult, course: Course, images: di
                         sources[d["file"]] = read_student_lines(Path(submission), d["file"], names)
         page = build_page(result, scene_info, sources, "" if submission is None else str(submission))
         index = directory / INDEX
-        write_text(index, page)
+        write_text(index, page, durable)
         for old in directory.iterdir():
             if _OURS.match(old.name) and old.name not in written and old.is_file():
                 old.unlink()
+        if store is not None:
+            store.files = written
+            store.largest = {n: v for n, v in store.largest.items() if n in written}
+            store.encoded = encoded
         return index
     except OSError as exc:
         raise ReportError(f"cannot write the report in {directory}: {exc.strerror or exc}") from None

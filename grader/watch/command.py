@@ -1,8 +1,9 @@
 """The watch verb's work: one warm worker, a re-grade per save, the table, FILE and DIR rewritten.
 
 Order after a save, cheapest first, so the student's editor hears back soonest: the saved
-assignment is graded (the others keep their last result), ``--json FILE`` is rewritten, the
-table is redrawn, then the report (PNGs, the slow part) and the live page's generation.
+assignment is graded (the others keep their last result), ``--json FILE`` is rewritten, then the
+report (only the panels whose pixels changed are drawn and encoded) and the live page's generation,
+then the table is redrawn.
 The worker is started and warmed once; a crash or a timeout kills it (grader/sandbox.py),
 and a fresh one is started and warmed straight after the result is shown, not at the next
 save. On Ctrl-C (or SIGTERM, SIGHUP) the worker is killed and the report server stopped;
@@ -66,6 +67,7 @@ class WatchSession:
         self.images: dict = {}  # assignment -> scene -> SceneImages, for the report
         self.runs = 0
         self.live: LiveReport | None = None
+        self.panels = None  # grader.report.PanelStore once there is a report: what is already on disk
         self.view = None  # as --view is read by grader check: the bundle's default
 
     # --- the loop's steps -----------------------------------------------------------------------
@@ -141,10 +143,10 @@ class WatchSession:
         self.document.watch = {"run": self.runs, "changed": changed, "graded": [e.assignment for e in todo]}
         self._warm_with(present)
         self.images = {n: v for n, v in self.images.items() if n in present}
-        self._publish(time.perf_counter() - t0, reused={n for n in present if n not in {e.assignment for e in todo}})
+        self._publish(time.perf_counter() - t0)
         self._after(graded)
 
-    def _publish(self, seconds: float, error: str = "", reused=frozenset()) -> None:
+    def _publish(self, seconds: float, error: str = "") -> None:
         from ..check.command import exit_status, student_view, view_of
 
         document = self.document
@@ -156,7 +158,7 @@ class WatchSession:
                 error = error or f"cannot write {self.json_target}: {exc.strerror}"
         report = None
         if self.report_dir:
-            report = self._write_report(reused)
+            report = self._write_report()
         if hasattr(self.out, "isatty") and self.out.isatty():  # a terminal: redraw in place
             self.out.write(CLEAR)
         else:
@@ -171,17 +173,19 @@ class WatchSession:
         print(f"\nrun {self.runs} ({changed}): {status}, graded in {seconds:.2f} s; "
               f"watching {self.path} for saves (Ctrl-C to stop)", file=self.out, flush=True)
 
-    def _write_report(self, reused):
-        from ..report import ReportError, write_report
+    def _write_report(self):
+        from ..report import PanelStore, ReportError, write_report
 
+        if self.panels is None:
+            self.panels = PanelStore()
         try:
             index = write_report(Path(self.report_dir), self.document, self.course, self.images,
-                                 submission=self.path, reuse=reused)
+                                 submission=self.path, store=self.panels)
         except ReportError as exc:
             print(f"grader: {exc}", file=sys.stderr)
             return None
         if self.live is not None:
-            self.live.bump()
+            self.live.publish(index, self.runs)
         return index
 
     def _after(self, graded) -> None:

@@ -181,19 +181,28 @@ def test_live_report_reloads_after_a_save(folder, tmp_path):
 
         def get(path):
             with urllib.request.urlopen(url + path, timeout=30) as r:
-                return r.read().decode(), r.headers
+                return r.read().decode(errors="replace"), r.headers
 
         page, headers = get("")
         generation, _ = get("__generation")
-        assert "location.reload()" in page and f'var seen = "{generation}"' in page
-        assert headers["Cache-Control"] == "no-store"
+        assert f"var seen = {generation};" in page and "/__state" in page and 'data-run="1"' in page
+        assert headers["Cache-Control"] == "no-store" and headers["X-Grader-Generation"] == generation
+        # a panel is named by its pixels: the browser may keep it; the page itself never
+        panel = next(p.name for p in report.glob("blinn_phong.*.gate.png"))
+        assert get(panel)[1]["Cache-Control"] == "max-age=31536000, immutable"
+        state, _ = get(f"__state?since={int(generation) - 1}")  # not the generation asked about: at once
+        assert json.loads(state)["generation"] == int(generation) and json.loads(state)["run"] == 1
         save(folder / "shader.frag", NAN_FRAG)
         w.document(2)
-        deadline = time.monotonic() + DEADLINE_S  # the page is rewritten after FILE
-        while get("__generation")[0] == generation and time.monotonic() < deadline:
-            time.sleep(0.05)
-        assert int(get("__generation")[0]) > int(generation)
-        assert "failed" in get("")[0]
+        # held until the report of run 2 is published (the page is rewritten after FILE)
+        state = json.loads(get(f"__state?since={generation}")[0])
+        while state["run"] < 2:
+            state = json.loads(get(f"__state?since={state['generation']}")[0])
+        assert state["generation"] > int(generation)
+        page, headers = get("__page")
+        assert "<script" not in page and 'data-run="2"' in page and "failed" in page  # the page as written
+        assert int(headers["X-Grader-Generation"]) == state["generation"]
+        assert "watch run 2 (shader.frag)" in page
         with pytest.raises(urllib.error.HTTPError):
             get("../result.json")  # only the report folder is served
 

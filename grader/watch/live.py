@@ -1,10 +1,19 @@
-"""The watched report, served on 127.0.0.1: an open page reloads itself after each re-grade.
+"""The watched report, served on 127.0.0.1: an open page shows each re-grade in place, as soon as it is written.
 
 The report on disk stays what ``grader check --report`` writes (plain HTML, no JavaScript).
-Only when this server hands out ``index.html`` does it add a few lines of script that ask
-``/__generation`` every 400 ms and reload the page when the number changed: a file:// page
-cannot ask anything (browsers refuse fetch() there), so watching needs the server. Every
-answer says ``Cache-Control: no-store``, so a reload shows the new PNGs, not cached ones.
+Only when this server hands out the page does it add a few lines of script. The script asks
+``/__state?since=G``, which the server holds until the report's generation is no longer G
+(a long poll: the page hears of a rewrite the moment it is published, and an idle page costs
+one request every ``HOLD_S`` seconds); then it fetches ``/__page``, the new index.html with its
+generation in a header, loads every image the new page names, and only then puts the new page
+in place of the old one in one step. A page is never a mix of two runs: each run's panels
+have their own file names (grader/report/write.py, PanelStore), the HTML and its generation
+are kept together in memory (``publish``), and an image missing because a later run already
+replaced it sends the script back to ask again. A file:// page cannot ask anything (browsers
+refuse fetch() there), so watching needs the server.
+
+Answers say ``Cache-Control: no-store``, but for the panels, whose names change with their
+pixels: those are kept by the browser, so a re-grade loads only the pictures that changed.
 The server binds the loopback address only, on a port the system picks, and serves the
 report folder and nothing else (http.server refuses paths outside it).
 """
@@ -13,65 +22,109 @@ from __future__ import annotations
 
 import functools
 import http.server
+import json
+import re
 import threading
+import time
 from pathlib import Path
 
-GENERATION_PATH = "/__generation"
-POLL_MS = 400
+GENERATION_PATH = "/__generation"  # the generation as a number (scripts and tests that only ask)
+STATE_PATH = "/__state"  # ?since=G: {"generation", "run", "written_at"}, once the generation is not G
+PAGE_PATH = "/__page"  # the current index.html as written, generation in X-Grader-Generation
+HOLD_S = 20.0  # the longest a state request is held
+IMMUTABLE = re.compile(r"^/[A-Za-z0-9_-]+\.[A-Za-z0-9_-]+\.[0-9a-f]{16}\.[a-z]+\.png$")  # a panel named by its pixels
 
 RELOAD_SCRIPT = """<script>
-(function () {  // added by grader watch: reload when the report was rewritten
-  var seen = "%s";
+(function () {  // added by grader watch: each re-grade shown in place once its page and pictures are loaded
+  var seen = %d;
+  function stamp() {  // which run is on the screen since when (the bench and the tests read it)
+    window.__graderShown = {generation: seen, run: Number(document.body.dataset.run || 0), at: Date.now()};
+  }
+  function show(html, generation) {
+    var doc = new DOMParser().parseFromString(html, "text/html");
+    var loads = Array.from(doc.images).map(function (i) {
+      var image = new Image();
+      image.src = new URL(i.getAttribute("src"), location.href).href;
+      return image.decode();  // rejected when the file is gone: a later run replaced it
+    });
+    return Promise.all(loads).then(function () {
+      document.title = doc.title;
+      document.body.replaceWith(document.adoptNode(doc.body));
+      seen = generation;
+      stamp();
+    });
+  }
   function poll() {
-    fetch("%s", {cache: "no-store"}).then(function (r) { return r.text(); }).then(function (t) {
-      if (t.trim() !== seen) { location.reload(); } else { setTimeout(poll, %d); }
+    fetch("%s?since=" + seen, {cache: "no-store"}).then(function (r) { return r.json(); }).then(function (s) {
+      if (s.generation === seen) { return poll(); }
+      return fetch("%s", {cache: "no-store"}).then(function (r) {
+        var generation = Number(r.headers.get("X-Grader-Generation"));
+        return r.text().then(function (html) { return show(html, generation); });
+      }).then(poll, function () { setTimeout(poll, 50); });  // ask again: a newer run is on its way
     }).catch(function () { setTimeout(poll, 2000); });  // the watch stopped: keep the page, try later
   }
-  setTimeout(poll, %d);
+  stamp();
+  poll();
 })();
 </script>"""
+
+PLACEHOLDER = "<!DOCTYPE html><html><body><p>the report is being written; this page shows it when it is</p></body></html>"
 
 
 class _Handler(http.server.SimpleHTTPRequestHandler):
     server_version = "grader-watch"
     live: "LiveReport"
+    _cache = "no-store"
 
     def end_headers(self):
-        self.send_header("Cache-Control", "no-store")
+        self.send_header("Cache-Control", self._cache)
         super().end_headers()
 
     def log_message(self, format, *args):  # the student's terminal shows the table, not a request log
         pass
 
     def do_GET(self):
-        path = self.path.split("?", 1)[0]
+        path, _, query = self.path.partition("?")
         if path == GENERATION_PATH:
             return self._send(str(self.live.generation).encode(), "text/plain; charset=utf-8")
+        if path == STATE_PATH:
+            since = dict(p.partition("=")[::2] for p in query.split("&")).get("since", "")
+            state = self.live.wait(int(since) if since.lstrip("-").isdigit() else None)
+            return self._send(json.dumps(state).encode(), "application/json")
+        if path == PAGE_PATH:
+            page, generation = self.live.current()
+            return self._send(page, "text/html; charset=utf-8", generation)
         if path in ("/", "/index.html"):
-            try:
-                page = (Path(self.directory) / "index.html").read_text(encoding="utf-8")
-            except OSError:
-                return self._send(b"<p>the report is being written; this page reloads itself</p>"
-                                  + self.live.script().encode(), "text/html; charset=utf-8")
-            script = self.live.script()
-            page = page.replace("</body>", script + "</body>", 1) if "</body>" in page else page + script
-            return self._send(page.encode("utf-8"), "text/html; charset=utf-8")
+            page, generation = self.live.current()
+            text = page.decode("utf-8")
+            script = RELOAD_SCRIPT % (generation, STATE_PATH, PAGE_PATH)
+            text = text.replace("</body>", script + "</body>", 1) if "</body>" in text else text + script
+            return self._send(text.encode("utf-8"), "text/html; charset=utf-8", generation)
+        if IMMUTABLE.match(path):
+            self._cache = "max-age=31536000, immutable"
         return super().do_GET()
 
-    def _send(self, body: bytes, kind: str):
+    def _send(self, body: bytes, kind: str, generation: int | None = None):
         self.send_response(200)
         self.send_header("Content-Type", kind)
         self.send_header("Content-Length", str(len(body)))
+        if generation is not None:
+            self.send_header("X-Grader-Generation", str(generation))
         self.end_headers()
         self.wfile.write(body)
 
 
 class LiveReport:
-    """Serve ``directory`` on 127.0.0.1:<free port> from a daemon thread; ``bump()`` after each rewrite."""
+    """Serve ``directory`` on 127.0.0.1:<free port> from a daemon thread; ``publish()`` after each rewrite."""
 
     def __init__(self, directory: Path):
         self.directory = Path(directory)
         self.generation = 0
+        self.run = 0
+        self.written_at = 0.0  # time.time() of the last publish
+        self._page = b""
+        self._changed = threading.Condition()
+        self._closing = False
         handler = type("Handler", (_Handler,), {"live": self})
         self._server = http.server.ThreadingHTTPServer(
             ("127.0.0.1", 0), functools.partial(handler, directory=str(self.directory)))
@@ -85,13 +138,33 @@ class LiveReport:
         host, port = self._server.server_address[:2]  # the address bound above: a str, not bytes
         return f"http://{host!s}:{port}/"
 
-    def script(self) -> str:
-        return RELOAD_SCRIPT % (self.generation, GENERATION_PATH, POLL_MS, POLL_MS)
+    def current(self) -> tuple[bytes, int]:
+        """The page last published and its generation, read together."""
+        with self._changed:
+            return (self._page or PLACEHOLDER.encode()), self.generation
 
-    def bump(self) -> None:
-        self.generation += 1
+    def state(self) -> dict:
+        return {"generation": self.generation, "run": self.run, "written_at": self.written_at}
+
+    def wait(self, since: int | None, hold: float = HOLD_S) -> dict:
+        """The state once the generation is not ``since`` (at once where it is not), or after ``hold`` s."""
+        with self._changed:
+            if since is not None:
+                self._changed.wait_for(lambda: self.generation != since or self._closing, hold)
+            return self.state()
+
+    def publish(self, index: Path, run: int = 0) -> None:
+        """``index`` was just written: it is the page from now on, a new generation, told to every waiting page."""
+        page = Path(index).read_bytes()
+        with self._changed:
+            self._page, self.run, self.written_at = page, run, time.time()
+            self.generation += 1
+            self._changed.notify_all()
 
     def close(self) -> None:
+        with self._changed:
+            self._closing = True
+            self._changed.notify_all()
         self._server.shutdown()
         self._server.server_close()
         self._thread.join(5)

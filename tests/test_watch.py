@@ -185,7 +185,7 @@ def test_live_report_reloads_after_a_save(folder, tmp_path):
 
         page, headers = get("")
         generation, _ = get("__generation")
-        assert f"var seen = {generation};" in page and "/__state" in page and 'data-run="1"' in page
+        assert f"var seen = {generation};" in page and "/__page?since=" in page and 'data-run="1"' in page
         assert headers["Cache-Control"] == "no-store" and headers["X-Grader-Generation"] == generation
         # a panel is named by its pixels: the browser may keep it; the page itself never
         panel = next(p.name for p in report.glob("blinn_phong.*.gate.png"))
@@ -199,7 +199,7 @@ def test_live_report_reloads_after_a_save(folder, tmp_path):
         while state["run"] < 2:
             state = json.loads(get(f"__state?since={state['generation']}")[0])
         assert state["generation"] > int(generation)
-        page, headers = get("__page")
+        page, headers = get(f"__page?since={generation}")  # held until a newer page, then that page
         assert "<script" not in page and 'data-run="2"' in page and "failed" in page  # the page as written
         assert int(headers["X-Grader-Generation"]) == state["generation"]
         assert "watch run 2 (shader.frag)" in page

@@ -30,7 +30,8 @@ def difference_units(image: np.ndarray, reference: np.ndarray) -> np.ndarray:
 
 
 def _units(image_u8: np.ndarray, reference_u8: np.ndarray) -> np.ndarray:
-    return np.abs(image_u8.astype(np.int16) - reference_u8.astype(np.int16)).max(axis=2)
+    d = np.abs(image_u8.astype(np.int16) - reference_u8.astype(np.int16))
+    return np.maximum(np.maximum(d[..., 0], d[..., 1]), d[..., 2])  # several times quicker than .max(axis=2)
 
 
 def heat_colour(units: np.ndarray) -> np.ndarray:
@@ -41,8 +42,21 @@ def heat_colour(units: np.ndarray) -> np.ndarray:
     return np.round(HEAT_STOPS[k] * (1.0 - f) + HEAT_STOPS[k + 1] * f).astype(np.uint8)
 
 
-# heat_colour of every difference 0..255: the heat map is a lookup (the same bytes, a tenth of the time)
+# heat_colour of every difference 0..255, then the background's and NaN's colours (entries 256, 257): the
+# heat map is one lookup (the same bytes as heat_colour and two masked writes, in a fraction of the time)
 HEAT_TABLE = heat_colour(np.arange(256))
+_HEAT_LOOKUP = np.vstack([HEAT_TABLE, np.array([BACKGROUND, NONFINITE], np.uint8)])
+
+
+def codes(image: np.ndarray) -> np.ndarray:
+    """The 8-bit codes of an image the grader quantised (grader.compare.quantize: k/255 in float32), as
+    :func:`grader.images.to_u8` gives them for such an image, without its float64 copy and its nan_to_num
+    (about 3x quicker at 256x256). NaN is 0, as there."""
+    q = np.fmax(np.asarray(image, np.float32), np.float32(0.0))  # fmax: NaN -> 0
+    np.fmin(q, np.float32(1.0), out=q)
+    q *= np.float32(255.0)
+    np.rint(q, out=q)
+    return q.astype(np.uint8)
 
 
 def heat_map(image, reference, coverage, reference_coverage, nonfinite) -> tuple[np.ndarray, int]:
@@ -53,10 +67,10 @@ def heat_map(image, reference, coverage, reference_coverage, nonfinite) -> tuple
 def _heat(image_u8, reference_u8, coverage, reference_coverage, nonfinite) -> tuple[np.ndarray, int]:
     units = _units(image_u8, reference_u8)
     objects = np.logical_or(coverage, reference_coverage)
-    out = HEAT_TABLE[units]
-    out[~objects] = BACKGROUND
-    out[nonfinite] = NONFINITE
-    return out, int(units[objects].max()) if objects.any() else 0
+    largest = int(units[objects].max()) if objects.any() else 0
+    units[~objects] = 256
+    units[nonfinite] = 257
+    return _HEAT_LOOKUP[units], largest
 
 
 def gate_panel(image, failing, nonfinite) -> np.ndarray:
@@ -80,7 +94,7 @@ def scene_panels(images, kinds=KINDS, u8=None) -> dict:
     """name -> RGB uint8 array for one scene's SceneImages (only the ``kinds`` asked for), plus the
     largest difference when the heat map is among them. ``u8``: the render and the reference as
     :func:`grader.images.to_u8` gives them, where the caller has them already."""
-    student, reference = u8 if u8 is not None else (to_u8(images.image), to_u8(images.reference))
+    student, reference = u8 if u8 is not None else (codes(images.image), codes(images.reference))
     out: dict = {}
     if "student" in kinds:
         out["student"] = student

@@ -24,7 +24,7 @@ from ..images import quick_png_bytes
 from ..result import SubmissionResult
 from ..submission import SHADER_FILES, read_shader
 from .page import build_page
-from .panels import KINDS, scene_panels
+from .panels import KINDS, codes, scene_panels
 
 INDEX = "index.html"
 _OURS = re.compile(r"^[A-Za-z0-9_-]+\.[A-Za-z0-9_-]+(?:\.[0-9a-f]{16})?\.(?:%s|frame)\.png$" % "|".join(KINDS))
@@ -66,14 +66,25 @@ def _panel_names(stem: str, kept, store: PanelStore | None):
     """(kind -> file name, the render and reference as 8-bit, or None where no pixel is needed)."""
     if store is None:
         return {kind: f"{stem}.{kind}.png" for kind in KINDS}, None
-    from ..images import to_u8
-
-    student, reference = to_u8(kept.image), to_u8(kept.reference)
+    student, reference = codes(kept.image), codes(kept.reference)
     d_student, d_reference = _digest(student), _digest(reference)
     keys = {"student": d_student, "reference": d_reference,
             "difference": _digest(d_student, d_reference, kept.coverage, kept.reference_coverage, kept.nonfinite),
             "gate": _digest(d_student, kept.failing, kept.nonfinite)}
     return {kind: f"{stem}.{keys[kind].hex()}.{kind}.png" for kind in KINDS}, (student, reference)
+
+
+def _scene_files(directory: Path, stem: str, kept, store: PanelStore | None, durable: bool):
+    """One scene's four panels on disk: (kind -> file name, the largest difference, how many were encoded).
+    Under a store, a panel already there under its content's name is kept as is."""
+    names, u8 = _panel_names(stem, kept, store)
+    todo = [k for k in KINDS if store is None or not store.has(directory, names[k])
+            or (k == "difference" and names[k] not in store.largest)]
+    panels = scene_panels(kept, todo, u8) if todo else {}
+    largest = panels.pop("largest") if "largest" in panels else store.largest[names["difference"]]  # type: ignore
+    for kind in todo:
+        _write_png(directory / names[kind], panels[kind], durable)
+    return names, largest, len(todo)
 
 
 def _safe(name: str) -> str:
@@ -122,8 +133,6 @@ def write_report(directory, result: SubmissionResult, course: Course, images: di
     ``store``: grader watch's (:class:`PanelStore`): the panels named by their content, the ones it
     wrote before and still finds kept, nothing fsync'd (a view rewritten on every save); without,
     ``<assignment>.<scene>.<kind>.png`` as docs/report.md names them, each file fsync'd."""
-    from ..images import to_u8
-
     directory = Path(directory)
     images = images or {}
     durable = store is None
@@ -133,6 +142,7 @@ def write_report(directory, result: SubmissionResult, course: Course, images: di
             raise ReportError(f"{directory}: exists and is not a folder")
         directory.mkdir(parents=True, exist_ok=True)
         scene_info, written = {}, set()
+        tasks: list = []  # (the scene's info, its files' stem, its SceneImages)
         for a in result.assignments:
             scenes = _scenes(a.name, course)
             kept_all = images.get(a.name, {})
@@ -154,7 +164,7 @@ def write_report(directory, result: SubmissionResult, course: Course, images: di
                             if frame_images is None:
                                 continue
                             stem = f"{_safe(a.name)}.{_safe(s.name)}_{f.index}"
-                            pixels = to_u8(frame_images.image)
+                            pixels = codes(frame_images.image)
                             name = f"{stem}.frame.png" if store is None else f"{stem}.{_digest(pixels).hex()}.frame.png"
                             if store is None or not store.has(directory, name):
                                 _write_png(directory / name, pixels, durable)
@@ -163,24 +173,17 @@ def write_report(directory, result: SubmissionResult, course: Course, images: di
                             written.add(name)
                 kept = kept_all.get(label)
                 if kept is not None and not s.hidden:  # a hidden scene's pictures never leave the grader
-                    names, u8 = _panel_names(f"{_safe(a.name)}.{_safe(s.name)}", kept, store)
-                    todo = [k for k in KINDS if store is None or not store.has(directory, names[k])
-                            or (k == "difference" and names[k] not in store.largest)]
-                    panels = scene_panels(kept, todo, u8) if todo else {}
-                    if "largest" in panels:
-                        info["largest"] = panels.pop("largest")
-                        if store is not None:
-                            store.largest[names["difference"]] = info["largest"]
-                    elif store is not None:
-                        info["largest"] = store.largest[names["difference"]]
-                    for kind in todo:
-                        _write_png(directory / names[kind], panels[kind], durable)
-                        encoded += 1
-                    info["files"] = dict(names)
-                    written.update(names.values())
+                    tasks.append((info, f"{_safe(a.name)}.{_safe(s.name)}", kept))
                     h, w = kept.image.shape[:2]
                     info["size"] = (w, h)
                 scene_info[(a.name, s.name)] = info
+        done = [_scene_files(directory, stem, kept, store, durable) for _, stem, kept in tasks]
+        for (info, _, _), (names, largest, count) in zip(tasks, done):
+            info["files"], info["largest"] = names, largest
+            written.update(names.values())
+            encoded += count
+            if store is not None:
+                store.largest[names["difference"]] = largest
         sources = {}
         if submission is not None:
             for a in result.assignments:

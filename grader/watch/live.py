@@ -2,11 +2,11 @@
 
 The report on disk stays what ``grader check --report`` writes (plain HTML, no JavaScript).
 Only when this server hands out the page does it add a few lines of script. The script asks
-``/__state?since=G``, which the server holds until the report's generation is no longer G
-(a long poll: the page hears of a rewrite the moment it is published, and an idle page costs
-one request every ``HOLD_S`` seconds); then it fetches ``/__page``, the new index.html with its
-generation in a header, loads every image the new page names, and only then puts the new page
-in place of the old one in one step. A page is never a mix of two runs: each run's panels
+``/__page?since=G``, which the server holds until the report's generation is no longer G (a
+long poll: the page hears of a rewrite the moment it is published, and an idle page costs one
+request every ``HOLD_S`` seconds) and answers with the new index.html, its generation in a
+header; the script loads every image the new page names, and only then puts the new page in
+place of the old one in one step. A page is never a mix of two runs: each run's panels
 have their own file names (grader/report/write.py, PanelStore), the HTML and its generation
 are kept together in memory (``publish``), and an image missing because a later run already
 replaced it sends the script back to ask again. A file:// page cannot ask anything (browsers
@@ -30,8 +30,9 @@ from pathlib import Path
 
 GENERATION_PATH = "/__generation"  # the generation as a number (scripts and tests that only ask)
 STATE_PATH = "/__state"  # ?since=G: {"generation", "run", "written_at"}, once the generation is not G
-PAGE_PATH = "/__page"  # the current index.html as written, generation in X-Grader-Generation
-HOLD_S = 20.0  # the longest a state request is held
+PAGE_PATH = "/__page"  # ?since=G: index.html as published once the generation is not G, its generation in
+#                        X-Grader-Generation (without since: at once)
+HOLD_S = 20.0  # the longest a request with since= is held
 IMMUTABLE = re.compile(r"^/[A-Za-z0-9_-]+\.[A-Za-z0-9_-]+\.[0-9a-f]{16}\.[a-z]+\.png$")  # a panel named by its pixels
 
 RELOAD_SCRIPT = """<script>
@@ -54,15 +55,12 @@ RELOAD_SCRIPT = """<script>
       stamp();
     });
   }
-  function poll() {
-    fetch("%s?since=" + seen, {cache: "no-store"}).then(function (r) { return r.json(); }).then(function (s) {
-      if (s.generation === seen) { return poll(); }
-      return fetch("%s", {cache: "no-store"}).then(function (r) {
-        var generation = Number(r.headers.get("X-Grader-Generation"));
-        return r.text().then(function (html) { return show(html, generation); });
-      }).then(poll, function () { setTimeout(poll, 50); });  // ask again: a newer run is on its way
-    }).catch(function () { setTimeout(poll, 2000); });  // the watch stopped: keep the page, try later
-  }
+  function poll() {  // held by the server until the page is not the one seen
+    fetch("%s?since=" + seen, {cache: "no-store"}).then(function (r) {
+      var generation = Number(r.headers.get("X-Grader-Generation"));
+      return r.text().then(function (html) { return generation === seen ? null : show(html, generation); });
+    }).then(poll, function () { setTimeout(poll, 200); });  // the watch stopped, or an image of a run
+  }                                                         // already replaced: ask again
   stamp();
   poll();
 })();
@@ -71,8 +69,14 @@ RELOAD_SCRIPT = """<script>
 PLACEHOLDER = "<!DOCTYPE html><html><body><p>the report is being written; this page shows it when it is</p></body></html>"
 
 
+def _since(query: str) -> int | None:
+    since = dict(p.partition("=")[::2] for p in query.split("&")).get("since", "")
+    return int(since) if since.lstrip("-").isdigit() else None
+
+
 class _Handler(http.server.SimpleHTTPRequestHandler):
     server_version = "grader-watch"
+    protocol_version = "HTTP/1.1"  # connections kept open: a re-grade's pictures need no new ones
     live: "LiveReport"
     _cache = "no-store"
 
@@ -88,16 +92,16 @@ class _Handler(http.server.SimpleHTTPRequestHandler):
         if path == GENERATION_PATH:
             return self._send(str(self.live.generation).encode(), "text/plain; charset=utf-8")
         if path == STATE_PATH:
-            since = dict(p.partition("=")[::2] for p in query.split("&")).get("since", "")
-            state = self.live.wait(int(since) if since.lstrip("-").isdigit() else None)
+            state = self.live.wait(_since(query))
             return self._send(json.dumps(state).encode(), "application/json")
         if path == PAGE_PATH:
+            self.live.wait(_since(query))
             page, generation = self.live.current()
             return self._send(page, "text/html; charset=utf-8", generation)
         if path in ("/", "/index.html"):
             page, generation = self.live.current()
             text = page.decode("utf-8")
-            script = RELOAD_SCRIPT % (generation, STATE_PATH, PAGE_PATH)
+            script = RELOAD_SCRIPT % (generation, PAGE_PATH)
             text = text.replace("</body>", script + "</body>", 1) if "</body>" in text else text + script
             return self._send(text.encode("utf-8"), "text/html; charset=utf-8", generation)
         if IMMUTABLE.match(path):

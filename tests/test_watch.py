@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -20,6 +21,8 @@ from pathlib import Path
 import pytest
 
 from conftest import ROOT, solution
+
+from grader.bench.browser import CHROMIUM, Chromium
 
 from test_hostile import macro_bomb
 
@@ -223,3 +226,68 @@ def test_unusable_path_exits_2(tmp_path):
     p = subprocess.run([sys.executable, "-m", "grader", "watch", str(tmp_path / "nowhere")], cwd=ROOT,
                        capture_output=True, text=True, timeout=120)
     assert p.returncode == 2 and "no such folder" in p.stderr and "Traceback" not in p.stderr
+
+
+SHOWN_PROBE = """JSON.stringify({shown: window.__graderShown || null, run: document.body.dataset.run || null,
+    badges: Array.from(document.querySelectorAll('section.assignment h2 .badge')).map(b => b.textContent),
+    images: Array.from(document.images).map(i => ({src: i.getAttribute('src'), ok: i.complete && i.naturalWidth > 0}))})"""
+
+
+@pytest.mark.skipif(CHROMIUM is None, reason="no Chromium on PATH (Debian: apt-get install chromium)")
+def test_the_served_page_shows_each_save_in_chromium(folder, tmp_path):
+    """A real watch, its page open in headless Chromium: after each save the page shows that save's run
+    (its outcome, and exactly the pictures its index.html names, all loaded), never one of another run,
+    and only once the writer published it. The times are printed, not asserted (grader bench's job):
+    from the save to the report published (the writer's own clock) and to the page showing it."""
+    report = tmp_path / "report"
+    with Watch(folder, tmp_path / "result.json", "--report", report) as w:
+        w.document(1)
+        wait_for(lambda: "run 1 (start)" in w.stdout)
+        text = w.stdout
+        url = text[text.index("http://127.0.0.1:"):].split()[0]
+        browser = Chromium()
+        try:
+            browser.navigate(url)
+
+            def seen():
+                return json.loads(browser.evaluate(SHOWN_PROBE))
+
+            def until_run(run):
+                deadline = time.monotonic() + DEADLINE_S
+                while (page := seen())["shown"] is None or page["shown"]["run"] < run:
+                    assert time.monotonic() < deadline, f"the page never showed run {run}: {page}"
+                    time.sleep(0.02)
+                return page
+
+            until_run(1)
+            timings = []
+            steps = [(NAN_FRAG, "failed"), (FRAG, "passed"), (BROKEN_FRAG, "compile error"), (FRAG, "passed")]
+            for run, (source, badge) in enumerate(steps, start=2):
+                t0 = time.time()
+                save(folder / "shader.frag", source)
+                w.document(run)
+                page = until_run(run)
+                assert page["shown"]["run"] == run and page["run"] == str(run), page  # that save's run, not a later one
+                assert page["badges"] == [badge], page
+                named = re.findall(r'<img src="([^"]+)"', (report / "index.html").read_text())
+                assert sorted(i["src"] for i in page["images"]) == sorted(named), page  # that run's pictures only
+                assert all(i["ok"] for i in page["images"]), page  # every one of them loaded
+                state = json.loads(urllib.request.urlopen(url + "__state", timeout=30).read())
+                assert state["run"] == run
+                assert page["shown"]["at"] / 1e3 >= state["written_at"] - 0.05  # shown after it was published
+                timings.append((run, state["written_at"] - t0, page["shown"]["at"] / 1e3 - t0))
+            assert browser.console_errors() == []
+            # two saves in a row, the second before the first one's report: the page ends on the second
+            save(folder / "shader.frag", NAN_FRAG)
+            save(folder / "shader.frag", FRAG + "\n// again\n")
+
+            def final():
+                doc = json.loads(w.json_file.read_text())
+                return doc["watch"]["run"] > run and doc["assignments"][0]["status"] == "passed"
+            wait_for(final)
+            page = until_run(json.loads(w.json_file.read_text())["watch"]["run"])
+            assert page["badges"] == ["passed"] and all(i["ok"] for i in page["images"]), page
+        finally:
+            browser.close()
+    for run, written, shown in timings:
+        print(f"run {run}: report published {1e3 * written:.0f} ms after the save, shown {1e3 * shown:.0f} ms")

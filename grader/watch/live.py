@@ -104,6 +104,10 @@ class _Handler(http.server.SimpleHTTPRequestHandler):
             script = RELOAD_SCRIPT % (generation, PAGE_PATH)
             text = text.replace("</body>", script + "</body>", 1) if "</body>" in text else text + script
             return self._send(text.encode("utf-8"), "text/html; charset=utf-8", generation)
+        if path == "/favicon.ico":  # none: said without an error in the page's console
+            self.send_response(204)
+            self.send_header("Content-Length", "0")
+            return self.end_headers()
         if IMMUTABLE.match(path):
             self._cache = "max-age=31536000, immutable"
         return super().do_GET()

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import shutil
 import math
 import os
 from pathlib import Path
@@ -86,13 +87,20 @@ def test_bench_csv_columns_and_values(smoke):
 def test_watch_latency_row_and_target(smoke):
     _, out, _ = smoke
     with open(out / "bench.csv", newline="") as f:
-        (row,) = [r for r in csv.DictReader(f) if r["config"].startswith("watch_")]
+        (row,) = [r for r in csv.DictReader(f) if r["config"].startswith("watch_save_to_json")]
     assert row["config"] == "watch_save_to_json_blinn_phong" and row["cases"] == "3"
     assert 0 < float(row["save_to_file_s"]) <= float(row["save_to_file_max_s"])
     assert row["pareto"] == ""  # a latency, not a configuration on the front
     text = (out / "summary.md").read_text()
     assert "`grader watch`, one assignment (blinn_phong): a save to the rewritten --json FILE" in text
     assert "(target <= 300 ms)" in text
+    if shutil.which("chromium") or shutil.which("chromium-browser") or shutil.which("google-chrome"):
+        with open(out / "bench.csv", newline="") as f:
+            (page,) = [r for r in csv.DictReader(f) if r["config"].startswith("watch_save_to_page")]
+        assert page["config"] == "watch_save_to_page_blinn_phong" and page["cases"] == "3"
+        # the page shows a save after its index.html was rewritten
+        assert 0 < float(page["save_to_file_s"]) <= float(page["save_to_page_s"]) <= float(page["save_to_page_max_s"])
+        assert "`grader watch --report`, one assignment (blinn_phong): a save to the served page" in text
 
 
 def test_broken_case_is_named(smoke):

@@ -553,5 +553,16 @@ def _measure(profile: Profile, corpus: Path, work: Path, log):
                                      log=log)
     except WatchBenchError as exc:
         raise BenchError(str(exc)) from None
+    from .watch import save_to_page_latency
+
+    log("grader watch --report: save -> the served page showing it, in headless Chromium")
+    try:
+        watch["page"] = save_to_page_latency(work / "watch-page", profile.course, profile.assignments[0],
+                                             saves=WATCH_SAVES[profile.name], log=log)
+    except WatchBenchError as exc:
+        raise BenchError(str(exc)) from None
+    except (RuntimeError, TimeoutError, OSError) as exc:  # no Chromium, or one that would not start: said, not fatal
+        watch["page_skipped"] = str(exc)
+        log(f"grader watch --report: not measured ({exc})")
     info["textures"] = textures.to_json() if textures is not None else None
     return renderer, rows, info, ratio, scaling, skips, watch

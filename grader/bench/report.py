@@ -12,8 +12,9 @@ from ..atomic import write_bytes, write_text
 COLUMNS = ["config", "resolution", "msaa", "impl", "region", "window", "time_per_scene_s", "compile_s",
            "first_draw_s", "render_s", "readback_s", "compare_s", "error", "verdict_errors", "mistakes_passed",
            "correct_failed", "cases", "ssim_error", "ssim_error_p90", "pareto", "save_to_file_s",
-           "save_to_file_max_s"]
+           "save_to_file_max_s", "save_to_page_s", "save_to_page_max_s"]
 WATCH_TARGET_S = 0.3  # grader watch: a save to the rewritten --json FILE, one assignment
+WATCH_PAGE_TARGET_S = 0.3  # grader watch --report: a save to the served page showing it (issue 23)
 TEXTURE_TARGET = 1.5  # issue 12: a textured scene costs at most 1.5x the same scene untextured
 
 
@@ -108,10 +109,19 @@ def _ms(x) -> str:
     return "" if x is None or (isinstance(x, float) and math.isnan(x)) else f"{1e3 * x:.2f}"
 
 
-def watch_row(watch: dict) -> dict:
-    """grader watch's latency as a bench.csv row (not a configuration: outside the Pareto front)."""
-    return {"config": f"watch_save_to_json_{watch['assignment']}", "cases": watch["saves"],
-            "save_to_file_s": watch["median_s"], "save_to_file_max_s": watch["max_s"], "pareto": ""}
+def watch_rows(watch: dict) -> list[dict]:
+    """grader watch's latencies as bench.csv rows (not configurations: outside the Pareto front): a save to
+    the rewritten --json FILE; with a page measured, a save to the served page showing it (and, in that
+    row, to its index.html rewritten)."""
+    rows = [{"config": f"watch_save_to_json_{watch['assignment']}", "cases": watch["saves"],
+             "save_to_file_s": watch["median_s"], "save_to_file_max_s": watch["max_s"], "pareto": ""}]
+    page = watch.get("page")
+    if page:
+        rows.append({"config": f"watch_save_to_page_{page['assignment']}", "cases": page["saves"],
+                     "save_to_file_s": page["written_median_s"], "save_to_file_max_s": page["written_max_s"],
+                     "save_to_page_s": page["page_median_s"], "save_to_page_max_s": page["page_max_s"],
+                     "pareto": ""})
+    return rows
 
 
 def summary(rows, ratio, scaling, slopes, skips, meta, watch=None) -> tuple[str, dict]:
@@ -144,6 +154,20 @@ def summary(rows, ratio, scaling, slopes, skips, meta, watch=None) -> tuple[str,
                      f"{1e3 * watch['max_s']:.0f} ms; passing version {1e3 * watch['passing_median_s']:.0f} ms, "
                      f"failing with a hint {1e3 * watch['failing_median_s']:.0f} ms) (target <= "
                      f"{1e3 * WATCH_TARGET_S:.0f} ms): {'holds' if targets['watch'] else 'MISSED'}")
+        page = watch.get("page")
+        if page:
+            targets["watch_page"] = page["page_median_s"] <= WATCH_PAGE_TARGET_S
+            lines.append(f"- `grader watch --report`, one assignment ({page['assignment']}): a save to the served page "
+                         f"showing it in headless Chromium {1e3 * page['page_median_s']:.0f} ms median over "
+                         f"{page['saves']} saves (max {1e3 * page['page_max_s']:.0f} ms; passing version "
+                         f"{1e3 * page['page_passing_median_s']:.0f} ms, failing "
+                         f"{1e3 * page['page_failing_median_s']:.0f} ms; in the same run --json FILE "
+                         f"{1e3 * page['json_median_s']:.0f} ms, index.html rewritten "
+                         f"{1e3 * page['written_median_s']:.0f} ms; {page['late_at_target']} of {page['saves']} "
+                         f"saves later than the target) (target <= {1e3 * WATCH_PAGE_TARGET_S:.0f} ms): "
+                         f"{'holds' if targets['watch_page'] else 'MISSED'}")
+        elif watch.get("page_skipped"):
+            lines.append(f"- `grader watch --report`: the page not measured ({watch['page_skipped']})")
     tex = meta.get("textures")
     if tex:
         t, u = tex["textured"], tex["plain"]
@@ -222,7 +246,7 @@ def summary(rows, ratio, scaling, slopes, skips, meta, watch=None) -> tuple[str,
 
 def write_outputs(out: Path, rows, ratio, scaling, slopes, skips, meta, watch=None) -> dict:
     pareto(rows)
-    write_text(out / "bench.csv", csv_text(rows + ([watch_row(watch)] if watch else []), COLUMNS))
+    write_text(out / "bench.csv", csv_text(rows + (watch_rows(watch) if watch else []), COLUMNS))
     write_text(out / "scaling.csv", csv_text(scaling, ["curve", "x", "jobs", "seconds", "cpu_s", "load"]))
     write_text(out / "skips.csv", csv_text([{"skip": n, "with_s": a, "without_s": b, "unit": u}
                                             for n, a, b, u in skips], ["skip", "with_s", "without_s", "unit"]))

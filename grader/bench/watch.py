@@ -217,6 +217,8 @@ def save_to_page_latency(work: Path, course, assignment: str = "blinn_phong", sa
                    "page_s": t_page - t0}
             if shown and shown.get("run") == k + 2:  # the page's own time: when it swapped that run in
                 row["page_own_s"] = shown["at"] / 1e3 - w0
+                if shown.get("received"):  # when the page's new HTML had arrived, before its pictures
+                    row["page_received_s"] = shown["received"] / 1e3 - w0
             if k == 0:
                 continue  # the first save after start-up: llvmpipe and Python still warming
             rows.append(row)
@@ -242,7 +244,7 @@ def save_to_page_latency(work: Path, course, assignment: str = "blinn_phong", sa
         return (statistics.median(values), max(values)) if values else (None, None)
 
     result: dict = {"assignment": assignment, "saves": len(rows), "rows": rows}
-    for key in ("json_s", "written_s", "page_s", "page_own_s"):
+    for key in ("json_s", "written_s", "page_s", "page_own_s", "page_received_s"):
         result[f"{key[:-2]}_median_s"], result[f"{key[:-2]}_max_s"] = stats(key)
     result["page_passing_median_s"], _ = stats("page_s", False)
     result["page_failing_median_s"], _ = stats("page_s", True)

@@ -38,10 +38,12 @@ IMMUTABLE = re.compile(r"^/[A-Za-z0-9_-]+\.[A-Za-z0-9_-]+\.[0-9a-f]{16}\.[a-z]+\
 RELOAD_SCRIPT = """<script>
 (function () {  // added by grader watch: each re-grade shown in place once its page and pictures are loaded
   var seen = %d;
-  function stamp() {  // which run is on the screen since when (the bench and the tests read it)
-    window.__graderShown = {generation: seen, run: Number(document.body.dataset.run || 0), at: Date.now()};
+  function stamp(received) {  // which run is on the screen since when, and when its page came (the bench reads it)
+    window.__graderShown = {generation: seen, run: Number(document.body.dataset.run || 0), at: Date.now(),
+                            received: received || null};
   }
   function show(html, generation) {
+    var received = Date.now();
     var doc = new DOMParser().parseFromString(html, "text/html");
     var loads = Array.from(doc.images).map(function (i) {
       var image = new Image();
@@ -52,7 +54,7 @@ RELOAD_SCRIPT = """<script>
       document.title = doc.title;
       document.body.replaceWith(document.adoptNode(doc.body));
       seen = generation;
-      stamp();
+      stamp(received);
     });
   }
   function poll() {  // held by the server until the page is not the one seen
@@ -77,6 +79,9 @@ def _since(query: str) -> int | None:
 class _Handler(http.server.SimpleHTTPRequestHandler):
     server_version = "grader-watch"
     protocol_version = "HTTP/1.1"  # connections kept open: a re-grade's pictures need no new ones
+    # the headers and the body are two writes: with Nagle's algorithm the body waited for the browser's
+    # delayed ACK of the headers, 40 ms on Linux, on every answer of a kept-open connection
+    disable_nagle_algorithm = True
     live: "LiveReport"
     _cache = "no-store"
 

@@ -335,3 +335,62 @@ def test_a_warning_line_is_marked_as_a_warning_not_an_error():
     error = dict(warn, severity="error", message="boom")
     html = source_block("shader.frag", lines, [warn, error], "blinn_phong")
     assert '<tr class="hl" ' in html  # an error on the line: the line is an error's
+
+
+def test_quick_png_is_a_lossless_png():
+    from grader.images import quick_png_bytes
+
+    rng = np.random.default_rng(7)
+    for shape in ((256, 256, 3), (1, 1, 3), (3, 7, 3), (211, 200, 3)):
+        a = rng.integers(0, 256, shape).astype(np.uint8)
+        with Image.open(io.BytesIO(quick_png_bytes(a))) as im:
+            assert im.format == "PNG" and im.mode == "RGB" and np.array_equal(np.asarray(im), a)
+
+
+def test_the_panels_are_the_pixels_they_were():
+    """codes() and the table-driven heat map give what to_u8 and heat_colour give, on a quantised image."""
+    from grader.compare import quantize
+    from grader.images import to_u8
+    from grader.report.panels import BACKGROUND, HEAT_TABLE, codes, heat_map
+
+    rng = np.random.default_rng(3)
+    image = quantize(rng.uniform(-0.2, 1.2, (32, 32, 3)).astype(np.float32))
+    reference = quantize(rng.uniform(0, 1, (32, 32, 3)).astype(np.float32))
+    raw = image.copy()
+    raw[0, 0] = np.nan
+    assert np.array_equal(codes(image), to_u8(image)) and np.array_equal(codes(raw), to_u8(raw))
+    assert np.array_equal(HEAT_TABLE, heat_colour(np.arange(256)))
+    cover = rng.uniform(size=(32, 32)) < 0.5
+    none = np.zeros((32, 32), bool)
+    heat, largest = heat_map(image, reference, cover, none, none)
+    units = np.abs(to_u8(image).astype(int) - to_u8(reference).astype(int)).max(axis=2)
+    assert np.array_equal(heat[cover], heat_colour(units)[cover]) and (heat[~cover] == BACKGROUND).all()
+    assert largest == units[cover].max()
+
+
+def test_under_watch_only_changed_panels_are_written_under_new_names(tmp_path, worker, write_submission):
+    """grader watch's PanelStore: the second write of the same result encodes nothing; another render
+    gives the changed panels new names (its reference keeps its file) and removes the old ones."""
+    from grader.report import PanelStore
+
+    vert, frag = solution("blinn_phong")
+    wrong = frag.replace("pow(max(dot(n, h), 0.0), shininess)", "pow(dot(n, h), shininess)")
+    first = graded(worker, write_submission({"blinn_phong": (vert, frag)}), "blinn_phong")
+    second = graded(worker, write_submission({"blinn_phong": (vert, wrong)}, tmp_path / "second"), "blinn_phong")
+    folder, store = tmp_path / "watched", PanelStore()
+    write_report(folder, first.result, COURSE, first.images, store=store)
+    before = {p.name: p.stat().st_mtime_ns for p in folder.glob("*.png")}
+    assert store.encoded == len(before) > 0
+    assert all(re.fullmatch(r"blinn_phong\.[A-Za-z0-9_]+\.[0-9a-f]{16}\.[a-z]+\.png", n) for n in before), before
+    write_report(folder, first.result, COURSE, first.images, store=store)
+    assert store.encoded == 0 and {p.name: p.stat().st_mtime_ns for p in folder.glob("*.png")} == before
+    index = write_report(folder, second.result, COURSE, second.images, store=store)
+    after = {p.name for p in folder.glob("*.png")}
+    page, _ = assert_images_exist(index)
+    assert set(page.images) == after  # the old run's panels are gone, every panel the page names is there
+    kept = after & set(before)
+    assert kept and all(n.endswith(".reference.png") for n in kept)  # the references, unchanged
+    assert store.encoded == len(after - set(before))
+    # the one-off report keeps its documented names
+    plain = write_report(tmp_path / "plain", second.result, COURSE, second.images)
+    assert (plain.parent / "blinn_phong.rotated_camera.gate.png").is_file()

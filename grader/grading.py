@@ -50,6 +50,40 @@ class SceneImages:
     failing: np.ndarray  # pixels the tolerance gate rejected
     nonfinite: np.ndarray  # NaN or Inf in the student's float output
 
+    # Pickled (the worker's pipe, grader check/watch --report) as 8-bit codes where an image is exactly its
+    # codes / 255 (a quantised render or reference: always, but checked), masks as bits: 0.43 against 1.8 MB
+    # a 256x256 scene, and unpickled to the same float32 arrays and bool masks.
+    def __getstate__(self) -> dict:
+        return {name: _pack(value) for name, value in vars(self).items()}
+
+    def __setstate__(self, state: dict) -> None:
+        self.__dict__.update({name: _unpack(value) for name, value in state.items()})
+
+
+def _pack(a):
+    a = np.asarray(a)
+    if a.dtype == np.bool_:
+        return ("bits", a.shape, np.packbits(a, axis=None))
+    if a.dtype == np.float32:
+        q = np.fmax(a, np.float32(0.0))
+        np.fmin(q, np.float32(1.0), out=q)
+        q *= np.float32(255.0)
+        np.rint(q, out=q)
+        codes = q.astype(np.uint8)
+        if np.array_equal(codes.astype(np.float32) / np.float32(255.0), a):  # NaN or an unquantised value: as is
+            return ("codes", codes)
+    return ("raw", a)
+
+
+def _unpack(packed):
+    kind = packed[0]
+    if kind == "bits":
+        shape = packed[1]
+        return np.unpackbits(packed[2], count=int(np.prod(shape))).reshape(shape).astype(np.bool_)
+    if kind == "codes":
+        return packed[1].astype(np.float32) / np.float32(255.0)
+    return packed[1]
+
 
 @dataclass
 class Outcome:

@@ -394,3 +394,29 @@ def test_under_watch_only_changed_panels_are_written_under_new_names(tmp_path, w
     # the one-off report keeps its documented names
     plain = write_report(tmp_path / "plain", second.result, COURSE, second.images)
     assert (plain.parent / "blinn_phong.rotated_camera.gate.png").is_file()
+
+
+def test_scene_images_cross_the_pipe_compactly_and_unchanged():
+    """SceneImages pickle as 8-bit codes and bits (the worker's pipe under --report) and come back equal,
+    dtype and all; an image that is not exactly codes / 255 (NaN, an unquantised value) goes as it is."""
+    import pickle
+
+    from grader.compare import quantize
+    from grader.grading import SceneImages
+
+    rng = np.random.default_rng(5)
+    image = quantize(rng.uniform(-0.1, 1.1, (64, 48, 3)).astype(np.float32))
+    odd = image.copy()
+    odd[1, 2, 0] = np.float32(0.5)  # not k/255
+    nan = image.copy()
+    nan[3, 3, 1] = np.nan
+    masks = [rng.uniform(size=(64, 48)) < p for p in (0.5, 0.4, 0.1, 0.01)]
+    for picture in (image, odd, nan):
+        kept = SceneImages(picture, quantize(rng.uniform(0, 1, (64, 48, 3)).astype(np.float32)), *masks)
+        data = pickle.dumps(kept, protocol=pickle.HIGHEST_PROTOCOL)
+        back = pickle.loads(data)
+        for name in ("image", "reference", "coverage", "reference_coverage", "failing", "nonfinite"):
+            a, b = getattr(kept, name), getattr(back, name)
+            assert a.dtype == b.dtype and a.shape == b.shape and np.array_equal(a, b, equal_nan=True), name
+        if picture is image:
+            assert len(data) < 0.3 * sum(getattr(kept, n).nbytes for n in vars(kept))

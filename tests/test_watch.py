@@ -11,6 +11,7 @@ from __future__ import annotations
 import json
 import os
 import re
+import shutil
 import signal
 import subprocess
 import sys
@@ -21,8 +22,6 @@ from pathlib import Path
 import pytest
 
 from conftest import ROOT, solution
-
-from grader.bench.browser import CHROMIUM, Chromium
 
 from test_hostile import macro_bomb
 
@@ -233,12 +232,18 @@ SHOWN_PROBE = """JSON.stringify({shown: window.__graderShown || null, run: docum
     images: Array.from(document.images).map(i => ({src: i.getAttribute('src'), ok: i.complete && i.naturalWidth > 0}))})"""
 
 
-@pytest.mark.skipif(CHROMIUM is None, reason="no Chromium on PATH (Debian: apt-get install chromium)")
+CHROMIUM = next((n for n in ("chromium", "chromium-browser", "google-chrome") if shutil.which(n)), None)
+
+
+@pytest.mark.skipif(CHROMIUM is None or os.name != "posix",
+                    reason="no Chromium on PATH (Debian: apt-get install chromium), or not POSIX (its driver's pipes)")
 def test_the_served_page_shows_each_save_in_chromium(folder, tmp_path):
     """A real watch, its page open in headless Chromium: after each save the page shows that save's run
     (its outcome, and exactly the pictures its index.html names, all loaded), never one of another run,
     and only once the writer published it. The times are printed, not asserted (grader bench's job):
     from the save to the report published (the writer's own clock) and to the page showing it."""
+    from grader.bench.browser import Chromium
+
     report = tmp_path / "report"
     with Watch(folder, tmp_path / "result.json", "--report", report) as w:
         w.document(1)

@@ -561,7 +561,7 @@ def _measure(profile: Profile, corpus: Path, work: Path, log):
                                              saves=WATCH_SAVES[profile.name], log=log)
     except WatchBenchError as exc:
         raise BenchError(str(exc)) from None
-    except (RuntimeError, TimeoutError, OSError) as exc:  # no Chromium, or one that would not start: said, not fatal
+    except (RuntimeError, TimeoutError, OSError, ImportError) as exc:  # no Chromium (or not POSIX), or it would not start
         watch["page_skipped"] = str(exc)
         log(f"grader watch --report: not measured ({exc})")
     info["textures"] = textures.to_json() if textures is not None else None

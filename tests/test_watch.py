@@ -8,6 +8,7 @@ result belongs to, so a slow machine only makes the test wait longer.
 
 from __future__ import annotations
 
+import http.client
 import json
 import os
 import re
@@ -191,7 +192,14 @@ def test_live_report_reloads_after_a_save(folder, tmp_path):
         assert headers["Cache-Control"] == "no-store" and headers["X-Grader-Generation"] == generation
         # a panel is named by its pixels: the browser may keep it; the page itself never
         panel = next(p.name for p in report.glob("blinn_phong.*.gate.png"))
-        assert get(panel)[1]["Cache-Control"] == "max-age=31536000, immutable"
+        # on one kept-open connection, as a browser asks: a panel is immutable, the page after it is not
+        connection = http.client.HTTPConnection(url.split("//")[1].rstrip("/"), timeout=30)
+        for path, expected in ((panel, "max-age=31536000, immutable"), ("", "no-store"), ("__page", "no-store")):
+            connection.request("GET", "/" + path)
+            answer = connection.getresponse()
+            answer.read()
+            assert answer.getheader("Cache-Control") == expected, path
+        connection.close()
         state, _ = get(f"__state?since={int(generation) - 1}")  # not the generation asked about: at once
         assert json.loads(state)["generation"] == int(generation) and json.loads(state)["run"] == 1
         save(folder / "shader.frag", NAN_FRAG)

@@ -93,6 +93,7 @@ class _Handler(http.server.SimpleHTTPRequestHandler):
         pass
 
     def do_GET(self):
+        self._cache = "no-store"  # one handler answers every request of a kept-open connection: reset each time
         path, _, query = self.path.partition("?")
         if path == GENERATION_PATH:
             return self._send(str(self.live.generation).encode(), "text/plain; charset=utf-8")

@@ -91,9 +91,9 @@ def test_report_has_no_horizontal_scroll_at_phone_width(browser, failing_report)
     try:
         browser.events.clear()
         seen = browser.open(failing_report)
-        widths = json.loads(browser.call("Runtime.evaluate", session=True, expression=OVERFLOW_PROBE,
+        widths = json.loads(browser.command("Runtime.evaluate", session=True, expression=OVERFLOW_PROBE,
                                          returnByValue=True)["result"]["value"])
-        shot = browser.call("Page.captureScreenshot", session=True, format="png",
+        shot = browser.command("Page.captureScreenshot", session=True, format="png",
                             captureBeyondViewport=True)["data"]
     finally:
         browser.resize(WIDTH, HEIGHT)
@@ -115,7 +115,7 @@ def test_the_overflow_probe_notices_a_wide_page(browser, failing_report, tmp_pat
     browser.resize(PHONE, 900)
     try:
         browser.open(wide / failing_report.name)
-        widths = json.loads(browser.call("Runtime.evaluate", session=True, expression=OVERFLOW_PROBE,
+        widths = json.loads(browser.command("Runtime.evaluate", session=True, expression=OVERFLOW_PROBE,
                                          returnByValue=True)["result"]["value"])
     finally:
         browser.resize(WIDTH, HEIGHT)
@@ -145,9 +145,9 @@ def test_at_phone_width_the_render_and_the_reference_sit_side_by_side(browser, f
     browser.resize(PHONE, 900)
     try:
         browser.open(failing_report)
-        scenes = json.loads(browser.call("Runtime.evaluate", session=True, expression=LAYOUT_PROBE,
+        scenes = json.loads(browser.command("Runtime.evaluate", session=True, expression=LAYOUT_PROBE,
                                          returnByValue=True)["result"]["value"])
-        view = browser.call("Runtime.evaluate", session=True, returnByValue=True,
+        view = browser.command("Runtime.evaluate", session=True, returnByValue=True,
                             expression="document.documentElement.clientWidth")["result"]["value"]
     finally:
         browser.resize(WIDTH, HEIGHT)

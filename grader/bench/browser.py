@@ -54,14 +54,14 @@ class Chromium:
         os.close(hi_out)
         self._buf, self._id = b"", 0
         self.events: list[dict] = []
-        target = self.call("Target.createTarget", url="about:blank")["targetId"]
-        self.session = self.call("Target.attachToTarget", targetId=target, flatten=True)["sessionId"]
+        target = self.command("Target.createTarget", url="about:blank")["targetId"]
+        self.session = self.command("Target.attachToTarget", targetId=target, flatten=True)["sessionId"]
         for domain in ("Page", "Runtime", "Log"):
-            self.call(f"{domain}.enable", session=True)
+            self.command(f"{domain}.enable", session=True)
         self.resize(WIDTH, HEIGHT)
 
     def resize(self, width: int, height: int, mobile: bool = False) -> None:
-        self.call("Emulation.setDeviceMetricsOverride", session=True, width=width, height=height,
+        self.command("Emulation.setDeviceMetricsOverride", session=True, width=width, height=height,
                   deviceScaleFactor=1, mobile=mobile)
 
     def _read(self) -> dict:
@@ -76,7 +76,7 @@ class Chromium:
         raw, self._buf = self._buf.split(b"\0", 1)
         return json.loads(raw)
 
-    def call(self, method: str, session: bool = False, **params):
+    def command(self, method: str, session: bool = False, **params):  # not call(): a worker job's name there
         self._id += 1
         msg = {"id": self._id, "method": method, "params": params}
         if session:
@@ -113,16 +113,16 @@ class Chromium:
 
     def open(self, path: Path) -> dict:
         """Load a file, wait for its load event (images included), return what the probe saw."""
-        self.call("Page.navigate", session=True, url=path.resolve().as_uri())
+        self.command("Page.navigate", session=True, url=path.resolve().as_uri())
         self.wait_for("Page.loadEventFired")
-        images = json.loads(self.call("Runtime.evaluate", session=True, expression=IMAGES_PROBE,
+        images = json.loads(self.command("Runtime.evaluate", session=True, expression=IMAGES_PROBE,
                                       returnByValue=True)["result"]["value"])
-        shot = base64.b64decode(self.call("Page.captureScreenshot", session=True, format="png")["data"])
+        shot = base64.b64decode(self.command("Page.captureScreenshot", session=True, format="png")["data"])
         return {"images": images, "errors": self.console_errors(), "screenshot": shot}
 
     def close(self):
         try:
-            self.call("Browser.close")
+            self.command("Browser.close")
         except Exception:
             pass
         try:
@@ -136,10 +136,10 @@ class Chromium:
 
     def evaluate(self, expression: str):
         """The value of a JavaScript expression in the page (JSON-serialisable)."""
-        answer = self.call("Runtime.evaluate", session=True, expression=expression, returnByValue=True)
+        answer = self.command("Runtime.evaluate", session=True, expression=expression, returnByValue=True)
         return answer["result"].get("value")
 
     def navigate(self, url: str) -> None:
         """Go to ``url`` and wait for its load event."""
-        self.call("Page.navigate", session=True, url=url)
+        self.command("Page.navigate", session=True, url=url)
         self.wait_for("Page.loadEventFired")

@@ -248,7 +248,7 @@ CHROMIUM = next((n for n in ("chromium", "chromium-browser", "google-chrome") if
 def test_the_served_page_shows_each_save_in_chromium(folder, tmp_path):
     """A real watch, its page open in headless Chromium: after each save the page shows that save's run
     (its outcome, and exactly the pictures its index.html names, all loaded), never one of another run,
-    and only once the writer published it. The times are printed, not asserted (grader bench's job):
+    and the generation the writer published for it. The times are printed, not asserted (grader bench's job):
     from the save to the report published (the writer's own clock) and to the page showing it."""
     from grader.bench.browser import Chromium
 
@@ -287,7 +287,9 @@ def test_the_served_page_shows_each_save_in_chromium(folder, tmp_path):
                 assert all(i["ok"] for i in page["images"]), page  # every one of them loaded
                 state = json.loads(urllib.request.urlopen(url + "__state", timeout=30).read())
                 assert state["run"] == run
-                assert page["shown"]["at"] / 1e3 >= state["written_at"] - 0.05  # shown after it was published
+                # what the writer published for that run, not an earlier or a half-written state of it (compared by
+                # generation: the browser's clock and ours can disagree by seconds after a clock step)
+                assert page["shown"]["generation"] == state["generation"], (page["shown"], state)
                 timings.append((run, state["written_at"] - t0, page["shown"]["at"] / 1e3 - t0))
             assert browser.console_errors() == []
             # two saves in a row, the second before the first one's report: the page ends on the second

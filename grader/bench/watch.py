@@ -12,10 +12,12 @@ a read sees the old or the new one; it is read only when its inode, mtime or siz
 The page (:func:`save_to_page_latency`): the same saves under ``--report DIR``, the served page open in
 headless Chromium (grader/bench/browser.py). A save is answered on the page when its headline says that
 save's outcome (the two versions alternate: "1 of 1" and "0 of 1 assignment passed") and every image on it
-has loaded; the page is asked every 10 ms, so that time is late by up to 10 ms and the time a question
-takes. ``written`` is when DIR/index.html was replaced (its inode, polled every 2 ms), and where the page
-stamps its own run (``window.__graderShown``: when it put that run on the screen, by the page's clock,
-the same wall clock), that time too.
+has loaded; the page is asked every 10 ms once FILE holds the save (not while it grades: each question
+costs Chromium and this process CPU the watch would lack), so that time is late by up to 10 ms and the
+time a question takes. ``written`` is when DIR/index.html was replaced (its inode, polled every 2 ms), and where the page
+stamps its own run (``window.__graderShown``: when it put that run on the screen), that time too, by the
+browser's clock: after the machine's clock is stepped that clock can be seconds off ours (seen once: 5.0 s
+stamped, 0.84 s asked), so the medians reported are the asked times.
 """
 
 from __future__ import annotations
@@ -203,9 +205,9 @@ def save_to_page_latency(work: Path, course, assignment: str = "blinn_phong", sa
                             t_json = now
                 if t_written is None and t_json is not None and _stamp(index) != before:
                     t_written = now
-                if now >= next_probe:
+                if t_json is not None and now >= next_probe:  # not while it grades: the probe costs Chromium CPU
                     seen = json.loads(browser.evaluate(PAGE_PROBE))
-                    if seen["headline"].startswith(expected) and seen["loaded"] and t_json is not None:
+                    if seen["headline"].startswith(expected) and seen["loaded"]:
                         t_page = time.perf_counter()
                         shown = seen.get("shown")
                     next_probe = time.perf_counter() + PAGE_POLL_S

@@ -8,8 +8,11 @@ result belongs to, so a slow machine only makes the test wait longer.
 
 from __future__ import annotations
 
+import http.client
 import json
 import os
+import re
+import shutil
 import signal
 import subprocess
 import sys
@@ -181,19 +184,35 @@ def test_live_report_reloads_after_a_save(folder, tmp_path):
 
         def get(path):
             with urllib.request.urlopen(url + path, timeout=30) as r:
-                return r.read().decode(), r.headers
+                return r.read().decode(errors="replace"), r.headers
 
         page, headers = get("")
         generation, _ = get("__generation")
-        assert "location.reload()" in page and f'var seen = "{generation}"' in page
-        assert headers["Cache-Control"] == "no-store"
+        assert f"var seen = {generation};" in page and "/__page?since=" in page and 'data-run="1"' in page
+        assert headers["Cache-Control"] == "no-store" and headers["X-Grader-Generation"] == generation
+        # a panel is named by its pixels: the browser may keep it; the page itself never
+        panel = next(p.name for p in report.glob("blinn_phong.*.gate.png"))
+        # on one kept-open connection, as a browser asks: a panel is immutable, the page after it is not
+        connection = http.client.HTTPConnection(url.split("//")[1].rstrip("/"), timeout=30)
+        for path, expected in ((panel, "max-age=31536000, immutable"), ("", "no-store"), ("__page", "no-store")):
+            connection.request("GET", "/" + path)
+            answer = connection.getresponse()
+            answer.read()
+            assert answer.getheader("Cache-Control") == expected, path
+        connection.close()
+        state, _ = get(f"__state?since={int(generation) - 1}")  # not the generation asked about: at once
+        assert json.loads(state)["generation"] == int(generation) and json.loads(state)["run"] == 1
         save(folder / "shader.frag", NAN_FRAG)
         w.document(2)
-        deadline = time.monotonic() + DEADLINE_S  # the page is rewritten after FILE
-        while get("__generation")[0] == generation and time.monotonic() < deadline:
-            time.sleep(0.05)
-        assert int(get("__generation")[0]) > int(generation)
-        assert "failed" in get("")[0]
+        # held until the report of run 2 is published (the page is rewritten after FILE)
+        state = json.loads(get(f"__state?since={generation}")[0])
+        while state["run"] < 2:
+            state = json.loads(get(f"__state?since={state['generation']}")[0])
+        assert state["generation"] > int(generation)
+        page, headers = get(f"__page?since={generation}")  # held until a newer page, then that page
+        assert "<script" not in page and 'data-run="2"' in page and "failed" in page  # the page as written
+        assert int(headers["X-Grader-Generation"]) == state["generation"]
+        assert "watch run 2 (shader.frag)" in page
         with pytest.raises(urllib.error.HTTPError):
             get("../result.json")  # only the report folder is served
 
@@ -214,3 +233,76 @@ def test_unusable_path_exits_2(tmp_path):
     p = subprocess.run([sys.executable, "-m", "grader", "watch", str(tmp_path / "nowhere")], cwd=ROOT,
                        capture_output=True, text=True, timeout=120)
     assert p.returncode == 2 and "no such folder" in p.stderr and "Traceback" not in p.stderr
+
+
+SHOWN_PROBE = """JSON.stringify({shown: window.__graderShown || null, run: document.body.dataset.run || null,
+    badges: Array.from(document.querySelectorAll('section.assignment h2 .badge')).map(b => b.textContent),
+    images: Array.from(document.images).map(i => ({src: i.getAttribute('src'), ok: i.complete && i.naturalWidth > 0}))})"""
+
+
+CHROMIUM = next((n for n in ("chromium", "chromium-browser", "google-chrome") if shutil.which(n)), None)
+
+
+@pytest.mark.skipif(CHROMIUM is None or os.name != "posix",
+                    reason="no Chromium on PATH (Debian: apt-get install chromium), or not POSIX (its driver's pipes)")
+def test_the_served_page_shows_each_save_in_chromium(folder, tmp_path):
+    """A real watch, its page open in headless Chromium: after each save the page shows that save's run
+    (its outcome, and exactly the pictures its index.html names, all loaded), never one of another run,
+    and the generation the writer published for it. The times are printed, not asserted (grader bench's job):
+    from the save to the report published (the writer's own clock) and to the page showing it."""
+    from grader.bench.browser import Chromium
+
+    report = tmp_path / "report"
+    with Watch(folder, tmp_path / "result.json", "--report", report) as w:
+        w.document(1)
+        wait_for(lambda: "run 1 (start)" in w.stdout)
+        text = w.stdout
+        url = text[text.index("http://127.0.0.1:"):].split()[0]
+        browser = Chromium()
+        try:
+            browser.navigate(url)
+
+            def seen():
+                return json.loads(browser.evaluate(SHOWN_PROBE))
+
+            def until_run(run):
+                deadline = time.monotonic() + DEADLINE_S
+                while (page := seen())["shown"] is None or page["shown"]["run"] < run:
+                    assert time.monotonic() < deadline, f"the page never showed run {run}: {page}"
+                    time.sleep(0.02)
+                return page
+
+            until_run(1)
+            timings = []
+            steps = [(NAN_FRAG, "failed"), (FRAG, "passed"), (BROKEN_FRAG, "compile error"), (FRAG, "passed")]
+            for run, (source, badge) in enumerate(steps, start=2):
+                t0 = time.time()
+                save(folder / "shader.frag", source)
+                w.document(run)
+                page = until_run(run)
+                assert page["shown"]["run"] == run and page["run"] == str(run), page  # that save's run, not a later one
+                assert page["badges"] == [badge], page
+                named = re.findall(r'<img src="([^"]+)"', (report / "index.html").read_text())
+                assert sorted(i["src"] for i in page["images"]) == sorted(named), page  # that run's pictures only
+                assert all(i["ok"] for i in page["images"]), page  # every one of them loaded
+                state = json.loads(urllib.request.urlopen(url + "__state", timeout=30).read())
+                assert state["run"] == run
+                # what the writer published for that run, not an earlier or a half-written state of it (compared by
+                # generation: the browser's clock and ours can disagree by seconds after a clock step)
+                assert page["shown"]["generation"] == state["generation"], (page["shown"], state)
+                timings.append((run, state["written_at"] - t0, page["shown"]["at"] / 1e3 - t0))
+            assert browser.console_errors() == []
+            # two saves in a row, the second before the first one's report: the page ends on the second
+            save(folder / "shader.frag", NAN_FRAG)
+            save(folder / "shader.frag", FRAG + "\n// again\n")
+
+            def final():
+                doc = json.loads(w.json_file.read_text())
+                return doc["watch"]["run"] > run and doc["assignments"][0]["status"] == "passed"
+            wait_for(final)
+            page = until_run(json.loads(w.json_file.read_text())["watch"]["run"])
+            assert page["badges"] == ["passed"] and all(i["ok"] for i in page["images"]), page
+        finally:
+            browser.close()
+    for run, written, shown in timings:
+        print(f"run {run}: report published {1e3 * written:.0f} ms after the save, shown {1e3 * shown:.0f} ms")

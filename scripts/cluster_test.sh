@@ -36,6 +36,9 @@ since() { awk -v a="$1" -v b="$(now)" 'BEGIN { printf "%.1f", b - a }'; }
 
 [ "$(id -u)" = 0 ] || die "run it as root (it starts munged, slurmctld and slurmd)"
 [ -x "$PYTHON" ] || die "no Python at $PYTHON: run 'make venv' or set PYTHON"
+# the jobs run in their own folders: a relative PYTHON (make's .venv/bin/python) made absolute, the venv's
+# link kept as it is (resolving it would leave the venv)
+PYTHON=$(cd "$(dirname "$PYTHON")" && pwd)/$(basename "$PYTHON")
 if [ -n "$FAIL_SHARD" ]; then
     [[ "$FAIL_SHARD" =~ ^[1-9][0-9]*$ ]] && [ "$FAIL_SHARD" -le "$SHARDS" ] \
         || die "FAIL_SHARD=$FAIL_SHARD: a shard between 1 and SHARDS ($SHARDS)"

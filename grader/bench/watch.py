@@ -73,17 +73,34 @@ def _wait_for_run(target: Path, run: int, proc) -> float:
     raise WatchBenchError(f"grader watch did not write run {run} within {WAIT_S:.0f} s")
 
 
-def save_to_file_latency(work: Path, course, assignment: str = "blinn_phong", saves: int = 9, log=None) -> dict:
-    """Median and max seconds from a save to the rewritten FILE, over ``saves`` saves (after the first grade),
-    of `grader watch` on a solution of ``course`` (a grader.course.Course)."""
+def _watched_folder(work: Path, course, assignment: str):
+    """The folder the bench's watch grades, holding ``assignment``'s solution: (folder, the fragment shader's
+    file name, the solution's fragment shader, a failing version of it: pow() of an unclamped n·h)."""
     folder = work / "watched"
     folder.mkdir(parents=True, exist_ok=True)
     vert_name, frag_name = course.shader_files(assignment)
     vert = (course.solutions_dir / assignment / vert_name).read_text()
     frag = (course.solutions_dir / assignment / frag_name).read_text()
-    wrong = frag.replace("max(dot(n, h), 0.0)", "dot(n, h)")
     (folder / vert_name).write_text(vert)
     (folder / frag_name).write_text(frag)
+    return folder, frag_name, frag, frag.replace("max(dot(n, h), 0.0)", "dot(n, h)")
+
+
+def _stop(proc) -> None:
+    """Stop a bench's grader watch as Ctrl-C does, killed after 30 s."""
+    if proc.poll() is None:
+        os.killpg(proc.pid, signal.SIGINT)
+        try:
+            proc.wait(30)
+        except subprocess.TimeoutExpired:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()
+
+
+def save_to_file_latency(work: Path, course, assignment: str = "blinn_phong", saves: int = 9, log=None) -> dict:
+    """Median and max seconds from a save to the rewritten FILE, over ``saves`` saves (after the first grade),
+    of `grader watch` on a solution of ``course`` (a grader.course.Course)."""
+    folder, frag_name, frag, wrong = _watched_folder(work, course, assignment)
     target = work / "watch.json"
     env = dict(os.environ, GRADER_NO_CACHE="1")
     proc = subprocess.Popen([sys.executable, "-m", "grader", "--course", str(course.home), "watch", str(folder),
@@ -112,13 +129,7 @@ def save_to_file_latency(work: Path, course, assignment: str = "blinn_phong", sa
                 log(f"watch: save {k}: {1e3 * (t1 - t0):.0f} ms ({'failing' if k % 2 else 'passing'} version)")
             time.sleep(0.3)
     finally:
-        if proc.poll() is None:
-            os.killpg(proc.pid, signal.SIGINT)
-            try:
-                proc.wait(30)
-            except subprocess.TimeoutExpired:
-                os.killpg(proc.pid, signal.SIGKILL)
-                proc.wait()
+        _stop(proc)
     return {"assignment": assignment, "saves": len(latencies), "median_s": statistics.median(latencies),
             "max_s": max(latencies), "passing_median_s": statistics.median(passing),
             "failing_median_s": statistics.median(failing)}
@@ -151,14 +162,7 @@ def save_to_page_latency(work: Path, course, assignment: str = "blinn_phong", sa
 
     if CHROMIUM is None:
         raise RuntimeError("no Chromium on PATH")
-    folder = work / "watched"
-    folder.mkdir(parents=True, exist_ok=True)
-    vert_name, frag_name = course.shader_files(assignment)
-    vert = (course.solutions_dir / assignment / vert_name).read_text()
-    frag = (course.solutions_dir / assignment / frag_name).read_text()
-    wrong = frag.replace("max(dot(n, h), 0.0)", "dot(n, h)")
-    (folder / vert_name).write_text(vert)
-    (folder / frag_name).write_text(frag)
+    folder, frag_name, frag, wrong = _watched_folder(work, course, assignment)
     target, report, out = work / "watch.json", work / "report", work / "watch.out"
     env = dict(os.environ, GRADER_NO_CACHE="1")
     with open(out, "w") as stdout:
@@ -233,13 +237,7 @@ def save_to_page_latency(work: Path, course, assignment: str = "blinn_phong", sa
     finally:
         if browser is not None:
             browser.close()
-        if proc.poll() is None:
-            os.killpg(proc.pid, signal.SIGINT)
-            try:
-                proc.wait(30)
-            except subprocess.TimeoutExpired:
-                os.killpg(proc.pid, signal.SIGKILL)
-                proc.wait()
+        _stop(proc)
 
     def stats(key, which=None):
         values = [r[key] for r in rows if key in r and (which is None or r["failing"] == which)]

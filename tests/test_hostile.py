@@ -81,11 +81,11 @@ def test_runaway_loop_is_bounded(grade_folder, write_submission):
                         "float x = 0.0;\n    while (x >= 0.0) x += 1.0;\n    fragColor = vec4(x + ")
     a = _only(grade_folder(write_submission({"blinn_phong": (VERT, frag)}), "blinn_phong", timeout=4))
     # llvmpipe ends the loop after 65,535 iterations per fragment: ~7 s for the big sphere of rotated_camera,
-    # far past its limit (100 x the reference's ~10 ms); a scene with few covered pixels can finish inside
-    # its limit on a loaded machine, and then fails by its (white) image: no scene earns a point
+    # far past its limit (100 x the reference's ~10 ms) on a quiet machine. Under load the reference's own
+    # time, and so the limit, grows: any scene may then finish inside its limit (seen once for rotated_camera,
+    # Python 3.13 beside another test process) and fail by its (white) image: no scene earns a point
     _assert_clean_failure(a)
-    scenes = {s["name"]: s for s in a["scenes"]}
-    assert a["status"] == "timed_out" and scenes["rotated_camera"]["timed_out"]
+    assert a["status"] == "timed_out" and any(s.get("timed_out") for s in a["scenes"])
     assert all(s["points"] == 0 for s in a["scenes"])
     assert sum("did not finish rendering" in e for e in a["errors"]) == 1
     # bounded by the limits, not by the loop: each timed-out scene ran against a limit of its own

@@ -255,6 +255,24 @@ def test_hostile_archive_and_missing_folder_are_clear_messages(tmp_path):
     assert missing.returncode == 2 and "no such folder" in missing.stderr
 
 
+def test_one_submission_given_as_the_class_is_told_so(tmp_path):
+    """A TA who hands grade one student's folder (its folders named after the assignments) is told what grade
+    takes; a class whose students' folders merely include one such name is not."""
+    one = tmp_path / "my-shaders"
+    for name in ("phong", "cel"):
+        (one / name).mkdir(parents=True)
+        for file, text in zip(("shader.vert", "shader.frag"), solution(name)):
+            (one / name / file).write_text(text)
+    result = cli("grade", one, "--out", tmp_path / "out")
+    assert "2 of the 2 student folders are named after this course's assignments (cel, phong)" in result.stderr
+    assert "'grader check'" in result.stderr and "Traceback" not in result.stderr
+    (one / "alice").mkdir()
+    (one / "bob").mkdir()
+    (one / "cel").rename(one / "carol")
+    again = cli("grade", one, "--out", tmp_path / "out2")
+    assert "named after this course's assignments" not in again.stderr, again.stderr
+
+
 def test_student_ids_are_sanitised_and_unique():
     from grader.grade.gradebook import safe_id
 

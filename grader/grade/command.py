@@ -281,6 +281,13 @@ class ClassRun:
         self.everyone = list_students(self.root, self.out)  # names under --out: on the whole class, shard or not
         self.students = [st for st in self.everyone
                          if self.shard is None or shard_of(st.raw, self.shard[1]) == self.shard[0]]
+        # one student's submission given as the class: its folders are the assignments, each then "unusable"
+        named = sorted({st.raw for st in self.everyone} & set(self.options.course.names()))
+        if len(named) >= 2 and 2 * len(named) >= len(self.everyone):
+            shown = ", ".join(named[:3]) + (", ..." if len(named) > 3 else "")
+            print(f"grader: note: {len(named)} of the {len(self.everyone)} student folders are named after this "
+                  f"course's assignments ({shown}): grader grade takes a folder holding one folder per student; "
+                  f"one student's submission is graded by 'grader check'", file=sys.stderr)
 
     def keep_current(self) -> None:
         """Each student's stored result is kept when its content_hash is current; the others are to do."""
